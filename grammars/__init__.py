@@ -1,0 +1,1 @@
+"""Grammar, lexicon and macro data files (package data)."""

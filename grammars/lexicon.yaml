@@ -1,0 +1,98 @@
+# The key terms of nlgraph: Appendix A (table A.1) of the thesis, plus the vocabulary its missions use.
+#
+# Each entry maps one or more phrases (`values`) to key-term tokens of the grammar
+# (grammars/mission.lark). `token` is the terminal; `value` is what the token means (a direction, a
+# variable name, ...; defaults to the phrase); `tokens` lets one phrase stand for several tokens
+# ("cannot" = CAN NOT). `inflect: verb` adds -s/-es/-ing/-ed forms, `inflect: noun` adds plurals.
+# `category` and `name` are the thesis's own labels and only document the entry.
+#
+# To add synonyms without touching code, write a file in this same format and pass it with
+# `nlgraph check --lexicon my_words.yaml` (or set NLGRAPH_LEXICON=path1:path2).
+
+terms:
+  # ---- Subjects
+  - {category: Subject, name: Car Subject, token: CAR, values: [rover, car, vehicle, robot], inflect: noun}
+  - {category: Subject, name: Camera Subject, token: CAMERA, values: [camera, pan head], inflect: noun}
+  - {category: Subject, name: Obstacle Subject, token: OBSTACLE, values: [wall, obstacle, barrier, object], inflect: noun}
+  - {category: Subject, name: Ball, token: BALL, values: [orange ball, ball, the orange ball, target], inflect: noun}
+  - {category: Subject, name: Maze, token: MAZE, values: [maze, labyrinth], inflect: noun}
+
+  # ---- Directions
+  - {category: Directions, name: Forward Directions, token: FORWARD, value: forward, values: [onward, onwards, ahead, forward, forwards, straight, straight ahead, front]}
+  - {category: Directions, name: Backward Directions, token: BACKWARD, value: backward, values: [backward, backwards, back, reverse, in reverse, rearward]}
+  - {category: Directions, name: Reverse Directions, token: AROUND, value: around, values: [around, about]}
+  - {category: Directions, name: Left Directions, token: LEFT, value: left, values: [left, leftward, leftwards, the left side, left side]}
+  - {category: Directions, name: Right Directions, token: RIGHT, value: right, values: [right, rightward, rightwards, the right side, right side]}
+  - {category: Directions, name: Pan Directions, token: UP, value: up, values: [up, upward, upwards]}
+  - {category: Directions, name: Pan Directions, token: DOWN, value: down, values: [down, downward, downwards]}
+  - {category: Directions, name: Pan Directions, token: CENTER, value: center, values: [center, centre, middle, the center]}
+
+  # ---- Actions
+  - {category: Actions, name: Turning Actions, token: TURN, values: [turn, pivot, transition, rotate, spin, swing], inflect: verb}
+  - {category: Actions, name: Pan Action, token: PAN, values: [pan, point, aim, look], inflect: verb}
+  - {category: Actions, name: Movement Actions, token: MOVE, values: [move, go, drive, proceed, accelerate, head, travel, roll, advance, went], inflect: verb}
+  - {category: Actions, name: Stopping Actions, token: STOP, values: [stop, halt, brake, come to a stop, come to a halt], inflect: verb}
+  - {category: Actions, name: Veer Action, token: VEER, values: [veer, steer, bear, drift], inflect: verb}
+  - {category: Actions, name: Wait Action, token: WAIT, values: [wait, pause, sit, stay], inflect: verb}
+  - {category: Actions, name: Get Action, token: GET, values: [get, measure, read, obtain, record, sense, take], inflect: verb}
+  - {category: Actions, name: Set Action, token: SET, values: [set, change, assign, store, make], inflect: verb}
+  - {category: Actions, name: Follow Action, token: FOLLOW, values: [follow, track, hug, trace, solve, navigate], inflect: verb}
+
+  # ---- Units
+  - {category: Units, name: Time Units, token: SECONDS, value: s, values: [second, seconds, sec, secs]}
+  - {category: Units, name: Distance Units, token: INCHES, value: in, values: [inches, units, inch, unit]}
+  - {category: Units, name: Rotation Units, token: DEGREES, value: deg, values: [degrees, degree, deg]}
+  - {category: Units, name: Speed Units, token: PERCENT, value: percent, values: [percent, "%", per cent]}
+
+  # ---- Magnitudes (comparisons)
+  - {category: Magnitudes, name: Larger Magnitudes, token: GREATER, value: greater, values: [greater, more, above, larger, bigger, higher, farther, further, over, longer, greater than or equal]}
+  - {category: Magnitudes, name: Smaller Magnitudes, token: LESS, value: less, values: [less, fewer, below, smaller, lower, closer, nearer, under, shorter]}
+  - {category: Magnitudes, name: Equivalent Magnitudes, token: EQUAL, value: equal, values: [same, equal, equals, exactly, the same as]}
+  - {category: Magnitudes, name: At Least, token: ATLEAST, value: greater_equal, values: [at least, no less than, not less than]}
+  - {category: Magnitudes, name: At Most, token: ATMOST, value: less_equal, values: [at most, no more than, not more than, within]}
+  - {category: Magnitudes, name: Than, token: THAN, values: [than, as]}
+
+  # ---- Conditionals
+  - {category: Conditionals, name: Inverted Conditionals, token: UNTIL, value: until, values: [until, once, till]}
+  - {category: Conditionals, name: Normal Conditionals, token: WHILE, value: while, values: [while, as long as, whilst]}
+  - {category: Conditionals, name: Wait Conditionals, token: WHEN, value: when, values: [when, after, whenever, as soon as]}
+  - {category: Conditionals, name: Check Conditionals, token: IF, value: if, values: [if, in case]}
+  - {category: Conditionals, name: Alternative, token: OTHERWISE, value: otherwise, values: [otherwise, else, or else, if not]}
+  - {category: Conditionals, name: Continuation, token: ALSO, value: also, values: [also, additionally, in addition, and also, as well]}
+
+  # ---- Macros
+  - {category: Macros, name: Avoid Action, token: AVOID, values: [avoid, evade, dodge, steer clear of, go around], inflect: verb}
+  - {category: Macros, name: Capability Action, token: CAN, values: [can, able, able to, is able to, could, may]}
+  - {category: Macros, name: Existence Action, token: EXISTS, values: [exists, exist, there is, there are, there's]}
+  - {category: Macros, name: Existence Action (copula), token: IS, values: [is, are, be, being, becomes]}
+  - {category: Macros, name: Collision Action, token: HIT, values: [hit, hits, bump, bumps, crash into, crashes into, collide with, collides with, run into, runs into, touch, touches]}
+  - {category: Macros, name: Sight Action, token: SEE, values: [see, sees, detect, detects, spot, spots, find, finds, notice, notices, seeing, detecting]}
+
+  # ---- Negations
+  - {category: Negations, name: Negations, token: NOT, values: [not, no, never, haven't, don't, doesn't, does not, do not, did not, didn't, has not, hasn't, have not]}
+  - {category: Negations, name: Negated Copula, tokens: [IS, NOT], values: ["isn't", "aren't", is not, are not, "is no", "are no"]}
+  - {category: Negations, name: Negated Capability, tokens: [CAN, NOT], values: [cannot, "can't", can not, "couldn't", could not, unable to, not able to, is unable to, is not able to]}
+
+  # ---- Quantities (variables of the message broker and sensors)
+  - {category: Quantities, name: Left distance, token: VAR, value: left_distance, values: [left distance, distance on the left, distance to the left, left side distance, distance to the left wall, left wall distance]}
+  - {category: Quantities, name: Right distance, token: VAR, value: right_distance, values: [right distance, distance on the right, distance to the right, right side distance, distance to the right wall, right wall distance]}
+  - {category: Quantities, name: Forward distance, token: VAR, value: forward_distance, values: [forward distance, front distance, distance ahead, distance in front, distance to the wall, distance from the wall, distance to the obstacle, distance from the obstacle, distance to the barrier, distance, front sensor, forward sensor]}
+  - {category: Quantities, name: Back distance, token: VAR, value: back_distance, values: [back distance, rear distance, backward distance, distance behind, back sensor, rear sensor]}
+  - {category: Quantities, name: Measurement value, token: VAR, value: measurement_value, values: [measurement value, measurement distance, measured value, measured distance, measurement, reference distance, reference value]}
+  - {category: Quantities, name: Speed, token: VAR, value: speed, values: [speed, speed of the car, velocity, car speed, movement speed]}
+
+  # ---- Connectives
+  - {category: Connectives, name: Comma, token: COMMA, values: [",", ";", ":"]}
+  - {category: Connectives, name: And, token: AND, values: [and, then, and then, after that, next, afterwards]}
+  - {category: Connectives, name: For, token: FOR, values: [for, during]}
+  - {category: Connectives, name: To, token: TO, values: [to, toward, towards, into]}
+  - {category: Connectives, name: From, token: FROM, values: [from, away from, of]}
+  - {category: Connectives, name: Using, token: USING, values: [using, with, at, keeping]}
+
+# Words that carry no meaning for the rover: they are skipped without a warning.
+ignore: [the, a, an, should, please, must, will, shall, would, now, you, your, its, it, itself,
+         that, this, these, those, on, in, by, up to, of the car, of the rover, around it, side,
+         just, slowly, quickly, carefully, very, again, first, finally, little, bit, a bit, some,
+         continue, keep, try, need, needs, want, wants, let, lets, "let's", make sure, start, starts,
+         begin, begins, us, me, we, i, so, has, have, had, do, does, did, been, there, here, amount,
+         value, position, direction, way, level, degrees of, instruction, program, everything]

@@ -1,0 +1,94 @@
+"""The whole compiler: mission text → sentences → key terms → parse → IR → macros → instructions.
+
+`compile_mission` raises nothing but CompileError, and only when there are errors; warnings come
+back with the result. Each sentence is compiled on its own so one bad sentence does not hide the
+diagnostics of the others.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, has_errors
+from nlgraph.grammar.keyterms import keyterms
+from nlgraph.grammar.lexicon import Lexicon, load_lexicon
+from nlgraph.grammar.parse import parse
+from nlgraph.grammar.sentences import sentences, world_directive
+from nlgraph.ir import nodes as ir
+from nlgraph.ir.blocks import ParsedSentence, blocks
+from nlgraph.ir.build import build
+from nlgraph.ir.expand import expand
+from nlgraph.ir.lower import lower
+
+MAX_SENTENCE_TERMS = 400
+
+
+@dataclass(slots=True)
+class Compiled:
+    source: Source
+    program: ir.Program | None
+    instructions: list[dict]
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not has_errors(self.diagnostics)
+
+
+def front_end(source: Source, lexicon: Lexicon) -> tuple[list[ir.Statement], list[Diagnostic]]:
+    """Text → nested statements with macros still unexpanded, plus every diagnostic found."""
+    diagnostics: list[Diagnostic] = []
+    parsed: list[ParsedSentence] = []
+    for sentence in sentences(source):
+        terms, notes = keyterms(sentence, source, lexicon)
+        diagnostics.extend(notes)
+        if len(terms) > MAX_SENTENCE_TERMS:
+            diagnostics.append(fail("E207", f"sentence too long ({len(terms)} key terms; the limit is "
+                                    f"{MAX_SENTENCE_TERMS})", sentence.span,
+                                    "split it into several sentences with full stops"))
+            continue
+        try:
+            tree, kept, notes = parse(terms, sentence.span, source)
+            diagnostics.extend(notes)
+            items, also, notes = build(tree, kept, source)
+            diagnostics.extend(notes)
+        except CompileError as error:
+            diagnostics.extend(error.diagnostics)
+            continue
+        parsed.append(ParsedSentence(tuple(items), also, sentence.paragraph, sentence.span))
+    statements, notes = blocks(parsed)
+    diagnostics.extend(notes)
+    return statements, diagnostics
+
+
+def _macro_front_end(lexicon: Lexicon):
+    def compile_template(text: str) -> list[ir.Statement]:
+        statements, diagnostics = front_end(Source("<macro>", text), lexicon)
+        errors = [d for d in diagnostics if d.severity == "error" or d.code in ("W101", "W102", "W103")]
+        if errors:
+            first = errors[0]
+            raise CompileError([fail("E223", f"a macro template in grammars/macros.yaml does not compile: "
+                                     f"{first.message} (in `{text.strip()[:80]}`)", Span(0, 0),
+                                     "fix the template text in grammars/macros.yaml")])
+        return statements
+
+    return compile_template
+
+
+def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = None) -> Compiled:
+    """Compile a mission; the result holds instructions (empty when there are errors) and diagnostics."""
+    lexicon = lexicon or load_lexicon()
+    source = Source(name, text)
+    statements, diagnostics = front_end(source, lexicon)
+    diagnostics.sort(key=lambda d: (d.span.start, d.severity != "error"))
+    if not statements and not has_errors(diagnostics):
+        diagnostics.append(fail("E200", "the mission has no instructions", source.span(0, 0),
+                                "write one instruction per line, e.g. `move forward for 2 seconds`"))
+    if has_errors(diagnostics):
+        return Compiled(source, None, [], diagnostics)
+    try:
+        expanded = expand(statements, _macro_front_end(lexicon))
+    except CompileError as error:
+        return Compiled(source, None, [], diagnostics + error.diagnostics)
+    program = ir.Program(tuple(expanded), source.span(0, len(text)), world_directive(text))
+    return Compiled(source, program, lower(program, source), diagnostics)

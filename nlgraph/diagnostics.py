@@ -1,0 +1,123 @@
+"""The one diagnostics type every stage shares, and the one place it is rendered."""
+
+from __future__ import annotations
+
+import bisect
+from dataclasses import dataclass, field
+
+ERROR = "error"
+WARNING = "warning"
+
+
+@dataclass(frozen=True, slots=True)
+class Span:
+    """Character offsets [start, end) into a source text, with 1-based line/column of both ends."""
+
+    start: int
+    end: int
+    line: int = 1
+    column: int = 1
+    end_line: int = 1
+    end_column: int = 1
+
+    def to_json(self, text: str | None = None) -> dict:
+        data = {
+            "line": self.line,
+            "column": self.column,
+            "end_line": self.end_line,
+            "end_column": self.end_column,
+        }
+        if text is not None:
+            data["text"] = text[self.start : self.end]
+        return data
+
+
+NO_SPAN = Span(0, 0)
+
+
+class Source:
+    """A named text with a line index, so any stage can turn offsets into spans."""
+
+    __slots__ = ("name", "text", "_line_starts")
+
+    def __init__(self, name: str, text: str):
+        self.name = name
+        self.text = text
+        self._line_starts = [0]
+        for i, ch in enumerate(text):
+            if ch == "\n":
+                self._line_starts.append(i + 1)
+
+    def position(self, offset: int) -> tuple[int, int]:
+        line = bisect.bisect_right(self._line_starts, offset) - 1
+        return line + 1, offset - self._line_starts[line] + 1
+
+    def span(self, start: int, end: int) -> Span:
+        line, column = self.position(start)
+        end_line, end_column = self.position(max(start, end))
+        return Span(start, end, line, column, end_line, end_column)
+
+    def line_text(self, line: int) -> str:
+        start = self._line_starts[line - 1]
+        end = self.text.find("\n", start)
+        return self.text[start : end if end >= 0 else len(self.text)]
+
+
+@dataclass(frozen=True, slots=True)
+class Diagnostic:
+    code: str
+    severity: str
+    message: str
+    span: Span = NO_SPAN
+    help: str | None = None
+    notes: tuple[str, ...] = field(default=())
+
+    def to_json(self) -> dict:
+        return {
+            "code": self.code,
+            "severity": self.severity,
+            "message": self.message,
+            **self.span.to_json(),
+            "help": self.help,
+        }
+
+
+class CompileError(Exception):
+    """Raised by library calls; carries every diagnostic that made compiling impossible."""
+
+    def __init__(self, diagnostics: list[Diagnostic]):
+        self.diagnostics = diagnostics
+        super().__init__("; ".join(d.message for d in diagnostics))
+
+
+def fail(code: str, message: str, span: Span = NO_SPAN, help: str | None = None) -> Diagnostic:
+    """An error diagnostic; `help` should say how to fix it."""
+    return Diagnostic(code, ERROR, message, span, help)
+
+
+def warn(code: str, message: str, span: Span = NO_SPAN, help: str | None = None) -> Diagnostic:
+    return Diagnostic(code, WARNING, message, span, help)
+
+
+def has_errors(diagnostics) -> bool:
+    return any(d.severity == ERROR for d in diagnostics)
+
+
+def render(diagnostic: Diagnostic, source: Source | None) -> str:
+    """rustc/ruff-style text: `path:line:col: severity[code]: message`, the line, a caret, help."""
+    span = diagnostic.span
+    name = source.name if source else "<input>"
+    out = [f"{name}:{span.line}:{span.column}: {diagnostic.severity}[{diagnostic.code}]: {diagnostic.message}"]
+    if source is not None and span is not NO_SPAN and span.line <= len(source._line_starts):
+        text = source.line_text(span.line)
+        gutter = str(span.line)
+        pad = " " * len(gutter)
+        width = (span.end_column - span.column) if span.end_line == span.line else len(text) - span.column + 1
+        out.append(f"{pad} |")
+        out.append(f"{gutter} | {text}")
+        out.append(f"{pad} | {' ' * (span.column - 1)}{'^' * max(1, width)}")
+    for note in diagnostic.notes:
+        out.append(f"  = note: {note}")
+    if diagnostic.help:
+        out.append(f"  = help: {diagnostic.help}")
+    return "\n".join(out)

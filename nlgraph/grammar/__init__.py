@@ -1,0 +1,1 @@
+"""Text → sentences → key terms → parse trees."""

@@ -1,0 +1,160 @@
+"""The key-term lexicon (thesis Appendix A) loaded from data files, with user extensions."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+
+import yaml
+
+from nlgraph.diagnostics import CompileError, Span, fail
+from nlgraph.yamlfile import LINE, error_line, load_with_lines
+
+Meaning = tuple[tuple[str, str], ...]  # ((token type, value), ...); () = a word to skip
+
+
+@dataclass(slots=True)
+class Lexicon:
+    phrases: dict[tuple[str, ...], Meaning] = field(default_factory=dict)
+    max_words: int = 1
+    words: frozenset[str] = frozenset()
+    token_types: frozenset[str] = frozenset()
+    _corrections: dict[str, str | None] = field(default_factory=dict)
+
+    def correction(self, word: str) -> str | None:
+        """The lexicon word a misspelt `word` most likely meant (the thesis's future work)."""
+        if word not in self._corrections:
+            self._corrections[word] = _closest(word, self.words)
+        return self._corrections[word]
+
+
+def _edit_distance(a: str, b: str, limit: int) -> int:
+    """Optimal-string-alignment distance (transpositions count once), cut off above `limit`."""
+    if abs(len(a) - len(b)) > limit:
+        return limit + 1
+    prev2: list[int] = []
+    prev = list(range(len(b) + 1))
+    for i, ca in enumerate(a, 1):
+        cur = [i] + [0] * len(b)
+        for j, cb in enumerate(b, 1):
+            cost = 0 if ca == cb else 1
+            cur[j] = min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost)
+            if i > 1 and j > 1 and ca == b[j - 2] and a[i - 2] == cb:
+                cur[j] = min(cur[j], prev2[j - 2] + 1)
+        if min(cur) > limit:
+            return limit + 1
+        prev2, prev = prev, cur
+    return prev[-1]
+
+
+def _closest(word: str, vocabulary: frozenset[str]) -> str | None:
+    if len(word) < 4 or not word.isalpha():
+        return None
+    limit = 1 if len(word) < 7 else 2
+    best: tuple[int, str] | None = None
+    for candidate in vocabulary:
+        if len(candidate) < 3 or not candidate.isalpha():
+            continue
+        d = _edit_distance(word, candidate, limit)
+        if d <= limit and (best is None or (d, candidate) < best):
+            best = (d, candidate)
+    return best[1] if best else None
+
+
+def _verb_forms(word: str) -> set[str]:
+    forms = {word}
+    if word.endswith("e") and not word.endswith("ee"):
+        forms |= {word + "s", word[:-1] + "ing", word + "d"}
+    elif word.endswith(("s", "sh", "ch", "x", "o")):
+        forms |= {word + "es", word + "ing", word + "ed"}
+    elif word.endswith("y") and len(word) > 2 and word[-2] not in "aeiou":
+        forms |= {word[:-1] + "ies", word + "ing", word[:-1] + "ied"}
+    else:
+        forms |= {word + "s", word + "ing", word + "ed"}
+        if len(word) >= 3 and word[-1] in "bdgklmnprt" and word[-2] in "aeiou" and word[-3] not in "aeiou":
+            forms |= {word + word[-1] + "ing", word + word[-1] + "ed"}
+    irregular = {"go": {"goes", "went", "gone"}, "drive": {"drove", "driven"}, "get": {"got", "getting"},
+                 "set": {"setting"}, "spin": {"spun", "spinning"}, "swing": {"swung"},
+                 "see": {"saw", "seen"}, "hit": {"hitting"}, "read": set(), "take": {"took", "taken"},
+                 "make": {"made"}, "find": {"found"}}
+    forms |= irregular.get(word, set())
+    return forms
+
+
+def _inflect(phrase: str, kind: str | None) -> set[str]:
+    if not kind:
+        return {phrase}
+    words = phrase.split()
+    if kind == "verb":
+        return {" ".join([form] + words[1:]) for form in _verb_forms(words[0])}
+    last = words[-1]
+    plural = last + ("es" if last.endswith(("s", "x", "ch", "sh")) else "s")
+    return {phrase, " ".join(words[:-1] + [plural])}
+
+
+def _split_phrase(phrase: str) -> tuple[str, ...]:
+    from nlgraph.grammar.keyterms import words_of  # one word splitter for lexicon and text
+
+    return tuple(w for w, _, _ in words_of(phrase.lower()))
+
+
+def _entry_error(path: str, line: int, message: str, help: str) -> CompileError:
+    return CompileError([fail("E001", f"{path}: {message}", Span(0, 0, line, 1, line, 1), help)])
+
+
+def _add_file(lexicon: Lexicon, text: str, path: str, token_types: frozenset[str] | None) -> None:
+    try:
+        data = load_with_lines(text)
+    except yaml.YAMLError as exc:
+        raise _entry_error(path, error_line(exc), f"not valid YAML ({exc.__class__.__name__})",
+                           "check the indentation and quoting of this line") from None
+    if not isinstance(data, dict):
+        raise _entry_error(path, 1, "a lexicon file must be a mapping with `terms:` and/or `ignore:`",
+                           "start the file with `terms:` followed by a list of entries")
+    for entry in data.get("terms") or []:
+        line = entry.get(LINE, 1) if isinstance(entry, dict) else 1
+        if not isinstance(entry, dict) or not isinstance(entry.get("values"), list):
+            raise _entry_error(path, line, "each term needs `values: [phrase, ...]`",
+                               "write e.g. `- {token: MOVE, values: [scoot]}`")
+        tokens = entry.get("tokens") or ([entry["token"]] if "token" in entry else None)
+        if not tokens:
+            raise _entry_error(path, line, "term has no `token:`", "name the grammar terminal, e.g. `token: MOVE`")
+        known = token_types if token_types is not None else None
+        for token in tokens:
+            if known is not None and token not in known:
+                raise _entry_error(path, line, f"unknown token `{token}`",
+                                   "use one of: " + ", ".join(sorted(known)))
+        for phrase in entry["values"]:
+            phrase = str(phrase)
+            for form in _inflect(phrase, entry.get("inflect")):
+                words = _split_phrase(form)
+                if not words:
+                    continue
+                value = str(entry.get("value", phrase))
+                lexicon.phrases[words] = tuple((t, value) for t in tokens)
+    for phrase in data.get("ignore") or []:
+        words = _split_phrase(str(phrase))
+        if words and words not in lexicon.phrases:
+            lexicon.phrases[words] = ()
+
+
+@lru_cache(maxsize=8)
+def load_lexicon(extra_paths: tuple[str, ...] = ()) -> Lexicon:
+    """The built-in lexicon plus user files (later files override earlier phrases)."""
+    lexicon = Lexicon()
+    base = resources.files("nlgraph.grammars").joinpath("lexicon.yaml").read_text(encoding="utf-8")
+    _add_file(lexicon, base, "lexicon.yaml", None)
+    builtin_types = frozenset(t for meaning in lexicon.phrases.values() for t, _ in meaning)
+    for path in extra_paths:
+        try:
+            text = Path(path).read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            raise _entry_error(path, 1, f"cannot read lexicon file ({exc.__class__.__name__})",
+                               "check the path given to --lexicon or NLGRAPH_LEXICON") from None
+        _add_file(lexicon, text, path, builtin_types | {"NUMBER"})
+    lexicon.max_words = max(len(p) for p in lexicon.phrases)
+    lexicon.words = frozenset(w for p, m in lexicon.phrases.items() if m for w in p)
+    lexicon.token_types = builtin_types
+    return lexicon

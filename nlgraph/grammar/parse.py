@@ -1,0 +1,140 @@
+"""Key-term tokens → Lark parse tree (LALR, strict), with errors turned into located diagnostics.
+
+When a sentence fits a form except for a few extra words, the extra words are dropped and the
+closest match compiles with a warning (thesis §6.2).
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from importlib import resources
+
+from lark import Lark, Token, Tree
+from lark.exceptions import UnexpectedInput, UnexpectedToken
+from lark.lexer import Lexer
+
+from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, warn
+from nlgraph.grammar.keyterms import KeyTerm
+
+ACTION_STARTS = {"MOVE", "TURN", "PAN", "STOP", "GET", "SET", "AVOID", "FOLLOW", "VEER", "WAIT"}
+# Words that may be dropped to reach the closest sentence form: they never change what a
+# sentence means (a dropped NOT, number or direction would).
+DROPPABLE = {"CAR", "CAMERA", "OBSTACLE", "IS", "TO", "FOR", "FROM", "THAN", "USING", "AND",
+             "EXISTS", "CAN", "MAZE", "BALL", "ALSO", "SECONDS", "INCHES", "DEGREES", "PERCENT"}
+MAX_DROPS = 2
+
+DESCRIBE = {
+    "CAR": "the car", "CAMERA": "the camera", "OBSTACLE": "`wall`/`obstacle`", "BALL": "`ball`",
+    "MAZE": "`maze`", "FORWARD": "`forward`", "BACKWARD": "`backward`", "AROUND": "`around`",
+    "LEFT": "`left`", "RIGHT": "`right`", "UP": "`up`", "DOWN": "`down`", "CENTER": "`center`",
+    "TURN": "`turn`", "PAN": "`pan`", "MOVE": "`move`", "STOP": "`stop`", "VEER": "`veer`",
+    "WAIT": "`wait`", "GET": "`get`", "SET": "`set`", "FOLLOW": "`follow`", "AVOID": "`avoid`",
+    "SECONDS": "`seconds`", "INCHES": "`inches`", "DEGREES": "`degrees`", "PERCENT": "`percent`",
+    "GREATER": "`greater`", "LESS": "`less`", "EQUAL": "`equal`", "ATLEAST": "`at least`",
+    "ATMOST": "`at most`", "THAN": "`than`", "UNTIL": "`until`", "WHILE": "`while`",
+    "WHEN": "`when`", "IF": "`if`", "OTHERWISE": "`otherwise`", "ALSO": "`also`", "CAN": "`can`",
+    "EXISTS": "`there is`", "IS": "`is`", "HIT": "`hit`", "SEE": "`see`", "NOT": "`not`",
+    "VAR": "a quantity such as `the left distance`", "NUMBER": "a number", "COMMA": "a comma",
+    "AND": "`and`", "FOR": "`for`", "TO": "`to`", "FROM": "`from`", "USING": "`using`",
+    "$END": "the end of the sentence",
+}
+
+EXAMPLES = {
+    "MOVE": "move forward for 2 seconds", "TURN": "turn the car right 5 degrees",
+    "PAN": "pan the camera left", "STOP": "stop", "GET": "get the left distance",
+    "SET": "set the measurement value to the left distance", "AVOID": "the car should avoid the wall",
+    "FOLLOW": "follow the right wall using the measurement value", "VEER": "veer left",
+    "WAIT": "wait for 2 seconds",
+    "IF": "if the left distance is greater than 30 inches, turn the car left",
+    "WHILE": "while the forward distance is greater than 30 inches, move forward",
+    "UNTIL": "until the camera sees the orange ball, turn the car right 5 degrees",
+    "WHEN": "when the car is 30 inches from the wall, stop",
+    "OTHERWISE": "otherwise if the car can turn right, turn the car right",
+}
+
+
+class _KeyTermLexer(Lexer):
+    """Feeds ready-made key-term tokens to Lark (the text was already tokenized).
+
+    Uses the lexer interface that receives the lexer state (a cursor over our token list)."""
+
+    __future_interface__ = 1
+
+    def __init__(self, lexer_conf):
+        pass
+
+    def lex(self, lexer_state, parser_state):
+        for index, term in enumerate(lexer_state.text):
+            yield Token(term.type, term.value, start_pos=index, line=1, column=index + 1,
+                        end_line=1, end_column=index + 2, end_pos=index + 1)
+
+
+@lru_cache(maxsize=1)
+def _parser() -> Lark:
+    grammar = resources.files("nlgraph.grammars").joinpath("mission.lark").read_text(encoding="utf-8")
+    return Lark(grammar, parser="lalr", lexer=_KeyTermLexer, strict=True, maybe_placeholders=True,
+                propagate_positions=True)
+
+
+def _expected_text(expected: set[str]) -> str:
+    names = sorted({DESCRIBE.get(t, t) for t in expected if not t.startswith("__")})
+    if len(names) > 8:
+        names = names[:8] + ["…"]
+    return ", ".join(names)
+
+
+def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span, source: Source) -> Diagnostic:
+    token = getattr(error, "token", None)
+    expected = set(getattr(error, "expected", ()) or ())
+    if isinstance(error, UnexpectedToken) and error.interactive_parser is not None:
+        try:
+            expected = set(error.interactive_parser.accepts()) or expected
+        except Exception:  # accepts() replays the parser; never let it hide the real error
+            pass
+    expected.discard("$END") if token is not None and token.type != "$END" else None
+    first = terms[0].type if terms else None
+    example = EXAMPLES.get(first or "", None)
+    help_text = f"a sentence of this kind reads like: `{example}`" if example else None
+    if token is None or token.type == "$END":
+        last = terms[-1]
+        end = sentence_span.end
+        span = source.span(last.span.start, last.span.end)
+        wanted = {t for t in expected if t != "$END"}
+        what = _expected_text(wanted) if wanted else "more words"
+        return fail("E203", f"missing information: after `{last.text}` the sentence needs {what}",
+                    span, help_text or f"complete the sentence at column {source.position(end)[1]}")
+    term = terms[token.start_pos]
+    if token.type in ACTION_STARTS and ({"COMMA", "AND"} & expected):
+        previous = terms[token.start_pos - 1]
+        return fail("E201", f"actions are not separated: put a comma between `{previous.text}` and `{term.text}`",
+                    term.span, f"write `{previous.text}, {term.text} …`; each action in a list needs a comma")
+    return fail("E202", f"`{term.text}` does not fit here: expected {_expected_text(expected)}",
+                term.span, help_text or "see docs/language.md for the sentence forms nlgraph knows")
+
+
+def parse(terms: list[KeyTerm], sentence_span: Span, source: Source) -> tuple[Tree, list[KeyTerm], list[Diagnostic]]:
+    """Parse one sentence's key terms into a tree whose token positions index the returned
+    (kept) key terms. Raises CompileError when no sentence form fits."""
+    if not terms:
+        raise CompileError([fail("E202", "no key terms in this sentence: nothing for the rover to do",
+                                 sentence_span, "start with an action or a condition, e.g. `move forward`")])
+    parser = _parser()
+    kept = list(terms)
+    dropped: list[KeyTerm] = []
+    first_error: Diagnostic | None = None
+    while True:
+        try:
+            tree = parser.parse(kept)
+        except UnexpectedInput as error:
+            diagnostic = _diagnose(error, kept, sentence_span, source)
+            if first_error is None:
+                first_error = diagnostic
+            token = getattr(error, "token", None)
+            if (token is None or token.type == "$END" or token.type not in DROPPABLE
+                    or len(dropped) >= MAX_DROPS or diagnostic.code == "E201"):
+                raise CompileError([first_error]) from None
+            dropped.append(kept.pop(token.start_pos))
+            continue
+        warnings = [warn("W103", f"closest match: ignored `{term.text}`, which does not fit this sentence form",
+                         term.span, "remove the word to silence this warning") for term in dropped]
+        return tree, kept, warnings

@@ -1,0 +1,87 @@
+"""Mission text → paragraphs → sentences, each with its character span (nltk Punkt, offline)."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from functools import lru_cache
+
+from nltk.tokenize.punkt import PunktSentenceTokenizer
+
+from nlgraph.diagnostics import Source, Span
+
+
+@dataclass(frozen=True, slots=True)
+class Sentence:
+    text: str
+    span: Span
+    paragraph: int
+
+
+_LINE = re.compile(r"[^\n]*\n?")
+
+
+@lru_cache(maxsize=1)
+def _punkt() -> PunktSentenceTokenizer:
+    # Untrained Punkt needs no downloaded data; the thesis's missions have no abbreviations.
+    return PunktSentenceTokenizer()
+
+
+def world_directive(text: str) -> str | None:
+    """The `# world: NAME` comment of a mission file, if it has one."""
+    for line in text.splitlines():
+        stripped = line.strip()
+        if not stripped:
+            continue
+        if not stripped.startswith("#"):
+            return None
+        match = re.match(r"#\s*world\s*:\s*(\S+)", stripped)
+        if match:
+            return match.group(1)
+    return None
+
+
+def sentences(source: Source) -> list[Sentence]:
+    """Split a mission into sentences.
+
+    A line break ends a sentence unless the line ends with a comma (the thesis's tables write one
+    instruction per line without full stops, and table 6.4 continues a sentence after a comma).
+    Blank lines end paragraphs; `#` lines are comments. Within a line group, Punkt finds the full
+    stops that end sentences, so "2.5 seconds" stays whole.
+    """
+    text = source.text
+    groups: list[tuple[int, int, int]] = []  # (start, end, paragraph)
+    paragraph = 0
+    group_start: int | None = None
+    group_end = 0
+    for match in _LINE.finditer(text):
+        if match.start() == match.end():
+            break
+        line_start = match.start()
+        raw = match.group().rstrip("\n")
+        stripped = raw.strip()
+        if not stripped or stripped.startswith("#"):
+            if group_start is not None:
+                groups.append((group_start, group_end, paragraph))
+                group_start = None
+            if not stripped:
+                paragraph += 1
+            continue
+        content_start = line_start + (len(raw) - len(raw.lstrip()))
+        content_end = line_start + len(raw.rstrip())
+        if group_start is None:
+            group_start = content_start
+        group_end = content_end
+        if not stripped.endswith(","):
+            groups.append((group_start, group_end, paragraph))
+            group_start = None
+    if group_start is not None:
+        groups.append((group_start, group_end, paragraph))
+
+    result = []
+    tokenizer = _punkt()
+    for start, end, par in groups:
+        chunk = text[start:end]
+        for a, b in tokenizer.span_tokenize(chunk):
+            result.append(Sentence(chunk[a:b], source.span(start + a, start + b), par))
+    return result

@@ -1,0 +1,255 @@
+"""Parse tree → typed IR items of one sentence: actions and conditional heads, in order."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from lark import Token, Transformer, v_args
+from lark.exceptions import VisitError
+
+from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, warn
+from nlgraph.grammar.keyterms import KeyTerm
+from nlgraph.ir import nodes as ir
+
+MEASURED = {"left_distance", "right_distance", "forward_distance", "back_distance", "speed"}
+SETTABLE = {"measurement_value", "speed"}
+DISTANCES = {"left_distance", "right_distance", "forward_distance", "back_distance", "measurement_value"}
+
+
+@dataclass(frozen=True, slots=True)
+class Head:
+    """A conditional head: `if C`, `otherwise if C`, `otherwise`, `while C`, `until C`, `when C`."""
+
+    kind: str  # if | elif | else | while | until | when
+    condition: ir.Condition | None
+    span: Span
+
+
+Item = ir.Action | Head
+
+
+@v_args(meta=True)
+class _Builder(Transformer):
+    def __init__(self, terms: list[KeyTerm], source: Source):
+        super().__init__()
+        self.terms = terms
+        self.source = source
+        self.warnings: list[Diagnostic] = []
+        self.also = False
+
+    def _span(self, meta) -> Span:
+        first = self.terms[meta.start_pos].span
+        last = self.terms[meta.end_pos - 1].span
+        return self.source.span(first.start, last.end)
+
+    def _term(self, token: Token) -> KeyTerm:
+        return self.terms[token.start_pos]
+
+    # ---- sentence structure
+    def start(self, meta, children):
+        also, _comma, items = children
+        self.also = also is not None
+        return items
+
+    def seq_action(self, meta, children):
+        return [item for child in children if child is not None for item in (child if isinstance(child, list) else [child])]
+
+    head_part = seq_action
+
+    def sep(self, meta, children):
+        return None
+
+    def cond_head(self, meta, children):
+        kw, condition = children
+        return Head(kw, condition, self._span(meta))
+
+    def else_head(self, meta, children):
+        return Head("else", None, self._span(meta))
+
+    def elif_head(self, meta, children):
+        return Head("elif", children[2], self._span(meta))
+
+    def cond_kw(self, meta, children):
+        return children[0].type.lower()
+
+    # ---- values
+    def unit(self, meta, children):
+        return children[0].value
+
+    def value(self, meta, children):
+        if children[0].type == "VAR":
+            return ir.Var(children[0].value, self._span(meta))
+        return ir.Number(float(children[0].value), children[1] if len(children) > 1 else None, self._span(meta))
+
+    def bound(self, meta, children):
+        _for, number, unit = children
+        value = float(number.value)
+        if value <= 0:
+            raise CompileError([fail("E301", f"`{self._term(number).text}` must be greater than zero",
+                                     self._term(number).span, "use a positive amount, e.g. `for 2 seconds`")])
+        return ir.Number(value, unit, self._span(meta))
+
+    def relation(self, meta, children):
+        kind = children[0].type
+        return {"GREATER": "greater", "LESS": "less", "EQUAL": "equal", "ATLEAST": "greater_equal",
+                "ATMOST": "less_equal"}[kind]
+
+    def relation_value(self, meta, children):
+        negation, relation, value = children
+        return negation is not None, relation, value, self._span(meta)
+
+    def _compare(self, var: ir.Var, relation_value, span: Span) -> ir.Compare:
+        negated, relation, value, rv_span = relation_value
+        if relation is None:
+            relation = "less_equal" if var.name in DISTANCES else "equal"
+            shown = "at most" if relation == "less_equal" else "equal to"
+            self.warnings.append(warn("W104", f"no comparison word: read as `{shown}`", rv_span,
+                                      "say `less than`, `greater than` or `equal to` to be explicit"))
+        op = ir.NEGATED[relation] if negated else relation
+        return ir.Compare(var, op, value, span)
+
+    # ---- conditions
+    def compare(self, meta, children):
+        var_token, _is, relation_value = children
+        return self._compare(ir.Var(var_token.value, self._term(var_token).span), relation_value, self._span(meta))
+
+    def distance_from(self, meta, children):
+        _car, _is, relation_value, _from, _obstacle = children
+        return self._compare(ir.Var("forward_distance", self._span(meta)), relation_value, self._span(meta))
+
+    def ability(self, meta, children):
+        _car, _can, negation, _turn, direction = children
+        return ir.MacroCondition("can_turn", (("direction", direction),), negation is not None, self._span(meta))
+
+    def sight(self, meta, children):
+        negated = any(isinstance(c, Token) and c.type == "NOT" for c in children)
+        return ir.BallSeen(not negated, self._span(meta))
+
+    def collision(self, meta, children):
+        return ir.MacroCondition("hit", (), children[2] is not None, self._span(meta))
+
+    def existence(self, meta, children):
+        negated = any(isinstance(c, Token) and c.type == "NOT" for c in children)
+        direction = next((c for c in children if isinstance(c, str) and not isinstance(c, Token)), "forward")
+        return ir.MacroCondition("exists", (("direction", direction),), negated, self._span(meta))
+
+    def direction(self, meta, children):
+        return children[0].value
+
+    turn_dir = move_dir = side = direction
+
+    def pan_dir(self, meta, children):
+        value = children[0].value
+        return "center" if value == "forward" else value
+
+    # ---- actions
+    def move(self, meta, children):
+        _car, _move, _car2, direction, bound = children
+        span = self._span(meta)
+        if bound is None:
+            return ir.Move(direction or "forward", span=span)
+        if bound.unit == "s":
+            return ir.Move(direction or "forward", seconds=bound.value, span=span)
+        if bound.unit == "in":
+            return ir.Move(direction or "forward", inches=bound.value, span=span)
+        raise CompileError([fail("E204", "a movement is measured in seconds or inches", bound.span,
+                                 "write e.g. `move forward for 2 seconds` or `move forward 24 inches`")])
+
+    def _turn(self, direction, bound, span):
+        if bound is None:
+            return ir.Turn(direction, degrees=180.0 if direction == "around" else None, span=span)
+        if bound.unit == "deg":
+            return ir.Turn(direction, degrees=bound.value, span=span)
+        if bound.unit == "s":
+            return ir.Turn(direction, seconds=bound.value, span=span)
+        raise CompileError([fail("E204", "a turn is measured in degrees or seconds", bound.span,
+                                 "write e.g. `turn the car right 5 degrees` or `turn left for 2 seconds`")])
+
+    def turn(self, meta, children):
+        _car, _turn, _car2, _to, direction, bound = children
+        return self._turn(direction, bound, self._span(meta))
+
+    def turn_angle_first(self, meta, children):
+        _car, _turn, _car2, bound, _to, direction = children
+        return self._turn(direction, bound, self._span(meta))
+
+    def pan(self, meta, children):
+        return ir.Pan(children[-1], span=self._span(meta))
+
+    def center_camera(self, meta, children):
+        return ir.Pan("center", span=self._span(meta))
+
+    def stop(self, meta, children):
+        return ir.Stop(span=self._span(meta))
+
+    def get(self, meta, children):
+        token = children[1]
+        term = self._term(token)
+        if token.value not in MEASURED:
+            raise CompileError([fail("E205", f"`{term.text}` is not a sensor reading, so it cannot be measured",
+                                     term.span, f"set it instead: `set the {term.text} to the left distance`")])
+        return ir.Get(ir.Var(token.value, term.span), span=self._span(meta))
+
+    def set(self, meta, children):
+        _set, token, _car, _to, value = children
+        term = self._term(token)
+        if token.value not in SETTABLE:
+            raise CompileError([fail("E205", f"`{term.text}` is measured by the rover and cannot be set",
+                                     term.span, f"measure it with `get the {term.text}`, or set the measurement value")])
+        if token.value == "speed" and isinstance(value, ir.Number):
+            if not 0 <= value.value <= 100 or value.unit not in (None, "percent"):
+                raise CompileError([fail("E302", f"speed must be between 0 and 100 (percent of top speed), not {_fmt(value)}",
+                                         value.span, "write e.g. `set the speed of the car to 50`")])
+        if token.value == "measurement_value" and isinstance(value, ir.Number):
+            if value.value < 0 or value.unit not in (None, "in"):
+                raise CompileError([fail("E302", f"the measurement value is a distance in inches, not {_fmt(value)}",
+                                         value.span, "write e.g. `set the measurement value to 20 inches`")])
+        return ir.SetVar(ir.Var(token.value, term.span), value, span=self._span(meta))
+
+    def avoid(self, meta, children):
+        return ir.MacroAction("avoid", (), span=self._span(meta))
+
+    def follow(self, meta, children):
+        _car, _follow, side_before, _obstacle, side_after, _using, setpoint = children
+        span = self._span(meta)
+        if side_before and side_after and side_before != side_after:
+            raise CompileError([fail("E202", "the wall to follow is given twice, with different sides", span,
+                                     "say `follow the left wall` or `follow the right wall`")])
+        side = side_before or side_after
+        if side is None:
+            raise CompileError([fail("E203", "missing information: which wall should the car follow?", span,
+                                     "say `follow the left wall` or `follow the right wall`")])
+        return ir.MacroAction("follow_wall", (("side", side),), setpoint, span=span)
+
+    def follow_maze(self, meta, children):
+        return ir.MacroAction("follow_maze", (), children[-1], span=self._span(meta))
+
+    def veer(self, meta, children):
+        return ir.Veer(children[-1], span=self._span(meta))
+
+    def wait(self, meta, children):
+        _car, _wait, _for, number, unit = children
+        if unit != "s":
+            raise CompileError([fail("E204", "a wait is measured in seconds", self._span(meta),
+                                     "write e.g. `wait for 2 seconds`")])
+        value = float(number.value)
+        if value <= 0:
+            raise CompileError([fail("E301", "a wait must last more than zero seconds", self._span(meta),
+                                     "use a positive time, e.g. `wait for 2 seconds`")])
+        return ir.Wait(value, span=self._span(meta))
+
+
+def _fmt(number: ir.Number) -> str:
+    return f"{number.value:g}" + (f" {number.unit}" if number.unit else "")
+
+
+def build(tree, terms: list[KeyTerm], source: Source) -> tuple[list[Item], bool, list[Diagnostic]]:
+    """The items of one sentence, whether it began with a continuation word (`also`), warnings."""
+    builder = _Builder(terms, source)
+    try:
+        items = builder.transform(tree)
+    except VisitError as error:
+        if isinstance(error.orig_exc, CompileError):
+            raise error.orig_exc from None
+        raise
+    return items, builder.also, builder.warnings

@@ -1,0 +1,173 @@
+"""Macro expansion (thesis §4.2.2): macro actions and conditions → basic statements.
+
+Macros are English templates in grammars/macros.yaml, compiled by the same front end. Every
+statement a macro makes keeps the span of the sentence that used the macro and the macro's name.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib import resources
+from typing import Callable
+
+import yaml
+
+from nlgraph.diagnostics import CompileError, Span, fail
+from nlgraph.ir import nodes as ir
+
+Frontend = Callable[[str], list[ir.Statement]]
+OTHER_SIDE = {"left": "right", "right": "left"}
+MAX_DEPTH = 8
+
+
+@dataclass(frozen=True, slots=True)
+class Macro:
+    name: str
+    body: str | None = None
+    prelude: str | None = None
+    condition: str | None = None
+    standalone: str | None = None
+    defaults: tuple[tuple[str, str], ...] = ()
+    argument: str | None = None
+    cases: tuple[tuple[str, "Macro"], ...] = ()
+    description: str = ""
+
+
+def _macro(name: str, data: dict) -> Macro:
+    cases = tuple((str(k), _macro(name, v)) for k, v in (data.get("cases") or {}).items())
+    return Macro(name, data.get("body"), data.get("prelude"), data.get("condition"), data.get("standalone"),
+                 tuple((str(k), str(v)) for k, v in (data.get("defaults") or {}).items()),
+                 data.get("argument"), cases, str(data.get("description", "")).strip())
+
+
+@lru_cache(maxsize=1)
+def load_macros() -> dict[str, Macro]:
+    text = resources.files("nlgraph.grammars").joinpath("macros.yaml").read_text(encoding="utf-8")
+    return {name: _macro(name, data) for name, data in yaml.safe_load(text)["macros"].items()}
+
+
+def english(value: ir.Value) -> str:
+    """A value written back as words the lexicon reads."""
+    if isinstance(value, ir.Var):
+        return "the " + value.name.replace("_", " ")
+    unit = {"in": " inches", "s": " seconds", "deg": " degrees", "percent": " percent", None: " inches"}[value.unit]
+    return f"{value.value:g}{unit}"
+
+
+def _respan(node, span: Span, macro: str):
+    """The node with every span set to `span` and every `macro` field set (recursively)."""
+    if isinstance(node, tuple):
+        return tuple(_respan(n, span, macro) for n in node)
+    if not dataclasses.is_dataclass(node) or isinstance(node, type):
+        return node
+    changes = {}
+    for f in dataclasses.fields(node):
+        value = getattr(node, f.name)
+        if f.name == "span":
+            changes["span"] = span
+        elif f.name == "macro":
+            changes["macro"] = node.macro or macro
+        elif dataclasses.is_dataclass(value) or isinstance(value, tuple):
+            changes[f.name] = _respan(value, span, macro)
+    return dataclasses.replace(node, **changes)
+
+
+class _Expander:
+    def __init__(self, frontend: Frontend, macros: dict[str, Macro]):
+        self.frontend = frontend
+        self.macros = macros
+
+    def _definition(self, name: str, args: dict[str, str], span: Span) -> Macro:
+        macro = self.macros.get(name)
+        if macro is None:
+            raise CompileError([fail("E220", f"unknown macro `{name}`", span, "define it in grammars/macros.yaml")])
+        if macro.cases:
+            key = args.get(macro.argument or "", "")
+            chosen = dict(macro.cases).get(key)
+            if chosen is None:
+                known = ", ".join(k for k, _ in macro.cases)
+                raise CompileError([fail("E206", f"the `{name}` macro has no case for `{key}`", span,
+                                         f"use one of: {known}")])
+            return dataclasses.replace(chosen, defaults=macro.defaults)
+        return macro
+
+    def _fill(self, template: str, args: dict[str, str]) -> str:
+        try:
+            return template.format(**args)
+        except (KeyError, IndexError) as exc:
+            raise CompileError([fail("E221", f"macro template needs argument {exc}", Span(0, 0),
+                                     "check the `{…}` names in grammars/macros.yaml")]) from None
+
+    def _compile(self, text: str, span: Span, name: str, depth: int, in_loop: bool) -> tuple[ir.Statement, ...]:
+        statements = self.frontend(text)
+        return tuple(self.statements(tuple(_respan(s, span, name) for s in statements), depth + 1, in_loop))
+
+    def _args(self, macro: Macro, node_args, setpoint: ir.Value | None) -> dict[str, str]:
+        args = dict(macro.defaults)
+        args.update(dict(node_args))
+        if "side" in args:
+            args["other_side"] = OTHER_SIDE[args["side"]]
+        if setpoint is not None:
+            args["setpoint"] = english(setpoint)
+        return args
+
+    def action(self, node: ir.MacroAction, depth: int, in_loop: bool) -> tuple[ir.Statement, ...]:
+        macro = self._definition(node.name, dict(node.args), node.span)
+        args = self._args(macro, node.args, node.setpoint)
+        if not in_loop and macro.standalone:
+            return self._compile(self._fill(macro.standalone, args), node.span, node.name, depth, in_loop)
+        return self._compile(self._fill(macro.body or "", args), node.span, node.name, depth, True)
+
+    def condition(self, condition: ir.Condition, depth: int) -> tuple[tuple[ir.Statement, ...], ir.Condition]:
+        if not isinstance(condition, ir.MacroCondition):
+            return (), condition
+        macro = self._definition(condition.name, dict(condition.args), condition.span)
+        args = self._args(macro, condition.args, None)
+        prelude = ()
+        if macro.prelude:
+            prelude = self._compile(self._fill(macro.prelude, args), condition.span, condition.name, depth, False)
+        wrapped = self.frontend(f"if {self._fill(macro.condition or '', args)}, stop")
+        inner = _respan(wrapped[0].branches[0].condition, condition.span, condition.name)
+        prelude_more, inner = self.condition(inner, depth + 1)
+        inner = ir.negate(inner) if condition.negated else inner
+        return prelude + prelude_more, inner
+
+    def statements(self, statements, depth: int, in_loop: bool) -> list[ir.Statement]:
+        if depth > MAX_DEPTH:
+            raise CompileError([fail("E222", "macros expand into each other too deeply", Span(0, 0),
+                                     "a macro in grammars/macros.yaml uses itself")])
+        out: list[ir.Statement] = []
+        for node in statements:
+            if isinstance(node, ir.MacroAction):
+                out.extend(self.action(node, depth, in_loop))
+            elif isinstance(node, ir.If):
+                prelude: list[ir.Statement] = list(node.prelude)
+                branches = []
+                for branch in node.branches:
+                    condition = branch.condition
+                    if condition is not None:
+                        more, condition = self.condition(condition, depth)
+                        prelude.extend(more)
+                    body = tuple(self.statements(branch.body, depth, in_loop))
+                    branches.append(dataclasses.replace(branch, condition=condition, body=body))
+                out.append(dataclasses.replace(node, branches=tuple(branches), prelude=tuple(prelude)))
+            elif isinstance(node, ir.Loop):
+                more, condition = self.condition(node.condition, depth)
+                body = tuple(self.statements(node.body, depth, True))
+                out.append(dataclasses.replace(node, condition=condition, body=body, prelude=node.prelude + more))
+            elif isinstance(node, ir.WaitWhile):
+                more, condition = self.condition(node.condition, depth)
+                if more:  # a condition that must be re-measured cannot wait on itself: loop instead
+                    out.append(ir.Loop(condition, (), more, node.span, node.macro))  # body: the prelude
+                else:
+                    out.append(dataclasses.replace(node, condition=condition))
+            else:
+                out.append(node)
+        return out
+
+
+def expand(statements: list[ir.Statement], frontend: Frontend, macros: dict[str, Macro] | None = None) -> list[ir.Statement]:
+    """Replace every macro action and condition by the statements it stands for."""
+    return _Expander(frontend, macros or load_macros()).statements(tuple(statements), 0, False)

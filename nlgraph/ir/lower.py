@@ -1,0 +1,166 @@
+"""IR → the thesis's instruction dicts (Chapter 3), routed as in figures 4.4 and 4.5.
+
+Each block is emitted with a list of *exits* — (instruction, edge) pairs still waiting for their
+target — which are patched to whatever is emitted next, or to -1 (END) at the end of the program.
+"""
+
+from __future__ import annotations
+
+from nlgraph.diagnostics import Source, Span
+from nlgraph.ir import nodes as ir
+
+DEFAULT_TURN_DEGREES = 90.0
+END = -1
+
+Exit = tuple[int, str]  # (inst_count, "next" | "fail" | "both")
+
+
+def _active() -> dict:
+    return {"status": "active", "achieved": False}
+
+
+class _Lowerer:
+    def __init__(self, source: Source | None):
+        self.source = source
+        self.out: list[dict] = []
+
+    # ---- emission helpers
+    def _source(self, node) -> dict | None:
+        span: Span = node.span
+        if self.source is None:
+            data = span.to_json()
+        else:
+            data = span.to_json(self.source.text)
+        macro = getattr(node, "macro", None)
+        if macro:
+            data["macro"] = macro
+        return data
+
+    def _emit(self, tier: int, inst_type: str, parameters: dict, node, extra: dict | None = None) -> int:
+        index = len(self.out)
+        instruction = {"tier": tier, "inst_type": inst_type, "inst_count": index,
+                       "inst_next": None, "inst_fail_next": None}
+        instruction.update(extra or {})
+        instruction["parameters"] = {"count": 0, **parameters}
+        instruction["source"] = self._source(node)
+        self.out.append(instruction)
+        return index
+
+    def _patch(self, exits: list[Exit], target: int) -> None:
+        for index, edge in exits:
+            if edge in ("next", "both"):
+                self.out[index]["inst_next"] = target
+            if edge in ("fail", "both"):
+                self.out[index]["inst_fail_next"] = target
+
+    def _basic(self, tier: int, inst_type: str, parameters: dict, node, extra: dict | None, incoming: list[Exit]) -> list[Exit]:
+        index = self._emit(tier, inst_type, parameters, node, extra)
+        self._patch(incoming, index)
+        return [(index, "both")]
+
+    # ---- conditions
+    @staticmethod
+    def condition(condition: ir.Condition) -> dict:
+        if isinstance(condition, ir.BallSeen):
+            return {"param_1": "ball_seen", "param_2": condition.seen, "equality": "equal"}
+        right = condition.right
+        params = {"param_1": condition.left.name,
+                  "param_2": right.name if isinstance(right, ir.Var) else right.value,
+                  "equality": condition.op}
+        if isinstance(right, ir.Number) and right.unit:
+            params["unit"] = right.unit
+        return params
+
+    # ---- statements
+    def action(self, node, tier: int, incoming: list[Exit]) -> list[Exit]:
+        index = len(self.out)
+        if isinstance(node, ir.Get):
+            owner = "movement" if node.var.name == "speed" else "ultrasonic"
+            return self._basic(tier, "get", {"node": owner, "get_param": node.var.name}, node, None, incoming)
+        if isinstance(node, ir.SetVar):
+            owner = "movement" if node.var.name == "speed" else "message_broker"
+            value = node.value.name if isinstance(node.value, ir.Var) else node.value.value
+            return self._basic(tier, "set", {"node": owner, "set_param": node.var.name, "value": value},
+                               node, None, incoming)
+        if isinstance(node, ir.Pan):
+            return self._basic(tier, "run", {"count": 1, "pan": _active()}, node,
+                               {"pan": {"direction": node.direction}}, incoming)
+        if isinstance(node, ir.Stop):
+            return self._basic(tier, "run", {"count": 1, "movement": _active()}, node,
+                               {"movement": {"direction": "stop"}}, incoming)
+        if isinstance(node, ir.Veer):
+            return self._basic(tier, "run", {}, node, {"movement": {"direction": "veer_" + node.direction}}, incoming)
+        if isinstance(node, ir.Wait):
+            return self._basic(tier, "run", {"count": 1, "timer": _active()}, node,
+                               {"timer": {"inst_count": index, "time": node.seconds}}, incoming)
+        if isinstance(node, ir.Move):
+            data = {"movement": {"direction": node.direction}}
+            if node.inches is not None:
+                data["movement"]["distance"] = node.inches
+                return self._basic(tier, "run", {"count": 1, "movement": _active()}, node, data, incoming)
+            if node.seconds is not None:
+                return self._timed(tier, node, data, node.seconds, incoming)
+            return self._basic(tier, "run", {}, node, data, incoming)
+        if isinstance(node, ir.Turn):
+            data = {"movement": {"direction": node.direction}}
+            if node.seconds is not None:
+                return self._timed(tier, node, data, node.seconds, incoming)
+            data["movement"]["angle"] = node.degrees if node.degrees is not None else DEFAULT_TURN_DEGREES
+            return self._basic(tier, "run", {"count": 1, "movement": _active()}, node, data, incoming)
+        raise TypeError(f"cannot lower {type(node).__name__}")  # the expand stage removed all others
+
+    def _timed(self, tier, node, data, seconds, incoming):
+        index = len(self.out)
+        data["movement"]["then_stop"] = True
+        data["timer"] = {"inst_count": index, "time": seconds}
+        return self._basic(tier, "run", {"count": 1, "timer": _active()}, node, data, incoming)
+
+    def sequence(self, statements, tier: int, incoming: list[Exit]) -> list[Exit]:
+        exits = incoming
+        for node in statements:
+            if isinstance(node, ir.If):
+                exits = self.if_(node, tier, exits)
+            elif isinstance(node, ir.Loop):
+                exits = self.loop(node, tier, exits)
+            elif isinstance(node, ir.WaitWhile):
+                index = self._emit(tier, "loop_wait", self.condition(node.condition), node)
+                self._patch(exits, index)
+                self.out[index]["inst_next"] = index
+                exits = [(index, "fail")]
+            else:
+                exits = self.action(node, tier, exits)
+        return exits
+
+    def if_(self, node: ir.If, tier: int, incoming: list[Exit]) -> list[Exit]:
+        exits = self.sequence(node.prelude, tier, incoming)
+        block_exits: list[Exit] = []
+        for k, branch in enumerate(node.branches):
+            if branch.condition is None:
+                header = self._emit(tier, "check_fin", {}, branch)
+                self._patch(exits, header)
+                block_exits += self.sequence(branch.body, tier + 1, [(header, "both")])
+                exits = []
+                break
+            header = self._emit(tier, "check" if k == 0 else "check_alt", self.condition(branch.condition), branch)
+            self._patch(exits, header)
+            block_exits += self.sequence(branch.body, tier + 1, [(header, "next")])
+            exits = [(header, "fail")]
+        return block_exits + exits
+
+    def loop(self, node: ir.Loop, tier: int, incoming: list[Exit]) -> list[Exit]:
+        """The prelude (measurements the condition needs) runs before the loop and again at the
+        end of every pass, so the back edge always returns to the loop header itself."""
+        exits = self.sequence(node.prelude, tier, incoming)
+        header = self._emit(tier, "loop", self.condition(node.condition), node)
+        self._patch(exits, header)
+        body_exits = self.sequence(node.body + node.prelude, tier + 1, [(header, "next")])
+        self._patch(body_exits, header)
+        return [(header, "fail")]
+
+
+def lower(program: ir.Program, source: Source | None = None) -> list[dict]:
+    """The instruction array: index = inst_count, -1 = END."""
+    lowerer = _Lowerer(source)
+    exits = lowerer.sequence(program.statements, 0, [])
+    lowerer._patch(exits, END)
+    return lowerer.out

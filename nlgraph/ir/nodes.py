@@ -1,0 +1,192 @@
+"""Typed IR: frozen, slotted dataclasses, each carrying the Span of the words it came from.
+
+`macro` names the macro whose expansion made a node (None for the user's own words).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from nlgraph.diagnostics import NO_SPAN, Span
+
+# ---- values and conditions
+
+
+@dataclass(frozen=True, slots=True)
+class Number:
+    value: float
+    unit: str | None  # "in", "s", "deg", "percent" or None
+    span: Span = NO_SPAN
+
+
+@dataclass(frozen=True, slots=True)
+class Var:
+    name: str  # left_distance, right_distance, forward_distance, back_distance, measurement_value, speed
+    span: Span = NO_SPAN
+
+
+Value = Number | Var
+
+NEGATED = {"less": "greater_equal", "greater": "less_equal", "equal": "not_equal",
+           "less_equal": "greater", "greater_equal": "less", "not_equal": "equal"}
+
+
+@dataclass(frozen=True, slots=True)
+class Compare:
+    """`left <op> right`; op is one of NEGATED's keys."""
+
+    left: Var
+    op: str
+    right: Value
+    span: Span = NO_SPAN
+
+
+@dataclass(frozen=True, slots=True)
+class BallSeen:
+    seen: bool  # the condition holds when ball_seen == seen
+    span: Span = NO_SPAN
+
+
+@dataclass(frozen=True, slots=True)
+class MacroCondition:
+    """A condition the macro stage expands (can turn, hit, exists)."""
+
+    name: str
+    args: tuple[tuple[str, str], ...]
+    negated: bool
+    span: Span = NO_SPAN
+
+
+Condition = Compare | BallSeen | MacroCondition
+
+
+def negate(condition: Condition) -> Condition:
+    if isinstance(condition, Compare):
+        return Compare(condition.left, NEGATED[condition.op], condition.right, condition.span)
+    if isinstance(condition, BallSeen):
+        return BallSeen(not condition.seen, condition.span)
+    return MacroCondition(condition.name, condition.args, not condition.negated, condition.span)
+
+
+# ---- actions (basic instructions)
+
+
+@dataclass(frozen=True, slots=True)
+class Move:
+    direction: str  # forward | backward
+    seconds: float | None = None
+    inches: float | None = None
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Turn:
+    direction: str  # left | right | around
+    degrees: float | None = None
+    seconds: float | None = None
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Veer:
+    direction: str  # left | right: keep moving forward, bending gently to that side
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Pan:
+    direction: str  # left | right | up | down | center
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Stop:
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Wait:
+    seconds: float
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Get:
+    var: Var
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class SetVar:
+    var: Var
+    value: Value
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class MacroAction:
+    """An action the macro stage expands (avoid, follow_wall, follow_maze)."""
+
+    name: str
+    args: tuple[tuple[str, str], ...]
+    setpoint: Value | None = None
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+Action = Move | Turn | Veer | Pan | Stop | Wait | Get | SetVar | MacroAction
+
+# ---- statements
+
+
+@dataclass(frozen=True, slots=True)
+class Branch:
+    condition: Condition | None  # None: the `otherwise` branch (check_fin)
+    body: tuple["Statement", ...]
+    span: Span = NO_SPAN
+
+
+@dataclass(frozen=True, slots=True)
+class If:
+    branches: tuple[Branch, ...]
+    prelude: tuple["Statement", ...] = ()  # measurements the conditions need (hoisted, §6.4.1)
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Loop:
+    """`while condition: body` (until is stored negated). The prelude runs before every test."""
+
+    condition: Condition
+    body: tuple["Statement", ...]
+    prelude: tuple["Statement", ...] = ()
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class WaitWhile:
+    """loop_wait: block while `condition` holds, the previous actions still running."""
+
+    condition: Condition
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+Statement = Action | If | Loop | WaitWhile
+
+
+@dataclass(frozen=True, slots=True)
+class Program:
+    statements: tuple[Statement, ...]
+    span: Span = NO_SPAN
+    world: str | None = field(default=None)

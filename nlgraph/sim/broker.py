@@ -1,0 +1,158 @@
+"""The message broker (thesis section 5.3): runs the instruction graph, owns the collision stop.
+
+GET and SET run at once; a RUN sends its node data (through the arbiter) and blocks until every
+active parameter is achieved; CHECK and LOOP route on their condition; a loop_wait blocks while its
+condition holds. One pass of a loop ends the broker's turn for this tick, so a loop whose body does
+not block still lets the world move.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+MAX_PER_TICK = 500
+LIVE = {"forward_distance", "back_distance", "ball_seen"}
+SAFETY_MARGIN = 2.0  # inches kept between the rover and what its sensor sees when it stops
+SENSOR_LATENCY = 0.1  # seconds between two pings plus the time to react
+
+
+@dataclass(slots=True)
+class Event:
+    time: float
+    kind: str  # start | end | safety_stop | finished
+    inst: int
+    detail: dict
+
+
+def compare(left, op: str, right) -> bool:
+    if isinstance(left, bool) or isinstance(right, bool):
+        return (bool(left) == bool(right)) == (op == "equal") if op in ("equal", "not_equal") else False
+    return {"less": left < right, "greater": left > right, "equal": abs(left - right) < 0.5,
+            "not_equal": abs(left - right) >= 0.5, "less_equal": left <= right,
+            "greater_equal": left >= right}[op]
+
+
+class MessageBroker:
+    def __init__(self, port, instructions: list[dict], deceleration: float):
+        self.port = port
+        self.instructions = instructions
+        self.deceleration = deceleration
+        self.pc = 0 if instructions else -1
+        self.variables: dict[str, object] = {"measurement_value": 20.0}
+        self.live: dict[str, object] = {"forward_distance": 160.0, "back_distance": 160.0, "ball_seen": False}
+        self.pending: dict[str, bool] | None = None
+        self.outcome: str | None = None
+        self.events: list[Event] = []
+        self.executed = 0
+        self.now = 0.0
+        self.safety_stops = 0
+        port.subscribe("sensors", self.on_sensors)
+
+    # ---- inputs
+    def on_sensors(self, message: dict) -> None:
+        sensor = message.get("sensor")
+        if sensor == "ultrasonic":
+            self.live["forward_distance"] = message["front"]
+            self.live["back_distance"] = message["back"]
+            self._safety()
+        elif sensor == "ball":
+            self.live["ball_seen"] = bool(message["seen"])
+        elif sensor in ("timer", "movement", "pan") and self.pending is not None:
+            if message.get("inst_count") == self.pc and sensor in self.pending:
+                self.pending[sensor] = True
+
+    def _safety(self) -> None:
+        """Stop before a collision: the front sensor guards forward motion, the back one reversing."""
+        if self.outcome is not None:
+            return
+        motion = self.port.call("get_movement_data", {})
+        speed = abs(motion["speed"])
+        guard = {"forward": "forward_distance", "backward": "back_distance"}.get(motion["direction"])
+        if guard is None:
+            return
+        stopping = SAFETY_MARGIN + speed * SENSOR_LATENCY + speed * speed / (2 * self.deceleration)
+        if self.live[guard] < stopping:
+            self.safety_stops += 1
+            sensor = "front" if guard == "forward_distance" else "back"
+            self._finish("safety_stop", {"sensor": sensor, "distance_in": round(self.live[guard], 2)})
+
+    def _finish(self, outcome: str, detail: dict | None = None) -> None:
+        self.outcome = outcome
+        self.events.append(Event(self.now, "safety_stop" if outcome == "safety_stop" else "finished",
+                                 self.pc, detail or {}))
+        self.port.publish("status", {"status": "system_stop"})
+
+    # ---- execution
+    def value(self, name):
+        if isinstance(name, bool) or not isinstance(name, str):
+            return name
+        if name in LIVE:
+            return self.live[name]
+        if name == "speed":
+            return self.port.call("get_movement_data", {})["speed_setting"]
+        return self.variables.get(name, 0.0)
+
+    def _test(self, ins: dict) -> bool:
+        p = ins["parameters"]
+        return compare(self.value(p["param_1"]), p["equality"], self.value(p["param_2"]))
+
+    def _go(self, target: int) -> bool:
+        """Move to `target`; True when that jumps back (a loop's next pass waits for the next tick)."""
+        self.events.append(Event(self.now, "end", self.pc, {}))
+        back = 0 <= target <= self.pc
+        self.pc = target
+        return back
+
+    def tick(self, now: float) -> None:
+        self.now = now
+        if self.outcome is not None:
+            return
+        if self.pending is not None:
+            if not all(self.pending.values()):
+                return
+            ins = self.instructions[self.pc]
+            self.pending = None
+            if ins.get("movement", {}).get("then_stop"):
+                self.port.publish("movement", {"inst_count": self.pc, "direction": "stop"})
+            if self._go(ins["inst_next"]):
+                return
+        for _ in range(MAX_PER_TICK):
+            if self.pc == -1:
+                self._finish("completed")
+                return
+            ins = self.instructions[self.pc]
+            kind = ins["inst_type"]
+            params = ins["parameters"]
+            if not self.events or self.events[-1].kind != "start" or self.events[-1].inst != self.pc:
+                self.events.append(Event(now, "start", self.pc, {}))
+                self.executed += 1
+            if kind == "get":
+                service = "get_movement_data" if params["node"] == "movement" else "get_ultrasonic_data"
+                reply = self.port.call(service, {"param": params["get_param"]})
+                self.variables[params["get_param"]] = reply["speed_setting"] if isinstance(reply, dict) else reply
+                target = ins["inst_next"]
+            elif kind == "set":
+                value = self.value(params["value"])
+                if params["node"] == "movement":
+                    self.port.call("set_movement_data", {"set_param": params["set_param"], "value": value})
+                else:
+                    self.variables[params["set_param"]] = value
+                target = ins["inst_next"]
+            elif kind == "run":
+                self.port.publish("instruction", ins)
+                active = {k: False for k, v in params.items()
+                          if k != "count" and isinstance(v, dict) and v.get("status") == "active"}
+                if active:
+                    self.pending = active
+                    return
+                target = ins["inst_next"]
+            elif kind == "check_fin":
+                target = ins["inst_next"]
+            elif kind == "loop_wait":
+                if self._test(ins):
+                    return  # the earlier actions keep running; test again next tick
+                target = ins["inst_fail_next"]
+            else:  # check, check_alt, loop
+                target = ins["inst_next"] if self._test(ins) else ins["inst_fail_next"]
+            if self._go(target):
+                return

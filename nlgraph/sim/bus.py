@@ -1,0 +1,50 @@
+"""An in-process stand-in for ROS topics and services, stepped by the sim clock.
+
+Nodes only ever see a Port (publish, subscribe, advertise, call), so the same nodes can be put on
+real ROS later. Messages published during a step are delivered in publication order by `spin`,
+which keeps every run deterministic.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict, deque
+from typing import Any, Callable
+
+
+class Bus:
+    def __init__(self):
+        self._subscribers: dict[str, list[Callable[[dict], None]]] = defaultdict(list)
+        self._services: dict[str, Callable[[dict], Any]] = {}
+        self._queue: deque[tuple[str, dict]] = deque()
+        self.delivered = 0
+
+    def port(self, node: str) -> "Port":
+        return Port(self, node)
+
+    def spin(self, limit: int = 10_000) -> None:
+        while self._queue and limit:
+            topic, message = self._queue.popleft()
+            for callback in self._subscribers[topic]:
+                callback(message)
+            self.delivered += 1
+            limit -= 1
+
+
+class Port:
+    __slots__ = ("bus", "node")
+
+    def __init__(self, bus: Bus, node: str):
+        self.bus = bus
+        self.node = node
+
+    def publish(self, topic: str, message: dict) -> None:
+        self.bus._queue.append((topic, message))
+
+    def subscribe(self, topic: str, callback: Callable[[dict], None]) -> None:
+        self.bus._subscribers[topic].append(callback)
+
+    def advertise(self, service: str, handler: Callable[[dict], Any]) -> None:
+        self.bus._services[service] = handler
+
+    def call(self, service: str, request: dict) -> Any:
+        return self.bus._services[service](request)

@@ -1,0 +1,71 @@
+"""The pan head's camera (a raycast first-person view) and the ball-tracking vision (OpenCV).
+
+The tracker decides "the camera sees the orange ball" from the image alone: an HSV colour
+threshold and contours, as the thesis's ball-tracking node does with OpenCV.
+"""
+
+from __future__ import annotations
+
+import math
+
+import cv2
+import numpy as np
+
+from nlgraph.sim.physics import RAY_FILTER, Physics
+
+WIDTH, HEIGHT = 160, 120
+FOV_DEGREES = 60.0
+FOCAL = (WIDTH / 2) / math.tan(math.radians(FOV_DEGREES) / 2)
+CAMERA_HEIGHT = 6.0  # inches above the floor
+WALL_HEIGHT = 12.0
+VIEW_RANGE = 400.0
+ORANGE_LOW = np.array([5, 150, 150], dtype=np.uint8)
+ORANGE_HIGH = np.array([25, 255, 255], dtype=np.uint8)
+MIN_BALL_AREA = 6.0  # pixels
+
+
+def render(physics: Physics, ball, x: float, y: float, angle: float) -> np.ndarray:
+    """A BGR frame seen from (x, y) looking along `angle` (radians)."""
+    frame = np.empty((HEIGHT, WIDTH, 3), dtype=np.uint8)
+    frame[: HEIGHT // 2] = (210, 200, 190)
+    frame[HEIGHT // 2 :] = (90, 90, 90)
+    horizon = HEIGHT / 2
+    space = physics.space
+    for column in range(WIDTH):
+        relative = math.atan((WIDTH / 2 - column - 0.5) / FOCAL)
+        ray = angle + relative
+        end = (x + VIEW_RANGE * math.cos(ray), y + VIEW_RANGE * math.sin(ray))
+        hit = space.segment_query_first((x, y), end, 0, RAY_FILTER)
+        if hit is None:
+            continue
+        distance = max(0.5, hit.alpha * VIEW_RANGE * math.cos(relative))
+        if hit.shape is physics.ball_shape and ball is not None:
+            dx, dy = ball.x - x, ball.y - y
+            offset = abs(-math.sin(ray) * dx + math.cos(ray) * dy)
+            half = math.sqrt(max(0.0, ball.radius ** 2 - offset ** 2))
+            centre = horizon + FOCAL * (CAMERA_HEIGHT - ball.radius) / distance
+            top, bottom = centre - FOCAL * half / distance, centre + FOCAL * half / distance
+            color = ball.color
+        else:
+            top = horizon - FOCAL * (WALL_HEIGHT - CAMERA_HEIGHT) / distance
+            bottom = horizon + FOCAL * CAMERA_HEIGHT / distance
+            shade = int(max(60, 230 - distance * 0.6))
+            color = (shade, shade, shade)
+        frame[max(0, int(top)) : min(HEIGHT, int(math.ceil(bottom))), column] = color
+    return frame
+
+
+def track_ball(frame: np.ndarray) -> tuple[bool, float | None, float]:
+    """(seen, horizontal centre in pixels, area) of the largest orange blob."""
+    hsv = cv2.cvtColor(frame, cv2.COLOR_BGR2HSV)
+    mask = cv2.inRange(hsv, ORANGE_LOW, ORANGE_HIGH)
+    contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+    if not contours:
+        return False, None, 0.0
+    largest = max(contours, key=cv2.contourArea)
+    area = max(cv2.contourArea(largest), float(cv2.countNonZero(mask)))
+    if area < MIN_BALL_AREA:
+        return False, None, area
+    moments = cv2.moments(largest)
+    cx = moments["m10"] / moments["m00"] if moments["m00"] else float(largest[0][0][0])
+    return True, cx, area

@@ -1,0 +1,194 @@
+"""The simulation loop: a fixed timestep, seeded noise, no wall clock inside.
+
+`simulate(instructions, world, seed, max_time)` wires the nodes to the simulated hardware, steps
+physics, sensors and nodes in a fixed order, and returns the summary and the trace. The same
+instructions, world and seed always give the same trace and summary.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from nlgraph.sim.broker import MessageBroker
+from nlgraph.sim.bus import Bus
+from nlgraph.sim.camera import render
+from nlgraph.sim.nodes import Arbiter, BallTracking, Movement, Pan, Timer, Ultrasonic
+from nlgraph.sim.physics import RAY_FILTER, Physics, RoverSpec
+from nlgraph.sim.sensors import Ultrasonic as UltrasonicModel, imu_reading
+from nlgraph.sim.world import World
+
+DT = 0.01  # seconds of physics per step
+PING_EVERY = 5  # steps: ultrasonic pings at 20 Hz
+FRAME_EVERY = 10  # steps: camera frames at 10 Hz
+POSE_EVERY = 10  # steps between pose records in the trace
+
+
+class _Head:
+    """The pan/tilt head: angle in degrees relative to the rover's heading."""
+
+    def __init__(self):
+        self.angle = 0.0
+        self.tilt = 0.0
+
+
+class _Hardware:
+    """The simulated rover's drivers: drive and IMU, ultrasonic sensors, pan head, camera."""
+
+    def __init__(self, physics: Physics, seed: int):
+        self.physics = physics
+        streams = np.random.SeedSequence(seed).spawn(5)
+        self.rng = {name: np.random.default_rng(s) for name, s in zip(("front", "back", "pan", "imu", "spare"), streams)}
+        self.head = _Head()
+        self.sonar = UltrasonicModel()
+        self.wanted = (0.0, 0.0)
+        self._imu = None
+        self._previous_velocity = (0.0, 0.0)
+
+    # drive
+    def command(self, speed: float, turn_rate: float) -> None:
+        self.wanted = (speed, turn_rate)
+
+    def forward_velocity(self) -> float:
+        return self.physics.forward_velocity
+
+    def imu(self) -> dict:
+        if self._imu is None:
+            self._imu = imu_reading(self.physics, self.rng["imu"], self._previous_velocity, DT)
+        return self._imu
+
+    def after_step(self) -> None:
+        self._imu = None
+        self._previous_velocity = tuple(self.physics.body.velocity)
+
+    # sensors
+    def mount(self, name: str) -> tuple[float, float, float]:
+        x, y, heading = self.physics.pose
+        a = math.radians(heading)
+        spec = self.physics.spec
+        if name == "front":
+            d, facing = spec.length / 2, a
+        elif name == "back":
+            d, facing = -spec.length / 2, a + math.pi
+        else:
+            d, facing = spec.pan_offset, a + math.radians(self.head.angle)
+        return x + d * math.cos(a), y + d * math.sin(a), facing
+
+    def ping(self, name: str) -> float:
+        x, y, facing = self.mount(name)
+        return self.sonar.read(self.physics, x, y, facing, self.rng[name])
+
+
+@dataclass
+class SimResult:
+    summary: dict
+    trace: list[dict] = field(default_factory=list)
+    path: list[tuple[float, float]] = field(default_factory=list)
+    starts: list[tuple[int, float, float]] = field(default_factory=list)  # (inst, x, y)
+
+
+def _clearance(physics: Physics) -> float:
+    """Distance from the rover's outline to the nearest solid (inches), via a point query."""
+    x, y, _ = physics.pose
+    hit = physics.space.point_query_nearest((x, y), 400, RAY_FILTER)
+    if hit is None:
+        return 400.0
+    radius = math.hypot(physics.spec.length, physics.spec.width) / 2
+    return max(0.0, hit.distance - radius)
+
+
+def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: float = 300.0,
+             spec: RoverSpec | None = None, record_trace: bool = True, progress=None) -> SimResult:
+    spec = spec or RoverSpec()
+    physics = Physics(world, spec)
+    hardware = _Hardware(physics, seed)
+    bus = Bus()
+    Arbiter(bus.port("arbiter"))
+    movement = Movement(bus.port("movement"), hardware, spec)
+    pan = Pan(bus.port("pan"), hardware.head)
+    ultrasonic = Ultrasonic(bus.port("ultrasonic"), hardware)
+    timer = Timer(bus.port("timer"))
+    tracking = BallTracking(bus.port("ball_tracking"))
+    broker = MessageBroker(bus.port("message_broker"), instructions, spec.acceleration)
+    camera_port = bus.port("camera")
+
+    trace: list[dict] = []
+    path = [physics.pose[:2]]
+    starts: list[tuple[int, float, float]] = []
+    seen_events = 0
+    min_clearance = _clearance(physics)
+    steps = int(round(max_time / DT))
+    step = 0
+    length = 0.0
+    for step in range(steps + 1):
+        now = step * DT
+        if step % PING_EVERY == 0:
+            ultrasonic.ping()
+        if step % FRAME_EVERY == 0:
+            x, y, facing = hardware.mount("pan")
+            camera_port.publish("/camera1/image_raw", {"frame": render(physics, world.ball, x, y, facing)})
+        timer.update(now)
+        bus.spin()
+        broker.tick(now)
+        bus.spin()
+        pan.update(DT)
+        movement.update(DT)
+        bus.spin()
+        for event in broker.events[seen_events:]:
+            if event.kind == "start":
+                x, y, _ = physics.pose
+                starts.append((event.inst, x, y))
+            if record_trace:
+                trace.append({"t": round(event.time, 3), "event": "instruction_" + event.kind
+                              if event.kind in ("start", "end") else event.kind, "inst": event.inst, **event.detail})
+        seen_events = len(broker.events)
+        if broker.outcome is not None or physics.contacts:
+            break
+        physics.step(*hardware.wanted, DT)
+        hardware.after_step()
+        x, y, heading = physics.pose
+        length += math.dist(path[-1], (x, y))
+        path.append((x, y))
+        if step % PING_EVERY == 0:
+            min_clearance = min(min_clearance, _clearance(physics))
+            if record_trace:
+                trace.append({"t": round(now, 3), "event": "sensors", "front_in": round(ultrasonic.latest["front"], 2),
+                              "back_in": round(ultrasonic.latest["back"], 2), "pan_in": round(ultrasonic.latest["pan"], 2),
+                              "pan_deg": hardware.head.angle, "ball_seen": tracking.seen})
+        if record_trace and step % POSE_EVERY == 0:
+            trace.append({"t": round(now, 3), "event": "pose", "x_in": round(x, 3), "y_in": round(y, 3),
+                          "heading_deg": round(heading % 360, 3)})
+        if progress is not None and step % 500 == 0:
+            progress(now, max_time)
+    sim_time = step * DT
+    if physics.contacts and broker.outcome is None:
+        outcome = "collision"
+        trace.append({"t": round(sim_time, 3), "event": "collision", "inst": broker.pc})
+    elif broker.outcome is None:
+        outcome = "timeout"
+    else:
+        outcome = broker.outcome
+    x, y, heading = physics.pose
+    summary = {
+        "outcome": outcome,
+        "world": world.name,
+        "seed": seed,
+        "sim_time_s": round(sim_time, 3),
+        "instructions_executed": broker.executed,
+        "collisions": physics.contacts,
+        "min_clearance_in": round(min_clearance, 3),
+        "safety_stops": broker.safety_stops,
+        "ball_seen": tracking.ever_seen,
+        "ball_seen_at_end": tracking.seen,
+        "goal_reached": bool(world.goal and world.goal.contains(x, y)),
+        "final_pose": {"x_in": round(x, 3), "y_in": round(y, 3), "heading_deg": round(heading % 360, 3)},
+        "path_length_in": round(length, 3),
+    }
+    stop = next((e for e in broker.events if e.kind == "safety_stop"), None)
+    if stop is not None:
+        summary["safety_stop"] = {"inst": stop.inst, "t": round(stop.time, 3), **stop.detail}
+    if outcome == "collision":
+        summary["collision_inst"] = broker.pc
+    return SimResult(summary, trace, path, starts)

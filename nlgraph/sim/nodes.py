@@ -1,0 +1,244 @@
+"""The thesis's runtime nodes (section 5.3) other than the message broker: arbiter, movement, pan,
+ultrasonic, timer and ball tracking. Each talks only through its Port and drives or reads its
+hardware through a small driver object (the simulator's now, a real rover's later)."""
+
+from __future__ import annotations
+
+import math
+
+from nlgraph.sim.camera import track_ball
+
+VEER_DEGREES = 8.0
+HEADING_GAIN = 3.0  # rad/s of turn per radian of heading error
+MAX_HOLD_RATE = 1.5
+PAN_ANGLES = {"left": 90.0, "right": -90.0, "center": 0.0}
+TILT_ANGLES = {"up": 20.0, "down": -20.0}
+PAN_RATE = 180.0  # degrees per second
+STOPPED_SPEED = 0.3  # inches per second
+
+
+def wrap(angle: float) -> float:
+    """An angle in degrees folded into (-180, 180]."""
+    return (angle + 180.0) % 360.0 - 180.0
+
+
+class Arbiter:
+    """Routes each instruction's node data to the node's topic; on system stop, stops every node."""
+
+    NODES = ("movement", "pan", "timer", "ultrasonic")
+
+    def __init__(self, port):
+        self.port = port
+        port.subscribe("instruction", self.on_instruction)
+        port.subscribe("status", self.on_status)
+
+    def on_instruction(self, message: dict) -> None:
+        for node in self.NODES:
+            if isinstance(message.get(node), dict):
+                self.port.publish(node, {"inst_count": message["inst_count"], **message[node]})
+
+    def on_status(self, message: dict) -> None:
+        if message.get("status") == "system_stop":
+            self.port.publish("movement", {"inst_count": -1, "direction": "stop"})
+            self.port.publish("timer", {"inst_count": -1, "cancel": True})
+
+
+class Movement:
+    """Drives the rover: straight moves hold a reference heading (the thesis's movement node keeps
+    the vehicle on a straight path), veers bend a few degrees off it, turns follow an arc until the
+    IMU heading has changed by the asked angle, turning around pivots in place."""
+
+    def __init__(self, port, drive, spec):
+        self.port = port
+        self.drive = drive  # .imu() -> dict, .command(speed, turn_rate), .forward_velocity()
+        self.spec = spec
+        self.speed_setting = 50.0
+        self.reference = None  # heading (degrees) the straight moves hold
+        self.mode = "idle"
+        self.inst = -1
+        self.sign = 1.0
+        self.goal = None
+        self.turned = 0.0
+        self.last_heading = None
+        self.travelled = 0.0
+        port.subscribe("movement", self.on_movement)
+        port.advertise("get_movement_data", self.get_data)
+        port.advertise("set_movement_data", self.set_data)
+
+    def get_data(self, request: dict) -> dict:
+        moving = {"forward": "forward", "veer_left": "forward", "veer_right": "forward", "backward": "backward",
+                  "arc": "turning", "pivot": "turning"}.get(self.mode)
+        return {"direction": moving, "speed": self.drive.forward_velocity(), "speed_setting": self.speed_setting}
+
+    def set_data(self, request: dict) -> dict:
+        if request.get("set_param") == "speed":
+            self.speed_setting = float(request["value"])
+        return {"ok": True}
+
+    def on_movement(self, message: dict) -> None:
+        heading = self.drive.imu()["heading"]
+        if self.reference is None:
+            self.reference = heading
+        direction = message.get("direction")
+        self.inst = message.get("inst_count", -1)
+        self.goal = None
+        self.travelled = 0.0
+        self.turned = 0.0
+        self.last_heading = heading
+        if direction == "stop":
+            if self.mode in ("arc", "pivot"):
+                self.reference = heading  # a timed turn ends wherever it got to
+            self.mode = "stopping"
+        elif direction in ("forward", "backward", "veer_left", "veer_right"):
+            self.mode = "backward" if direction == "backward" else direction
+            self.goal = message.get("distance")
+        elif direction in ("left", "right", "around"):
+            self.mode = "pivot" if direction == "around" else "arc"
+            self.sign = -1.0 if direction == "right" else 1.0
+            self.goal = message.get("angle")
+
+    def _done(self) -> None:
+        self.port.publish("sensors", {"sensor": "movement", "inst_count": self.inst, "achieved": True})
+
+    def update(self, dt: float) -> None:
+        imu = self.drive.imu()
+        heading = imu["heading"]
+        if self.reference is None:
+            self.reference = heading
+        top = self.spec.top_speed * self.speed_setting / 100.0
+        speed, rate = 0.0, 0.0
+        if self.mode in ("forward", "backward", "veer_left", "veer_right"):
+            offset = {"veer_left": VEER_DEGREES, "veer_right": -VEER_DEGREES}.get(self.mode, 0.0)
+            error = math.radians(wrap(self.reference + offset - heading))
+            rate = max(-MAX_HOLD_RATE, min(MAX_HOLD_RATE, HEADING_GAIN * error))
+            speed = -top if self.mode == "backward" else top
+            self.travelled += abs(self.drive.forward_velocity()) * dt
+            if self.goal is not None and self.travelled >= self.goal:
+                self.mode = "stopping"
+                self.goal = None
+                self._done()
+                speed, rate = 0.0, 0.0
+        elif self.mode in ("arc", "pivot"):
+            self.turned += abs(wrap(heading - self.last_heading))
+            self.last_heading = heading
+            if self.mode == "arc":
+                speed = 0.6 * top
+                rate = self.sign * speed / self.spec.turn_radius
+            else:
+                rate = self.sign * self.spec.pivot_rate
+            if self.goal is not None:
+                remaining = self.goal - self.turned
+                # brake early enough that the turn ends on its angle
+                braking = math.degrees(abs(rate) ** 2 / (2 * self.spec.angular_acceleration))
+                if remaining <= braking:
+                    self.reference = wrap(self.reference + self.sign * self.goal) if self.mode == "arc" else \
+                        wrap(self.reference + 180.0)
+                    self.mode = "stopping"
+                    self.goal = None
+                    self._done()
+                    speed, rate = 0.0, 0.0
+        elif self.mode == "stopping":
+            if abs(self.drive.forward_velocity()) < STOPPED_SPEED and abs(imu["yaw_rate"]) < 0.05:
+                self.mode = "idle"
+                self._done()
+        self.drive.command(speed, rate)
+
+
+class Pan:
+    """Turns the pan/tilt head to left, right, center (pan) or up, down (tilt) at servo speed."""
+
+    def __init__(self, port, head):
+        self.port = port
+        self.head = head  # .angle (degrees, 0 = ahead), .tilt
+        self.target = None
+        self.inst = -1
+        port.subscribe("pan", self.on_pan)
+
+    def on_pan(self, message: dict) -> None:
+        direction = message.get("direction")
+        self.inst = message.get("inst_count", -1)
+        if direction in TILT_ANGLES:
+            self.head.tilt = TILT_ANGLES[direction]
+            self.target = self.head.angle
+        else:
+            self.target = PAN_ANGLES.get(direction, 0.0)
+            if direction == "center":
+                self.head.tilt = 0.0
+
+    def update(self, dt: float) -> None:
+        if self.target is None:
+            return
+        step = PAN_RATE * dt
+        delta = self.target - self.head.angle
+        if abs(delta) <= step:
+            self.head.angle = self.target
+            self.target = None
+            self.port.publish("sensors", {"sensor": "pan", "inst_count": self.inst, "achieved": True})
+        else:
+            self.head.angle += math.copysign(step, delta)
+
+
+class Ultrasonic:
+    """Publishes the front and back sensors regularly; the pan sensor is read on request
+    (the `get_ultrasonic_data` service), returning its latest ping."""
+
+    def __init__(self, port, sensors):
+        self.port = port
+        self.sensors = sensors  # .ping(name) -> inches for "front", "back", "pan"
+        self.latest = {"front": 160.0, "back": 160.0, "pan": 160.0}
+        self.running = True
+        port.advertise("get_ultrasonic_data", self.get_data)
+        port.subscribe("status", self.on_status)
+
+    def on_status(self, message: dict) -> None:
+        self.running = message.get("status") != "system_stop"
+
+    def get_data(self, request: dict) -> float:
+        param = request.get("param")
+        return {"forward_distance": self.latest["front"], "back_distance": self.latest["back"]}.get(param, self.latest["pan"])
+
+    def ping(self) -> None:
+        for name in ("front", "back", "pan"):
+            self.latest[name] = self.sensors.ping(name)
+        if self.running:
+            self.port.publish("sensors", {"sensor": "ultrasonic", "front": self.latest["front"],
+                                          "back": self.latest["back"]})
+
+
+class Timer:
+    """One timer instance per request; publishes back with the requesting inst_count when done."""
+
+    def __init__(self, port):
+        self.port = port
+        self.now = 0.0
+        self.timers: list[tuple[float, int]] = []
+        port.subscribe("timer", self.on_timer)
+
+    def on_timer(self, message: dict) -> None:
+        if message.get("cancel"):
+            self.timers.clear()
+            return
+        self.timers.append((self.now + float(message["time"]), message["inst_count"]))
+
+    def update(self, now: float) -> None:
+        self.now = now
+        due = [t for t in self.timers if t[0] <= now + 1e-9]
+        self.timers = [t for t in self.timers if t[0] > now + 1e-9]
+        for _, inst in due:
+            self.port.publish("sensors", {"sensor": "timer", "inst_count": inst, "achieved": True})
+
+
+class BallTracking:
+    """Looks for the orange ball in each camera frame with OpenCV and reports on `sensors`."""
+
+    def __init__(self, port):
+        self.port = port
+        self.seen = False
+        self.ever_seen = False
+        port.subscribe("/camera1/image_raw", self.on_image)
+
+    def on_image(self, message: dict) -> None:
+        seen, cx, area = track_ball(message["frame"])
+        self.seen = seen
+        self.ever_seen |= seen
+        self.port.publish("sensors", {"sensor": "ball", "seen": seen, "x": cx, "area": area})

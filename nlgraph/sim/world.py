@@ -1,0 +1,175 @@
+"""World files (YAML, inches and degrees): walls, boxes, the ball, the rover's start and a goal.
+
+Built-in worlds ship as package data (nlgraph/sim/worlds/); a user's world works by path.
+Errors name the file and the line of the offending entry.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+import yaml
+
+from nlgraph.diagnostics import CompileError, Span, fail
+from nlgraph.yamlfile import LINE, error_line, load_with_lines
+
+
+@dataclass(frozen=True, slots=True)
+class Segment:
+    x1: float
+    y1: float
+    x2: float
+    y2: float
+
+
+@dataclass(frozen=True, slots=True)
+class Box:
+    x: float  # lower-left corner
+    y: float
+    width: float
+    height: float
+
+
+@dataclass(frozen=True, slots=True)
+class Ball:
+    x: float
+    y: float
+    radius: float
+    color: tuple[int, int, int]  # BGR, as OpenCV draws
+
+
+@dataclass(frozen=True, slots=True)
+class Region:
+    x_min: float
+    y_min: float
+    x_max: float
+    y_max: float
+
+    def contains(self, x: float, y: float) -> bool:
+        return self.x_min <= x <= self.x_max and self.y_min <= y <= self.y_max
+
+
+@dataclass(frozen=True, slots=True)
+class Pose:
+    x: float
+    y: float
+    heading: float  # degrees, counter-clockwise from +x
+
+
+@dataclass(frozen=True, slots=True)
+class World:
+    name: str
+    description: str
+    walls: tuple[Segment, ...]
+    boxes: tuple[Box, ...]
+    ball: Ball | None
+    start: Pose
+    goal: Region | None
+    wall_thickness: float = 1.0
+
+    def bounds(self) -> Region:
+        xs, ys = [], []
+        for w in self.walls:
+            xs += [w.x1, w.x2]
+            ys += [w.y1, w.y2]
+        for b in self.boxes:
+            xs += [b.x, b.x + b.width]
+            ys += [b.y, b.y + b.height]
+        xs.append(self.start.x)
+        ys.append(self.start.y)
+        return Region(min(xs), min(ys), max(xs), max(ys))
+
+
+COLORS = {"orange": (0, 140, 255), "red": (40, 40, 220), "green": (60, 200, 60), "blue": (220, 120, 40),
+          "yellow": (40, 220, 240)}
+
+
+def _problem(path: str, line: int, message: str, help: str) -> CompileError:
+    return CompileError([fail("W001", f"{path}: {message}", Span(0, 0, line, 1, line, 1), help)])
+
+
+def _number(data: dict, key: str, path: str, line: int, positive: bool = False) -> float:
+    value = data.get(key)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise _problem(path, line, f"`{key}` must be a number (inches or degrees), got {value!r}",
+                       f"write e.g. `{key}: 24`")
+    if positive and value <= 0:
+        raise _problem(path, line, f"`{key}` must be greater than zero", f"write e.g. `{key}: 4`")
+    return float(value)
+
+
+def parse_world(text: str, path: str) -> World:
+    try:
+        data = load_with_lines(text)
+    except yaml.YAMLError as exc:
+        raise _problem(path, error_line(exc), f"not valid YAML ({exc.__class__.__name__})",
+                       "check the indentation and brackets of this line") from None
+    if not isinstance(data, dict):
+        raise _problem(path, 1, "a world file is a mapping with `walls`, `start`, …", "see docs/worlds.md")
+    top = data.get(LINE, 1)
+    walls = []
+    for item in data.get("walls") or []:
+        if not (isinstance(item, list) and len(item) == 4 and all(isinstance(v, (int, float)) for v in item)):
+            raise _problem(path, top, f"each wall is `[x1, y1, x2, y2]` in inches, got {item!r}",
+                           "write e.g. `- [0, 0, 0, 120]`")
+        walls.append(Segment(*map(float, item)))
+    boxes = []
+    for item in data.get("boxes") or []:
+        if not isinstance(item, dict):
+            raise _problem(path, top, "each box is `{x, y, width, height}`", "write e.g. `- {x: 90, y: 100, width: 60, height: 40}`")
+        line = item.get(LINE, top)
+        boxes.append(Box(_number(item, "x", path, line), _number(item, "y", path, line),
+                         _number(item, "width", path, line, True), _number(item, "height", path, line, True)))
+    ball = None
+    if data.get("ball") is not None:
+        item = data["ball"]
+        if not isinstance(item, dict):
+            raise _problem(path, top, "`ball` is `{x, y, radius, color}`", "write e.g. `ball: {x: 0, y: 60, radius: 4}`")
+        line = item.get(LINE, top)
+        color = item.get("color", "orange")
+        if color not in COLORS:
+            raise _problem(path, line, f"unknown ball colour {color!r}", "use one of: " + ", ".join(COLORS))
+        ball = Ball(_number(item, "x", path, line), _number(item, "y", path, line),
+                    _number(item, "radius", path, line, True) if "radius" in item else 4.0, COLORS[color])
+    start = data.get("start")
+    if not isinstance(start, dict):
+        raise _problem(path, top, "the world needs a `start: {x, y, heading}` for the rover",
+                       "write e.g. `start: {x: 24, y: 20, heading: 90}`")
+    line = start.get(LINE, top)
+    pose = Pose(_number(start, "x", path, line), _number(start, "y", path, line),
+                _number(start, "heading", path, line) if "heading" in start else 90.0)
+    goal = None
+    if data.get("goal") is not None:
+        item = data["goal"]
+        line = item.get(LINE, top) if isinstance(item, dict) else top
+        if not isinstance(item, dict):
+            raise _problem(path, line, "`goal` is `{x_min, y_min, x_max, y_max}`", "write the goal region's corners")
+        goal = Region(*(_number(item, k, path, line) for k in ("x_min", "y_min", "x_max", "y_max")))
+        if goal.x_min >= goal.x_max or goal.y_min >= goal.y_max:
+            raise _problem(path, line, "the goal region is empty (min ≥ max)", "swap the corners")
+    if not walls and not boxes:
+        raise _problem(path, top, "the world has no walls or boxes", "add `walls:` (segments in inches)")
+    thickness = float(data.get("wall_thickness", 1.0))
+    return World(str(data.get("name") or Path(path).stem), str(data.get("description", "")).strip(),
+                 tuple(walls), tuple(boxes), ball, pose, goal, thickness)
+
+
+def builtin_worlds() -> list[str]:
+    folder = resources.files("nlgraph.sim.worlds")
+    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml"))
+
+
+def load_world(name_or_path: str) -> World:
+    """A built-in world by name, or a world file by path. Raises CompileError (located) or OSError."""
+    if name_or_path in builtin_worlds():
+        text = resources.files("nlgraph.sim.worlds").joinpath(name_or_path + ".yaml").read_text(encoding="utf-8")
+        return parse_world(text, f"{name_or_path}.yaml")
+    path = Path(name_or_path)
+    if not path.exists():
+        known = ", ".join(builtin_worlds())
+        raise CompileError([fail("W002", f"no world named `{name_or_path}`", Span(0, 0),
+                                 f"use a built-in world ({known}) or the path of a world file")])
+    return parse_world(path.read_text(encoding="utf-8"), str(path))

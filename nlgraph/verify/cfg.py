@@ -1,0 +1,144 @@
+"""Instruction dicts → control-flow graph (networkx MultiDiGraph; true and false edges kept apart)."""
+
+from __future__ import annotations
+
+import json
+
+import networkx as nx
+
+from nlgraph.diagnostics import Diagnostic, Source, Span, fail
+
+END = "END"
+CONDITIONAL = {"check", "check_alt", "loop", "loop_wait"}
+BASIC = {"get", "set", "run", "check_fin"}
+TYPES = CONDITIONAL | BASIC
+
+
+def edges(instruction: dict) -> list[tuple[object, str]]:
+    """(target, kind) pairs: kind is "true"/"false" for conditionals, "next" otherwise; -1 → END."""
+    def target(value):
+        return END if value == -1 else value
+
+    if instruction.get("inst_type") in CONDITIONAL:
+        return [(target(instruction.get("inst_next")), "true"), (target(instruction.get("inst_fail_next")), "false")]
+    return [(target(instruction.get("inst_next")), "next")]
+
+
+def successor_lists(instructions: list[dict]) -> list[list[tuple[int, str]]]:
+    """Adjacency by position (END = -1), for the checks, which must be fast on large graphs."""
+    n = len(instructions)
+    result = []
+    for instruction in instructions:
+        out = []
+        for target, kind in edges(instruction):
+            if target == END:
+                out.append((-1, kind))
+            elif isinstance(target, int) and not isinstance(target, bool) and 0 <= target < n:
+                out.append((target, kind))
+        result.append(out)
+    return result
+
+
+def build_cfg(instructions: list[dict]) -> nx.MultiDiGraph:
+    """Nodes are inst_counts plus END; each edge has `kind` true/false/next."""
+    graph = nx.MultiDiGraph()
+    graph.add_node(END, inst_type="end")
+    for index, instruction in enumerate(instructions):
+        graph.add_node(index, **{k: v for k, v in instruction.items() if k != "inst_count"})
+    for index, instruction in enumerate(instructions):
+        for target, kind in edges(instruction):
+            if target == END or target in graph:
+                graph.add_edge(index, target, kind=kind)
+    return graph
+
+
+def instruction_span(instruction: dict, fallback: Span) -> Span:
+    source = instruction.get("source") if isinstance(instruction, dict) else None
+    if isinstance(source, dict) and isinstance(source.get("line"), int) and isinstance(source.get("column"), int):
+        line, column = source["line"], source["column"]
+        end_line = source.get("end_line", line) if isinstance(source.get("end_line"), int) else line
+        end_column = source.get("end_column", column + 1) if isinstance(source.get("end_column"), int) else column + 1
+        return Span(0, 0, line, column, end_line, end_column)
+    return fallback
+
+
+def parse_instruction_json(text: str, source: Source) -> tuple[list[dict] | None, list[Diagnostic]]:
+    """A JSON instruction array and where each element starts in the text (for diagnostics)."""
+    decoder = json.JSONDecoder()
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        span = source.span(exc.pos, exc.pos + 1)
+        return None, [fail("E003", f"not valid JSON: {exc.msg}", span, "an instruction file is a JSON array of objects")]
+    if not isinstance(data, list):
+        return None, [fail("E003", "the instruction file must be a JSON array", source.span(0, 1),
+                           "write `[ {\"tier\": 0, \"inst_type\": \"run\", ...}, ... ]`")]
+    spans = []
+    position = text.index("[") + 1
+    for _ in data:
+        while text[position] in " \t\r\n,":
+            position += 1
+        _, end = decoder.raw_decode(text, position)
+        spans.append(source.span(position, position + 1))
+        position = end
+    instructions = []
+    diagnostics = []
+    for element, span in zip(data, spans):
+        if not isinstance(element, dict):
+            diagnostics.append(fail("V101", "each instruction must be a JSON object", span,
+                                    "write the instruction as `{\"tier\": …, \"inst_type\": …}`"))
+            element = {}
+        element = dict(element)
+        element.setdefault("source", {**span.to_json()})
+        instructions.append(element)
+    return instructions, diagnostics
+
+
+def scc_ids(succ: list[list[tuple[int, str]]]) -> list[int]:
+    """Strongly connected component id of every instruction (iterative Tarjan; END ignored)."""
+    n = len(succ)
+    index_of = [-1] * n
+    low = [0] * n
+    on_stack = [False] * n
+    comp = [-1] * n
+    stack: list[int] = []
+    counter = 0
+    comps = 0
+    for root in range(n):
+        if index_of[root] != -1:
+            continue
+        work = [(root, 0)]
+        index_of[root] = low[root] = counter
+        counter += 1
+        stack.append(root)
+        on_stack[root] = True
+        while work:
+            node, i = work[-1]
+            out = succ[node]
+            if i < len(out):
+                work[-1] = (node, i + 1)
+                target = out[i][0]
+                if target < 0:
+                    continue
+                if index_of[target] == -1:
+                    index_of[target] = low[target] = counter
+                    counter += 1
+                    stack.append(target)
+                    on_stack[target] = True
+                    work.append((target, 0))
+                elif on_stack[target]:
+                    low[node] = min(low[node], index_of[target])
+                continue
+            work.pop()
+            if work:
+                parent = work[-1][0]
+                low[parent] = min(low[parent], low[node])
+            if low[node] == index_of[node]:
+                while True:
+                    member = stack.pop()
+                    on_stack[member] = False
+                    comp[member] = comps
+                    if member == node:
+                        break
+                comps += 1
+    return comp

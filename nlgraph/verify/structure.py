@@ -1,0 +1,166 @@
+"""Structural checks of an instruction graph (errors): fields, counts, edges, reachability,
+tiers, check chains, loops. Every finding points at the sentence that made the instruction."""
+
+from __future__ import annotations
+
+from collections import deque
+from numbers import Number
+
+from nlgraph.diagnostics import Diagnostic, NO_SPAN, fail
+from nlgraph.verify.cfg import BASIC, CONDITIONAL, TYPES, instruction_span, scc_ids, successor_lists
+
+EQUALITIES = {"less", "greater", "equal", "not_equal", "less_equal", "greater_equal"}
+HEADERS = {"check", "check_alt"}
+
+
+def _is_int(value) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _fields(index: int, ins: dict, n: int) -> list[str]:
+    """What is wrong with the fields of one instruction (empty when nothing)."""
+    problems = []
+    inst_type = ins.get("inst_type")
+    if inst_type not in TYPES:
+        return [f"`inst_type` is {inst_type!r}; it must be one of {', '.join(sorted(TYPES))}"]
+    if not _is_int(ins.get("tier")) or ins["tier"] < 0:
+        problems.append("`tier` must be a whole number ≥ 0")
+    for key in ("inst_next", "inst_fail_next"):
+        value = ins.get(key)
+        if not _is_int(value) or not (value == -1 or 0 <= value < n):
+            problems.append(f"`{key}` is {value!r}; it must name an instruction (0…{n - 1}) or be -1 for END")
+    params = ins.get("parameters")
+    if not isinstance(params, dict) or not _is_int(params.get("count")):
+        problems.append("`parameters` must be an object with a whole-number `count`")
+        return problems
+    if inst_type in ("get", "set"):
+        for key in ("node", "get_param") if inst_type == "get" else ("node", "set_param"):
+            if not isinstance(params.get(key), str):
+                problems.append(f"a {inst_type} instruction needs `parameters.{key}` (a name)")
+        if inst_type == "set" and not isinstance(params.get("value"), (Number, str)):
+            problems.append("a set instruction needs `parameters.value` (a number or a variable name)")
+    if inst_type in CONDITIONAL:
+        if not isinstance(params.get("param_1"), str):
+            problems.append(f"a {inst_type} instruction needs `parameters.param_1` (a variable name)")
+        if "param_2" not in params or not isinstance(params["param_2"], (Number, str)):
+            problems.append(f"a {inst_type} instruction needs `parameters.param_2` (a number or a name)")
+        if params.get("equality") not in EQUALITIES:
+            problems.append(f"`parameters.equality` must be one of {', '.join(sorted(EQUALITIES))}")
+    if inst_type == "run":
+        tracked = {k: v for k, v in params.items() if k != "count"}
+        active = 0
+        for node, entry in tracked.items():
+            if not isinstance(entry, dict) or entry.get("status") not in ("active", "inactive"):
+                problems.append(f"`parameters.{node}` must be {{\"status\": \"active\"|\"inactive\", \"achieved\": false}}")
+                continue
+            active += entry["status"] == "active"
+            if not isinstance(ins.get(node), dict):
+                problems.append(f"the run waits on `{node}` but sends it no data (no top-level `{node}` object)")
+        if params["count"] != active:
+            problems.append(f"`parameters.count` is {params['count']} but {active} parameter(s) are active")
+        if not any(isinstance(ins.get(node), dict) for node in ("movement", "pan", "timer")):
+            problems.append("a run instruction must send data to a node (`movement`, `pan` or `timer`)")
+    if inst_type in BASIC and ins.get("inst_fail_next") != ins.get("inst_next"):
+        problems.append("a basic instruction's `inst_fail_next` must copy its `inst_next`")
+    if inst_type == "loop_wait" and ins.get("inst_next") != index:
+        problems.append(f"a loop_wait waits on itself: its `inst_next` must be {index}")
+    return problems
+
+
+def _reachable(starts, succ) -> set[int]:
+    seen = set(starts)
+    queue = deque(starts)
+    while queue:
+        node = queue.popleft()
+        for target, _ in succ[node]:
+            if target >= 0 and target not in seen:
+                seen.add(target)
+                queue.append(target)
+    return seen
+
+
+def check_structure(instructions: list[dict], spans) -> list[Diagnostic]:
+    n = len(instructions)
+    span = (lambda i: instruction_span(instructions[i], spans[i] if spans else NO_SPAN))
+    diagnostics: list[Diagnostic] = []
+    if n == 0:
+        return [fail("V100", "the instruction array is empty", NO_SPAN, "a mission needs at least one instruction")]
+    broken = set()
+    for index, ins in enumerate(instructions):
+        if ins.get("inst_count") != index:
+            diagnostics.append(fail("V102", f"instruction {index} has `inst_count` {ins.get('inst_count')!r}",
+                                    span(index), f"`inst_count` must be unique and equal to the position, here {index}"))
+        for problem in _fields(index, ins, n):
+            broken.add(index)
+            diagnostics.append(fail("V101", f"instruction {index} ({ins.get('inst_type')}): {problem}", span(index),
+                                    "see docs/instructions.md for the fields of each instruction type"))
+    if broken:
+        return diagnostics  # graph checks on malformed instructions would only repeat these
+    succ = successor_lists(instructions)
+    preds: list[list[tuple[int, str]]] = [[] for _ in range(n)]
+    reaches_end = []
+    for source, out in enumerate(succ):
+        for target, kind in out:
+            if target >= 0:
+                preds[target].append((source, kind))
+            else:
+                reaches_end.append(source)
+    forward = _reachable([0], succ)
+    for index in range(n):
+        if index not in forward:
+            diagnostics.append(fail("V105", f"instruction {index} can never run: no path from instruction 0 reaches it",
+                                    span(index), "remove it, or route an earlier instruction's next to it"))
+    # backward reachability from END
+    can_end = set(reaches_end)
+    queue = deque(reaches_end)
+    while queue:
+        node = queue.popleft()
+        for source, _ in preds[node]:
+            if source not in can_end:
+                can_end.add(source)
+                queue.append(source)
+    forever = {i for i, ins in enumerate(instructions) if ins.get("parameters", {}).get("forever") is True}
+    for index in sorted(forward - can_end):
+        if not (_reachable([index], succ) & forever):
+            diagnostics.append(fail("V106", f"instruction {index} can never reach the end of the program", span(index),
+                                    "give every loop a way out; mark a loop meant to run forever with "
+                                    "`\"forever\": true` in its parameters"))
+            break  # one report per stuck region is enough
+    tier = [ins["tier"] for ins in instructions]
+    for index, ins in enumerate(instructions):
+        kind_type = ins["inst_type"]
+        for target, kind in succ[index]:
+            if target < 0 or (kind_type == "loop_wait" and kind == "true"):
+                continue
+            into_body = (kind == "true" and kind_type in ("check", "check_alt", "loop")) or kind_type == "check_fin"
+            if into_body and tier[target] != tier[index] + 1:
+                diagnostics.append(fail("V107", f"instruction {index} ({kind_type}) starts a body at tier {tier[target]}; "
+                                        f"a body must be one tier deeper ({tier[index] + 1})", span(index),
+                                        f"set the tier of instruction {target} to {tier[index] + 1}"))
+            elif not into_body and tier[target] > tier[index]:
+                diagnostics.append(fail("V107", f"instruction {index} jumps from tier {tier[index]} into tier "
+                                        f"{tier[target]} (instruction {target}) without a check or loop",
+                                        span(index), "only a check's or loop's true edge may enter a deeper tier"))
+    for index, ins in enumerate(instructions):
+        if ins["inst_type"] not in ("check_alt", "check_fin"):
+            continue
+        feeders = preds[index]
+        good = [s for s, kind in feeders
+                if kind == "false" and instructions[s]["inst_type"] in HEADERS and tier[s] == tier[index]]
+        if not good or len(good) != len(feeders):
+            diagnostics.append(fail("V108", f"instruction {index} ({ins['inst_type']}) must follow the failed test of a "
+                                    f"check or check_alt of the same tier (tier {tier[index]})", span(index),
+                                    "an `otherwise` belongs after an `if`, and nothing of the choice after its final `otherwise`"))
+    component = scc_ids(succ)
+    for index, ins in enumerate(instructions):
+        if ins["inst_type"] != "loop":
+            continue
+        body_start = ins["inst_next"]
+        exit_target = ins["inst_fail_next"]
+        if body_start in (index, -1) or component[body_start] != component[index]:
+            diagnostics.append(fail("V109", f"loop {index} has no back edge: its body never returns to it", span(index),
+                                    "end the loop's body with a jump back to the loop instruction"))
+        if exit_target == index:
+            diagnostics.append(fail("V109", f"loop {index} has no exit: its false edge returns to itself", span(index),
+                                    "route `inst_fail_next` past the loop"))
+    return diagnostics
