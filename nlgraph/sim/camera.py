@@ -24,11 +24,31 @@ ORANGE_HIGH = np.array([25, 255, 255], dtype=np.uint8)
 MIN_BALL_AREA = 6.0  # pixels
 
 
-def render(physics: Physics, ball, x: float, y: float, angle: float) -> np.ndarray:
-    """A BGR frame seen from (x, y) looking along `angle` (radians)."""
+def background() -> np.ndarray:
     frame = np.empty((HEIGHT, WIDTH, 3), dtype=np.uint8)
     frame[: HEIGHT // 2] = (210, 200, 190)
     frame[HEIGHT // 2 :] = (90, 90, 90)
+    return frame
+
+
+def ball_in_view(ball, x: float, y: float, angle: float) -> bool:
+    """Whether the ball lies inside the camera's field of view and range (it may still be hidden
+    behind a wall; only the rendered image tells). Frames without it need no walls drawn: walls
+    have no orange, so the tracker's answer is the same."""
+    if ball is None:
+        return False
+    dx, dy = ball.x - x, ball.y - y
+    distance = math.hypot(dx, dy)
+    if distance > VIEW_RANGE:
+        return False
+    bearing = abs((math.degrees(math.atan2(dy, dx) - angle) + 180.0) % 360.0 - 180.0)
+    spread = math.degrees(math.asin(min(1.0, ball.radius / max(distance, ball.radius))))
+    return bearing <= FOV_DEGREES / 2 + spread + 1.0
+
+
+def render(physics: Physics, ball, x: float, y: float, angle: float) -> np.ndarray:
+    """A BGR frame seen from (x, y) looking along `angle` (radians)."""
+    frame = background()
     horizon = HEIGHT / 2
     space = physics.space
     for column in range(WIDTH):

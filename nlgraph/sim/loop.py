@@ -14,7 +14,7 @@ import numpy as np
 
 from nlgraph.sim.broker import MessageBroker
 from nlgraph.sim.bus import Bus
-from nlgraph.sim.camera import render
+from nlgraph.sim.camera import background, ball_in_view, render
 from nlgraph.sim.nodes import Arbiter, BallTracking, Movement, Pan, Timer, Ultrasonic
 from nlgraph.sim.physics import RAY_FILTER, Physics, RoverSpec
 from nlgraph.sim.sensors import Ultrasonic as UltrasonicModel, imu_reading
@@ -100,7 +100,8 @@ def _clearance(physics: Physics) -> float:
 
 
 def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: float = 300.0,
-             spec: RoverSpec | None = None, record_trace: bool = True, progress=None) -> SimResult:
+             spec: RoverSpec | None = None, record_trace: bool = True, progress=None,
+             cull_camera: bool = True) -> SimResult:
     spec = spec or RoverSpec()
     physics = Physics(world, spec)
     hardware = _Hardware(physics, seed)
@@ -113,6 +114,7 @@ def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: fl
     tracking = BallTracking(bus.port("ball_tracking"))
     broker = MessageBroker(bus.port("message_broker"), instructions, spec.acceleration)
     camera_port = bus.port("camera")
+    empty_view = background()
 
     trace: list[dict] = []
     path = [physics.pose[:2]]
@@ -128,7 +130,9 @@ def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: fl
             ultrasonic.ping()
         if step % FRAME_EVERY == 0:
             x, y, facing = hardware.mount("pan")
-            camera_port.publish("/camera1/image_raw", {"frame": render(physics, world.ball, x, y, facing)})
+            visible = not cull_camera or ball_in_view(world.ball, x, y, facing)
+            frame = render(physics, world.ball, x, y, facing) if visible else empty_view
+            camera_port.publish("/camera1/image_raw", {"frame": frame})
         timer.update(now)
         bus.spin()
         broker.tick(now)
