@@ -50,7 +50,7 @@ def front_end(source: Source, lexicon: Lexicon) -> tuple[list[ir.Statement], lis
         try:
             tree, kept, notes = parse(terms, sentence.span, source)
             diagnostics.extend(notes)
-            items, also, notes = build(tree, kept, source)
+            items, also, notes = build(tree, kept, source, sentence.span)
             diagnostics.extend(notes)
         except CompileError as error:
             diagnostics.extend(error.diagnostics)

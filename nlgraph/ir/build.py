@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 from lark import Token, Transformer, v_args
@@ -243,8 +244,11 @@ def _fmt(number: ir.Number) -> str:
     return f"{number.value:g}" + (f" {number.unit}" if number.unit else "")
 
 
-def build(tree, terms: list[KeyTerm], source: Source) -> tuple[list[Item], bool, list[Diagnostic]]:
-    """The items of one sentence, whether it began with a continuation word (`also`), warnings."""
+def build(tree, terms: list[KeyTerm], source: Source, sentence: Span) -> tuple[list[Item], bool, list[Diagnostic]]:
+    """The items of one sentence, whether it began with a continuation word (`also`), warnings.
+
+    The first item's span starts where the sentence starts, so "the car should move forward"
+    is quoted whole rather than from its first key term."""
     builder = _Builder(terms, source)
     try:
         items = builder.transform(tree)
@@ -252,4 +256,8 @@ def build(tree, terms: list[KeyTerm], source: Source) -> tuple[list[Item], bool,
         if isinstance(error.orig_exc, CompileError):
             raise error.orig_exc from None
         raise
+    if items and not builder.also:
+        first = items[0]
+        widened = source.span(sentence.start, first.span.end)
+        items[0] = dataclasses.replace(first, span=widened)
     return items, builder.also, builder.warnings

@@ -24,6 +24,7 @@ DT = 0.01  # seconds of physics per step
 PING_EVERY = 5  # steps: ultrasonic pings at 20 Hz
 FRAME_EVERY = 10  # steps: camera frames at 10 Hz
 POSE_EVERY = 10  # steps between pose records in the trace
+SETTLE_TIME = 3.0  # seconds allowed for the rover to come to rest after the program ends
 
 
 class _Head:
@@ -90,13 +91,18 @@ class SimResult:
 
 
 def _clearance(physics: Physics) -> float:
-    """Distance from the rover's outline to the nearest solid (inches), via a point query."""
-    x, y, _ = physics.pose
-    hit = physics.space.point_query_nearest((x, y), 400, RAY_FILTER)
-    if hit is None:
-        return 400.0
-    radius = math.hypot(physics.spec.length, physics.spec.width) / 2
-    return max(0.0, hit.distance - radius)
+    """Distance (inches) from the rover's outline to the nearest solid: the closest of the
+    distances measured from its corners and edge midpoints."""
+    x, y, heading = physics.pose
+    c, s = math.cos(math.radians(heading)), math.sin(math.radians(heading))
+    half_l, half_w = physics.spec.length / 2, physics.spec.width / 2
+    best = 400.0
+    for u, v in ((1, 1), (1, -1), (-1, 1), (-1, -1), (1, 0), (-1, 0), (0, 1), (0, -1)):
+        px, py = x + u * half_l * c - v * half_w * s, y + u * half_l * s + v * half_w * c
+        hit = physics.space.point_query_nearest((px, py), 400, RAY_FILTER)
+        if hit is not None:
+            best = min(best, max(0.0, hit.distance))
+    return best
 
 
 def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: float = 300.0,
@@ -124,6 +130,7 @@ def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: fl
     steps = int(round(max_time / DT))
     step = 0
     length = 0.0
+    settle_until = None
     for step in range(steps + 1):
         now = step * DT
         if step % PING_EVERY == 0:
@@ -148,8 +155,13 @@ def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: fl
                 trace.append({"t": round(event.time, 3), "event": "instruction_" + event.kind
                               if event.kind in ("start", "end") else event.kind, "inst": event.inst, **event.detail})
         seen_events = len(broker.events)
-        if broker.outcome is not None or physics.contacts:
+        if physics.contacts:
             break
+        if broker.outcome is not None:
+            # the system stop is out: let the rover come to rest, so a late contact still counts
+            settle_until = now + SETTLE_TIME if settle_until is None else settle_until
+            if movement.mode == "idle" or now >= settle_until:
+                break
         physics.step(*hardware.wanted, DT)
         hardware.after_step()
         x, y, heading = physics.pose
@@ -167,7 +179,7 @@ def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: fl
         if progress is not None and step % 500 == 0:
             progress(now, max_time)
     sim_time = step * DT
-    if physics.contacts and broker.outcome is None:
+    if physics.contacts and broker.outcome != "safety_stop":
         outcome = "collision"
         trace.append({"t": round(sim_time, 3), "event": "collision", "inst": broker.pc})
     elif broker.outcome is None:
