@@ -14,18 +14,18 @@ terms:
   - {category: Subject, name: Car Subject, token: CAR, values: [rover, car, vehicle, robot], inflect: noun}
   - {category: Subject, name: Camera Subject, token: CAMERA, values: [camera, pan head], inflect: noun}
   - {category: Subject, name: Obstacle Subject, token: OBSTACLE, values: [wall, obstacle, barrier, object], inflect: noun}
-  - {category: Subject, name: Ball, token: BALL, values: [orange ball, ball, the orange ball, target], inflect: noun}
+  - {category: Subject, name: Ball, token: BALL, values: [orange ball, ball, target], inflect: noun}
   - {category: Subject, name: Maze, token: MAZE, values: [maze, labyrinth], inflect: noun}
 
   # ---- Directions
   - {category: Directions, name: Forward Directions, token: FORWARD, value: forward, values: [onward, onwards, ahead, forward, forwards, straight, straight ahead, front]}
   - {category: Directions, name: Backward Directions, token: BACKWARD, value: backward, values: [backward, backwards, back, reverse, in reverse, rearward]}
   - {category: Directions, name: Reverse Directions, token: AROUND, value: around, values: [around, about]}
-  - {category: Directions, name: Left Directions, token: LEFT, value: left, values: [left, leftward, leftwards, the left side, left side]}
-  - {category: Directions, name: Right Directions, token: RIGHT, value: right, values: [right, rightward, rightwards, the right side, right side]}
+  - {category: Directions, name: Left Directions, token: LEFT, value: left, values: [left, leftward, leftwards, left side]}
+  - {category: Directions, name: Right Directions, token: RIGHT, value: right, values: [right, rightward, rightwards, right side]}
   - {category: Directions, name: Pan Directions, token: UP, value: up, values: [up, upward, upwards]}
   - {category: Directions, name: Pan Directions, token: DOWN, value: down, values: [down, downward, downwards]}
-  - {category: Directions, name: Pan Directions, token: CENTER, value: center, values: [center, centre, middle, the center]}
+  - {category: Directions, name: Pan Directions, token: CENTER, value: center, values: [center, centre, middle]}
 
   # ---- Actions
   - {category: Actions, name: Turning Actions, token: TURN, values: [turn, pivot, transition, rotate, spin, swing], inflect: verb}
@@ -69,7 +69,7 @@ terms:
   - {category: Macros, name: Sight Action, token: SEE, values: [see, sees, detect, detects, spot, spots, find, finds, notice, notices, seeing, detecting]}
 
   # ---- Negations
-  - {category: Negations, name: Negations, token: NOT, values: [not, no, never, haven't, don't, doesn't, does not, do not, did not, didn't, has not, hasn't, have not]}
+  - {category: Negations, name: Negations, token: NOT, values: [not, "no", never, haven't, don't, doesn't, does not, do not, did not, didn't, has not, hasn't, have not]}
   - {category: Negations, name: Negated Copula, tokens: [IS, NOT], values: ["isn't", "aren't", is not, are not, "is no", "are no"]}
   - {category: Negations, name: Negated Capability, tokens: [CAN, NOT], values: [cannot, "can't", can not, "couldn't", could not, unable to, not able to, is unable to, is not able to]}
 
@@ -91,7 +91,7 @@ terms:
 
 # Words that carry no meaning for the rover: they are skipped without a warning.
 ignore: [the, a, an, should, please, must, will, shall, would, now, you, your, its, it, itself,
-         that, this, these, those, on, in, by, up to, of the car, of the rover, around it, side,
+         that, this, these, those, "on", in, by, up to, of the car, of the rover, around it, side,
          just, slowly, quickly, carefully, very, again, first, finally, little, bit, a bit, some,
          continue, keep, try, need, needs, want, wants, let, lets, "let's", make sure, start, starts,
          begin, begins, us, me, we, i, so, has, have, had, do, does, did, been, there, here, amount,

@@ -7,6 +7,7 @@ diagnostics of the others.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, has_errors
@@ -53,12 +54,18 @@ def front_end(source: Source, lexicon: Lexicon) -> tuple[list[ir.Statement], lis
             items, also, notes = build(tree, kept, source, sentence.span)
             diagnostics.extend(notes)
         except CompileError as error:
-            diagnostics.extend(error.diagnostics)
+            unknown = [source.text[d.span.start:d.span.end] for d in notes_of(diagnostics, sentence) if d.code == "W102"]
+            note = (f"not understood in this sentence: {', '.join(f'`{w}`' for w in unknown)}",) if unknown else ()
+            diagnostics.extend(dataclasses.replace(d, notes=d.notes + note) for d in error.diagnostics)
             continue
         parsed.append(ParsedSentence(tuple(items), also, sentence.paragraph, sentence.span))
     statements, notes = blocks(parsed)
     diagnostics.extend(notes)
     return statements, diagnostics
+
+
+def notes_of(diagnostics: list[Diagnostic], sentence) -> list[Diagnostic]:
+    return [d for d in diagnostics if sentence.span.start <= d.span.start < sentence.span.end]
 
 
 def _macro_front_end(lexicon: Lexicon):

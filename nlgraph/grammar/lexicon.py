@@ -127,7 +127,9 @@ def _add_file(lexicon: Lexicon, text: str, path: str, token_types: frozenset[str
                 raise _entry_error(path, line, f"unknown token `{token}`",
                                    "use one of: " + ", ".join(sorted(known)))
         for phrase in entry["values"]:
-            phrase = str(phrase)
+            if not isinstance(phrase, str):
+                raise _entry_error(path, line, f"the value {phrase!r} is not text (YAML reads bare yes/no/on/off "
+                                   "as true/false and bare digits as numbers)", f"quote it: \"{phrase}\"")
             for form in _inflect(phrase, entry.get("inflect")):
                 words = _split_phrase(form)
                 if not words:
@@ -135,7 +137,9 @@ def _add_file(lexicon: Lexicon, text: str, path: str, token_types: frozenset[str
                 value = str(entry.get("value", phrase))
                 lexicon.phrases[words] = tuple((t, value) for t in tokens)
     for phrase in data.get("ignore") or []:
-        words = _split_phrase(str(phrase))
+        if not isinstance(phrase, str):
+            raise _entry_error(path, 1, f"the ignored word {phrase!r} is not text", "quote it in the `ignore:` list")
+        words = _split_phrase(phrase)
         if words and words not in lexicon.phrases:
             lexicon.phrases[words] = ()
 

@@ -131,7 +131,7 @@ def parse(terms: list[KeyTerm], sentence_span: Span, source: Source) -> tuple[Tr
                 first_error = diagnostic
             token = getattr(error, "token", None)
             if (token is None or token.type == "$END" or token.type not in DROPPABLE
-                    or len(dropped) >= MAX_DROPS or diagnostic.code == "E201"):
+                    or len(dropped) >= MAX_DROPS or diagnostic.code == "E201" or len(kept) <= 1):
                 raise CompileError([first_error]) from None
             dropped.append(kept.pop(token.start_pos))
             continue

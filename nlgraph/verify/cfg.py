@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from collections import deque
 
 import networkx as nx
 
@@ -142,3 +143,23 @@ def scc_ids(succ: list[list[tuple[int, str]]]) -> list[int]:
                         break
                 comps += 1
     return comp
+
+
+def loop_body(header: int, instructions, succ, start: int | None = None) -> list[int]:
+    """The instructions of a loop's (or a check's) body: reached from its true edge (or from
+    `start`) without passing the header, deeper than the header's tier."""
+    tier = instructions[header]["tier"]
+    start = instructions[header]["inst_next"] if start is None else start
+    if start < 0:
+        return []
+    seen = {start}
+    order = [start]
+    queue = deque([start])
+    while queue:
+        node = queue.popleft()
+        for target, _ in succ[node]:
+            if target >= 0 and target != header and target not in seen and instructions[target]["tier"] > tier:
+                seen.add(target)
+                order.append(target)
+                queue.append(target)
+    return sorted(order)

@@ -7,7 +7,7 @@ from __future__ import annotations
 from collections import deque
 
 from nlgraph.diagnostics import NO_SPAN, WARNING, Diagnostic, fail, warn
-from nlgraph.verify.cfg import instruction_span, successor_lists
+from nlgraph.verify.cfg import instruction_span, loop_body, successor_lists
 
 LIVE = {"forward_distance", "back_distance", "ball_seen", "speed"}  # published continuously
 DISTANCES = {"left_distance", "right_distance", "forward_distance", "back_distance", "measurement_value"}
@@ -89,24 +89,6 @@ def _flow(instructions, succ):
     return defined, pan, motion
 
 
-def _loop_body(header: int, instructions, succ) -> list[int]:
-    tier = instructions[header]["tier"]
-    start = instructions[header]["inst_next"]
-    if start < 0:
-        return []
-    seen = {start}
-    order = [start]
-    queue = deque([start])
-    while queue:
-        node = queue.popleft()
-        for target, _ in succ[node]:
-            if target >= 0 and target != header and target not in seen and instructions[target]["tier"] > tier:
-                seen.add(target)
-                order.append(target)
-                queue.append(target)
-    return sorted(order)
-
-
 def _text(ins: dict) -> str:
     source = ins.get("source")
     return source.get("text", "") if isinstance(source, dict) else ""
@@ -169,7 +151,7 @@ def check_semantics(instructions: list[dict], spans) -> list[Diagnostic]:
         if kind == "loop":
             stored = [v for v in _vars(ins) if v not in LIVE]
             if stored and len(stored) == len(_vars(ins)):
-                body = _loop_body(index, instructions, succ)
+                body = loop_body(index, instructions, succ)
                 writes = {instructions[b]["parameters"].get("get_param") or instructions[b]["parameters"].get("set_param")
                           for b in body if instructions[b]["inst_type"] in ("get", "set")}
                 if not writes & set(stored):

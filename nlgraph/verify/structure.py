@@ -7,7 +7,7 @@ from collections import deque
 from numbers import Number
 
 from nlgraph.diagnostics import Diagnostic, NO_SPAN, fail
-from nlgraph.verify.cfg import BASIC, CONDITIONAL, TYPES, instruction_span, scc_ids, successor_lists
+from nlgraph.verify.cfg import BASIC, CONDITIONAL, TYPES, instruction_span, loop_body, scc_ids, successor_lists
 
 EQUALITIES = {"less", "greater", "equal", "not_equal", "less_equal", "greater_equal"}
 HEADERS = {"check", "check_alt"}
@@ -127,6 +127,9 @@ def check_structure(instructions: list[dict], spans) -> list[Diagnostic]:
                                     "`\"forever\": true` in its parameters"))
             break  # one report per stuck region is enough
     tier = [ins["tier"] for ins in instructions]
+    if tier[0] != 0:
+        diagnostics.append(fail("V107", f"the program starts at tier {tier[0]}; instruction 0 must be at tier 0",
+                                span(0), "set the first instruction's tier to 0"))
     for index, ins in enumerate(instructions):
         kind_type = ins["inst_type"]
         for target, kind in succ[index]:
@@ -151,6 +154,14 @@ def check_structure(instructions: list[dict], spans) -> list[Diagnostic]:
             diagnostics.append(fail("V108", f"instruction {index} ({ins['inst_type']}) must follow the failed test of a "
                                     f"check or check_alt of the same tier (tier {tier[index]})", span(index),
                                     "an `otherwise` belongs after an `if`, and nothing of the choice after its final `otherwise`"))
+    for index in range(n):
+        for target, kind in succ[index]:
+            if 0 <= target <= index and instructions[target]["inst_type"] != "loop" and not (
+                    target == index and instructions[index]["inst_type"] == "loop_wait"):
+                diagnostics.append(fail("V110", f"instruction {index} jumps back to instruction {target}, which is "
+                                        f"not a loop", span(index), "only the end of a loop's body may jump back, "
+                                        "and only to its loop instruction"))
+    diagnostics.extend(_check_chains(instructions, succ, span))
     component = scc_ids(succ)
     for index, ins in enumerate(instructions):
         if ins["inst_type"] != "loop":
@@ -160,7 +171,53 @@ def check_structure(instructions: list[dict], spans) -> list[Diagnostic]:
         if body_start in (index, -1) or component[body_start] != component[index]:
             diagnostics.append(fail("V109", f"loop {index} has no back edge: its body never returns to it", span(index),
                                     "end the loop's body with a jump back to the loop instruction"))
+        else:
+            body = set(loop_body(index, instructions, succ))
+            leaks = [(b, t) for b in sorted(body) for t, _ in succ[b] if t != index and t not in body]
+            if leaks:
+                b, t = leaks[0]
+                where = "END" if t < 0 else f"instruction {t}"
+                diagnostics.append(fail("V109", f"instruction {b} leaves the body of loop {index} for {where} "
+                                        f"instead of returning to the loop", span(b),
+                                        f"route the end of the loop's body back to instruction {index}"))
         if exit_target == index:
             diagnostics.append(fail("V109", f"loop {index} has no exit: its false edge returns to itself", span(index),
                                     "route `inst_fail_next` past the loop"))
     return diagnostics
+
+
+def _check_chains(instructions, succ, span) -> list[Diagnostic]:
+    """Every branch of an if / otherwise-if / otherwise choice must rejoin at one instruction."""
+    found = []
+    for index, ins in enumerate(instructions):
+        if ins["inst_type"] != "check":
+            continue
+        tier = ins["tier"]
+        exits: set[int] = set()
+        bodies: set[int] = set()
+        header = index
+        while True:
+            kind = instructions[header]["inst_type"]
+            body = set(loop_body(header, instructions, succ, instructions[header]["inst_next"]))
+            shared = body & bodies
+            if shared:
+                found.append(fail("V108", f"instruction {min(shared)} belongs to two branches of the choice at "
+                                  f"instruction {index}", span(min(shared)),
+                                  "a branch must not jump into another branch of the same choice"))
+            bodies |= body
+            for b in body:
+                exits.update(t for t, _ in succ[b] if t not in body and (t < 0 or instructions[t]["tier"] <= tier))
+            if kind == "check_fin":
+                break
+            nxt = instructions[header]["inst_fail_next"]
+            if nxt >= 0 and instructions[nxt]["inst_type"] in ("check_alt", "check_fin") and instructions[nxt]["tier"] == tier:
+                header = nxt
+                continue
+            exits.add(nxt)
+            break
+        if len(exits) > 1:
+            where = ", ".join("END" if t < 0 else str(t) for t in sorted(exits))
+            found.append(fail("V108", f"the branches of the choice at instruction {index} do not meet again "
+                              f"(they continue at {where})", span(index),
+                              "every branch of an if/otherwise choice must continue at the same instruction"))
+    return found

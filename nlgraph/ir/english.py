@@ -1,0 +1,146 @@
+"""IR → English: the inverse of the front end, used to explain programs and to test the compiler
+by round trips (generate IR, write it as English with random synonyms, compile, compare).
+
+`choose(options)` picks one phrasing; the default takes the first (the plainest)."""
+
+from __future__ import annotations
+
+from typing import Callable, Sequence
+
+from nlgraph.grammar.lexicon import Lexicon
+from nlgraph.ir import nodes as ir
+
+Choose = Callable[[Sequence[str]], str]
+
+OPS = {"less": ["less than"], "greater": ["greater than"], "equal": ["equal to"],
+       "less_equal": ["at most"], "greater_equal": ["at least"]}
+UNITS = {"in": "INCHES", "s": "SECONDS", "deg": "DEGREES", "percent": "PERCENT"}
+
+
+def _first(options: Sequence[str]) -> str:
+    return options[0]
+
+
+class Writer:
+    def __init__(self, lexicon: Lexicon, choose: Choose = _first):
+        self.choose = choose
+        self.words: dict[tuple[str, str | None], list[str]] = {}
+        for phrase, meaning in sorted(lexicon.phrases.items()):
+            if len(meaning) == 1:
+                token, value = meaning[0]
+                self.words.setdefault((token, None), []).append(" ".join(phrase))
+                self.words.setdefault((token, value), []).append(" ".join(phrase))
+
+    def word(self, token: str, value: str | None = None, plain: str | None = None) -> str:
+        options = self.words.get((token, value)) or self.words[(token, None)]
+        if plain is not None:
+            options = [plain] + [o for o in options if o != plain]
+        return self.choose(options)
+
+    # ---- values
+    def number(self, value: float) -> str:
+        return f"{value:g}"
+
+    def value(self, value: ir.Value) -> str:
+        if isinstance(value, ir.Var):
+            return "the " + self.word("VAR", value.name, value.name.replace("_", " "))
+        unit = f" {self.word(UNITS[value.unit])}" if value.unit else ""
+        return self.number(value.value) + unit
+
+    # ---- conditions
+    def condition(self, c: ir.Condition) -> str:
+        if isinstance(c, ir.Compare):
+            if c.op == "not_equal":
+                return f"the {self.word('VAR', c.left.name, c.left.name.replace('_', ' '))} is not equal to {self.value(c.right)}"
+            op = self.choose(OPS[c.op])
+            return f"the {self.word('VAR', c.left.name, c.left.name.replace('_', ' '))} is {op} {self.value(c.right)}"
+        if isinstance(c, ir.BallSeen):
+            subject = self.choose(["the camera", "the car"])
+            verb = self.choose(["can see", "sees", "detects"]) if c.seen else self.choose(["can not see", "cannot see", "does not see"])
+            return f"{subject} {verb} the {self.word('BALL', None, 'orange ball')}"
+        args = dict(c.args)
+        if c.name == "can_turn":
+            can = "can not" if c.negated else "can"
+            return f"the {self.word('CAR', None, 'car')} {can} turn {args['direction']}"
+        if c.name == "hit":
+            return f"the car {'does not hit' if c.negated else 'hits'} the wall"
+        if c.name == "exists":
+            no = "no " if c.negated else ""
+            return f"there is {no}wall {args['direction']}"
+        raise ValueError(c.name)
+
+    # ---- actions
+    def action(self, a: ir.Action) -> str:
+        if isinstance(a, ir.Move):
+            text = f"{self.word('MOVE', None, 'move')} {self.word(a.direction.upper())}"
+            if a.seconds is not None:
+                text += f" for {self.number(a.seconds)} {self.word('SECONDS')}"
+            if a.inches is not None:
+                text += f" {self.number(a.inches)} {self.word('INCHES')}"
+            return text
+        if isinstance(a, ir.Turn):
+            subject = self.choose(["", "the car "])
+            text = f"{self.word('TURN', None, 'turn')} {subject}{self.word(a.direction.upper())}"
+            if a.degrees is not None and not (a.direction == "around" and a.degrees == 180):
+                text += f" {self.number(a.degrees)} {self.word('DEGREES')}"
+            if a.seconds is not None:
+                text += f" for {self.number(a.seconds)} {self.word('SECONDS')}"
+            return text
+        if isinstance(a, ir.Veer):
+            return f"{self.word('VEER', None, 'veer')} {a.direction}"
+        if isinstance(a, ir.Pan):
+            to = self.choose(["", "to the "])
+            return f"{self.word('PAN', None, 'pan')} the camera {to}{a.direction}"
+        if isinstance(a, ir.Stop):
+            return self.word("STOP", None, "stop")
+        if isinstance(a, ir.Wait):
+            return f"{self.word('WAIT', None, 'wait')} for {self.number(a.seconds)} {self.word('SECONDS')}"
+        if isinstance(a, ir.Get):
+            return f"{self.word('GET', None, 'get')} the {self.word('VAR', a.var.name, a.var.name.replace('_', ' '))}"
+        if isinstance(a, ir.SetVar):
+            return f"{self.word('SET', None, 'set')} the {self.word('VAR', a.var.name, a.var.name.replace('_', ' '))} to {self.value(a.value)}"
+        if isinstance(a, ir.MacroAction):
+            using = f" using {self.value(a.setpoint)}" if a.setpoint is not None else ""
+            if a.name == "avoid":
+                return "avoid the wall"
+            if a.name == "follow_wall":
+                return f"{self.word('FOLLOW', None, 'follow')} the {dict(a.args)['side']} wall{using}"
+            return f"{self.word('FOLLOW', None, 'follow')} the maze{using}"
+        raise TypeError(type(a).__name__)
+
+    # ---- statements
+    def inline(self, statements) -> str:
+        """Statements as one comma-separated list (a conditional may only come last)."""
+        parts = []
+        for s in statements:
+            if isinstance(s, ir.If):
+                parts.append(", ".join(self.branch(b, k) for k, b in enumerate(s.branches)))
+            elif isinstance(s, ir.Loop):
+                parts.append(f"while {self.condition(s.condition)}, {self.inline(s.body)}")
+            else:
+                parts.append(self.action(s))
+        return ", ".join(parts)
+
+    def branch(self, branch: ir.Branch, k: int) -> str:
+        if branch.condition is None:
+            return f"otherwise, {self.inline(branch.body)}"
+        head = "if" if k == 0 else "otherwise if"
+        return f"{head} {self.condition(branch.condition)}, {self.inline(branch.body)}"
+
+    def sentences(self, statements) -> list[str]:
+        out = []
+        for s in statements:
+            if isinstance(s, ir.If):
+                out.extend(self.branch(b, k) for k, b in enumerate(s.branches))
+            elif isinstance(s, ir.Loop):
+                out.append(f"while {self.condition(s.condition)}, {self.inline(s.body)}")
+            elif isinstance(s, ir.WaitWhile):
+                out.append(f"when {self.condition(ir.negate(s.condition))}")
+            else:
+                out.append(self.action(s))
+        return out
+
+
+def to_english(statements, lexicon: Lexicon, choose: Choose = _first) -> str:
+    """One sentence per line, in the forms the grammar reads."""
+    return "\n".join(Writer(lexicon, choose).sentences(statements)) + "\n"

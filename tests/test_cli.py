@@ -1,0 +1,146 @@
+"""The command line as a user drives it: exit codes, JSON shapes, stdin, bad files."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from nlgraph.cli import main
+
+from conftest import ROOT
+
+MISSION = ROOT / "corpus" / "table_6_2_complex1.txt"
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_check_clean_file(capsys):
+    code, out, _ = run(capsys, "check", str(MISSION))
+    assert code == 0 and out.strip().endswith("ok, 12 instructions")
+
+
+def test_check_json_shape(capsys, tmp_path):
+    bad = tmp_path / "bad.txt"
+    bad.write_text("turn left\notherwise, stop\n")
+    code, out, _ = run(capsys, "check", str(MISSION), str(bad), "--format", "json")
+    data = json.loads(out)
+    assert code == 1
+    first, second = data["files"]
+    assert first["ok"] and first["instructions"] == 12 and first["diagnostics"] == []
+    assert not second["ok"]
+    assert second["diagnostics"][0] == {"code": "E210", "severity": "error", "message": "`otherwise` has no `if` before it",
+                                        "line": 2, "column": 1, "end_line": 2, "end_column": 10,
+                                        "help": "start the choice with `if …`, e.g. `if the car can turn left, turn the car left`"}
+
+
+def test_check_reports_file_line_col(capsys, tmp_path):
+    bad = tmp_path / "m.txt"
+    bad.write_text("# world: open\nmove forward for -2 seconds\n")
+    code, out, _ = run(capsys, "check", str(bad))
+    assert code == 1 and f"{bad}:2:18: error[E301]" in out
+
+
+def test_missing_file_is_a_usage_error(capsys, tmp_path):
+    code, _, err = run(capsys, "check", str(tmp_path / "nope.txt"))
+    assert code == 2 and "cannot read" in err
+
+
+def test_binary_file_is_an_input_error(capsys, tmp_path):
+    binary = tmp_path / "b.txt"
+    binary.write_bytes(b"\x00\x01\x02\xff")
+    code, out, _ = run(capsys, "check", str(binary))
+    assert code == 1 and "E002" in out and "binary" in out
+
+
+def test_not_utf8_is_an_input_error(capsys, tmp_path):
+    latin = tmp_path / "l.txt"
+    latin.write_bytes("turn left\nmove caf\xe9\n".encode("latin-1"))
+    code, out, _ = run(capsys, "check", str(latin))
+    assert code == 1 and "not UTF-8" in out and ":2:" in out
+
+
+def test_compile_writes_json(capsys, tmp_path):
+    out_file = tmp_path / "out.json"
+    code, _, _ = run(capsys, "compile", str(MISSION), "-o", str(out_file))
+    assert code == 0 and len(json.loads(out_file.read_text())) == 12
+
+
+def test_compile_errors_go_to_stderr(capsys, tmp_path):
+    bad = tmp_path / "bad.txt"
+    bad.write_text("set the speed to 150\n")
+    code, out, err = run(capsys, "compile", str(bad))
+    assert code == 1 and out == "" and "E302" in err
+
+
+def test_stdin():
+    result = subprocess.run([sys.executable, "-m", "nlgraph.cli", "compile", "-"], input="turn left\n",
+                            capture_output=True, text=True)
+    assert result.returncode == 0 and json.loads(result.stdout)[0]["movement"]["direction"] == "left"
+
+
+def test_usage_error_exit_code():
+    result = subprocess.run([sys.executable, "-m", "nlgraph.cli", "check"], capture_output=True, text=True)
+    assert result.returncode == 2
+
+
+def test_user_lexicon_adds_synonyms(capsys, tmp_path):
+    words = tmp_path / "words.yaml"
+    words.write_text("terms:\n  - {token: MOVE, values: [scoot], inflect: verb}\n")
+    mission = tmp_path / "m.txt"
+    mission.write_text("scoot forward for 2 seconds\n")
+    code, out, _ = run(capsys, "check", str(mission), "--lexicon", str(words))
+    assert code == 0 and "ok, 1 instruction" in out and "W10" not in out
+
+
+def test_broken_user_lexicon_is_located(capsys, tmp_path):
+    words = tmp_path / "words.yaml"
+    words.write_text("terms:\n  - {token: ZOOM, values: [scoot]}\n")
+    mission = tmp_path / "m.txt"
+    mission.write_text("turn left\n")
+    code, out, _ = run(capsys, "check", str(mission), "--lexicon", str(words))
+    assert code == 1 and "unknown token `ZOOM`" in out and ":2:1:" in out
+
+
+def test_graph_dot(capsys, tmp_path):
+    out_file = tmp_path / "g.dot"
+    code, _, _ = run(capsys, "graph", str(ROOT / "corpus" / "table_4_1_avoid.txt"), "-o", str(out_file))
+    dot = out_file.read_text()
+    assert code == 0 and dot.startswith("digraph") and 'label="macro: avoid"' in dot
+    assert "n5 -> n7 [style=dashed" in dot
+
+
+def test_graph_unknown_format(capsys, tmp_path):
+    code, _, err = run(capsys, "graph", str(MISSION), "-o", str(tmp_path / "g.jpg"))
+    assert code == 2 and "unknown graph format" in err
+
+
+@pytest.mark.skipif(__import__("shutil").which("dot") is None, reason="Graphviz is not installed")
+def test_graph_svg(capsys, tmp_path):
+    out_file = tmp_path / "g.svg"
+    code, _, _ = run(capsys, "graph", str(MISSION), "-o", str(out_file))
+    assert code == 0 and "<svg" in out_file.read_text()
+
+
+def test_check_instructions_file(capsys, tmp_path):
+    broken = tmp_path / "i.json"
+    broken.write_text(json.dumps([{"tier": 0, "inst_type": "run", "inst_count": 0, "inst_next": 5,
+                                   "inst_fail_next": 5, "movement": {"direction": "left"}, "parameters": {"count": 0}}]))
+    code, out, _ = run(capsys, "check", "--instructions", str(broken))
+    assert code == 1 and "V101" in out and "`inst_next` is 5" in out
+    good = tmp_path / "g.json"
+    run(capsys, "compile", str(MISSION), "-o", str(good))
+    code, out, _ = run(capsys, "check", "--instructions", str(good))
+    assert code == 0
+
+
+def test_bad_json_instructions_file_is_located(capsys, tmp_path):
+    broken = tmp_path / "i.json"
+    broken.write_text('[\n  {"tier": 0,,}\n]')
+    code, out, _ = run(capsys, "check", "--instructions", str(broken))
+    assert code == 1 and ":2:" in out and "E003" in out

@@ -1,0 +1,223 @@
+"""The compiler end to end: sentences, key terms, grammar, blocks, macros, lowering, goldens."""
+
+import json
+from pathlib import Path
+
+import pytest
+
+from nlgraph.compiler import compile_mission
+from nlgraph.diagnostics import Source
+from nlgraph.grammar.keyterms import keyterms
+from nlgraph.grammar.lexicon import load_lexicon
+from nlgraph.grammar.sentences import sentences
+
+from conftest import CORPUS, ROOT
+
+
+def texts(text):
+    return [s.text for s in sentences(Source("m.txt", text))]
+
+
+def kinds(text):
+    source = Source("m.txt", text)
+    sentence = sentences(source)[0]
+    terms, _ = keyterms(sentence, source, load_lexicon())
+    return [(t.type, t.value) for t in terms]
+
+
+def compiled(text):
+    result = compile_mission(text, "m.txt")
+    assert result.ok, [d.message for d in result.diagnostics]
+    return result.instructions
+
+
+# ---- sentences
+def test_one_instruction_per_line_without_full_stops():
+    assert texts("turn right\nmove forward for 2 seconds\n") == ["turn right", "move forward for 2 seconds"]
+
+
+def test_a_line_ending_in_a_comma_continues():
+    assert texts("while the camera cannot see the orange ball,\nturn the car right 5 degrees.") == [
+        "while the camera cannot see the orange ball,\nturn the car right 5 degrees."]
+
+
+def test_decimals_do_not_split_and_full_stops_do():
+    assert texts("move forward for 2.5 seconds. turn left.") == ["move forward for 2.5 seconds.", "turn left."]
+
+
+def test_comments_keep_line_numbers():
+    source = Source("m.txt", "# world: maze1\n# a note\nturn left\n")
+    assert sentences(source)[0].span.line == 3
+
+
+# ---- key terms
+def test_multi_word_terms_and_negations():
+    assert kinds("if the left distance is not greater than 30") == [
+        ("IF", "if"), ("VAR", "left_distance"), ("IS", "is not"), ("NOT", "is not"), ("GREATER", "greater"),
+        ("THAN", "than"), ("NUMBER", "30.0")]
+    assert kinds("the camera cannot see")[1:3] == [("CAN", "cannot"), ("NOT", "cannot")]
+
+
+@pytest.mark.parametrize("word", ["moving", "goes", "driving", "turns", "stopped", "rotating"])
+def test_inflections(word):
+    assert kinds(f"{word} left")[0][0] in {"MOVE", "TURN", "STOP"}
+
+
+@pytest.mark.parametrize("words,value", [("three", 3.0), ("thirty", 30.0), ("thirty five", 35.0),
+                                         ("forty-two", 42.0), ("one hundred and twenty", 120.0), ("2.5", 2.5)])
+def test_numbers_as_digits_decimals_and_words(words, value):
+    assert kinds(f"wait for {words} seconds")[2] == ("NUMBER", repr(value))
+
+
+def test_the_distance_to_the_wall_is_the_forward_distance():
+    assert ("VAR", "forward_distance") in kinds("while the distance to the wall is more than 30 inches")
+
+
+# ---- instructions
+def test_basic_instructions_one_to_one():
+    out = compiled("the car should move forward for 2 seconds\nturn right\nstop\n")
+    assert [i["inst_type"] for i in out] == ["run", "run", "run"]
+    assert out[0]["timer"] == {"inst_count": 0, "time": 2.0}
+    assert out[0]["parameters"] == {"count": 1, "timer": {"status": "active", "achieved": False}}
+    assert out[1]["movement"] == {"direction": "right", "angle": 90.0}
+    assert [i["inst_next"] for i in out] == [1, 2, -1]
+    assert all(i["inst_fail_next"] == i["inst_next"] for i in out)
+
+
+def test_get_and_set():
+    out = compiled("get the left distance\nset the measurement value to the left distance\nset the speed of the car to 50")
+    assert out[0]["parameters"] == {"count": 0, "node": "ultrasonic", "get_param": "left_distance"}
+    assert out[1]["parameters"] == {"count": 0, "node": "message_broker", "set_param": "measurement_value",
+                                    "value": "left_distance"}
+    assert out[2]["parameters"] == {"count": 0, "node": "movement", "set_param": "speed", "value": 50.0}
+
+
+def test_if_otherwise_if_otherwise_routing_across_sentences():
+    out = compiled("if the forward distance is less than 20 inches, stop\n"
+                   "otherwise if the forward distance is less than 40 inches, turn left\n"
+                   "otherwise, move forward\nturn right\n")
+    assert [(i["inst_type"], i["tier"]) for i in out] == [
+        ("check", 0), ("run", 1), ("check_alt", 0), ("run", 1), ("check_fin", 0), ("run", 1), ("run", 0)]
+    assert (out[0]["inst_next"], out[0]["inst_fail_next"]) == (1, 2)
+    assert (out[2]["inst_next"], out[2]["inst_fail_next"]) == (3, 4)
+    assert out[1]["inst_next"] == out[3]["inst_next"] == out[5]["inst_next"] == 6
+
+
+def test_if_and_otherwise_in_one_sentence():
+    out = compiled("if the car can turn left, turn the car left, otherwise turn the car right")
+    assert [i["inst_type"] for i in out][-4:] == ["check", "run", "check_fin", "run"]
+
+
+def test_a_new_sentence_ends_the_conditional():
+    out = compiled("if the forward distance is less than 20 inches, stop\nturn left")
+    assert out[0]["inst_fail_next"] == 2 and out[1]["inst_next"] == 2 and out[2]["tier"] == 0
+
+
+def test_also_continues_the_body():
+    out = compiled("while the forward distance is greater than 30 inches, move forward.\nalso get the left distance.")
+    assert [(i["inst_type"], i["tier"]) for i in out] == [("loop", 0), ("run", 1), ("get", 1)]
+    assert out[2]["inst_next"] == 0
+
+
+def test_while_loop_routes_back_and_out():
+    out = compiled("while the left distance is less than 40 units, get the left distance, move the car forward\nstop")
+    assert [i["inst_type"] for i in out] == ["loop", "get", "run", "run"]
+    assert (out[0]["inst_next"], out[0]["inst_fail_next"]) == (1, 3)
+    assert out[2]["inst_next"] == 0
+
+
+def test_until_is_an_inverted_loop():
+    out = compiled("until the camera sees the orange ball, turn the car right 5 degrees")
+    assert out[0]["parameters"]["param_1"] == "ball_seen" and out[0]["parameters"]["param_2"] is False
+
+
+def test_when_waits_on_itself():
+    out = compiled("move forward\nwhen the car is 30 inches from the wall, stop")
+    assert out[1]["inst_type"] == "loop_wait" and out[1]["inst_next"] == 1 and out[1]["inst_fail_next"] == 2
+    assert out[1]["parameters"]["equality"] == "greater"  # waits while farther than 30 inches
+
+
+def test_trailing_until_moves_waits_and_stops():
+    out = compiled("move forward until the forward distance is less than 30 inches")
+    assert [i["inst_type"] for i in out] == ["run", "loop_wait", "run"]
+    assert out[2]["movement"] == {"direction": "stop"}
+
+
+def test_nesting_gives_tiers():
+    out = compiled("while the camera can not see the ball, get the left distance, "
+                   "if the left distance is greater than 50 inches, turn left")
+    assert [(i["inst_type"], i["tier"]) for i in out] == [("loop", 0), ("get", 1), ("check", 1), ("run", 2)]
+    assert out[3]["inst_next"] == 0 and out[2]["inst_fail_next"] == 0
+
+
+def test_turn_defaults_and_around():
+    out = compiled("turn left\nturn around\nturn right 45 degrees\nturn left for 2 seconds")
+    assert [i["movement"].get("angle") for i in out] == [90.0, 180.0, 45.0, None]
+    assert out[3]["timer"]["time"] == 2.0 and out[3]["movement"]["then_stop"] is True
+
+
+def test_pan_directions():
+    out = compiled("pan the camera left\npan the camera to the center\nturn the camera up")
+    assert [i["pan"]["direction"] for i in out] == ["left", "center", "up"]
+
+
+def test_every_instruction_has_a_source_span():
+    out = compiled("turn left.\nwhile the camera cannot see the orange ball,\nturn the car right 5 degrees.")
+    assert out[0]["source"] == {"line": 1, "column": 1, "end_line": 1, "end_column": 10, "text": "turn left"}
+    assert out[1]["source"]["line"] == 2 and out[1]["source"]["end_line"] == 3
+
+
+# ---- macros
+def test_avoid_expands_exactly_as_table_4_1():
+    out = compiled("the car should avoid the wall")
+    shape = [(i["inst_type"], i.get("pan", i.get("movement", {})).get("direction"), i["parameters"].get("get_param"))
+             for i in out]
+    assert shape == [("run", "left", None), ("get", None, "left_distance"), ("run", "right", None),
+                     ("get", None, "right_distance"), ("run", "center", None), ("check", None, None),
+                     ("run", "left", None), ("check_fin", None, None), ("run", "right", None)]
+    assert out[5]["parameters"]["param_2"] == "right_distance"
+    assert all(i["source"].get("macro") == "avoid" for i in out if i["inst_type"] not in ("check", "check_fin"))
+
+
+def test_can_turn_left_expands_exactly_as_table_4_2():
+    out = compiled("if the car can turn left, turn the car left")
+    assert [i["inst_type"] for i in out[:4]] == ["run", "get", "run", "check"]
+    assert out[0]["pan"] == {"direction": "left"} and out[2]["pan"] == {"direction": "center"}
+    assert {k: out[3]["parameters"][k] for k in ("param_1", "param_2", "equality")} == {
+        "param_1": "left_distance", "param_2": 30.0, "equality": "greater"}
+
+
+def test_scans_are_hoisted_before_the_whole_choice():
+    out = compiled("if the car can turn left, turn the car left\notherwise if the car can turn right, turn the car right")
+    assert [i["inst_type"] for i in out[:6]] == ["run", "get", "run", "run", "get", "run"]
+    assert out[6]["inst_type"] == "check" and out[8]["inst_type"] == "check_alt"
+
+
+def test_follow_the_wall_is_a_real_behaviour():
+    out = compiled("while the forward distance is greater than 30 inches, follow the right wall using the measurement value")
+    body = out[1:]
+    assert body[0]["parameters"]["get_param"] == "right_distance"
+    assert body[1]["parameters"]["param_2"] == "measurement_value"
+    assert {i["movement"]["direction"] for i in body if i["inst_type"] == "run"} == {"veer_right", "veer_left"}
+
+
+def test_a_macro_condition_in_a_loop_is_measured_on_every_pass():
+    out = compiled("while the car can turn left, move forward")
+    loop = next(i for i in out if i["inst_type"] == "loop")
+    body = [i for i in out if i["tier"] == 1]
+    assert [i["inst_type"] for i in body] == ["run", "run", "get", "run"]  # the move, then the scan again
+    assert body[-1]["inst_next"] == loop["inst_count"]
+
+
+# ---- goldens
+@pytest.mark.parametrize("mission", CORPUS, ids=lambda p: p.stem)
+def test_corpus_golden(mission: Path):
+    result = compile_mission(mission.read_text(encoding="utf-8"), mission.name)
+    assert result.ok, [d.message for d in result.diagnostics]
+    assert not [d for d in result.diagnostics if d.severity == "warning"]
+    golden = json.loads((ROOT / "tests" / "golden" / (mission.stem + ".json")).read_text(encoding="utf-8"))
+    assert result.instructions == golden
+
+
+def test_world_directive():
+    assert compile_mission("# world: maze2\nturn left\n").program.world == "maze2"

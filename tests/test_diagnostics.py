@@ -1,0 +1,114 @@
+"""Error texts as a user sees them (snapshots), and inputs that must never raise."""
+
+import os
+from pathlib import Path
+
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from nlgraph.compiler import compile_mission
+from nlgraph.diagnostics import render
+
+SNAPSHOTS = Path(__file__).parent / "snapshots"
+
+CASES = {
+    "comma": "while the left distance is less than 40 units, get the left distance move the car forward",
+    "missing_number": "if the left distance is less than",
+    "key_match": "turn the car purple",
+    "no_key_terms": "hello there",
+    "typo": "move foward for 2 seconds",
+    "closest_match": "turn the car the wall left",
+    "extra_word": "move forward quickly for 2 seconds please zorbly",
+    "otherwise_without_if": "otherwise, stop",
+    "otherwise_if_after_otherwise": "if the forward distance is less than 20 inches, stop\notherwise, turn left\n"
+                                    "otherwise if the forward distance is less than 40 inches, turn right",
+    "negative_time": "move forward for -2 seconds",
+    "speed_over_100": "set the speed of the car to 150",
+    "if_without_action": "if the car can turn left.",
+    "wrong_unit_move": "move forward 90 degrees",
+    "set_sensor": "set the left distance to 20",
+    "follow_which_wall": "follow the wall",
+    "empty": "",
+    "comments_only": "# nothing here\n",
+    "several_errors": "turn left\notherwise, stop\nmove forward for -1 seconds\nset the speed to 101\n",
+}
+
+
+def rendered(text: str) -> str:
+    result = compile_mission(text, "mission.txt")
+    return "\n".join(render(d, result.source) for d in result.diagnostics) + "\n"
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_error_text_snapshot(name):
+    path = SNAPSHOTS / f"{name}.txt"
+    text = rendered(CASES[name])
+    if os.environ.get("NLGRAPH_UPDATE_SNAPSHOTS") or not path.exists():
+        path.write_text(text, encoding="utf-8")
+    assert text == path.read_text(encoding="utf-8")
+
+
+def test_every_error_is_located_and_has_help():
+    for name, text in CASES.items():
+        result = compile_mission(text, "mission.txt")
+        for d in result.diagnostics:
+            assert d.span.line >= 1 and d.span.column >= 1, name
+            assert d.help, (name, d.code)
+
+
+def test_a_typo_still_compiles():
+    result = compile_mission("move foward for 2 seconds")
+    assert result.ok and result.instructions[0]["movement"]["direction"] == "forward"
+    assert [d.code for d in result.diagnostics] == ["W101"]
+
+
+def test_several_errors_are_all_reported():
+    codes = [d.code for d in compile_mission(CASES["several_errors"]).diagnostics]
+    assert codes == ["E210", "E301", "E302"]
+
+
+WORDS = ["the", "car", "move", "forward", "turn", "left", "right", "if", "while", "until", "when",
+         "otherwise", "also", "not", "can", "see", "ball", "camera", "pan", "get", "set", "distance",
+         "measurement", "value", "to", "than", "greater", "less", "30", "2.5", "inches", "seconds",
+         "degrees", ",", ".", "\n", "follow", "wall", "maze", "avoid", "stop", "and", "then", "is", "zzz"]
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.sampled_from(WORDS), max_size=40))
+def test_random_word_salad_never_raises(words):
+    result = compile_mission(" ".join(words))
+    assert result.ok or any(d.severity == "error" for d in result.diagnostics)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.text(max_size=200))
+def test_random_text_never_raises(text):
+    compile_mission(text)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.sampled_from(sorted(Path(__file__).parent.parent.joinpath("corpus").glob("*.txt"))),
+       st.integers(min_value=0, max_value=10_000), st.sampled_from(["delete", "duplicate", "swap", "insert"]),
+       st.sampled_from(WORDS))
+def test_mutated_corpus_never_raises(path, position, how, word):
+    text = path.read_text(encoding="utf-8")
+    tokens = text.split(" ")
+    i = position % len(tokens)
+    if how == "delete":
+        tokens.pop(i)
+    elif how == "duplicate":
+        tokens.insert(i, tokens[i])
+    elif how == "swap" and i + 1 < len(tokens):
+        tokens[i], tokens[i + 1] = tokens[i + 1], tokens[i]
+    else:
+        tokens.insert(i, word)
+    compile_mission(" ".join(tokens))
+
+
+def test_deep_nesting_and_huge_sentences_do_not_raise():
+    deep = "while the camera can not see the ball, " * 300 + "move forward"
+    result = compile_mission(deep)
+    assert not result.ok and result.diagnostics[0].code == "E207"
+    nested = ", ".join(["if the forward distance is less than 30 inches"] * 40) + ", stop"
+    assert compile_mission(nested).ok
+    assert compile_mission("turn left.\n" * 5000).ok

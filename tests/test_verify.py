@@ -1,0 +1,185 @@
+"""The verifier: every corpus mission verifies; each check has a graph that fails it; mutations
+of valid graphs are caught."""
+
+import copy
+
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from nlgraph.compiler import compile_mission
+from nlgraph.verify import verify_instructions
+from nlgraph.verify.cfg import END, build_cfg
+
+from conftest import CORPUS
+
+
+def codes(instructions):
+    return [d.code for d in verify_instructions(instructions)]
+
+
+def errors(instructions):
+    return [d.code for d in verify_instructions(instructions) if d.severity == "error"]
+
+
+def program(text):
+    result = compile_mission(text)
+    assert result.ok
+    return result.instructions
+
+
+def run(i, nxt, tier=0, **node):
+    node = node or {"movement": {"direction": "forward"}}
+    return {"tier": tier, "inst_type": "run", "inst_count": i, "inst_next": nxt, "inst_fail_next": nxt,
+            "parameters": {"count": 0}, **node}
+
+
+def test_graph_keeps_true_and_false_edges_apart():
+    out = program("if the forward distance is less than 30 inches, stop")
+    graph = build_cfg(out)
+    assert END in graph and sorted(d["kind"] for _, _, d in graph.out_edges(0, data=True)) == ["false", "true"]
+    same = build_cfg([{**out[0], "inst_next": -1, "inst_fail_next": -1}])
+    assert same.number_of_edges(0, END) == 2  # a check whose both edges hit END keeps both
+
+
+@pytest.mark.parametrize("mission", CORPUS, ids=lambda p: p.stem)
+def test_corpus_verifies_without_errors(mission):
+    assert errors(program(mission.read_text(encoding="utf-8"))) == []
+
+
+def test_fields(): assert "V101" in codes([{"tier": 0, "inst_type": "jump", "inst_count": 0, "inst_next": -1,
+                                            "inst_fail_next": -1, "parameters": {"count": 0}}])
+
+
+def test_count_must_equal_position():
+    assert "V102" in codes([{**run(0, -1), "inst_count": 3}])
+
+
+def test_next_must_name_an_instruction():
+    assert "V101" in codes([run(0, 7)])
+
+
+def test_unreachable():
+    assert "V105" in codes([run(0, -1), run(1, -1)])
+
+
+def test_cannot_reach_end():
+    assert "V106" in codes([run(0, 1), run(1, 0)])
+
+
+def test_forever_is_allowed_when_said():
+    looping = [run(0, 1), {**run(1, 0), "parameters": {"count": 0, "forever": True}}]
+    assert "V106" not in codes(looping)
+
+
+def test_body_must_be_one_tier_deeper():
+    out = program("if the forward distance is less than 30 inches, stop")
+    out[1]["tier"] = 0
+    assert "V107" in codes(out)
+
+
+def test_check_fin_must_follow_a_check():
+    out = program("if the forward distance is less than 30 inches, stop\notherwise, turn left")
+    out[0], out[2] = out[2], out[0]  # put check_fin before its check
+    for i, ins in enumerate(out):
+        ins["inst_count"] = i
+    assert "V108" in errors(out) or "V107" in errors(out)
+
+
+def test_check_alt_only_after_check():
+    bad = [{"tier": 0, "inst_type": "check_alt", "inst_count": 0, "inst_next": 1, "inst_fail_next": -1,
+            "parameters": {"count": 0, "param_1": "forward_distance", "param_2": 30, "equality": "less"}},
+           run(1, -1, tier=1)]
+    assert "V108" in codes(bad)
+
+
+def test_loop_needs_a_back_edge():
+    out = program("while the forward distance is greater than 30 inches, move forward\nstop")
+    out[1]["inst_next"] = out[1]["inst_fail_next"] = 2
+    assert "V109" in codes(out) or "V107" in codes(out)
+
+
+def test_loop_wait_waits_on_itself():
+    out = program("move forward\nwhen the car is 30 inches from the wall, stop")
+    out[1]["inst_next"] = 2
+    assert "V101" in codes(out)
+
+
+def test_read_before_measured():
+    assert "V201" in codes(program("if the right distance is greater than 30 inches, stop"))
+    assert "V201" not in codes(program("pan the camera right\nget the right distance\n"
+                                       "if the right distance is greater than 30 inches, stop"))
+
+
+def test_loop_condition_that_never_changes_shows_the_path():
+    diagnostics = verify_instructions(program("pan the camera left\nget the left distance\n"
+                                              "while the left distance is less than 40 units, move forward"))
+    finding = next(d for d in diagnostics if d.code == "V202")
+    assert finding.notes == ("the loop's path: 2 → 3 → 2",)
+    assert "V202" not in codes(program("pan the camera left\nget the left distance\nwhile the left distance is less "
+                                       "than 40 units, get the left distance, move forward"))
+
+
+def test_wait_with_nothing_moving():
+    assert "V203" in codes(program("when the car is 30 inches from the wall, stop"))
+    assert "V203" not in codes(program("move forward\nwhen the car is 30 inches from the wall, stop"))
+
+
+def test_get_while_pan_faces_elsewhere():
+    assert "V204" in codes(program("pan the camera right\nget the left distance\nstop"))
+    assert "V204" not in codes(program("pan the camera left\nget the left distance\nstop"))
+
+
+def test_wrong_unit():
+    assert "V205" in errors(program("if the forward distance is less than 5 degrees, stop"))
+
+
+def test_always_false():
+    assert "V206" in codes(program("while the forward distance is greater than 500 inches, move forward\nstop"))
+
+
+def test_ends_moving():
+    assert "V207" in codes(program("move forward"))
+    assert "V207" not in codes(program("move forward for 2 seconds"))
+
+
+# ---- mutations of valid graphs are caught
+VALID = [program(p.read_text(encoding="utf-8")) for p in CORPUS if "6_" in p.name]
+
+
+def mutate(instructions, choice, a, b):
+    out = copy.deepcopy(instructions)
+    n = len(out)
+    i, j = a % n, b % n
+    if choice == "redirect":
+        key = "inst_fail_next" if out[i]["inst_type"] in ("check", "check_alt", "loop") else "inst_next"
+        old = out[i][key]
+        out[i][key] = j if j != old else (j + 1) % n
+        if out[i]["inst_type"] in ("get", "set", "run", "check_fin"):
+            out[i]["inst_fail_next"] = out[i]["inst_next"]
+        return out, old != out[i][key]
+    if choice == "tier":
+        out[i]["tier"] += 1 + b % 2
+        return out, True
+    if choice == "delete":
+        del out[i]
+        return out, True
+    if choice == "fin_before_alt":
+        alts = [k for k, ins in enumerate(out) if ins["inst_type"] == "check_alt"]
+        if not alts:
+            return out, False
+        out[alts[a % len(alts)]]["inst_type"] = "check_fin"
+        out[alts[a % len(alts)]]["parameters"] = {"count": 0}
+        out[alts[a % len(alts)]]["inst_fail_next"] = out[alts[a % len(alts)]]["inst_next"]
+        return out, True
+    raise AssertionError(choice)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.sampled_from(range(len(VALID))), st.sampled_from(["redirect", "tier", "delete", "fin_before_alt"]),
+       st.integers(0, 1000), st.integers(0, 1000))
+def test_single_mutations_are_caught(which, choice, a, b):
+    mutated, changed = mutate(VALID[which], choice, a, b)
+    if not changed or mutated == VALID[which]:
+        return
+    found = verify_instructions(mutated)
+    assert found, (choice, a, b)
