@@ -1,0 +1,310 @@
+"""The simulated rover: the thesis's missions in their worlds, determinism, sensor models against
+geometry, nodes with scripted inputs, world-file errors, and `nlgraph run`."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from nlgraph.cli import main
+from nlgraph.compiler import compile_mission
+from nlgraph.diagnostics import CompileError
+from nlgraph.sim.broker import MessageBroker
+from nlgraph.sim.bus import Bus
+from nlgraph.sim.camera import render, track_ball
+from nlgraph.sim.loop import simulate
+from nlgraph.sim.nodes import Movement, Timer
+from nlgraph.sim.physics import Physics, RoverSpec
+from nlgraph.sim.sensors import MAX_RANGE, Ultrasonic
+from nlgraph.sim.world import Ball, Pose, builtin_worlds, load_world, parse_world
+
+from conftest import ROOT
+
+SEEDS = range(20)
+
+
+def mission(name):
+    result = compile_mission((ROOT / "corpus" / f"{name}.txt").read_text(encoding="utf-8"), name)
+    assert result.ok
+    return result
+
+
+def run(name, seed=0, **kw):
+    compiled = mission(name)
+    return simulate(compiled.instructions, load_world(compiled.program.world), seed=seed, **kw)
+
+
+# ---- the thesis's missions
+MAZES = ["table_6_5_maze1_path1", "table_6_6_maze1_path2", "table_6_7_maze1_path3",
+         "table_6_8_maze2_path1", "table_6_9_maze2_path2"]
+
+
+@pytest.mark.parametrize("name", MAZES)
+def test_maze_missions_reach_the_balls_leg_without_collisions(name):
+    for seed in SEEDS:
+        s = run(name, seed, record_trace=False).summary
+        assert (s["outcome"], s["collisions"], s["goal_reached"]) == ("completed", 0, True), (seed, s)
+
+
+@pytest.mark.parametrize("name", ["table_6_7_maze1_path3", "table_6_8_maze2_path1"])
+def test_follow_the_maze_ends_when_the_camera_sees_the_ball(name):
+    s = run(name, record_trace=False).summary
+    assert s["ball_seen_at_end"]
+
+
+def test_maze2_path1_takes_the_longer_route():
+    long_way = run("table_6_8_maze2_path1", record_trace=False).summary
+    direct = run("table_6_9_maze2_path2", record_trace=False).summary
+    assert long_way["path_length_in"] > 1.5 * direct["path_length_in"]
+    assert long_way["final_pose"]["x_in"] > direct["final_pose"]["x_in"] - 10
+
+
+def test_world1_turns_until_the_camera_sees_the_ball():
+    for seed in range(5):
+        s = run("table_6_4_world1", seed, record_trace=False).summary
+        assert s["outcome"] == "completed" and s["ball_seen_at_end"] and s["collisions"] == 0
+        ball_bearing = 90.0  # the ball is due north of the start
+        assert abs(((s["final_pose"]["heading_deg"] - ball_bearing) + 180) % 360 - 180) <= 35
+
+
+def test_obstacle_mission_goes_around_the_box():
+    for seed in range(5):
+        s = run("table_6_3_complex2", seed, record_trace=False).summary
+        assert s["outcome"] == "completed" and s["collisions"] == 0 and s["goal_reached"], s
+
+
+@pytest.mark.parametrize("name", ["table_6_1_basic", "table_6_2_complex1", "table_4_1_avoid"])
+def test_other_corpus_missions_complete(name):
+    s = run(name, record_trace=False).summary
+    assert s["outcome"] == "completed" and s["collisions"] == 0
+
+
+def test_driving_at_a_wall_stops_before_contact():
+    for seed in range(5):
+        result = run("section_6_2_collision", seed)
+        s = result.summary
+        assert s["outcome"] == "safety_stop" and s["collisions"] == 0 and s["safety_stops"] == 1
+        assert s["safety_stop"]["inst"] == 0 and s["safety_stop"]["sensor"] == "front"
+        assert s["min_clearance_in"] > 0.5
+        assert any(r["event"] == "safety_stop" for r in result.trace)
+
+
+def test_reversing_uses_the_back_sensor():
+    compiled = compile_mission("move backward for 30 seconds")
+    s = simulate(compiled.instructions, load_world("open"), record_trace=False).summary
+    assert s["outcome"] == "safety_stop" and s["safety_stop"]["sensor"] == "back" and s["collisions"] == 0
+
+
+def test_turns_are_measured_by_the_imu():
+    compiled = compile_mission("turn left\nturn right 45 degrees")
+    s = simulate(compiled.instructions, load_world("open"), record_trace=False).summary
+    assert abs(s["final_pose"]["heading_deg"] - 135.0) < 3.0
+
+
+def test_timed_move_covers_speed_times_time():
+    compiled = compile_mission("set the speed of the car to 50\nmove forward for 2 seconds")
+    s = simulate(compiled.instructions, load_world("open"), record_trace=False).summary
+    assert 20.0 < s["final_pose"]["y_in"] - 100.0 < 26.0  # 12 in/s for 2 s, less the acceleration
+
+
+def test_timeout():
+    compiled = compile_mission("while the camera can not see the ball, turn left 5 degrees")
+    s = simulate(compiled.instructions, load_world("open"), max_time=5, record_trace=False).summary
+    assert s["outcome"] == "timeout" and s["sim_time_s"] == pytest.approx(5.0)
+
+
+# ---- determinism
+def test_same_seed_same_trace_and_summary():
+    a, b = run("table_6_7_maze1_path3", 3), run("table_6_7_maze1_path3", 3)
+    assert a.trace == b.trace and a.summary == b.summary
+    c = run("table_6_7_maze1_path3", 4)
+    assert c.trace != a.trace
+
+
+def test_camera_culling_changes_nothing():
+    a = run("table_6_4_world1", 1, cull_camera=True)
+    b = run("table_6_4_world1", 1, cull_camera=False)
+    assert a.summary == b.summary and a.trace == b.trace
+
+
+# ---- sensors and camera against geometry
+WALL_WORLD = """
+walls:
+  - [100, -50, 100, 50]
+start: {x: 0, y: 0, heading: 0}
+"""
+
+
+def test_ultrasonic_reads_the_distance_to_a_wall():
+    physics = Physics(parse_world(WALL_WORLD, "w.yaml"), RoverSpec())
+    rng = np.random.default_rng(0)
+    readings = [Ultrasonic().read(physics, 10.0, 0.0, 0.0, rng) for _ in range(200)]
+    assert abs(np.mean(readings) - 89.5) < 0.1 and 0.1 < np.std(readings) < 0.6  # wall face at x = 99.5
+    assert Ultrasonic().read(physics, 10.0, 0.0, math.pi, rng) == MAX_RANGE  # nothing behind
+
+
+def test_ultrasonic_cone_sees_off_axis():
+    physics = Physics(parse_world("walls:\n  - [50, 5, 50, 20]\nstart: {x: 0, y: 0}\n", "w.yaml"), RoverSpec())
+    reading = Ultrasonic().read(physics, 0.0, 0.0, 0.0, np.random.default_rng(0))
+    assert reading < 60  # the wall is 5.7 degrees off the axis, inside the 15 degree cone
+
+
+def test_camera_sees_the_ball_and_not_through_walls():
+    world = load_world("world1")
+    physics = Physics(world, RoverSpec())
+    seen, cx, _ = track_ball(render(physics, world.ball, 100, 60, math.radians(90)))
+    assert seen and abs(cx - 80) < 5
+    assert not track_ball(render(physics, world.ball, 100, 60, math.radians(270)))[0]
+    blocked = parse_world("walls:\n  - [-20, 30, 20, 30]\nball: {x: 0, y: 60, radius: 4}\nstart: {x: 0, y: 0}\n", "w.yaml")
+    physics = Physics(blocked, RoverSpec())
+    assert not track_ball(render(physics, blocked.ball, 0, 0, math.radians(90)))[0]
+
+
+# ---- nodes with scripted inputs
+class FakeDrive:
+    def __init__(self):
+        self.heading, self.speed, self.commands = 0.0, 0.0, []
+
+    def imu(self):
+        return {"heading": self.heading, "yaw_rate": 0.0}
+
+    def command(self, speed, rate):
+        self.commands.append((speed, rate))
+
+    def forward_velocity(self):
+        return self.speed
+
+
+def test_movement_turn_finishes_on_the_imu_angle():
+    bus = Bus()
+    drive = FakeDrive()
+    node = Movement(bus.port("movement"), drive, RoverSpec())
+    done = []
+    bus.port("test").subscribe("sensors", done.append)
+    bus.port("test").publish("movement", {"inst_count": 4, "direction": "left", "angle": 90.0})
+    bus.spin()
+    for _ in range(100):
+        node.update(0.01)
+        bus.spin()
+        if done:
+            break
+        drive.heading += 1.0  # the IMU reports a degree per step
+    assert done == [{"sensor": "movement", "inst_count": 4, "achieved": True}]
+    assert 85 <= drive.heading <= 90
+
+
+def test_timer_reports_with_its_instruction():
+    bus = Bus()
+    timer = Timer(bus.port("timer"))
+    got = []
+    bus.port("test").subscribe("sensors", got.append)
+    bus.port("test").publish("timer", {"inst_count": 2, "time": 0.5})
+    bus.spin()
+    timer.update(0.49)
+    assert got == []
+    timer.update(0.5)
+    bus.spin()
+    assert got == [{"sensor": "timer", "inst_count": 2, "achieved": True}]
+
+
+def test_broker_loop_wait_blocks_until_the_sensor_says_so():
+    instructions = compile_mission("move forward\nwhen the car is 30 inches from the wall, stop").instructions
+    bus = Bus()
+    port = bus.port("test")
+    port.advertise("get_movement_data", lambda r: {"direction": None, "speed": 0.0, "speed_setting": 50})
+    sent = []
+    port.subscribe("instruction", sent.append)
+    broker = MessageBroker(bus.port("message_broker"), instructions, 40.0)
+    port.publish("sensors", {"sensor": "ultrasonic", "front": 80.0, "back": 100.0})
+    bus.spin()
+    broker.tick(0.0)
+    bus.spin()
+    assert broker.pc == 1 and len(sent) == 1  # moving, waiting
+    broker.tick(0.1)
+    assert broker.pc == 1
+    port.publish("sensors", {"sensor": "ultrasonic", "front": 29.0, "back": 100.0})
+    bus.spin()
+    broker.tick(0.2)
+    bus.spin()
+    assert broker.pc == 2 and sent[-1]["movement"] == {"direction": "stop"}
+    port.publish("sensors", {"sensor": "movement", "inst_count": 2, "achieved": True})
+    bus.spin()
+    broker.tick(0.3)
+    assert broker.outcome == "completed"
+
+
+# ---- worlds
+def test_builtin_worlds():
+    assert builtin_worlds() == ["maze1", "maze2", "obstacle", "open", "world1"]
+    for name in builtin_worlds():
+        world = load_world(name)
+        assert world.description and world.walls
+
+
+@pytest.mark.parametrize("text,line,words", [
+    ("walls:\n  - [0, 0, 10, 0]\n", 1, "needs a `start"),
+    ("walls:\n  - [0, 0, 10]\nstart: {x: 0, y: 0}\n", 1, "[x1, y1, x2, y2]"),
+    ("walls:\n  - [0, 0, 10, 0]\nstart:\n  x: 0\n  y: north\n", 4, "`y` must be a number"),
+    ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nball: {x: 1, y: 2, color: plaid}\n", 4, "unknown ball colour"),
+    ("walls: [[0, 0, 10, 0]\nstart: {x: 0, y: 0}\n", 2, "not valid YAML"),
+])
+def test_world_errors_name_the_file_and_line(text, line, words):
+    with pytest.raises(CompileError) as error:
+        parse_world(text, "my_world.yaml")
+    d = error.value.diagnostics[0]
+    assert d.message.startswith("my_world.yaml: ") and words in d.message and d.span.line == line and d.help
+
+
+def test_a_users_world_file_works_by_path(tmp_path, capsys):
+    world = tmp_path / "hall.yaml"
+    world.write_text("name: hall\nwalls:\n  - [0, 0, 0, 500]\n  - [48, 0, 48, 500]\nstart: {x: 24, y: 10, heading: 90}\n"
+                     "goal: {x_min: 0, y_min: 30, x_max: 48, y_max: 500}\n")
+    mission = tmp_path / "m.txt"
+    mission.write_text("move forward for 2 seconds\n")
+    assert main(["run", str(mission), "--world", str(world), "--format", "json"]) == 0
+    s = json.loads(capsys.readouterr().out)
+    assert s["world"] == "hall" and s["goal_reached"]
+
+
+def test_unknown_world_is_reported(capsys, tmp_path):
+    mission = tmp_path / "m.txt"
+    mission.write_text("turn left\n")
+    assert main(["run", str(mission), "--world", "atlantis"]) == 1
+    assert "no world named `atlantis`" in capsys.readouterr().err
+
+
+# ---- nlgraph run
+def test_run_json_has_the_documented_keys(tmp_path, capsys):
+    trace, plot = tmp_path / "t.jsonl", tmp_path / "p.png"
+    code = main(["run", str(ROOT / "corpus" / "table_6_4_world1.txt"), "--format", "json", "--seed", "2",
+                 "--trace", str(trace), "--plot", str(plot)])
+    s = json.loads(capsys.readouterr().out)
+    assert code == 0
+    for key in ("outcome", "world", "seed", "sim_time_s", "wall_time_s", "real_time_factor", "instructions_executed",
+                "collisions", "min_clearance_in", "safety_stops", "ball_seen", "ball_seen_at_end", "goal_reached",
+                "final_pose", "path_length_in"):
+        assert key in s
+    assert set(s["final_pose"]) == {"x_in", "y_in", "heading_deg"} and s["seed"] == 2
+    events = {json.loads(line)["event"] for line in trace.read_text().splitlines()}
+    assert {"instruction_start", "instruction_end", "sensors", "pose"} <= events
+    assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_run_without_a_file_runs_a_thesis_maze(capsys):
+    assert main(["run", "--format", "json"]) == 0
+    s = json.loads(capsys.readouterr().out)
+    assert s["world"] == "maze1" and s["outcome"] == "completed" and s["goal_reached"]
+
+
+def test_run_refuses_a_mission_with_errors(capsys, tmp_path):
+    mission = tmp_path / "m.txt"
+    mission.write_text("otherwise, stop\n")
+    assert main(["run", str(mission)]) == 1
+    assert "E210" in capsys.readouterr().err
+
+
+def test_run_text_summary_names_the_sentence_of_a_safety_stop(capsys):
+    assert main(["run", str(ROOT / "corpus" / "section_6_2_collision.txt")]) == 3
+    out = capsys.readouterr().out
+    assert "safety_stop" in out and "'the car should move forward for 30 seconds'" in out
