@@ -4,11 +4,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import lru_cache
-from importlib import resources
 from pathlib import Path
 
 import yaml
 
+from nlgraph.data import read_data
 from nlgraph.diagnostics import CompileError, Span, fail
 from nlgraph.yamlfile import LINE, error_line, load_with_lines
 
@@ -148,7 +148,7 @@ def _add_file(lexicon: Lexicon, text: str, path: str, token_types: frozenset[str
 def load_lexicon(extra_paths: tuple[str, ...] = ()) -> Lexicon:
     """The built-in lexicon plus user files (later files override earlier phrases)."""
     lexicon = Lexicon()
-    base = resources.files("nlgraph.grammars").joinpath("lexicon.yaml").read_text(encoding="utf-8")
+    base = read_data("grammars", "lexicon.yaml")
     _add_file(lexicon, base, "lexicon.yaml", None)
     builtin_types = frozenset(t for meaning in lexicon.phrases.values() for t, _ in meaning)
     for path in extra_paths:

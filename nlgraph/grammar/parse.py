@@ -7,12 +7,12 @@ closest match compiles with a warning (thesis §6.2).
 from __future__ import annotations
 
 from functools import lru_cache
-from importlib import resources
 
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedInput, UnexpectedToken
 from lark.lexer import Lexer
 
+from nlgraph.data import read_data
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, warn
 from nlgraph.grammar.keyterms import KeyTerm
 
@@ -71,7 +71,7 @@ class _KeyTermLexer(Lexer):
 
 @lru_cache(maxsize=1)
 def _parser() -> Lark:
-    grammar = resources.files("nlgraph.grammars").joinpath("mission.lark").read_text(encoding="utf-8")
+    grammar = read_data("grammars", "mission.lark")
     return Lark(grammar, parser="lalr", lexer=_KeyTermLexer, strict=True, maybe_placeholders=True,
                 propagate_positions=True)
 

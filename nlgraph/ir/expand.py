@@ -9,11 +9,11 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 from functools import lru_cache
-from importlib import resources
 from typing import Callable
 
 import yaml
 
+from nlgraph.data import read_data
 from nlgraph.diagnostics import CompileError, Span, fail
 from nlgraph.ir import nodes as ir
 
@@ -44,7 +44,7 @@ def _macro(name: str, data: dict) -> Macro:
 
 @lru_cache(maxsize=1)
 def load_macros() -> dict[str, Macro]:
-    text = resources.files("nlgraph.grammars").joinpath("macros.yaml").read_text(encoding="utf-8")
+    text = read_data("grammars", "macros.yaml")
     return {name: _macro(name, data) for name, data in yaml.safe_load(text)["macros"].items()}
 
 

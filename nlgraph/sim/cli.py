@@ -5,9 +5,9 @@ from __future__ import annotations
 import json
 import sys
 import time
-from importlib import resources
 from pathlib import Path
 
+from nlgraph.data import data_path
 from nlgraph.diagnostics import CompileError, Source, has_errors, render
 
 DEFAULT_MISSION = "table_6_7_maze1_path3.txt"  # thesis table 6.7: maze 1, path 3
@@ -47,7 +47,7 @@ def cmd_run(args) -> int:
     from nlgraph.verify import verify_instructions
 
     if args.file is None:
-        mission = resources.files("nlgraph.corpus").joinpath(DEFAULT_MISSION)
+        mission = data_path("corpus", DEFAULT_MISSION)
         args.file = str(mission)
         title = f"thesis table 6.7 (maze 1, path 3): {DEFAULT_MISSION}"
     else:
