@@ -13,7 +13,6 @@ from dataclasses import dataclass, field
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, has_errors
 from nlgraph.grammar.keyterms import keyterms
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
-from nlgraph.grammar.parse import parse
 from nlgraph.grammar.sentences import sentences, world_directive
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.blocks import ParsedSentence, blocks
@@ -49,9 +48,7 @@ def front_end(source: Source, lexicon: Lexicon) -> tuple[list[ir.Statement], lis
                                     "split it into several sentences with full stops"))
             continue
         try:
-            tree, kept, notes = parse(terms, sentence.span, source)
-            diagnostics.extend(notes)
-            items, also, notes = build(tree, kept, source, sentence.span)
+            items, also, notes = build(terms, source, sentence.span)
             diagnostics.extend(notes)
         except CompileError as error:
             unknown = [source.text[d.span.start:d.span.end] for d in notes_of(diagnostics, sentence) if d.code == "W102"]
@@ -70,6 +67,9 @@ def notes_of(diagnostics: list[Diagnostic], sentence) -> list[Diagnostic]:
 
 def _macro_front_end(lexicon: Lexicon):
     def compile_template(text: str) -> list[ir.Statement]:
+        cached = lexicon.templates.get(text)
+        if cached is not None:
+            return cached
         statements, diagnostics = front_end(Source("<macro>", text), lexicon)
         errors = [d for d in diagnostics if d.severity == "error" or d.code in ("W101", "W102", "W103")]
         if errors:
@@ -77,6 +77,7 @@ def _macro_front_end(lexicon: Lexicon):
             raise CompileError([fail("E223", f"a macro template in grammars/macros.yaml does not compile: "
                                      f"{first.message} (in `{text.strip()[:80]}`)", Span(0, 0),
                                      "fix the template text in grammars/macros.yaml")])
+        lexicon.templates[text] = statements
         return statements
 
     return compile_template

@@ -99,11 +99,10 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon) -> tuple[list
             i = j
             continue
         matched = False
-        for n in range(min(lexicon.max_words, len(words) - i), 0, -1):
-            key = tuple(w for w, _, _ in words[i : i + n])
-            meaning = lexicon.phrases.get(key)
-            if meaning is None:
+        for n, phrase in lexicon.by_first_word.get(words[i][0], ()):
+            if i + n > len(words) or any(words[i + k][0] != phrase[k] for k in range(1, n)):
                 continue
+            meaning = lexicon.phrases[phrase]
             span = source.span(base + words[i][1], base + words[i + n - 1][2])
             text = source.text[span.start:span.end]
             terms.extend(KeyTerm(t, v, span, text) for t, v in meaning)

@@ -21,7 +21,11 @@ class Lexicon:
     max_words: int = 1
     words: frozenset[str] = frozenset()
     token_types: frozenset[str] = frozenset()
+    # phrases by their first word, longest first, so matching tries only what can match
+    by_first_word: dict[str, list[tuple[int, tuple[str, ...]]]] = field(default_factory=dict)
     _corrections: dict[str, str | None] = field(default_factory=dict)
+    # compiled macro templates: they depend only on the lexicon, so they are kept with it
+    templates: dict[str, list] = field(default_factory=dict)
 
     def correction(self, word: str) -> str | None:
         """The lexicon word a misspelt `word` most likely meant (the thesis's future work)."""
@@ -159,6 +163,10 @@ def load_lexicon(extra_paths: tuple[str, ...] = ()) -> Lexicon:
                                "check the path given to --lexicon or NLGRAPH_LEXICON") from None
         _add_file(lexicon, text, path, builtin_types | {"NUMBER"})
     lexicon.max_words = max(len(p) for p in lexicon.phrases)
+    for phrase in lexicon.phrases:
+        lexicon.by_first_word.setdefault(phrase[0], []).append((len(phrase), phrase))
+    for candidates in lexicon.by_first_word.values():
+        candidates.sort(reverse=True)
     lexicon.words = frozenset(w for p, m in lexicon.phrases.items() if m for w in p)
     lexicon.token_types = builtin_types
     return lexicon

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from lark import Lark, Token, Tree
-from lark.exceptions import UnexpectedInput, UnexpectedToken
+from lark import Lark, Token
+from lark.exceptions import UnexpectedInput, UnexpectedToken, VisitError
 from lark.lexer import Lexer
 
 from nlgraph.data import read_data
@@ -64,16 +64,27 @@ class _KeyTermLexer(Lexer):
         pass
 
     def lex(self, lexer_state, parser_state):
-        for index, term in enumerate(lexer_state.text):
-            yield Token(term.type, term.value, start_pos=index, line=1, column=index + 1,
-                        end_line=1, end_column=index + 2, end_pos=index + 1)
+        for term in lexer_state.text:
+            span = term.span
+            token = TermToken(term.type, term.value, start_pos=span.start, line=span.line, column=span.column,
+                              end_line=span.end_line, end_column=span.end_column, end_pos=span.end)
+            token.term = term
+            yield token
 
 
-@lru_cache(maxsize=1)
-def _parser() -> Lark:
+class TermToken(Token):
+    """A Lark token that keeps its key term; its positions are the term's character span, so a
+    rule's `meta` is the span of the words it covers."""
+
+    __slots__ = ("term",)
+
+
+@lru_cache(maxsize=4)
+def make_parser(transformer_class=None) -> Lark:
+    """The LALR parser; with a transformer class, the IR is built during parsing (no tree)."""
     grammar = read_data("grammars", "mission.lark")
     return Lark(grammar, parser="lalr", lexer=_KeyTermLexer, strict=True, maybe_placeholders=True,
-                propagate_positions=True)
+                transformer=transformer_class() if transformer_class else None)
 
 
 def _expected_text(expected: set[str]) -> str:
@@ -103,28 +114,30 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
         what = _expected_text(wanted) if wanted else "more words"
         return fail("E203", f"missing information: after `{last.text}` the sentence needs {what}",
                     span, help_text or f"complete the sentence at column {source.position(end)[1]}")
-    term = terms[token.start_pos]
+    term = token.term
     if token.type in ACTION_STARTS and ({"COMMA", "AND"} & expected):
-        previous = terms[token.start_pos - 1]
+        previous = terms[terms.index(term) - 1]
         return fail("E201", f"actions are not separated: put a comma between `{previous.text}` and `{term.text}`",
                     term.span, f"write `{previous.text}, {term.text} …`; each action in a list needs a comma")
     return fail("E202", f"`{term.text}` does not fit here: expected {_expected_text(expected)}",
                 term.span, help_text or "see docs/language.md for the sentence forms nlgraph knows")
 
 
-def parse(terms: list[KeyTerm], sentence_span: Span, source: Source) -> tuple[Tree, list[KeyTerm], list[Diagnostic]]:
-    """Parse one sentence's key terms into a tree whose token positions index the returned
-    (kept) key terms. Raises CompileError when no sentence form fits."""
+def parse(terms: list[KeyTerm], sentence_span: Span, source: Source, transformer_class=None):
+    """Parse one sentence's key terms: (tree or transformed result, warnings).
+    Raises CompileError when no sentence form fits."""
     if not terms:
         raise CompileError([fail("E202", "no key terms in this sentence: nothing for the rover to do",
                                  sentence_span, "start with an action or a condition, e.g. `move forward`")])
-    parser = _parser()
+    parser = make_parser(transformer_class)
     kept = list(terms)
     dropped: list[KeyTerm] = []
     first_error: Diagnostic | None = None
     while True:
         try:
             tree = parser.parse(kept)
+        except VisitError as error:  # a callback of an inline transformer refused the sentence
+            raise error.orig_exc if isinstance(error.orig_exc, CompileError) else error from None
         except UnexpectedInput as error:
             diagnostic = _diagnose(error, kept, sentence_span, source)
             if first_error is None:
@@ -133,8 +146,8 @@ def parse(terms: list[KeyTerm], sentence_span: Span, source: Source) -> tuple[Tr
             if (token is None or token.type == "$END" or token.type not in DROPPABLE
                     or len(dropped) >= MAX_DROPS or diagnostic.code == "E201" or len(kept) <= 1):
                 raise CompileError([first_error]) from None
-            dropped.append(kept.pop(token.start_pos))
+            dropped.append(kept.pop(kept.index(token.term)))
             continue
         warnings = [warn("W103", f"closest match: ignored `{term.text}`, which does not fit this sentence form",
                          term.span, "remove the word to silence this warning") for term in dropped]
-        return tree, kept, warnings
+        return tree, warnings

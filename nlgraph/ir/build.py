@@ -5,11 +5,11 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
-from lark import Token, Transformer, v_args
-from lark.exceptions import VisitError
+from lark import Token, Transformer
 
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, warn
 from nlgraph.grammar.keyterms import KeyTerm
+from nlgraph.grammar.parse import parse
 from nlgraph.ir import nodes as ir
 
 MEASURED = {"left_distance", "right_distance", "forward_distance", "back_distance", "speed"}
@@ -29,124 +29,143 @@ class Head:
 Item = ir.Action | Head
 
 
-@v_args(meta=True)
+class Word(str):
+    """A direction or side word that remembers where it was written."""
+
+    span: Span
+
+
+def _edge(child, last: bool) -> Span | None:
+    if child is None:
+        return None
+    if isinstance(child, Token):
+        return child.term.span
+    span = getattr(child, "span", None)
+    if isinstance(span, Span):
+        return span
+    if isinstance(child, (list, tuple)):
+        for item in (reversed(child) if last else child):
+            found = item if isinstance(item, Span) else _edge(item, last)
+            if found is not None:
+                return found
+    return None
+
+
+def _word(value: str, children) -> Word:
+    word = Word(value)
+    word.span = _Builder._span(children)
+    return word
+
+
 class _Builder(Transformer):
-    def __init__(self, terms: list[KeyTerm], source: Source):
-        super().__init__()
-        self.terms = terms
-        self.source = source
-        self.warnings: list[Diagnostic] = []
-        self.also = False
+    """Stateless callbacks that the LALR parser runs as it reduces (no parse tree is made)."""
 
-    def _span(self, meta) -> Span:
-        first = self.terms[meta.start_pos].span
-        last = self.terms[meta.end_pos - 1].span
-        return self.source.span(first.start, last.end)
+    @staticmethod
+    def _span(children) -> Span:
+        first, last = _edge(children, False), _edge(children, True)
+        return Span(first.start, last.end, first.line, first.column, last.end_line, last.end_column)
 
-    def _term(self, token: Token) -> KeyTerm:
-        return self.terms[token.start_pos]
+    @staticmethod
+    def _term(token) -> KeyTerm:
+        return token.term
 
     # ---- sentence structure
-    def start(self, meta, children):
+    def start(self, children):
         also, _comma, items = children
-        self.also = also is not None
-        return items
+        return items, also is not None
 
-    def seq_action(self, meta, children):
+    def seq_action(self, children):
         return [item for child in children if child is not None for item in (child if isinstance(child, list) else [child])]
 
     head_part = seq_action
 
-    def sep(self, meta, children):
+    def sep(self, children):
         return None
 
-    def cond_head(self, meta, children):
+    def cond_head(self, children):
         kw, condition = children
-        return Head(kw, condition, self._span(meta))
+        return Head(kw, condition, self._span(children))
 
-    def else_head(self, meta, children):
-        return Head("else", None, self._span(meta))
+    def else_head(self, children):
+        return Head("else", None, self._span(children))
 
-    def elif_head(self, meta, children):
-        return Head("elif", children[2], self._span(meta))
+    def elif_head(self, children):
+        return Head("elif", children[2], self._span(children))
 
-    def cond_kw(self, meta, children):
-        return children[0].type.lower()
+    def cond_kw(self, children):
+        return _word(children[0].type.lower(), children)
 
     # ---- values
-    def unit(self, meta, children):
-        return children[0].value
+    def unit(self, children):
+        return _word(children[0].value, children)
 
-    def value(self, meta, children):
+    def value(self, children):
         if children[0].type == "VAR":
-            return ir.Var(children[0].value, self._span(meta))
-        return ir.Number(float(children[0].value), children[1] if len(children) > 1 else None, self._span(meta))
+            return ir.Var(children[0].value, self._span(children))
+        return ir.Number(float(children[0].value), children[1] if len(children) > 1 else None, self._span(children))
 
-    def bound(self, meta, children):
+    def bound(self, children):
         _for, number, unit = children
         value = float(number.value)
         if value <= 0:
             raise CompileError([fail("E301", f"`{self._term(number).text}` must be greater than zero",
                                      self._term(number).span, "use a positive amount, e.g. `for 2 seconds`")])
-        return ir.Number(value, unit, self._span(meta))
+        return ir.Number(value, unit, self._span(children))
 
-    def relation(self, meta, children):
+    def relation(self, children):
         kind = children[0].type
-        return {"GREATER": "greater", "LESS": "less", "EQUAL": "equal", "ATLEAST": "greater_equal",
-                "ATMOST": "less_equal"}[kind]
+        return _word({"GREATER": "greater", "LESS": "less", "EQUAL": "equal", "ATLEAST": "greater_equal",
+                      "ATMOST": "less_equal"}[kind], children)
 
-    def relation_value(self, meta, children):
+    def relation_value(self, children):
         negation, relation, value = children
-        return negation is not None, relation, value, self._span(meta)
+        return negation is not None, relation, value, self._span(children)
 
     def _compare(self, var: ir.Var, relation_value, span: Span) -> ir.Compare:
-        negated, relation, value, rv_span = relation_value
-        if relation is None:
+        negated, relation, value, _ = relation_value
+        implied = relation is None
+        if implied:
             relation = "less_equal" if var.name in DISTANCES else "equal"
-            shown = "at most" if relation == "less_equal" else "equal to"
-            self.warnings.append(warn("W104", f"no comparison word: read as `{shown}`", rv_span,
-                                      "say `less than`, `greater than` or `equal to` to be explicit"))
         op = ir.NEGATED[relation] if negated else relation
-        return ir.Compare(var, op, value, span)
+        return ir.Compare(var, op, value, span, implied)
 
     # ---- conditions
-    def compare(self, meta, children):
+    def compare(self, children):
         var_token, _is, relation_value = children
-        return self._compare(ir.Var(var_token.value, self._term(var_token).span), relation_value, self._span(meta))
+        return self._compare(ir.Var(var_token.value, self._term(var_token).span), relation_value, self._span(children))
 
-    def distance_from(self, meta, children):
+    def distance_from(self, children):
         _car, _is, relation_value, _from, _obstacle = children
-        return self._compare(ir.Var("forward_distance", self._span(meta)), relation_value, self._span(meta))
+        return self._compare(ir.Var("forward_distance", self._span(children)), relation_value, self._span(children))
 
-    def ability(self, meta, children):
+    def ability(self, children):
         _car, _can, negation, _turn, direction = children
-        return ir.MacroCondition("can_turn", (("direction", direction),), negation is not None, self._span(meta))
+        return ir.MacroCondition("can_turn", (("direction", direction),), negation is not None, self._span(children))
 
-    def sight(self, meta, children):
+    def sight(self, children):
         negated = any(isinstance(c, Token) and c.type == "NOT" for c in children)
-        return ir.BallSeen(not negated, self._span(meta))
+        return ir.BallSeen(not negated, self._span(children))
 
-    def collision(self, meta, children):
-        return ir.MacroCondition("hit", (), children[2] is not None, self._span(meta))
+    def collision(self, children):
+        return ir.MacroCondition("hit", (), children[2] is not None, self._span(children))
 
-    def existence(self, meta, children):
+    def existence(self, children):
         negated = any(isinstance(c, Token) and c.type == "NOT" for c in children)
         direction = next((c for c in children if isinstance(c, str) and not isinstance(c, Token)), "forward")
-        return ir.MacroCondition("exists", (("direction", direction),), negated, self._span(meta))
+        return ir.MacroCondition("exists", (("direction", direction),), negated, self._span(children))
 
-    def direction(self, meta, children):
-        return children[0].value
+    def direction(self, children):
+        return _word(children[0].value, children)
 
     turn_dir = move_dir = side = direction
 
-    def pan_dir(self, meta, children):
-        value = children[0].value
-        return "center" if value == "forward" else value
+    def pan_dir(self, children):
+        return _word("center" if children[0].value == "forward" else children[0].value, children)
 
     # ---- actions
-    def move(self, meta, children):
+    def move(self, children):
         _car, _move, _car2, direction, bound = children
-        span = self._span(meta)
+        span = self._span(children)
         if bound is None:
             return ir.Move(direction or "forward", span=span)
         if bound.unit == "s":
@@ -166,32 +185,32 @@ class _Builder(Transformer):
         raise CompileError([fail("E204", "a turn is measured in degrees or seconds", bound.span,
                                  "write e.g. `turn the car right 5 degrees` or `turn left for 2 seconds`")])
 
-    def turn(self, meta, children):
+    def turn(self, children):
         _car, _turn, _car2, _to, direction, bound = children
-        return self._turn(direction, bound, self._span(meta))
+        return self._turn(direction, bound, self._span(children))
 
-    def turn_angle_first(self, meta, children):
+    def turn_angle_first(self, children):
         _car, _turn, _car2, bound, _to, direction = children
-        return self._turn(direction, bound, self._span(meta))
+        return self._turn(direction, bound, self._span(children))
 
-    def pan(self, meta, children):
-        return ir.Pan(children[-1], span=self._span(meta))
+    def pan(self, children):
+        return ir.Pan(children[-1], span=self._span(children))
 
-    def center_camera(self, meta, children):
-        return ir.Pan("center", span=self._span(meta))
+    def center_camera(self, children):
+        return ir.Pan("center", span=self._span(children))
 
-    def stop(self, meta, children):
-        return ir.Stop(span=self._span(meta))
+    def stop(self, children):
+        return ir.Stop(span=self._span(children))
 
-    def get(self, meta, children):
+    def get(self, children):
         token = children[1]
         term = self._term(token)
         if token.value not in MEASURED:
             raise CompileError([fail("E205", f"`{term.text}` is not a sensor reading, so it cannot be measured",
                                      term.span, f"set it instead: `set the {term.text} to the left distance`")])
-        return ir.Get(ir.Var(token.value, term.span), span=self._span(meta))
+        return ir.Get(ir.Var(token.value, term.span), span=self._span(children))
 
-    def set(self, meta, children):
+    def set(self, children):
         _set, token, _car, _to, value = children
         term = self._term(token)
         if token.value not in SETTABLE:
@@ -205,14 +224,14 @@ class _Builder(Transformer):
             if value.value < 0 or value.unit not in (None, "in"):
                 raise CompileError([fail("E302", f"the measurement value is a distance in inches, not {_fmt(value)}",
                                          value.span, "write e.g. `set the measurement value to 20 inches`")])
-        return ir.SetVar(ir.Var(token.value, term.span), value, span=self._span(meta))
+        return ir.SetVar(ir.Var(token.value, term.span), value, span=self._span(children))
 
-    def avoid(self, meta, children):
-        return ir.MacroAction("avoid", (), span=self._span(meta))
+    def avoid(self, children):
+        return ir.MacroAction("avoid", (), span=self._span(children))
 
-    def follow(self, meta, children):
+    def follow(self, children):
         _car, _follow, side_before, _obstacle, side_after, _using, setpoint = children
-        span = self._span(meta)
+        span = self._span(children)
         if side_before and side_after and side_before != side_after:
             raise CompileError([fail("E202", "the wall to follow is given twice, with different sides", span,
                                      "say `follow the left wall` or `follow the right wall`")])
@@ -222,42 +241,48 @@ class _Builder(Transformer):
                                      "say `follow the left wall` or `follow the right wall`")])
         return ir.MacroAction("follow_wall", (("side", side),), setpoint, span=span)
 
-    def follow_maze(self, meta, children):
-        return ir.MacroAction("follow_maze", (), children[-1], span=self._span(meta))
+    def follow_maze(self, children):
+        return ir.MacroAction("follow_maze", (), children[-1], span=self._span(children))
 
-    def veer(self, meta, children):
-        return ir.Veer(children[-1], span=self._span(meta))
+    def veer(self, children):
+        return ir.Veer(children[-1], span=self._span(children))
 
-    def wait(self, meta, children):
+    def wait(self, children):
         _car, _wait, _for, number, unit = children
         if unit != "s":
-            raise CompileError([fail("E204", "a wait is measured in seconds", self._span(meta),
+            raise CompileError([fail("E204", "a wait is measured in seconds", self._span(children),
                                      "write e.g. `wait for 2 seconds`")])
         value = float(number.value)
         if value <= 0:
-            raise CompileError([fail("E301", "a wait must last more than zero seconds", self._span(meta),
+            raise CompileError([fail("E301", "a wait must last more than zero seconds", self._span(children),
                                      "use a positive time, e.g. `wait for 2 seconds`")])
-        return ir.Wait(value, span=self._span(meta))
+        return ir.Wait(value, span=self._span(children))
 
 
 def _fmt(number: ir.Number) -> str:
     return f"{number.value:g}" + (f" {number.unit}" if number.unit else "")
 
 
-def build(tree, terms: list[KeyTerm], source: Source, sentence: Span) -> tuple[list[Item], bool, list[Diagnostic]]:
-    """The items of one sentence, whether it began with a continuation word (`also`), warnings.
+def _implied_warnings(items) -> list[Diagnostic]:
+    found = []
+    for item in items:
+        condition = getattr(item, "condition", None)
+        if isinstance(condition, ir.Compare) and condition.implied:
+            shown = {"less_equal": "at most", "greater": "more than", "equal": "equal to",
+                     "not_equal": "not equal to"}.get(condition.op, condition.op)
+            found.append(warn("W104", f"no comparison word: read as `{shown}`", condition.span,
+                              "say `less than`, `greater than` or `equal to` to be explicit"))
+    return found
+
+
+def build(terms: list[KeyTerm], source: Source, sentence: Span) -> tuple[list[Item], bool, list[Diagnostic]]:
+    """The IR items of one sentence, whether it began with a continuation word (`also`), and
+    warnings. The IR is built by the parser itself (an inline transformer).
 
     The first item's span starts where the sentence starts, so "the car should move forward"
     is quoted whole rather than from its first key term."""
-    builder = _Builder(terms, source)
-    try:
-        items = builder.transform(tree)
-    except VisitError as error:
-        if isinstance(error.orig_exc, CompileError):
-            raise error.orig_exc from None
-        raise
-    if items and not builder.also:
+    (items, also), warnings = parse(terms, sentence, source, _Builder)
+    if items and not also:
         first = items[0]
-        widened = source.span(sentence.start, first.span.end)
-        items[0] = dataclasses.replace(first, span=widened)
-    return items, builder.also, builder.warnings
+        items[0] = dataclasses.replace(first, span=source.span(sentence.start, first.span.end))
+    return items, also, warnings + _implied_warnings(items)

@@ -39,6 +39,7 @@ class Compare:
     op: str
     right: Value
     span: Span = NO_SPAN
+    implied: bool = False  # no comparison word was given ("is 30 inches from the wall")
 
 
 @dataclass(frozen=True, slots=True)
@@ -62,7 +63,7 @@ Condition = Compare | BallSeen | MacroCondition
 
 def negate(condition: Condition) -> Condition:
     if isinstance(condition, Compare):
-        return Compare(condition.left, NEGATED[condition.op], condition.right, condition.span)
+        return Compare(condition.left, NEGATED[condition.op], condition.right, condition.span, condition.implied)
     if isinstance(condition, BallSeen):
         return BallSeen(not condition.seen, condition.span)
     return MacroCondition(condition.name, condition.args, not condition.negated, condition.span)

@@ -195,6 +195,7 @@ def _check_chains(instructions, succ, span) -> list[Diagnostic]:
         tier = ins["tier"]
         exits: set[int] = set()
         bodies: set[int] = set()
+        visited: set[int] = set()
         header = index
         while True:
             kind = instructions[header]["inst_type"]
@@ -210,7 +211,9 @@ def _check_chains(instructions, succ, span) -> list[Diagnostic]:
             if kind == "check_fin":
                 break
             nxt = instructions[header]["inst_fail_next"]
-            if nxt >= 0 and instructions[nxt]["inst_type"] in ("check_alt", "check_fin") and instructions[nxt]["tier"] == tier:
+            visited.add(header)
+            if nxt >= 0 and nxt not in visited and instructions[nxt]["inst_type"] in ("check_alt", "check_fin") \
+                    and instructions[nxt]["tier"] == tier:
                 header = nxt
                 continue
             exits.add(nxt)
