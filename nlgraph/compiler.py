@@ -11,6 +11,7 @@ import dataclasses
 from dataclasses import dataclass, field
 
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, has_errors
+from nlgraph.gcpause import paused_gc
 from nlgraph.grammar.keyterms import keyterms
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
 from nlgraph.grammar.sentences import sentences, world_directive
@@ -83,6 +84,7 @@ def _macro_front_end(lexicon: Lexicon):
     return compile_template
 
 
+@paused_gc
 def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = None) -> Compiled:
     """Compile a mission; the result holds instructions (empty when there are errors) and diagnostics."""
     lexicon = lexicon or load_lexicon()

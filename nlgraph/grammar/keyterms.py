@@ -46,8 +46,13 @@ def _number_word(word: str) -> float | None:
 def _read_number(words, i) -> tuple[float, int] | None:
     """A number written as digits or words ("thirty five", "one hundred and twenty") at words[i]."""
     word = words[i][0]
-    if re.fullmatch(r"-?\d+(?:\.\d+)?|\.\d+", word):
-        return float(word), i + 1
+    if word[0].isdigit() or (word[0] in "-." and len(word) > 1):
+        try:
+            return float(word), i + 1
+        except ValueError:  # a digit-like symbol such as "²"
+            return None
+    if word not in _UNITS and word not in _TENS and "-" not in word:
+        return None
     value = _number_word(word)
     if value is None:
         return None

@@ -30,13 +30,13 @@ def successor_lists(instructions: list[dict]) -> list[list[tuple[int, str]]]:
     n = len(instructions)
     result = []
     for instruction in instructions:
-        out = []
-        for target, kind in edges(instruction):
-            if target == END:
-                out.append((-1, kind))
-            elif isinstance(target, int) and not isinstance(target, bool) and 0 <= target < n:
-                out.append((target, kind))
-        result.append(out)
+        nxt, fail = instruction.get("inst_next"), instruction.get("inst_fail_next")
+        if instruction.get("inst_type") in CONDITIONAL:
+            pairs = ((nxt, "true"), (fail, "false"))
+        else:
+            pairs = ((nxt, "next"),)
+        result.append([(t, kind) for t, kind in pairs
+                       if type(t) is int and -1 <= t < n])
     return result
 
 

@@ -31,58 +31,58 @@ def _vars(ins: dict) -> list[str]:
     return names
 
 
-def _motion_after(ins: dict, before: frozenset) -> frozenset:
-    movement = ins.get("movement") if ins["inst_type"] == "run" else None
-    if not isinstance(movement, dict):
-        return before
-    bounded = movement.get("direction") == "stop" or any(k in movement for k in ("angle", "distance", "then_stop"))
-    return frozenset({"stopped" if bounded else "moving"})
+MOVING, STOPPED = frozenset({"moving"}), frozenset({"stopped"})
 
 
-def _pan_after(ins: dict, before: frozenset) -> frozenset:
-    pan = ins.get("pan") if ins["inst_type"] == "run" else None
-    if isinstance(pan, dict) and isinstance(pan.get("direction"), str):
-        return frozenset({pan["direction"]})
-    return before
-
-
-def _defined_after(ins: dict, before: frozenset) -> frozenset:
+def _effects(ins: dict) -> tuple[str | None, frozenset | None, frozenset | None]:
+    """What one instruction does to the flow facts: (variable it stores, pan facing, motion)."""
+    kind = ins["inst_type"]
     params = ins["parameters"]
-    if ins["inst_type"] == "get":
-        return before | {params["get_param"]}
-    if ins["inst_type"] == "set":
-        return before | {params["set_param"]}
-    return before
+    stores = params.get("get_param") if kind == "get" else params.get("set_param") if kind == "set" else None
+    pan = motion = None
+    if kind == "run":
+        head = ins.get("pan")
+        if isinstance(head, dict) and isinstance(head.get("direction"), str):
+            pan = frozenset({head["direction"]})
+        movement = ins.get("movement")
+        if isinstance(movement, dict):
+            bounded = movement.get("direction") == "stop" or any(k in movement for k in ("angle", "distance", "then_stop"))
+            motion = STOPPED if bounded else MOVING
+    return stores, pan, motion
 
 
-def _flow(instructions, succ):
+def _flow(instructions, succ, effects):
     """Facts at the entry of every instruction: (defined on every path, pan may face, may be moving)."""
     n = len(instructions)
     defined: list[frozenset | None] = [None] * n
     pan: list[frozenset] = [frozenset()] * n
     motion: list[frozenset] = [frozenset()] * n
-    defined[0], pan[0], motion[0] = frozenset(), frozenset({"center"}), frozenset({"stopped"})
+    defined[0], pan[0], motion[0] = frozenset(), frozenset({"center"}), STOPPED
     queue = deque([0])
     queued = [False] * n
     queued[0] = True
     while queue:
         node = queue.popleft()
         queued[node] = False
-        ins = instructions[node]
-        out = (_defined_after(ins, defined[node]), _pan_after(ins, pan[node]), _motion_after(ins, motion[node]))
+        stores, facing, moving = effects[node]
+        out_defined = defined[node] | {stores} if stores else defined[node]
+        out_pan = facing or pan[node]
+        out_motion = moving or motion[node]
         for target, _ in succ[node]:
             if target < 0:
                 continue
             changed = False
-            new_defined = out[0] if defined[target] is None else defined[target] & out[0]
-            if new_defined != defined[target]:
+            old = defined[target]
+            new_defined = out_defined if old is None else old & out_defined
+            if new_defined != old:
                 defined[target] = new_defined
                 changed = True
-            for facts, value in ((pan, out[1]), (motion, out[2])):
-                merged = facts[target] | value
-                if merged != facts[target]:
-                    facts[target] = merged
-                    changed = True
+            if not out_pan <= pan[target]:
+                pan[target] = pan[target] | out_pan
+                changed = True
+            if not out_motion <= motion[target]:
+                motion[target] = motion[target] | out_motion
+                changed = True
             if changed and not queued[target]:
                 queued[target] = True
                 queue.append(target)
@@ -103,9 +103,10 @@ def _always(op: str, c: float) -> bool | None:
     return results[0]
 
 
-def check_semantics(instructions: list[dict], spans) -> list[Diagnostic]:
-    succ = successor_lists(instructions)
-    defined, pan, motion = _flow(instructions, succ)
+def check_semantics(instructions: list[dict], spans, succ=None) -> list[Diagnostic]:
+    succ = succ if succ is not None else successor_lists(instructions)
+    effects = [_effects(ins) for ins in instructions]
+    defined, pan, motion = _flow(instructions, succ, effects)
     span = (lambda i: instruction_span(instructions[i], spans[i] if spans else NO_SPAN))
     out: list[Diagnostic] = []
     ended_moving = False
@@ -173,7 +174,7 @@ def check_semantics(instructions: list[dict], spans) -> list[Diagnostic]:
                                 span(index), "start an action before it, e.g. `move forward. when the car is 30 "
                                 "inches from the wall, stop`"))
         if not ended_moving and any(t < 0 for t, _ in succ[index]):
-            if "moving" in _motion_after(ins, motion[index]):
+            if "moving" in (effects[index][2] or motion[index]):
                 ended_moving = True
                 out.append(warn("V207", "the program can end with the rover still moving (the message broker "
                                 "then stops it)", span(index), "end the mission with `stop`"))

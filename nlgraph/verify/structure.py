@@ -14,7 +14,7 @@ HEADERS = {"check", "check_alt"}
 
 
 def _is_int(value) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool)
+    return type(value) is int
 
 
 def _fields(index: int, ins: dict, n: int) -> list[str]:

@@ -1,0 +1,112 @@
+"""Benchmarks, one command: `python bench/run.py [compile|verify|sim]...` (all by default).
+
+Every figure is measured in this run and printed beside the ratio that matters, so a noisy
+machine shows up as noise in both numbers rather than as a wrong conclusion.
+Targets: compile >= 10,000 sentences/s warm and linear; verify 100k instructions <= 1 s and
+linear; simulate the maze missions >= 1,000x real time (headless, all sensors and the camera).
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from nlgraph.compiler import compile_mission  # noqa: E402
+from nlgraph.grammar.lexicon import load_lexicon  # noqa: E402
+
+CORPUS = sorted((ROOT / "corpus").glob("*.txt"))
+
+
+def corpus_lines() -> list[str]:
+    lines = []
+    for path in CORPUS:
+        lines += [line for line in path.read_text(encoding="utf-8").splitlines() if line and not line.startswith("#")]
+    return lines
+
+
+def best_of(runs: int, fn) -> float:
+    best = float("inf")
+    for _ in range(runs):
+        started = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - started)
+    return best
+
+
+def bench_compile() -> None:
+    lexicon = load_lexicon()
+    lines = corpus_lines()
+    text = "\n".join(lines) + "\n"
+    compile_mission(text, lexicon=lexicon)  # warm: parser tables, macro templates
+    seconds = best_of(10, lambda: compile_mission(text, lexicon=lexicon))
+    print(f"compile: corpus ({len(lines)} sentences) {len(lines) / seconds:,.0f} sentences/s warm (target >= 10,000)")
+    previous = None
+    for size in (1_000, 10_000, 100_000):
+        mission = "\n".join(lines[i % len(lines)] for i in range(size)) + "\n"
+        runs = 3 if size < 100_000 else 1
+        seconds = best_of(runs, lambda: compile_mission(mission, lexicon=lexicon))
+        growth = f", x{seconds / previous:.1f} for x10 sentences" if previous else ""
+        print(f"compile: {size:>7,} sentences {seconds:8.3f} s ({size / seconds:,.0f}/s){growth}")
+        previous = seconds
+
+
+def program_of(size: int) -> list[dict]:
+    """A generated instruction array of about `size` instructions: corpus missions, repeated."""
+    text = "\n".join(corpus_lines()) + "\n"
+    unit = len(compile_mission(text).instructions)
+    mission = text * max(1, round(size / unit))
+    return compile_mission(mission).instructions
+
+
+def bench_verify() -> None:
+    from nlgraph.verify import verify_instructions
+
+    previous = None
+    for size in (1_000, 10_000, 100_000):
+        program = program_of(size)
+        seconds = best_of(3 if size < 100_000 else 2, lambda: verify_instructions(program))
+        growth = f", x{seconds / previous:.1f} for x10 instructions" if previous else ""
+        print(f"verify:  {len(program):>7,} instructions {seconds:8.3f} s{growth}"
+              + ("  (target <= 1 s)" if size == 100_000 else ""))
+        previous = seconds
+
+
+def bench_sim() -> None:
+    from nlgraph.sim.loop import DT, simulate
+    from nlgraph.sim.physics import Physics, RoverSpec
+    from nlgraph.sim.world import load_world
+
+    for name in ("table_6_5_maze1_path1", "table_6_6_maze1_path2", "table_6_7_maze1_path3",
+                 "table_6_8_maze2_path1", "table_6_9_maze2_path2"):
+        compiled = compile_mission((ROOT / "corpus" / f"{name}.txt").read_text(encoding="utf-8"))
+        world = load_world(compiled.program.world)
+        started = time.perf_counter()
+        result = simulate(compiled.instructions, world, seed=0, record_trace=False)
+        wall = time.perf_counter() - started
+        sim_time = result.summary["sim_time_s"]
+        started = time.perf_counter()
+        simulate(compiled.instructions, world, seed=0, record_trace=False, cull_camera=False)
+        wall_every_frame = time.perf_counter() - started
+        physics = Physics(world, RoverSpec())
+        steps = int(sim_time / DT)
+        started = time.perf_counter()
+        for k in range(steps):
+            physics.step(6.0, 0.2 if (k // 200) % 2 else -0.2, DT)
+        baseline = time.perf_counter() - started
+        print(f"sim:     {name:24s} {sim_time:6.1f} s simulated: {sim_time / wall:6.0f}x real time "
+              f"(every frame rendered: {sim_time / wall_every_frame:5.0f}x; physics alone: "
+              f"{sim_time / baseline:6.0f}x; full/physics cost x{wall / baseline:.1f})  target >= 1000x")
+
+
+def main(argv: list[str]) -> None:
+    chosen = argv or ["compile", "verify", "sim"]
+    for name in chosen:
+        {"compile": bench_compile, "verify": bench_verify, "sim": bench_sim}[name]()
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
