@@ -15,8 +15,9 @@ from nlgraph.sim.bus import Bus
 from nlgraph.sim.camera import render, track_ball
 from nlgraph.sim.loop import simulate
 from nlgraph.sim.nodes import Movement, Timer
-from nlgraph.sim.physics import Physics, RoverSpec
-from nlgraph.sim.sensors import MAX_RANGE, Ultrasonic
+from nlgraph.sim.physics import RAY_FILTER, Physics, RoverSpec
+from nlgraph.sim.rays import RayCaster
+from nlgraph.sim.sensors import MAX_RANGE, ultrasonic_readings
 from nlgraph.sim.world import Ball, Pose, builtin_worlds, load_world, parse_world
 
 from conftest import ROOT
@@ -136,29 +137,45 @@ start: {x: 0, y: 0, heading: 0}
 """
 
 
+def read(caster, x, y, angle, rng):
+    return ultrasonic_readings(caster, [(x, y, angle)], [rng])[0]
+
+
 def test_ultrasonic_reads_the_distance_to_a_wall():
-    physics = Physics(parse_world(WALL_WORLD, "w.yaml"), RoverSpec())
+    caster = RayCaster(parse_world(WALL_WORLD, "w.yaml"))
     rng = np.random.default_rng(0)
-    readings = [Ultrasonic().read(physics, 10.0, 0.0, 0.0, rng) for _ in range(200)]
+    readings = [read(caster, 10.0, 0.0, 0.0, rng) for _ in range(200)]
     assert abs(np.mean(readings) - 89.5) < 0.1 and 0.1 < np.std(readings) < 0.6  # wall face at x = 99.5
-    assert Ultrasonic().read(physics, 10.0, 0.0, math.pi, rng) == MAX_RANGE  # nothing behind
+    assert read(caster, 10.0, 0.0, math.pi, rng) == MAX_RANGE  # nothing behind
 
 
 def test_ultrasonic_cone_sees_off_axis():
-    physics = Physics(parse_world("walls:\n  - [50, 5, 50, 20]\nstart: {x: 0, y: 0}\n", "w.yaml"), RoverSpec())
-    reading = Ultrasonic().read(physics, 0.0, 0.0, 0.0, np.random.default_rng(0))
-    assert reading < 60  # the wall is 5.7 degrees off the axis, inside the 15 degree cone
+    caster = RayCaster(parse_world("walls:\n  - [50, 5, 50, 20]\nstart: {x: 0, y: 0}\n", "w.yaml"))
+    assert read(caster, 0.0, 0.0, 0.0, np.random.default_rng(0)) < 60  # 5.7° off the axis, inside the 15° cone
+    assert read(caster, 0.0, 0.0, math.radians(-20), np.random.default_rng(0)) == MAX_RANGE
+
+
+def test_ray_caster_agrees_with_pymunk():
+    world = load_world("maze2")
+    physics, caster = Physics(world, RoverSpec()), RayCaster(world)
+    angles = np.radians(np.arange(0, 360, 7.5))
+    ours, _ = caster.cast(120.0, 24.0, angles, 400.0)
+    for angle, distance in zip(angles, ours):
+        end = (120 + 400 * math.cos(angle), 24 + 400 * math.sin(angle))
+        hit = physics.space.segment_query_first((120.0, 24.0), end, 0, RAY_FILTER)
+        assert abs(distance - hit.alpha * 400) < 0.6  # square wall ends vs pymunk's round ones
 
 
 def test_camera_sees_the_ball_and_not_through_walls():
     world = load_world("world1")
-    physics = Physics(world, RoverSpec())
-    seen, cx, _ = track_ball(render(physics, world.ball, 100, 60, math.radians(90)))
+    caster = RayCaster(world)
+    seen, cx, _ = track_ball(render(caster, world.ball, 100, 60, math.radians(90)))
     assert seen and abs(cx - 80) < 5
-    assert not track_ball(render(physics, world.ball, 100, 60, math.radians(270)))[0]
+    seen, cx, _ = track_ball(render(caster, world.ball, 100, 60, math.radians(110)))
+    assert seen and cx > 110  # the view turned 20° left, so the ball appears right of centre
+    assert not track_ball(render(caster, world.ball, 100, 60, math.radians(270)))[0]
     blocked = parse_world("walls:\n  - [-20, 30, 20, 30]\nball: {x: 0, y: 60, radius: 4}\nstart: {x: 0, y: 0}\n", "w.yaml")
-    physics = Physics(blocked, RoverSpec())
-    assert not track_ball(render(physics, blocked.ball, 0, 0, math.radians(90)))[0]
+    assert not track_ball(render(RayCaster(blocked), blocked.ball, 0, 0, math.radians(90)))[0]
 
 
 # ---- nodes with scripted inputs

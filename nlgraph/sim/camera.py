@@ -11,7 +11,7 @@ import math
 import cv2
 import numpy as np
 
-from nlgraph.sim.physics import RAY_FILTER, Physics
+from nlgraph.sim.rays import RayCaster
 
 WIDTH, HEIGHT = 160, 120
 FOV_DEGREES = 60.0
@@ -46,32 +46,32 @@ def ball_in_view(ball, x: float, y: float, angle: float) -> bool:
     return bearing <= FOV_DEGREES / 2 + spread + 1.0
 
 
-def render(physics: Physics, ball, x: float, y: float, angle: float) -> np.ndarray:
-    """A BGR frame seen from (x, y) looking along `angle` (radians)."""
+COLUMN_ANGLES = np.arctan((WIDTH / 2 - np.arange(WIDTH) - 0.5) / FOCAL)
+ROWS = np.arange(HEIGHT)[:, None]
+
+
+def render(caster: RayCaster, ball, x: float, y: float, angle: float) -> np.ndarray:
+    """A BGR frame seen from (x, y) looking along `angle` (radians): one ray per column."""
     frame = background()
     horizon = HEIGHT / 2
-    space = physics.space
-    for column in range(WIDTH):
-        relative = math.atan((WIDTH / 2 - column - 0.5) / FOCAL)
-        ray = angle + relative
-        end = (x + VIEW_RANGE * math.cos(ray), y + VIEW_RANGE * math.sin(ray))
-        hit = space.segment_query_first((x, y), end, 0, RAY_FILTER)
-        if hit is None:
-            continue
-        distance = max(0.5, hit.alpha * VIEW_RANGE * math.cos(relative))
-        if hit.shape is physics.ball_shape and ball is not None:
-            dx, dy = ball.x - x, ball.y - y
-            offset = abs(-math.sin(ray) * dx + math.cos(ray) * dy)
-            half = math.sqrt(max(0.0, ball.radius ** 2 - offset ** 2))
-            centre = horizon + FOCAL * (CAMERA_HEIGHT - ball.radius) / distance
-            top, bottom = centre - FOCAL * half / distance, centre + FOCAL * half / distance
-            color = ball.color
-        else:
-            top = horizon - FOCAL * (WALL_HEIGHT - CAMERA_HEIGHT) / distance
-            bottom = horizon + FOCAL * CAMERA_HEIGHT / distance
-            shade = int(max(60, 230 - distance * 0.6))
-            color = (shade, shade, shade)
-        frame[max(0, int(top)) : min(HEIGHT, int(math.ceil(bottom))), column] = color
+    rays = angle + COLUMN_ANGLES
+    distance, on_ball = caster.cast(x, y, rays, VIEW_RANGE)
+    seen = distance < VIEW_RANGE
+    depth = np.maximum(0.5, distance * np.cos(COLUMN_ANGLES))
+    top = horizon - FOCAL * (WALL_HEIGHT - CAMERA_HEIGHT) / depth
+    bottom = horizon + FOCAL * CAMERA_HEIGHT / depth
+    shade = np.maximum(60, 230 - depth * 0.6).astype(np.uint8)
+    colors = np.repeat(shade[:, None], 3, axis=1)
+    if ball is not None and on_ball.any():
+        dx, dy = ball.x - x, ball.y - y
+        offset = np.abs(-np.sin(rays) * dx + np.cos(rays) * dy)
+        half = np.sqrt(np.maximum(0.0, ball.radius ** 2 - offset ** 2))
+        centre = horizon + FOCAL * (CAMERA_HEIGHT - ball.radius) / depth
+        top = np.where(on_ball, centre - FOCAL * half / depth, top)
+        bottom = np.where(on_ball, centre + FOCAL * half / depth, bottom)
+        colors[on_ball] = ball.color
+    mask = seen[None, :] & (ROWS >= np.floor(top)[None, :]) & (ROWS < np.ceil(bottom)[None, :])
+    frame[mask] = np.broadcast_to(colors[None, :, :], (HEIGHT, WIDTH, 3))[mask]
     return frame
 
 

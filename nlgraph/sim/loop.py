@@ -17,11 +17,13 @@ from nlgraph.sim.bus import Bus
 from nlgraph.sim.camera import background, ball_in_view, render
 from nlgraph.sim.nodes import Arbiter, BallTracking, Movement, Pan, Timer, Ultrasonic
 from nlgraph.sim.physics import RAY_FILTER, Physics, RoverSpec
-from nlgraph.sim.sensors import Ultrasonic as UltrasonicModel, imu_reading
+from nlgraph.sim.rays import RayCaster
+from nlgraph.sim.sensors import imu_reading, ultrasonic_readings
 from nlgraph.sim.world import World
 
-DT = 0.01  # seconds of physics per step
-PING_EVERY = 5  # steps: ultrasonic pings at 20 Hz
+DT = 0.01  # seconds of physics per step (100 Hz)
+CONTROL_EVERY = 2  # steps: the nodes and the message broker run at 50 Hz
+PING_EVERY = 6  # steps: ultrasonic pings at about 16.7 Hz (a multiple of CONTROL_EVERY)
 FRAME_EVERY = 10  # steps: camera frames at 10 Hz
 POSE_EVERY = 10  # steps between pose records in the trace
 SETTLE_TIME = 3.0  # seconds allowed for the rover to come to rest after the program ends
@@ -38,15 +40,17 @@ class _Head:
 class _Hardware:
     """The simulated rover's drivers: drive and IMU, ultrasonic sensors, pan head, camera."""
 
-    def __init__(self, physics: Physics, seed: int):
+    def __init__(self, physics: Physics, caster: RayCaster, seed: int):
         self.physics = physics
         streams = np.random.SeedSequence(seed).spawn(5)
         self.rng = {name: np.random.default_rng(s) for name, s in zip(("front", "back", "pan", "imu", "spare"), streams)}
         self.head = _Head()
-        self.sonar = UltrasonicModel()
+        self.caster = caster
         self.wanted = (0.0, 0.0)
         self._imu = None
         self._previous_velocity = (0.0, 0.0)
+        self._velocity_now = (0.0, 0.0)
+        self._dt = DT
 
     # drive
     def command(self, speed: float, turn_rate: float) -> None:
@@ -57,12 +61,15 @@ class _Hardware:
 
     def imu(self) -> dict:
         if self._imu is None:
-            self._imu = imu_reading(self.physics, self.rng["imu"], self._previous_velocity, DT)
+            self._imu = imu_reading(self.physics, self.rng["imu"], self._previous_velocity, self._dt)
         return self._imu
 
-    def after_step(self) -> None:
+    def new_tick(self, dt: float) -> None:
+        """A new control tick: the IMU is read afresh, differencing velocity over `dt`."""
+        self._previous_velocity = self._velocity_now
         self._imu = None
-        self._previous_velocity = tuple(self.physics.body.velocity)
+        self._dt = dt
+        self._velocity_now = tuple(self.physics.body.velocity)
 
     # sensors
     def mount(self, name: str) -> tuple[float, float, float]:
@@ -77,9 +84,11 @@ class _Hardware:
             d, facing = spec.pan_offset, a + math.radians(self.head.angle)
         return x + d * math.cos(a), y + d * math.sin(a), facing
 
-    def ping(self, name: str) -> float:
-        x, y, facing = self.mount(name)
-        return self.sonar.read(self.physics, x, y, facing, self.rng[name])
+    def ping_all(self) -> dict[str, float]:
+        """One ping of the front, back and pan-head sensors."""
+        names = ("front", "back", "pan")
+        readings = ultrasonic_readings(self.caster, [self.mount(n) for n in names], [self.rng[n] for n in names])
+        return dict(zip(names, readings))
 
 
 @dataclass
@@ -110,7 +119,8 @@ def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: fl
              cull_camera: bool = True) -> SimResult:
     spec = spec or RoverSpec()
     physics = Physics(world, spec)
-    hardware = _Hardware(physics, seed)
+    caster = RayCaster(world)
+    hardware = _Hardware(physics, caster, seed)
     bus = Bus()
     Arbiter(bus.port("arbiter"))
     movement = Movement(bus.port("movement"), hardware, spec)
@@ -131,51 +141,53 @@ def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: fl
     step = 0
     length = 0.0
     settle_until = None
+    control_dt = CONTROL_EVERY * DT
     for step in range(steps + 1):
+        if physics.contacts:
+            break
+        if step % CONTROL_EVERY:
+            physics.step(*hardware.wanted, DT)
+            continue
         now = step * DT
+        hardware.new_tick(control_dt)
+        x, y, heading = physics.pose
+        length += math.dist(path[-1], (x, y))
+        path.append((x, y))
         if step % PING_EVERY == 0:
             ultrasonic.ping()
+            min_clearance = min(min_clearance, _clearance(physics))
+            if record_trace:
+                trace.append({"t": round(now, 3), "event": "sensors", "front_in": round(ultrasonic.latest["front"], 2),
+                              "back_in": round(ultrasonic.latest["back"], 2), "pan_in": round(ultrasonic.latest["pan"], 2),
+                              "pan_deg": hardware.head.angle, "ball_seen": tracking.seen})
         if step % FRAME_EVERY == 0:
-            x, y, facing = hardware.mount("pan")
-            visible = not cull_camera or ball_in_view(world.ball, x, y, facing)
-            frame = render(physics, world.ball, x, y, facing) if visible else empty_view
+            cx, cy, facing = hardware.mount("pan")
+            visible = not cull_camera or ball_in_view(world.ball, cx, cy, facing)
+            frame = render(caster, world.ball, cx, cy, facing) if visible else empty_view
             camera_port.publish("/camera1/image_raw", {"frame": frame})
+        if record_trace and step % POSE_EVERY == 0:
+            trace.append({"t": round(now, 3), "event": "pose", "x_in": round(x, 3), "y_in": round(y, 3),
+                          "heading_deg": round(heading % 360, 3)})
         timer.update(now)
         bus.spin()
         broker.tick(now)
         bus.spin()
-        pan.update(DT)
-        movement.update(DT)
+        pan.update(control_dt)
+        movement.update(control_dt)
         bus.spin()
         for event in broker.events[seen_events:]:
             if event.kind == "start":
-                x, y, _ = physics.pose
                 starts.append((event.inst, x, y))
             if record_trace:
                 trace.append({"t": round(event.time, 3), "event": "instruction_" + event.kind
                               if event.kind in ("start", "end") else event.kind, "inst": event.inst, **event.detail})
         seen_events = len(broker.events)
-        if physics.contacts:
-            break
         if broker.outcome is not None:
             # the system stop is out: let the rover come to rest, so a late contact still counts
             settle_until = now + SETTLE_TIME if settle_until is None else settle_until
             if movement.mode == "idle" or now >= settle_until:
                 break
         physics.step(*hardware.wanted, DT)
-        hardware.after_step()
-        x, y, heading = physics.pose
-        length += math.dist(path[-1], (x, y))
-        path.append((x, y))
-        if step % PING_EVERY == 0:
-            min_clearance = min(min_clearance, _clearance(physics))
-            if record_trace:
-                trace.append({"t": round(now, 3), "event": "sensors", "front_in": round(ultrasonic.latest["front"], 2),
-                              "back_in": round(ultrasonic.latest["back"], 2), "pan_in": round(ultrasonic.latest["pan"], 2),
-                              "pan_deg": hardware.head.angle, "ball_seen": tracking.seen})
-        if record_trace and step % POSE_EVERY == 0:
-            trace.append({"t": round(now, 3), "event": "pose", "x_in": round(x, 3), "y_in": round(y, 3),
-                          "heading_deg": round(heading % 360, 3)})
         if progress is not None and step % 500 == 0:
             progress(now, max_time)
     sim_time = step * DT

@@ -184,7 +184,7 @@ class Ultrasonic:
 
     def __init__(self, port, sensors):
         self.port = port
-        self.sensors = sensors  # .ping(name) -> inches for "front", "back", "pan"
+        self.sensors = sensors  # .ping_all() -> inches for "front", "back", "pan"
         self.latest = {"front": 160.0, "back": 160.0, "pan": 160.0}
         self.running = True
         port.advertise("get_ultrasonic_data", self.get_data)
@@ -198,8 +198,7 @@ class Ultrasonic:
         return {"forward_distance": self.latest["front"], "back_distance": self.latest["back"]}.get(param, self.latest["pan"])
 
     def ping(self) -> None:
-        for name in ("front", "back", "pan"):
-            self.latest[name] = self.sensors.ping(name)
+        self.latest.update(self.sensors.ping_all())
         if self.running:
             self.port.publish("sensors", {"sensor": "ultrasonic", "front": self.latest["front"],
                                           "back": self.latest["back"]})

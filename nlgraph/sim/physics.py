@@ -107,14 +107,3 @@ class Physics:
         angle = self.body.angle
         vx, vy = self.body.velocity
         return vx * math.cos(angle) + vy * math.sin(angle)
-
-    def ray(self, x: float, y: float, angle: float, max_range: float) -> float | None:
-        """Distance to the first solid along a ray (angle in radians), or None within max_range."""
-        end = (x + max_range * math.cos(angle), y + max_range * math.sin(angle))
-        hit = self.space.segment_query_first((x, y), end, 0, RAY_FILTER)
-        return None if hit is None else hit.alpha * max_range
-
-    def ray_hits_ball(self, x: float, y: float, bx: float, by: float) -> bool:
-        """Whether the line of sight from (x, y) to the ball's centre reaches the ball first."""
-        hit = self.space.segment_query_first((x, y), (bx, by), 0, RAY_FILTER)
-        return hit is not None and hit.shape is self.ball_shape

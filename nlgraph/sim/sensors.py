@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-
 import numpy as np
 
 from nlgraph.sim.physics import Physics
+from nlgraph.sim.rays import RayCaster
 
 CONE_DEGREES = 15.0
 CONE_RAYS = 5
@@ -18,21 +17,22 @@ RATE_NOISE = 0.002  # rad/s
 ACCEL_NOISE = 0.5  # in/s²
 
 
-@dataclass(frozen=True, slots=True)
-class Ultrasonic:
-    """One HC-SR04-like sensor: the shortest of a few rays across its cone."""
+CONE_OFFSETS = np.radians(np.linspace(-CONE_DEGREES / 2, CONE_DEGREES / 2, CONE_RAYS))
 
-    def read(self, physics: Physics, x: float, y: float, angle: float, rng: np.random.Generator) -> float:
-        half = math.radians(CONE_DEGREES) / 2
-        best = MAX_RANGE
-        for k in range(CONE_RAYS):
-            ray_angle = angle - half + 2 * half * k / (CONE_RAYS - 1)
-            d = physics.ray(x, y, ray_angle, MAX_RANGE)
-            if d is not None and d < best:
-                best = d
+
+def ultrasonic_readings(caster: RayCaster, mounts, rngs) -> list[float]:
+    """HC-SR04-like sensors, one per (x, y, angle) mount: the shortest of a few rays across each
+    cone, plus that sensor's noise, clipped to the sensor's range. All cones are cast at once."""
+    xs = np.repeat([m[0] for m in mounts], CONE_RAYS)
+    ys = np.repeat([m[1] for m in mounts], CONE_RAYS)
+    angles = (np.array([m[2] for m in mounts])[:, None] + CONE_OFFSETS[None, :]).ravel()
+    distances, _ = caster.cast(xs, ys, angles, MAX_RANGE)
+    readings = []
+    for best, rng in zip(distances.reshape(len(mounts), CONE_RAYS).min(axis=1), rngs):
         if best < MAX_RANGE:
             best += float(rng.normal(0.0, RANGE_NOISE))
-        return float(min(MAX_RANGE, max(MIN_RANGE, best)))
+        readings.append(float(min(MAX_RANGE, max(MIN_RANGE, best))))
+    return readings
 
 
 def imu_reading(physics: Physics, rng: np.random.Generator, previous_velocity: tuple[float, float], dt: float) -> dict:
