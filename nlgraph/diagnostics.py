@@ -71,15 +71,19 @@ class Diagnostic:
     span: Span = NO_SPAN
     help: str | None = None
     notes: tuple[str, ...] = field(default=())
+    file: str | None = None  # set when the problem is in another file (a lexicon, a world)
 
     def to_json(self) -> dict:
-        return {
+        data = {
             "code": self.code,
             "severity": self.severity,
             "message": self.message,
             **self.span.to_json(),
             "help": self.help,
         }
+        if self.file is not None:
+            data["file"] = self.file
+        return data
 
 
 class CompileError(Exception):
@@ -90,9 +94,9 @@ class CompileError(Exception):
         super().__init__("; ".join(d.message for d in diagnostics))
 
 
-def fail(code: str, message: str, span: Span = NO_SPAN, help: str | None = None) -> Diagnostic:
+def fail(code: str, message: str, span: Span = NO_SPAN, help: str | None = None, file: str | None = None) -> Diagnostic:
     """An error diagnostic; `help` should say how to fix it."""
-    return Diagnostic(code, ERROR, message, span, help)
+    return Diagnostic(code, ERROR, message, span, help, file=file)
 
 
 def warn(code: str, message: str, span: Span = NO_SPAN, help: str | None = None) -> Diagnostic:
@@ -103,12 +107,22 @@ def has_errors(diagnostics) -> bool:
     return any(d.severity == ERROR for d in diagnostics)
 
 
+def _other_file(path: str) -> Source | None:
+    try:
+        with open(path, encoding="utf-8") as handle:
+            return Source(path, handle.read())
+    except (OSError, UnicodeDecodeError):
+        return None
+
+
 def render(diagnostic: Diagnostic, source: Source | None) -> str:
     """rustc/ruff-style text: `path:line:col: severity[code]: message`, the line, a caret, help."""
     span = diagnostic.span
+    if diagnostic.file is not None and (source is None or source.name != diagnostic.file):
+        source = _other_file(diagnostic.file) or Source(diagnostic.file, "")
     name = source.name if source else "<input>"
     out = [f"{name}:{span.line}:{span.column}: {diagnostic.severity}[{diagnostic.code}]: {diagnostic.message}"]
-    if source is not None and span is not NO_SPAN and span.line <= len(source._line_starts):
+    if source is not None and (source.text or diagnostic.file is None) and span is not NO_SPAN and span.line <= len(source._line_starts):
         text = source.line_text(span.line)
         gutter = str(span.line)
         pad = " " * len(gutter)

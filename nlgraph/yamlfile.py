@@ -5,6 +5,7 @@ from __future__ import annotations
 import yaml
 
 LINE = "__line__"
+KEY_LINES = "__lines__"
 
 
 class _LineLoader(yaml.SafeLoader):
@@ -14,6 +15,7 @@ class _LineLoader(yaml.SafeLoader):
 def _construct_mapping(loader, node):
     mapping = loader.construct_mapping(node, deep=True)
     mapping[LINE] = node.start_mark.line + 1
+    mapping[KEY_LINES] = {getattr(key, "value", None): key.start_mark.line + 1 for key, _ in node.value}
     return mapping
 
 
@@ -21,7 +23,8 @@ _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _con
 
 
 def load_with_lines(text: str):
-    """Parse YAML; every dict gets a `__line__` key. Raises yaml.YAMLError (with problem_mark)."""
+    """Parse YAML; every dict gets `__line__` (its first line) and `__lines__` (the line of each
+    key). Raises yaml.YAMLError (with problem_mark)."""
     return yaml.load(text, Loader=_LineLoader)
 
 

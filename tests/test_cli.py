@@ -3,8 +3,6 @@
 import json
 import subprocess
 import sys
-from pathlib import Path
-
 import pytest
 
 from nlgraph.cli import main
@@ -104,7 +102,7 @@ def test_broken_user_lexicon_is_located(capsys, tmp_path):
     mission = tmp_path / "m.txt"
     mission.write_text("turn left\n")
     code, out, _ = run(capsys, "check", str(mission), "--lexicon", str(words))
-    assert code == 1 and "unknown token `ZOOM`" in out and ":2:1:" in out
+    assert code == 1 and f"{words}:2:1: error[E001]: unknown token `ZOOM`" in out
 
 
 def test_graph_dot(capsys, tmp_path):

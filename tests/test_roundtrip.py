@@ -77,8 +77,9 @@ def bodies(depth):
 
 
 def _last_only(inner):
-    """A nested choice may only have a non-empty else... and branch bodies without further
-    nesting except in the last branch (what the English can express unambiguously)."""
+    """A choice whose branches are plain actions except the last, which may nest further: written
+    in one sentence, an inner `otherwise` would belong to the innermost `if`, so only the last
+    branch can hold a nested conditional."""
     flat = st.lists(actions, min_size=1, max_size=2).map(tuple)
 
     def make(conds, flats, last, has_else):
@@ -111,12 +112,6 @@ def strip(node):
         return (type(node).__name__,) + tuple(strip(getattr(node, f.name)) for f in dataclasses.fields(node)
                                                if f.name not in ("span", "macro"))
     return node
-
-
-def separate(program):
-    """Consecutive choices need a statement between them, or the second's `if` would be read as
-    a new sentence anyway (it is); but two loops or a loop after a choice are unambiguous."""
-    return program
 
 
 @settings(max_examples=400, deadline=None)

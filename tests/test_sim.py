@@ -9,7 +9,7 @@ import pytest
 
 from nlgraph.cli import main
 from nlgraph.compiler import compile_mission
-from nlgraph.diagnostics import CompileError
+from nlgraph.diagnostics import CompileError, render as render_diagnostic
 from nlgraph.sim.broker import MessageBroker
 from nlgraph.sim.bus import Bus
 from nlgraph.sim.camera import render, track_ball
@@ -18,7 +18,7 @@ from nlgraph.sim.nodes import Movement, Timer
 from nlgraph.sim.physics import RAY_FILTER, Physics, RoverSpec
 from nlgraph.sim.rays import RayCaster
 from nlgraph.sim.sensors import MAX_RANGE, ultrasonic_readings
-from nlgraph.sim.world import Ball, Pose, builtin_worlds, load_world, parse_world
+from nlgraph.sim.world import builtin_worlds, load_world, parse_world
 
 from conftest import ROOT
 
@@ -262,7 +262,7 @@ def test_builtin_worlds():
 @pytest.mark.parametrize("text,line,words", [
     ("walls:\n  - [0, 0, 10, 0]\n", 1, "needs a `start"),
     ("walls:\n  - [0, 0, 10]\nstart: {x: 0, y: 0}\n", 1, "[x1, y1, x2, y2]"),
-    ("walls:\n  - [0, 0, 10, 0]\nstart:\n  x: 0\n  y: north\n", 4, "`y` must be a number"),
+    ("walls:\n  - [0, 0, 10, 0]\nstart:\n  x: 0\n  y: north\n", 5, "`y` must be a number"),
     ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nball: {x: 1, y: 2, color: plaid}\n", 4, "unknown ball colour"),
     ("walls: [[0, 0, 10, 0]\nstart: {x: 0, y: 0}\n", 2, "not valid YAML"),
 ])
@@ -270,7 +270,8 @@ def test_world_errors_name_the_file_and_line(text, line, words):
     with pytest.raises(CompileError) as error:
         parse_world(text, "my_world.yaml")
     d = error.value.diagnostics[0]
-    assert d.message.startswith("my_world.yaml: ") and words in d.message and d.span.line == line and d.help
+    assert d.file == "my_world.yaml" and words in d.message and d.span.line == line and d.help
+    assert render_diagnostic(d, None).startswith(f"my_world.yaml:{line}:1: error[W001]: ")
 
 
 def test_a_users_world_file_works_by_path(tmp_path, capsys):

@@ -57,7 +57,6 @@ def _read_number(words, i) -> tuple[float, int] | None:
     if value is None:
         return None
     j = i + 1
-    total = 0.0
     if j < len(words) and words[j][0] == "hundred":
         value *= 100
         j += 1
@@ -78,11 +77,10 @@ def _read_number(words, i) -> tuple[float, int] | None:
                 if unit is not None and 0 < unit < 10:
                     value += unit
                     j += 1
-    total += value
     if j + 1 < len(words) and words[j][0] == "point" and re.fullmatch(r"\d+", words[j + 1][0]):
-        total += float("0." + words[j + 1][0])
+        value += float("0." + words[j + 1][0])
         j += 2
-    return total, j
+    return float(value), j
 
 
 def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon) -> tuple[list[KeyTerm], list[Diagnostic]]:

@@ -105,7 +105,7 @@ def _split_phrase(phrase: str) -> tuple[str, ...]:
 
 
 def _entry_error(path: str, line: int, message: str, help: str) -> CompileError:
-    return CompileError([fail("E001", f"{path}: {message}", Span(0, 0, line, 1, line, 1), help)])
+    return CompileError([fail("E001", message, Span(0, 0, line, 1, line, 1), help, file=path)])
 
 
 def _add_file(lexicon: Lexicon, text: str, path: str, token_types: frozenset[str] | None) -> None:

@@ -34,9 +34,7 @@ def _load_world(name: str):
     try:
         return load_world(name), None
     except CompileError as error:
-        path = error.diagnostics[0].message.split(":")[0]
-        text = Path(path).read_text(encoding="utf-8") if Path(path).exists() else ""
-        return None, "\n".join(render(d, Source(path, text)) for d in error.diagnostics)
+        return None, "\n".join(render(d, None) for d in error.diagnostics)
     except (OSError, UnicodeDecodeError) as exc:
         raise UsageError(f"{name}: cannot read world file ({exc})") from None
 

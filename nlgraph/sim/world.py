@@ -14,7 +14,7 @@ from pathlib import Path
 import yaml
 
 from nlgraph.diagnostics import CompileError, Span, fail
-from nlgraph.yamlfile import LINE, error_line, load_with_lines
+from nlgraph.yamlfile import KEY_LINES, LINE, error_line, load_with_lines
 
 
 @dataclass(frozen=True, slots=True)
@@ -88,11 +88,12 @@ COLORS = {"orange": (0, 140, 255), "red": (40, 40, 220), "green": (60, 200, 60),
 
 
 def _problem(path: str, line: int, message: str, help: str) -> CompileError:
-    return CompileError([fail("W001", f"{path}: {message}", Span(0, 0, line, 1, line, 1), help)])
+    return CompileError([fail("W001", message, Span(0, 0, line, 1, line, 1), help, file=path)])
 
 
 def _number(data: dict, key: str, path: str, line: int, positive: bool = False) -> float:
     value = data.get(key)
+    line = data.get(KEY_LINES, {}).get(key, line)
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         raise _problem(path, line, f"`{key}` must be a number (inches or degrees), got {value!r}",
                        f"write e.g. `{key}: 24`")
@@ -171,5 +172,5 @@ def load_world(name_or_path: str) -> World:
     if not path.exists():
         known = ", ".join(builtin_worlds())
         raise CompileError([fail("W002", f"no world named `{name_or_path}`", Span(0, 0),
-                                 f"use a built-in world ({known}) or the path of a world file")])
+                                 f"use a built-in world ({known}) or the path of a world file", file=name_or_path)])
     return parse_world(path.read_text(encoding="utf-8"), str(path))

@@ -89,11 +89,6 @@ def _flow(instructions, succ, effects):
     return defined, pan, motion
 
 
-def _text(ins: dict) -> str:
-    source = ins.get("source")
-    return source.get("text", "") if isinstance(source, dict) else ""
-
-
 def _always(op: str, c: float) -> bool | None:
     lo, hi = SENSOR_RANGE
     results = {"less": (lo < c, hi < c), "greater": (lo > c, hi > c),
