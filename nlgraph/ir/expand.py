@@ -116,9 +116,10 @@ class _Expander:
     def action(self, node: ir.MacroAction, depth: int, in_loop: bool) -> tuple[ir.Statement, ...]:
         macro = self._definition(node.name, dict(node.args), node.span)
         args = self._args(macro, node.args, node.setpoint)
+        name = node.macro or node.name  # a macro inside a macro belongs to the outer one
         if not in_loop and macro.standalone:
-            return self._compile(self._fill(macro.standalone, args), node.span, node.name, depth, in_loop)
-        return self._compile(self._fill(macro.body or "", args), node.span, node.name, depth, True)
+            return self._compile(self._fill(macro.standalone, args), node.span, name, depth, in_loop)
+        return self._compile(self._fill(macro.body or "", args), node.span, name, depth, True)
 
     def condition(self, condition: ir.Condition, depth: int) -> tuple[tuple[ir.Statement, ...], ir.Condition]:
         if not isinstance(condition, ir.MacroCondition):

@@ -25,24 +25,25 @@ class _Lowerer:
         self.out: list[dict] = []
 
     # ---- emission helpers
-    def _source(self, node) -> dict | None:
+    def _source(self, node, macro: str | None = None) -> dict | None:
         span: Span = node.span
         if self.source is None:
             data = span.to_json()
         else:
             data = span.to_json(self.source.text)
-        macro = getattr(node, "macro", None)
+        macro = macro or getattr(node, "macro", None)
         if macro:
             data["macro"] = macro
         return data
 
-    def _emit(self, tier: int, inst_type: str, parameters: dict, node, extra: dict | None = None) -> int:
+    def _emit(self, tier: int, inst_type: str, parameters: dict, node, extra: dict | None = None,
+              macro: str | None = None) -> int:
         index = len(self.out)
         instruction = {"tier": tier, "inst_type": inst_type, "inst_count": index,
                        "inst_next": None, "inst_fail_next": None}
         instruction.update(extra or {})
         instruction["parameters"] = {"count": 0, **parameters}
-        instruction["source"] = self._source(node)
+        instruction["source"] = self._source(node, macro)
         self.out.append(instruction)
         return index
 
@@ -136,12 +137,13 @@ class _Lowerer:
         block_exits: list[Exit] = []
         for k, branch in enumerate(node.branches):
             if branch.condition is None:
-                header = self._emit(tier, "check_fin", {}, branch)
+                header = self._emit(tier, "check_fin", {}, branch, macro=node.macro)
                 self._patch(exits, header)
                 block_exits += self.sequence(branch.body, tier + 1, [(header, "both")])
                 exits = []
                 break
-            header = self._emit(tier, "check" if k == 0 else "check_alt", self.condition(branch.condition), branch)
+            header = self._emit(tier, "check" if k == 0 else "check_alt", self.condition(branch.condition), branch,
+                                macro=node.macro)
             self._patch(exits, header)
             block_exits += self.sequence(branch.body, tier + 1, [(header, "next")])
             exits = [(header, "fail")]

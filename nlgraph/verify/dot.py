@@ -21,16 +21,31 @@ def _short(text: str) -> str:
 
 
 def _what(ins: dict) -> str:
-    """A few words for instructions without source text (hand-written arrays)."""
+    """A few words for what an instruction does: for macro expansions and hand-written arrays."""
     params = ins.get("parameters", {})
-    if ins.get("inst_type") in CONDITIONAL:
+    kind = ins.get("inst_type")
+    if kind in CONDITIONAL:
         return f"{params.get('param_1')} {params.get('equality')} {params.get('param_2')}"
-    if ins.get("inst_type") in ("get", "set"):
-        return str(params.get("get_param") or params.get("set_param"))
-    for node in ("movement", "pan", "timer"):
-        if isinstance(ins.get(node), dict):
-            return f"{node} " + " ".join(f"{v}" for k, v in ins[node].items() if k != "inst_count")
-    return ""
+    if kind == "get":
+        return f"get {params.get('get_param')}"
+    if kind == "set":
+        return f"set {params.get('set_param')} = {params.get('value')}"
+    if kind == "check_fin":
+        return "otherwise"
+    words = []
+    movement, pan, timer = ins.get("movement"), ins.get("pan"), ins.get("timer")
+    if isinstance(movement, dict):
+        direction = str(movement.get("direction", "")).replace("_", " ")
+        verb = "" if direction in ("stop",) or direction.startswith("veer") else \
+            "move " if direction in ("forward", "backward") else "turn "
+        extra = f" {movement['angle']:g}°" if isinstance(movement.get("angle"), (int, float)) else \
+            f" {movement['distance']:g} in" if isinstance(movement.get("distance"), (int, float)) else ""
+        words.append(f"{verb}{direction}{extra}")
+    if isinstance(pan, dict):
+        words.append(f"pan {pan.get('direction')}")
+    if isinstance(timer, dict) and isinstance(timer.get("time"), (int, float)):
+        words.append(f"for {timer['time']:g} s")
+    return " ".join(words)
 
 
 def to_dot(instructions: list[dict], title: str = "mission") -> str:
@@ -52,7 +67,7 @@ def to_dot(instructions: list[dict], title: str = "mission") -> str:
 
     def node_line(index: int, ins: dict) -> str:
         source = ins.get("source") if isinstance(ins.get("source"), dict) else {}
-        text = _short(source.get("text") or _what(ins))
+        text = _short(_what(ins) if source.get("macro") or not source.get("text") else source["text"])
         label = f"{index} {ins.get('inst_type')}\n{text}"
         shape = SHAPES.get(ins.get("inst_type"), "box")
         return f"  n{index} [shape={shape}, label={_quote(label)}];"
