@@ -176,7 +176,7 @@ def test_avoid_expands_exactly_as_table_4_1():
                      ("get", None, "right_distance"), ("run", "center", None), ("check", None, None),
                      ("run", "left", None), ("check_fin", None, None), ("run", "right", None)]
     assert out[5]["parameters"]["param_2"] == "right_distance"
-    assert all(i["source"].get("macro") == "avoid" for i in out if i["inst_type"] not in ("check", "check_fin"))
+    assert all(i["source"].get("macro") == "avoid" for i in out)
 
 
 def test_can_turn_left_expands_exactly_as_table_4_2():

@@ -65,6 +65,12 @@ def cmd_run(args) -> int:
         return 1
     if args.max_time <= 0:
         raise UsageError("--max-time must be greater than zero")
+    trace_file = None
+    if args.trace:
+        try:  # fail before a long run, not after it
+            trace_file = open(args.trace, "w", encoding="utf-8")
+        except OSError as exc:
+            raise UsageError(f"{args.trace}: cannot write ({exc.strerror or exc})") from None
     started = time.perf_counter()
     result = simulate(compiled.instructions, world, seed=args.seed, max_time=args.max_time,
                       record_trace=args.trace is not None, progress=_progress(sys.stderr) if args.format == "text" else None)
@@ -73,13 +79,10 @@ def cmd_run(args) -> int:
     summary["mission"] = name
     summary["wall_time_s"] = round(wall, 4)
     summary["real_time_factor"] = round(summary["sim_time_s"] / wall, 1) if wall > 0 else None
-    if args.trace:
-        try:
-            with open(args.trace, "w", encoding="utf-8") as out:
-                for record in result.trace:
-                    out.write(json.dumps(_with_text(record, compiled.instructions)) + "\n")
-        except OSError as exc:
-            raise UsageError(f"{args.trace}: cannot write ({exc.strerror or exc})") from None
+    if trace_file is not None:
+        with trace_file:
+            for record in result.trace:
+                trace_file.write(json.dumps(_with_text(record, compiled.instructions)) + "\n")
     if args.plot:
         from nlgraph.sim.plot import plot_run, save_png
 
@@ -123,7 +126,7 @@ def _print_summary(summary: dict, instructions: list[dict], world) -> None:
     print(f"camera    ball seen: {'yes' if summary['ball_seen'] else 'no'}"
           f" (at the end: {'yes' if summary['ball_seen_at_end'] else 'no'})")
     print(f"goal      {'reached' if summary['goal_reached'] else 'not reached'}; "
-          f"{summary['instructions_executed']} instructions executed")
+          f"{summary['instructions_executed']} instruction{'s' * (summary['instructions_executed'] != 1)} executed")
 
 
 def cmd_worlds(args) -> int:
