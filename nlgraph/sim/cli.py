@@ -15,13 +15,14 @@ EXIT_NOT_COMPLETED = 3
 
 
 def _progress(stream):
+    """A one-line progress report on a terminal: how far the run has got, against its time limit
+    (a mission usually ends well before the limit, so there is no bar to fill)."""
     if not stream.isatty():
         return None
-    width = 30
+    spinner = "|/-\\"
 
     def show(now: float, total: float) -> None:
-        done = int(width * min(1.0, now / total)) if total else width
-        stream.write(f"\r  simulating [{'#' * done}{'.' * (width - done)}] {now:6.1f}/{total:.0f} s")
+        stream.write(f"\r  simulating {spinner[int(now * 2) % 4]} {now:6.1f} s simulated (limit {total:.0f} s)")
         stream.flush()
 
     return show
