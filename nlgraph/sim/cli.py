@@ -52,6 +52,8 @@ def cmd_run(args) -> int:
     else:
         title = Path(args.file).name
     name, source, compiled, diagnostics = compile_file(args.file, args)
+    if title.startswith("thesis"):
+        name = f"{DEFAULT_MISSION} (built in: {title.split(':')[0]})"
     if compiled is not None and compiled.ok:
         diagnostics = diagnostics + verify_instructions(compiled.instructions, source)
     if has_errors(diagnostics) or compiled is None:
