@@ -12,7 +12,8 @@ from nlgraph.verify.structure import check_structure
 @paused_gc
 def verify_instructions(instructions: list[dict], source: Source | None = None, spans=None) -> list[Diagnostic]:
     """Every finding about the graph; semantic checks run only on a structurally sound graph."""
-    diagnostics = check_structure(instructions, spans)
+    succ = successor_lists(instructions)
+    diagnostics = check_structure(instructions, spans, succ)
     if has_errors(diagnostics):
         return diagnostics
-    return diagnostics + check_semantics(instructions, spans, successor_lists(instructions))
+    return diagnostics + check_semantics(instructions, spans, succ)

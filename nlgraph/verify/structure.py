@@ -79,7 +79,7 @@ def _reachable(starts, succ) -> set[int]:
     return seen
 
 
-def check_structure(instructions: list[dict], spans) -> list[Diagnostic]:
+def check_structure(instructions: list[dict], spans, succ=None) -> list[Diagnostic]:
     n = len(instructions)
     span = (lambda i: instruction_span(instructions[i], spans[i] if spans else NO_SPAN))
     diagnostics: list[Diagnostic] = []
@@ -96,7 +96,7 @@ def check_structure(instructions: list[dict], spans) -> list[Diagnostic]:
                                     "see docs/instructions.md for the fields of each instruction type"))
     if broken:
         return diagnostics  # graph checks on malformed instructions would only repeat these
-    succ = successor_lists(instructions)
+    succ = succ if succ is not None else successor_lists(instructions)
     preds: list[list[tuple[int, str]]] = [[] for _ in range(n)]
     reaches_end = []
     for source, out in enumerate(succ):
