@@ -50,14 +50,16 @@ class _Hardware:
         self._imu = None
         self._previous_velocity = (0.0, 0.0)
         self._velocity_now = (0.0, 0.0)
+        self._forward_velocity = 0.0
         self._dt = DT
+        self.pose = physics.pose
 
     # drive
     def command(self, speed: float, turn_rate: float) -> None:
         self.wanted = (speed, turn_rate)
 
     def forward_velocity(self) -> float:
-        return self.physics.forward_velocity
+        return self._forward_velocity
 
     def imu(self) -> dict:
         if self._imu is None:
@@ -65,15 +67,18 @@ class _Hardware:
         return self._imu
 
     def new_tick(self, dt: float) -> None:
-        """A new control tick: the IMU is read afresh, differencing velocity over `dt`."""
+        """A new control tick. The world does not move while the nodes run, so the pose and
+        velocity are read once here; the IMU is read afresh, differencing velocity over `dt`."""
         self._previous_velocity = self._velocity_now
         self._imu = None
         self._dt = dt
         self._velocity_now = tuple(self.physics.body.velocity)
+        self._forward_velocity = self.physics.forward_velocity
+        self.pose = self.physics.pose
 
     # sensors
     def mount(self, name: str) -> tuple[float, float, float]:
-        x, y, heading = self.physics.pose
+        x, y, heading = self.pose
         a = math.radians(heading)
         spec = self.physics.spec
         if name == "front":
@@ -150,7 +155,7 @@ def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: fl
             continue
         now = step * DT
         hardware.new_tick(control_dt)
-        x, y, heading = physics.pose
+        x, y, heading = hardware.pose
         length += math.dist(path[-1], (x, y))
         path.append((x, y))
         if step % PING_EVERY == 0:
