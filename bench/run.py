@@ -84,19 +84,19 @@ def bench_sim() -> None:
                  "table_6_8_maze2_path1", "table_6_9_maze2_path2"):
         compiled = compile_mission((ROOT / "corpus" / f"{name}.txt").read_text(encoding="utf-8"))
         world = load_world(compiled.program.world)
-        started = time.perf_counter()
         result = simulate(compiled.instructions, world, seed=0, record_trace=False)
-        wall = time.perf_counter() - started
         sim_time = result.summary["sim_time_s"]
-        started = time.perf_counter()
-        simulate(compiled.instructions, world, seed=0, record_trace=False, cull_camera=False)
-        wall_every_frame = time.perf_counter() - started
-        physics = Physics(world, RoverSpec())
+        wall = best_of(3, lambda: simulate(compiled.instructions, world, seed=0, record_trace=False))
+        wall_every_frame = best_of(3, lambda: simulate(compiled.instructions, world, seed=0, record_trace=False,
+                                                       cull_camera=False))
         steps = int(sim_time / DT)
-        started = time.perf_counter()
-        for k in range(steps):
-            physics.step(6.0, 0.2 if (k // 200) % 2 else -0.2, DT)
-        baseline = time.perf_counter() - started
+
+        def physics_alone():
+            physics = Physics(world, RoverSpec())
+            for k in range(steps):
+                physics.step(6.0, 0.2 if (k // 200) % 2 else -0.2, DT)
+
+        baseline = best_of(3, physics_alone)
         print(f"sim:     {name:24s} {sim_time:6.1f} s simulated: {sim_time / wall:6.0f}x real time "
               f"(every frame rendered: {sim_time / wall_every_frame:5.0f}x; physics alone: "
               f"{sim_time / baseline:6.0f}x; full/physics cost x{wall / baseline:.1f})  target >= 1000x")
