@@ -42,7 +42,7 @@ def bench_compile() -> None:
     lines = corpus_lines()
     text = "\n".join(lines) + "\n"
     compile_mission(text, lexicon=lexicon)  # warm: parser tables, macro templates
-    seconds = best_of(10, lambda: compile_mission(text, lexicon=lexicon))
+    seconds = best_of(30, lambda: compile_mission(text, lexicon=lexicon))
     print(f"compile: corpus ({len(lines)} sentences) {len(lines) / seconds:,.0f} sentences/s warm (target >= 10,000)")
     previous = None
     for size in (1_000, 10_000, 100_000):

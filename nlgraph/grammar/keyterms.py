@@ -87,6 +87,14 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon) -> tuple[list
     """The key terms of one sentence. Unknown words become warnings: misspelt key terms are
     corrected (did-you-mean), other words are ignored, so a near-fit sentence still compiles."""
     base = sentence.span.start
+    if "\n" in sentence.text:
+        def span_of(start: int, end: int) -> Span:
+            return source.span(base + start, base + end)
+    else:  # one line: columns follow from the sentence's own position
+        line, column = sentence.span.line, sentence.span.column
+
+        def span_of(start: int, end: int) -> Span:
+            return Span(base + start, base + end, line, column + start, line, column + end)
     words = words_of(sentence.text)
     if words and words[-1][0] in {".", "!", "?"}:
         words = words[:-1]
@@ -97,7 +105,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon) -> tuple[list
         number = _read_number(words, i)
         if number is not None:
             value, j = number
-            span = source.span(base + words[i][1], base + words[j - 1][2])
+            span = span_of(words[i][1], words[j - 1][2])
             terms.append(KeyTerm("NUMBER", repr(value), span, source.text[span.start:span.end]))
             i = j
             continue
@@ -106,7 +114,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon) -> tuple[list
             if i + n > len(words) or any(words[i + k][0] != phrase[k] for k in range(1, n)):
                 continue
             meaning = lexicon.phrases[phrase]
-            span = source.span(base + words[i][1], base + words[i + n - 1][2])
+            span = span_of(words[i][1], words[i + n - 1][2])
             text = source.text[span.start:span.end]
             terms.extend(KeyTerm(t, v, span, text) for t, v in meaning)
             i += n
@@ -115,7 +123,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon) -> tuple[list
         if matched:
             continue
         word, start, end = words[i]
-        span = source.span(base + start, base + end)
+        span = span_of(start, end)
         meaning = None
         fixed = lexicon.correction(word)
         if fixed is not None:

@@ -56,22 +56,28 @@ def english(value: ir.Value) -> str:
     return f"{value.value:g}{unit}"
 
 
+@lru_cache(maxsize=None)
+def _field_names(cls) -> tuple[str, ...]:
+    return tuple(f.name for f in dataclasses.fields(cls))
+
+
 def _respan(node, span: Span, macro: str):
     """The node with every span set to `span` and every `macro` field set (recursively)."""
     if isinstance(node, tuple):
         return tuple(_respan(n, span, macro) for n in node)
     if not dataclasses.is_dataclass(node) or isinstance(node, type):
         return node
-    changes = {}
-    for f in dataclasses.fields(node):
-        value = getattr(node, f.name)
-        if f.name == "span":
-            changes["span"] = span
-        elif f.name == "macro":
-            changes["macro"] = node.macro or macro
-        elif dataclasses.is_dataclass(value) or isinstance(value, tuple):
-            changes[f.name] = _respan(value, span, macro)
-    return dataclasses.replace(node, **changes)
+    values = []
+    for name in _field_names(type(node)):
+        value = getattr(node, name)
+        if name == "span":
+            value = span
+        elif name == "macro":
+            value = value or macro
+        elif isinstance(value, tuple) or dataclasses.is_dataclass(value):
+            value = _respan(value, span, macro)
+        values.append(value)
+    return type(node)(*values)
 
 
 class _Expander:
