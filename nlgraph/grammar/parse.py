@@ -22,6 +22,8 @@ ACTION_STARTS = {"MOVE", "TURN", "PAN", "STOP", "GET", "SET", "AVOID", "FOLLOW",
 DROPPABLE = {"CAR", "CAMERA", "OBSTACLE", "IS", "TO", "FOR", "FROM", "THAN", "USING", "AND",
              "EXISTS", "CAN", "MAZE", "BALL", "ALSO", "SECONDS", "INCHES", "DEGREES", "PERCENT"}
 MAX_DROPS = 2
+# where an action begins: after a separator or a conditional's words
+ACTION_BOUNDARIES = {"COMMA", "AND", "IF", "WHILE", "UNTIL", "WHEN", "OTHERWISE", "ALSO"}
 
 DESCRIBE = {
     "CAR": "the car", "CAMERA": "the camera", "OBSTACLE": "`wall`/`obstacle`", "BALL": "`ball`",
@@ -116,9 +118,14 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
                     span, help_text or f"complete the sentence at column {source.position(end)[1]}")
     term = token.term
     if token.type in ACTION_STARTS and ({"COMMA", "AND"} & expected):
-        previous = terms[terms.index(term) - 1]
-        return fail("E201", f"actions are not separated: put a comma between `{previous.text}` and `{term.text}`",
-                    term.span, f"write `{previous.text}, {term.text} …`; each action in a list needs a comma")
+        here = terms.index(term)
+        first = here - 1
+        while first > 0 and terms[first - 1].type not in ACTION_BOUNDARIES:
+            first -= 1
+        previous = source.text[terms[first].span.start:terms[here - 1].span.end]
+        following = source.text[term.span.start:sentence_span.end].rstrip(" .!?\n")
+        return fail("E201", f"actions are not separated: put a comma between `{previous}` and `{term.text}`",
+                    term.span, f"write `{previous}, {following}`; each action in a list needs a comma")
     return fail("E202", f"`{term.text}` does not fit here: expected {_expected_text(expected)}",
                 term.span, help_text or "see docs/language.md for the sentence forms nlgraph knows")
 
