@@ -221,3 +221,21 @@ def test_corpus_golden(mission: Path):
 
 def test_world_directive():
     assert compile_mission("# world: maze2\nturn left\n").program.world == "maze2"
+
+
+def test_until_without_a_comma_belongs_to_the_action_before_it():
+    out = compiled("drive forward until the distance to the wall is less than 20 inches, then turn left")
+    assert [(i["inst_type"], i["tier"]) for i in out] == [("run", 0), ("loop_wait", 0), ("run", 0), ("run", 0)]
+    assert out[2]["movement"] == {"direction": "stop"} and out[3]["movement"]["direction"] == "left"
+
+
+def test_a_conditional_after_a_comma_nests():
+    out = compiled("get the left distance, while the left distance is less than 40 inches, get the left distance, "
+                   "move forward")
+    assert [(i["inst_type"], i["tier"]) for i in out] == [("get", 0), ("loop", 0), ("get", 1), ("run", 1)]
+
+
+def test_action_when_condition_waits_first():
+    out = compiled("move forward\nstop when the forward distance is less than 30 inches")
+    assert [i["inst_type"] for i in out] == ["run", "loop_wait", "run"]
+    assert out[2]["movement"] == {"direction": "stop"}

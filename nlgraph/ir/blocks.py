@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 from nlgraph.diagnostics import Diagnostic, Span, fail
 from nlgraph.ir import nodes as ir
-from nlgraph.ir.build import Head, Item
+from nlgraph.ir.build import Head, Item, Sep
 
 MOTIONS = (ir.Move, ir.Turn, ir.Veer)
 
@@ -109,8 +109,13 @@ class _Assembler:
         if not continues:
             self.close()
         actions_here: list = []  # actions this sentence added at the current level
-        for index, item in enumerate(items):
-            last = index == len(items) - 1
+        previous = None
+        for item in items:
+            if isinstance(item, Sep):
+                previous = item
+                continue
+            after_action = previous is not None and not isinstance(previous, (Sep, Head))
+            previous = item
             if not isinstance(item, Head):
                 self.body().append(item)
                 actions_here.append(item)
@@ -118,8 +123,10 @@ class _Assembler:
             if item.kind in ("else", "elif"):
                 self.alternative(item)
                 actions_here = []
-            elif item.kind == "when" or (last and actions_here and item.kind in ("until", "while")):
-                self.wait(item, actions_here, trailing=last and bool(actions_here))
+            elif item.kind == "when" or (after_action and item.kind in ("until", "while")):
+                # "A until C" / "A when C" (no comma): a wait attached to A; what follows a
+                # comma goes on at the same level. "A, while C, B" nests B in a loop instead.
+                self.wait(item, actions_here, trailing=after_action)
             else:
                 self.stack.append(_Frame(item, [(item, [])]))
                 actions_here = []

@@ -26,7 +26,14 @@ class Head:
     span: Span
 
 
-Item = ir.Action | Head
+@dataclass(frozen=True, slots=True)
+class Sep:
+    """A separator (comma, `and`, `then`) between two items of a sentence."""
+
+    span: Span
+
+
+Item = ir.Action | Head | Sep
 
 
 class Word(str):
@@ -80,7 +87,7 @@ class _Builder(Transformer):
     head_part = seq_action
 
     def sep(self, children):
-        return None
+        return Sep(self._span(children))
 
     def cond_head(self, children):
         kw, condition = children
@@ -282,6 +289,8 @@ def build(terms: list[KeyTerm], source: Source, sentence: Span) -> tuple[list[It
     The first item's span starts where the sentence starts, so "the car should move forward"
     is quoted whole rather than from its first key term."""
     (items, also), warnings = parse(terms, sentence, source, _Builder)
+    if items and isinstance(items[0], Sep):
+        items = items[1:]
     if items and not also:
         first = items[0]
         items[0] = dataclasses.replace(first, span=source.span(sentence.start, first.span.end))
