@@ -142,3 +142,15 @@ def test_bad_json_instructions_file_is_located(capsys, tmp_path):
     broken.write_text('[\n  {"tier": 0,,}\n]')
     code, out, _ = run(capsys, "check", "--instructions", str(broken))
     assert code == 1 and ":2:" in out and "E003" in out
+
+
+@pytest.mark.parametrize("text,words", [("terms: 5\n", "`terms` must be a list"),
+                                        ("terms:\n  - {tokens: CAN, values: [x]}\n", "`tokens` must be a list"),
+                                        ("terms:\n  - {token: MOVE, values: [no]}\n", "quote it")])
+def test_malformed_user_lexicons_are_reported(capsys, tmp_path, text, words):
+    lexicon = tmp_path / "words.yaml"
+    lexicon.write_text(text)
+    mission = tmp_path / "m.txt"
+    mission.write_text("turn left\n")
+    code, out, _ = run(capsys, "check", str(mission), "--lexicon", str(lexicon))
+    assert code == 1 and words in out and str(lexicon) in out

@@ -265,6 +265,9 @@ def test_builtin_worlds():
     ("walls:\n  - [0, 0, 10, 0]\nstart:\n  x: 0\n  y: north\n", 5, "`y` must be a number"),
     ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nball: {x: 1, y: 2, color: plaid}\n", 4, "unknown ball colour"),
     ("walls: [[0, 0, 10, 0]\nstart: {x: 0, y: 0}\n", 2, "not valid YAML"),
+    ("name: w\nwalls: 5\nstart: {x: 0, y: 0}\n", 2, "`walls` must be a list"),
+    ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nball: {x: 1, y: 2, color: [1, 2]}\n", 4, "unknown ball colour"),
+    ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nwall_thickness: thick\n", 4, "`wall_thickness` must be a number"),
 ])
 def test_world_errors_name_the_file_and_line(text, line, words):
     with pytest.raises(CompileError) as error:

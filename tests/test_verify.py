@@ -183,3 +183,27 @@ def test_single_mutations_are_caught(which, choice, a, b):
         return
     found = verify_instructions(mutated)
     assert found, (choice, a, b)
+
+
+json_values = st.recursive(st.none() | st.booleans() | st.integers(-3, 30) | st.floats(allow_nan=False) |
+                           st.sampled_from(["run", "check", "loop", "get", "set", "check_fin", "check_alt",
+                                            "loop_wait", "left_distance", "less", "active", "movement"]),
+                           lambda inner: st.lists(inner, max_size=3) | st.dictionaries(
+                               st.sampled_from(["tier", "inst_type", "inst_count", "inst_next", "inst_fail_next",
+                                                "parameters", "count", "movement", "pan", "timer", "param_1",
+                                                "param_2", "equality", "status", "source", "line", "column"]),
+                               inner, max_size=6), max_leaves=20)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(json_values, min_size=1, max_size=6))
+def test_any_json_array_is_verified_without_raising(elements):
+    import json
+
+    from nlgraph.diagnostics import Source
+    from nlgraph.verify.cfg import parse_instruction_json
+
+    text = json.dumps(elements)
+    instructions, diagnostics = parse_instruction_json(text, Source("i.json", text))
+    if instructions is not None:
+        verify_instructions(instructions)

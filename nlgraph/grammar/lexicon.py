@@ -10,7 +10,7 @@ import yaml
 
 from nlgraph.data import read_data
 from nlgraph.diagnostics import CompileError, Span, fail
-from nlgraph.yamlfile import LINE, error_line, load_with_lines
+from nlgraph.yamlfile import KEY_LINES, LINE, error_line, load_with_lines
 
 Meaning = tuple[tuple[str, str], ...]  # ((token type, value), ...); () = a word to skip
 
@@ -117,12 +117,19 @@ def _add_file(lexicon: Lexicon, text: str, path: str, token_types: frozenset[str
     if not isinstance(data, dict):
         raise _entry_error(path, 1, "a lexicon file must be a mapping with `terms:` and/or `ignore:`",
                            "start the file with `terms:` followed by a list of entries")
+    for key in ("terms", "ignore"):
+        if not isinstance(data.get(key) or [], list):
+            raise _entry_error(path, data.get(KEY_LINES, {}).get(key, 1), f"`{key}` must be a list",
+                               f"write `{key}:` followed by `- …` lines")
     for entry in data.get("terms") or []:
         line = entry.get(LINE, 1) if isinstance(entry, dict) else 1
         if not isinstance(entry, dict) or not isinstance(entry.get("values"), list):
             raise _entry_error(path, line, "each term needs `values: [phrase, ...]`",
                                "write e.g. `- {token: MOVE, values: [scoot]}`")
         tokens = entry.get("tokens") or ([entry["token"]] if "token" in entry else None)
+        if isinstance(tokens, str) or not all(isinstance(t, str) for t in tokens or []):
+            raise _entry_error(path, line, "`tokens` must be a list of token names",
+                               "write e.g. `tokens: [CAN, NOT]`")
         if not tokens:
             raise _entry_error(path, line, "term has no `token:`", "name the grammar terminal, e.g. `token: MOVE`")
         known = token_types if token_types is not None else None
@@ -132,8 +139,9 @@ def _add_file(lexicon: Lexicon, text: str, path: str, token_types: frozenset[str
                                    "use one of: " + ", ".join(sorted(known)))
         for phrase in entry["values"]:
             if not isinstance(phrase, str):
-                raise _entry_error(path, line, f"the value {phrase!r} is not text (YAML reads bare yes/no/on/off "
-                                   "as true/false and bare digits as numbers)", f"quote it: \"{phrase}\"")
+                raise _entry_error(path, line, f"a value was read as {phrase!r}, not as text (YAML reads bare "
+                                   "yes/no/on/off as true/false and bare digits as numbers)",
+                                   'quote such words: write "no" rather than no')
             for form in _inflect(phrase, entry.get("inflect")):
                 words = _split_phrase(form)
                 if not words:

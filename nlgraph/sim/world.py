@@ -111,6 +111,10 @@ def parse_world(text: str, path: str) -> World:
     if not isinstance(data, dict):
         raise _problem(path, 1, "a world file is a mapping with `walls`, `start`, …", "see docs/worlds.md")
     top = data.get(LINE, 1)
+    lines = data.get(KEY_LINES, {})
+    for key in ("walls", "boxes"):
+        if not isinstance(data.get(key) or [], list):
+            raise _problem(path, lines.get(key, top), f"`{key}` must be a list", f"write `{key}:` and one `- …` line per item")
     walls = []
     for item in data.get("walls") or []:
         if not (isinstance(item, list) and len(item) == 4 and all(isinstance(v, (int, float)) for v in item)):
@@ -131,7 +135,7 @@ def parse_world(text: str, path: str) -> World:
             raise _problem(path, top, "`ball` is `{x, y, radius, color}`", "write e.g. `ball: {x: 0, y: 60, radius: 4}`")
         line = item.get(LINE, top)
         color = item.get("color", "orange")
-        if color not in COLORS:
+        if not isinstance(color, str) or color not in COLORS:
             raise _problem(path, line, f"unknown ball colour {color!r}", "use one of: " + ", ".join(COLORS))
         ball = Ball(_number(item, "x", path, line), _number(item, "y", path, line),
                     _number(item, "radius", path, line, True) if "radius" in item else 4.0, COLORS[color])
@@ -153,7 +157,7 @@ def parse_world(text: str, path: str) -> World:
             raise _problem(path, line, "the goal region is empty (min ≥ max)", "swap the corners")
     if not walls and not boxes:
         raise _problem(path, top, "the world has no walls or boxes", "add `walls:` (segments in inches)")
-    thickness = float(data.get("wall_thickness", 1.0))
+    thickness = _number(data, "wall_thickness", path, top, positive=True) if "wall_thickness" in data else 1.0
     return World(str(data.get("name") or Path(path).stem), str(data.get("description", "")).strip(),
                  tuple(walls), tuple(boxes), ball, pose, goal, thickness)
 

@@ -15,12 +15,18 @@ BASIC = {"get", "set", "run", "check_fin"}
 TYPES = CONDITIONAL | BASIC
 
 
+def inst_type(instruction) -> str | None:
+    """The instruction's type if it is a name (hand-written arrays may hold anything)."""
+    kind = instruction.get("inst_type") if isinstance(instruction, dict) else None
+    return kind if isinstance(kind, str) else None
+
+
 def edges(instruction: dict) -> list[tuple[object, str]]:
     """(target, kind) pairs: kind is "true"/"false" for conditionals, "next" otherwise; -1 → END."""
     def target(value):
         return END if value == -1 else value
 
-    if instruction.get("inst_type") in CONDITIONAL:
+    if inst_type(instruction) in CONDITIONAL:
         return [(target(instruction.get("inst_next")), "true"), (target(instruction.get("inst_fail_next")), "false")]
     return [(target(instruction.get("inst_next")), "next")]
 
@@ -31,7 +37,7 @@ def successor_lists(instructions: list[dict]) -> list[list[tuple[int, str]]]:
     result = []
     for instruction in instructions:
         nxt, fail = instruction.get("inst_next"), instruction.get("inst_fail_next")
-        if instruction.get("inst_type") in CONDITIONAL:
+        if inst_type(instruction) in CONDITIONAL:
             pairs = ((nxt, "true"), (fail, "false"))
         else:
             pairs = ((nxt, "next"),)

@@ -21,7 +21,7 @@ def _fields(index: int, ins: dict, n: int) -> list[str]:
     """What is wrong with the fields of one instruction (empty when nothing)."""
     problems = []
     inst_type = ins.get("inst_type")
-    if inst_type not in TYPES:
+    if not isinstance(inst_type, str) or inst_type not in TYPES:
         return [f"`inst_type` is {inst_type!r}; it must be one of {', '.join(sorted(TYPES))}"]
     if not _is_int(ins.get("tier")) or ins["tier"] < 0:
         problems.append("`tier` must be a whole number ≥ 0")
@@ -44,7 +44,7 @@ def _fields(index: int, ins: dict, n: int) -> list[str]:
             problems.append(f"a {inst_type} instruction needs `parameters.param_1` (a variable name)")
         if "param_2" not in params or not isinstance(params["param_2"], (Number, str)):
             problems.append(f"a {inst_type} instruction needs `parameters.param_2` (a number or a name)")
-        if params.get("equality") not in EQUALITIES:
+        if not isinstance(params.get("equality"), str) or params["equality"] not in EQUALITIES:
             problems.append(f"`parameters.equality` must be one of {', '.join(sorted(EQUALITIES))}")
     if inst_type == "run":
         tracked = {k: v for k, v in params.items() if k != "count"}
