@@ -146,7 +146,7 @@ def test_bad_json_instructions_file_is_located(capsys, tmp_path):
 
 @pytest.mark.parametrize("text,words", [("terms: 5\n", "`terms` must be a list"),
                                         ("terms:\n  - {tokens: CAN, values: [x]}\n", "`tokens` must be a list"),
-                                        ("terms:\n  - {token: MOVE, values: [no]}\n", "quote it")])
+                                        ("terms:\n  - {token: MOVE, values: [no]}\n", "quote such words")])
 def test_malformed_user_lexicons_are_reported(capsys, tmp_path, text, words):
     lexicon = tmp_path / "words.yaml"
     lexicon.write_text(text)
