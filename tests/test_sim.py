@@ -329,3 +329,25 @@ def test_run_text_summary_names_the_sentence_of_a_safety_stop(capsys):
     assert main(["run", str(ROOT / "corpus" / "section_6_2_collision.txt")]) == 3
     out = capsys.readouterr().out
     assert "safety_stop" in out and "'the car should move forward for 30 seconds'" in out
+
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+yaml_values = st.recursive(st.none() | st.booleans() | st.integers(-5, 300) | st.floats(allow_nan=False) |
+                           st.sampled_from(["orange", "x", "north"]),
+                           lambda inner: st.lists(inner, max_size=4) | st.dictionaries(
+                               st.sampled_from(["x", "y", "heading", "radius", "color", "width", "height",
+                                                "x_min", "y_min", "x_max", "y_max"]), inner, max_size=5),
+                           max_leaves=15)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.dictionaries(st.sampled_from(["name", "walls", "boxes", "ball", "start", "goal", "wall_thickness",
+                                        "description"]), yaml_values, max_size=7))
+def test_any_world_file_loads_or_reports(data):
+    import yaml
+
+    try:
+        parse_world(yaml.safe_dump(data), "w.yaml")
+    except CompileError as error:
+        assert error.diagnostics[0].file == "w.yaml"
