@@ -70,6 +70,7 @@ terms:
 
   # ---- Negations
   - {category: Negations, name: Negations, token: NOT, values: [not, "no", never, haven't, don't, doesn't, does not, do not, did not, didn't, has not, hasn't, have not]}
+  - {category: Actions, name: Backing up, tokens: [MOVE, BACKWARD], values: [back up, backs up, backing up, backed up]}
   - {category: Negations, name: Negated Copula, tokens: [IS, NOT], values: ["isn't", "aren't", is not, are not, "is no", "are no"]}
   - {category: Negations, name: Negated Capability, tokens: [CAN, NOT], values: [cannot, "can't", can not, "couldn't", could not, unable to, not able to, is unable to, is not able to]}
 
@@ -95,4 +96,4 @@ ignore: [the, a, an, should, please, must, will, shall, would, now, you, your, i
          just, slowly, quickly, carefully, very, again, first, finally, little, bit, a bit, some,
          continue, keep, try, need, needs, want, wants, let, lets, "let's", make sure, start, starts,
          begin, begins, us, me, we, i, so, has, have, had, do, does, did, been, there, here, amount,
-         value, position, direction, way, level, degrees of, instruction, program, everything]
+         value, position, direction, way, level, degrees of, instruction, program, everything, away]

@@ -239,3 +239,11 @@ def test_action_when_condition_waits_first():
     out = compiled("move forward\nstop when the forward distance is less than 30 inches")
     assert [i["inst_type"] for i in out] == ["run", "loop_wait", "run"]
     assert out[2]["movement"] == {"direction": "stop"}
+
+
+def test_everyday_phrasings():
+    assert compiled("back up for 2 seconds")[0]["movement"]["direction"] == "backward"
+    wall = compiled("if the wall is closer than 20 inches, stop")[0]["parameters"]
+    assert (wall["param_1"], wall["equality"], wall["param_2"]) == ("forward_distance", "less", 20.0)
+    assert compiled("turn 90 degrees to the left")[0]["movement"] == {"direction": "left", "angle": 90.0}
+    assert compiled("keep going forward until you see the ball")[1]["parameters"]["param_1"] == "ball_seen"

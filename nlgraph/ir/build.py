@@ -145,6 +145,12 @@ class _Builder(Transformer):
         _car, _is, relation_value, _from, _obstacle = children
         return self._compare(ir.Var("forward_distance", self._span(children)), relation_value, self._span(children))
 
+    def obstacle_distance(self, children):
+        """"the wall is closer than 20 inches": how far the wall ahead is."""
+        _obstacle, _is, negation, relation, value = children
+        span = self._span(children)
+        return self._compare(ir.Var("forward_distance", span), (negation is not None, relation, value, span), span)
+
     def ability(self, children):
         _car, _can, negation, _turn, direction = children
         return ir.MacroCondition("can_turn", (("direction", direction),), negation is not None, self._span(children))
