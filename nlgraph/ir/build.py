@@ -168,12 +168,14 @@ class _Builder(Transformer):
         return ir.MacroCondition("exists", (("direction", direction),), negated, self._span(children))
 
     def direction(self, children):
-        return _word(children[0].value, children)
+        # by token type: a phrase standing for several tokens ("back up") has one value for all
+        return _word(children[0].type.lower(), children)
 
     turn_dir = move_dir = side = direction
 
     def pan_dir(self, children):
-        return _word("center" if children[0].value == "forward" else children[0].value, children)
+        kind = children[0].type.lower()
+        return _word("center" if kind == "forward" else kind, children)
 
     # ---- actions
     def move(self, children):
