@@ -73,20 +73,34 @@ def compile_file(path: str, args):
     return name, compiled.source, compiled, list(compiled.diagnostics)
 
 
-def cmd_check(args) -> int:
+def with_verification(instructions, source, diagnostics: list) -> list:
+    """The diagnostics plus the verifier's findings, in source order (verified only when the
+    instructions exist and nothing before was an error)."""
     from nlgraph.verify import verify_instructions
 
+    if instructions is None or has_errors(diagnostics):
+        return diagnostics
+    found = diagnostics + verify_instructions(instructions, source)
+    return sorted(found, key=lambda d: (d.span.line, d.span.column))
+
+
+def check_file(path: str, args):
+    """compile_file, then the verifier: what `check` and `run` both need."""
+    name, source, compiled, diagnostics = compile_file(path, args)
+    instructions = compiled.instructions if compiled and compiled.ok else None
+    return name, source, compiled, with_verification(instructions, source, diagnostics)
+
+
+def cmd_check(args) -> int:
     reports = []
     failed = False
     for path in args.files:
         if args.instructions:
             name, source, instructions, diagnostics = _load_instructions(path)
+            diagnostics = with_verification(instructions, source, diagnostics)
         else:
-            name, source, compiled, diagnostics = compile_file(path, args)
+            name, source, compiled, diagnostics = check_file(path, args)
             instructions = compiled.instructions if compiled and compiled.ok else None
-        if instructions is not None and not has_errors(diagnostics):
-            diagnostics = diagnostics + verify_instructions(instructions, source)
-            diagnostics.sort(key=lambda d: (d.span.line, d.span.column))
         ok = not has_errors(diagnostics)
         failed |= not ok
         reports.append((name, source, ok, len(instructions or []), diagnostics))

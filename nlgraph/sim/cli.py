@@ -41,33 +41,28 @@ def _load_world(name: str):
 
 
 def cmd_run(args) -> int:
-    from nlgraph.cli import UsageError, _print_diagnostics, compile_file
+    from nlgraph.cli import UsageError, _print_diagnostics, check_file
     from nlgraph.sim.loop import simulate
-    from nlgraph.verify import verify_instructions
 
-    if args.file is None:
-        mission = data_path("corpus", DEFAULT_MISSION)
-        args.file = str(mission)
-        title = f"thesis table 6.7 (maze 1, path 3): {DEFAULT_MISSION}"
-    else:
-        title = Path(args.file).name
-    name, source, compiled, diagnostics = compile_file(args.file, args)
-    if title.startswith("thesis"):
-        name = f"{DEFAULT_MISSION} (built in: {title.split(':')[0]})"
-    if compiled is not None and compiled.ok:
-        diagnostics = diagnostics + verify_instructions(compiled.instructions, source)
+    if args.max_time <= 0:
+        raise UsageError("--max-time must be greater than zero")
+    built_in = args.file is None
+    if built_in:
+        args.file = str(data_path("corpus", DEFAULT_MISSION))
+    title = f"thesis table 6.7 (maze 1, path 3): {DEFAULT_MISSION}" if built_in else Path(args.file).name
+    name, source, compiled, diagnostics = check_file(args.file, args)
+    if built_in:
+        name = f"{DEFAULT_MISSION} (built in: thesis table 6.7, maze 1, path 3)"
     if has_errors(diagnostics) or compiled is None:
         _print_diagnostics(diagnostics, source or Source(name, ""), sys.stderr)
         return 1
-    if args.format == "text":
-        _print_diagnostics([d for d in diagnostics if d.severity == "error"], source, sys.stderr)
+    if args.format == "text" and not built_in:
+        _print_diagnostics(diagnostics, source, sys.stderr)  # warnings: the run goes ahead
     world_name = args.world or compiled.program.world or "open"
     world, problem = _load_world(world_name)
     if world is None:
         print(problem, file=sys.stderr)
         return 1
-    if args.max_time <= 0:
-        raise UsageError("--max-time must be greater than zero")
     trace_file = None
     if args.trace:
         try:  # fail before a long run, not after it

@@ -42,8 +42,8 @@ class _Hardware:
 
     def __init__(self, physics: Physics, caster: RayCaster, seed: int):
         self.physics = physics
-        streams = np.random.SeedSequence(seed).spawn(5)
-        self.rng = {name: np.random.default_rng(s) for name, s in zip(("front", "back", "pan", "imu", "spare"), streams)}
+        names = ("front", "back", "pan", "imu")  # one generator per noise source
+        self.rng = {name: np.random.default_rng(s) for name, s in zip(names, np.random.SeedSequence(seed).spawn(len(names)))}
         self.head = _Head()
         self.caster = caster
         self.wanted = (0.0, 0.0)
