@@ -18,11 +18,11 @@ terms:
   - {category: Subject, name: Maze, token: MAZE, values: [maze, labyrinth], inflect: noun}
 
   # ---- Directions
-  - {category: Directions, name: Forward Directions, token: FORWARD, value: forward, values: [onward, onwards, ahead, forward, forwards, straight, straight ahead, front]}
-  - {category: Directions, name: Backward Directions, token: BACKWARD, value: backward, values: [backward, backwards, back, reverse, in reverse, rearward]}
+  - {category: Directions, name: Forward Directions, token: FORWARD, value: forward, values: [onward, onwards, ahead, forward, forwards, straight, straight ahead, front, in front, in front of, in front of it, in front of the car, in front of the rover]}
+  - {category: Directions, name: Backward Directions, token: BACKWARD, value: backward, values: [backward, backwards, back, reverse, in reverse, rearward, behind, behind it, behind the car, behind the rover]}
   - {category: Directions, name: Reverse Directions, token: AROUND, value: around, values: [around, about]}
-  - {category: Directions, name: Left Directions, token: LEFT, value: left, values: [left, leftward, leftwards, left side]}
-  - {category: Directions, name: Right Directions, token: RIGHT, value: right, values: [right, rightward, rightwards, right side]}
+  - {category: Directions, name: Left Directions, token: LEFT, value: left, values: [left, leftward, leftwards, left side, on the left, on the left side, to its left, counterclockwise, counter-clockwise, anticlockwise, anti-clockwise]}
+  - {category: Directions, name: Right Directions, token: RIGHT, value: right, values: [right, rightward, rightwards, right side, on the right, on the right side, to its right, clockwise]}
   - {category: Directions, name: Pan Directions, token: UP, value: up, values: [up, upward, upwards]}
   - {category: Directions, name: Pan Directions, token: DOWN, value: down, values: [down, downward, downwards]}
   - {category: Directions, name: Pan Directions, token: CENTER, value: center, values: [center, centre, middle]}
@@ -39,9 +39,17 @@ terms:
   - {category: Actions, name: Follow Action, token: FOLLOW, values: [follow, track, hug, trace, solve, navigate], inflect: verb}
 
   # ---- Units
-  - {category: Units, name: Time Units, token: SECONDS, value: s, values: [second, seconds, sec, secs]}
-  - {category: Units, name: Distance Units, token: INCHES, value: in, values: [inches, units, inch, unit]}
-  - {category: Units, name: Rotation Units, token: DEGREES, value: deg, values: [degrees, degree, deg]}
+  # `scale` converts to the internal unit (seconds, inches, degrees); what the user wrote stays in `source`
+  - {category: Units, name: Time Units, token: SECONDS, value: s, values: [second, seconds, sec, secs, s]}
+  - {category: Units, name: Time Units, token: SECONDS, value: s, scale: 0.001, values: [millisecond, milliseconds, ms]}
+  - {category: Units, name: Time Units, token: SECONDS, value: s, scale: 60, values: [minute, minutes, min, mins]}
+  - {category: Units, name: Distance Units, token: INCHES, value: in, values: [inches, units, inch, unit, ″]}
+  - {category: Units, name: Distance Units, token: INCHES, value: in, scale: 12, values: [feet, foot, ft]}
+  - {category: Units, name: Distance Units, token: INCHES, value: in, scale: 36, values: [yard, yards, yd]}
+  - {category: Units, name: Distance Units, token: INCHES, value: in, scale: 0.393700787, values: [centimeter, centimeters, centimetre, centimetres, cm]}
+  - {category: Units, name: Distance Units, token: INCHES, value: in, scale: 0.0393700787, values: [millimeter, millimeters, millimetre, millimetres, mm]}
+  - {category: Units, name: Distance Units, token: INCHES, value: in, scale: 39.3700787, values: [meter, meters, metre, metres, m]}
+  - {category: Units, name: Rotation Units, token: DEGREES, value: deg, values: [degrees, degree, deg, °]}
   - {category: Units, name: Speed Units, token: PERCENT, value: percent, values: [percent, "%", per cent]}
 
   # ---- Magnitudes (comparisons)
@@ -53,10 +61,11 @@ terms:
   - {category: Magnitudes, name: Than, token: THAN, values: [than, as]}
 
   # ---- Conditionals
-  - {category: Conditionals, name: Inverted Conditionals, token: UNTIL, value: until, values: [until, once, till]}
-  - {category: Conditionals, name: Normal Conditionals, token: WHILE, value: while, values: [while, as long as, whilst]}
-  - {category: Conditionals, name: Wait Conditionals, token: WHEN, value: when, values: [when, after, whenever, as soon as]}
+  - {category: Conditionals, name: Inverted Conditionals, token: UNTIL, value: until, values: [until, till, til, up until]}
+  - {category: Conditionals, name: Normal Conditionals, token: WHILE, value: while, values: [while, as long as, whilst, for as long as]}
+  - {category: Conditionals, name: Wait Conditionals, token: WHEN, value: when, values: [when, after, whenever, as soon as, once]}
   - {category: Conditionals, name: Check Conditionals, token: IF, value: if, values: [if, in case]}
+  - {category: Conditionals, name: Negated Conditionals, token: UNLESS, value: unless, values: [unless, except if, except when]}
   - {category: Conditionals, name: Alternative, token: OTHERWISE, value: otherwise, values: [otherwise, else, or else, if not]}
   - {category: Conditionals, name: Continuation, token: ALSO, value: also, values: [also, additionally, in addition, and also, as well]}
 
@@ -69,8 +78,9 @@ terms:
   - {category: Macros, name: Sight Action, token: SEE, values: [see, sees, detect, detects, spot, spots, find, finds, notice, notices, seeing, detecting]}
 
   # ---- Negations
-  - {category: Negations, name: Negations, token: NOT, values: [not, "no", never, haven't, don't, doesn't, does not, do not, did not, didn't, has not, hasn't, have not]}
+  - {category: Negations, name: Negations, token: NOT, values: [not, "no", never, haven't, don't, doesn't, does not, do not, did not, didn't, has not, hasn't, have not, no longer, not any more, not anymore]}
   - {category: Actions, name: Backing up, tokens: [MOVE, BACKWARD], values: [back up, backs up, backing up, backed up]}
+  - {category: Actions, name: U-turn, tokens: [TURN, AROUND], values: [u-turn, u turn, uturn, make a u-turn, do a u-turn, make a u turn, do a u turn, turn back, turn round]}
   - {category: Negations, name: Negated Copula, tokens: [IS, NOT], values: ["isn't", "aren't", is not, are not, "is no", "are no"]}
   - {category: Negations, name: Negated Capability, tokens: [CAN, NOT], values: [cannot, "can't", can not, "couldn't", could not, unable to, not able to, is unable to, is not able to]}
 
@@ -82,6 +92,19 @@ terms:
   - {category: Quantities, name: Measurement value, token: VAR, value: measurement_value, values: [measurement value, measurement distance, measured value, measured distance, measurement, reference distance, reference value]}
   - {category: Quantities, name: Speed, token: VAR, value: speed, values: [speed, speed of the car, velocity, car speed, movement speed]}
 
+  # ---- Repetition (the thesis's future work: "for loop" with counts and timing)
+  - {category: Repetition, name: Keep, token: KEEP, value: keep, values: [keep, continue, carry on], inflect: verb}
+  - {category: Repetition, name: Repeat, token: REPEAT, value: repeat, values: [repeat, do this], inflect: verb}
+  - {category: Repetition, name: Times, token: TIMES, value: times, values: [times, time]}
+  # `N times` is read as one COUNT term; these say it in one word
+  - {category: Repetition, name: Twice, token: COUNT, value: "2.0", values: [twice, two times over]}
+  - {category: Repetition, name: Thrice, token: COUNT, value: "3.0", values: [thrice]}
+
+  # ---- Speeds (percent of top speed) for one motion
+  - {category: Speeds, name: Slow, token: PACE, value: "25", values: [slowly, slow, at low speed, at a slow speed, gently, carefully]}
+  - {category: Speeds, name: Half, token: PACE, value: "50", values: [at half speed, half speed, at medium speed, at normal speed]}
+  - {category: Speeds, name: Fast, token: PACE, value: "100", values: [quickly, fast, rapidly, at full speed, full speed, at top speed, top speed, at high speed, at maximum speed]}
+
   # ---- Connectives
   - {category: Connectives, name: Comma, token: COMMA, values: [",", ";", ":"]}
   - {category: Connectives, name: And, token: AND, values: [and, then, and then, after that, next, afterwards]}
@@ -90,10 +113,15 @@ terms:
   - {category: Connectives, name: From, token: FROM, values: [from, away from, of]}
   - {category: Connectives, name: Using, token: USING, values: [using, with, at, keeping]}
 
-# Words that carry no meaning for the rover: they are skipped without a warning.
-ignore: [the, a, an, should, please, must, will, shall, would, now, you, your, its, it, itself,
-         that, this, these, those, "on", in, by, up to, of the car, of the rover, around it, side,
-         just, slowly, quickly, carefully, very, again, first, finally, little, bit, a bit, some,
-         continue, keep, try, need, needs, want, wants, let, lets, "let's", make sure, start, starts,
-         begin, begins, us, me, we, i, so, has, have, had, do, does, did, been, there, here, amount,
-         value, position, direction, way, level, degrees of, instruction, program, everything, away]
+# Filler: words that carry no meaning for the rover, skipped without a warning. Only words whose
+# absence could never change what a sentence does belong here; any other word that is not a key
+# term is an error (E208), so a mission never runs something its words did not say. A negation,
+# number, unit, direction, side, repetition, speed, conjunction or condition word must never be
+# filler.
+filler: [the, a, an, should, please, must, will, shall, would, now, you, your, its, it, itself,
+         that, this, these, those, by, of the car, of the rover, of the robot, just, very, again,
+         first, firstly, finally, lastly, need to, needs to, want to, wants to, let, lets, "let's",
+         make sure to, make sure you, start, starts, starting, begin, begins, beginning, us, me,
+         we, i, so, has, have, had, do, does, did, been, there, here, value of, direction,
+         instruction, program, step, okay, ok, now then, kindly, can you, could you, i want you to,
+         i would like you to]

@@ -7,11 +7,11 @@ diagnostics of the others.
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass, field
 
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, has_errors
 from nlgraph.gcpause import paused_gc
+from nlgraph.grammar.correct import correct
 from nlgraph.grammar.keyterms import keyterms
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
 from nlgraph.grammar.sentences import sentences, world_directive
@@ -41,8 +41,10 @@ def front_end(source: Source, lexicon: Lexicon) -> tuple[list[ir.Statement], lis
     diagnostics: list[Diagnostic] = []
     parsed: list[ParsedSentence] = []
     for sentence in sentences(source):
-        terms, notes = keyterms(sentence, source, lexicon)
+        terms, notes = correct(sentence, source, lexicon, keyterms(sentence, source, lexicon))
         diagnostics.extend(notes)
+        if has_errors(notes):
+            continue
         if len(terms) > MAX_SENTENCE_TERMS:
             diagnostics.append(fail("E207", f"sentence too long ({len(terms)} key terms; the limit is "
                                     f"{MAX_SENTENCE_TERMS})", sentence.span,
@@ -52,18 +54,12 @@ def front_end(source: Source, lexicon: Lexicon) -> tuple[list[ir.Statement], lis
             items, also, notes = build(terms, source, sentence.span)
             diagnostics.extend(notes)
         except CompileError as error:
-            unknown = [source.text[d.span.start:d.span.end] for d in notes_of(diagnostics, sentence) if d.code == "W102"]
-            note = (f"not understood in this sentence: {', '.join(f'`{w}`' for w in unknown)}",) if unknown else ()
-            diagnostics.extend(dataclasses.replace(d, notes=d.notes + note) for d in error.diagnostics)
+            diagnostics.extend(error.diagnostics)
             continue
         parsed.append(ParsedSentence(tuple(items), also, sentence.paragraph, sentence.span))
     statements, notes = blocks(parsed)
     diagnostics.extend(notes)
     return statements, diagnostics
-
-
-def notes_of(diagnostics: list[Diagnostic], sentence) -> list[Diagnostic]:
-    return [d for d in diagnostics if sentence.span.start <= d.span.start < sentence.span.end]
 
 
 def _macro_front_end(lexicon: Lexicon):
@@ -72,7 +68,7 @@ def _macro_front_end(lexicon: Lexicon):
         if cached is not None:
             return cached
         statements, diagnostics = front_end(Source("<macro>", text), lexicon)
-        errors = [d for d in diagnostics if d.severity == "error" or d.code in ("W101", "W102", "W103")]
+        errors = [d for d in diagnostics if d.severity == "error" or d.code in ("W101", "W103")]
         if errors:
             first = errors[0]
             raise CompileError([fail("E223", f"a macro template in grammars/macros.yaml does not compile: "

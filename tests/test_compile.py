@@ -21,7 +21,7 @@ def texts(text):
 def kinds(text):
     source = Source("m.txt", text)
     sentence = sentences(source)[0]
-    terms, _ = keyterms(sentence, source, load_lexicon())
+    terms = keyterms(sentence, source, load_lexicon())
     return [(t.type, t.value) for t in terms]
 
 

@@ -1,15 +1,26 @@
-"""Sentence → key-term tokens (thesis §4.2.1), longest phrase first, with typo correction."""
+"""Sentence → key-term tokens (thesis §4.2.1), longest phrase first.
+
+A word that is neither a key term nor filler becomes an UNKNOWN term: the correction stage
+(nlgraph/grammar/correct.py) either finds the one key term it was a misspelling of, or reports it.
+No word is ever dropped here.
+"""
 
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass
 
-from nlgraph.diagnostics import Diagnostic, Source, Span, warn
+from nlgraph.diagnostics import Source, Span
 from nlgraph.grammar.lexicon import Lexicon
 from nlgraph.grammar.sentences import Sentence
+from nlgraph.grammar.words import words_of
 
-_WORD = re.compile(r"-?\d+(?:\.\d+)?|\.\d+|[A-Za-z]+(?:['’][A-Za-z]+)?(?:-[A-Za-z]+)*|[^\sA-Za-z\d]")
+UNKNOWN = "UNKNOWN"
+# punctuation that carries no meaning (a comma or semicolon is a key term)
+QUIET = frozenset({".", "!", "?", "'", '"', "(", ")", "-", "–", "—", "`"})
+# unit marks that only mean a unit right after a number: "12 in", 12", 5'
+_AFTER_NUMBER = {"in": (("INCHES", "in"),), '"': (("INCHES", "in"),), "″": (("INCHES", "in"),),
+                 "'": (("INCHES", "in*12"),), "′": (("INCHES", "in*12"),)}
 
 _UNITS = {"zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
           "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
@@ -25,11 +36,6 @@ class KeyTerm:
     value: str
     span: Span
     text: str
-
-
-def words_of(text: str) -> list[tuple[str, int, int]]:
-    """Lower-cased words, numbers and punctuation of `text`, with offsets."""
-    return [(m.group().lower().replace("’", "'"), m.start(), m.end()) for m in _WORD.finditer(text)]
 
 
 def _number_word(word: str) -> float | None:
@@ -48,9 +54,16 @@ def _read_number(words, i) -> tuple[float, int] | None:
     word = words[i][0]
     if word[0].isdigit() or (word[0] in "-." and len(word) > 1):
         try:
-            return float(word), i + 1
+            if "/" in word:
+                top, bottom = word.split("/")
+                value = float(top) / float(bottom) if float(bottom) else None
+                if value is None:
+                    return None
+            else:
+                value = float(word.replace(",", ""))
         except ValueError:  # a digit-like symbol such as "²"
             return None
+        return _and_a_half(words, value, i + 1)
     if word not in _UNITS and word not in _TENS and "-" not in word:
         return None
     value = _number_word(word)
@@ -80,12 +93,23 @@ def _read_number(words, i) -> tuple[float, int] | None:
     if j + 1 < len(words) and words[j][0] == "point" and re.fullmatch(r"\d+", words[j + 1][0]):
         value += float("0." + words[j + 1][0])
         j += 2
-    return float(value), j
+    return _and_a_half(words, float(value), j)
 
 
-def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon) -> tuple[list[KeyTerm], list[Diagnostic]]:
-    """The key terms of one sentence. Unknown words become warnings: misspelt key terms are
-    corrected (did-you-mean), other words are ignored, so a near-fit sentence still compiles."""
+def _and_a_half(words, value: float, j: int) -> tuple[float, int]:
+    """"two and a half", "1 and a quarter"."""
+    if j + 2 < len(words) and words[j][0] == "and" and words[j + 1][0] in ("a", "one"):
+        fraction = {"half": 0.5, "quarter": 0.25}.get(words[j + 2][0])
+        if fraction is not None:
+            return value + fraction, j + 3
+    return value, j
+
+
+def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
+             replaced: dict[int, str] | None = None) -> list[KeyTerm]:
+    """The key terms of one sentence; words that are neither key terms nor filler come out as
+    UNKNOWN terms. `replaced` reads the word at a given offset (within the sentence) as another
+    word: the correction stage uses it to try what a misspelt word may have meant."""
     base = sentence.span.start
     if "\n" in sentence.text:
         def span_of(start: int, end: int) -> Span:
@@ -96,10 +120,11 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon) -> tuple[list
         def span_of(start: int, end: int) -> Span:
             return Span(base + start, base + end, line, column + start, line, column + end)
     words = words_of(sentence.text)
+    if replaced:
+        words = [(replaced.get(start, word), start, end) for word, start, end in words]
     if words and words[-1][0] in {".", "!", "?"}:
         words = words[:-1]
     terms: list[KeyTerm] = []
-    diagnostics: list[Diagnostic] = []
     i = 0
     while i < len(words):
         number = _read_number(words, i)
@@ -109,8 +134,22 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon) -> tuple[list
             terms.append(KeyTerm("NUMBER", repr(value), span, source.text[span.start:span.end]))
             i = j
             continue
+        word, start, end = words[i]
+        if terms and terms[-1].type == "NUMBER" and lexicon.phrases.get((word,)) == (("TIMES", "times"),):
+            number = terms.pop()  # "3 times" is one count
+            last = span_of(start, end)
+            span = Span(number.span.start, last.end, number.span.line, number.span.column,
+                        last.end_line, last.end_column)
+            terms.append(KeyTerm("COUNT", number.value, span, source.text[span.start:span.end]))
+            i += 1
+            continue
+        if word in _AFTER_NUMBER and terms and terms[-1].type == "NUMBER":
+            span = span_of(start, end)
+            terms.extend(KeyTerm(t, v, span, word) for t, v in _AFTER_NUMBER[word])
+            i += 1
+            continue
         matched = False
-        for n, phrase in lexicon.by_first_word.get(words[i][0], ()):
+        for n, phrase in lexicon.by_first_word.get(word, ()):
             if i + n > len(words) or any(words[i + k][0] != phrase[k] for k in range(1, n)):
                 continue
             meaning = lexicon.phrases[phrase]
@@ -122,20 +161,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon) -> tuple[list
             break
         if matched:
             continue
-        word, start, end = words[i]
-        span = span_of(start, end)
-        meaning = None
-        fixed = lexicon.correction(word)
-        if fixed is not None:
-            meaning = lexicon.phrases.get((fixed,))
-        if meaning:
-            diagnostics.append(warn("W101", f"unknown word `{word}`, read as `{fixed}`", span,
-                                    f"did you mean `{fixed}`? Correct the spelling to silence this warning"))
-            terms.extend(KeyTerm(t, v, span, word) for t, v in meaning)
-        elif word in {".", "!", "?", "'", '"', "(", ")", "-"}:
-            pass
-        else:
-            diagnostics.append(warn("W102", f"ignored word `{word}`: it is not a key term", span,
-                                    "remove it, or add it to a lexicon file (see docs/lexicon.md)"))
+        if word not in QUIET:
+            span = span_of(start, end)
+            terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
-    return terms, diagnostics
+    return terms

@@ -10,6 +10,7 @@ import yaml
 
 from nlgraph.data import read_data
 from nlgraph.diagnostics import CompileError, Span, fail
+from nlgraph.grammar.words import words_of
 from nlgraph.yamlfile import KEY_LINES, LINE, error_line, load_with_lines
 
 Meaning = tuple[tuple[str, str], ...]  # ((token type, value), ...); () = a word to skip
@@ -23,14 +24,14 @@ class Lexicon:
     token_types: frozenset[str] = frozenset()
     # phrases by their first word, longest first, so matching tries only what can match
     by_first_word: dict[str, list[tuple[int, tuple[str, ...]]]] = field(default_factory=dict)
-    _corrections: dict[str, str | None] = field(default_factory=dict)
+    _corrections: dict[str, tuple[tuple[int, str], ...]] = field(default_factory=dict)
     # compiled macro templates: they depend only on the lexicon, so they are kept with it
     templates: dict[str, list] = field(default_factory=dict)
 
-    def correction(self, word: str) -> str | None:
-        """The lexicon word a misspelt `word` most likely meant (the thesis's future work)."""
+    def suggestions(self, word: str) -> tuple[tuple[int, str], ...]:
+        """(edit distance, lexicon word) pairs a misspelt `word` may have meant, closest first."""
         if word not in self._corrections:
-            self._corrections[word] = _closest(word, self.words)
+            self._corrections[word] = _close_words(word, self.words)
         return self._corrections[word]
 
 
@@ -53,18 +54,18 @@ def _edit_distance(a: str, b: str, limit: int) -> int:
     return prev[-1]
 
 
-def _closest(word: str, vocabulary: frozenset[str]) -> str | None:
+def _close_words(word: str, vocabulary: frozenset[str]) -> tuple[tuple[int, str], ...]:
     if len(word) < 4 or not word.isalpha():
-        return None
+        return ()
     limit = 1 if len(word) < 7 else 2
-    best: tuple[int, str] | None = None
+    found = []
     for candidate in vocabulary:
         if len(candidate) < 3 or not candidate.isalpha():
             continue
         d = _edit_distance(word, candidate, limit)
-        if d <= limit and (best is None or (d, candidate) < best):
-            best = (d, candidate)
-    return best[1] if best else None
+        if d <= limit:
+            found.append((d, candidate))
+    return tuple(sorted(found))
 
 
 def _verb_forms(word: str) -> set[str]:
@@ -99,8 +100,6 @@ def _inflect(phrase: str, kind: str | None) -> set[str]:
 
 
 def _split_phrase(phrase: str) -> tuple[str, ...]:
-    from nlgraph.grammar.keyterms import words_of  # one word splitter for lexicon and text
-
     return tuple(w for w, _, _ in words_of(phrase.lower()))
 
 
@@ -115,9 +114,9 @@ def _add_file(lexicon: Lexicon, text: str, path: str, token_types: frozenset[str
         raise _entry_error(path, error_line(exc), f"not valid YAML ({exc.__class__.__name__})",
                            "check the indentation and quoting of this line") from None
     if not isinstance(data, dict):
-        raise _entry_error(path, 1, "a lexicon file must be a mapping with `terms:` and/or `ignore:`",
+        raise _entry_error(path, 1, "a lexicon file must be a mapping with `terms:` and/or `filler:`",
                            "start the file with `terms:` followed by a list of entries")
-    for key in ("terms", "ignore"):
+    for key in ("terms", "filler", "ignore"):
         if not isinstance(data.get(key) or [], list):
             raise _entry_error(path, data.get(KEY_LINES, {}).get(key, 1), f"`{key}` must be a list",
                                f"write `{key}:` followed by `- …` lines")
@@ -137,6 +136,10 @@ def _add_file(lexicon: Lexicon, text: str, path: str, token_types: frozenset[str
             if known is not None and token not in known:
                 raise _entry_error(path, line, f"unknown token `{token}`",
                                    "use one of: " + ", ".join(sorted(known)))
+        scale = entry.get("scale", 1)
+        if isinstance(scale, bool) or not isinstance(scale, (int, float)) or not 0 < scale < 1e6:
+            raise _entry_error(path, line, f"`scale` must be a positive number, not {scale!r}",
+                               "write e.g. `scale: 12` for feet (12 inches each)")
         for phrase in entry["values"]:
             if not isinstance(phrase, str):
                 raise _entry_error(path, line, f"a value was read as {phrase!r}, not as text (YAML reads bare "
@@ -147,10 +150,13 @@ def _add_file(lexicon: Lexicon, text: str, path: str, token_types: frozenset[str
                 if not words:
                     continue
                 value = str(entry.get("value", phrase))
+                if scale != 1:
+                    value = f"{value}*{scale!r}"
                 lexicon.phrases[words] = tuple((t, value) for t in tokens)
-    for phrase in data.get("ignore") or []:
+    # `ignore:` is the old name of `filler:`
+    for phrase in (data.get("filler") or []) + (data.get("ignore") or []):
         if not isinstance(phrase, str):
-            raise _entry_error(path, 1, f"the ignored word {phrase!r} is not text", "quote it in the `ignore:` list")
+            raise _entry_error(path, 1, f"the filler word {phrase!r} is not text", "quote it in the `filler:` list")
         words = _split_phrase(phrase)
         if words and words not in lexicon.phrases:
             lexicon.phrases[words] = ()

@@ -1,7 +1,9 @@
 """Key-term tokens → Lark parse tree (LALR, strict), with errors turned into located diagnostics.
 
 When a sentence fits a form except for a few extra words, the extra words are dropped and the
-closest match compiles with a warning (thesis §6.2).
+closest match compiles with a warning (thesis §6.2) — but only words that can never change what a
+sentence means (the car, the camera, `is`, `to`, `than`, …). A negation, number, unit,
+direction, side, repetition word, conjunction, condition word or subject is never dropped.
 """
 
 from __future__ import annotations
@@ -19,8 +21,7 @@ from nlgraph.grammar.keyterms import KeyTerm
 ACTION_STARTS = {"MOVE", "TURN", "PAN", "STOP", "GET", "SET", "AVOID", "FOLLOW", "VEER", "WAIT"}
 # Words that may be dropped to reach the closest sentence form: they never change what a
 # sentence means (a dropped NOT, number or direction would).
-DROPPABLE = {"CAR", "CAMERA", "OBSTACLE", "IS", "TO", "FOR", "FROM", "THAN", "USING", "AND",
-             "EXISTS", "CAN", "MAZE", "BALL", "ALSO", "SECONDS", "INCHES", "DEGREES", "PERCENT"}
+DROPPABLE = {"CAR", "CAMERA", "IS", "TO", "FOR", "THAN"}
 MAX_DROPS = 2
 # where an action begins: after a separator or a conditional's words
 ACTION_BOUNDARIES = {"COMMA", "AND", "IF", "WHILE", "UNTIL", "WHEN", "OTHERWISE", "ALSO"}
@@ -38,6 +39,8 @@ DESCRIBE = {
     "EXISTS": "`there is`", "IS": "`is`", "HIT": "`hit`", "SEE": "`see`", "NOT": "`not`",
     "VAR": "a quantity such as `the left distance`", "NUMBER": "a number", "COMMA": "a comma",
     "AND": "`and`", "FOR": "`for`", "TO": "`to`", "FROM": "`from`", "USING": "`using`",
+    "UNLESS": "`unless`", "KEEP": "`keep`", "REPEAT": "`repeat`", "TIMES": "`times`",
+    "COUNT": "a count such as `3 times`", "PACE": "a speed such as `slowly`", "UNKNOWN": "an unknown word",
     "$END": "the end of the sentence",
 }
 
@@ -66,12 +69,7 @@ class _KeyTermLexer(Lexer):
         pass
 
     def lex(self, lexer_state, parser_state):
-        for term in lexer_state.text:
-            span = term.span
-            token = TermToken(term.type, term.value, start_pos=span.start, line=span.line, column=span.column,
-                              end_line=span.end_line, end_column=span.end_column, end_pos=span.end)
-            token.term = term
-            yield token
+        return map(term_token, lexer_state.text)
 
 
 class TermToken(Token):
@@ -79,6 +77,58 @@ class TermToken(Token):
     rule's `meta` is the span of the words it covers."""
 
     __slots__ = ("term",)
+
+
+def term_token(term: KeyTerm) -> TermToken:
+    span = term.span
+    token = TermToken(term.type, term.value, start_pos=span.start, line=span.line, column=span.column,
+                      end_line=span.end_line, end_column=span.end_column, end_pos=span.end)
+    token.term = term
+    return token
+
+
+def take_paces(terms: list[KeyTerm]) -> tuple[list[KeyTerm], list[tuple[float, Span]]]:
+    """Speed phrases ("slowly", "at half speed", "at 30 percent [speed]") out of the token list,
+    with the speed (percent of top speed) and span of each; they are attached to a motion after
+    parsing, so they may stand before, inside or after the motion they modify."""
+    kept: list[KeyTerm] = []
+    paces: list[tuple[float, Span]] = []
+    i = 0
+    while i < len(terms):
+        term = terms[i]
+        if term.type == "PACE":
+            paces.append((float(term.value), term.span))
+            i += 1
+            continue
+        if (term.type == "USING" and i + 2 < len(terms) and terms[i + 1].type == "NUMBER"
+                and terms[i + 2].type == "PERCENT"):
+            end = i + 3
+            if end < len(terms) and terms[end].type == "VAR" and terms[end].value == "speed":
+                end += 1
+            last = terms[end - 1].span
+            value = float(terms[i + 1].value)
+            span = Span(term.span.start, last.end, term.span.line, term.span.column, last.end_line, last.end_column)
+            if not 0 < value <= 100:
+                raise CompileError([fail("E302", f"a speed must be between 1 and 100 percent, not {value:g}",
+                                         span, "write e.g. `move forward at 30 percent`")])
+            paces.append((value, span))
+            i = end
+            continue
+        kept.append(term)
+        i += 1
+    return kept, paces
+
+
+def accepted_after(prefix: list[KeyTerm]) -> frozenset[str] | None:
+    """The token types the grammar can take after `prefix` (None when the prefix itself does not
+    fit any sentence form). `$END` stands for the end of the sentence."""
+    interactive = make_parser().parse_interactive([])
+    try:
+        for term in take_paces(prefix)[0]:
+            interactive.feed_token(term_token(term))
+        return frozenset(interactive.accepts())
+    except (UnexpectedInput, CompileError):
+        return None
 
 
 @lru_cache(maxsize=4)

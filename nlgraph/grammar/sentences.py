@@ -19,6 +19,8 @@ class Sentence:
 
 
 _LINE = re.compile(r"[^\n]*\n?")
+# "1. move forward", "2) turn left", "- stop", "* stop": a list marker is not part of the step
+_LIST_MARKER = re.compile(r"(?:\d{1,3}[.)]|[-*•])\s+")
 
 
 @lru_cache(maxsize=1)
@@ -46,8 +48,10 @@ def sentences(source: Source) -> list[Sentence]:
 
     A line break ends a sentence unless the line ends with a comma (the thesis's tables write one
     instruction per line without full stops, and table 6.4 continues a sentence after a comma).
-    Blank lines end paragraphs; `#` lines are comments. Within a line group, Punkt finds the full
-    stops that end sentences, so "2.5 seconds" stays whole.
+    Blank lines end paragraphs; `#` starts a comment that runs to the end of its line, so a
+    `#` line is skipped whole. A list marker at the start of a line ("1.", "2)", "-", "*") is not
+    part of the step. Within a line group, Punkt finds the full stops that end sentences, so
+    "2.5 seconds" stays whole.
     """
     text = source.text
     groups: list[tuple[int, int, int]] = []  # (start, end, paragraph)
@@ -59,15 +63,21 @@ def sentences(source: Source) -> list[Sentence]:
             break
         line_start = match.start()
         raw = match.group().rstrip("\n")
+        comment = raw.find("#")
+        if comment >= 0:
+            raw = raw[:comment]
         stripped = raw.strip()
-        if not stripped or stripped.startswith("#"):
+        if not stripped:
             if group_start is not None:
                 groups.append((group_start, group_end, paragraph))
                 group_start = None
-            if not stripped:
+            if comment < 0:  # a blank line, not a comment line
                 paragraph += 1
             continue
         content_start = line_start + (len(raw) - len(raw.lstrip()))
+        marker = _LIST_MARKER.match(stripped)
+        if marker and marker.end() < len(stripped):
+            content_start += marker.end()
         content_end = line_start + len(raw.rstrip())
         if group_start is None:
             group_start = content_start

@@ -8,11 +8,12 @@ paragraph, ends every open block (the thesis's "end" delimiter).
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 from nlgraph.diagnostics import Diagnostic, Span, fail
 from nlgraph.ir import nodes as ir
-from nlgraph.ir.build import Head, Item, Sep
+from nlgraph.ir.build import Head, Item, Keep, Sep
 
 MOTIONS = (ir.Move, ir.Turn, ir.Veer)
 
@@ -76,6 +77,8 @@ class _Assembler:
         if frame.is_if:
             branches = tuple(ir.Branch(h.condition, tuple(b), h.span) for h, b in frame.branches)
             return ir.If(branches, span=span)
+        if frame.head.kind == "repeat":
+            return ir.Repeat(frame.head.count or 1, tuple(frame.branches[0][1]), span=span)
         condition = frame.head.condition
         if frame.head.kind == "until":
             condition = ir.negate(condition)
@@ -109,23 +112,56 @@ class _Assembler:
         if not continues:
             self.close()
         actions_here: list = []  # actions this sentence added at the current level
+        trailing_if: int | None = None  # depth of an `A if C` block, closed by what follows
         previous = None
-        for item in items:
+        for k, item in enumerate(items):
             if isinstance(item, Sep):
                 previous = item
                 continue
+            if trailing_if is not None:
+                self.close(trailing_if - 1)
+                trailing_if = None
             after_action = previous is not None and not isinstance(previous, (Sep, Head))
             previous = item
+            if isinstance(item, Keep):
+                following = items[k + 1] if k + 1 < len(items) else None
+                if not (isinstance(following, Head) and following.kind in ("until", "while")):
+                    if _bounded(item.action) or not isinstance(item.action, MOTIONS):
+                        self.errors.append(fail(
+                            "E203", "missing information: `keep …` needs to know when to stop", item.span,
+                            "add a condition right after it, e.g. `keep turning right 5 degrees until the "
+                            "camera sees the ball`"))
+                        continue
+                    item = item.action  # "keep moving forward" is the motion itself
             if not isinstance(item, Head):
                 self.body().append(item)
                 actions_here.append(item)
                 continue
+            last = self.body()[-1] if after_action and self.body() else None
             if item.kind in ("else", "elif"):
                 self.alternative(item)
                 actions_here = []
+            elif item.kind == "if" and after_action and last is not None:
+                # "turn left if C": C guards the action right before it (no comma between)
+                self.body().pop()
+                self.stack.append(_Frame(item, [(item, [last])]))
+                trailing_if = len(self.stack)
+                actions_here = []
+            elif item.kind in ("until", "while") and after_action and _repeats(last):
+                # "keep turning right 5 degrees until C", "turn right 5 degrees until C": again and again
+                self.body().pop()
+                action = last.action if isinstance(last, Keep) else last
+                condition = ir.negate(item.condition) if item.kind == "until" else item.condition
+                self.body().append(ir.Loop(condition, (action,), span=_merge(last.span, item.span)))
             elif item.kind == "when" or (after_action and item.kind in ("until", "while")):
                 # "A until C" / "A when C" (no comma): a wait attached to A; what follows a
                 # comma goes on at the same level. "A, while C, B" nests B in a loop instead.
+                if isinstance(last, Keep):
+                    self.body()[-1] = last = last.action
+                    actions_here[-1] = last
+                if isinstance(last, ir.Turn) and last.degrees is None and last.seconds is None:
+                    self.body()[-1] = last = dataclasses.replace(last, continuous=True)
+                    actions_here[-1] = last
                 self.wait(item, actions_here, trailing=after_action)
             else:
                 self.stack.append(_Frame(item, [(item, [])]))
@@ -145,9 +181,25 @@ class _Assembler:
             body.append(ir.Stop(span=head.span))
 
 
+def _bounded(action) -> bool:
+    """A motion that ends by itself (a distance, an angle or a time)."""
+    if isinstance(action, ir.Move):
+        return action.seconds is not None or action.inches is not None
+    if isinstance(action, ir.Turn):
+        return action.degrees is not None or action.seconds is not None
+    if isinstance(action, ir.Veer):
+        return action.seconds is not None
+    return isinstance(action, ir.Wait)
+
+
+def _repeats(item) -> bool:
+    """Whether `item until C` means doing the item again and again (a motion that ends by itself)."""
+    return _bounded(item.action if isinstance(item, Keep) else item)
+
+
 def _describe(head: Head) -> str:
     return {"if": "if …", "elif": "otherwise if …", "else": "otherwise", "while": "while …",
-            "until": "until …", "when": "when …"}[head.kind]
+            "until": "until …", "when": "when …", "repeat": "repeat …"}[head.kind]
 
 
 def blocks(sentences: list[ParsedSentence]) -> tuple[list[ir.Statement], list[Diagnostic]]:

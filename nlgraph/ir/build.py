@@ -9,7 +9,7 @@ from lark import Token, Transformer
 
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, warn
 from nlgraph.grammar.keyterms import KeyTerm
-from nlgraph.grammar.parse import parse
+from nlgraph.grammar.parse import parse, take_paces
 from nlgraph.ir import nodes as ir
 
 MEASURED = {"left_distance", "right_distance", "forward_distance", "back_distance", "speed"}
@@ -21,8 +21,26 @@ DISTANCES = {"left_distance", "right_distance", "forward_distance", "back_distan
 class Head:
     """A conditional head: `if C`, `otherwise if C`, `otherwise`, `while C`, `until C`, `when C`."""
 
-    kind: str  # if | elif | else | while | until | when
+    kind: str  # if | elif | else | while | until | when | repeat ("unless C" is read as "if not C")
     condition: ir.Condition | None
+    span: Span
+    count: int | None = None  # repeat: how many times
+
+
+@dataclass(frozen=True, slots=True)
+class Keep:
+    """`keep A` / `continue A`: A again and again, until the condition that follows says stop."""
+
+    action: ir.Action
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Bare:
+    """A direction with no verb after a separator ("turn left, then right"): the verb before it."""
+
+    direction: str
+    bound: ir.Number | None
     span: Span
 
 
@@ -33,13 +51,28 @@ class Sep:
     span: Span
 
 
-Item = ir.Action | Head | Sep
+Item = ir.Action | ir.Repeat | Head | Sep | Keep
 
 
 class Word(str):
-    """A direction or side word that remembers where it was written."""
+    """A direction, side or unit word that remembers where it was written."""
 
     span: Span
+    scale: float = 1.0
+
+
+MAX_MAGNITUDE = 1e6  # far beyond any distance, time or angle the rover can use
+
+
+def _magnitude(number, unit) -> float:
+    """The number in internal units (inches, seconds, degrees), refused when not a sane magnitude."""
+    value = float(number.value) * (unit.scale if unit is not None else 1.0)
+    if not abs(value) <= MAX_MAGNITUDE:  # also catches inf and nan
+        term = number.term
+        raise CompileError([fail("E302", f"`{term.text}` is too large: numbers must be at most "
+                                 f"{MAX_MAGNITUDE:g} in inches, seconds or degrees", term.span,
+                                 "use a number the rover can act on, e.g. `for 2 seconds`")])
+    return value
 
 
 def _edge(child, last: bool) -> Span | None:
@@ -84,13 +117,15 @@ class _Builder(Transformer):
     def seq_action(self, children):
         return [item for child in children if child is not None for item in (child if isinstance(child, list) else [child])]
 
-    head_part = seq_action
+    head_part = bare_run = seq_action
 
     def sep(self, children):
         return Sep(self._span(children))
 
     def cond_head(self, children):
         kw, condition = children
+        if kw == "unless":
+            return Head("if", ir.negate(condition), self._span(children))
         return Head(kw, condition, self._span(children))
 
     def else_head(self, children):
@@ -99,25 +134,51 @@ class _Builder(Transformer):
     def elif_head(self, children):
         return Head("elif", children[2], self._span(children))
 
+    def elif_unless_head(self, children):
+        return Head("elif", ir.negate(children[2]), self._span(children))
+
+    def repeat_head(self, children):
+        return Head("repeat", None, self._span(children), _count(children[1]))
+
+    # ---- repetition
+    def keep(self, children):
+        return Keep(children[1], self._span(children))
+
+    def repeated(self, children):
+        action, count = children[-2], children[-1]
+        return ir.Repeat(_count(count), (action,), self._span(children))
+
+    def bare_action(self, children):
+        direction, bound = children
+        return Bare(direction, bound, self._span(children))
+
+    def bare_dir(self, children):
+        return _word(children[0].type.lower(), children)
+
     def cond_kw(self, children):
         return _word(children[0].type.lower(), children)
 
     # ---- values
     def unit(self, children):
-        return _word(children[0].value, children)
+        """A unit word: its internal unit, remembering the scale to it ("ft" = 12 in)."""
+        unit, _, scale = children[0].value.partition("*")
+        word = _word(unit, children)
+        word.scale = float(scale) if scale else 1.0
+        return word
 
     def value(self, children):
         if children[0].type == "VAR":
             return ir.Var(children[0].value, self._span(children))
-        return ir.Number(float(children[0].value), children[1] if len(children) > 1 else None, self._span(children))
+        unit = children[1] if len(children) > 1 else None
+        return ir.Number(_magnitude(children[0], unit), unit and str(unit), self._span(children))
 
     def bound(self, children):
         _for, number, unit = children
-        value = float(number.value)
+        value = _magnitude(number, unit)
         if value <= 0:
             raise CompileError([fail("E301", f"`{self._term(number).text}` must be greater than zero",
                                      self._term(number).span, "use a positive amount, e.g. `for 2 seconds`")])
-        return ir.Number(value, unit, self._span(children))
+        return ir.Number(value, str(unit), self._span(children))
 
     def relation(self, children):
         kind = children[0].type
@@ -178,9 +239,15 @@ class _Builder(Transformer):
         return _word("center" if kind == "forward" else kind, children)
 
     # ---- actions
+    def move_distance_first(self, children):
+        _car, _move, _car2, bound, direction = children
+        return self._move(direction, bound, self._span(children))
+
     def move(self, children):
         _car, _move, _car2, direction, bound = children
-        span = self._span(children)
+        return self._move(direction, bound, self._span(children))
+
+    def _move(self, direction, bound, span):
         if bound is None:
             return ir.Move(direction or "forward", span=span)
         if bound.unit == "s":
@@ -260,18 +327,35 @@ class _Builder(Transformer):
         return ir.MacroAction("follow_maze", (), children[-1], span=self._span(children))
 
     def veer(self, children):
-        return ir.Veer(children[-1], span=self._span(children))
+        _car, _veer, _to, side, bound = children
+        span = self._span(children)
+        if bound is not None and bound.unit != "s":
+            raise CompileError([fail("E204", "a veer is measured in seconds", bound.span,
+                                     "write e.g. `veer left for 3 seconds`")])
+        return ir.Veer(side, span=span, seconds=bound.value if bound is not None else None)
 
     def wait(self, children):
         _car, _wait, _for, number, unit = children
         if unit != "s":
             raise CompileError([fail("E204", "a wait is measured in seconds", self._span(children),
                                      "write e.g. `wait for 2 seconds`")])
-        value = float(number.value)
+        value = _magnitude(number, unit)
         if value <= 0:
             raise CompileError([fail("E301", "a wait must last more than zero seconds", self._span(children),
                                      "use a positive time, e.g. `wait for 2 seconds`")])
         return ir.Wait(value, span=self._span(children))
+
+
+MAX_REPEAT = 100
+
+
+def _count(token) -> int:
+    term = token.term
+    value = float(token.value)
+    if value != int(value) or not 1 <= value <= MAX_REPEAT:
+        raise CompileError([fail("E303", f"`{term.text}`: a repetition count must be a whole number from 1 to "
+                                 f"{MAX_REPEAT}", term.span, "write e.g. `turn left 3 times`")])
+    return int(value)
 
 
 def _fmt(number: ir.Number) -> str:
@@ -290,13 +374,98 @@ def _implied_warnings(items) -> list[Diagnostic]:
     return found
 
 
+MOTIONS = (ir.Move, ir.Turn, ir.Veer)
+
+
+def _verbs_for_bare_directions(items: list) -> list:
+    """"turn left, then right": a direction with no verb takes the verb of the action before it."""
+    builder = _Builder()
+    out: list = []
+    last = None
+    for item in items:
+        if isinstance(item, Bare):
+            kind = type(last)
+            direction = item.direction
+            if kind is ir.Turn and direction in ("left", "right", "around"):
+                item = builder._turn(Word(direction), item.bound, item.span)
+            elif kind is ir.Move and direction in ("forward", "backward"):
+                item = builder._move(direction, item.bound, item.span)
+            elif kind is ir.Pan and direction in ("left", "right", "up", "down") and item.bound is None:
+                item = ir.Pan(direction, span=item.span)
+            elif kind is ir.Veer and direction in ("left", "right") and item.bound is None:
+                item = ir.Veer(direction, span=item.span)
+            else:
+                what = f"`{getattr(last, 'direction', '')}`" if last is not None else "nothing"
+                raise CompileError([fail("E203", f"missing information: `{direction}` has no verb, and the "
+                                         f"action before it ({what}) cannot go {direction}", item.span,
+                                         f"say the verb, e.g. `turn {direction}` or `move {direction}`")])
+        inner = _inner(item)
+        if isinstance(inner, (ir.Move, ir.Turn, ir.Veer, ir.Pan)):
+            last = inner
+        out.append(item)
+    return out
+
+
+def _pace_target(items: list, span: Span) -> int | None:
+    """The item a speed phrase belongs to: the one it stands in, else the nearest before it in
+    the same clause, else the nearest after it in the same clause."""
+    before = None
+    for k, item in enumerate(items):
+        boundary = isinstance(item, (Sep, Head))
+        if item.span.end <= span.start:
+            before = None if boundary else k
+        elif item.span.start <= span.start:
+            if not boundary:
+                return k
+        else:
+            return before if before is not None or boundary else k
+    return before
+
+
+def _apply_paces(items: list, paces: list[tuple[float, Span]]) -> list:
+    """Give each speed phrase to its motion, for that motion only."""
+    for speed, span in paces:
+        target = _pace_target(items, span)
+        motion = _motion_of(items[target]) if target is not None else None
+        if motion is None:
+            raise CompileError([fail("E213", "a speed word needs a motion to apply to", span,
+                                     "put it with a motion, e.g. `move forward slowly` or `turn left at 30 percent`")])
+        if motion.speed is not None:
+            raise CompileError([fail("E213", "this motion is given two speeds", span, "say one speed")])
+        items[target] = _with_motion(items[target], dataclasses.replace(motion, speed=speed))
+    return items
+
+
+def _inner(item):
+    """The action inside a `keep` or a repetition of one action."""
+    inner = item.action if isinstance(item, Keep) else item
+    if isinstance(inner, ir.Repeat) and len(inner.body) == 1:
+        inner = inner.body[0]
+    return inner
+
+
+def _motion_of(item):
+    inner = _inner(item)
+    return inner if isinstance(inner, MOTIONS) else None
+
+
+def _with_motion(item, motion):
+    if isinstance(item, Keep):
+        return dataclasses.replace(item, action=motion)
+    if isinstance(item, ir.Repeat):
+        return dataclasses.replace(item, body=(motion,))
+    return motion
+
+
 def build(terms: list[KeyTerm], source: Source, sentence: Span) -> tuple[list[Item], bool, list[Diagnostic]]:
     """The IR items of one sentence, whether it began with a continuation word (`also`), and
     warnings. The IR is built by the parser itself (an inline transformer).
 
     The first item's span starts where the sentence starts, so "the car should move forward"
     is quoted whole rather than from its first key term."""
+    terms, paces = take_paces(terms)
     (items, also), warnings = parse(terms, sentence, source, _Builder)
+    items = _apply_paces(_verbs_for_bare_directions(items), paces)
     if items and isinstance(items[0], Sep):
         items = items[1:]
     if items and not also:

@@ -37,6 +37,10 @@ class Writer:
             options = [plain] + [o for o in options if o != plain]
         return self.choose(options)
 
+    def unit(self, unit: str) -> str:
+        """A word for an internal unit itself (never one that scales it, such as `feet`)."""
+        return self.word(UNITS[unit], unit)
+
     # ---- values
     def number(self, value: float) -> str:
         return f"{value:g}"
@@ -44,7 +48,7 @@ class Writer:
     def value(self, value: ir.Value) -> str:
         if isinstance(value, ir.Var):
             return "the " + self.word("VAR", value.name, value.name.replace("_", " "))
-        unit = f" {self.word(UNITS[value.unit])}" if value.unit else ""
+        unit = f" {self.unit(value.unit)}" if value.unit else ""
         return self.number(value.value) + unit
 
     # ---- conditions
@@ -74,17 +78,17 @@ class Writer:
         if isinstance(a, ir.Move):
             text = f"{self.word('MOVE', None, 'move')} {self.word(a.direction.upper())}"
             if a.seconds is not None:
-                text += f" for {self.number(a.seconds)} {self.word('SECONDS')}"
+                text += f" for {self.number(a.seconds)} {self.unit('s')}"
             if a.inches is not None:
-                text += f" {self.number(a.inches)} {self.word('INCHES')}"
+                text += f" {self.number(a.inches)} {self.unit('in')}"
             return text
         if isinstance(a, ir.Turn):
             subject = self.choose(["", "the car "])
             text = f"{self.word('TURN', None, 'turn')} {subject}{self.word(a.direction.upper())}"
             if a.degrees is not None and not (a.direction == "around" and a.degrees == 180):
-                text += f" {self.number(a.degrees)} {self.word('DEGREES')}"
+                text += f" {self.number(a.degrees)} {self.unit('deg')}"
             if a.seconds is not None:
-                text += f" for {self.number(a.seconds)} {self.word('SECONDS')}"
+                text += f" for {self.number(a.seconds)} {self.unit('s')}"
             return text
         if isinstance(a, ir.Veer):
             return f"{self.word('VEER', None, 'veer')} {a.direction}"
@@ -94,7 +98,7 @@ class Writer:
         if isinstance(a, ir.Stop):
             return self.word("STOP", None, "stop")
         if isinstance(a, ir.Wait):
-            return f"{self.word('WAIT', None, 'wait')} for {self.number(a.seconds)} {self.word('SECONDS')}"
+            return f"{self.word('WAIT', None, 'wait')} for {self.number(a.seconds)} {self.unit('s')}"
         if isinstance(a, ir.Get):
             return f"{self.word('GET', None, 'get')} the {self.word('VAR', a.var.name, a.var.name.replace('_', ' '))}"
         if isinstance(a, ir.SetVar):

@@ -164,6 +164,8 @@ class _Expander:
                 more, condition = self.condition(node.condition, depth)
                 body = tuple(self.statements(node.body, depth, True))
                 out.append(dataclasses.replace(node, condition=condition, body=body, prelude=node.prelude + more))
+            elif isinstance(node, ir.Repeat):
+                out.append(dataclasses.replace(node, body=tuple(self.statements(node.body, depth, in_loop))))
             elif isinstance(node, ir.WaitWhile):
                 more, condition = self.condition(node.condition, depth)
                 if more:  # a condition that must be re-measured cannot wait on itself: loop instead

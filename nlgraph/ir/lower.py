@@ -90,12 +90,15 @@ class _Lowerer:
             return self._basic(tier, "run", {"count": 1, "movement": _active()}, node,
                                {"movement": {"direction": "stop"}}, incoming)
         if isinstance(node, ir.Veer):
-            return self._basic(tier, "run", {}, node, {"movement": {"direction": "veer_" + node.direction}}, incoming)
+            data = {"movement": self._motion("veer_" + node.direction, node)}
+            if node.seconds is not None:
+                return self._timed(tier, node, data, node.seconds, incoming)
+            return self._basic(tier, "run", {}, node, data, incoming)
         if isinstance(node, ir.Wait):
             return self._basic(tier, "run", {"count": 1, "timer": _active()}, node,
                                {"timer": {"inst_count": index, "time": node.seconds}}, incoming)
         if isinstance(node, ir.Move):
-            data = {"movement": {"direction": node.direction}}
+            data = {"movement": self._motion(node.direction, node)}
             if node.inches is not None:
                 data["movement"]["distance"] = node.inches
                 return self._basic(tier, "run", {"count": 1, "movement": _active()}, node, data, incoming)
@@ -103,12 +106,22 @@ class _Lowerer:
                 return self._timed(tier, node, data, node.seconds, incoming)
             return self._basic(tier, "run", {}, node, data, incoming)
         if isinstance(node, ir.Turn):
-            data = {"movement": {"direction": node.direction}}
+            data = {"movement": self._motion(node.direction, node)}
             if node.seconds is not None:
                 return self._timed(tier, node, data, node.seconds, incoming)
+            if node.continuous:  # turns until a later instruction stops it
+                return self._basic(tier, "run", {}, node, data, incoming)
             data["movement"]["angle"] = node.degrees if node.degrees is not None else DEFAULT_TURN_DEGREES
             return self._basic(tier, "run", {"count": 1, "movement": _active()}, node, data, incoming)
         raise TypeError(f"cannot lower {type(node).__name__}")  # the expand stage removed all others
+
+    @staticmethod
+    def _motion(direction: str, node) -> dict:
+        """Movement node data; a speed given with the motion ("slowly") holds for it alone."""
+        data: dict = {"direction": direction}
+        if node.speed is not None:
+            data["speed"] = node.speed
+        return data
 
     def _timed(self, tier, node, data, seconds, incoming):
         index = len(self.out)
@@ -123,6 +136,9 @@ class _Lowerer:
                 exits = self.if_(node, tier, exits)
             elif isinstance(node, ir.Loop):
                 exits = self.loop(node, tier, exits)
+            elif isinstance(node, ir.Repeat):  # unrolled: the thesis's instructions have no counter
+                for _ in range(node.count):
+                    exits = self.sequence(node.body, tier, exits)
             elif isinstance(node, ir.WaitWhile):
                 index = self._emit(tier, "loop_wait", self.condition(node.condition), node)
                 self._patch(exits, index)

@@ -79,15 +79,18 @@ class Move:
     inches: float | None = None
     span: Span = NO_SPAN
     macro: str | None = None
+    speed: float | None = None  # percent of top speed for this motion only ("slowly"); None: the set speed
 
 
 @dataclass(frozen=True, slots=True)
 class Turn:
     direction: str  # left | right | around
-    degrees: float | None = None
+    degrees: float | None = None  # None: the default turn (90°), unless `continuous`
     seconds: float | None = None
     span: Span = NO_SPAN
     macro: str | None = None
+    speed: float | None = None
+    continuous: bool = False  # "turn left until …": keep turning until told to stop
 
 
 @dataclass(frozen=True, slots=True)
@@ -95,6 +98,8 @@ class Veer:
     direction: str  # left | right: keep moving forward, bending gently to that side
     span: Span = NO_SPAN
     macro: str | None = None
+    speed: float | None = None
+    seconds: float | None = None  # "veer left for 3 seconds"; None: until the next motion
 
 
 @dataclass(frozen=True, slots=True)
@@ -183,7 +188,17 @@ class WaitWhile:
     macro: str | None = None
 
 
-Statement = Action | If | Loop | WaitWhile
+@dataclass(frozen=True, slots=True)
+class Repeat:
+    """`body` `count` times over ("twice", "3 times", "repeat 3 times, …"); lowered unrolled."""
+
+    count: int
+    body: tuple["Statement", ...]
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+Statement = Action | If | Loop | WaitWhile | Repeat
 
 
 @dataclass(frozen=True, slots=True)

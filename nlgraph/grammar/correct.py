@@ -1,0 +1,72 @@
+"""Unknown words → a corrected key term (W101) or a located error (E208); never a dropped word.
+
+A word that is neither a key term nor filler may be a misspelt key term. It is corrected only
+when exactly one meaning among the closest lexicon words makes the sentence fit the grammar at
+that position; otherwise the word is an error whose did-you-mean lists only words the grammar can
+take there. Unknown words are settled left to right, each tested up to the next unknown one.
+"""
+
+from __future__ import annotations
+
+from nlgraph.diagnostics import Diagnostic, Source, fail, warn
+from nlgraph.grammar.keyterms import UNKNOWN, KeyTerm, keyterms
+from nlgraph.grammar.lexicon import Lexicon
+from nlgraph.grammar.parse import DESCRIBE, accepted_after
+from nlgraph.grammar.sentences import Sentence
+
+MAX_SHOWN = 6
+
+
+def _fits_up_to_next_unknown(terms: list[KeyTerm]) -> bool:
+    unknown = next((k for k, t in enumerate(terms) if t.type == UNKNOWN), None)
+    accepted = accepted_after(terms if unknown is None else terms[:unknown])
+    return accepted is not None and (unknown is not None or "$END" in accepted)
+
+
+def _expected(accepted: frozenset[str] | None) -> str:
+    if not accepted:
+        return ""
+    names = sorted({DESCRIBE.get(t, t) for t in accepted if not t.startswith("__")})
+    return ", ".join(names[:8]) + (", …" if len(names) > 8 else "")
+
+
+def correct(sentence: Sentence, source: Source, lexicon: Lexicon,
+            terms: list[KeyTerm]) -> tuple[list[KeyTerm], list[Diagnostic]]:
+    """The sentence's terms with every UNKNOWN settled, plus W101 warnings or E208 errors."""
+    if not any(t.type == UNKNOWN for t in terms):
+        return terms, []
+    diagnostics: list[Diagnostic] = []
+    replaced: dict[int, str] = {}
+    failed = False
+    for term in [t for t in terms if t.type == UNKNOWN]:
+        offset = term.span.start - sentence.span.start
+        current = keyterms(sentence, source, lexicon, replaced)
+        position = next(k for k, t in enumerate(current) if t.span.start == term.span.start)
+        accepted = None if failed else accepted_after(current[:position])
+        fitting: list[tuple[int, str, tuple]] = []
+        for distance, word in lexicon.suggestions(term.value):
+            trial = keyterms(sentence, source, lexicon, {**replaced, offset: word})
+            meaning = tuple((t.type, t.value) for t in trial if t.span.start == term.span.start)
+            if accepted is not None and meaning and meaning[0][0] in accepted and _fits_up_to_next_unknown(trial):
+                fitting.append((distance, word, meaning))
+        best = [f for f in fitting if f[0] == fitting[0][0]] if fitting else []
+        if best and len({meaning for _, _, meaning in best}) == 1:
+            word = best[0][1]
+            replaced[offset] = word
+            diagnostics.append(warn("W101", f"unknown word `{term.text}`, read as `{word}`", term.span,
+                                    f"did you mean `{word}`? Correct the spelling to silence this warning"))
+            continue
+        failed = True
+        if best:
+            options = ", ".join(f"`{w}`" for _, w, _ in best[:MAX_SHOWN])
+            help_text = f"did you mean one of {options}? Write the word you mean"
+        elif accepted:
+            help_text = (f"nlgraph expects {_expected(accepted)} here; remove the word, or add it to a "
+                         "lexicon file (docs/lexicon.md)")
+        else:
+            help_text = "remove the word, or add it to a lexicon file (docs/lexicon.md)"
+        diagnostics.append(fail("E208", f"unknown word `{term.text}`: it is not a key term, and nlgraph "
+                                "does not guess what it means", term.span, help_text))
+    if failed:
+        return terms, diagnostics
+    return keyterms(sentence, source, lexicon, replaced), diagnostics
