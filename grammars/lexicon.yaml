@@ -108,6 +108,7 @@ terms:
   # ---- Connectives
   - {category: Connectives, name: Comma, token: COMMA, values: [",", ";", ":"]}
   - {category: Connectives, name: And, token: AND, values: [and, then, and then, after that, next, afterwards]}
+  - {category: Connectives, name: Or, token: OR, values: [or]}
   - {category: Connectives, name: For, token: FOR, values: [for, during]}
   - {category: Connectives, name: To, token: TO, values: [to, toward, towards, into]}
   - {category: Connectives, name: From, token: FROM, values: [from, away from, of]}
@@ -123,5 +124,5 @@ filler: [the, a, an, should, please, must, will, shall, would, now, you, your, i
          first, firstly, finally, lastly, need to, needs to, want to, wants to, let, lets, "let's",
          make sure to, make sure you, start, starts, starting, begin, begins, beginning, us, me,
          we, i, so, has, have, had, do, does, did, been, there, here, value of, direction,
-         instruction, program, step, okay, ok, now then, kindly, can you, could you, i want you to,
+         instruction, program, step, okay, ok, either, both, now then, kindly, can you, could you, i want you to,
          i would like you to]

@@ -39,7 +39,7 @@ DESCRIBE = {
     "EXISTS": "`there is`", "IS": "`is`", "HIT": "`hit`", "SEE": "`see`", "NOT": "`not`",
     "VAR": "a quantity such as `the left distance`", "NUMBER": "a number", "COMMA": "a comma",
     "AND": "`and`", "FOR": "`for`", "TO": "`to`", "FROM": "`from`", "USING": "`using`",
-    "UNLESS": "`unless`", "KEEP": "`keep`", "REPEAT": "`repeat`", "TIMES": "`times`",
+    "OR": "`or`", "CAND": "`and`", "UNLESS": "`unless`", "KEEP": "`keep`", "REPEAT": "`repeat`", "TIMES": "`times`",
     "COUNT": "a count such as `3 times`", "PACE": "a speed such as `slowly`", "UNKNOWN": "an unknown word",
     "$END": "the end of the sentence",
 }
@@ -119,12 +119,38 @@ def take_paces(terms: list[KeyTerm]) -> tuple[list[KeyTerm], list[tuple[float, S
     return kept, paces
 
 
+CONDITION_STARTS = {"IF", "WHILE", "UNTIL", "WHEN", "UNLESS"}
+VERBS = ACTION_STARTS | {"KEEP", "REPEAT"}
+
+
+def condition_conjunctions(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """Tell an `and` that joins two conditions (CAND) from one between actions (AND): inside a
+    condition, `and` joins conditions unless an action follows it ("if C and D, …" vs
+    "move until C and stop")."""
+    out = list(terms)
+    inside = False
+    for k, term in enumerate(terms):
+        kind = term.type
+        if kind in CONDITION_STARTS:
+            inside = True
+        elif kind == "COMMA" or (kind in VERBS and (k == 0 or terms[k - 1].type not in ("CAN", "NOT"))):
+            inside = False
+        elif kind == "AND" and inside and term.text.lower() == "and":
+            following = terms[k + 1].type if k + 1 < len(terms) else None
+            after = terms[k + 2].type if k + 2 < len(terms) else None
+            if following in VERBS or (following == "CAR" and after in VERBS):
+                inside = False
+            else:
+                out[k] = KeyTerm("CAND", term.value, term.span, term.text)
+    return out
+
+
 def accepted_after(prefix: list[KeyTerm]) -> frozenset[str] | None:
     """The token types the grammar can take after `prefix` (None when the prefix itself does not
     fit any sentence form). `$END` stands for the end of the sentence."""
     interactive = make_parser().parse_interactive([])
     try:
-        for term in take_paces(prefix)[0]:
+        for term in condition_conjunctions(take_paces(prefix)[0]):
             interactive.feed_token(term_token(term))
         return frozenset(interactive.accepts())
     except (UnexpectedInput, CompileError):
@@ -187,7 +213,7 @@ def parse(terms: list[KeyTerm], sentence_span: Span, source: Source, transformer
         raise CompileError([fail("E202", "no key terms in this sentence: nothing for the rover to do",
                                  sentence_span, "start with an action or a condition, e.g. `move forward`")])
     parser = make_parser(transformer_class)
-    kept = list(terms)
+    kept = condition_conjunctions(terms)
     dropped: list[KeyTerm] = []
     first_error: Diagnostic | None = None
     while True:

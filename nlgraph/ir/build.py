@@ -202,6 +202,29 @@ class _Builder(Transformer):
         var_token, _is, relation_value = children
         return self._compare(ir.Var(var_token.value, self._term(var_token).span), relation_value, self._span(children))
 
+    def _shared(self, children):
+        """"the left distance or the right distance is less than 10 inches": one test per quantity."""
+        relation_value = children[-1]
+        span = self._span(children)
+        return tuple(self._compare(ir.Var(t.value, self._term(t).span), relation_value, span)
+                     for t in children if isinstance(t, Token) and t.type == "VAR")
+
+    def compare_any(self, children):
+        return ir.AnyOf(self._shared(children), self._span(children))
+
+    def compare_all(self, children):
+        return ir.AllOf(self._shared(children), self._span(children))
+
+    def any_of(self, children):
+        left, _or, right = children
+        terms = (left.terms if isinstance(left, ir.AnyOf) else (left,)) + (right,)
+        return ir.AnyOf(terms, self._span(children))
+
+    def all_of(self, children):
+        left, _and, right = children
+        terms = (left.terms if isinstance(left, ir.AllOf) else (left,)) + (right,)
+        return ir.AllOf(terms, self._span(children))
+
     def distance_from(self, children):
         _car, _is, relation_value, _from, _obstacle = children
         return self._compare(ir.Var("forward_distance", self._span(children)), relation_value, self._span(children))
@@ -365,8 +388,9 @@ def _fmt(number: ir.Number) -> str:
 def _implied_warnings(items) -> list[Diagnostic]:
     found = []
     for item in items:
-        condition = getattr(item, "condition", None)
-        if isinstance(condition, ir.Compare) and condition.implied:
+        for condition in ir.leaves(getattr(item, "condition", None)):
+            if not (isinstance(condition, ir.Compare) and condition.implied):
+                continue
             shown = {"less_equal": "at most", "greater": "more than", "equal": "equal to",
                      "not_equal": "not equal to"}.get(condition.op, condition.op)
             found.append(warn("W104", f"no comparison word: read as `{shown}`", condition.span,

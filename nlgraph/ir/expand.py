@@ -128,6 +128,14 @@ class _Expander:
         return self._compile(self._fill(macro.body or "", args), node.span, name, depth, True)
 
     def condition(self, condition: ir.Condition, depth: int) -> tuple[tuple[ir.Statement, ...], ir.Condition]:
+        if isinstance(condition, (ir.AllOf, ir.AnyOf)):
+            prelude: tuple[ir.Statement, ...] = ()
+            terms = []
+            for term in condition.terms:
+                more, expanded = self.condition(term, depth)
+                prelude += more
+                terms.append(expanded)
+            return prelude, dataclasses.replace(condition, terms=tuple(terms))
         if not isinstance(condition, ir.MacroCondition):
             return (), condition
         macro = self._definition(condition.name, dict(condition.args), condition.span)

@@ -60,8 +60,11 @@ class _Lowerer:
         return [(index, "both")]
 
     # ---- conditions
-    @staticmethod
-    def condition(condition: ir.Condition) -> dict:
+    @classmethod
+    def condition(cls, condition: ir.Condition) -> dict:
+        if isinstance(condition, (ir.AllOf, ir.AnyOf)):  # our extension: nlgraph/conditions.py
+            kind = "all" if isinstance(condition, ir.AllOf) else "any"
+            return {kind: [cls.condition(term) for term in condition.terms]}
         if isinstance(condition, ir.BallSeen):
             return {"param_1": "ball_seen", "param_2": condition.seen, "equality": "equal"}
         right = condition.right

@@ -58,10 +58,39 @@ class MacroCondition:
     span: Span = NO_SPAN
 
 
-Condition = Compare | BallSeen | MacroCondition
+@dataclass(frozen=True, slots=True)
+class AllOf:
+    """Every condition holds (`and`)."""
+
+    terms: tuple["Condition", ...]
+    span: Span = NO_SPAN
+
+
+@dataclass(frozen=True, slots=True)
+class AnyOf:
+    """At least one condition holds (`or`)."""
+
+    terms: tuple["Condition", ...]
+    span: Span = NO_SPAN
+
+
+Condition = Compare | BallSeen | MacroCondition | AllOf | AnyOf
+
+
+def leaves(condition: Condition | None) -> tuple[Condition, ...]:
+    """The simple conditions inside `and`/`or` (the condition itself when it is simple)."""
+    if condition is None:
+        return ()
+    if isinstance(condition, (AllOf, AnyOf)):
+        return tuple(leaf for term in condition.terms for leaf in leaves(term))
+    return (condition,)
 
 
 def negate(condition: Condition) -> Condition:
+    if isinstance(condition, AllOf):  # De Morgan
+        return AnyOf(tuple(negate(t) for t in condition.terms), condition.span)
+    if isinstance(condition, AnyOf):
+        return AllOf(tuple(negate(t) for t in condition.terms), condition.span)
     if isinstance(condition, Compare):
         return Compare(condition.left, NEGATED[condition.op], condition.right, condition.span, condition.implied)
     if isinstance(condition, BallSeen):

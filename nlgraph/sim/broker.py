@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from nlgraph.conditions import evaluate
+
 MAX_PER_TICK = 500
 LIVE = {"forward_distance", "back_distance", "ball_seen"}
 SAFETY_MARGIN = 2.0  # inches kept between the rover and what its sensor sees when it stops
@@ -92,9 +94,11 @@ class MessageBroker:
             return self.port.call("get_movement_data", {})["speed_setting"]
         return self.variables.get(name, 0.0)
 
-    def _test(self, ins: dict) -> bool:
-        p = ins["parameters"]
+    def _compare(self, p: dict) -> bool:
         return compare(self.value(p["param_1"]), p["equality"], self.value(p["param_2"]))
+
+    def _test(self, ins: dict) -> bool:
+        return evaluate(ins["parameters"], self._compare)
 
     def _go(self, target: int) -> bool:
         """Move to `target`; True when that jumps back (a loop's next pass waits for the next tick)."""

@@ -53,6 +53,7 @@ class Movement:
         self.drive = drive  # .imu() -> dict, .command(speed, turn_rate), .forward_velocity()
         self.spec = spec
         self.speed_setting = 50.0
+        self.motion_speed: float | None = None  # a speed given with the current motion only ("slowly")
         self.reference = None  # heading (degrees) the straight moves hold
         self.mode = "idle"
         self.inst = -1
@@ -85,6 +86,8 @@ class Movement:
         self.travelled = 0.0
         self.turned = 0.0
         self.last_heading = heading
+        speed = message.get("speed")
+        self.motion_speed = float(speed) if isinstance(speed, (int, float)) and not isinstance(speed, bool) else None
         if direction == "stop":
             if self.mode in ("arc", "pivot"):
                 self.reference = heading  # a timed turn ends wherever it got to
@@ -105,7 +108,8 @@ class Movement:
         heading = imu["heading"]
         if self.reference is None:
             self.reference = heading
-        top = self.spec.top_speed * self.speed_setting / 100.0
+        setting = self.motion_speed if self.motion_speed is not None else self.speed_setting
+        top = self.spec.top_speed * setting / 100.0
         speed, rate = 0.0, 0.0
         if self.mode in ("forward", "backward", "veer_left", "veer_right"):
             offset = {"veer_left": VEER_DEGREES, "veer_right": -VEER_DEGREES}.get(self.mode, 0.0)

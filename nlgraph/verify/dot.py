@@ -4,6 +4,7 @@ edges drawn bold; the instructions a macro made are grouped in a cluster named a
 
 from __future__ import annotations
 
+from nlgraph.conditions import describe
 from nlgraph.verify.cfg import CONDITIONAL, edges
 
 SHAPES = {"check": "diamond", "check_alt": "diamond", "check_fin": "box", "loop": "hexagon",
@@ -25,7 +26,7 @@ def _what(ins: dict) -> str:
     params = ins.get("parameters", {})
     kind = ins.get("inst_type")
     if kind in CONDITIONAL:
-        return f"{params.get('param_1')} {params.get('equality')} {params.get('param_2')}"
+        return describe(params, lambda p: f"{p.get('param_1')} {p.get('equality')} {p.get('param_2')}")
     if kind == "get":
         return f"get {params.get('get_param')}"
     if kind == "set":

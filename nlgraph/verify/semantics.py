@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from collections import deque
 
+from nlgraph.conditions import comparisons
 from nlgraph.diagnostics import NO_SPAN, WARNING, Diagnostic, fail, warn
 from nlgraph.verify.cfg import instruction_span, loop_body, successor_lists
 
@@ -23,9 +24,10 @@ def _vars(ins: dict) -> list[str]:
     params = ins["parameters"]
     names = []
     if ins["inst_type"] in TESTS:
-        names.append(params["param_1"])
-        if isinstance(params["param_2"], str):
-            names.append(params["param_2"])
+        for comparison in comparisons(params):
+            names.append(comparison["param_1"])
+            if isinstance(comparison["param_2"], str):
+                names.append(comparison["param_2"])
     elif ins["inst_type"] == "set" and isinstance(params.get("value"), str):
         names.append(params["value"])
     return names
@@ -122,10 +124,10 @@ def check_semantics(instructions: list[dict], spans, succ=None) -> list[Diagnost
                 out.append(warn("V204", f"the pan head faces {faces} on every path here, so this reads the "
                                 f"{faces} distance, not the {side} distance", span(index),
                                 f"pan the camera {side} before `get the {side} distance`"))
-        if kind in TESTS:
-            first = params["param_1"]
-            unit = params.get("unit")
-            second = params["param_2"]
+        for comparison in comparisons(params) if kind in TESTS else ():
+            first = comparison["param_1"]
+            unit = comparison.get("unit")
+            second = comparison["param_2"]
             if first == "ball_seen" and not isinstance(second, bool):
                 out.append(fail("V205", "`ball_seen` is compared with a number; it is true or false", span(index),
                                 "compare `ball_seen` with true or false"))
@@ -138,7 +140,7 @@ def check_semantics(instructions: list[dict], spans, succ=None) -> list[Diagnost
                                 span(index), "compare the speed with a number from 0 to 100"))
             elif first in DISTANCES - {"measurement_value"} and isinstance(second, (int, float)) \
                     and not isinstance(second, bool):
-                always = _always(params["equality"], float(second))
+                always = _always(comparison["equality"], float(second))
                 if always is not None:
                     lo, hi = SENSOR_RANGE
                     out.append(warn("V206", f"this test is always {str(always).lower()}: the sensors read "

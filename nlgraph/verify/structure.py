@@ -6,6 +6,7 @@ from __future__ import annotations
 from collections import deque
 from numbers import Number
 
+from nlgraph.conditions import shape_problems
 from nlgraph.diagnostics import Diagnostic, NO_SPAN, fail
 from nlgraph.verify.cfg import BASIC, CONDITIONAL, TYPES, instruction_span, loop_body, scc_ids, successor_lists
 
@@ -15,6 +16,17 @@ HEADERS = {"check", "check_alt"}
 
 def _is_int(value) -> bool:
     return type(value) is int
+
+
+def _comparison(inst_type: str, params: dict) -> list[str]:
+    problems = []
+    if not isinstance(params.get("param_1"), str):
+        problems.append(f"a {inst_type} instruction needs `parameters.param_1` (a variable name)")
+    if "param_2" not in params or not isinstance(params["param_2"], (Number, str)):
+        problems.append(f"a {inst_type} instruction needs `parameters.param_2` (a number or a name)")
+    if not isinstance(params.get("equality"), str) or params["equality"] not in EQUALITIES:
+        problems.append(f"`parameters.equality` must be one of {', '.join(sorted(EQUALITIES))}")
+    return problems
 
 
 def _fields(index: int, ins: dict, n: int) -> list[str]:
@@ -40,12 +52,7 @@ def _fields(index: int, ins: dict, n: int) -> list[str]:
         if inst_type == "set" and not isinstance(params.get("value"), (Number, str)):
             problems.append("a set instruction needs `parameters.value` (a number or a variable name)")
     if inst_type in CONDITIONAL:
-        if not isinstance(params.get("param_1"), str):
-            problems.append(f"a {inst_type} instruction needs `parameters.param_1` (a variable name)")
-        if "param_2" not in params or not isinstance(params["param_2"], (Number, str)):
-            problems.append(f"a {inst_type} instruction needs `parameters.param_2` (a number or a name)")
-        if not isinstance(params.get("equality"), str) or params["equality"] not in EQUALITIES:
-            problems.append(f"`parameters.equality` must be one of {', '.join(sorted(EQUALITIES))}")
+        problems.extend(shape_problems(params, lambda comparison: _comparison(inst_type, comparison)))
     if inst_type == "run":
         tracked = {k: v for k, v in params.items() if k != "count"}
         active = 0
