@@ -11,7 +11,7 @@ sys.path.insert(0, str(ROOT))
 
 from nlgraph.compiler import compile_mission  # noqa: E402
 from nlgraph.sim.loop import simulate  # noqa: E402
-from nlgraph.sim.plot import plot_run, save_png  # noqa: E402
+from nlgraph.sim.plot import encode_png, plot_run  # noqa: E402
 from nlgraph.sim.world import load_world  # noqa: E402
 
 
@@ -22,7 +22,7 @@ def main(out: Path) -> None:
         world = load_world(compiled.program.world or "open")
         result = simulate(compiled.instructions, world, seed=0, record_trace=False)
         target = out / f"{mission.stem}.png"
-        save_png(plot_run(world, result.path, result.starts, result.summary, mission.name), str(target))
+        target.write_bytes(encode_png(plot_run(world, result.path, result.starts, result.summary, mission.name)))
         print(f"{target.relative_to(ROOT) if target.is_relative_to(ROOT) else target}: "
               f"{result.summary['outcome']}, {result.summary['sim_time_s']:.1f} s")
 

@@ -27,17 +27,20 @@ MAX_SENTENCE_TERMS = 400
 @dataclass(slots=True)
 class Compiled:
     source: Source
-    program: ir.Program | None
+    program: ir.Program | None  # after macro expansion
     instructions: list[dict]
     diagnostics: list[Diagnostic] = field(default_factory=list)
+    statements: tuple[ir.Statement, ...] = ()  # as the user wrote them: macros not expanded
+    sentences: tuple[Span, ...] = ()
 
     @property
     def ok(self) -> bool:
         return not has_errors(self.diagnostics)
 
 
-def front_end(source: Source, lexicon: Lexicon) -> tuple[list[ir.Statement], list[Diagnostic]]:
-    """Text → nested statements with macros still unexpanded, plus every diagnostic found."""
+def front_end(source: Source, lexicon: Lexicon) -> tuple[list[ir.Statement], list[Diagnostic], list[Span]]:
+    """Text → nested statements with macros still unexpanded, every diagnostic found, and the
+    span of every sentence."""
     diagnostics: list[Diagnostic] = []
     parsed: list[ParsedSentence] = []
     for sentence in sentences(source):
@@ -59,7 +62,7 @@ def front_end(source: Source, lexicon: Lexicon) -> tuple[list[ir.Statement], lis
         parsed.append(ParsedSentence(tuple(items), also, sentence.paragraph, sentence.span))
     statements, notes = blocks(parsed)
     diagnostics.extend(notes)
-    return statements, diagnostics
+    return statements, diagnostics, [p.span for p in parsed]
 
 
 def _macro_front_end(lexicon: Lexicon):
@@ -67,7 +70,7 @@ def _macro_front_end(lexicon: Lexicon):
         cached = lexicon.templates.get(text)
         if cached is not None:
             return cached
-        statements, diagnostics = front_end(Source("<macro>", text), lexicon)
+        statements, diagnostics, _ = front_end(Source("<macro>", text), lexicon)
         errors = [d for d in diagnostics if d.severity == "error" or d.code in ("W101", "W103")]
         if errors:
             first = errors[0]
@@ -85,7 +88,7 @@ def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = 
     """Compile a mission; the result holds instructions (empty when there are errors) and diagnostics."""
     lexicon = lexicon or load_lexicon()
     source = Source(name, text)
-    statements, diagnostics = front_end(source, lexicon)
+    statements, diagnostics, sentence_spans = front_end(source, lexicon)
     diagnostics.sort(key=lambda d: (d.span.start, d.severity != "error"))
     if not statements and not has_errors(diagnostics):
         diagnostics.append(fail("E200", "the mission has no instructions", source.span(0, 0),
@@ -97,4 +100,4 @@ def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = 
     except CompileError as error:
         return Compiled(source, None, [], diagnostics + error.diagnostics)
     program = ir.Program(tuple(expanded), source.span(0, len(text)), world_directive(text))
-    return Compiled(source, program, lower(program, source), diagnostics)
+    return Compiled(source, program, lower(program, source), diagnostics, tuple(statements), tuple(sentence_spans))

@@ -118,7 +118,7 @@ def strip(node):
 @given(programs, st.randoms(use_true_random=False))
 def test_ir_to_english_and_back(program, rng):
     text = to_english(program, LEXICON, choose=rng.choice)
-    statements, diagnostics = front_end(Source("m.txt", text), LEXICON)
+    statements, diagnostics, _ = front_end(Source("m.txt", text), LEXICON)
     assert not [d for d in diagnostics if d.severity == "error"], (text, diagnostics)
     assert strip(statements) == strip(program), text
 

@@ -73,7 +73,9 @@ class _Assembler:
         if any(not body for _, body in frame.branches):
             return None
         last = frame.branches[-1][1][-1]
-        span = _merge(frame.head.span, getattr(last, "span", frame.head.span))
+        first = frame.branches[0][1][0]  # before the head in "turn left if C"
+        start = first.span if first.span.start < frame.head.span.start else frame.head.span
+        span = _merge(start, getattr(last, "span", frame.head.span))
         if frame.is_if:
             branches = tuple(ir.Branch(h.condition, tuple(b), h.span) for h, b in frame.branches)
             return ir.If(branches, span=span)

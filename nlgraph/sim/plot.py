@@ -62,5 +62,8 @@ def plot_run(world: World, path, starts, summary: dict, title: str) -> np.ndarra
     return image
 
 
-def save_png(image: np.ndarray, path: str) -> bool:
-    return bool(cv2.imwrite(path, image))
+def encode_png(image: np.ndarray) -> bytes:
+    ok, data = cv2.imencode(".png", image)
+    if not ok:  # cannot happen for an 8-bit BGR image; say so rather than write nothing
+        raise ValueError("OpenCV could not encode the plot as PNG")
+    return data.tobytes()

@@ -21,7 +21,7 @@ def _short(text: str) -> str:
     return text if len(text) <= MAX_LABEL else text[: MAX_LABEL - 1] + "…"
 
 
-def _what(ins: dict) -> str:
+def describe_instruction(ins: dict) -> str:
     """A few words for what an instruction does: for macro expansions and hand-written arrays."""
     params = ins.get("parameters", {})
     kind = ins.get("inst_type")
@@ -41,6 +41,8 @@ def _what(ins: dict) -> str:
             "move " if direction in ("forward", "backward") else "turn "
         extra = f" {movement['angle']:g}°" if isinstance(movement.get("angle"), (int, float)) else \
             f" {movement['distance']:g} in" if isinstance(movement.get("distance"), (int, float)) else ""
+        if isinstance(movement.get("speed"), (int, float)):
+            extra += f" at {movement['speed']:g}%"
         words.append(f"{verb}{direction}{extra}")
     if isinstance(pan, dict):
         words.append(f"pan {pan.get('direction')}")
@@ -68,7 +70,7 @@ def to_dot(instructions: list[dict], title: str = "mission") -> str:
 
     def node_line(index: int, ins: dict) -> str:
         source = ins.get("source") if isinstance(ins.get("source"), dict) else {}
-        text = _short(_what(ins) if source.get("macro") or not source.get("text") else source["text"])
+        text = _short(describe_instruction(ins) if source.get("macro") or not source.get("text") else source["text"])
         label = f"{index} {ins.get('inst_type')}\n{text}"
         shape = SHAPES.get(ins.get("inst_type"), "box")
         return f"  n{index} [shape={shape}, label={_quote(label)}];"

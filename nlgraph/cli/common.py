@@ -1,0 +1,136 @@
+"""What every command shares: reading missions, compiling and verifying them, reporting
+diagnostics, writing outputs, exit codes. Commands import this; this imports only the library."""
+
+from __future__ import annotations
+
+import os
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from nlgraph.compiler import Compiled, compile_mission
+from nlgraph.diagnostics import CompileError, Diagnostic, Source, fail, has_errors, render
+from nlgraph.grammar.lexicon import Lexicon, load_lexicon
+
+EXIT_OK, EXIT_ERRORS, EXIT_USAGE = 0, 1, 2
+MAX_INPUT_BYTES = 64 * 1024 * 1024
+
+
+class UsageError(Exception):
+    """Bad arguments or unreadable files: exit code 2."""
+
+
+@dataclass(slots=True)
+class FileResult:
+    """One mission file after compiling (and, when it compiled, verifying)."""
+
+    name: str
+    source: Source | None
+    compiled: Compiled | None
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return self.compiled is not None and not has_errors(self.diagnostics)
+
+    @property
+    def instructions(self) -> list[dict] | None:
+        return self.compiled.instructions if self.ok and self.compiled else None
+
+    def shown_source(self) -> Source:
+        return self.source or Source(self.name, "")
+
+
+def read_text(path: str) -> tuple[str, str | None, Diagnostic | None]:
+    """(name, text, diagnostic): text is None when the file is not a readable UTF-8 mission."""
+    name = "<stdin>" if path == "-" else path
+    try:
+        data = sys.stdin.buffer.read() if path == "-" else Path(path).read_bytes()
+    except IsADirectoryError:
+        raise UsageError(f"{path}: is a directory; give a mission file") from None
+    except OSError as exc:
+        raise UsageError(f"{path}: cannot read ({exc.strerror or exc})") from None
+    if len(data) > MAX_INPUT_BYTES:
+        return name, None, fail("E002", f"file is {len(data)} bytes; the limit is {MAX_INPUT_BYTES}",
+                                help="split the mission into smaller files")
+    if b"\x00" in data:
+        return name, None, fail("E002", "this is a binary file, not a mission text",
+                                help="give a plain-text file with one English instruction per line")
+    try:
+        return name, data.decode("utf-8-sig"), None
+    except UnicodeDecodeError as exc:
+        source = Source(name, data[: exc.start].decode("utf-8", "replace"))
+        span = source.span(len(source.text), len(source.text) + 1)
+        return name, None, fail("E002", f"the file is not UTF-8 text (bad byte at offset {exc.start})", span,
+                                "save the file as UTF-8")
+
+
+def lexicon_option(parser) -> None:
+    parser.add_argument("--lexicon", action="append", metavar="FILE",
+                        help="extra lexicon file with synonyms (repeatable; see docs/lexicon.md)")
+
+
+def lexicon_of(args) -> Lexicon:
+    """The built-in lexicon plus NLGRAPH_LEXICON's files and --lexicon's, in that order."""
+    paths = [p for p in os.environ.get("NLGRAPH_LEXICON", "").split(os.pathsep) if p]
+    paths += list(getattr(args, "lexicon", None) or [])
+    return load_lexicon(tuple(paths))
+
+
+def print_diagnostics(diagnostics, source: Source, stream) -> None:
+    for diagnostic in diagnostics:
+        print(render(diagnostic, source), file=stream)
+
+
+def verified(instructions: list[dict] | None, source: Source | None, diagnostics: list[Diagnostic]) -> list[Diagnostic]:
+    """The diagnostics plus the verifier's findings, in source order (verified only when the
+    instructions exist and nothing before was an error)."""
+    from nlgraph.verify import verify_instructions
+
+    if instructions is None or has_errors(diagnostics):
+        return diagnostics
+    found = diagnostics + verify_instructions(instructions, source)
+    return sorted(found, key=lambda d: (d.span.line, d.span.column))
+
+
+def check_file(path: str, args) -> FileResult:
+    """Compile one mission and verify what it compiled to: what every command that takes a
+    mission needs, so `compile`, `graph`, `explain` and `run` refuse exactly what `check` calls an error."""
+    name, text, problem = read_text(path)
+    if problem is not None:
+        return FileResult(name, None, None, [problem])
+    try:
+        compiled = compile_mission(text, name, lexicon_of(args))
+    except CompileError as error:  # a broken user lexicon file
+        return FileResult(name, None, None, error.diagnostics)
+    instructions = compiled.instructions if compiled.ok else None
+    return FileResult(name, compiled.source, compiled, verified(instructions, compiled.source, list(compiled.diagnostics)))
+
+
+def compile_or_report(args, path: str | None = None) -> FileResult | None:
+    """check_file with its diagnostics on stderr; None when the mission has errors."""
+    result = check_file(path or args.file, args)
+    print_diagnostics(result.diagnostics, result.shown_source(), sys.stderr)
+    return result if result.ok else None
+
+
+def write_output(data: str | bytes, out: str | None) -> None:
+    """Standard output, or the file `out` written whole: to a temporary file beside it, renamed
+    when complete, so a failure never leaves half a file or destroys the old one."""
+    if out in (None, "-"):
+        if isinstance(data, bytes):
+            sys.stdout.buffer.write(data)
+        else:
+            sys.stdout.write(data)
+        return
+    target = Path(out)
+    temporary = target.with_name(f".{target.name}.{os.getpid()}.tmp")
+    try:
+        if isinstance(data, bytes):
+            temporary.write_bytes(data)
+        else:
+            temporary.write_text(data, encoding="utf-8")
+        os.replace(temporary, target)
+    except OSError as exc:
+        temporary.unlink(missing_ok=True)
+        raise UsageError(f"{out}: cannot write ({exc.strerror or exc})") from None

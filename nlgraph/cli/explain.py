@@ -1,0 +1,56 @@
+"""`nlgraph explain`: what each sentence will do — its one reading and the instructions it became."""
+
+from __future__ import annotations
+
+import json
+import sys
+
+from nlgraph.cli.common import compile_or_report, lexicon_option
+from nlgraph.ir.explain import explain
+from nlgraph.verify.cfg import CONDITIONAL
+from nlgraph.verify.dot import describe_instruction
+
+
+def _target(index: int) -> str:
+    return "END" if index == -1 else str(index)
+
+
+def _instruction_line(ins: dict) -> str:
+    kind = ins["inst_type"]
+    if kind in CONDITIONAL and kind != "loop_wait":
+        route = f"true → {_target(ins['inst_next'])}, false → {_target(ins['inst_fail_next'])}"
+    elif kind == "loop_wait":
+        route = f"waits while true, then → {_target(ins['inst_fail_next'])}"
+    else:
+        route = f"→ {_target(ins['inst_next'])}"
+    return f"{ins['inst_count']:>5}  {'  ' * ins['tier']}{kind:<10} {describe_instruction(ins):<40} {route}"
+
+
+def run(args) -> int:
+    result = compile_or_report(args)
+    if result is None:
+        return 1
+    compiled = result.compiled
+    steps = explain(compiled.statements, compiled.instructions, compiled.source.text, compiled.sentences)
+    if args.format == "json":
+        print(json.dumps({"path": result.name, "steps": [
+            {"line": s.line, "column": s.column, "text": s.text, "reading": "\n".join(s.reading),
+             "instructions": list(s.instructions)} for s in steps]}, indent=2, ensure_ascii=False))
+        return 0
+    out = sys.stdout
+    for step in steps:
+        print(f"{result.name}:{step.line}:{step.column}  {step.text}", file=out)
+        for line in step.reading:
+            print(f"  means  {line}" if line is step.reading[0] else f"         {line}", file=out)
+        for index in step.instructions:
+            print(_instruction_line(compiled.instructions[index]), file=out)
+        print(file=out)
+    return 0
+
+
+def register(sub) -> None:
+    explain_parser = sub.add_parser("explain", help="show what each sentence means and the instructions it became")
+    explain_parser.add_argument("file", metavar="FILE")
+    explain_parser.add_argument("--format", choices=["text", "json"], default="text")
+    lexicon_option(explain_parser)
+    explain_parser.set_defaults(func=run)

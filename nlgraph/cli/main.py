@@ -1,0 +1,41 @@
+"""The `nlgraph` command: argument parsing and dispatch to one module per command.
+
+Side effects (files, terminal, exit codes) live in the commands; every stage they call is pure.
+Exit codes: 0 success (warnings allowed), 1 errors in the input, 2 usage or I/O problems
+(run: 3 when the mission did not complete).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from nlgraph import __version__
+from nlgraph.cli import check, compile, explain, graph, run, worlds
+from nlgraph.cli.common import EXIT_USAGE, UsageError
+
+COMMANDS = (check, compile, explain, graph, run, worlds)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="nlgraph", description="Program a rover in plain English.")
+    parser.add_argument("--version", action="version", version=f"nlgraph {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True)
+    for command in COMMANDS:
+        command.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except UsageError as error:
+        print(f"nlgraph: error: {error}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("nlgraph: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0

@@ -1,0 +1,166 @@
+"""`nlgraph run`: a mission on the simulated rover; one summary, optional trace and plot."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+import time
+from pathlib import Path, PurePath
+
+from nlgraph.cli.common import UsageError, check_file, lexicon_option, print_diagnostics, write_output
+from nlgraph.data import data_path
+from nlgraph.diagnostics import CompileError, render
+
+DEFAULT_MISSION = "table_6_7_maze1_path3.txt"  # thesis table 6.7: maze 1, path 3
+EXIT_NOT_COMPLETED = 3
+MAX_SEED = 2**32 - 1
+MAX_SIM_TIME = 24 * 3600.0
+
+
+def _progress(stream):
+    """A one-line progress report on a terminal: how far the run has got, against its time limit
+    (a mission usually ends well before the limit, so there is no bar to fill)."""
+    if not stream.isatty():
+        return None
+    spinner = "|/-\\"
+
+    def show(now: float, total: float) -> None:
+        stream.write(f"\r  simulating {spinner[int(now * 2) % 4]} {now:6.1f} s simulated (limit {total:.0f} s)")
+        stream.flush()
+
+    return show
+
+
+def _world_name(args, directive: str | None, mission_path: str) -> str:
+    """The world to run in: --world as given (any path), else the mission's `# world:` line, which
+    may name a built-in world or a file in the mission's own folder (no `..`, no absolute path),
+    so a mission file cannot make nlgraph open files elsewhere."""
+    from nlgraph.sim.world import builtin_worlds
+
+    if args.world:
+        return args.world
+    if directive is None:
+        return "open"
+    if directive in builtin_worlds():
+        return directive
+    relative = PurePath(directive)
+    if relative.is_absolute() or ".." in relative.parts or mission_path == "-":
+        raise UsageError(f"the mission's `# world: {directive}` must be a built-in world or a file in the "
+                         "mission's own folder; give other worlds with --world PATH")
+    return str(Path(mission_path).parent / relative)
+
+
+def _load_world(name: str):
+    from nlgraph.sim.world import load_world
+
+    try:
+        return load_world(name), None
+    except CompileError as error:
+        return None, "\n".join(render(d, None) for d in error.diagnostics)
+    except (OSError, UnicodeDecodeError) as exc:
+        raise UsageError(f"{name}: cannot read world file ({exc.__class__.__name__})") from None
+
+
+def _check_arguments(args) -> None:
+    if not 0 <= args.seed <= MAX_SEED:
+        raise UsageError(f"--seed must be a whole number from 0 to {MAX_SEED}")
+    if not (math.isfinite(args.max_time) and 0 < args.max_time <= MAX_SIM_TIME):
+        raise UsageError(f"--max-time must be a number of seconds greater than 0 and at most {MAX_SIM_TIME:g}")
+    if args.plot and Path(args.plot).suffix.lower() != ".png":
+        raise UsageError(f"{args.plot}: the plot is a PNG picture; give a name ending in .png")
+    for out in (args.trace, args.plot):
+        if out:  # fail before a long run, not after it; the file itself is only written at the end
+            folder = Path(out).parent
+            if not folder.is_dir() or not os.access(folder, os.W_OK) or Path(out).is_dir():
+                raise UsageError(f"{out}: cannot write there")
+
+
+def run(args) -> int:
+    from nlgraph.sim.loop import simulate
+
+    _check_arguments(args)
+    built_in = args.file is None
+    path = str(data_path("corpus", DEFAULT_MISSION)) if built_in else args.file
+    title = f"thesis table 6.7 (maze 1, path 3): {DEFAULT_MISSION}" if built_in else Path(path).name
+    result = check_file(path, args)
+    name = f"{DEFAULT_MISSION} (built in: thesis table 6.7, maze 1, path 3)" if built_in else result.name
+    if not result.ok:
+        print_diagnostics(result.diagnostics, result.shown_source(), sys.stderr)
+        return 1
+    if args.format == "text" and not built_in:
+        print_diagnostics(result.diagnostics, result.shown_source(), sys.stderr)  # warnings: the run goes ahead
+    world, problem = _load_world(_world_name(args, result.compiled.program.world, path))
+    if world is None:
+        print(problem, file=sys.stderr)
+        return 1
+    instructions = result.instructions
+    started = time.perf_counter()
+    outcome = simulate(instructions, world, seed=args.seed, max_time=args.max_time,
+                       record_trace=args.trace is not None,
+                       progress=_progress(sys.stderr) if args.format == "text" else None)
+    wall = time.perf_counter() - started
+    summary = dict(outcome.summary)
+    summary["mission"] = name
+    summary["wall_time_s"] = round(wall, 4)
+    summary["real_time_factor"] = round(summary["sim_time_s"] / wall, 1) if wall > 0 else None
+    if args.trace:
+        write_output("".join(json.dumps(_with_text(r, instructions)) + "\n" for r in outcome.trace), args.trace)
+    if args.plot:
+        from nlgraph.sim.plot import encode_png, plot_run
+
+        write_output(encode_png(plot_run(world, outcome.path, outcome.starts, summary, title)), args.plot)
+    if args.format == "json":
+        print(json.dumps(summary, indent=2))
+    else:
+        if sys.stderr.isatty():
+            sys.stderr.write("\r" + " " * 60 + "\r")
+        _print_summary(summary, instructions, world)
+    return 0 if summary["outcome"] == "completed" else EXIT_NOT_COMPLETED
+
+
+def _with_text(record: dict, instructions: list[dict]) -> dict:
+    inst = record.get("inst")
+    if isinstance(inst, int) and 0 <= inst < len(instructions) and record["event"] != "instruction_end":
+        source = instructions[inst].get("source") or {}
+        return {**record, "line": source.get("line"), "text": source.get("text")}
+    return record
+
+
+def _print_summary(summary: dict, instructions: list[dict], world) -> None:
+    pose = summary["final_pose"]
+    print(f"mission   {summary['mission']}")
+    print(f"world     {world.name}: {world.description.splitlines()[0] if world.description else ''}")
+    print(f"outcome   {summary['outcome']} after {summary['sim_time_s']:.2f} s simulated "
+          f"({summary['wall_time_s']:.2f} s wall, {summary['real_time_factor']}x real time), seed {summary['seed']}")
+    stop = summary.get("safety_stop")
+    if stop:
+        text = (instructions[stop["inst"]].get("source") or {}).get("text", "") if 0 <= stop["inst"] < len(instructions) else ""
+        print(f"safety    stopped {stop['distance_in']:.1f} in from an obstacle ({stop['sensor']} sensor) during "
+              f"instruction {stop['inst']}: {text!r}")
+    if "collision_inst" in summary:
+        inst = summary["collision_inst"]
+        text = (instructions[inst].get("source") or {}).get("text", "") if 0 <= inst < len(instructions) else ""
+        print(f"collision during instruction {inst}: {text!r}")
+    print(f"rover     ended at ({pose['x_in']:.1f}, {pose['y_in']:.1f}) in, heading {pose['heading_deg']:.1f}°, "
+          f"after {summary['path_length_in']:.1f} in; closest approach {summary['min_clearance_in']:.1f} in")
+    print(f"contacts  {summary['collisions']} collisions, {summary['safety_stops']} safety stops")
+    print(f"camera    ball seen: {'yes' if summary['ball_seen'] else 'no'}"
+          f" (at the end: {'yes' if summary['ball_seen_at_end'] else 'no'})")
+    print(f"goal      {'reached' if summary['goal_reached'] else 'not reached'}; "
+          f"{summary['instructions_executed']} instruction{'s' * (summary['instructions_executed'] != 1)} executed")
+
+
+def register(sub) -> None:
+    run_parser = sub.add_parser("run", help="run a mission on the simulated rover (default: thesis maze 1, path 3)")
+    run_parser.add_argument("file", nargs="?", metavar="FILE", help="mission file (- for stdin); none runs a thesis mission")
+    run_parser.add_argument("--world", metavar="NAME|PATH", help="built-in world name or world file (default: the "
+                            "mission's `# world:` line, else open)")
+    run_parser.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
+    run_parser.add_argument("--max-time", type=float, default=300.0, metavar="S", help="simulated seconds before timeout")
+    run_parser.add_argument("--trace", metavar="OUT.jsonl", help="write the trace (instructions, sensors, poses, safety)")
+    run_parser.add_argument("--plot", metavar="OUT.png", help="write a top-down picture of the path")
+    run_parser.add_argument("--format", choices=["text", "json"], default="text")
+    lexicon_option(run_parser)
+    run_parser.set_defaults(func=run)
