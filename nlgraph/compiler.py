@@ -59,7 +59,8 @@ def front_end(source: Source, lexicon: Lexicon) -> tuple[list[ir.Statement], lis
         except CompileError as error:
             diagnostics.extend(error.diagnostics)
             continue
-        parsed.append(ParsedSentence(tuple(items), also, sentence.paragraph, sentence.span))
+        parsed.append(ParsedSentence(tuple(items), also, sentence.paragraph, sentence.span, sentence.indent,
+                                     sentence.opens_block))
     statements, notes = blocks(parsed)
     diagnostics.extend(notes)
     return statements, diagnostics, [p.span for p in parsed]

@@ -16,6 +16,12 @@ class Sentence:
     text: str
     span: Span
     paragraph: int
+    indent: int = 0  # the indentation of the sentence's line (a tab counts 4)
+
+    @property
+    def opens_block(self) -> bool:
+        """Ends with a colon: the lines indented under it are its body."""
+        return self.text.rstrip().endswith(":")
 
 
 _LINE = re.compile(r"[^\n]*\n?")
@@ -48,16 +54,18 @@ def sentences(source: Source) -> list[Sentence]:
 
     A line break ends a sentence unless the line ends with a comma (the thesis's tables write one
     instruction per line without full stops, and table 6.4 continues a sentence after a comma).
-    Blank lines end paragraphs; `#` starts a comment that runs to the end of its line, so a
+    Blank lines end paragraphs; a line ending in a colon opens a block of the lines indented under
+    it (each sentence knows its line's indentation); `#` starts a comment that runs to the end of its line, so a
     `#` line is skipped whole. A list marker at the start of a line ("1.", "2)", "-", "*") is not
     part of the step. Within a line group, Punkt finds the full stops that end sentences, so
     "2.5 seconds" stays whole.
     """
     text = source.text
-    groups: list[tuple[int, int, int]] = []  # (start, end, paragraph)
+    groups: list[tuple[int, int, int, int]] = []  # (start, end, paragraph, indent)
     paragraph = 0
     group_start: int | None = None
     group_end = 0
+    group_indent = 0
     for match in _LINE.finditer(text):
         if match.start() == match.end():
             break
@@ -69,7 +77,7 @@ def sentences(source: Source) -> list[Sentence]:
         stripped = raw.strip()
         if not stripped:
             if group_start is not None:
-                groups.append((group_start, group_end, paragraph))
+                groups.append((group_start, group_end, paragraph, group_indent))
                 group_start = None
             if comment < 0:  # a blank line, not a comment line
                 paragraph += 1
@@ -81,17 +89,19 @@ def sentences(source: Source) -> list[Sentence]:
         content_end = line_start + len(raw.rstrip())
         if group_start is None:
             group_start = content_start
+            leading = raw[: len(raw) - len(raw.lstrip())]
+            group_indent = len(leading.expandtabs(4))
         group_end = content_end
         if not stripped.endswith(","):
-            groups.append((group_start, group_end, paragraph))
+            groups.append((group_start, group_end, paragraph, group_indent))
             group_start = None
     if group_start is not None:
-        groups.append((group_start, group_end, paragraph))
+        groups.append((group_start, group_end, paragraph, group_indent))
 
     result = []
     tokenizer = _punkt()
-    for start, end, par in groups:
+    for start, end, par, indent in groups:
         chunk = text[start:end]
         for a, b in tokenizer.span_tokenize(chunk):
-            result.append(Sentence(chunk[a:b], source.span(start + a, start + b), par))
+            result.append(Sentence(chunk[a:b], source.span(start + a, start + b), par, indent))
     return result

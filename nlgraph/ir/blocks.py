@@ -24,6 +24,8 @@ class ParsedSentence:
     also: bool
     paragraph: int
     span: Span
+    indent: int = 0
+    opens_block: bool = False  # ends with a colon: the more indented sentences after it are its body
 
 
 @dataclass(slots=True)
@@ -53,6 +55,17 @@ class _Assembler:
         self.root: list = []
         self.stack: list[_Frame] = []
         self.errors: list[Diagnostic] = []
+        # open colon blocks: (indentation of the head's line, depth of its frame in the stack)
+        self.indented: list[tuple[int, int]] = []
+
+    def floor(self) -> int:
+        """Frames at or below this depth belong to an indented block that is still open: only a
+        line indented no deeper than the block's head ends it."""
+        return self.indented[-1][1] if self.indented else 0
+
+    def dedent(self, indent: int) -> None:
+        while self.indented and indent <= self.indented[-1][0]:
+            self.indented.pop()
 
     def body(self) -> list:
         return self.stack[-1].body if self.stack else self.root
@@ -69,7 +82,8 @@ class _Assembler:
             if not body:
                 self.errors.append(fail(
                     "E203", f"missing information: `{_describe(head)}` has no action to run", head.span,
-                    "put the actions after a comma in the same sentence, e.g. `if …, turn the car left`"))
+                    "put the actions after a comma in the same sentence, e.g. `if …, turn the car left`, or "
+                    "on lines indented under a line that ends with a colon"))
         if any(not body for _, body in frame.branches):
             return None
         last = frame.branches[-1][1][-1]
@@ -87,7 +101,7 @@ class _Assembler:
         return ir.Loop(condition, tuple(frame.branches[0][1]), span=span)
 
     def innermost_if(self) -> int | None:
-        for depth in range(len(self.stack) - 1, -1, -1):
+        for depth in range(len(self.stack) - 1, self.floor() - 1, -1):
             if self.stack[depth].is_if:
                 return depth
         return None
@@ -112,7 +126,7 @@ class _Assembler:
         first = items[0] if items else None
         continues = sentence.also or (isinstance(first, Head) and first.kind in ("else", "elif"))
         if not continues:
-            self.close()
+            self.close(self.floor())
         actions_here: list = []  # actions this sentence added at the current level
         trailing_if: int | None = None  # depth of an `A if C` block, closed by what follows
         previous = None
@@ -168,6 +182,19 @@ class _Assembler:
             else:
                 self.stack.append(_Frame(item, [(item, [])]))
                 actions_here = []
+        if sentence.opens_block:
+            self.open_block(sentence, items)
+
+    def open_block(self, sentence: ParsedSentence, items: list) -> None:
+        """`while C:` / `otherwise:` at the end of a line: the lines indented under it are the body."""
+        last = next((item for item in reversed(items) if not isinstance(item, Sep)), None)
+        if isinstance(last, Head) and self.stack and not self.stack[-1].body:
+            self.indented.append((sentence.indent, len(self.stack)))
+            return
+        self.errors.append(fail("E214", "a colon at the end of a line opens a block only after a condition, "
+                                "`otherwise` or `repeat N times`", sentence.span,
+                                "end the line with a full stop, or start it with `if`, `while`, `until` or "
+                                "`repeat N times`"))
 
     def wait(self, head: Head, actions_here: list, trailing: bool) -> None:
         """`when C, A` waits for C, then does A; `A until C` does A, waits for C, then stops."""
@@ -209,8 +236,9 @@ def blocks(sentences: list[ParsedSentence]) -> tuple[list[ir.Statement], list[Di
     assembler = _Assembler()
     paragraph = None
     for sentence in sentences:
+        assembler.dedent(sentence.indent)
         if paragraph is not None and sentence.paragraph != paragraph:
-            assembler.close()
+            assembler.close(assembler.floor())
         paragraph = sentence.paragraph
         assembler.sentence(sentence)
     assembler.close()
