@@ -43,8 +43,9 @@ def rendered(text: str) -> str:
 def test_error_text_snapshot(name):
     path = SNAPSHOTS / f"{name}.txt"
     text = rendered(CASES[name])
-    if os.environ.get("NLGRAPH_UPDATE_SNAPSHOTS") or not path.exists():
+    if os.environ.get("NLGRAPH_UPDATE_SNAPSHOTS"):
         path.write_text(text, encoding="utf-8")
+    assert path.exists(), f"no snapshot {path.name}: write it with NLGRAPH_UPDATE_SNAPSHOTS=1 and review it"
     assert text == path.read_text(encoding="utf-8")
 
 
