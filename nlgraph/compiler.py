@@ -14,12 +14,13 @@ from nlgraph.gcpause import paused_gc
 from nlgraph.grammar.correct import correct
 from nlgraph.grammar.keyterms import keyterms
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
-from nlgraph.grammar.sentences import sentences, world_directive
+from nlgraph.grammar.sentences import Sentence, sentences, world_directive
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.blocks import ParsedSentence, blocks
 from nlgraph.ir.build import build
 from nlgraph.ir.expand import expand
 from nlgraph.ir.lower import lower
+from nlgraph.ir.phrases import split_definitions, with_phrases
 
 MAX_SENTENCE_TERMS = 400
 
@@ -38,12 +39,10 @@ class Compiled:
         return not has_errors(self.diagnostics)
 
 
-def front_end(source: Source, lexicon: Lexicon) -> tuple[list[ir.Statement], list[Diagnostic], list[Span]]:
-    """Text → nested statements with macros still unexpanded, every diagnostic found, and the
-    span of every sentence."""
-    diagnostics: list[Diagnostic] = []
+def _parse(group: list[Sentence], source: Source, lexicon: Lexicon, diagnostics: list[Diagnostic]) -> list[ParsedSentence]:
+    """Each sentence on its own (one bad sentence does not hide the others' diagnostics)."""
     parsed: list[ParsedSentence] = []
-    for sentence in sentences(source):
+    for sentence in group:
         terms, notes = correct(sentence, source, lexicon, keyterms(sentence, source, lexicon))
         diagnostics.extend(notes)
         if has_errors(notes):
@@ -61,9 +60,28 @@ def front_end(source: Source, lexicon: Lexicon) -> tuple[list[ir.Statement], lis
             continue
         parsed.append(ParsedSentence(tuple(items), also, sentence.paragraph, sentence.span, sentence.indent,
                                      sentence.opens_block))
+    return parsed
+
+
+def front_end(source: Source, lexicon: Lexicon) -> tuple[list[ir.Statement], list[Diagnostic], list[Span]]:
+    """Text → nested statements with macros still unexpanded (phrase definitions as `Define`
+    statements where they stand), every diagnostic found, and the span of every sentence."""
+    diagnostics: list[Diagnostic] = []
+    definitions, rest, notes = split_definitions(sentences(source), source, lexicon)
+    diagnostics.extend(notes)
+    lexicon = with_phrases(lexicon, definitions)
+    parsed = _parse(rest, source, lexicon, diagnostics)
     statements, notes = blocks(parsed)
     diagnostics.extend(notes)
-    return statements, diagnostics, [p.span for p in parsed]
+    spans = [p.span for p in parsed]
+    for definition in definitions:
+        body, notes = blocks(_parse(list(definition.body), source, lexicon, diagnostics))
+        diagnostics.extend(notes)
+        # where it stands in the text, without reordering the statements around it
+        at = next((k for k, s in enumerate(statements) if s.span.start > definition.span.start), len(statements))
+        statements.insert(at, ir.Define(definition.name, tuple(body), definition.span))
+        spans.append(definition.span)
+    return statements, diagnostics, sorted(spans, key=lambda s: s.start)
 
 
 def _macro_front_end(lexicon: Lexicon):
@@ -91,7 +109,7 @@ def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = 
     source = Source(name, text)
     statements, diagnostics, sentence_spans = front_end(source, lexicon)
     diagnostics.sort(key=lambda d: (d.span.start, d.severity != "error"))
-    if not statements and not has_errors(diagnostics):
+    if not any(not isinstance(s, ir.Define) for s in statements) and not has_errors(diagnostics):
         diagnostics.append(fail("E200", "the mission has no instructions", source.span(0, 0),
                                 "write one instruction per line, e.g. `move forward for 2 seconds`"))
     if has_errors(diagnostics):

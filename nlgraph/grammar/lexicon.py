@@ -28,6 +28,18 @@ class Lexicon:
     # compiled macro templates: they depend only on the lexicon, so they are kept with it
     templates: dict[str, list] = field(default_factory=dict)
 
+    def extended(self, phrases: dict[tuple[str, ...], Meaning]) -> "Lexicon":
+        """This lexicon plus `phrases` (for one compile: user phrases), sharing nothing mutable
+        except the macro templates, which cannot use the new phrases."""
+        merged = {**self.phrases, **phrases}
+        by_first = {k: list(v) for k, v in self.by_first_word.items()}
+        for phrase in phrases:
+            by_first.setdefault(phrase[0], []).append((len(phrase), phrase))
+            by_first[phrase[0]].sort(reverse=True)
+        words = self.words | {w for p in phrases for w in p}
+        return Lexicon(merged, max(self.max_words, *(len(p) for p in phrases)), words, self.token_types,
+                       by_first, {}, self.templates)
+
     def suggestions(self, word: str) -> tuple[tuple[int, str], ...]:
         """(edit distance, lexicon word) pairs a misspelt `word` may have meant, closest first."""
         if word not in self._corrections:

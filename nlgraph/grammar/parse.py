@@ -41,6 +41,7 @@ DESCRIBE = {
     "AND": "`and`", "FOR": "`for`", "TO": "`to`", "FROM": "`from`", "USING": "`using`",
     "OR": "`or`", "CAND": "`and`", "UNLESS": "`unless`", "KEEP": "`keep`", "REPEAT": "`repeat`", "TIMES": "`times`",
     "COUNT": "a count such as `3 times`", "PACE": "a speed such as `slowly`", "UNKNOWN": "an unknown word",
+    "PHRASE": "a phrase defined in the mission",
     "$END": "the end of the sentence",
 }
 

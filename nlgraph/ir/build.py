@@ -331,6 +331,9 @@ class _Builder(Transformer):
                                          value.span, "write e.g. `set the measurement value to 20 inches`")])
         return ir.SetVar(ir.Var(token.value, term.span), value, span=self._span(children))
 
+    def phrase(self, children):
+        return ir.UsePhrase(children[-1].value, span=self._span(children))
+
     def avoid(self, children):
         return ir.MacroAction("avoid", (), span=self._span(children))
 

@@ -19,7 +19,7 @@ from nlgraph.ir import nodes as ir
 
 Frontend = Callable[[str], list[ir.Statement]]
 OTHER_SIDE = {"left": "right", "right": "left"}
-MAX_DEPTH = 8
+MAX_DEPTH = 32
 
 
 @dataclass(frozen=True, slots=True)
@@ -81,9 +81,28 @@ def _respan(node, span: Span, macro: str):
 
 
 class _Expander:
-    def __init__(self, frontend: Frontend, macros: dict[str, Macro]):
+    def __init__(self, frontend: Frontend, macros: dict[str, Macro], phrases: dict[str, ir.Define]):
         self.frontend = frontend
         self.macros = macros
+        self.phrases = phrases
+        self.using: list[str] = []  # the user phrases being expanded, outermost first
+
+    def phrase(self, node: ir.UsePhrase, depth: int, in_loop: bool) -> tuple[ir.Statement, ...]:
+        definition = self.phrases[node.name]
+        if node.span.start < definition.span.start and not self.using:
+            raise CompileError([fail("E232", f"`{node.name}` is used before it is defined (line "
+                                     f"{definition.span.line})", node.span,
+                                     f"move the definition `To {node.name}: …` above its first use")])
+        if node.name in self.using:
+            chain = " → ".join(self.using + [node.name])
+            raise CompileError([fail("E231", f"the phrase `{node.name}` uses itself ({chain}), so it would never end",
+                                     definition.span, "a phrase may use other phrases, but not itself")])
+        self.using.append(node.name)
+        try:
+            body = tuple(_respan(s, node.span, node.macro or node.name) for s in definition.body)
+            return tuple(self.statements(body, depth + 1, in_loop))
+        finally:
+            self.using.pop()
 
     def _definition(self, name: str, args: dict[str, str], span: Span) -> Macro:
         macro = self.macros.get(name)
@@ -155,7 +174,11 @@ class _Expander:
                                      "a macro in grammars/macros.yaml uses itself")])
         out: list[ir.Statement] = []
         for node in statements:
-            if isinstance(node, ir.MacroAction):
+            if isinstance(node, ir.Define):
+                continue  # runs only where it is used
+            if isinstance(node, ir.UsePhrase):
+                out.extend(self.phrase(node, depth, in_loop))
+            elif isinstance(node, ir.MacroAction):
                 out.extend(self.action(node, depth, in_loop))
             elif isinstance(node, ir.If):
                 prelude: list[ir.Statement] = list(node.prelude)
@@ -186,5 +209,10 @@ class _Expander:
 
 
 def expand(statements: list[ir.Statement], frontend: Frontend, macros: dict[str, Macro] | None = None) -> list[ir.Statement]:
-    """Replace every macro action and condition by the statements it stands for."""
-    return _Expander(frontend, macros or load_macros()).statements(tuple(statements), 0, False)
+    """Replace every macro action and condition, and every use of a phrase the mission defines,
+    by the statements it stands for."""
+    phrases = {s.name: s for s in statements if isinstance(s, ir.Define)}
+    expander = _Expander(frontend, macros or load_macros(), phrases)
+    for definition in phrases.values():  # a phrase that uses itself is wrong even if unused
+        expander.phrase(ir.UsePhrase(definition.name, definition.span), 0, False)
+    return expander.statements(tuple(statements), 0, False)

@@ -84,6 +84,8 @@ def action(a: ir.Action) -> str:
         return f"measure {value(a.var)}"
     if isinstance(a, ir.SetVar):
         return f"set {value(a.var)} to {value(a.value)}"
+    if isinstance(a, ir.UsePhrase):
+        return f"{a.name} [the phrase defined in this mission]"
     if isinstance(a, ir.MacroAction):
         args = dict(a.args)
         what = {"avoid": "avoid the wall", "follow_wall": f"follow the {args.get('side')} wall",
@@ -107,6 +109,8 @@ def reading(statement: ir.Statement, depth: int = 0) -> list[str]:
         return [pad + f"while {condition(statement.condition)}:"] + _sequence(statement.body, depth + 1)
     if isinstance(statement, ir.Repeat):
         return [pad + f"{statement.count} times:"] + _sequence(statement.body, depth + 1)
+    if isinstance(statement, ir.Define):
+        return [pad + f"define `{statement.name}` (runs only where it is used):"] + _sequence(statement.body, depth + 1)
     if isinstance(statement, ir.WaitWhile):
         return [pad + f"wait until {condition(ir.negate(statement.condition))}"]
     return [pad + action(statement)]

@@ -177,7 +177,16 @@ class MacroAction:
     macro: str | None = None
 
 
-Action = Move | Turn | Veer | Pan | Stop | Wait | Get | SetVar | MacroAction
+@dataclass(frozen=True, slots=True)
+class UsePhrase:
+    """A phrase defined in the mission, used as an action; the expand stage puts its body here."""
+
+    name: str
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+Action = Move | Turn | Veer | Pan | Stop | Wait | Get | SetVar | MacroAction | UsePhrase
 
 # ---- statements
 
@@ -227,7 +236,17 @@ class Repeat:
     macro: str | None = None
 
 
-Statement = Action | If | Loop | WaitWhile | Repeat
+@dataclass(frozen=True, slots=True)
+class Define:
+    """`To NAME: body`: runs nothing where it stands; each use of NAME runs the body."""
+
+    name: str
+    body: tuple["Statement", ...]
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+Statement = Action | If | Loop | WaitWhile | Repeat | Define
 
 
 @dataclass(frozen=True, slots=True)

@@ -1,0 +1,92 @@
+"""Phrases defined in the mission text (the thesis's macros, §4.2.2, made writable by the user, as
+Inform 7's "To …" phrases are): `To patrol: move forward 24 inches, turn around.`
+
+A definition is a sentence `To NAME: BODY` (the body on the same line), or a line `To NAME:` with
+its body on the lines indented under it. A definition runs only where its name is used as an
+action (`patrol`, `patrol three times`, `if …, patrol`).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from nlgraph.diagnostics import Diagnostic, Source, Span, fail
+from nlgraph.grammar.lexicon import Lexicon
+from nlgraph.grammar.sentences import Sentence
+from nlgraph.grammar.words import words_of
+
+_HEAD = re.compile(r"\s*to\s+([^:,.]+?)\s*:\s*", re.IGNORECASE)
+MAX_NAME_WORDS = 4
+
+
+@dataclass(frozen=True, slots=True)
+class Definition:
+    name: str  # its words, lower case, joined by spaces
+    name_span: Span
+    body: tuple[Sentence, ...]
+    span: Span  # the whole definition
+
+
+def split_definitions(sentences: list[Sentence], source: Source, lexicon: Lexicon
+                      ) -> tuple[list[Definition], list[Sentence], list[Diagnostic]]:
+    """The mission's phrase definitions, the sentences that are not part of one, and the errors
+    in the definitions' names (a key term, a repeated name)."""
+    definitions: list[Definition] = []
+    rest: list[Sentence] = []
+    errors: list[Diagnostic] = []
+    k = 0
+    while k < len(sentences):
+        sentence = sentences[k]
+        head = _HEAD.match(sentence.text)
+        if head is None:
+            rest.append(sentence)
+            k += 1
+            continue
+        start = sentence.span.start
+        name_span = source.span(start + head.start(1), start + head.end(1))
+        body: list[Sentence] = []
+        remainder = sentence.text[head.end():]
+        if remainder.strip():
+            offset = start + head.end()
+            body.append(Sentence(remainder, source.span(offset, sentence.span.end), sentence.paragraph, sentence.indent))
+        k += 1
+        if not remainder.strip():
+            while k < len(sentences) and sentences[k].indent > sentence.indent:
+                body.append(sentences[k])
+                k += 1
+        end = body[-1].span if body else sentence.span
+        span = Span(sentence.span.start, end.end, sentence.span.line, sentence.span.column, end.end_line, end.end_column)
+        name = " ".join(w for w, _, _ in words_of(head.group(1)))
+        problem = _name_problem(name, lexicon, definitions)
+        if problem:
+            errors.append(fail("E230", problem, name_span,
+                               "choose a name made of words that are not key terms, e.g. `To patrol: …`"))
+        elif not body:
+            errors.append(fail("E203", f"missing information: the phrase `{name}` has no body", name_span,
+                               f"write what it does after the colon, e.g. `To {name}: move forward 24 inches, "
+                               "turn around.`, or on lines indented under it"))
+        else:
+            definitions.append(Definition(name, name_span, tuple(body), span))
+    return definitions, rest, errors
+
+
+def _name_problem(name: str, lexicon: Lexicon, earlier: list[Definition]) -> str | None:
+    words = name.split()
+    if not words:
+        return "a phrase needs a name: `To NAME: …`"
+    if len(words) > MAX_NAME_WORDS or not all(w.isalpha() for w in words):
+        return f"`{name}` cannot name a phrase: use one to {MAX_NAME_WORDS} plain words"
+    clash = next((w for w in words if lexicon.phrases.get((w,))), None)  # filler words may be part of a name
+    if clash is not None:
+        return f"`{name}` cannot name a phrase: `{clash}` is already a key term, so sentences using it would be ambiguous"
+    if any(d.name == name for d in earlier):
+        return f"the phrase `{name}` is defined twice"
+    return None
+
+
+def with_phrases(lexicon: Lexicon, definitions: list[Definition]) -> Lexicon:
+    """A lexicon in which each defined name reads as a PHRASE term (this compile only)."""
+    if not definitions:
+        return lexicon
+    return lexicon.extended({tuple(d.name.split()): (("PHRASE", d.name),) for d in definitions})
