@@ -11,7 +11,7 @@ from __future__ import annotations
 from nlgraph.diagnostics import Diagnostic, Source, fail, warn
 from nlgraph.grammar.keyterms import UNKNOWN, KeyTerm, keyterms
 from nlgraph.grammar.lexicon import Lexicon
-from nlgraph.grammar.parse import DESCRIBE, accepted_after
+from nlgraph.grammar.parse import accepted_after, describe_expected
 from nlgraph.grammar.sentences import Sentence
 
 MAX_SHOWN = 6
@@ -21,13 +21,6 @@ def _fits_up_to_next_unknown(terms: list[KeyTerm]) -> bool:
     unknown = next((k for k, t in enumerate(terms) if t.type == UNKNOWN), None)
     accepted = accepted_after(terms if unknown is None else terms[:unknown])
     return accepted is not None and (unknown is not None or "$END" in accepted)
-
-
-def _expected(accepted: frozenset[str] | None) -> str:
-    if not accepted:
-        return ""
-    names = sorted({DESCRIBE.get(t, t) for t in accepted if not t.startswith("__")})
-    return ", ".join(names[:8]) + (", …" if len(names) > 8 else "")
 
 
 def correct(sentence: Sentence, source: Source, lexicon: Lexicon,
@@ -61,7 +54,7 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon,
             options = ", ".join(f"`{w}`" for _, w, _ in best[:MAX_SHOWN])
             help_text = f"did you mean one of {options}? Write the word you mean"
         elif accepted:
-            help_text = (f"nlgraph expects {_expected(accepted)} here; remove the word, or add it to a "
+            help_text = (f"nlgraph expects {describe_expected(accepted)} here; remove the word, or add it to a "
                          "lexicon file (docs/lexicon.md)")
         else:
             help_text = "remove the word, or add it to a lexicon file (docs/lexicon.md)"

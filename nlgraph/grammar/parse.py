@@ -166,11 +166,22 @@ def make_parser(transformer_class=None) -> Lark:
                 transformer=transformer_class() if transformer_class else None)
 
 
-def _expected_text(expected: set[str]) -> str:
-    names = sorted({DESCRIBE.get(t, t) for t in expected if not t.startswith("__")})
-    if len(names) > 8:
-        names = names[:8] + ["…"]
-    return ", ".join(names)
+_GROUPS = (("an action (`move`, `turn`, `stop`, `follow`, …)", ACTION_STARTS | {"KEEP", "PHRASE", "CENTER"}),
+           ("a condition word (`if`, `while`, `until`, `when`, …)", {"IF", "WHILE", "UNTIL", "WHEN", "UNLESS"}))
+
+
+def describe_expected(expected) -> str:
+    """What the grammar could take, in words: big families by name, the rest one by one."""
+    wanted = {t for t in expected if not t.startswith("__") and t != "UNKNOWN"}
+    names = []
+    for name, members in _GROUPS:
+        if len(wanted & members) >= 3:
+            names.append(name)
+            wanted -= members
+    listed = sorted({DESCRIBE.get(t, t) for t in wanted})
+    if len(listed) > 8:
+        listed = listed[:8] + ["…"]
+    return ", ".join(names + listed)
 
 
 def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span, source: Source) -> Diagnostic:
@@ -190,7 +201,7 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
         end = sentence_span.end
         span = source.span(last.span.start, last.span.end)
         wanted = {t for t in expected if t != "$END"}
-        what = _expected_text(wanted) if wanted else "more words"
+        what = describe_expected(wanted) if wanted else "more words"
         return fail("E203", f"missing information: after `{last.text}` the sentence needs {what}",
                     span, help_text or f"complete the sentence at column {source.position(end)[1]}")
     term = token.term
@@ -203,7 +214,7 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
         following = source.text[term.span.start:sentence_span.end].rstrip(" .!?\n")
         return fail("E201", f"actions are not separated: put a comma between `{previous}` and `{term.text}`",
                     term.span, f"write `{previous}, {following}`; each action in a list needs a comma")
-    return fail("E202", f"`{term.text}` does not fit here: expected {_expected_text(expected)}",
+    return fail("E202", f"`{term.text}` does not fit here: expected {describe_expected(expected)}",
                 term.span, help_text or "see docs/language.md for the sentence forms nlgraph knows")
 
 

@@ -95,6 +95,8 @@ class _Assembler:
             return ir.If(branches, span=span)
         if frame.head.kind == "repeat":
             return ir.Repeat(frame.head.count or 1, tuple(frame.branches[0][1]), span=span)
+        if frame.head.kind == "for":
+            return ir.Timed(frame.head.seconds or 0.0, tuple(frame.branches[0][1]), span=span)
         condition = frame.head.condition
         if frame.head.kind == "until":
             condition = ir.negate(condition)
@@ -157,6 +159,8 @@ class _Assembler:
             if item.kind in ("else", "elif"):
                 self.alternative(item)
                 actions_here = []
+            elif item.kind == "after":  # "after 2 seconds, stop": wait, then go on at this level
+                self.body().append(ir.Wait(item.seconds or 0.0, span=item.span))
             elif item.kind == "if" and after_action and last is not None:
                 # "turn left if C": C guards the action right before it (no comma between)
                 self.body().pop()
@@ -228,7 +232,8 @@ def _repeats(item) -> bool:
 
 def _describe(head: Head) -> str:
     return {"if": "if …", "elif": "otherwise if …", "else": "otherwise", "while": "while …",
-            "until": "until …", "when": "when …", "repeat": "repeat …"}[head.kind]
+            "until": "until …", "when": "when …", "repeat": "repeat …", "for": "for …",
+            "after": "after …"}[head.kind]
 
 
 def blocks(sentences: list[ParsedSentence]) -> tuple[list[ir.Statement], list[Diagnostic]]:

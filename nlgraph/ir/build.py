@@ -25,6 +25,7 @@ class Head:
     condition: ir.Condition | None
     span: Span
     count: int | None = None  # repeat: how many times
+    seconds: float | None = None  # for / after: how long
 
 
 @dataclass(frozen=True, slots=True)
@@ -139,6 +140,18 @@ class _Builder(Transformer):
 
     def repeat_head(self, children):
         return Head("repeat", None, self._span(children), _count(children[1]))
+
+    def timed_part(self, children):
+        _for, number, unit, sep, rest = children
+        head_span = self._span([_for, number, unit])
+        seconds = self._seconds(ir.Number(_magnitude(number, unit), str(unit), head_span), "`for …`")
+        head = Head("for", None, head_span, seconds=_positive(seconds, number))
+        return self.seq_action([head, sep, rest])
+
+    def after_head(self, children):
+        _after, number, unit = children
+        seconds = self._seconds(ir.Number(_magnitude(number, unit), str(unit), self._span(children)), "`after …`")
+        return Head("after", None, self._span(children), seconds=_positive(seconds, number))
 
     # ---- repetition
     def keep(self, children):
@@ -305,7 +318,20 @@ class _Builder(Transformer):
         return ir.Pan("center", span=self._span(children))
 
     def stop(self, children):
-        return ir.Stop(span=self._span(children))
+        bound = children[-1]
+        return ir.Stop(span=self._span(children), seconds=self._seconds(bound, "a stop") if bound else None)
+
+    @staticmethod
+    def _seconds(bound: ir.Number, what: str) -> float:
+        if bound.unit != "s":
+            raise CompileError([fail("E204", f"{what} lasts a number of seconds", bound.span,
+                                     "write e.g. `for 5 seconds`")])
+        return bound.value
+
+    def _timed(self, action, bound, span):
+        if bound is None:
+            return action
+        return ir.Timed(self._seconds(bound, "a repeated action"), (action,), span=span)
 
     def get(self, children):
         token = children[1]
@@ -338,7 +364,7 @@ class _Builder(Transformer):
         return ir.MacroAction("avoid", (), span=self._span(children))
 
     def follow(self, children):
-        _car, _follow, side_before, _obstacle, side_after, _using, setpoint = children
+        _car, _follow, side_before, _obstacle, side_after, _using, setpoint, bound = children
         span = self._span(children)
         if side_before and side_after and side_before != side_after:
             raise CompileError([fail("E202", "the wall to follow is given twice, with different sides", span,
@@ -347,10 +373,12 @@ class _Builder(Transformer):
         if side is None:
             raise CompileError([fail("E203", "missing information: which wall should the car follow?", span,
                                      "say `follow the left wall` or `follow the right wall`")])
-        return ir.MacroAction("follow_wall", (("side", side),), setpoint, span=span)
+        return self._timed(ir.MacroAction("follow_wall", (("side", side),), setpoint, span=span), bound, span)
 
     def follow_maze(self, children):
-        return ir.MacroAction("follow_maze", (), children[-1], span=self._span(children))
+        _car, _follow, _maze, _using, setpoint, bound = children
+        span = self._span(children)
+        return self._timed(ir.MacroAction("follow_maze", (), setpoint, span=span), bound, span)
 
     def veer(self, children):
         _car, _veer, _to, side, bound = children
@@ -373,6 +401,13 @@ class _Builder(Transformer):
 
 
 MAX_REPEAT = 100
+
+
+def _positive(seconds: float, number) -> float:
+    if seconds <= 0:
+        raise CompileError([fail("E301", f"`{number.term.text}` must be greater than zero", number.term.span,
+                                 "use a positive time, e.g. `for 5 seconds`")])
+    return seconds
 
 
 def _count(token) -> int:

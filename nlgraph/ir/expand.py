@@ -195,6 +195,8 @@ class _Expander:
                 more, condition = self.condition(node.condition, depth)
                 body = tuple(self.statements(node.body, depth, True))
                 out.append(dataclasses.replace(node, condition=condition, body=body, prelude=node.prelude + more))
+            elif isinstance(node, ir.Timed):
+                out.append(dataclasses.replace(node, body=tuple(self.statements(node.body, depth, True))))
             elif isinstance(node, ir.Repeat):
                 out.append(dataclasses.replace(node, body=tuple(self.statements(node.body, depth, in_loop))))
             elif isinstance(node, ir.WaitWhile):

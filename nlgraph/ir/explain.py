@@ -77,7 +77,7 @@ def action(a: ir.Action) -> str:
     if isinstance(a, ir.Pan):
         return f"pan the camera {a.direction}"
     if isinstance(a, ir.Stop):
-        return "stop"
+        return "stop" + (f" and stay stopped {_number(a.seconds)} s" if a.seconds is not None else "")
     if isinstance(a, ir.Wait):
         return f"wait {_number(a.seconds)} s"
     if isinstance(a, ir.Get):
@@ -107,6 +107,9 @@ def reading(statement: ir.Statement, depth: int = 0) -> list[str]:
         return lines
     if isinstance(statement, ir.Loop):
         return [pad + f"while {condition(statement.condition)}:"] + _sequence(statement.body, depth + 1)
+    if isinstance(statement, ir.Timed):
+        return [pad + f"for {_number(statement.seconds)} s (checked between passes), again and again:"] + \
+            _sequence(statement.body, depth + 1) + [pad + "then stop"]
     if isinstance(statement, ir.Repeat):
         return [pad + f"{statement.count} times:"] + _sequence(statement.body, depth + 1)
     if isinstance(statement, ir.Define):

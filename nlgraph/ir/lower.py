@@ -90,6 +90,10 @@ class _Lowerer:
             return self._basic(tier, "run", {"count": 1, "pan": _active()}, node,
                                {"pan": {"direction": node.direction}}, incoming)
         if isinstance(node, ir.Stop):
+            if node.seconds is not None:  # stopped, and kept so for the time
+                return self._basic(tier, "run", {"count": 2, "movement": _active(), "timer": _active()}, node,
+                                   {"movement": {"direction": "stop"}, "timer": {"inst_count": index, "time": node.seconds}},
+                                   incoming)
             return self._basic(tier, "run", {"count": 1, "movement": _active()}, node,
                                {"movement": {"direction": "stop"}}, incoming)
         if isinstance(node, ir.Veer):
@@ -139,6 +143,8 @@ class _Lowerer:
                 exits = self.if_(node, tier, exits)
             elif isinstance(node, ir.Loop):
                 exits = self.loop(node, tier, exits)
+            elif isinstance(node, ir.Timed):
+                exits = self.timed(node, tier, exits)
             elif isinstance(node, ir.Repeat):  # unrolled: the thesis's instructions have no counter
                 for _ in range(node.count):
                     exits = self.sequence(node.body, tier, exits)
@@ -168,15 +174,41 @@ class _Lowerer:
             exits = [(header, "fail")]
         return block_exits + exits
 
-    def loop(self, node: ir.Loop, tier: int, incoming: list[Exit]) -> list[Exit]:
+    def timed(self, node: ir.Timed, tier: int, incoming: list[Exit]) -> list[Exit]:
+        """A timer started without waiting for it (an inactive run parameter), then a loop while
+        that timer runs (the live value `timer_N`, N the starting instruction), then a stop when
+        the body moves the rover."""
+        start = self._emit(tier, "run", {"timer": {"status": "inactive", "achieved": False}}, node,
+                           {"timer": {"inst_count": len(self.out), "time": node.seconds}})
+        self._patch(incoming, start)
+        running = {"param_1": f"timer_{start}", "param_2": False, "equality": "equal"}  # not yet expired
+        exits = self.loop(node, tier, [(start, "both")], running)
+        if _moves(node.body):
+            exits = self.action(ir.Stop(span=node.span, macro=node.macro), tier, exits)
+        return exits
+
+    def loop(self, node: ir.Loop | ir.Timed, tier: int, incoming: list[Exit], test: dict | None = None) -> list[Exit]:
         """The prelude (measurements the condition needs) runs before the loop and again at the
         end of every pass, so the back edge always returns to the loop header itself."""
-        exits = self.sequence(node.prelude, tier, incoming)
-        header = self._emit(tier, "loop", self.condition(node.condition), node)
+        prelude = getattr(node, "prelude", ())
+        exits = self.sequence(prelude, tier, incoming)
+        header = self._emit(tier, "loop", test or self.condition(node.condition), node)
         self._patch(exits, header)
-        body_exits = self.sequence(node.body + node.prelude, tier + 1, [(header, "next")])
+        body_exits = self.sequence(node.body + prelude, tier + 1, [(header, "next")])
         self._patch(body_exits, header)
         return [(header, "fail")]
+
+
+def _moves(statements) -> bool:
+    """Whether any statement (at any depth) can set the rover moving."""
+    for node in statements:
+        if isinstance(node, (ir.Move, ir.Turn, ir.Veer)):
+            return True
+        inner = [s for b in node.branches for s in b.body] if isinstance(node, ir.If) else \
+            list(getattr(node, "body", ())) + list(getattr(node, "prelude", ()))
+        if inner and _moves(inner):
+            return True
+    return False
 
 
 def lower(program: ir.Program, source: Source | None = None) -> list[dict]:

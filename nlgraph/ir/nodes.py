@@ -142,6 +142,7 @@ class Pan:
 class Stop:
     span: Span = NO_SPAN
     macro: str | None = None
+    seconds: float | None = None  # "stop for 2 seconds": stay stopped that long before going on
 
 
 @dataclass(frozen=True, slots=True)
@@ -246,7 +247,18 @@ class Define:
     macro: str | None = None
 
 
-Statement = Action | If | Loop | WaitWhile | Repeat | Define
+@dataclass(frozen=True, slots=True)
+class Timed:
+    """`for N seconds, body` / `follow the right wall for 5 seconds`: the body again and again
+    until N seconds have passed since it began (tested between passes), then stop."""
+
+    seconds: float
+    body: tuple["Statement", ...]
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+Statement = Action | If | Loop | WaitWhile | Repeat | Define | Timed
 
 
 @dataclass(frozen=True, slots=True)

@@ -14,6 +14,7 @@ from nlgraph.conditions import evaluate
 
 MAX_PER_TICK = 500
 LIVE = {"forward_distance", "back_distance", "ball_seen"}
+TIMER_PREFIX = "timer_"  # timer_N: the timer started by instruction N has run out
 SAFETY_MARGIN = 2.0  # inches kept between the rover and what its sensor sees when it stops
 SENSOR_LATENCY = 0.1  # seconds between two pings plus the time to react
 
@@ -48,6 +49,7 @@ class MessageBroker:
         self.executed = 0
         self.now = 0.0
         self.safety_stops = 0
+        self.expired: set[int] = set()  # instructions whose timer has run out (the live values timer_N)
         port.subscribe("sensors", self.on_sensors)
 
     # ---- inputs
@@ -59,8 +61,10 @@ class MessageBroker:
             self._safety()
         elif sensor == "ball":
             self.live["ball_seen"] = bool(message["seen"])
-        elif sensor in ("timer", "movement", "pan") and self.pending is not None:
-            if message.get("inst_count") == self.pc and sensor in self.pending:
+        elif sensor in ("timer", "movement", "pan"):
+            if sensor == "timer":
+                self.expired.add(message.get("inst_count"))
+            if self.pending is not None and message.get("inst_count") == self.pc and sensor in self.pending:
                 self.pending[sensor] = True
 
     def _safety(self) -> None:
@@ -90,6 +94,8 @@ class MessageBroker:
             return name
         if name in LIVE:
             return self.live[name]
+        if name.startswith(TIMER_PREFIX):
+            return name[len(TIMER_PREFIX):].isdigit() and int(name[len(TIMER_PREFIX):]) in self.expired
         if name == "speed":
             return self.port.call("get_movement_data", {})["speed_setting"]
         return self.variables.get(name, 0.0)

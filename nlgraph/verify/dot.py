@@ -47,7 +47,8 @@ def describe_instruction(ins: dict) -> str:
     if isinstance(pan, dict):
         words.append(f"pan {pan.get('direction')}")
     if isinstance(timer, dict) and isinstance(timer.get("time"), (int, float)):
-        words.append(f"for {timer['time']:g} s")
+        waits = isinstance(params.get("timer"), dict) and params["timer"].get("status") == "active"
+        words.append(f"for {timer['time']:g} s" if waits else f"start a {timer['time']:g} s timer")
     return " ".join(words)
 
 

@@ -16,6 +16,11 @@ SENSOR_RANGE = (1.0, 160.0)  # inches, the ultrasonic sensors (DESIGN.md §3)
 TESTS = {"check", "check_alt", "loop", "loop_wait"}
 
 
+def _live(name: str) -> bool:
+    """Published continuously (sensors), or a timer's state (timer_N, our extension)."""
+    return name in LIVE or name.startswith("timer_")
+
+
 def _words(name: str) -> str:
     return "the " + name.replace("_", " ")
 
@@ -113,7 +118,7 @@ def check_semantics(instructions: list[dict], spans, succ=None) -> list[Diagnost
         kind = ins["inst_type"]
         params = ins["parameters"]
         for name in _vars(ins):
-            if name not in LIVE and name not in defined[index]:
+            if not _live(name) and name not in defined[index]:
                 how = f"get {_words(name)}" if name != "measurement_value" else "set the measurement value to …"
                 out.append(warn("V201", f"{_words(name)} may be used before it is measured (on some path nothing "
                                 f"stores it first)", span(index), f"add `{how}` before this sentence"))
@@ -147,7 +152,7 @@ def check_semantics(instructions: list[dict], spans, succ=None) -> list[Diagnost
                                     f"{lo:g}–{hi:g} inches", span(index),
                                     f"use a distance between {lo:g} and {hi:g} inches"))
         if kind == "loop":
-            stored = [v for v in _vars(ins) if v not in LIVE]
+            stored = [v for v in _vars(ins) if not _live(v)]
             if stored and len(stored) == len(_vars(ins)):
                 body = loop_body(index, instructions, succ)
                 writes = {instructions[b]["parameters"].get("get_param") or instructions[b]["parameters"].get("set_param")
@@ -161,7 +166,7 @@ def check_semantics(instructions: list[dict], spans, succ=None) -> list[Diagnost
                         (f"the loop's path: {path}",)))
         if kind == "loop_wait":
             names = _vars(ins)
-            if all(v not in LIVE for v in names):
+            if all(not _live(v) for v in names):
                 out.append(warn("V203", f"this wait can never end: {_words(names[0])} is a stored value and "
                                 f"nothing measures it while waiting", span(index),
                                 "wait on a live reading (the forward distance, the camera) or use a `while` loop "
