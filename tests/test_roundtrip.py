@@ -10,7 +10,7 @@ from nlgraph.compiler import compile_mission, front_end
 from nlgraph.diagnostics import Source
 from nlgraph.grammar.lexicon import load_lexicon
 from nlgraph.ir import nodes as ir
-from nlgraph.ir.english import to_english
+from nlgraph.ir.english import to_english, writable
 from nlgraph.verify import verify_instructions
 
 LEXICON = load_lexicon()
@@ -18,8 +18,15 @@ amounts = st.integers(1, 400).map(lambda n: n / 2)
 distances = st.sampled_from(["left_distance", "right_distance", "forward_distance", "back_distance",
                              "measurement_value"])
 
+speeds = st.one_of(st.none(), st.sampled_from([25.0, 50.0, 100.0, 30.0, 75.0]))
+
 actions = st.one_of(
     st.builds(ir.Move, st.sampled_from(["forward", "backward"])),
+    st.builds(lambda d, i, v: ir.Move(d, inches=i, speed=v), st.sampled_from(["forward", "backward"]),
+              st.integers(1, 20).map(lambda n: 12.0 * n), speeds),
+    st.builds(lambda d, a, v: ir.Turn(d, degrees=a, speed=v), st.sampled_from(["left", "right"]), amounts, speeds),
+    st.builds(lambda d, s: ir.Veer(d, seconds=s), st.sampled_from(["left", "right"]), amounts),
+    st.builds(lambda s: ir.Stop(seconds=s), amounts),
     st.builds(lambda d, s: ir.Move(d, seconds=s), st.sampled_from(["forward", "backward"]), amounts),
     st.builds(lambda d, i: ir.Move(d, inches=i), st.sampled_from(["forward", "backward"]), amounts),
     st.builds(ir.Turn, st.sampled_from(["left", "right"])),
@@ -41,7 +48,7 @@ actions = st.one_of(
     st.builds(lambda sp: ir.MacroAction("follow_maze", (), sp), st.one_of(st.none(), st.just(ir.Var("measurement_value")))),
 )
 
-conditions = st.one_of(
+simple_conditions = st.one_of(
     st.builds(lambda v, op, n: ir.Compare(ir.Var(v), op, ir.Number(n, "in")), distances,
               st.sampled_from(list(ir.NEGATED)), amounts),
     st.builds(lambda v, op, w: ir.Compare(ir.Var(v), op, ir.Var(w)), distances,
@@ -52,6 +59,14 @@ conditions = st.one_of(
     st.builds(lambda neg: ir.MacroCondition("hit", (), neg), st.booleans()),
     st.builds(lambda d, neg: ir.MacroCondition("exists", (("direction", d),), neg),
               st.sampled_from(["forward", "backward", "left", "right"]), st.booleans()),
+)
+
+
+# `and` binds tighter than `or`; English has no brackets, so an `or` is never inside an `and`
+conjunctions = st.lists(simple_conditions, min_size=2, max_size=3).map(lambda t: ir.AllOf(tuple(t)))
+conditions = st.one_of(
+    simple_conditions, simple_conditions, conjunctions,
+    st.lists(st.one_of(simple_conditions, conjunctions), min_size=2, max_size=3).map(lambda t: ir.AnyOf(tuple(t))),
 )
 
 
@@ -96,12 +111,54 @@ def _last_only(inner):
 
 statements = st.one_of(
     actions,
+    st.builds(lambda n, b: ir.Repeat(n, b), st.integers(2, 5), st.lists(actions, min_size=1, max_size=3).map(tuple)),
+    st.builds(lambda n, b: ir.Timed(n, b), amounts, st.lists(actions, min_size=1, max_size=3).map(tuple)),
     _if(st.lists(actions, min_size=1, max_size=3).map(tuple)),
     st.builds(lambda c, b: ir.Loop(c, b), conditions, bodies(2)),
     _last_only(bodies(1)),
-    st.builds(ir.WaitWhile, conditions.filter(lambda c: not isinstance(c, ir.MacroCondition))),
+    st.builds(ir.WaitWhile, conditions.filter(lambda c: not any(isinstance(t, ir.MacroCondition) for t in ir.leaves(c))
+                                              and writable(ir.negate(c)))),
 )
 programs = st.lists(statements, min_size=1, max_size=6)
+
+NAMES = ["patrol", "zigzag", "sweep the room", "square dance"]
+
+
+@st.composite
+def programs_with_phrases(draw):
+    """Phrases defined first, then used (as actions, repeated, or in a branch)."""
+    names = draw(st.lists(st.sampled_from(NAMES), min_size=1, max_size=2, unique=True))
+    defines = [ir.Define(n, tuple(draw(st.lists(actions, min_size=1, max_size=3)))) for n in names]
+    uses = st.sampled_from(names).map(ir.UsePhrase)
+    rest = draw(st.lists(st.one_of(actions, uses, st.builds(lambda u, n: ir.Repeat(n, (u,)), uses, st.integers(2, 4))),
+                         min_size=1, max_size=4))
+    return defines + rest
+
+
+@st.composite
+def nested(draw, depth=3):
+    """Bodies of any length at any depth: only indented blocks can write these."""
+    if depth == 0:
+        return tuple(draw(st.lists(actions, min_size=1, max_size=2)))
+    items = []
+    for _ in range(draw(st.integers(1, 3))):
+        kind = draw(st.sampled_from(["action", "if", "loop", "repeat", "timed"]))
+        if kind == "action":
+            items.append(draw(actions))
+        elif kind == "if":
+            branches = [ir.Branch(draw(conditions), draw(nested(depth - 1)))]
+            if draw(st.booleans()):
+                branches.append(ir.Branch(draw(conditions), draw(nested(depth - 1))))
+            if draw(st.booleans()):
+                branches.append(ir.Branch(None, draw(nested(depth - 1))))
+            items.append(ir.If(tuple(branches)))
+        elif kind == "loop":
+            items.append(ir.Loop(draw(conditions), draw(nested(depth - 1))))
+        elif kind == "repeat":
+            items.append(ir.Repeat(draw(st.integers(2, 4)), draw(nested(depth - 1))))
+        else:
+            items.append(ir.Timed(draw(amounts), draw(nested(depth - 1))))
+    return tuple(items)
 
 
 def strip(node):
@@ -118,6 +175,24 @@ def strip(node):
 @given(programs, st.randoms(use_true_random=False))
 def test_ir_to_english_and_back(program, rng):
     text = to_english(program, LEXICON, choose=rng.choice)
+    statements, diagnostics, _ = front_end(Source("m.txt", text), LEXICON)
+    assert not [d for d in diagnostics if d.severity == "error"], (text, diagnostics)
+    assert strip(statements) == strip(program), text
+
+
+@settings(max_examples=150, deadline=None)
+@given(programs_with_phrases(), st.randoms(use_true_random=False))
+def test_phrases_round_trip(program, rng):
+    text = to_english(program, LEXICON, choose=rng.choice)
+    statements, diagnostics, _ = front_end(Source("m.txt", text), LEXICON)
+    assert not [d for d in diagnostics if d.severity == "error"], (text, diagnostics)
+    assert strip(statements) == strip(program), text
+
+
+@settings(max_examples=150, deadline=None)
+@given(nested(), st.randoms(use_true_random=False))
+def test_indented_blocks_round_trip(program, rng):
+    text = to_english(program, LEXICON, choose=rng.choice, blocks=True)
     statements, diagnostics, _ = front_end(Source("m.txt", text), LEXICON)
     assert not [d for d in diagnostics if d.severity == "error"], (text, diagnostics)
     assert strip(statements) == strip(program), text

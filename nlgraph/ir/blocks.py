@@ -64,8 +64,11 @@ class _Assembler:
         return self.indented[-1][1] if self.indented else 0
 
     def dedent(self, indent: int) -> None:
+        """A line indented no deeper than a block's head ends that block's body; at the head's own
+        depth the block's choice stays open for an `otherwise`, at a shallower one it ends too."""
         while self.indented and indent <= self.indented[-1][0]:
-            self.indented.pop()
+            head_indent, depth = self.indented.pop()
+            self.close(depth if head_indent == indent else depth - 1)
 
     def body(self) -> list:
         return self.stack[-1].body if self.stack else self.root
@@ -137,8 +140,9 @@ class _Assembler:
                 previous = item
                 continue
             if trailing_if is not None:
-                self.close(trailing_if - 1)
-                trailing_if = None
+                if not (isinstance(item, Head) and item.kind in ("else", "elif")):
+                    self.close(trailing_if - 1)
+                trailing_if = None  # an `otherwise` makes it an ordinary choice
             after_action = previous is not None and not isinstance(previous, (Sep, Head))
             previous = item
             if isinstance(item, Keep):

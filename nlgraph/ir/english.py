@@ -17,6 +17,15 @@ OPS = {"less": ["less than"], "greater": ["greater than"], "equal": ["equal to"]
 UNITS = {"in": "INCHES", "s": "SECONDS", "deg": "DEGREES", "percent": "PERCENT"}
 
 
+def writable(c: ir.Condition) -> bool:
+    """English without brackets cannot put an `or` inside an `and`."""
+    if isinstance(c, ir.AllOf):
+        return not any(isinstance(t, ir.AnyOf) for t in c.terms) and all(writable(t) for t in c.terms)
+    if isinstance(c, ir.AnyOf):
+        return all(writable(t) for t in c.terms)
+    return True
+
+
 def _first(options: Sequence[str]) -> str:
     return options[0]
 
@@ -53,6 +62,12 @@ class Writer:
 
     # ---- conditions
     def condition(self, c: ir.Condition) -> str:
+        if isinstance(c, ir.AnyOf):  # `and` binds tighter, so an AllOf inside needs no brackets
+            return " or ".join(self.condition(t) for t in c.terms)
+        if isinstance(c, ir.AllOf):
+            if any(isinstance(t, ir.AnyOf) for t in c.terms):
+                raise ValueError("English has no brackets: an `or` inside an `and` cannot be written")
+            return " and ".join(self.condition(t) for t in c.terms)
         if isinstance(c, ir.Compare):
             if c.op == "not_equal":
                 return f"the {self.word('VAR', c.left.name, c.left.name.replace('_', ' '))} is not equal to {self.value(c.right)}"
@@ -73,14 +88,33 @@ class Writer:
             return f"there is {no}wall {args['direction']}"
         raise ValueError(c.name)
 
+    def speed(self, a) -> str:
+        speed = getattr(a, "speed", None)
+        if speed is None:
+            return ""
+        words = {25.0: ["slowly", "at low speed"], 50.0: ["at half speed"], 100.0: ["quickly", "at full speed"]}
+        return " " + self.choose(words.get(speed, []) + [f"at {self.number(speed)} percent"])
+
+    def distance(self, inches: float) -> str:
+        if inches % 12 == 0:
+            feet = inches / 12
+            return self.choose([f"{self.number(inches)} {self.unit('in')}",
+                                f"{self.number(feet)} {'foot' if feet == 1 else 'feet'}"])
+        return f"{self.number(inches)} {self.unit('in')}"
+
     # ---- actions
     def action(self, a: ir.Action) -> str:
+        return self._action(a) + self.speed(a)
+
+    def _action(self, a: ir.Action) -> str:
+        if isinstance(a, ir.UsePhrase):
+            return a.name
         if isinstance(a, ir.Move):
             text = f"{self.word('MOVE', None, 'move')} {self.word(a.direction.upper())}"
             if a.seconds is not None:
                 text += f" for {self.number(a.seconds)} {self.unit('s')}"
             if a.inches is not None:
-                text += f" {self.number(a.inches)} {self.unit('in')}"
+                text += f" {self.distance(a.inches)}"
             return text
         if isinstance(a, ir.Turn):
             subject = self.choose(["", "the car "])
@@ -91,12 +125,14 @@ class Writer:
                 text += f" for {self.number(a.seconds)} {self.unit('s')}"
             return text
         if isinstance(a, ir.Veer):
-            return f"{self.word('VEER', None, 'veer')} {a.direction}"
+            text = f"{self.word('VEER', None, 'veer')} {a.direction}"
+            return text + (f" for {self.number(a.seconds)} {self.unit('s')}" if a.seconds is not None else "")
         if isinstance(a, ir.Pan):
             to = self.choose(["", "to the "])
             return f"{self.word('PAN', None, 'pan')} the camera {to}{a.direction}"
         if isinstance(a, ir.Stop):
-            return self.word("STOP", None, "stop")
+            text = self.word("STOP", None, "stop")
+            return text + (f" for {self.number(a.seconds)} {self.unit('s')}" if a.seconds is not None else "")
         if isinstance(a, ir.Wait):
             return f"{self.word('WAIT', None, 'wait')} for {self.number(a.seconds)} {self.unit('s')}"
         if isinstance(a, ir.Get):
@@ -121,14 +157,64 @@ class Writer:
                 parts.append(", ".join(self.branch(b, k) for k, b in enumerate(s.branches)))
             elif isinstance(s, ir.Loop):
                 parts.append(f"while {self.condition(s.condition)}, {self.inline(s.body)}")
+            elif isinstance(s, ir.Repeat):
+                parts.append(self.repeat(s))
+            elif isinstance(s, ir.Timed):
+                parts.append(f"for {self.number(s.seconds)} {self.unit('s')}, {self.inline(s.body)}")
             else:
                 parts.append(self.action(s))
         return ", ".join(parts)
+
+    def repeat(self, s: ir.Repeat) -> str:
+        times = {2: ["twice", "2 times", "two times"], 3: ["3 times", "three times", "thrice"]}.get(
+            s.count, [f"{s.count} times"])
+        count = self.choose(times)
+        if len(s.body) == 1 and not isinstance(s.body[0], (ir.If, ir.Loop, ir.Repeat, ir.Timed)):
+            return self.choose([f"{self.action(s.body[0])} {count}", f"repeat {count}, {self.inline(s.body)}"])
+        return f"repeat {self.choose(times[1:] or times)}, {self.inline(s.body)}"
+
+    def block(self, statements, depth: int = 0) -> list[str]:
+        """Statements as lines, a body indented under each line that ends with a colon (any
+        nesting, not only the tail of a sentence)."""
+        pad = "    " * depth
+        lines = []
+        for s in statements:
+            if isinstance(s, ir.If):
+                for k, b in enumerate(s.branches):
+                    head = "otherwise" if b.condition is None else \
+                        f"{'if' if k == 0 else 'otherwise if'} {self.condition(b.condition)}"
+                    lines.append(f"{pad}{head}:")
+                    lines.extend(self.block(b.body, depth + 1))
+            elif isinstance(s, ir.Loop):
+                lines.append(f"{pad}while {self.condition(s.condition)}:")
+                lines.extend(self.block(s.body, depth + 1))
+            elif isinstance(s, ir.Repeat):
+                lines.append(f"{pad}repeat {s.count} times:")
+                lines.extend(self.block(s.body, depth + 1))
+            elif isinstance(s, ir.Timed):
+                lines.append(f"{pad}for {self.number(s.seconds)} {self.unit('s')}:")
+                lines.extend(self.block(s.body, depth + 1))
+            elif isinstance(s, ir.Define):
+                lines.append(f"{pad}to {s.name}:")
+                lines.extend(self.block(s.body, depth + 1))
+            elif isinstance(s, ir.WaitWhile):
+                lines.append(f"{pad}when {self.condition(ir.negate(s.condition))}")
+            else:
+                lines.append(pad + self.action(s))
+        return lines
 
     def branch(self, branch: ir.Branch, k: int) -> str:
         if branch.condition is None:
             return f"otherwise, {self.inline(branch.body)}"
         head = "if" if k == 0 else "otherwise if"
+        single = len(branch.body) == 1 and not isinstance(branch.body[0], (ir.If, ir.Loop, ir.Repeat, ir.Timed))
+        if k == 0 and single:
+            action = self.action(branch.body[0])
+            forms = [f"if {self.condition(branch.condition)}, {action}", f"{action} if {self.condition(branch.condition)}"]
+            opposite = ir.negate(branch.condition)
+            if writable(opposite):
+                forms += [f"{action} unless {self.condition(opposite)}", f"unless {self.condition(opposite)}, {action}"]
+            return self.choose(forms)
         return f"{head} {self.condition(branch.condition)}, {self.inline(branch.body)}"
 
     def sentences(self, statements) -> list[str]:
@@ -138,6 +224,10 @@ class Writer:
                 out.extend(self.branch(b, k) for k, b in enumerate(s.branches))
             elif isinstance(s, ir.Loop):
                 out.append(f"while {self.condition(s.condition)}, {self.inline(s.body)}")
+            elif isinstance(s, (ir.Repeat, ir.Timed)):
+                out.append(self.inline([s]))
+            elif isinstance(s, ir.Define):
+                out.append(f"to {s.name}: {self.inline(s.body)}.")
             elif isinstance(s, ir.WaitWhile):
                 out.append(f"when {self.condition(ir.negate(s.condition))}")
             else:
@@ -145,6 +235,8 @@ class Writer:
         return out
 
 
-def to_english(statements, lexicon: Lexicon, choose: Choose = _first) -> str:
-    """One sentence per line, in the forms the grammar reads."""
-    return "\n".join(Writer(lexicon, choose).sentences(statements)) + "\n"
+def to_english(statements, lexicon: Lexicon, choose: Choose = _first, blocks: bool = False) -> str:
+    """One sentence per line, in the forms the grammar reads; with `blocks`, bodies as indented
+    lines under a line ending with a colon."""
+    writer = Writer(lexicon, choose)
+    return "\n".join(writer.block(statements) if blocks else writer.sentences(statements)) + "\n"
