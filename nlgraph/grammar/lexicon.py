@@ -174,9 +174,22 @@ def _add_file(lexicon: Lexicon, text: str, path: str, token_types: frozenset[str
             lexicon.phrases[words] = ()
 
 
-@lru_cache(maxsize=8)
 def load_lexicon(extra_paths: tuple[str, ...] = ()) -> Lexicon:
-    """The built-in lexicon plus user files (later files override earlier phrases)."""
+    """The built-in lexicon plus user files (later files override earlier phrases). Kept while
+    the files are unchanged: an edited lexicon file is read again."""
+    stamps = []
+    for path in extra_paths:
+        try:
+            info = Path(path).stat()
+            stamps.append((path, info.st_mtime_ns, info.st_size))
+        except OSError:
+            stamps.append((path, None, None))  # reported by the load itself
+    return _load_lexicon(tuple(stamps))
+
+
+@lru_cache(maxsize=8)
+def _load_lexicon(stamped_paths: tuple[tuple[str, int | None, int | None], ...]) -> Lexicon:
+    extra_paths = [path for path, _, _ in stamped_paths]
     lexicon = Lexicon()
     base = read_data("grammars", "lexicon.yaml")
     _add_file(lexicon, base, "lexicon.yaml", None)

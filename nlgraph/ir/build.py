@@ -11,10 +11,8 @@ from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, wa
 from nlgraph.grammar.keyterms import KeyTerm
 from nlgraph.grammar.parse import parse, take_paces
 from nlgraph.ir import nodes as ir
+from nlgraph.vocabulary import DISTANCES, MEASURABLE, SETTABLE
 
-MEASURED = {"left_distance", "right_distance", "forward_distance", "back_distance", "speed"}
-SETTABLE = {"measurement_value", "speed"}
-DISTANCES = {"left_distance", "right_distance", "forward_distance", "back_distance", "measurement_value"}
 
 
 @dataclass(frozen=True, slots=True)
@@ -336,7 +334,7 @@ class _Builder(Transformer):
     def get(self, children):
         token = children[1]
         term = self._term(token)
-        if token.value not in MEASURED:
+        if token.value not in MEASURABLE:
             raise CompileError([fail("E205", f"`{term.text}` is not a sensor reading, so it cannot be measured",
                                      term.span, f"set it instead: `set the {term.text} to the left distance`")])
         return ir.Get(ir.Var(token.value, term.span), span=self._span(children))

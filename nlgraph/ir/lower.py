@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from nlgraph.diagnostics import Source, Span
 from nlgraph.ir import nodes as ir
+from nlgraph.vocabulary import TIMER_PREFIX, owner
 
 DEFAULT_TURN_DEGREES = 90.0
 END = -1
@@ -79,12 +80,11 @@ class _Lowerer:
     def action(self, node, tier: int, incoming: list[Exit]) -> list[Exit]:
         index = len(self.out)
         if isinstance(node, ir.Get):
-            owner = "movement" if node.var.name == "speed" else "ultrasonic"
-            return self._basic(tier, "get", {"node": owner, "get_param": node.var.name}, node, None, incoming)
+            return self._basic(tier, "get", {"node": owner(node.var.name), "get_param": node.var.name}, node, None,
+                               incoming)
         if isinstance(node, ir.SetVar):
-            owner = "movement" if node.var.name == "speed" else "message_broker"
             value = node.value.name if isinstance(node.value, ir.Var) else node.value.value
-            return self._basic(tier, "set", {"node": owner, "set_param": node.var.name, "value": value},
+            return self._basic(tier, "set", {"node": owner(node.var.name), "set_param": node.var.name, "value": value},
                                node, None, incoming)
         if isinstance(node, ir.Pan):
             return self._basic(tier, "run", {"count": 1, "pan": _active()}, node,
@@ -181,7 +181,7 @@ class _Lowerer:
         start = self._emit(tier, "run", {"timer": {"status": "inactive", "achieved": False}}, node,
                            {"timer": {"inst_count": len(self.out), "time": node.seconds}})
         self._patch(incoming, start)
-        running = {"param_1": f"timer_{start}", "param_2": False, "equality": "equal"}  # not yet expired
+        running = {"param_1": f"{TIMER_PREFIX}{start}", "param_2": False, "equality": "equal"}  # not yet expired
         exits = self.loop(node, tier, [(start, "both")], running)
         if _moves(node.body):
             exits = self.action(ir.Stop(span=node.span, macro=node.macro), tier, exits)

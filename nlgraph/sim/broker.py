@@ -11,10 +11,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from nlgraph.conditions import evaluate
+from nlgraph.vocabulary import BROADCAST, TIMER_PREFIX, VARIABLES
 
 MAX_PER_TICK = 500
-LIVE = {"forward_distance", "back_distance", "ball_seen"}
-TIMER_PREFIX = "timer_"  # timer_N: the timer started by instruction N has run out
 SAFETY_MARGIN = 2.0  # inches kept between the rover and what its sensor sees when it stops
 SENSOR_LATENCY = 0.1  # seconds between two pings plus the time to react
 
@@ -41,8 +40,9 @@ class MessageBroker:
         self.instructions = instructions
         self.deceleration = deceleration
         self.pc = 0 if instructions else -1
-        self.variables: dict[str, object] = {"measurement_value": 20.0}
-        self.live: dict[str, object] = {"forward_distance": 160.0, "back_distance": 160.0, "ball_seen": False}
+        self.variables: dict[str, object] = {n: v.default for n, v in VARIABLES.items()
+                                             if not v.live and v.default is not None}
+        self.live: dict[str, object] = {n: VARIABLES[n].default for n in BROADCAST}
         self.pending: dict[str, bool] | None = None
         self.outcome: str | None = None
         self.events: list[Event] = []
@@ -92,7 +92,7 @@ class MessageBroker:
     def value(self, name):
         if isinstance(name, bool) or not isinstance(name, str):
             return name
-        if name in LIVE:
+        if name in BROADCAST:
             return self.live[name]
         if name.startswith(TIMER_PREFIX):
             return name[len(TIMER_PREFIX):].isdigit() and int(name[len(TIMER_PREFIX):]) in self.expired

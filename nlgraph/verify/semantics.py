@@ -8,17 +8,10 @@ from collections import deque
 
 from nlgraph.conditions import comparisons
 from nlgraph.diagnostics import NO_SPAN, WARNING, Diagnostic, fail, warn
+from nlgraph.vocabulary import DISTANCES, SENSED_DISTANCES, SENSOR_RANGE, is_live
 from nlgraph.verify.cfg import instruction_span, loop_body, successor_lists
 
-LIVE = {"forward_distance", "back_distance", "ball_seen", "speed"}  # published continuously
-DISTANCES = {"left_distance", "right_distance", "forward_distance", "back_distance", "measurement_value"}
-SENSOR_RANGE = (1.0, 160.0)  # inches, the ultrasonic sensors (DESIGN.md §3)
 TESTS = {"check", "check_alt", "loop", "loop_wait"}
-
-
-def _live(name: str) -> bool:
-    """Published continuously (sensors), or a timer's state (timer_N, our extension)."""
-    return name in LIVE or name.startswith("timer_")
 
 
 def _words(name: str) -> str:
@@ -118,7 +111,7 @@ def check_semantics(instructions: list[dict], spans, succ=None) -> list[Diagnost
         kind = ins["inst_type"]
         params = ins["parameters"]
         for name in _vars(ins):
-            if not _live(name) and name not in defined[index]:
+            if not is_live(name) and name not in defined[index]:
                 how = f"get {_words(name)}" if name != "measurement_value" else "set the measurement value to …"
                 out.append(warn("V201", f"{_words(name)} may be used before it is measured (on some path nothing "
                                 f"stores it first)", span(index), f"add `{how}` before this sentence"))
@@ -143,7 +136,7 @@ def check_semantics(instructions: list[dict], spans, succ=None) -> list[Diagnost
             elif first == "speed" and unit in ("in", "s", "deg"):
                 out.append(fail("V205", "the speed is a percentage but is compared with a distance, time or angle",
                                 span(index), "compare the speed with a number from 0 to 100"))
-            elif first in DISTANCES - {"measurement_value"} and isinstance(second, (int, float)) \
+            elif first in SENSED_DISTANCES and isinstance(second, (int, float)) \
                     and not isinstance(second, bool):
                 always = _always(comparison["equality"], float(second))
                 if always is not None:
@@ -152,7 +145,7 @@ def check_semantics(instructions: list[dict], spans, succ=None) -> list[Diagnost
                                     f"{lo:g}–{hi:g} inches", span(index),
                                     f"use a distance between {lo:g} and {hi:g} inches"))
         if kind == "loop":
-            stored = [v for v in _vars(ins) if not _live(v)]
+            stored = [v for v in _vars(ins) if not is_live(v)]
             if stored and len(stored) == len(_vars(ins)):
                 body = loop_body(index, instructions, succ)
                 writes = {instructions[b]["parameters"].get("get_param") or instructions[b]["parameters"].get("set_param")
@@ -166,7 +159,7 @@ def check_semantics(instructions: list[dict], spans, succ=None) -> list[Diagnost
                         (f"the loop's path: {path}",)))
         if kind == "loop_wait":
             names = _vars(ins)
-            if all(not _live(v) for v in names):
+            if all(not is_live(v) for v in names):
                 out.append(warn("V203", f"this wait can never end: {_words(names[0])} is a stored value and "
                                 f"nothing measures it while waiting", span(index),
                                 "wait on a live reading (the forward distance, the camera) or use a `while` loop "

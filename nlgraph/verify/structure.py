@@ -8,6 +8,7 @@ from numbers import Number
 
 from nlgraph.conditions import shape_problems
 from nlgraph.diagnostics import Diagnostic, NO_SPAN, fail
+from nlgraph.vocabulary import TIMER_PREFIX, VARIABLES
 from nlgraph.verify.cfg import BASIC, CONDITIONAL, TYPES, instruction_span, loop_body, scc_ids, successor_lists
 
 EQUALITIES = {"less", "greater", "equal", "not_equal", "less_equal", "greater_equal"}
@@ -18,12 +19,25 @@ def _is_int(value) -> bool:
     return type(value) is int
 
 
+def _known(name) -> bool:
+    return name in VARIABLES or (isinstance(name, str) and name.startswith(TIMER_PREFIX)
+                                 and name[len(TIMER_PREFIX):].isdigit())
+
+
+def _unknown(name: str) -> str:
+    return f"`{name}` is not a variable nlgraph knows ({', '.join(sorted(VARIABLES))}, or timer_N)"
+
+
 def _comparison(inst_type: str, params: dict) -> list[str]:
     problems = []
     if not isinstance(params.get("param_1"), str):
         problems.append(f"a {inst_type} instruction needs `parameters.param_1` (a variable name)")
+    elif not _known(params["param_1"]):
+        problems.append(_unknown(params["param_1"]))
     if "param_2" not in params or not isinstance(params["param_2"], (Number, str)):
         problems.append(f"a {inst_type} instruction needs `parameters.param_2` (a number or a name)")
+    elif isinstance(params["param_2"], str) and not _known(params["param_2"]):
+        problems.append(_unknown(params["param_2"]))
     if not isinstance(params.get("equality"), str) or params["equality"] not in EQUALITIES:
         problems.append(f"`parameters.equality` must be one of {', '.join(sorted(EQUALITIES))}")
     return problems
@@ -51,6 +65,11 @@ def _fields(index: int, ins: dict, n: int) -> list[str]:
                 problems.append(f"a {inst_type} instruction needs `parameters.{key}` (a name)")
         if inst_type == "set" and not isinstance(params.get("value"), (Number, str)):
             problems.append("a set instruction needs `parameters.value` (a number or a variable name)")
+        elif inst_type == "set" and isinstance(params["value"], str) and not _known(params["value"]):
+            problems.append(_unknown(params["value"]))
+        name = params.get("get_param" if inst_type == "get" else "set_param")
+        if isinstance(name, str) and not _known(name):
+            problems.append(_unknown(name))
     if inst_type in CONDITIONAL:
         problems.extend(shape_problems(params, lambda comparison: _comparison(inst_type, comparison)))
     if inst_type == "run":
