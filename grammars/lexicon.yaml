@@ -19,7 +19,7 @@ terms:
 
   # ---- Directions
   - {category: Directions, name: Forward Directions, token: FORWARD, value: forward, values: [onward, onwards, ahead, forward, forwards, straight, straight ahead, front, in front, in front of, in front of it, in front of the car, in front of the rover]}
-  - {category: Directions, name: Backward Directions, token: BACKWARD, value: backward, values: [backward, backwards, back, reverse, in reverse, rearward, behind, behind it, behind the car, behind the rover]}
+  - {category: Directions, name: Backward Directions, token: BACKWARD, value: backward, values: [backward, backwards, back, in reverse, rearward, behind, behind it, behind the car, behind the rover]}
   - {category: Directions, name: Reverse Directions, token: AROUND, value: around, values: [around, about]}
   - {category: Directions, name: Left Directions, token: LEFT, value: left, values: [left, leftward, leftwards, left side, on the left, on the left side, to its left, counterclockwise, counter-clockwise, anticlockwise, anti-clockwise]}
   - {category: Directions, name: Right Directions, token: RIGHT, value: right, values: [right, rightward, rightwards, right side, on the right, on the right side, to its right, clockwise]}
@@ -29,7 +29,7 @@ terms:
 
   # ---- Actions
   - {category: Actions, name: Turning Actions, token: TURN, values: [turn, pivot, transition, rotate, spin, swing], inflect: verb}
-  - {category: Actions, name: Pan Action, token: PAN, values: [pan, point, aim, look], inflect: verb}
+  - {category: Actions, name: Pan Action, token: PAN, values: [pan, point, aim, look, tilt], inflect: verb}
   - {category: Actions, name: Movement Actions, token: MOVE, values: [move, go, drive, proceed, accelerate, head, travel, roll, advance, went], inflect: verb}
   - {category: Actions, name: Stopping Actions, token: STOP, values: [stop, halt, brake, come to a stop, come to a halt], inflect: verb}
   - {category: Actions, name: Veer Action, token: VEER, values: [veer, steer, bear, drift], inflect: verb}
@@ -75,11 +75,12 @@ terms:
   - {category: Macros, name: Existence Action, token: EXISTS, values: [exists, exist, there is, there are, there's]}
   - {category: Macros, name: Existence Action (copula), token: IS, values: [is, are, be, being, becomes]}
   - {category: Macros, name: Collision Action, token: HIT, values: [hit, hits, bump, bumps, crash into, crashes into, collide with, collides with, run into, runs into, touch, touches]}
-  - {category: Macros, name: Sight Action, token: SEE, values: [see, sees, detect, detects, spot, spots, find, finds, notice, notices, seeing, detecting]}
+  - {category: Macros, name: Sight Action, token: SEE, values: [see, sees, detect, detects, spot, spots, find, finds, notice, notices, seeing, detecting, saw, seen, detected, spotted, found, noticed, sighted, visible, in view, in sight, in the picture]}
 
   # ---- Negations
   - {category: Negations, name: Negations, token: NOT, values: [not, "no", never, haven't, don't, doesn't, does not, do not, did not, didn't, has not, hasn't, have not, no longer, not any more, not anymore]}
   - {category: Actions, name: Backing up, tokens: [MOVE, BACKWARD], values: [back up, backs up, backing up, backed up]}
+  - {category: Actions, name: Reversing, tokens: [MOVE, BACKWARD], values: [reverse], inflect: verb}
   - {category: Actions, name: U-turn, tokens: [TURN, AROUND], values: [u-turn, u turn, uturn, make a u-turn, do a u-turn, make a u turn, do a u turn, turn back, turn round]}
   - {category: Negations, name: Negated Copula, tokens: [IS, NOT], values: ["isn't", "aren't", is not, are not, "is no", "are no"]}
   - {category: Negations, name: Negated Capability, tokens: [CAN, NOT], values: [cannot, "can't", can not, "couldn't", could not, unable to, not able to, is unable to, is not able to]}

@@ -6,6 +6,7 @@ import json
 import sys
 
 from nlgraph.cli.common import compile_or_report, lexicon_option
+from nlgraph.compiler import Compiled
 from nlgraph.ir.explain import explain
 from nlgraph.verify.cfg import CONDITIONAL
 from nlgraph.verify.dot import describe_instruction
@@ -23,7 +24,18 @@ def _instruction_line(ins: dict) -> str:
         route = f"waits while true, then → {_target(ins['inst_fail_next'])}"
     else:
         route = f"→ {_target(ins['inst_next'])}"
-    return f"{ins['inst_count']:>5}  {'  ' * ins['tier']}{kind:<10} {describe_instruction(ins):<40} {route}"
+    return f"{ins['inst_count']:>5}  {'  ' * ins['tier']}{kind:<10} {describe_instruction(ins):<40} {route}".rstrip()
+
+
+def explained_text(name: str, compiled: Compiled) -> str:
+    """The text `nlgraph explain` prints for a compiled mission."""
+    lines = []
+    for step in explain(compiled.statements, compiled.instructions, compiled.source.text, compiled.sentences):
+        lines.append(f"{name}:{step.line}:{step.column}  {step.text}")
+        lines.extend(("  means  " if k == 0 else "         ") + line for k, line in enumerate(step.reading))
+        lines.extend(_instruction_line(compiled.instructions[index]) for index in step.instructions)
+        lines.append("")
+    return "\n".join(lines) + "\n"
 
 
 def run(args) -> int:
@@ -31,20 +43,13 @@ def run(args) -> int:
     if result is None:
         return 1
     compiled = result.compiled
-    steps = explain(compiled.statements, compiled.instructions, compiled.source.text, compiled.sentences)
     if args.format == "json":
+        steps = explain(compiled.statements, compiled.instructions, compiled.source.text, compiled.sentences)
         print(json.dumps({"path": result.name, "steps": [
             {"line": s.line, "column": s.column, "text": s.text, "reading": "\n".join(s.reading),
              "instructions": list(s.instructions)} for s in steps]}, indent=2, ensure_ascii=False))
         return 0
-    out = sys.stdout
-    for step in steps:
-        print(f"{result.name}:{step.line}:{step.column}  {step.text}", file=out)
-        for line in step.reading:
-            print(f"  means  {line}" if line is step.reading[0] else f"         {line}", file=out)
-        for index in step.instructions:
-            print(_instruction_line(compiled.instructions[index]), file=out)
-        print(file=out)
+    sys.stdout.write(explained_text(result.name, compiled))
     return 0
 
 

@@ -1,0 +1,44 @@
+"""The paraphrase corpus: every accepted case reads exactly as its golden reading says (the text
+`nlgraph explain` prints), and every rejected case fails with its expected code, line and column,
+by compile or by the verifier (what `check` calls an error)."""
+
+import pytest
+
+from nlgraph.cli.explain import explained_text
+from nlgraph.compiler import compile_mission
+from nlgraph.verify import verify_instructions
+
+from paraphrases import FOLDER, GOLDEN, cases, golden_sections
+
+ACCEPTED = cases(FOLDER / "accepted.txt")
+REJECTED = cases(FOLDER / "rejected.txt")
+READINGS = golden_sections(GOLDEN / "accepted.explain")
+
+
+def test_corpus_sizes():
+    sentences = sum(max(1, len([line for line in text.splitlines() if line.strip()])) for _, text in ACCEPTED)
+    assert len(ACCEPTED) >= 200 and sentences >= 250
+    assert len(REJECTED) >= 50
+
+
+@pytest.mark.parametrize("name,text", ACCEPTED, ids=[n for n, _ in ACCEPTED])
+def test_accepted_reading(name, text):
+    compiled = compile_mission(text, name)
+    assert compiled.ok, [d.message for d in compiled.diagnostics]
+    errors = [d for d in verify_instructions(compiled.instructions, compiled.source) if d.severity == "error"]
+    assert errors == []
+    assert explained_text(name, compiled) == READINGS[name]
+
+
+@pytest.mark.parametrize("head,text", REJECTED, ids=[h.split()[0] for h, _ in REJECTED])
+def test_rejected_with_located_error(head, text):
+    name, code, where = head.split()
+    compiled = compile_mission(text, name)
+    diagnostics = list(compiled.diagnostics)
+    if compiled.ok:
+        diagnostics += verify_instructions(compiled.instructions, compiled.source)
+    errors = [d for d in diagnostics if d.severity == "error"]
+    assert errors, f"{name} compiled and verified without an error"
+    first = errors[0]
+    assert (first.code, f"{first.span.line}:{first.span.column}") == (code, where), first.message
+    assert first.help, "every error says how to fix it"
