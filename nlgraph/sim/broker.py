@@ -16,6 +16,8 @@ from nlgraph.vocabulary import BROADCAST, TIMER_PREFIX, VARIABLES
 MAX_PER_TICK = 500
 SAFETY_MARGIN = 2.0  # inches kept between the rover and what its sensor sees when it stops
 SENSOR_LATENCY = 0.1  # seconds between two pings plus the time to react
+# a 10 x 7 in rover turning in place sweeps its corners 1.1 in past its ends
+PIVOT_CLEARANCE = SAFETY_MARGIN + 1.1
 
 
 @dataclass(slots=True)
@@ -68,19 +70,27 @@ class MessageBroker:
                 self.pending[sensor] = True
 
     def _safety(self) -> None:
-        """Stop before a collision: the front sensor guards forward motion, the back one reversing."""
+        """Stop before a collision. Driving forward (veers too), the front sensor guards; reversing,
+        the back one; the distance needed grows with speed (reaction plus braking distance). A
+        turn in place sweeps the rover's corners past its ends, so both ends must have room."""
         if self.outcome is not None:
             return
         motion = self.port.call("get_movement_data", {})
-        speed = abs(motion["speed"])
-        guard = {"forward": "forward_distance", "backward": "back_distance"}.get(motion["direction"])
-        if guard is None:
+        direction = motion["direction"]
+        if direction == "turning":
+            guards = (("forward_distance", PIVOT_CLEARANCE), ("back_distance", PIVOT_CLEARANCE))
+        elif direction in ("forward", "backward"):
+            speed = abs(motion["speed"])
+            stopping = SAFETY_MARGIN + speed * SENSOR_LATENCY + speed * speed / (2 * self.deceleration)
+            guards = (("forward_distance" if direction == "forward" else "back_distance", stopping),)
+        else:
             return
-        stopping = SAFETY_MARGIN + speed * SENSOR_LATENCY + speed * speed / (2 * self.deceleration)
-        if self.live[guard] < stopping:
-            self.safety_stops += 1
-            sensor = "front" if guard == "forward_distance" else "back"
-            self._finish("safety_stop", {"sensor": sensor, "distance_in": round(self.live[guard], 2)})
+        for guard, needed in guards:
+            if self.live[guard] < needed:
+                self.safety_stops += 1
+                sensor = "front" if guard == "forward_distance" else "back"
+                self._finish("safety_stop", {"sensor": sensor, "distance_in": round(self.live[guard], 2)})
+                return
 
     def _finish(self, outcome: str, detail: dict | None = None) -> None:
         self.outcome = outcome

@@ -196,7 +196,7 @@ def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: fl
         if progress is not None and step % 500 == 0:
             progress(now, max_time)
     sim_time = step * DT
-    if physics.contacts and broker.outcome != "safety_stop":
+    if physics.contacts:  # a contact is a collision even after a safety stop
         outcome = "collision"
         trace.append({"t": round(sim_time, 3), "event": "collision", "inst": broker.pc})
     elif broker.outcome is None:

@@ -15,6 +15,9 @@ PAN_ANGLES = {"left": 90.0, "right": -90.0, "center": 0.0}
 TILT_ANGLES = {"up": 20.0, "down": -20.0}
 PAN_RATE = 180.0  # degrees per second
 STOPPED_SPEED = 0.3  # inches per second
+TURN_GAIN = 4.0  # rad/s of turn per radian still to turn, near the end of a turn
+MIN_TURN_RATE = 0.15  # rad/s: the slowest a turn goes before it ends
+TURN_TOLERANCE = 0.3  # degrees
 
 
 def wrap(angle: float) -> float:
@@ -45,8 +48,9 @@ class Arbiter:
 
 class Movement:
     """Drives the rover: straight moves hold a reference heading (the thesis's movement node keeps
-    the vehicle on a straight path), veers bend a few degrees off it, turns follow an arc until the
-    IMU heading has changed by the asked angle, turning around pivots in place."""
+    the vehicle on a straight path), veers bend a few degrees off it while driving on, turns pivot
+    in place (skid steer, as the thesis's four-wheel car turns) until the IMU heading has changed
+    by the asked angle."""
 
     def __init__(self, port, drive, spec):
         self.port = port
@@ -68,7 +72,7 @@ class Movement:
 
     def get_data(self, request: dict) -> dict:
         moving = {"forward": "forward", "veer_left": "forward", "veer_right": "forward", "backward": "backward",
-                  "arc": "turning", "pivot": "turning"}.get(self.mode)
+                  "pivot": "turning"}.get(self.mode)
         return {"direction": moving, "speed": self.drive.forward_velocity(), "speed_setting": self.speed_setting}
 
     def set_data(self, request: dict) -> dict:
@@ -89,14 +93,14 @@ class Movement:
         speed = message.get("speed")
         self.motion_speed = float(speed) if isinstance(speed, (int, float)) and not isinstance(speed, bool) else None
         if direction == "stop":
-            if self.mode in ("arc", "pivot"):
-                self.reference = heading  # a timed turn ends wherever it got to
+            if self.mode == "pivot":
+                self.reference = heading  # a timed or open-ended turn ends wherever it got to
             self.mode = "stopping"
         elif direction in ("forward", "backward", "veer_left", "veer_right"):
             self.mode = "backward" if direction == "backward" else direction
             self.goal = message.get("distance")
         elif direction in ("left", "right", "around"):
-            self.mode = "pivot" if direction == "around" else "arc"
+            self.mode = "pivot"
             self.sign = -1.0 if direction == "right" else 1.0
             self.goal = message.get("angle")
 
@@ -122,21 +126,17 @@ class Movement:
                 self.goal = None
                 self._done()
                 speed, rate = 0.0, 0.0
-        elif self.mode in ("arc", "pivot"):
+        elif self.mode == "pivot":
             self.turned += abs(wrap(heading - self.last_heading))
             self.last_heading = heading
-            if self.mode == "arc":
-                speed = 0.6 * top
-                rate = self.sign * speed / self.spec.turn_radius
-            else:
-                rate = self.sign * self.spec.pivot_rate
+            rate = self.sign * self.spec.pivot_rate * setting / 50.0  # the set speed scales the turn too
             if self.goal is not None:
                 remaining = self.goal - self.turned
-                # brake early enough that the turn ends on its angle
-                braking = math.degrees(abs(rate) ** 2 / (2 * self.spec.angular_acceleration))
-                if remaining <= braking:
-                    self.reference = wrap(self.reference + self.sign * self.goal) if self.mode == "arc" else \
-                        wrap(self.reference + 180.0)
+                # slow down toward the angle (the IMU measures it), as a servo loop would
+                rate = math.copysign(min(abs(rate), max(MIN_TURN_RATE, TURN_GAIN * math.radians(remaining))), rate)
+                braking = math.degrees(imu["yaw_rate"] ** 2 / (2 * self.spec.angular_acceleration))
+                if remaining <= max(braking, TURN_TOLERANCE):
+                    self.reference = wrap(self.reference + self.sign * self.goal)
                     self.mode = "stopping"
                     self.goal = None
                     self._done()

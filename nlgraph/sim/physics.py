@@ -28,8 +28,7 @@ class RoverSpec:
     top_speed: float = 24.0  # inches per second at speed 100
     acceleration: float = 40.0  # inches per second², both speeding up and braking
     angular_acceleration: float = 8.0  # radians per second²
-    turn_radius: float = 10.0  # inches: left/right turns follow an arc of this radius
-    pivot_rate: float = 1.2  # radians per second: turning around pivots in place
+    pivot_rate: float = 1.2  # radians per second at speed 50: turns pivot in place (skid steer)
     pan_offset: float = 2.0  # the pan head sits this far ahead of the rover's centre
 
 
