@@ -27,6 +27,18 @@ PING_EVERY = 6  # steps: ultrasonic pings at about 16.7 Hz (a multiple of CONTRO
 FRAME_EVERY = 10  # steps: camera frames at 10 Hz
 POSE_EVERY = 10  # steps between pose records in the trace
 SETTLE_TIME = 3.0  # seconds allowed for the rover to come to rest after the program ends
+BALL_REACH = 36.0  # inches from the rover's centre to the ball's centre that count as reaching it
+BALL_FACING = 30.0  # degrees: the ball must be within this of the rover's heading
+
+
+def ball_reached(world: World, pose: tuple[float, float, float]) -> bool:
+    """The rover ends near the ball and facing it (the thesis's missions end at the ball)."""
+    if world.ball is None:
+        return False
+    x, y, heading = pose
+    dx, dy = world.ball.x - x, world.ball.y - y
+    bearing = math.degrees(math.atan2(dy, dx))
+    return math.hypot(dx, dy) <= BALL_REACH and abs((bearing - heading + 180.0) % 360.0 - 180.0) <= BALL_FACING
 
 
 class _Head:
@@ -216,6 +228,7 @@ def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: fl
         "ball_seen": tracking.ever_seen,
         "ball_seen_at_end": tracking.seen,
         "goal_reached": bool(world.goal and world.goal.contains(x, y)),
+        "ball_reached": ball_reached(world, (x, y, heading)),
         "final_pose": {"x_in": round(x, 3), "y_in": round(y, 3), "heading_deg": round(heading % 360, 3)},
         "path_length_in": round(length, 3),
     }

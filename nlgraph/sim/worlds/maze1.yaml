@@ -2,7 +2,8 @@ name: maze1
 description: >
   Thesis maze 1 (section 6.6): forward (north) to a corner, left (west), forward to the next
   corner, right (north) into the last leg. The orange ball sits in a pocket on the west side of
-  the last leg. Corridors are 48 inches wide. The goal is the last leg with its junction.
+  the last leg. Corridors are 48 inches wide. The goal is the last leg (the ball's leg)
+  beyond its junction with the second leg, pocket included.
 walls:
   # leg A (north-going), x 0..48
   - [0, 0, 48, 0]
@@ -21,4 +22,4 @@ walls:
   - [-256, 288, -208, 288]
 ball: {x: -236, y: 264, radius: 4, color: orange}
 start: {x: 24, y: 20, heading: 90}
-goal: {x_min: -256, y_min: 112, x_max: -160, y_max: 320}
+goal: {x_min: -256, y_min: 160, x_max: -160, y_max: 320}

@@ -3,7 +3,7 @@ description: >
   Thesis maze 2 (section 6.7): a corridor east across the maze, then a left (north) to the ball.
   Two openings on the left lead into a loop around a block and back, so there are two routes: the
   left-hand rule takes the long way round the block, the direct route stays in the corridor. The
-  goal is the last stretch of the corridor and the ball's leg.
+  goal is the ball's leg, north of the corridor.
 walls:
   # main corridor, y 0..48, x 0..336
   - [0, 0, 336, 0]
@@ -24,4 +24,4 @@ walls:
   - [288, 200, 336, 200]
 ball: {x: 312, y: 184, radius: 4, color: orange}
 start: {x: 24, y: 24, heading: 0}
-goal: {x_min: 216, y_min: 0, x_max: 336, y_max: 200}
+goal: {x_min: 288, y_min: 48, x_max: 336, y_max: 200}
