@@ -65,28 +65,53 @@ macros:
   follow_wall:
     thesis: tables 6.5, 6.6, 6.9 (follow the right wall [using the measurement value])
     description: >
-      one step of wall following: measure the wall on that side and bend toward it when too far,
-      away from it when too close (the pan head must face that side). Used inside a loop it holds
-      the distance; on its own it repeats until the wall ahead is within 30 inches.
-    defaults: {setpoint: 20 inches}
+      one step of wall following: face the pan head to that side, measure the wall, and bend
+      toward it when too far, away from it when too close — but only while the way ahead is clear
+      (over 20 inches); otherwise stop. Used inside a loop it holds the distance; on its own it
+      repeats until the wall ahead is within 30 inches.
+    defaults: {setpoint: the measurement value}
     body: |
+      pan the camera {side}
       get the {side} distance
-      if the {side} distance is greater than {setpoint}, veer {side}
-      otherwise, veer {other_side}
+      if the forward distance is greater than 20 inches:
+          if the {side} distance is greater than {setpoint}, veer {side}.
+          otherwise, veer {other_side}.
+      otherwise, stop.
     standalone: while the forward distance is greater than 30 inches, follow the {side} wall using {setpoint}
 
   follow_maze:
     thesis: tables 6.7, 6.8 (while the camera can not see the orange ball, follow the maze)
     description: >
-      one step of the left-hand rule with the pan head facing left: take an opening on the left,
-      else follow the left wall while the way ahead is clear, else look right and turn right,
-      or turn around at a dead end.
-    defaults: {setpoint: 20 inches}
+      one step of the left-hand rule, the pan head facing left. Seeing the ball on the left, stop
+      (the camera keeps facing it). An opening on the left (over 44 inches: in corridors of 36 to
+      60 inches the rover holds the left wall at under 32, and an opening reads at least its
+      width): move up to its middle if the way is clear, turn left, and go on until the new
+      corridor's left wall is beside the rover (under 34 inches: the gap between the thresholds
+      keeps a wall's edge from reading as an opening). The way
+      ahead clear (over 20 inches): hold the left wall at the setpoint. Blocked ahead: stop and look
+      ahead for the ball; if it is not there, take an opening on the right (over 44 inches), else
+      turn around. Every forward move is guarded by the front sensor.
+    defaults: {setpoint: the measurement value}
     body: |
-      get the left distance.
-      if the left distance is greater than 50 inches, move forward 10 inches, turn the car left, move forward 24 inches.
-      otherwise if the forward distance is greater than 30 inches, follow the left wall using {setpoint}.
-      otherwise, stop, pan the camera right, get the right distance, pan the camera left.
-      also if the right distance is greater than 30 inches, turn the car right.
-      otherwise, turn the car around.
+      pan the camera left
+      get the left distance
+      if the camera sees the orange ball:
+          stop
+      otherwise if the left distance is greater than 44 inches:
+          if the forward distance is greater than 28 inches, move forward 16 inches.
+          turn the car left
+          get the left distance
+          while the left distance is greater than 34 inches and the forward distance is greater than 20 inches, get the left distance, move forward.
+          stop
+      otherwise if the forward distance is greater than 20 inches:
+          if the left distance is greater than {setpoint}, veer left.
+          otherwise, veer right.
+      otherwise:
+          stop
+          pan the camera center
+          if the camera can not see the orange ball:
+              pan the camera right
+              get the right distance
+              if the right distance is greater than 44 inches, turn the car right.
+              otherwise, turn the car around.
     standalone: until the camera sees the orange ball, follow the maze using {setpoint}

@@ -48,3 +48,9 @@ def is_live(name: str) -> bool:
 def owner(name: str) -> str:
     variable = VARIABLES.get(name)
     return variable.owner if variable else "message_broker"
+
+
+def has_default(name: str) -> bool:
+    """The broker holds a value for it before anything stores one (the measurement value: 20 in)."""
+    variable = VARIABLES.get(name)
+    return variable is not None and variable.default is not None

@@ -196,9 +196,13 @@ def test_scans_are_hoisted_before_the_whole_choice():
 def test_follow_the_wall_is_a_real_behaviour():
     out = compiled("while the forward distance is greater than 30 inches, follow the right wall using the measurement value")
     body = out[1:]
-    assert body[0]["parameters"]["get_param"] == "right_distance"
-    assert body[1]["parameters"]["param_2"] == "measurement_value"
-    assert {i["movement"]["direction"] for i in body if i["inst_type"] == "run"} == {"veer_right", "veer_left"}
+    assert body[0]["pan"] == {"direction": "right"}  # the macro faces the pan head to its wall itself
+    assert body[1]["parameters"]["get_param"] == "right_distance"
+    guard = body[2]["parameters"]
+    assert (guard["param_1"], guard["equality"]) == ("forward_distance", "greater")  # looks before moving on
+    assert body[3]["parameters"]["param_2"] == "measurement_value"
+    moves = {i["movement"]["direction"] for i in body if i["inst_type"] == "run" and "movement" in i}
+    assert moves == {"veer_right", "veer_left", "stop"}
 
 
 def test_a_macro_condition_in_a_loop_is_measured_on_every_pass():

@@ -8,7 +8,7 @@ from collections import deque
 
 from nlgraph.conditions import comparisons
 from nlgraph.diagnostics import NO_SPAN, WARNING, Diagnostic, fail, warn
-from nlgraph.vocabulary import DISTANCES, SENSED_DISTANCES, SENSOR_RANGE, is_live
+from nlgraph.vocabulary import DISTANCES, SENSED_DISTANCES, SENSOR_RANGE, has_default, is_live
 from nlgraph.verify.cfg import instruction_span, loop_body, successor_lists
 
 TESTS = {"check", "check_alt", "loop", "loop_wait"}
@@ -111,7 +111,7 @@ def check_semantics(instructions: list[dict], spans, succ=None) -> list[Diagnost
         kind = ins["inst_type"]
         params = ins["parameters"]
         for name in _vars(ins):
-            if not is_live(name) and name not in defined[index]:
+            if not is_live(name) and name not in defined[index] and not has_default(name):
                 how = f"get {_words(name)}" if name != "measurement_value" else "set the measurement value to …"
                 out.append(warn("V201", f"{_words(name)} may be used before it is measured (on some path nothing "
                                 f"stores it first)", span(index), f"add `{how}` before this sentence"))

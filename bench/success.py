@@ -1,0 +1,137 @@
+"""The success matrix, one command: `python bench/success.py [--seeds N] [--mazes N] [--jobs N]`.
+
+Every thesis mission in its world and in variants nobody shaped for it (corridors 25 % narrower
+and wider, wall ends jittered), over N seeds; and table 6.7's follow-the-maze mission in generated
+perfect mazes (5 x 5 cells) of three corridor widths. A run succeeds when it does what its text
+asks for (the thesis's own measure) with no collision. Prints the table and writes it to
+bench/results/success_matrix.md. Target: >= 98 % success and 0 collisions everywhere.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from nlgraph.compiler import compile_mission  # noqa: E402
+from nlgraph.sim.generate import maze, to_world, variant  # noqa: E402
+from nlgraph.sim.loop import simulate  # noqa: E402
+from nlgraph.sim.world import load_world  # noqa: E402
+
+# mission -> (its world, what its text asks for: summary keys that must hold)
+MISSIONS = {
+    "section_6_2_collision": ("open", {"outcome": "safety_stop", "collisions": 0}),
+    "table_4_1_avoid": ("open", {"outcome": "completed"}),
+    "table_4_2_turn_left": ("open", {"outcome": "completed"}),
+    "table_4_2_can_turn_left": ("open", {"outcome": "completed"}),
+    "table_6_1_basic": ("open", {"outcome": "completed"}),
+    "table_6_2_complex1": ("open", {"outcome": "completed"}),
+    "table_6_3_complex2": ("obstacle", {"outcome": "completed", "goal_reached": True}),
+    "table_6_4_world1": ("world1", {"outcome": "completed", "ball_seen_at_end": True}),
+    "table_6_5_maze1_path1": ("maze1", {"outcome": "completed", "goal_reached": True}),
+    "table_6_6_maze1_path2": ("maze1", {"outcome": "completed", "goal_reached": True}),
+    "table_6_7_maze1_path3": ("maze1", {"outcome": "completed", "ball_seen_at_end": True}),
+    "table_6_8_maze2_path1": ("maze2", {"outcome": "completed", "ball_seen_at_end": True}),
+    "table_6_9_maze2_path2": ("maze2", {"outcome": "completed", "goal_reached": True}),
+}
+VARIANTS = [("as shipped", 1.0, 0.0), ("corridors x0.75", 0.75, 0.0), ("corridors x1.25", 1.25, 0.0),
+            ("walls jittered 2 in", 1.0, 2.0)]
+MAZE_WIDTHS = (40.0, 48.0, 56.0)
+MAZE_MISSION = "table_6_7_maze1_path3"
+
+
+def _instructions(name: str) -> list[dict]:
+    compiled = compile_mission((ROOT / "corpus" / f"{name}.txt").read_text(encoding="utf-8"), name)
+    assert compiled.ok, name
+    return compiled.instructions
+
+
+def _world(spec: tuple):
+    kind = spec[0]
+    if kind == "variant":
+        _, base, scale, jitter, seed = spec
+        return load_world(base) if (scale, jitter) == (1.0, 0.0) else to_world(variant(load_world(base), scale, jitter, seed))
+    _, width, seed = spec
+    return to_world(maze(5, 5, width, seed))
+
+
+def run_one(job: tuple) -> tuple:
+    """(row label, column label, success, collision, summary): one simulation."""
+    row, column, mission, world_spec, seed, wanted = job
+    summary = simulate(_instructions(mission), _world(world_spec), seed=seed, record_trace=False).summary
+    ok = summary["collisions"] == 0 and all(summary[k] == v for k, v in wanted.items())
+    return row, column, ok, summary["collisions"] > 0, summary
+
+
+def jobs(seeds: int, mazes: int) -> list[tuple]:
+    out = []
+    for mission, (world, wanted) in MISSIONS.items():
+        for label, scale, jitter in VARIANTS:
+            if world == "open" and label != "as shipped":
+                continue  # an open room has no corridors to vary
+            for seed in range(seeds):
+                out.append((mission, label, mission, ("variant", world, scale, jitter, seed), seed, wanted))
+    for width in MAZE_WIDTHS:
+        for k in range(mazes):
+            out.append((f"{MAZE_MISSION} in generated 5x5 mazes", f"corridors {width:g} in", MAZE_MISSION,
+                        ("maze", width, 1000 + k), k, MISSIONS[MAZE_MISSION][1]))
+    return out
+
+
+def table(results: list[tuple]) -> str:
+    rows: dict[str, dict[str, list[int]]] = {}
+    columns: list[str] = []
+    for row, column, ok, collided, _ in results:
+        cell = rows.setdefault(row, {}).setdefault(column, [0, 0, 0])
+        cell[0] += ok
+        cell[1] += 1
+        cell[2] += collided
+        if column not in columns:
+            columns.append(column)
+    lines = ["| mission | " + " | ".join(columns) + " |", "|---|" + "---|" * len(columns)]
+    for row, cells in rows.items():
+        shown = []
+        for column in columns:
+            if column in cells:
+                ok, n, hits = cells[column]
+                shown.append(f"{ok}/{n}" + (f" ({hits} collisions)" if hits else ""))
+            else:
+                shown.append("–")
+        lines.append(f"| {row} | " + " | ".join(shown) + " |")
+    total = len(results)
+    good = sum(r[2] for r in results)
+    hits = sum(r[3] for r in results)
+    lines.append("")
+    lines.append(f"**{good}/{total} runs succeed ({100 * good / total:.1f} %), {hits} with a collision** "
+                 "(target: >= 98 % and 0).")
+    return "\n".join(lines) + "\n"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=int, default=20)
+    parser.add_argument("--mazes", type=int, default=20, help="generated mazes per corridor width")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--out", default=str(ROOT / "bench" / "results" / "success_matrix.md"))
+    args = parser.parse_args()
+    work = jobs(args.seeds, args.mazes)
+    started = time.perf_counter()
+    with ProcessPoolExecutor(args.jobs) as pool:
+        results = list(pool.map(run_one, work, chunksize=4))
+    text = table(results)
+    seconds = time.perf_counter() - started
+    print(text)
+    print(f"{len(work)} runs in {seconds:.0f} s on {args.jobs} processes")
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.out).write_text(f"# Success matrix\n\n`python bench/success.py --seeds {args.seeds} --mazes {args.mazes}`"
+                              f" ({len(work)} runs, {seconds:.0f} s)\n\n" + text, encoding="utf-8")
+
+
+if __name__ == "__main__":
+    main()
