@@ -43,14 +43,15 @@ def _parse(group: list[Sentence], source: Source, lexicon: Lexicon, diagnostics:
     """Each sentence on its own (one bad sentence does not hide the others' diagnostics)."""
     parsed: list[ParsedSentence] = []
     for sentence in group:
-        terms, notes = correct(sentence, source, lexicon, keyterms(sentence, source, lexicon))
-        diagnostics.extend(notes)
-        if has_errors(notes):
-            continue
-        if len(terms) > MAX_SENTENCE_TERMS:
-            diagnostics.append(fail("E207", f"sentence too long ({len(terms)} key terms; the limit is "
+        terms = keyterms(sentence, source, lexicon)
+        if len(terms) > MAX_SENTENCE_TERMS:  # before any work that grows with the sentence
+            diagnostics.append(fail("E207", f"sentence too long ({len(terms)} words; the limit is "
                                     f"{MAX_SENTENCE_TERMS})", sentence.span,
                                     "split it into several sentences with full stops"))
+            continue
+        terms, notes = correct(sentence, source, lexicon, terms)
+        diagnostics.extend(notes)
+        if has_errors(notes):
             continue
         try:
             items, also, notes = build(terms, source, sentence.span)

@@ -107,31 +107,52 @@ def has_errors(diagnostics) -> bool:
     return any(d.severity == ERROR for d in diagnostics)
 
 
-def _other_file(path: str) -> Source | None:
-    try:
-        with open(path, encoding="utf-8") as handle:
-            return Source(path, handle.read())
-    except (OSError, UnicodeDecodeError):
-        return None
+WINDOW = 72  # characters of a long line shown around the span
+_CONTROL = {c: f"\\x{c:02x}" for c in list(range(0x20)) + [0x7f] if c != 0x09}
+_CONTROL.update({c: f"\\u{c:04x}" for c in range(0x80, 0xa0)})
+
+
+def printable(text: str) -> str:
+    """Text safe for a terminal: control characters (escape sequences) written as escapes."""
+    return text.translate(_CONTROL)
+
+
+def _excerpt(line: str, column: int, width: int) -> tuple[str, int, int]:
+    """(shown text, caret column, caret width): the line, or a window of it around the span."""
+    if len(line) <= WINDOW:
+        return line, column, width
+    start = max(0, min(column - 1 - WINDOW // 3, len(line) - WINDOW))
+    shown = line[start:start + WINDOW]
+    prefix = "…" if start > 0 else ""
+    suffix = "…" if start + WINDOW < len(line) else ""
+    caret = column - start + len(prefix)
+    return prefix + shown + suffix, caret, max(1, min(width, WINDOW - (column - 1 - start)))
 
 
 def render(diagnostic: Diagnostic, source: Source | None) -> str:
-    """rustc/ruff-style text: `path:line:col: severity[code]: message`, the line, a caret, help."""
+    """rustc/ruff-style text: `path:line:col: severity[code]: message`, the line, a caret, help.
+    Long lines are shown as a window around the span; control characters are escaped."""
     span = diagnostic.span
     if diagnostic.file is not None and (source is None or source.name != diagnostic.file):
-        source = _other_file(diagnostic.file) or Source(diagnostic.file, "")
+        # a problem in another file (a lexicon, a world): named and located, but its lines are not
+        # quoted, since that file may be anything a path was given for
+        source = Source(diagnostic.file, "")
     name = source.name if source else "<input>"
     out = [f"{name}:{span.line}:{span.column}: {diagnostic.severity}[{diagnostic.code}]: {diagnostic.message}"]
-    if source is not None and (source.text or diagnostic.file is None) and span is not NO_SPAN and span.line <= len(source._line_starts):
+    lines = len(source._line_starts) if source is not None else 0
+    if source is not None and (source.text or diagnostic.file is None) and span is not NO_SPAN \
+            and 1 <= span.line <= lines and span.column >= 1:
         text = source.line_text(span.line)
-        gutter = str(span.line)
-        pad = " " * len(gutter)
-        width = (span.end_column - span.column) if span.end_line == span.line else len(text) - span.column + 1
-        out.append(f"{pad} |")
-        out.append(f"{gutter} | {text}")
-        out.append(f"{pad} | {' ' * (span.column - 1)}{'^' * max(1, width)}")
+        if span.column <= len(text) + 1:
+            width = (span.end_column - span.column) if span.end_line == span.line else len(text) - span.column + 1
+            shown, column, width = _excerpt(text, span.column, max(1, width))
+            gutter = str(span.line)
+            pad = " " * len(gutter)
+            out.append(f"{pad} |")
+            out.append(f"{gutter} | {shown}")
+            out.append(f"{pad} | {' ' * (column - 1)}{'^' * max(1, width)}")
     for note in diagnostic.notes:
         out.append(f"  = note: {note}")
     if diagnostic.help:
         out.append(f"  = help: {diagnostic.help}")
-    return "\n".join(out)
+    return printable("\n".join(out)).replace("\\x0a", "\n")

@@ -1,15 +1,42 @@
-"""YAML loading that remembers the line of every mapping, so data-file errors can name it."""
+"""YAML loading that remembers the line of every mapping, so data-file errors can name it, and
+that refuses what a data file never needs but an attacker can use: aliases (the "billion laughs"
+bomb expands a few lines into gigabytes), nesting deeper than MAX_DEPTH (PyYAML recurses), and
+values its constructors cannot build (`!!float abc`)."""
 
 from __future__ import annotations
 
 import yaml
+from yaml.composer import ComposerError
 
 LINE = "__line__"
 KEY_LINES = "__lines__"
+MAX_DEPTH = 40
+
+
+class YAMLFileError(yaml.YAMLError):
+    """A data file YAML cannot or must not load; `problem_mark` locates it when known."""
+
+    def __init__(self, message: str, mark=None):
+        super().__init__(message)
+        self.problem_mark = mark
 
 
 class _LineLoader(yaml.SafeLoader):
-    pass
+    def __init__(self, stream):
+        super().__init__(stream)
+        self._depth = 0
+
+    def compose_node(self, parent, index):
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise ComposerError(None, None, "aliases (*name) are not allowed in nlgraph data files", event.start_mark)
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH:
+                raise ComposerError(None, None, f"nested more than {MAX_DEPTH} levels deep", self.peek_event().start_mark)
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
 
 
 def _construct_mapping(loader, node):
@@ -22,10 +49,29 @@ def _construct_mapping(loader, node):
 _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 
 
+MAX_FILE_BYTES = 8 * 1024 * 1024  # a world or lexicon file (docs/limits.md)
+
+
+def read_data_file(path) -> str:
+    """A world or lexicon file's text, read with a cap (never a whole device such as /dev/zero).
+    Raises OSError, UnicodeDecodeError, or YAMLFileError when it is too large."""
+    with open(path, "rb") as handle:
+        data = handle.read(MAX_FILE_BYTES + 1)
+    if len(data) > MAX_FILE_BYTES:
+        raise YAMLFileError(f"the file is larger than {MAX_FILE_BYTES} bytes")
+    return data.decode("utf-8")
+
+
 def load_with_lines(text: str):
     """Parse YAML; every dict gets `__line__` (its first line) and `__lines__` (the line of each
-    key). Raises yaml.YAMLError (with problem_mark)."""
-    return yaml.load(text, Loader=_LineLoader)
+    key). Raises yaml.YAMLError (with problem_mark) for anything it cannot load."""
+    try:
+        return yaml.load(text, Loader=_LineLoader)
+    except yaml.YAMLError:
+        raise
+    except (ValueError, TypeError, AttributeError, OverflowError, RecursionError) as exc:
+        # a constructor refused a value (`!!float abc`, `!!timestamp abc`, a 400-digit float)
+        raise YAMLFileError(f"a value cannot be read ({exc.__class__.__name__})") from None
 
 
 def error_line(exc: yaml.YAMLError) -> int:

@@ -306,19 +306,19 @@ def test_builtin_worlds():
 @pytest.mark.parametrize("text,line,words", [
     ("walls:\n  - [0, 0, 10, 0]\n", 1, "needs a `start"),
     ("walls:\n  - [0, 0, 10]\nstart: {x: 0, y: 0}\n", 1, "[x1, y1, x2, y2]"),
-    ("walls:\n  - [0, 0, 10, 0]\nstart:\n  x: 0\n  y: north\n", 5, "`y` must be a number"),
+    ("walls:\n  - [0, 0, 10, 0]\nstart:\n  x: 0\n  y: north\n", 5, "`y` must be a finite number"),
     ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nball: {x: 1, y: 2, color: plaid}\n", 4, "unknown ball colour"),
-    ("walls: [[0, 0, 10, 0]\nstart: {x: 0, y: 0}\n", 2, "not valid YAML"),
+    ("walls: [[0, 0, 10, 0]\nstart: {x: 0, y: 0}\n", 2, "not a world file nlgraph can read"),
     ("name: w\nwalls: 5\nstart: {x: 0, y: 0}\n", 2, "`walls` must be a list"),
     ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nball: {x: 1, y: 2, color: [1, 2]}\n", 4, "unknown ball colour"),
-    ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nwall_thickness: thick\n", 4, "`wall_thickness` must be a number"),
+    ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nwall_thickness: thick\n", 4, "`wall_thickness` must be a finite number"),
 ])
 def test_world_errors_name_the_file_and_line(text, line, words):
     with pytest.raises(CompileError) as error:
         parse_world(text, "my_world.yaml")
     d = error.value.diagnostics[0]
     assert d.file == "my_world.yaml" and words in d.message and d.span.line == line and d.help
-    assert render_diagnostic(d, None).startswith(f"my_world.yaml:{line}:1: error[W001]: ")
+    assert render_diagnostic(d, None).startswith(f"my_world.yaml:{line}:1: error[E010]: ")
 
 
 def test_a_users_world_file_works_by_path(tmp_path, capsys):
@@ -395,3 +395,45 @@ def test_any_world_file_loads_or_reports(data):
         parse_world(yaml.safe_dump(data), "w.yaml")
     except CompileError as error:
         assert error.diagnostics[0].file == "w.yaml"
+
+
+# ---- worlds nobody shaped for the missions (the full matrix: python bench/success.py)
+@pytest.mark.parametrize("width,seed", [(40.0, 1), (48.0, 2), (56.0, 3)])
+def test_follow_the_maze_finds_the_ball_in_generated_mazes(width, seed):
+    from nlgraph.sim.generate import maze, to_world
+
+    world = to_world(maze(5, 5, width, seed))
+    s = simulate(mission("table_6_7_maze1_path3").instructions, world, seed=seed, record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
+
+
+@pytest.mark.parametrize("scale", [0.75, 1.25])
+def test_follow_the_maze_in_maze1_with_other_corridors(scale):
+    from nlgraph.sim.generate import to_world, variant
+
+    world = to_world(variant(load_world("maze1"), scale, 2.0, seed=5))
+    s = simulate(mission("table_6_7_maze1_path3").instructions, world, seed=5, record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["ball_seen_at_end"], s["goal_reached"]) == ("completed", 0, True, True), s
+
+
+def test_generated_mazes_are_perfect_and_seeded():
+    from nlgraph.sim.generate import maze
+
+    a, b = maze(6, 4, 48.0, 7), maze(6, 4, 48.0, 7)
+    assert a == b and a != maze(6, 4, 48.0, 8)
+    cells = 6 * 4
+    # a perfect maze has cells - 1 passages: the internal wall length left is the grid's less them
+    internal = sum(abs(w[2] - w[0]) + abs(w[3] - w[1]) for w in a["walls"]) - 2 * (6 + 4) * 48.0
+    grid = ((6 - 1) * 4 + (4 - 1) * 6) * 48.0
+    assert internal == pytest.approx(grid - (cells - 1) * 48.0)
+    goal, ball = a["goal"], a["ball"]
+    assert goal["x_min"] < ball["x"] < goal["x_max"] and goal["y_min"] < ball["y"] < goal["y_max"]
+
+
+def test_worlds_generate_writes_a_world_that_runs(tmp_path, capsys):
+    out = tmp_path / "m.yaml"
+    assert main(["worlds", "generate", "maze", "--size", "3x3", "--corridor", "48", "--seed", "4", "-o", str(out)]) == 0
+    world = load_world(str(out))
+    assert world.ball is not None and world.goal is not None and len(world.walls) >= 4
+    assert main(["worlds", "generate", "maze", "--size", "3x", "-o", str(out)]) == 2
+    assert "--size must look like" in capsys.readouterr().err

@@ -13,7 +13,7 @@ from nlgraph.diagnostics import CompileError, Diagnostic, Source, fail, has_erro
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
 
 EXIT_OK, EXIT_ERRORS, EXIT_USAGE = 0, 1, 2
-MAX_INPUT_BYTES = 64 * 1024 * 1024
+MAX_INPUT_BYTES = 16 * 1024 * 1024  # docs/limits.md
 
 
 class UsageError(Exception):
@@ -41,17 +41,26 @@ class FileResult:
         return self.source or Source(self.name, "")
 
 
+def read_capped(path: str, limit: int) -> bytes:
+    """At most limit + 1 bytes of a file or stdin: enough to know it is too big, never more
+    (a device such as /dev/zero never ends)."""
+    if path == "-":
+        return sys.stdin.buffer.read(limit + 1)
+    with open(path, "rb") as handle:
+        return handle.read(limit + 1)
+
+
 def read_text(path: str) -> tuple[str, str | None, Diagnostic | None]:
     """(name, text, diagnostic): text is None when the file is not a readable UTF-8 mission."""
     name = "<stdin>" if path == "-" else path
     try:
-        data = sys.stdin.buffer.read() if path == "-" else Path(path).read_bytes()
+        data = read_capped(path, MAX_INPUT_BYTES)
     except IsADirectoryError:
         raise UsageError(f"{path}: is a directory; give a mission file") from None
     except OSError as exc:
         raise UsageError(f"{path}: cannot read ({exc.strerror or exc})") from None
     if len(data) > MAX_INPUT_BYTES:
-        return name, None, fail("E002", f"file is {len(data)} bytes; the limit is {MAX_INPUT_BYTES}",
+        return name, None, fail("E002", f"the file is larger than {MAX_INPUT_BYTES} bytes, the limit",
                                 help="split the mission into smaller files")
     if b"\x00" in data:
         return name, None, fail("E002", "this is a binary file, not a mission text",

@@ -15,6 +15,7 @@ from nlgraph.grammar.parse import accepted_after, describe_expected
 from nlgraph.grammar.sentences import Sentence
 
 MAX_SHOWN = 6
+MAX_REPORTED = 5  # unknown words reported one by one in a sentence; the rest are counted
 
 
 def _fits_up_to_next_unknown(terms: list[KeyTerm]) -> bool:
@@ -31,11 +32,22 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon,
     diagnostics: list[Diagnostic] = []
     replaced: dict[int, str] = {}
     failed = False
-    for term in [t for t in terms if t.type == UNKNOWN]:
+    unknown = [t for t in terms if t.type == UNKNOWN]
+    for number, term in enumerate(unknown):
+        if failed and number >= MAX_REPORTED:
+            rest = len(unknown) - number
+            diagnostics.append(fail("E208", f"{rest} more unknown word{'s' * (rest != 1)} in this sentence",
+                                    term.span, "fix the words above first; each must be a key term or filler"))
+            break
+        if failed:  # the sentence is wrong already: say what the word is, without retrying the grammar
+            diagnostics.append(fail("E208", f"unknown word `{term.text}`: it is not a key term, and nlgraph "
+                                    "does not guess what it means", term.span,
+                                    "remove the word, or add it to a lexicon file (docs/lexicon.md)"))
+            continue
         offset = term.span.start - sentence.span.start
         current = keyterms(sentence, source, lexicon, replaced)
         position = next(k for k, t in enumerate(current) if t.span.start == term.span.start)
-        accepted = None if failed else accepted_after(current[:position])
+        accepted = accepted_after(current[:position])
         fitting: list[tuple[int, str, tuple]] = []
         for distance, word in lexicon.suggestions(term.value):
             trial = keyterms(sentence, source, lexicon, {**replaced, offset: word})

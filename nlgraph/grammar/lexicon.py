@@ -11,7 +11,7 @@ import yaml
 from nlgraph.data import read_data
 from nlgraph.diagnostics import CompileError, Span, fail
 from nlgraph.grammar.words import words_of
-from nlgraph.yamlfile import KEY_LINES, LINE, error_line, load_with_lines
+from nlgraph.yamlfile import KEY_LINES, LINE, error_line, load_with_lines, read_data_file
 
 Meaning = tuple[tuple[str, str], ...]  # ((token type, value), ...); () = a word to skip
 
@@ -196,8 +196,8 @@ def _load_lexicon(stamped_paths: tuple[tuple[str, int | None, int | None], ...])
     builtin_types = frozenset(t for meaning in lexicon.phrases.values() for t, _ in meaning)
     for path in extra_paths:
         try:
-            text = Path(path).read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
+            text = read_data_file(path)
+        except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
             raise _entry_error(path, 1, f"cannot read lexicon file ({exc.__class__.__name__})",
                                "check the path given to --lexicon or NLGRAPH_LEXICON") from None
         _add_file(lexicon, text, path, builtin_types | {"NUMBER"})

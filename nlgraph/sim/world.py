@@ -14,7 +14,7 @@ from pathlib import Path
 import yaml
 
 from nlgraph.diagnostics import CompileError, Span, fail
-from nlgraph.yamlfile import KEY_LINES, LINE, error_line, load_with_lines
+from nlgraph.yamlfile import KEY_LINES, LINE, YAMLFileError, error_line, load_with_lines, read_data_file
 
 
 @dataclass(frozen=True, slots=True)
@@ -87,16 +87,28 @@ COLORS = {"orange": (0, 140, 255), "red": (40, 40, 220), "green": (60, 200, 60),
           "yellow": (40, 220, 240)}
 
 
+MAX_COORDINATE = 100_000.0  # inches (about 2.5 km): any world a rover mission needs
+MAX_WALLS = 100_000
+MAX_THICKNESS = 24.0
+
+
+def _shown(value) -> str:
+    """A value as an error quotes it: never more than a short window of it."""
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "…"
+
+
 def _problem(path: str, line: int, message: str, help: str) -> CompileError:
-    return CompileError([fail("W001", message, Span(0, 0, line, 1, line, 1), help, file=path)])
+    return CompileError([fail("E010", message, Span(0, 0, line, 1, line, 1), help, file=path)])
 
 
 def _number(data: dict, key: str, path: str, line: int, positive: bool = False) -> float:
     value = data.get(key)
     line = data.get(KEY_LINES, {}).get(key, line)
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise _problem(path, line, f"`{key}` must be a number (inches or degrees), got {value!r}",
-                       f"write e.g. `{key}: 24`")
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
+            or abs(value) > MAX_COORDINATE:
+        raise _problem(path, line, f"`{key}` must be a finite number (inches or degrees) of at most "
+                       f"{MAX_COORDINATE:g}, got {_shown(value)}", f"write e.g. `{key}: 24`")
     if positive and value <= 0:
         raise _problem(path, line, f"`{key}` must be greater than zero", f"write e.g. `{key}: 4`")
     return float(value)
@@ -106,21 +118,30 @@ def parse_world(text: str, path: str) -> World:
     try:
         data = load_with_lines(text)
     except yaml.YAMLError as exc:
-        raise _problem(path, error_line(exc), f"not valid YAML ({exc.__class__.__name__})",
-                       "check the indentation and brackets of this line") from None
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise _problem(path, error_line(exc), f"not a world file nlgraph can read: {_shown(problem)[1:-1]}",
+                       "check the indentation and brackets of this line (YAML, no aliases)") from None
     if not isinstance(data, dict):
-        raise _problem(path, 1, "a world file is a mapping with `walls`, `start`, …", "see docs/worlds.md")
+        raise _problem(path, 1, "a world file is a mapping with `walls`, `start`, …", "see docs/sim.md, section Worlds")
     top = data.get(LINE, 1)
     lines = data.get(KEY_LINES, {})
     for key in ("walls", "boxes"):
         if not isinstance(data.get(key) or [], list):
             raise _problem(path, lines.get(key, top), f"`{key}` must be a list", f"write `{key}:` and one `- …` line per item")
     walls = []
+    if len(data.get("walls") or []) > MAX_WALLS:
+        raise _problem(path, lines.get("walls", top), f"more than {MAX_WALLS} walls", "join walls that touch into longer ones")
     for item in data.get("walls") or []:
-        if not (isinstance(item, list) and len(item) == 4 and all(isinstance(v, (int, float)) for v in item)):
-            raise _problem(path, top, f"each wall is `[x1, y1, x2, y2]` in inches, got {item!r}",
-                           "write e.g. `- [0, 0, 0, 120]`")
-        walls.append(Segment(*map(float, item)))
+        if not (isinstance(item, list) and len(item) == 4 and all(
+                isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and abs(v) <= MAX_COORDINATE
+                for v in item)):
+            raise _problem(path, lines.get("walls", top), f"each wall is `[x1, y1, x2, y2]`: four finite numbers of "
+                           f"inches, at most {MAX_COORDINATE:g}; got {_shown(item)}", "write e.g. `- [0, 0, 0, 120]`")
+        segment = Segment(*map(float, item))
+        if (segment.x1, segment.y1) == (segment.x2, segment.y2):
+            raise _problem(path, lines.get("walls", top), f"the wall {_shown(item)} has no length",
+                           "give its two different ends")
+        walls.append(segment)
     boxes = []
     for item in data.get("boxes") or []:
         if not isinstance(item, dict):
@@ -136,7 +157,7 @@ def parse_world(text: str, path: str) -> World:
         line = item.get(LINE, top)
         color = item.get("color", "orange")
         if not isinstance(color, str) or color not in COLORS:
-            raise _problem(path, line, f"unknown ball colour {color!r}", "use one of: " + ", ".join(COLORS))
+            raise _problem(path, line, f"unknown ball colour {_shown(color)}", "use one of: " + ", ".join(COLORS))
         ball = Ball(_number(item, "x", path, line), _number(item, "y", path, line),
                     _number(item, "radius", path, line, True) if "radius" in item else 4.0, COLORS[color])
     start = data.get("start")
@@ -158,8 +179,33 @@ def parse_world(text: str, path: str) -> World:
     if not walls and not boxes:
         raise _problem(path, top, "the world has no walls or boxes", "add `walls:` (segments in inches)")
     thickness = _number(data, "wall_thickness", path, top, positive=True) if "wall_thickness" in data else 1.0
+    if thickness > MAX_THICKNESS:
+        raise _problem(path, lines.get("wall_thickness", top), f"`wall_thickness` must be at most {MAX_THICKNESS:g} inches",
+                       "write e.g. `wall_thickness: 1`")
+    if ball is not None and ball.radius > 100:
+        raise _problem(path, lines.get("ball", top), "the ball's radius must be at most 100 inches", "write e.g. `radius: 4`")
+    _check_start(pose, walls, boxes, thickness, path, start.get(LINE, top))
     return World(str(data.get("name") or Path(path).stem), str(data.get("description", "")).strip(),
                  tuple(walls), tuple(boxes), ball, pose, goal, thickness)
+
+
+START_CLEARANCE = 3.5  # inches: half the rover's width must fit between its centre and any wall
+
+
+def _check_start(pose: Pose, walls, boxes, thickness: float, path: str, line: int) -> None:
+    """The rover must not start inside (or touching) a wall or a box. (A world need not be closed:
+    one wall in open space is a world too, so the start may lie outside the walls' extent.)"""
+    for w in walls:
+        dx, dy = w.x2 - w.x1, w.y2 - w.y1
+        t = max(0.0, min(1.0, ((pose.x - w.x1) * dx + (pose.y - w.y1) * dy) / (dx * dx + dy * dy)))
+        if math.hypot(pose.x - (w.x1 + t * dx), pose.y - (w.y1 + t * dy)) < thickness / 2 + START_CLEARANCE:
+            raise _problem(path, line, f"the start ({pose.x:g}, {pose.y:g}) is inside or against the wall "
+                           f"[{w.x1:g}, {w.y1:g}, {w.x2:g}, {w.y2:g}]", "move the start away from the wall")
+    for b in boxes:
+        if b.x - START_CLEARANCE < pose.x < b.x + b.width + START_CLEARANCE and \
+                b.y - START_CLEARANCE < pose.y < b.y + b.height + START_CLEARANCE:
+            raise _problem(path, line, f"the start ({pose.x:g}, {pose.y:g}) is inside or against a box",
+                           "move the start away from the box")
 
 
 def builtin_worlds() -> list[str]:
@@ -175,6 +221,10 @@ def load_world(name_or_path: str) -> World:
     path = Path(name_or_path)
     if not path.exists():
         known = ", ".join(builtin_worlds())
-        raise CompileError([fail("W002", f"no world named `{name_or_path}`", Span(0, 0),
+        raise CompileError([fail("E011", f"no world named `{name_or_path}`", Span(0, 0),
                                  f"use a built-in world ({known}) or the path of a world file", file=name_or_path)])
-    return parse_world(path.read_text(encoding="utf-8"), str(path))
+    try:
+        text = read_data_file(path)
+    except YAMLFileError as exc:
+        raise _problem(str(path), 1, str(exc), "give a world file (YAML) of a sensible size") from None
+    return parse_world(text, str(path))
