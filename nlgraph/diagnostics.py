@@ -107,7 +107,7 @@ def has_errors(diagnostics) -> bool:
     return any(d.severity == ERROR for d in diagnostics)
 
 
-WINDOW = 72  # characters of a long line shown around the span
+WINDOW = 120  # characters of a long line shown around the span
 _CONTROL = {c: f"\\x{c:02x}" for c in list(range(0x20)) + [0x7f] if c != 0x09}
 _CONTROL.update({c: f"\\u{c:04x}" for c in range(0x80, 0xa0)})
 

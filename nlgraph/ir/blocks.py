@@ -16,6 +16,7 @@ from nlgraph.ir import nodes as ir
 from nlgraph.ir.build import Head, Item, Keep, Sep
 
 MOTIONS = (ir.Move, ir.Turn, ir.Veer)
+MAX_NESTING = 64  # docs/limits.md: deeper nesting is refused before any stage recurses into it
 
 
 @dataclass(frozen=True, slots=True)
@@ -57,6 +58,7 @@ class _Assembler:
         self.errors: list[Diagnostic] = []
         # open colon blocks: (indentation of the head's line, depth of its frame in the stack)
         self.indented: list[tuple[int, int]] = []
+        self.too_deep = False
 
     def floor(self) -> int:
         """Frames at or below this depth belong to an indented block that is still open: only a
@@ -188,6 +190,13 @@ class _Assembler:
                     actions_here[-1] = last
                 self.wait(item, actions_here, trailing=after_action)
             else:
+                if len(self.stack) >= MAX_NESTING:
+                    if not self.too_deep:
+                        self.errors.append(fail("E215", f"conditions and loops are nested more than {MAX_NESTING} deep",
+                                                item.span, "end some blocks (a new sentence without `also` ends "
+                                                "them), or split the mission"))
+                    self.too_deep = True
+                    return
                 self.stack.append(_Frame(item, [(item, [])]))
                 actions_here = []
         if sentence.opens_block:

@@ -77,6 +77,12 @@ def parse_instruction_json(text: str, source: Source) -> tuple[list[dict] | None
     except json.JSONDecodeError as exc:
         span = source.span(exc.pos, exc.pos + 1)
         return None, [fail("E003", f"not valid JSON: {exc.msg}", span, "an instruction file is a JSON array of objects")]
+    except RecursionError:
+        return None, [fail("E003", "the JSON is nested too deeply to read", source.span(0, 1),
+                           "an instruction file is a flat array of instruction objects")]
+    except ValueError as exc:  # e.g. an integer of thousands of digits
+        return None, [fail("E003", f"the JSON has a value that cannot be read ({exc.__class__.__name__}: a number "
+                           "with too many digits?)", source.span(0, 1), "numbers in instructions are small")]
     if not isinstance(data, list):
         return None, [fail("E003", "the instruction file must be a JSON array", source.span(0, 1),
                            "write `[ {\"tier\": 0, \"inst_type\": \"run\", ...}, ... ]`")]

@@ -13,6 +13,8 @@ from nlgraph.verify.cfg import BASIC, CONDITIONAL, TYPES, instruction_span, loop
 
 EQUALITIES = {"less", "greater", "equal", "not_equal", "less_equal", "greater_equal"}
 HEADERS = {"check", "check_alt"}
+MAX_FIELD_REPORTS = 20
+MAX_TIER = 64  # the compiler's nesting limit too; it keeps every check below linear in the array
 
 
 def _is_int(value) -> bool:
@@ -49,8 +51,8 @@ def _fields(index: int, ins: dict, n: int) -> list[str]:
     inst_type = ins.get("inst_type")
     if not isinstance(inst_type, str) or inst_type not in TYPES:
         return [f"`inst_type` is {inst_type!r}; it must be one of {', '.join(sorted(TYPES))}"]
-    if not _is_int(ins.get("tier")) or ins["tier"] < 0:
-        problems.append("`tier` must be a whole number ≥ 0")
+    if not _is_int(ins.get("tier")) or not 0 <= ins["tier"] <= MAX_TIER:
+        problems.append(f"`tier` must be a whole number from 0 to {MAX_TIER} (docs/limits.md)")
     for key in ("inst_next", "inst_fail_next"):
         value = ins.get(key)
         if not _is_int(value) or not (value == -1 or 0 <= value < n):
@@ -105,6 +107,19 @@ def _reachable(starts, succ) -> set[int]:
     return seen
 
 
+def _reaching(targets, preds) -> set[int]:
+    """Every instruction with a path to one of `targets` (the targets included)."""
+    seen = set(targets)
+    queue = deque(targets)
+    while queue:
+        node = queue.popleft()
+        for source, _ in preds[node]:
+            if source not in seen:
+                seen.add(source)
+                queue.append(source)
+    return seen
+
+
 def check_structure(instructions: list[dict], spans, succ=None) -> list[Diagnostic]:
     n = len(instructions)
     span = (lambda i: instruction_span(instructions[i], spans[i] if spans else NO_SPAN))
@@ -121,6 +136,11 @@ def check_structure(instructions: list[dict], spans, succ=None) -> list[Diagnost
             diagnostics.append(fail("V101", f"instruction {index} ({ins.get('inst_type')}): {problem}", span(index),
                                     "see docs/instructions.md for the fields of each instruction type"))
     if broken:
+        if len(diagnostics) > MAX_FIELD_REPORTS:  # the first ones show the pattern; do not flood
+            more = len(diagnostics) - MAX_FIELD_REPORTS
+            diagnostics = diagnostics[:MAX_FIELD_REPORTS] + [fail(
+                "V101", f"and {more} more problems of the same kind", diagnostics[MAX_FIELD_REPORTS].span,
+                "fix the ones above first")]
         return diagnostics  # graph checks on malformed instructions would only repeat these
     succ = succ if succ is not None else successor_lists(instructions)
     preds: list[list[tuple[int, str]]] = [[] for _ in range(n)]
@@ -136,18 +156,12 @@ def check_structure(instructions: list[dict], spans, succ=None) -> list[Diagnost
         if index not in forward:
             diagnostics.append(fail("V105", f"instruction {index} can never run: no path from instruction 0 reaches it",
                                     span(index), "remove it, or route an earlier instruction's next to it"))
-    # backward reachability from END
-    can_end = set(reaches_end)
-    queue = deque(reaches_end)
-    while queue:
-        node = queue.popleft()
-        for source, _ in preds[node]:
-            if source not in can_end:
-                can_end.add(source)
-                queue.append(source)
-    forever = {i for i, ins in enumerate(instructions) if ins.get("parameters", {}).get("forever") is True}
+    # what can reach END, or a loop marked to run forever: one backward search each, from them
+    can_end = _reaching(reaches_end, preds)
+    forever = [i for i, ins in enumerate(instructions) if ins.get("parameters", {}).get("forever") is True]
+    can_run_on = _reaching(forever, preds)
     for index in sorted(forward - can_end):
-        if not (_reachable([index], succ) & forever):
+        if index not in can_run_on:
             diagnostics.append(fail("V106", f"instruction {index} can never reach the end of the program", span(index),
                                     "give every loop a way out; mark a loop meant to run forever with "
                                     "`\"forever\": true` in its parameters"))
