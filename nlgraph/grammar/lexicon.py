@@ -128,6 +128,10 @@ def _add_file(lexicon: Lexicon, text: str, path: str, token_types: frozenset[str
     if not isinstance(data, dict):
         raise _entry_error(path, 1, "a lexicon file must be a mapping with `terms:` and/or `filler:`",
                            "start the file with `terms:` followed by a list of entries")
+    unknown = [k for k in data if isinstance(k, str) and k not in ("terms", "filler", "ignore") and not k.startswith("__")]
+    if unknown:
+        raise _entry_error(path, data.get(KEY_LINES, {}).get(unknown[0], 1), "a lexicon file has only `terms:` and "
+                           "`filler:` at its top level", "remove the other keys, or check that this is a lexicon file")
     for key in ("terms", "filler", "ignore"):
         if not isinstance(data.get(key) or [], list):
             raise _entry_error(path, data.get(KEY_LINES, {}).get(key, 1), f"`{key}` must be a list",

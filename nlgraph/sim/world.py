@@ -92,6 +92,16 @@ MAX_WALLS = 100_000
 MAX_THICKNESS = 24.0
 
 
+def _finite(value) -> bool:
+    """A number a world can use: finite and within MAX_COORDINATE (a 400-digit integer is not)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return False
+    try:
+        return math.isfinite(float(value)) and abs(float(value)) <= MAX_COORDINATE
+    except OverflowError:
+        return False
+
+
 def _shown(value) -> str:
     """A value as an error quotes it: never more than a short window of it."""
     text = repr(value)
@@ -105,8 +115,7 @@ def _problem(path: str, line: int, message: str, help: str) -> CompileError:
 def _number(data: dict, key: str, path: str, line: int, positive: bool = False) -> float:
     value = data.get(key)
     line = data.get(KEY_LINES, {}).get(key, line)
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
-            or abs(value) > MAX_COORDINATE:
+    if not _finite(value):
         raise _problem(path, line, f"`{key}` must be a finite number (inches or degrees) of at most "
                        f"{MAX_COORDINATE:g}, got {_shown(value)}", f"write e.g. `{key}: 24`")
     if positive and value <= 0:
@@ -132,9 +141,7 @@ def parse_world(text: str, path: str) -> World:
     if len(data.get("walls") or []) > MAX_WALLS:
         raise _problem(path, lines.get("walls", top), f"more than {MAX_WALLS} walls", "join walls that touch into longer ones")
     for item in data.get("walls") or []:
-        if not (isinstance(item, list) and len(item) == 4 and all(
-                isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and abs(v) <= MAX_COORDINATE
-                for v in item)):
+        if not (isinstance(item, list) and len(item) == 4 and all(_finite(v) for v in item)):
             raise _problem(path, lines.get("walls", top), f"each wall is `[x1, y1, x2, y2]`: four finite numbers of "
                            f"inches, at most {MAX_COORDINATE:g}; got {_shown(item)}", "write e.g. `- [0, 0, 0, 120]`")
         segment = Segment(*map(float, item))
