@@ -77,8 +77,14 @@ WORDS = ["the", "car", "move", "forward", "turn", "left", "right", "if", "while"
 @settings(max_examples=300, deadline=None)
 @given(st.lists(st.sampled_from(WORDS), max_size=40))
 def test_random_word_salad_never_raises(words):
-    result = compile_mission(" ".join(words))
-    assert result.ok or any(d.severity == "error" for d in result.diagnostics)
+    text = " ".join(words)
+    result = compile_mission(text)
+    if "zzz" in words:  # an unknown word is never skipped: it is an error
+        assert not result.ok and any(d.code in ("E207", "E208") for d in result.diagnostics)
+    if result.ok:
+        assert result.instructions and all(d.severity == "warning" for d in result.diagnostics)
+    else:
+        assert result.instructions == [] and all(d.span.line >= 1 for d in result.diagnostics)
 
 
 @settings(max_examples=200, deadline=None)

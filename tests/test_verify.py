@@ -181,8 +181,10 @@ def test_single_mutations_are_caught(which, choice, a, b):
     mutated, changed = mutate(VALID[which], choice, a, b)
     if not changed or mutated == VALID[which]:
         return
-    found = verify_instructions(mutated)
-    assert found, (choice, a, b)
+    baseline = {(d.code, d.message) for d in verify_instructions(VALID[which])}
+    assert not any(d.severity == "error" for d in verify_instructions(VALID[which]))
+    new_errors = [d for d in verify_instructions(mutated) if d.severity == "error" and (d.code, d.message) not in baseline]
+    assert new_errors, (choice, a, b)
 
 
 json_values = st.recursive(st.none() | st.booleans() | st.integers(-3, 30) | st.floats(allow_nan=False) |

@@ -150,7 +150,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             continue
         matched = False
         for n, phrase in lexicon.by_first_word.get(word, ()):
-            if i + n > len(words) or any(words[i + k][0] != phrase[k] for k in range(1, n)):
+            if n > 1 and (i + n > len(words) or tuple(w for w, _, _ in words[i + 1:i + n]) != phrase[1:]):
                 continue
             meaning = lexicon.phrases[phrase]
             span = span_of(words[i][1], words[i + n - 1][2])

@@ -22,12 +22,19 @@ class Bus:
         return Port(self, node)
 
     def spin(self, limit: int = 10_000) -> None:
-        while self._queue and limit:
+        """Deliver every queued message. Nodes that keep answering each other without end are a
+        bug in the nodes, not something to stop quietly at: more than `limit` deliveries in one
+        spin raise."""
+        delivered = 0
+        while self._queue:
+            if delivered >= limit:
+                raise RuntimeError(f"the bus delivered {limit} messages in one step without emptying: "
+                                   "two nodes are publishing to each other without end")
             topic, message = self._queue.popleft()
             for callback in self._subscribers[topic]:
                 callback(message)
-            self.delivered += 1
-            limit -= 1
+            delivered += 1
+        self.delivered += delivered
 
 
 class Port:

@@ -129,6 +129,9 @@ def check_semantics(instructions: list[dict], spans, succ=None) -> list[Diagnost
             if first == "ball_seen" and not isinstance(second, bool):
                 out.append(fail("V205", "`ball_seen` is compared with a number; it is true or false", span(index),
                                 "compare `ball_seen` with true or false"))
+            elif isinstance(second, bool) and comparison["equality"] not in ("equal", "not_equal"):
+                out.append(fail("V205", f"a true/false value cannot be `{comparison['equality']}`", span(index),
+                                "compare true/false values with `equal` or `not_equal`"))
             elif first in DISTANCES and unit in ("s", "deg", "percent"):
                 shown = {"s": "seconds", "deg": "degrees", "percent": "percent"}[unit]
                 out.append(fail("V205", f"{_words(first)} is a distance in inches but is compared with {shown}",
