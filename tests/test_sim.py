@@ -437,3 +437,19 @@ def test_worlds_generate_writes_a_world_that_runs(tmp_path, capsys):
     assert world.ball is not None and world.goal is not None and len(world.walls) >= 4
     assert main(["worlds", "generate", "maze", "--size", "3x", "-o", str(out)]) == 2
     assert "--size must look like" in capsys.readouterr().err
+
+
+def test_many_runs_at_once(tmp_path, capsys):
+    mission = tmp_path / "m.txt"
+    mission.write_text("move forward for 1 second\n")
+    assert main(["run", str(mission), "--seeds", "0-2", "--worlds", "open", "world1", "--jobs", "2",
+                 "--format", "json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["runs"] == 6 and report["all_completed"]
+    assert [(w["world"], w["runs"], w["outcomes"]) for w in report["worlds"]] == [
+        ("open", 3, {"completed": 3}), ("world1", 3, {"completed": 3})]
+    wall = tmp_path / "wall.txt"
+    wall.write_text("move forward for 30 seconds\n")
+    assert main(["run", str(wall), "--seeds", "0-1", "--worlds", "open"]) == 3  # safety stops are failures
+    assert "not completed: seeds 0, 1" in capsys.readouterr().out
+    assert main(["run", str(wall), "--seeds", "9-1"]) == 2

@@ -63,6 +63,26 @@ def _load_world(name: str):
         raise UsageError(f"{name}: cannot read world file ({exc.__class__.__name__})") from None
 
 
+def _batch(args, result, path: str) -> int:
+    from nlgraph.cli.batch import parse_seeds, run_batch
+
+    if args.trace or args.plot:
+        raise UsageError("--trace and --plot record one run; leave them out with --seeds/--worlds")
+    if not 1 <= args.jobs <= 64:
+        raise UsageError("--jobs must be from 1 to 64")
+    seeds = parse_seeds(args.seeds) if args.seeds is not None else [args.seed]
+    names = args.worlds or [_world_name(args, result.compiled.program.world, path)]
+    worlds = []
+    for name in names:
+        world, problem = _load_world(name)
+        if world is None:
+            print(problem, file=sys.stderr)
+            return 1
+        worlds.append(world)
+    return run_batch(result.instructions, worlds, seeds, args.max_time, args.jobs, args.format == "json",
+                     sys.stderr if args.format == "text" else None)
+
+
 def _check_arguments(args) -> None:
     if not 0 <= args.seed <= MAX_SEED:
         raise UsageError(f"--seed must be a whole number from 0 to {MAX_SEED}")
@@ -91,6 +111,8 @@ def run(args) -> int:
         return 1
     if args.format == "text" and not built_in:
         print_diagnostics(result.diagnostics, result.shown_source(), sys.stderr)  # warnings: the run goes ahead
+    if args.seeds is not None or args.worlds:
+        return _batch(args, result, path)
     world, problem = _load_world(_world_name(args, result.compiled.program.world, path))
     if world is None:
         print(problem, file=sys.stderr)
@@ -161,6 +183,9 @@ def register(sub) -> None:
     run_parser.add_argument("--max-time", type=float, default=300.0, metavar="S", help="simulated seconds before timeout")
     run_parser.add_argument("--trace", metavar="OUT.jsonl", help="write the trace (instructions, sensors, poses, safety)")
     run_parser.add_argument("--plot", metavar="OUT.png", help="write a top-down picture of the path")
+    run_parser.add_argument("--seeds", metavar="RANGE", help="many runs: seeds such as 0-99 or 1,4,9 (a table of outcomes)")
+    run_parser.add_argument("--worlds", nargs="+", metavar="NAME|PATH", help="many runs: these worlds (each with every seed)")
+    run_parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel processes for many runs")
     run_parser.add_argument("--format", choices=["text", "json"], default="text")
     lexicon_option(run_parser)
     run_parser.set_defaults(func=run)
