@@ -26,7 +26,7 @@ sys.path.insert(0, str(ROOT))
 from nlgraph.compiler import compile_mission  # noqa: E402
 from nlgraph.diagnostics import CompileError, Source  # noqa: E402
 from nlgraph.grammar.lexicon import load_lexicon  # noqa: E402
-from nlgraph.sim.world import builtin_worlds, load_world, parse_world  # noqa: E402
+from nlgraph.sim.world import builtin_worlds, parse_world  # noqa: E402
 from nlgraph.verify import verify_instructions  # noqa: E402
 from nlgraph.verify.cfg import parse_instruction_json  # noqa: E402
 
@@ -147,7 +147,7 @@ def main() -> None:
     args = parser.parse_args()
     tasks = []
     for family, total in (("missions", args.missions), ("arrays", args.arrays), ("worlds", args.worlds)):
-        for k, start in enumerate(range(0, total, CHUNK)):
+        for start in range(0, total, CHUNK):
             tasks.append((family, len(tasks), min(CHUNK, total - start)))  # the seed: the chunk's number
     started = time.perf_counter()
     with ProcessPoolExecutor(args.jobs) as pool:

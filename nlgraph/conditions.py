@@ -9,7 +9,7 @@ fields that let the verifier, the model checker and the broker read a compound t
 
 from __future__ import annotations
 
-from typing import Callable, Iterator
+from collections.abc import Callable, Iterator
 
 COMPOUND = ("all", "any")
 MAX_DEPTH = 32

@@ -72,7 +72,7 @@ conditions = st.one_of(
 
 def _if(body):
     def make(conds, bodies, has_else, else_body):
-        branches = [ir.Branch(c, b) for c, b in zip(conds, bodies)]
+        branches = [ir.Branch(c, b) for c, b in zip(conds, bodies, strict=True)]
         if has_else:
             branches.append(ir.Branch(None, else_body))
         return ir.If(tuple(branches))
@@ -98,7 +98,7 @@ def _last_only(inner):
     flat = st.lists(actions, min_size=1, max_size=2).map(tuple)
 
     def make(conds, flats, last, has_else):
-        branches = [ir.Branch(c, b) for c, b in zip(conds[:-1], flats)]
+        branches = [ir.Branch(c, b) for c, b in zip(conds[:-1], flats, strict=False)]  # flats has one more
         if has_else:
             branches.append(ir.Branch(conds[-1], flats[-1] if flats else last))
             branches.append(ir.Branch(None, last))

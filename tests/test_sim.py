@@ -204,7 +204,7 @@ def test_ray_caster_agrees_with_pymunk():
     physics, caster = Physics(world, RoverSpec()), RayCaster(world)
     angles = np.radians(np.arange(0, 360, 7.5))
     ours, _ = caster.cast(120.0, 24.0, angles, 400.0)
-    for angle, distance in zip(angles, ours):
+    for angle, distance in zip(angles, ours, strict=True):
         end = (120 + 400 * math.cos(angle), 24 + 400 * math.sin(angle))
         hit = physics.space.segment_query_first((120.0, 24.0), end, 0, RAY_FILTER)
         assert abs(distance - hit.alpha * 400) < 0.6  # square wall ends vs pymunk's round ones

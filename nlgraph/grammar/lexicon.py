@@ -28,7 +28,7 @@ class Lexicon:
     # compiled macro templates: they depend only on the lexicon, so they are kept with it
     templates: dict[str, list] = field(default_factory=dict)
 
-    def extended(self, phrases: dict[tuple[str, ...], Meaning]) -> "Lexicon":
+    def extended(self, phrases: dict[tuple[str, ...], Meaning]) -> Lexicon:
         """This lexicon plus `phrases` (for one compile: user phrases), sharing nothing mutable
         except the macro templates, which cannot use the new phrases."""
         merged = {**self.phrases, **phrases}

@@ -5,7 +5,7 @@ by round trips (generate IR, write it as English with random synonyms, compile, 
 
 from __future__ import annotations
 
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 from nlgraph.grammar.lexicon import Lexicon
 from nlgraph.ir import nodes as ir

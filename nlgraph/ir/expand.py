@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
-from functools import lru_cache
-from typing import Callable
+from functools import lru_cache, cache
+from collections.abc import Callable
 
 import yaml
 
@@ -31,7 +31,7 @@ class Macro:
     standalone: str | None = None
     defaults: tuple[tuple[str, str], ...] = ()
     argument: str | None = None
-    cases: tuple[tuple[str, "Macro"], ...] = ()
+    cases: tuple[tuple[str, Macro], ...] = ()
     description: str = ""
 
 
@@ -56,7 +56,7 @@ def english(value: ir.Value) -> str:
     return f"{value.value:g}{unit}"
 
 
-@lru_cache(maxsize=None)
+@cache
 def _field_names(cls) -> tuple[str, ...]:
     return tuple(f.name for f in dataclasses.fields(cls))
 

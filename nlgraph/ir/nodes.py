@@ -62,7 +62,7 @@ class MacroCondition:
 class AllOf:
     """Every condition holds (`and`)."""
 
-    terms: tuple["Condition", ...]
+    terms: tuple[Condition, ...]
     span: Span = NO_SPAN
 
 
@@ -70,7 +70,7 @@ class AllOf:
 class AnyOf:
     """At least one condition holds (`or`)."""
 
-    terms: tuple["Condition", ...]
+    terms: tuple[Condition, ...]
     span: Span = NO_SPAN
 
 
@@ -195,14 +195,14 @@ Action = Move | Turn | Veer | Pan | Stop | Wait | Get | SetVar | MacroAction | U
 @dataclass(frozen=True, slots=True)
 class Branch:
     condition: Condition | None  # None: the `otherwise` branch (check_fin)
-    body: tuple["Statement", ...]
+    body: tuple[Statement, ...]
     span: Span = NO_SPAN
 
 
 @dataclass(frozen=True, slots=True)
 class If:
     branches: tuple[Branch, ...]
-    prelude: tuple["Statement", ...] = ()  # measurements the conditions need (hoisted, §6.4.1)
+    prelude: tuple[Statement, ...] = ()  # measurements the conditions need (hoisted, §6.4.1)
     span: Span = NO_SPAN
     macro: str | None = None
 
@@ -212,8 +212,8 @@ class Loop:
     """`while condition: body` (until is stored negated). The prelude runs before every test."""
 
     condition: Condition
-    body: tuple["Statement", ...]
-    prelude: tuple["Statement", ...] = ()
+    body: tuple[Statement, ...]
+    prelude: tuple[Statement, ...] = ()
     span: Span = NO_SPAN
     macro: str | None = None
 
@@ -232,7 +232,7 @@ class Repeat:
     """`body` `count` times over ("twice", "3 times", "repeat 3 times, …"); lowered unrolled."""
 
     count: int
-    body: tuple["Statement", ...]
+    body: tuple[Statement, ...]
     span: Span = NO_SPAN
     macro: str | None = None
 
@@ -242,7 +242,7 @@ class Define:
     """`To NAME: body`: runs nothing where it stands; each use of NAME runs the body."""
 
     name: str
-    body: tuple["Statement", ...]
+    body: tuple[Statement, ...]
     span: Span = NO_SPAN
     macro: str | None = None
 
@@ -253,7 +253,7 @@ class Timed:
     until N seconds have passed since it began (tested between passes), then stop."""
 
     seconds: float
-    body: tuple["Statement", ...]
+    body: tuple[Statement, ...]
     span: Span = NO_SPAN
     macro: str | None = None
 

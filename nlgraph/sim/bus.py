@@ -8,7 +8,8 @@ which keeps every run deterministic.
 from __future__ import annotations
 
 from collections import defaultdict, deque
-from typing import Any, Callable
+from typing import Any
+from collections.abc import Callable
 
 
 class Bus:
@@ -18,7 +19,7 @@ class Bus:
         self._queue: deque[tuple[str, dict]] = deque()
         self.delivered = 0
 
-    def port(self, node: str) -> "Port":
+    def port(self, node: str) -> Port:
         return Port(self, node)
 
     def spin(self, limit: int = 10_000) -> None:

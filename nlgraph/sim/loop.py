@@ -55,7 +55,7 @@ class _Hardware:
     def __init__(self, physics: Physics, caster: RayCaster, seed: int):
         self.physics = physics
         names = ("front", "back", "pan", "imu")  # one generator per noise source
-        self.rng = {name: np.random.default_rng(s) for name, s in zip(names, np.random.SeedSequence(seed).spawn(len(names)))}
+        self.rng = {name: np.random.default_rng(s) for name, s in zip(names, np.random.SeedSequence(seed).spawn(len(names)), strict=True)}
         self.head = _Head()
         self.caster = caster
         self.wanted = (0.0, 0.0)
@@ -105,7 +105,7 @@ class _Hardware:
         """One ping of the front, back and pan-head sensors."""
         names = ("front", "back", "pan")
         readings = ultrasonic_readings(self.caster, [self.mount(n) for n in names], [self.rng[n] for n in names])
-        return dict(zip(names, readings))
+        return dict(zip(names, readings, strict=True))
 
 
 @dataclass

@@ -28,7 +28,7 @@ def ultrasonic_readings(caster: RayCaster, mounts, rngs) -> list[float]:
     angles = (np.array([m[2] for m in mounts])[:, None] + CONE_OFFSETS[None, :]).ravel()
     distances, _ = caster.cast(xs, ys, angles, MAX_RANGE)
     readings = []
-    for best, rng in zip(distances.reshape(len(mounts), CONE_RAYS).min(axis=1), rngs):
+    for best, rng in zip(distances.reshape(len(mounts), CONE_RAYS).min(axis=1), rngs, strict=True):
         if best < MAX_RANGE:
             best += float(rng.normal(0.0, RANGE_NOISE))
         readings.append(float(min(MAX_RANGE, max(MIN_RANGE, best))))

@@ -96,7 +96,7 @@ def parse_instruction_json(text: str, source: Source) -> tuple[list[dict] | None
         position = end
     instructions = []
     diagnostics = []
-    for element, span in zip(data, spans):
+    for element, span in zip(data, spans, strict=True):
         if not isinstance(element, dict):
             diagnostics.append(fail("V101", "each instruction must be a JSON object", span,
                                     "write the instruction as `{\"tier\": …, \"inst_type\": …}`"))

@@ -102,7 +102,8 @@ def check_semantics(instructions: list[dict], spans, succ=None) -> list[Diagnost
     succ = succ if succ is not None else successor_lists(instructions)
     effects = [_effects(ins) for ins in instructions]
     defined, pan, motion = _flow(instructions, succ, effects)
-    span = (lambda i: instruction_span(instructions[i], spans[i] if spans else NO_SPAN))
+    def span(i: int):
+        return instruction_span(instructions[i], spans[i] if spans else NO_SPAN)
     out: list[Diagnostic] = []
     ended_moving = False
     for index, ins in enumerate(instructions):

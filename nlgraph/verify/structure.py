@@ -122,7 +122,8 @@ def _reaching(targets, preds) -> set[int]:
 
 def check_structure(instructions: list[dict], spans, succ=None) -> list[Diagnostic]:
     n = len(instructions)
-    span = (lambda i: instruction_span(instructions[i], spans[i] if spans else NO_SPAN))
+    def span(i: int):
+        return instruction_span(instructions[i], spans[i] if spans else NO_SPAN)
     diagnostics: list[Diagnostic] = []
     if n == 0:
         return [fail("V100", "the instruction array is empty", NO_SPAN, "a mission needs at least one instruction")]
@@ -195,7 +196,7 @@ def check_structure(instructions: list[dict], spans, succ=None) -> list[Diagnost
                                     f"check or check_alt of the same tier (tier {tier[index]})", span(index),
                                     "an `otherwise` belongs after an `if`, and nothing of the choice after its final `otherwise`"))
     for index in range(n):
-        for target, kind in succ[index]:
+        for target, _ in succ[index]:
             if 0 <= target <= index and instructions[target]["inst_type"] != "loop" and not (
                     target == index and instructions[index]["inst_type"] == "loop_wait"):
                 diagnostics.append(fail("V110", f"instruction {index} jumps back to instruction {target}, which is "
