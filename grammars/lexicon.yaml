@@ -21,8 +21,8 @@ terms:
   - {category: Directions, name: Forward Directions, token: FORWARD, value: forward, values: [onward, onwards, ahead, forward, forwards, straight, straight ahead, front, in front, in front of, in front of it, in front of the car, in front of the rover]}
   - {category: Directions, name: Backward Directions, token: BACKWARD, value: backward, values: [backward, backwards, back, in reverse, rearward, behind, behind it, behind the car, behind the rover]}
   - {category: Directions, name: Reverse Directions, token: AROUND, value: around, values: [around, about]}
-  - {category: Directions, name: Left Directions, token: LEFT, value: left, values: [left, leftward, leftwards, left side, on the left, on the left side, to its left, counterclockwise, counter-clockwise, anticlockwise, anti-clockwise]}
-  - {category: Directions, name: Right Directions, token: RIGHT, value: right, values: [right, rightward, rightwards, right side, on the right, on the right side, to its right, clockwise]}
+  - {category: Directions, name: Left Directions, token: LEFT, value: left, values: [left, leftward, leftwards, left side, left-hand, left hand, on the left, on the left side, to its left, counterclockwise, counter-clockwise, anticlockwise, anti-clockwise]}
+  - {category: Directions, name: Right Directions, token: RIGHT, value: right, values: [right, rightward, rightwards, right side, right-hand, right hand, on the right, on the right side, to its right, clockwise]}
   - {category: Directions, name: Pan Directions, token: UP, value: up, values: [up, upward, upwards]}
   - {category: Directions, name: Pan Directions, token: DOWN, value: down, values: [down, downward, downwards]}
   - {category: Directions, name: Pan Directions, token: CENTER, value: center, values: [center, centre, middle]}
@@ -34,7 +34,7 @@ terms:
   - {category: Actions, name: Stopping Actions, token: STOP, values: [stop, halt, brake, come to a stop, come to a halt], inflect: verb}
   - {category: Actions, name: Veer Action, token: VEER, values: [veer, steer, bear, drift], inflect: verb}
   - {category: Actions, name: Wait Action, token: WAIT, values: [wait, pause, sit, stay], inflect: verb}
-  - {category: Actions, name: Get Action, token: GET, values: [get, measure, read, obtain, record, sense, take], inflect: verb}
+  - {category: Actions, name: Get Action, token: GET, values: [get, measure, read, obtain, record, sense, take, check], inflect: verb}
   - {category: Actions, name: Set Action, token: SET, values: [set, change, assign, store, make], inflect: verb}
   - {category: Actions, name: Follow Action, token: FOLLOW, values: [follow, track, hug, trace, solve, navigate], inflect: verb}
 
@@ -82,6 +82,7 @@ terms:
   - {category: Actions, name: Backing up, tokens: [MOVE, BACKWARD], values: [back up, backs up, backing up, backed up]}
   - {category: Actions, name: Reversing, tokens: [MOVE, BACKWARD], values: [reverse], inflect: verb}
   - {category: Actions, name: U-turn, tokens: [TURN, AROUND], values: [u-turn, u turn, uturn, make a u-turn, do a u-turn, make a u turn, do a u turn, turn back, turn round]}
+  - {category: Negations, name: Nothing, tokens: [NOT, OBSTACLE], values: [nothing, no obstacle, no obstacles]}
   - {category: Negations, name: Negated Copula, tokens: [IS, NOT], values: ["isn't", "aren't", is not, are not, "is no", "are no"]}
   - {category: Negations, name: Negated Capability, tokens: [CAN, NOT], values: [cannot, "can't", can not, "couldn't", could not, unable to, not able to, is unable to, is not able to]}
 
@@ -126,4 +127,4 @@ filler: [the, a, an, should, please, must, will, shall, would, now, you, your, i
          make sure to, make sure you, start, starts, starting, begin, begins, beginning, us, me,
          we, i, so, has, have, had, do, does, did, been, there, here, value of, direction,
          instruction, program, step, okay, ok, either, both, now then, kindly, can you, could you, i want you to,
-         i would like you to]
+         i would like you to, in place, on the spot]

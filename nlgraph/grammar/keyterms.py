@@ -143,6 +143,9 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             terms.append(KeyTerm("COUNT", number.value, span, source.text[span.start:span.end]))
             i += 1
             continue
+        if word == "away" and terms and terms[-1].type == "INCHES":  # "20 inches away": how far, not where
+            i += 1
+            continue
         if word in _AFTER_NUMBER and terms and terms[-1].type == "NUMBER":
             span = span_of(start, end)
             terms.extend(KeyTerm(t, v, span, word) for t, v in _AFTER_NUMBER[word])

@@ -240,6 +240,11 @@ class _Builder(Transformer):
         _car, _is, relation_value, _from, _obstacle = children
         return self._compare(ir.Var("forward_distance", self._span(children)), relation_value, self._span(children))
 
+    def distance_from_you(self, children):
+        """"until you are 10 inches from the wall": `you` is the rover."""
+        _is, relation_value, _from, _obstacle = children
+        return self._compare(ir.Var("forward_distance", self._span(children)), relation_value, self._span(children))
+
     def obstacle_distance(self, children):
         """"the wall is closer than 20 inches": how far the wall ahead is."""
         _obstacle, _is, negation, relation, value = children
