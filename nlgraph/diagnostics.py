@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import bisect
+import re
 from dataclasses import dataclass, field
 
 ERROR = "error"
@@ -108,13 +109,15 @@ def has_errors(diagnostics) -> bool:
 
 
 WINDOW = 120  # characters of a long line shown around the span
-_CONTROL = {c: f"\\x{c:02x}" for c in list(range(0x20)) + [0x7f] if c != 0x09}
+_CONTROL = {c: f"\\x{c:02x}" for c in list(range(0x20)) + [0x7f] if c not in (0x09, 0x0a)}
 _CONTROL.update({c: f"\\u{c:04x}" for c in range(0x80, 0xa0)})
+_HAS_CONTROL = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f]")
 
 
 def printable(text: str) -> str:
-    """Text safe for a terminal: control characters (escape sequences) written as escapes."""
-    return text.translate(_CONTROL)
+    """Text safe for a terminal: control characters (escape sequences) written as escapes; tabs
+    and line breaks kept."""
+    return text.translate(_CONTROL) if _HAS_CONTROL.search(text) else text
 
 
 def _excerpt(line: str, column: int, width: int) -> tuple[str, int, int]:
@@ -155,4 +158,4 @@ def render(diagnostic: Diagnostic, source: Source | None) -> str:
         out.append(f"  = note: {note}")
     if diagnostic.help:
         out.append(f"  = help: {diagnostic.help}")
-    return printable("\n".join(out)).replace("\\x0a", "\n")
+    return printable("\n".join(out))

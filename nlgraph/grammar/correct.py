@@ -45,7 +45,7 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon,
                                     "remove the word, or add it to a lexicon file (docs/lexicon.md)"))
             continue
         offset = term.span.start - sentence.span.start
-        current = keyterms(sentence, source, lexicon, replaced)
+        current = keyterms(sentence, source, lexicon, replaced) if replaced else terms
         position = next(k for k, t in enumerate(current) if t.span.start == term.span.start)
         accepted = accepted_after(current[:position])
         fitting: list[tuple[int, str, tuple]] = []

@@ -30,6 +30,10 @@ _TENS = {"twenty": 20, "thirty": 30, "forty": 40, "fourty": 40, "fifty": 50, "si
          "seventy": 70, "eighty": 80, "ninety": 90}
 
 
+# words that may begin a number ("thirty-five" too: its first part is a tens word)
+_NUMBER_WORDS = frozenset(_UNITS) | frozenset(_TENS) | frozenset(f"{t}-{u}" for t in _TENS for u in _UNITS)
+
+
 @dataclass(frozen=True, slots=True)
 class KeyTerm:
     type: str
@@ -127,7 +131,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
     terms: list[KeyTerm] = []
     i = 0
     while i < len(words):
-        number = _read_number(words, i)
+        first = words[i][0]
+        number = _read_number(words, i) if first[0].isdigit() or first[0] in "-." or first in _NUMBER_WORDS else None
         if number is not None:
             value, j = number
             span = span_of(words[i][1], words[j - 1][2])

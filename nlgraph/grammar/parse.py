@@ -153,9 +153,40 @@ def accepted_after(prefix: list[KeyTerm]) -> frozenset[str] | None:
     try:
         for term in condition_conjunctions(take_paces(prefix)[0]):
             interactive.feed_token(term_token(term))
-        return frozenset(interactive.accepts())
     except (UnexpectedInput, CompileError):
         return None
+    return _state_tokens(interactive)
+
+
+def _state_tokens(interactive) -> frozenset[str]:
+    """Exactly the tokens the parser could take next (what Lark's `accepts()` answers), found by
+    running the LALR tables on a copy of the state stack alone: no values, no callbacks, no copy
+    of the whole parser per candidate token."""
+    state = interactive.parser_state
+    table = state.parse_conf.parse_table.states
+    accepted = set()
+    for token in table[state.position]:
+        if not (token.isupper() or token == "$END"):
+            continue  # a rule's goto, not a token
+        stack = list(state.state_stack)
+        while True:
+            entry = table[stack[-1]].get(token)
+            if entry is None:
+                break
+            action, arg = entry
+            if action.name == "Shift":
+                accepted.add(token)
+                break
+            if arg.expansion:
+                del stack[-len(arg.expansion):]
+            goto = table[stack[-1]].get(arg.origin.name)
+            if goto is None:
+                break
+            if token == "$END" and goto[1] == state.parse_conf.end_state:
+                accepted.add(token)  # the whole sentence reduced: it may end here
+                break
+            stack.append(goto[1])
+    return frozenset(accepted)
 
 
 @lru_cache(maxsize=4)
@@ -188,10 +219,7 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
     token = getattr(error, "token", None)
     expected = set(getattr(error, "expected", ()) or ())
     if isinstance(error, UnexpectedToken) and error.interactive_parser is not None:
-        try:
-            expected = set(error.interactive_parser.accepts()) or expected
-        except Exception:  # accepts() replays the parser; never let it hide the real error
-            pass
+        expected = set(_state_tokens(error.interactive_parser)) or expected
     expected.discard("$END") if token is not None and token.type != "$END" else None
     first = terms[0].type if terms else None
     example = EXAMPLES.get(first or "", None)

@@ -64,20 +64,21 @@ def _field_names(cls) -> tuple[str, ...]:
 def _respan(node, span: Span, macro: str):
     """The node with every span set to `span` and every `macro` field set (recursively)."""
     if isinstance(node, tuple):
-        return tuple(_respan(n, span, macro) for n in node)
-    if not dataclasses.is_dataclass(node) or isinstance(node, type):
+        return tuple([_respan(n, span, macro) for n in node])
+    kind = type(node)
+    if not hasattr(kind, "__dataclass_fields__"):
         return node
     values = []
-    for name in _field_names(type(node)):
+    for name in _field_names(kind):
         value = getattr(node, name)
         if name == "span":
             value = span
         elif name == "macro":
             value = value or macro
-        elif isinstance(value, tuple) or dataclasses.is_dataclass(value):
+        elif isinstance(value, tuple) or hasattr(type(value), "__dataclass_fields__"):
             value = _respan(value, span, macro)
         values.append(value)
-    return type(node)(*values)
+    return kind(*values)
 
 
 class _Expander:
