@@ -251,3 +251,28 @@ def test_everyday_phrasings():
     assert (wall["param_1"], wall["equality"], wall["param_2"]) == ("forward_distance", "less", 20.0)
     assert compiled("turn 90 degrees to the left")[0]["movement"] == {"direction": "left", "angle": 90.0}
     assert compiled("keep going forward until you see the ball")[1]["parameters"]["param_1"] == "ball_seen"
+
+
+# ---- the fast "what may come next" equals Lark's own answer
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+NEXT_WORDS = ["move", "forward", "if", "the", "left", "distance", "is", "greater", "than", "30", "inches", ",",
+              "turn", "and", "while", "camera", "can", "not", "see", "ball", "stop", "otherwise", "follow", "right",
+              "wall", "using", "for", "2", "seconds", "twice", "or", "repeat", "3", "times", ":", "keep", "unless",
+              "slowly", "at", "percent", "then", "also", "until", "when", "there", "no", "behind"]
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.sampled_from(NEXT_WORDS), min_size=1, max_size=12))
+def test_tokens_that_may_come_next_match_lark(words):
+    from nlgraph.grammar.parse import _state_tokens, make_parser, term_token
+
+    source = Source("m.txt", " ".join(words))
+    for sentence in sentences(source):
+        interactive = make_parser().parse_interactive([])
+        for term in keyterms(sentence, source, load_lexicon()):
+            assert _state_tokens(interactive) == frozenset(interactive.accepts())
+            try:
+                interactive.feed_token(term_token(term))
+            except Exception:  # the sentence does not parse past here: nothing more to compare
+                break
