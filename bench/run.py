@@ -8,6 +8,7 @@ linear; simulate the maze missions >= 1,000x real time (headless, all sensors an
 
 from __future__ import annotations
 
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -29,12 +30,18 @@ def corpus_lines() -> list[str]:
 
 
 def best_of(runs: int, fn) -> float:
-    best = float("inf")
+    """The median CPU time of `runs` calls (CPU time: another process on the machine does not
+    count against us; the median: one lucky or unlucky run does not decide)."""
+    times = []
     for _ in range(runs):
-        started = time.perf_counter()
+        started = time.process_time()
         fn()
-        best = min(best, time.perf_counter() - started)
-    return best
+        times.append(time.process_time() - started)
+    return statistics.median(times)
+
+
+def verdict(met: bool) -> str:
+    return "met" if met else "NOT met"
 
 
 def bench_compile() -> None:
@@ -43,7 +50,9 @@ def bench_compile() -> None:
     text = "\n".join(lines) + "\n"
     compile_mission(text, lexicon=lexicon)  # warm: parser tables, macro templates
     seconds = best_of(30, lambda: compile_mission(text, lexicon=lexicon))
-    print(f"compile: corpus ({len(lines)} sentences) {len(lines) / seconds:,.0f} sentences/s warm (target >= 10,000)")
+    rate = len(lines) / seconds
+    print(f"compile: corpus ({len(lines)} sentences) {rate:,.0f} sentences/s warm, median CPU of 30 "
+          f"(target >= 10,000: {verdict(rate >= 10_000)})")
     previous = None
     for size in (1_000, 10_000, 100_000):
         mission = "\n".join(lines[i % len(lines)] for i in range(size)) + "\n"

@@ -129,3 +129,27 @@ def test_escape_sequences_are_printed_escaped(tmp_path, capsys):
     mission.write_text("move \x1b[31mforward\n")
     code, out, _ = _run(capsys, ["check", str(mission)])
     assert code == 1 and "\x1b" not in out and "\\x1b" in out
+
+
+def test_ten_thousand_nested_checks_are_refused_quickly(tmp_path, capsys):
+    import time
+
+    nested = [{"tier": i, "inst_type": "check", "inst_count": i, "inst_next": i + 1, "inst_fail_next": -1,
+               "parameters": {"count": 0, "param_1": "forward_distance", "param_2": 30.0, "equality": "less"}}
+              for i in range(10_000)]
+    nested.append({"tier": 10_000, "inst_type": "run", "inst_count": 10_000, "inst_next": -1, "inst_fail_next": -1,
+                   "movement": {"direction": "stop"},
+                   "parameters": {"count": 1, "movement": {"status": "active", "achieved": False}}})
+    path = tmp_path / "deep.json"
+    path.write_text(json.dumps(nested))
+    started = time.process_time()
+    code, out, _ = _run(capsys, ["check", "--instructions", str(path)])
+    assert code == 1 and "tier" in out and "more problems" in out
+    assert time.process_time() - started < 20  # was 92 s; refused by the stated tier limit (docs/limits.md)
+
+
+def test_a_long_line_is_quoted_as_a_window(tmp_path, capsys):
+    mission = tmp_path / "m.txt"
+    mission.write_text("move forward " + "zorbly " * 20_000 + "\n")
+    code, out, _ = _run(capsys, ["check", str(mission)])
+    assert code == 1 and len(out) < 20_000 and "…" in out

@@ -81,9 +81,13 @@ class TermToken(Token):
 
 
 def term_token(term: KeyTerm) -> TermToken:
+    # the fields Lark's Token constructor sets, set directly: this runs once per word compiled
     span = term.span
-    token = TermToken(term.type, term.value, start_pos=span.start, line=span.line, column=span.column,
-                      end_line=span.end_line, end_column=span.end_column, end_pos=span.end)
+    token = str.__new__(TermToken, term.value)
+    token.type = term.type
+    token.value = term.value
+    token.start_pos, token.end_pos = span.start, span.end
+    token.line, token.column, token.end_line, token.end_column = span.line, span.column, span.end_line, span.end_column
     token.term = term
     return token
 
@@ -92,6 +96,8 @@ def take_paces(terms: list[KeyTerm]) -> tuple[list[KeyTerm], list[tuple[float, S
     """Speed phrases ("slowly", "at half speed", "at 30 percent [speed]") out of the token list,
     with the speed (percent of top speed) and span of each; they are attached to a motion after
     parsing, so they may stand before, inside or after the motion they modify."""
+    if not any(t.type in ("PACE", "USING") for t in terms):
+        return terms, []
     kept: list[KeyTerm] = []
     paces: list[tuple[float, Span]] = []
     i = 0
@@ -128,6 +134,8 @@ def condition_conjunctions(terms: list[KeyTerm]) -> list[KeyTerm]:
     """Tell an `and` that joins two conditions (CAND) from one between actions (AND): inside a
     condition, `and` joins conditions unless an action follows it ("if C and D, …" vs
     "move until C and stop")."""
+    if not any(t.type == "AND" for t in terms):
+        return terms
     out = list(terms)
     inside = False
     for k, term in enumerate(terms):

@@ -530,7 +530,10 @@ def build(terms: list[KeyTerm], source: Source, sentence: Span) -> tuple[list[It
     is quoted whole rather than from its first key term."""
     terms, paces = take_paces(terms)
     (items, also), warnings = parse(terms, sentence, source, _Builder)
-    items = _apply_paces(_verbs_for_bare_directions(items), paces)
+    if any(isinstance(item, Bare) for item in items):
+        items = _verbs_for_bare_directions(items)
+    if paces:
+        items = _apply_paces(items, paces)
     if items and isinstance(items[0], Sep):
         items = items[1:]
     if items and not also:
