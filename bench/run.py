@@ -1,4 +1,4 @@
-"""Benchmarks, one command: `python bench/run.py [compile|verify|sim]...` (all by default).
+"""Benchmarks, one command: `python bench/run.py [compile|verify|sim|cold]...` (all by default).
 
 Every figure is measured in this run and printed beside the ratio that matters, so a noisy
 machine shows up as noise in both numbers rather than as a wrong conclusion.
@@ -111,10 +111,32 @@ def bench_sim() -> None:
               f"{sim_time / baseline:6.0f}x; full/physics cost x{wall / baseline:.1f})  target >= 1000x")
 
 
+def bench_cold() -> None:
+    """`nlgraph check` on a one-line mission, as a new process, against the import floor of its
+    dependencies (lark, nltk, networkx) in the same run: median wall time of 7 of each."""
+    import subprocess
+    import tempfile
+
+    def median_wall(command: list[str]) -> float:
+        times = []
+        for _ in range(7):
+            started = time.perf_counter()
+            subprocess.run(command, check=False, capture_output=True)
+            times.append(time.perf_counter() - started)
+        return statistics.median(times)
+
+    with tempfile.NamedTemporaryFile("w", suffix=".txt", delete=False) as handle:
+        handle.write("move forward for 2 seconds\n")
+    floor = median_wall([sys.executable, "-c", "import lark, nltk, networkx"])
+    check = median_wall([sys.executable, "-m", "nlgraph.cli", "check", handle.name])
+    print(f"cold:    nlgraph check {check:.3f} s, import floor {floor:.3f} s: x{check / floor:.2f} "
+          f"(target <= x1.25: {verdict(check / floor <= 1.25)})")
+
+
 def main(argv: list[str]) -> None:
-    chosen = argv or ["compile", "verify", "sim"]
+    chosen = argv or ["compile", "verify", "sim", "cold"]
     for name in chosen:
-        {"compile": bench_compile, "verify": bench_verify, "sim": bench_sim}[name]()
+        {"compile": bench_compile, "verify": bench_verify, "sim": bench_sim, "cold": bench_cold}[name]()
 
 
 if __name__ == "__main__":

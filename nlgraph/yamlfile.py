@@ -74,6 +74,12 @@ def load_with_lines(text: str):
         raise YAMLFileError(f"a value cannot be read ({exc.__class__.__name__})") from None
 
 
+def load_trusted(text: str):
+    """The project's own data files (the built-in lexicon, the macros): LibYAML's C loader where
+    PyYAML has it (several times faster at every start), no line numbers needed."""
+    return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+
+
 def error_line(exc: yaml.YAMLError) -> int:
     mark = getattr(exc, "problem_mark", None)
     return mark.line + 1 if mark else 1

@@ -11,7 +11,7 @@ import yaml
 from nlgraph.data import read_data
 from nlgraph.diagnostics import CompileError, Span, fail
 from nlgraph.grammar.words import words_of
-from nlgraph.yamlfile import KEY_LINES, LINE, error_line, load_with_lines, read_data_file
+from nlgraph.yamlfile import KEY_LINES, LINE, error_line, load_trusted, load_with_lines, read_data_file
 
 Meaning = tuple[tuple[str, str], ...]  # ((token type, value), ...); () = a word to skip
 
@@ -125,6 +125,10 @@ def _add_file(lexicon: Lexicon, text: str, path: str, token_types: frozenset[str
     except yaml.YAMLError as exc:
         raise _entry_error(path, error_line(exc), f"not valid YAML ({exc.__class__.__name__})",
                            "check the indentation and quoting of this line") from None
+    _add_data(lexicon, data, path, token_types)
+
+
+def _add_data(lexicon: Lexicon, data, path: str, token_types: frozenset[str] | None) -> None:
     if not isinstance(data, dict):
         raise _entry_error(path, 1, "a lexicon file must be a mapping with `terms:` and/or `filler:`",
                            "start the file with `terms:` followed by a list of entries")
@@ -196,7 +200,7 @@ def _load_lexicon(stamped_paths: tuple[tuple[str, int | None, int | None], ...])
     extra_paths = [path for path, _, _ in stamped_paths]
     lexicon = Lexicon()
     base = read_data("grammars", "lexicon.yaml")
-    _add_file(lexicon, base, "lexicon.yaml", None)
+    _add_data(lexicon, load_trusted(base), "lexicon.yaml", None)
     builtin_types = frozenset(t for meaning in lexicon.phrases.values() for t, _ in meaning)
     for path in extra_paths:
         try:

@@ -8,8 +8,11 @@ direction, side, repetition word, conjunction, condition word or subject is neve
 
 from __future__ import annotations
 
+import hashlib
+import os
 from functools import lru_cache
 
+import lark
 from lark import Lark, Token
 from lark.exceptions import UnexpectedInput, UnexpectedToken, VisitError
 from lark.lexer import Lexer
@@ -197,12 +200,31 @@ def _state_tokens(interactive) -> frozenset[str]:
     return frozenset(accepted)
 
 
+def _cache_file(grammar: str, transformer_class) -> str | bool:
+    """Where Lark keeps the analysed grammar between runs (building the LALR tables costs about
+    0.1 s at every start otherwise): a private folder in the user's cache, named by a hash of the
+    grammar; False (no cache) when there is no such folder or NLGRAPH_NO_CACHE is set."""
+    if os.environ.get("NLGRAPH_NO_CACHE"):
+        return False
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    folder = os.path.join(base, "nlgraph")
+    try:
+        os.makedirs(folder, mode=0o700, exist_ok=True)
+    except OSError:
+        return False
+    if not os.access(folder, os.W_OK):
+        return False
+    key = hashlib.sha256(f"{grammar}|{lark.__version__}|{getattr(transformer_class, '__qualname__', '')}".encode())
+    return os.path.join(folder, f"lark-{key.hexdigest()[:20]}.cache")
+
+
 @lru_cache(maxsize=4)
 def make_parser(transformer_class=None) -> Lark:
     """The LALR parser; with a transformer class, the IR is built during parsing (no tree)."""
     grammar = read_data("grammars", "mission.lark")
     return Lark(grammar, parser="lalr", lexer=_KeyTermLexer, strict=True, maybe_placeholders=True,
-                transformer=transformer_class() if transformer_class else None)
+                transformer=transformer_class() if transformer_class else None,
+                cache=_cache_file(grammar, transformer_class))
 
 
 _GROUPS = (("an action (`move`, `turn`, `stop`, `follow`, …)", ACTION_STARTS | {"KEEP", "PHRASE", "CENTER"}),

@@ -11,10 +11,9 @@ from dataclasses import dataclass
 from functools import lru_cache, cache
 from collections.abc import Callable
 
-import yaml
-
 from nlgraph.data import read_data
 from nlgraph.diagnostics import CompileError, Span, fail
+from nlgraph.yamlfile import load_trusted
 from nlgraph.ir import nodes as ir
 
 Frontend = Callable[[str], list[ir.Statement]]
@@ -45,7 +44,7 @@ def _macro(name: str, data: dict) -> Macro:
 @lru_cache(maxsize=1)
 def load_macros() -> dict[str, Macro]:
     text = read_data("grammars", "macros.yaml")
-    return {name: _macro(name, data) for name, data in yaml.safe_load(text)["macros"].items()}
+    return {name: _macro(name, data) for name, data in load_trusted(text)["macros"].items()}
 
 
 def english(value: ir.Value) -> str:

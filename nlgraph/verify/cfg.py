@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import json
 from collections import deque
-
-import networkx as nx
+from typing import TYPE_CHECKING
 
 from nlgraph.diagnostics import Diagnostic, Source, Span, fail
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 END = "END"
 CONDITIONAL = {"check", "check_alt", "loop", "loop_wait"}
@@ -48,6 +50,8 @@ def successor_lists(instructions: list[dict]) -> list[list[tuple[int, str]]]:
 
 def build_cfg(instructions: list[dict]) -> nx.MultiDiGraph:
     """Nodes are inst_counts plus END; each edge has `kind` true/false/next."""
+    import networkx as nx  # only for callers that want the graph object: the checks read successor lists
+
     graph = nx.MultiDiGraph()
     graph.add_node(END, inst_type="end")
     for index, instruction in enumerate(instructions):
