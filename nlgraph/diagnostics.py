@@ -6,8 +6,10 @@ import bisect
 import re
 from dataclasses import dataclass, field
 
-ERROR = "error"
-WARNING = "warning"
+from nlgraph.kinds import Severity
+
+ERROR = Severity.ERROR
+WARNING = Severity.WARNING
 
 
 @dataclass(frozen=True, slots=True)

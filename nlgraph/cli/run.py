@@ -12,6 +12,7 @@ from pathlib import Path, PurePath
 from nlgraph.cli.common import UsageError, check_file, lexicon_option, print_diagnostics, write_output
 from nlgraph.data import data_path
 from nlgraph.diagnostics import CompileError, render
+from nlgraph.kinds import Outcome
 
 DEFAULT_MISSION = "table_6_7_maze1_path3.txt"  # thesis table 6.7: maze 1, path 3
 EXIT_NOT_COMPLETED = 3
@@ -139,7 +140,7 @@ def run(args) -> int:
         if sys.stderr.isatty():
             sys.stderr.write("\r" + " " * 60 + "\r")
         _print_summary(summary, instructions, world)
-    return 0 if summary["outcome"] == "completed" else EXIT_NOT_COMPLETED
+    return 0 if summary["outcome"] == Outcome.COMPLETED else EXIT_NOT_COMPLETED
 
 
 def _with_text(record: dict, instructions: list[dict]) -> dict:

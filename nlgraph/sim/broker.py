@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from nlgraph.conditions import evaluate
+from nlgraph.kinds import Outcome
 from nlgraph.vocabulary import BROADCAST, TIMER_PREFIX, VARIABLES
 
 MAX_PER_TICK = 500
@@ -46,7 +47,7 @@ class MessageBroker:
                                              if not v.live and v.default is not None}
         self.live: dict[str, object] = {n: VARIABLES[n].default for n in BROADCAST}
         self.pending: dict[str, bool] | None = None
-        self.outcome: str | None = None
+        self.outcome: Outcome | None = None
         self.events: list[Event] = []
         self.executed = 0
         self.now = 0.0
@@ -89,12 +90,12 @@ class MessageBroker:
             if self.live[guard] < needed:
                 self.safety_stops += 1
                 sensor = "front" if guard == "forward_distance" else "back"
-                self._finish("safety_stop", {"sensor": sensor, "distance_in": round(self.live[guard], 2)})
+                self._finish(Outcome.SAFETY_STOP, {"sensor": sensor, "distance_in": round(self.live[guard], 2)})
                 return
 
-    def _finish(self, outcome: str, detail: dict | None = None) -> None:
+    def _finish(self, outcome: Outcome, detail: dict | None = None) -> None:
         self.outcome = outcome
-        self.events.append(Event(self.now, "safety_stop" if outcome == "safety_stop" else "finished",
+        self.events.append(Event(self.now, "safety_stop" if outcome == Outcome.SAFETY_STOP else "finished",
                                  self.pc, detail or {}))
         self.port.publish("status", {"status": "system_stop"})
 
@@ -138,7 +139,7 @@ class MessageBroker:
                 return
         for _ in range(MAX_PER_TICK):
             if self.pc == -1:
-                self._finish("completed")
+                self._finish(Outcome.COMPLETED)
                 return
             ins = self.instructions[self.pc]
             kind = ins["inst_type"]

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from nlgraph.kinds import Outcome
 from nlgraph.sim.broker import MessageBroker
 from nlgraph.sim.bus import Bus
 from nlgraph.sim.camera import background, ball_in_view, render
@@ -209,10 +210,10 @@ def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: fl
             progress(now, max_time)
     sim_time = step * DT
     if physics.contacts:  # a contact is a collision even after a safety stop
-        outcome = "collision"
+        outcome = Outcome.COLLISION
         trace.append({"t": round(sim_time, 3), "event": "collision", "inst": broker.pc})
     elif broker.outcome is None:
-        outcome = "timeout"
+        outcome = Outcome.TIMEOUT
     else:
         outcome = broker.outcome
     x, y, heading = physics.pose
@@ -235,6 +236,6 @@ def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: fl
     stop = next((e for e in broker.events if e.kind == "safety_stop"), None)
     if stop is not None:
         summary["safety_stop"] = {"inst": stop.inst, "t": round(stop.time, 3), **stop.detail}
-    if outcome == "collision":
+    if outcome == Outcome.COLLISION:
         summary["collision_inst"] = broker.pc
     return SimResult(summary, trace, path, starts)

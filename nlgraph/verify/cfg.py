@@ -7,13 +7,14 @@ from collections import deque
 from typing import TYPE_CHECKING
 
 from nlgraph.diagnostics import Diagnostic, Source, Span, fail
+from nlgraph.kinds import InstType
 
 if TYPE_CHECKING:
     import networkx as nx
 
 END = "END"
-CONDITIONAL = {"check", "check_alt", "loop", "loop_wait"}
-BASIC = {"get", "set", "run", "check_fin"}
+CONDITIONAL = {InstType.CHECK, InstType.CHECK_ALT, InstType.LOOP, InstType.LOOP_WAIT}
+BASIC = {InstType.GET, InstType.SET, InstType.RUN, InstType.CHECK_FIN}
 TYPES = CONDITIONAL | BASIC
 
 

@@ -1,0 +1,42 @@
+"""The closed sets of names the project passes around, as enums that are also the strings the
+instruction format, the JSON outputs and the docs use (`Outcome.COMPLETED == "completed"`)."""
+
+from __future__ import annotations
+
+from enum import Enum
+
+
+class Name(str, Enum):
+    """An enum member that prints, formats and serialises as its string value."""
+
+    def __str__(self) -> str:
+        return self.value
+
+    __format__ = str.__format__
+
+
+class Severity(Name):
+    ERROR = "error"
+    WARNING = "warning"
+
+
+class Outcome(Name):
+    """How a simulated run ended (docs/sim.md, `run --format json`)."""
+
+    COMPLETED = "completed"  # the program reached END
+    SAFETY_STOP = "safety_stop"  # the broker stopped the rover before a contact
+    COLLISION = "collision"  # the rover touched something
+    TIMEOUT = "timeout"  # --max-time ran out first
+
+
+class InstType(Name):
+    """The thesis's eight instruction types (Chapter 3)."""
+
+    GET = "get"
+    SET = "set"
+    RUN = "run"
+    CHECK = "check"
+    CHECK_ALT = "check_alt"
+    CHECK_FIN = "check_fin"
+    LOOP = "loop"
+    LOOP_WAIT = "loop_wait"
