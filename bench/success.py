@@ -77,6 +77,10 @@ def jobs(seeds: int, mazes: int) -> list[tuple]:
                 continue  # an open room has no corridors to vary
             for seed in range(seeds):
                 out.append((mission, label, mission, ("variant", world, scale, jitter, seed), seed, wanted))
+        if world == "maze1":  # the ball where nobody placed it for the camera: the end of the last leg
+            for seed in range(seeds):
+                out.append((mission, "ball at the leg's end", mission, ("variant", "maze1_end", 1.0, 0.0, seed), seed,
+                            wanted))
     for width in MAZE_WIDTHS:
         for k in range(mazes):
             out.append((f"{MAZE_MISSION} in generated 5x5 mazes", f"corridors {width:g} in", MAZE_MISSION,

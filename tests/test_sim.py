@@ -42,16 +42,16 @@ MAZES = ["table_6_5_maze1_path1", "table_6_6_maze1_path2", "table_6_7_maze1_path
 
 
 # What each mission's text asks for: the follow-the-maze missions, to go on until the camera sees
-# the ball; path 2 of maze 1, to follow the walls into the ball's leg. Tables 6.5 and 6.9 as the
-# thesis prints them stop short of the ball's leg (docs/corpus.md), and are reported so. With turns
+# the ball; the hand-written paths, to follow the walls into the ball's leg (tables 6.5 and 6.9 with
+# the sections the thesis's trees and counts show but its tables leave out, docs/corpus.md). With turns
 # in place, path 2 sometimes stops at the mouth of the last leg (its own thresholds: docs/corpus.md),
 # (17 of 20 seeds measured), so it must succeed in at least 16 of 20; nothing may ever touch a wall.
 @pytest.mark.parametrize("name,wanted,at_least", [
-    ("table_6_5_maze1_path1", {"goal_reached": False}, 20),
+    ("table_6_5_maze1_path1", {"goal_reached": True}, 20),
     ("table_6_6_maze1_path2", {"goal_reached": True}, 16),
     ("table_6_7_maze1_path3", {"ball_seen_at_end": True, "goal_reached": True}, 20),
     ("table_6_8_maze2_path1", {"ball_seen_at_end": True}, 20),
-    ("table_6_9_maze2_path2", {"goal_reached": False}, 20)])
+    ("table_6_9_maze2_path2", {"goal_reached": True}, 20)])
 def test_maze_missions_do_what_their_text_asks_without_collisions(name, wanted, at_least):
     successes = 0
     for seed in SEEDS:
@@ -62,10 +62,17 @@ def test_maze_missions_do_what_their_text_asks_without_collisions(name, wanted, 
 
 
 def test_maze2_path1_takes_the_longer_route():
-    long_way = run("table_6_8_maze2_path1", record_trace=False).summary
-    direct = run("table_6_9_maze2_path2", record_trace=False).summary
-    assert long_way["path_length_in"] > 1.5 * direct["path_length_in"]
-    assert long_way["final_pose"]["x_in"] > direct["final_pose"]["x_in"] - 10
+    """To the point where the left-hand rule's run ends, the left-hand rule went round the block and
+    the hand-written path 2 did not (thesis §6.7: path 1 "does not take the most efficient path")."""
+    long_way = run("table_6_8_maze2_path1", record_trace=False)
+    direct = run("table_6_9_maze2_path2", record_trace=False)
+    end_x = long_way.summary["final_pose"]["x_in"]
+    travelled = 0.0
+    for a, b in zip(direct.path, direct.path[1:], strict=False):  # consecutive points
+        travelled += ((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2) ** 0.5
+        if b[0] >= end_x:
+            break
+    assert long_way.summary["path_length_in"] > 1.5 * travelled
 
 
 # ---- outcomes that cannot lie: each of these would pass if a summary field were hard-coded
@@ -297,7 +304,7 @@ def test_broker_loop_wait_blocks_until_the_sensor_says_so():
 
 # ---- worlds
 def test_builtin_worlds():
-    assert builtin_worlds() == ["maze1", "maze2", "obstacle", "open", "world1"]
+    assert builtin_worlds() == ["maze1", "maze1_end", "maze2", "obstacle", "open", "world1"]
     for name in builtin_worlds():
         world = load_world(name)
         assert world.description and world.walls
@@ -405,6 +412,29 @@ def test_follow_the_maze_finds_the_ball_in_generated_mazes(width, seed):
     world = to_world(maze(5, 5, width, seed))
     s = simulate(mission("table_6_7_maze1_path3").instructions, world, seed=seed, record_trace=False).summary
     assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
+
+
+def test_follow_the_maze_sees_a_ball_at_the_end_of_the_last_leg():
+    for seed in range(3):
+        s = simulate(mission("table_6_7_maze1_path3").instructions, load_world("maze1_end"), seed=seed,
+                     record_trace=False).summary
+        assert (s["outcome"], s["collisions"], s["ball_seen_at_end"], s["goal_reached"]) == ("completed", 0, True, True)
+
+
+def test_follow_the_maze_alone_sets_up_what_it_needs():
+    """No pan, no measurement first: the macro faces its pan head and uses the default setpoint."""
+    s = simulate(compile_mission("while the camera can not see the orange ball, follow the maze").instructions,
+                 load_world("maze1"), record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True)
+
+
+def test_a_contact_after_a_safety_stop_is_a_collision(monkeypatch):
+    import nlgraph.sim.broker as broker
+
+    monkeypatch.setattr(broker, "SAFETY_MARGIN", -1.5)  # a stop that comes too late to prevent the contact
+    s = simulate(compile_mission("move forward for 30 seconds").instructions, load_world("open"),
+                 record_trace=False).summary
+    assert s["safety_stops"] == 1 and s["collisions"] >= 1 and s["outcome"] == "collision"
 
 
 @pytest.mark.parametrize("scale", [0.75, 1.25])
