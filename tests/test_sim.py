@@ -483,3 +483,27 @@ def test_many_runs_at_once(tmp_path, capsys):
     assert main(["run", str(wall), "--seeds", "0-1", "--worlds", "open"]) == 3  # safety stops are failures
     assert "not completed: seeds 0, 1" in capsys.readouterr().out
     assert main(["run", str(wall), "--seeds", "9-1"]) == 2
+
+
+def test_the_ray_index_changes_no_reading(monkeypatch):
+    """Choosing the edges near the rays (worlds of many walls) gives exactly what testing every
+    edge gives."""
+    import numpy as np
+
+    import nlgraph.sim.rays as rays
+    from nlgraph.sim.generate import maze, to_world
+
+    world = to_world(maze(12, 12, 48.0, 3))
+    caster = rays.RayCaster(world)
+    rng = np.random.default_rng(0)
+    xs, ys = rng.uniform(0, 12 * 48, 200), rng.uniform(0, 12 * 48, 200)
+    angles = rng.uniform(-np.pi, np.pi, 200)
+    def cone(k):  # a sonar-like bundle of five rays from one point: its box holds a few edges only
+        return caster.cast(xs[k], ys[k], angles[k] + np.radians(np.linspace(-7.5, 7.5, 5)), 160.0)
+
+    assert len(caster.p) > rays.INDEX_FROM  # the world is big enough to be indexed
+    indexed = [cone(k) for k in range(200)]
+    monkeypatch.setattr(rays, "INDEX_FROM", 10**9)
+    everything = [cone(k) for k in range(200)]
+    assert all(np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1]) for a, b in zip(indexed, everything,
+                                                                                            strict=True))

@@ -15,6 +15,9 @@ import numpy as np
 from nlgraph.sim.world import World
 
 
+INDEX_FROM = 64  # edges: below this, testing them all is cheaper than choosing
+
+
 class RayCaster:
     def __init__(self, world: World):
         edges = []
@@ -34,6 +37,10 @@ class RayCaster:
         segments = np.array(edges, dtype=float).reshape(-1, 4)
         self.p = segments[:, 0:2]
         self.e = segments[:, 2:4] - segments[:, 0:2]
+        # each edge's bounding box, so a cast tests only the edges near its rays (a big world costs
+        # little more than a small one)
+        self.low = np.minimum(segments[:, 0:2], segments[:, 2:4])
+        self.high = np.maximum(segments[:, 0:2], segments[:, 2:4])
         ball = world.ball
         self.ball = None if ball is None else (ball.x, ball.y, ball.radius)
 
@@ -42,15 +49,23 @@ class RayCaster:
         first thing hit. `ox`, `oy` are scalars or one origin per ray."""
         angles = np.asarray(angles, dtype=float)
         dx, dy = np.cos(angles)[:, None], np.sin(angles)[:, None]
-        wx = self.p[None, :, 0] - np.asarray(ox, dtype=float).reshape(-1, 1)
-        wy = self.p[None, :, 1] - np.asarray(oy, dtype=float).reshape(-1, 1)
-        ex, ey = self.e[None, :, 0], self.e[None, :, 1]
+        p, e = self.p, self.e
+        if len(p) > INDEX_FROM:
+            xs = np.asarray(ox, dtype=float) + np.zeros(len(angles))
+            ys = np.asarray(oy, dtype=float) + np.zeros(len(angles))
+            ends_x, ends_y = xs + dx[:, 0] * max_range, ys + dy[:, 0] * max_range
+            near = ((self.high[:, 0] >= min(xs.min(), ends_x.min())) & (self.low[:, 0] <= max(xs.max(), ends_x.max()))
+                    & (self.high[:, 1] >= min(ys.min(), ends_y.min())) & (self.low[:, 1] <= max(ys.max(), ends_y.max())))
+            p, e = p[near], e[near]
+        wx = p[None, :, 0] - np.asarray(ox, dtype=float).reshape(-1, 1)
+        wy = p[None, :, 1] - np.asarray(oy, dtype=float).reshape(-1, 1)
+        ex, ey = e[None, :, 0], e[None, :, 1]
         denom = dx * ey - dy * ex
         with np.errstate(divide="ignore", invalid="ignore"):
             u = (wx * ey - wy * ex) / denom
             t = (wx * dy - wy * dx) / denom
         hit = (np.abs(denom) > 1e-12) & (u >= 0) & (t >= 0) & (t <= 1)
-        distance = np.where(hit, u, np.inf).min(axis=1) if self.p.size else np.full(len(angles), np.inf)
+        distance = np.where(hit, u, np.inf).min(axis=1) if p.size else np.full(len(angles), np.inf)
         on_ball = np.zeros(len(angles), dtype=bool)
         if self.ball is not None:
             cx, cy, r = self.ball
