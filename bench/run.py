@@ -1,4 +1,4 @@
-"""Benchmarks, one command: `python bench/run.py [compile|verify|sim|cold]...` (all by default).
+"""Benchmarks, one command: `python bench/run.py [compile|verify|sim|scale|cold]...` (all by default).
 
 Every figure is measured in this run and printed beside the ratio that matters, so a noisy
 machine shows up as noise in both numbers rather than as a wrong conclusion.
@@ -111,6 +111,22 @@ def bench_sim() -> None:
               f"{sim_time / baseline:6.0f}x; full/physics cost x{wall / baseline:.1f})  target >= 1000x")
 
 
+def bench_scale() -> None:
+    """The same mission for the same simulated time in a generated maze of 3 x 3 cells and one of
+    40 x 40 (hundreds of walls): the big world may cost at most twice the small one."""
+    from nlgraph.sim.generate import maze, to_world
+    from nlgraph.sim.loop import simulate
+
+    compiled = compile_mission((ROOT / "corpus" / "table_6_7_maze1_path3.txt").read_text(encoding="utf-8"))
+    costs = {}
+    for cells in (3, 40):
+        world = to_world(maze(cells, cells, 48.0, 1))
+        costs[cells] = best_of(3, lambda w=world: simulate(compiled.instructions, w, max_time=30.0, record_trace=False))
+        print(f"scale:   {cells:2d} x {cells:2d} maze, {len(world.walls):4d} walls: {30.0 / costs[cells]:5.0f}x real time")
+    ratio = costs[40] / costs[3]
+    print(f"scale:   the big world costs x{ratio:.2f} the small one (target <= x2: {verdict(ratio <= 2.0)})")
+
+
 def bench_cold() -> None:
     """`nlgraph check` on a one-line mission, as a new process, against the import floor of its
     dependencies (lark, nltk, networkx) in the same run: median wall time of 7 of each."""
@@ -134,9 +150,10 @@ def bench_cold() -> None:
 
 
 def main(argv: list[str]) -> None:
-    chosen = argv or ["compile", "verify", "sim", "cold"]
+    chosen = argv or ["compile", "verify", "sim", "scale", "cold"]
     for name in chosen:
-        {"compile": bench_compile, "verify": bench_verify, "sim": bench_sim, "cold": bench_cold}[name]()
+        {"compile": bench_compile, "verify": bench_verify, "sim": bench_sim, "scale": bench_scale,
+         "cold": bench_cold}[name]()
 
 
 if __name__ == "__main__":
