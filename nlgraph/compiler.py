@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from nlgraph.context import CompileContext, context_for
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, has_errors
 from nlgraph.gcpause import paused_gc
 from nlgraph.grammar.correct import correct
@@ -39,8 +40,10 @@ class Compiled:
         return not has_errors(self.diagnostics)
 
 
-def _parse(group: list[Sentence], source: Source, lexicon: Lexicon, diagnostics: list[Diagnostic]) -> list[ParsedSentence]:
+def _parse(group: list[Sentence], source: Source, context: CompileContext,
+           diagnostics: list[Diagnostic]) -> list[ParsedSentence]:
     """Each sentence on its own (one bad sentence does not hide the others' diagnostics)."""
+    lexicon = context.lexicon
     parsed: list[ParsedSentence] = []
     for sentence in group:
         terms = keyterms(sentence, source, lexicon)
@@ -49,7 +52,7 @@ def _parse(group: list[Sentence], source: Source, lexicon: Lexicon, diagnostics:
                                     f"{MAX_SENTENCE_TERMS})", sentence.span,
                                     "split it into several sentences with full stops"))
             continue
-        terms, notes = correct(sentence, source, lexicon, terms)
+        terms, notes = correct(sentence, source, lexicon, terms, context.suggestions)
         diagnostics.extend(notes)
         if has_errors(notes):
             continue
@@ -64,19 +67,20 @@ def _parse(group: list[Sentence], source: Source, lexicon: Lexicon, diagnostics:
     return parsed
 
 
-def front_end(source: Source, lexicon: Lexicon) -> tuple[list[ir.Statement], list[Diagnostic], list[Span]]:
+def front_end(source: Source, lexicon: Lexicon | CompileContext) -> tuple[list[ir.Statement], list[Diagnostic], list[Span]]:
     """Text → nested statements with macros still unexpanded (phrase definitions as `Define`
     statements where they stand), every diagnostic found, and the span of every sentence."""
+    context = lexicon if isinstance(lexicon, CompileContext) else context_for(lexicon)
     diagnostics: list[Diagnostic] = []
-    definitions, rest, notes = split_definitions(sentences(source), source, lexicon)
+    definitions, rest, notes = split_definitions(sentences(source), source, context.lexicon)
     diagnostics.extend(notes)
-    lexicon = with_phrases(lexicon, definitions)
-    parsed = _parse(rest, source, lexicon, diagnostics)
+    context = context.with_lexicon(with_phrases(context.lexicon, definitions))
+    parsed = _parse(rest, source, context, diagnostics)
     statements, notes = blocks(parsed)
     diagnostics.extend(notes)
     spans = [p.span for p in parsed]
     for definition in definitions:
-        body, notes = blocks(_parse(list(definition.body), source, lexicon, diagnostics))
+        body, notes = blocks(_parse(list(definition.body), source, context, diagnostics))
         diagnostics.extend(notes)
         # where it stands in the text, without reordering the statements around it
         at = next((k for k, s in enumerate(statements) if s.span.start > definition.span.start), len(statements))
@@ -85,19 +89,19 @@ def front_end(source: Source, lexicon: Lexicon) -> tuple[list[ir.Statement], lis
     return statements, diagnostics, sorted(spans, key=lambda s: s.start)
 
 
-def _macro_front_end(lexicon: Lexicon):
+def _macro_front_end(context: CompileContext):
     def compile_template(text: str) -> list[ir.Statement]:
-        cached = lexicon.templates.get(text)
+        cached = context.templates.get(text)
         if cached is not None:
             return cached
-        statements, diagnostics, _ = front_end(Source("<macro>", text), lexicon)
+        statements, diagnostics, _ = front_end(Source("<macro>", text), context)
         errors = [d for d in diagnostics if d.severity == "error" or d.code in ("W101", "W103")]
         if errors:
             first = errors[0]
             raise CompileError([fail("E223", f"a macro template in grammars/macros.yaml does not compile: "
                                      f"{first.message} (in `{text.strip()[:80]}`)", Span(0, 0),
                                      "fix the template text in grammars/macros.yaml")])
-        lexicon.templates[text] = statements
+        context.templates[text] = statements
         return statements
 
     return compile_template
@@ -106,9 +110,9 @@ def _macro_front_end(lexicon: Lexicon):
 @paused_gc
 def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = None) -> Compiled:
     """Compile a mission; the result holds instructions (empty when there are errors) and diagnostics."""
-    lexicon = lexicon or load_lexicon()
+    context = context_for(lexicon or load_lexicon())
     source = Source(name, text)
-    statements, diagnostics, sentence_spans = front_end(source, lexicon)
+    statements, diagnostics, sentence_spans = front_end(source, context)
     diagnostics.sort(key=lambda d: (d.span.start, d.severity != "error"))
     if not any(not isinstance(s, ir.Define) for s in statements) and not has_errors(diagnostics):
         diagnostics.append(fail("E200", "the mission has no instructions", source.span(0, 0),
@@ -116,7 +120,7 @@ def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = 
     if has_errors(diagnostics):
         return Compiled(source, None, [], diagnostics)
     try:
-        expanded = expand(statements, _macro_front_end(lexicon))
+        expanded = expand(statements, _macro_front_end(context))
     except CompileError as error:
         return Compiled(source, None, [], diagnostics + error.diagnostics)
     program = ir.Program(tuple(expanded), source.span(0, len(text)), world_directive(text))

@@ -276,3 +276,28 @@ def test_tokens_that_may_come_next_match_lark(words):
                 interactive.feed_token(term_token(term))
             except Exception:  # the sentence does not parse past here: nothing more to compare
                 break
+
+
+def test_an_edited_lexicon_file_is_read_again(tmp_path):
+    import os
+
+    words = tmp_path / "words.yaml"
+    words.write_text("terms:\n  - {token: MOVE, values: [scoot], inflect: verb}\n")
+    first = load_lexicon((str(words),))
+    assert compile_mission("scoot forward for 2 seconds", lexicon=first).ok
+    words.write_text("terms:\n  - {token: MOVE, values: [zoom], inflect: verb}\n")
+    os.utime(words, ns=(10**18, 10**18))  # a later time stamp, as an editor leaves
+    second = load_lexicon((str(words),))
+    assert second is not first
+    assert compile_mission("zoom forward for 2 seconds", lexicon=second).ok
+    assert not compile_mission("scoot forward for 2 seconds", lexicon=second).ok
+
+
+def test_the_lexicon_is_frozen():
+    import dataclasses
+
+    lexicon = load_lexicon()
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        lexicon.words = frozenset()
+    with pytest.raises(TypeError):
+        lexicon.phrases[("scoot",)] = (("MOVE", "scoot"),)

@@ -8,6 +8,8 @@ take there. Unknown words are settled left to right, each tested up to the next 
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from nlgraph.diagnostics import Diagnostic, Source, fail, warn
 from nlgraph.grammar.keyterms import UNKNOWN, KeyTerm, keyterms
 from nlgraph.grammar.lexicon import Lexicon
@@ -24,9 +26,11 @@ def _fits_up_to_next_unknown(terms: list[KeyTerm]) -> bool:
     return accepted is not None and (unknown is not None or "$END" in accepted)
 
 
-def correct(sentence: Sentence, source: Source, lexicon: Lexicon,
-            terms: list[KeyTerm]) -> tuple[list[KeyTerm], list[Diagnostic]]:
-    """The sentence's terms with every UNKNOWN settled, plus W101 warnings or E208 errors."""
+def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[KeyTerm],
+            suggestions: Callable[[str], tuple[tuple[int, str], ...]]) -> tuple[list[KeyTerm], list[Diagnostic]]:
+    """The sentence's terms with every UNKNOWN settled, plus W101 warnings or E208 errors;
+    `suggestions(word)` gives the lexicon words a misspelling may have meant (a cached
+    close_words)."""
     if not any(t.type == UNKNOWN for t in terms):
         return terms, []
     diagnostics: list[Diagnostic] = []
@@ -49,7 +53,7 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon,
         position = next(k for k, t in enumerate(current) if t.span.start == term.span.start)
         accepted = accepted_after(current[:position])
         fitting: list[tuple[int, str, tuple]] = []
-        for distance, word in lexicon.suggestions(term.value):
+        for distance, word in suggestions(term.value):
             trial = keyterms(sentence, source, lexicon, {**replaced, offset: word})
             meaning = tuple((t.type, t.value) for t in trial if t.span.start == term.span.start)
             if accepted is not None and meaning and meaning[0][0] in accepted and _fits_up_to_next_unknown(trial):

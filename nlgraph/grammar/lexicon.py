@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
 from functools import lru_cache
 from pathlib import Path
 
@@ -16,35 +18,35 @@ from nlgraph.yamlfile import KEY_LINES, LINE, error_line, load_trusted, load_wit
 Meaning = tuple[tuple[str, str], ...]  # ((token type, value), ...); () = a word to skip
 
 
-@dataclass(slots=True)
+@dataclass(frozen=True, slots=True, eq=False)
 class Lexicon:
-    phrases: dict[tuple[str, ...], Meaning] = field(default_factory=dict)
-    max_words: int = 1
-    words: frozenset[str] = frozenset()
-    token_types: frozenset[str] = frozenset()
-    # phrases by their first word, longest first, so matching tries only what can match
-    by_first_word: dict[str, list[tuple[int, tuple[str, ...]]]] = field(default_factory=dict)
-    _corrections: dict[str, tuple[tuple[int, str], ...]] = field(default_factory=dict)
-    # compiled macro templates: they depend only on the lexicon, so they are kept with it
-    templates: dict[str, list] = field(default_factory=dict)
+    """The key terms, frozen once loaded: a compile never changes it (phrases a mission defines
+    make a new, extended lexicon). Caches that depend on it live in a CompileContext."""
 
-    def extended(self, phrases: dict[tuple[str, ...], Meaning]) -> Lexicon:
-        """This lexicon plus `phrases` (for one compile: user phrases), sharing nothing mutable
-        except the macro templates, which cannot use the new phrases."""
-        merged = {**self.phrases, **phrases}
-        by_first = {k: list(v) for k, v in self.by_first_word.items()}
+    phrases: Mapping[tuple[str, ...], Meaning]
+    max_words: int
+    words: frozenset[str]  # every word of a phrase with a meaning (what a typo may have meant)
+    token_types: frozenset[str]
+    # phrases by their first word, longest first, so matching tries only what can match
+    by_first_word: Mapping[str, tuple[tuple[int, tuple[str, ...]], ...]]
+
+    @classmethod
+    def of(cls, phrases: dict[tuple[str, ...], Meaning], token_types: frozenset[str]) -> Lexicon:
+        by_first: dict[str, list[tuple[int, tuple[str, ...]]]] = {}
         for phrase in phrases:
             by_first.setdefault(phrase[0], []).append((len(phrase), phrase))
-            by_first[phrase[0]].sort(reverse=True)
-        words = self.words | {w for p in phrases for w in p}
-        return Lexicon(merged, max(self.max_words, *(len(p) for p in phrases)), words, self.token_types,
-                       by_first, {}, self.templates)
+        return cls(MappingProxyType(dict(phrases)), max((len(p) for p in phrases), default=1),
+                   frozenset(w for p, m in phrases.items() if m for w in p), token_types,
+                   MappingProxyType({k: tuple(sorted(v, reverse=True)) for k, v in by_first.items()}))
 
-    def suggestions(self, word: str) -> tuple[tuple[int, str], ...]:
-        """(edit distance, lexicon word) pairs a misspelt `word` may have meant, closest first."""
-        if word not in self._corrections:
-            self._corrections[word] = _close_words(word, self.words)
-        return self._corrections[word]
+    def extended(self, phrases: dict[tuple[str, ...], Meaning]) -> Lexicon:
+        """This lexicon plus `phrases` (for one compile: the phrases a mission defines)."""
+        return Lexicon.of({**self.phrases, **phrases}, self.token_types)
+
+
+def close_words(word: str, lexicon: Lexicon) -> tuple[tuple[int, str], ...]:
+    """(edit distance, lexicon word) pairs a misspelt `word` may have meant, closest first."""
+    return _close_words(word, lexicon.words)
 
 
 def _edit_distance(a: str, b: str, limit: int) -> int:
@@ -119,16 +121,17 @@ def _entry_error(path: str, line: int, message: str, help: str) -> CompileError:
     return CompileError([fail("E001", message, Span(0, 0, line, 1, line, 1), help, file=path)])
 
 
-def _add_file(lexicon: Lexicon, text: str, path: str, token_types: frozenset[str] | None) -> None:
+def _add_file(phrases: dict, text: str, path: str, token_types: frozenset[str] | None) -> None:
     try:
         data = load_with_lines(text)
     except yaml.YAMLError as exc:
         raise _entry_error(path, error_line(exc), f"not valid YAML ({exc.__class__.__name__})",
                            "check the indentation and quoting of this line") from None
-    _add_data(lexicon, data, path, token_types)
+    _add_data(phrases, data, path, token_types)
 
 
-def _add_data(lexicon: Lexicon, data, path: str, token_types: frozenset[str] | None) -> None:
+def _add_data(phrases: dict, data, path: str, token_types: frozenset[str] | None) -> None:
+    """The phrases of one lexicon file's data, added to `phrases` (later files override)."""
     if not isinstance(data, dict):
         raise _entry_error(path, 1, "a lexicon file must be a mapping with `terms:` and/or `filler:`",
                            "start the file with `terms:` followed by a list of entries")
@@ -172,14 +175,14 @@ def _add_data(lexicon: Lexicon, data, path: str, token_types: frozenset[str] | N
                 value = str(entry.get("value", phrase))
                 if scale != 1:
                     value = f"{value}*{scale!r}"
-                lexicon.phrases[words] = tuple((t, value) for t in tokens)
+                phrases[words] = tuple((t, value) for t in tokens)
     # `ignore:` is the old name of `filler:`
     for phrase in (data.get("filler") or []) + (data.get("ignore") or []):
         if not isinstance(phrase, str):
             raise _entry_error(path, 1, f"the filler word {phrase!r} is not text", "quote it in the `filler:` list")
         words = _split_phrase(phrase)
-        if words and words not in lexicon.phrases:
-            lexicon.phrases[words] = ()
+        if words and words not in phrases:
+            phrases[words] = ()
 
 
 def load_lexicon(extra_paths: tuple[str, ...] = ()) -> Lexicon:
@@ -198,22 +201,15 @@ def load_lexicon(extra_paths: tuple[str, ...] = ()) -> Lexicon:
 @lru_cache(maxsize=8)
 def _load_lexicon(stamped_paths: tuple[tuple[str, int | None, int | None], ...]) -> Lexicon:
     extra_paths = [path for path, _, _ in stamped_paths]
-    lexicon = Lexicon()
+    phrases: dict[tuple[str, ...], Meaning] = {}
     base = read_data("grammars", "lexicon.yaml")
-    _add_data(lexicon, load_trusted(base), "lexicon.yaml", None)
-    builtin_types = frozenset(t for meaning in lexicon.phrases.values() for t, _ in meaning)
+    _add_data(phrases, load_trusted(base), "lexicon.yaml", None)
+    builtin_types = frozenset(t for meaning in phrases.values() for t, _ in meaning)
     for path in extra_paths:
         try:
             text = read_data_file(path)
         except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
             raise _entry_error(path, 1, f"cannot read lexicon file ({exc.__class__.__name__})",
                                "check the path given to --lexicon or NLGRAPH_LEXICON") from None
-        _add_file(lexicon, text, path, builtin_types | {"NUMBER"})
-    lexicon.max_words = max(len(p) for p in lexicon.phrases)
-    for phrase in lexicon.phrases:
-        lexicon.by_first_word.setdefault(phrase[0], []).append((len(phrase), phrase))
-    for candidates in lexicon.by_first_word.values():
-        candidates.sort(reverse=True)
-    lexicon.words = frozenset(w for p, m in lexicon.phrases.items() if m for w in p)
-    lexicon.token_types = builtin_types
-    return lexicon
+        _add_file(phrases, text, path, builtin_types | {"NUMBER"})
+    return Lexicon.of(phrases, builtin_types)
