@@ -171,7 +171,8 @@ def _print_summary(summary: dict, instructions: list[dict], world) -> None:
     print(f"contacts  {summary['collisions']} collisions, {summary['safety_stops']} safety stops")
     print(f"camera    ball seen: {'yes' if summary['ball_seen'] else 'no'}"
           f" (at the end: {'yes' if summary['ball_seen_at_end'] else 'no'})")
-    print(f"goal      {'reached' if summary['goal_reached'] else 'not reached'}; "
+    print(f"goal      {'reached' if summary['goal_reached'] else 'not reached'}; ball "
+          f"{'reached' if summary['ball_reached'] else 'not reached'} (within 36 in, facing it); "
           f"{summary['instructions_executed']} instruction{'s' * (summary['instructions_executed'] != 1)} executed")
 
 
