@@ -171,31 +171,30 @@ def strip(node):
     return node
 
 
-@settings(max_examples=400, deadline=None)
-@given(programs, st.randoms(use_true_random=False))
-def test_ir_to_english_and_back(program, rng):
-    text = to_english(program, LEXICON, choose=rng.choice)
+def _round_trip(program, rng, blocks: bool = False) -> None:
+    """The program written as English with random synonyms reads back as the same program."""
+    text = to_english(program, LEXICON, choose=rng.choice, blocks=blocks)
     statements, diagnostics, _ = front_end(Source("m.txt", text), LEXICON)
     assert not [d for d in diagnostics if d.severity == "error"], (text, diagnostics)
     assert strip(statements) == strip(program), text
+
+
+@settings(max_examples=400, deadline=None)
+@given(programs, st.randoms(use_true_random=False))
+def test_ir_to_english_and_back(program, rng):
+    _round_trip(program, rng)
 
 
 @settings(max_examples=150, deadline=None)
 @given(programs_with_phrases(), st.randoms(use_true_random=False))
 def test_phrases_round_trip(program, rng):
-    text = to_english(program, LEXICON, choose=rng.choice)
-    statements, diagnostics, _ = front_end(Source("m.txt", text), LEXICON)
-    assert not [d for d in diagnostics if d.severity == "error"], (text, diagnostics)
-    assert strip(statements) == strip(program), text
+    _round_trip(program, rng)
 
 
 @settings(max_examples=150, deadline=None)
 @given(nested(), st.randoms(use_true_random=False))
 def test_indented_blocks_round_trip(program, rng):
-    text = to_english(program, LEXICON, choose=rng.choice, blocks=True)
-    statements, diagnostics, _ = front_end(Source("m.txt", text), LEXICON)
-    assert not [d for d in diagnostics if d.severity == "error"], (text, diagnostics)
-    assert strip(statements) == strip(program), text
+    _round_trip(program, rng, blocks=True)
 
 
 @settings(max_examples=200, deadline=None)

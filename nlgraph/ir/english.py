@@ -173,6 +173,16 @@ class Writer:
             return self.choose([f"{self.action(s.body[0])} {count}", f"repeat {count}, {self.inline(s.body)}"])
         return f"repeat {self.choose(times[1:] or times)}, {self.inline(s.body)}"
 
+    def block_head(self, s) -> str:
+        """The line that opens a loop, repetition, timed loop or phrase definition."""
+        if isinstance(s, ir.Loop):
+            return f"while {self.condition(s.condition)}"
+        if isinstance(s, ir.Repeat):
+            return f"repeat {s.count} times"
+        if isinstance(s, ir.Timed):
+            return f"for {self.number(s.seconds)} {self.unit('s')}"
+        return f"to {s.name}"
+
     def block(self, statements, depth: int = 0) -> list[str]:
         """Statements as lines, a body indented under each line that ends with a colon (any
         nesting, not only the tail of a sentence)."""
@@ -185,17 +195,8 @@ class Writer:
                         f"{'if' if k == 0 else 'otherwise if'} {self.condition(b.condition)}"
                     lines.append(f"{pad}{head}:")
                     lines.extend(self.block(b.body, depth + 1))
-            elif isinstance(s, ir.Loop):
-                lines.append(f"{pad}while {self.condition(s.condition)}:")
-                lines.extend(self.block(s.body, depth + 1))
-            elif isinstance(s, ir.Repeat):
-                lines.append(f"{pad}repeat {s.count} times:")
-                lines.extend(self.block(s.body, depth + 1))
-            elif isinstance(s, ir.Timed):
-                lines.append(f"{pad}for {self.number(s.seconds)} {self.unit('s')}:")
-                lines.extend(self.block(s.body, depth + 1))
-            elif isinstance(s, ir.Define):
-                lines.append(f"{pad}to {s.name}:")
+            elif isinstance(s, (ir.Loop, ir.Repeat, ir.Timed, ir.Define)):
+                lines.append(f"{pad}{self.block_head(s)}:")
                 lines.extend(self.block(s.body, depth + 1))
             elif isinstance(s, ir.WaitWhile):
                 lines.append(f"{pad}when {self.condition(ir.negate(s.condition))}")

@@ -95,28 +95,17 @@ def _fields(index: int, ins: dict, n: int) -> list[str]:
     return problems
 
 
-def _reachable(starts, succ) -> set[int]:
+def _closure(starts, adjacency) -> set[int]:
+    """Every instruction reachable from `starts` (included) along `adjacency` (successor lists
+    for what can be reached, predecessor lists for what can reach them); END is not a node."""
     seen = set(starts)
     queue = deque(starts)
     while queue:
         node = queue.popleft()
-        for target, _ in succ[node]:
-            if target >= 0 and target not in seen:
-                seen.add(target)
-                queue.append(target)
-    return seen
-
-
-def _reaching(targets, preds) -> set[int]:
-    """Every instruction with a path to one of `targets` (the targets included)."""
-    seen = set(targets)
-    queue = deque(targets)
-    while queue:
-        node = queue.popleft()
-        for source, _ in preds[node]:
-            if source not in seen:
-                seen.add(source)
-                queue.append(source)
+        for other, _ in adjacency[node]:
+            if other >= 0 and other not in seen:
+                seen.add(other)
+                queue.append(other)
     return seen
 
 
@@ -152,15 +141,15 @@ def check_structure(instructions: list[dict], spans, succ=None) -> list[Diagnost
                 preds[target].append((source, kind))
             else:
                 reaches_end.append(source)
-    forward = _reachable([0], succ)
+    forward = _closure([0], succ)
     for index in range(n):
         if index not in forward:
             diagnostics.append(fail("V105", f"instruction {index} can never run: no path from instruction 0 reaches it",
                                     span(index), "remove it, or route an earlier instruction's next to it"))
     # what can reach END, or a loop marked to run forever: one backward search each, from them
-    can_end = _reaching(reaches_end, preds)
+    can_end = _closure(reaches_end, preds)
     forever = [i for i, ins in enumerate(instructions) if ins.get("parameters", {}).get("forever") is True]
-    can_run_on = _reaching(forever, preds)
+    can_run_on = _closure(forever, preds)
     for index in sorted(forward - can_end):
         if index not in can_run_on:
             diagnostics.append(fail("V106", f"instruction {index} can never reach the end of the program", span(index),
