@@ -25,6 +25,7 @@ class Sentence:
 
 
 _LINE = re.compile(r"[^\n]*\n?")
+_INNER_STOP = re.compile(r"[.!?]")  # a full stop (or ! ?) before a chunk's last character
 # "1. move forward", "2) turn left", "- stop", "* stop": a list marker is not part of the step
 _LIST_MARKER = re.compile(r"(?:\d{1,3}[.)]|[-*•])\s+")
 
@@ -102,6 +103,9 @@ def sentences(source: Source) -> list[Sentence]:
     tokenizer = _punkt()
     for start, end, par, indent in groups:
         chunk = text[start:end]
+        if not _INNER_STOP.search(chunk, 0, max(0, len(chunk) - 1)):  # one sentence: Punkt would agree
+            result.append(Sentence(chunk, source.span(start, end), par, indent))
+            continue
         for a, b in tokenizer.span_tokenize(chunk):
             result.append(Sentence(chunk[a:b], source.span(start + a, start + b), par, indent))
     return result

@@ -99,8 +99,8 @@ class _Expander:
                                      definition.span, "a phrase may use other phrases, but not itself")])
         self.using.append(node.name)
         try:
-            body = tuple(_respan(s, node.span, node.macro or node.name) for s in definition.body)
-            return tuple(self.statements(body, depth + 1, in_loop))
+            body = tuple(self.statements(definition.body, depth + 1, in_loop))
+            return (ir.MacroUse(body, node.span, node.macro or node.name),)
         finally:
             self.using.pop()
 
@@ -126,8 +126,8 @@ class _Expander:
                                      "check the `{…}` names in grammars/macros.yaml")]) from None
 
     def _compile(self, text: str, span: Span, name: str, depth: int, in_loop: bool) -> tuple[ir.Statement, ...]:
-        statements = self.frontend(text)
-        return tuple(self.statements(tuple(_respan(s, span, name) for s in statements), depth + 1, in_loop))
+        body = tuple(self.statements(tuple(self.frontend(text)), depth + 1, in_loop))
+        return (ir.MacroUse(body, span, name),)
 
     def _args(self, macro: Macro, node_args, setpoint: ir.Value | None) -> dict[str, str]:
         args = dict(macro.defaults)

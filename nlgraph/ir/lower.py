@@ -24,10 +24,13 @@ class _Lowerer:
     def __init__(self, source: Source | None):
         self.source = source
         self.out: list[dict] = []
+        self.using: tuple[Span, str] | None = None  # the outermost macro use being lowered
 
     # ---- emission helpers
     def _source(self, node, macro: str | None = None) -> dict | None:
         span: Span = node.span
+        if self.using is not None:  # made by a macro or phrase: the sentence that used it
+            span, macro = self.using
         if self.source is None:
             data = span.to_json()
         else:
@@ -145,6 +148,8 @@ class _Lowerer:
                 exits = self.loop(node, tier, exits)
             elif isinstance(node, ir.Timed):
                 exits = self.timed(node, tier, exits)
+            elif isinstance(node, ir.MacroUse):
+                exits = self.macro_use(node, tier, exits)
             elif isinstance(node, ir.Repeat):  # unrolled: the thesis's instructions have no counter
                 for _ in range(node.count):
                     exits = self.sequence(node.body, tier, exits)
@@ -173,6 +178,15 @@ class _Lowerer:
             block_exits += self.sequence(branch.body, tier + 1, [(header, "next")])
             exits = [(header, "fail")]
         return block_exits + exits
+
+    def macro_use(self, node: ir.MacroUse, tier: int, incoming: list[Exit]) -> list[Exit]:
+        if self.using is not None:  # a macro inside a macro belongs to the outer one
+            return self.sequence(node.body, tier, incoming)
+        self.using = (node.span, node.macro or "")
+        try:
+            return self.sequence(node.body, tier, incoming)
+        finally:
+            self.using = None
 
     def timed(self, node: ir.Timed, tier: int, incoming: list[Exit]) -> list[Exit]:
         """A timer started without waiting for it (an inactive run parameter), then a loop while

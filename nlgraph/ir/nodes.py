@@ -258,7 +258,17 @@ class Timed:
     macro: str | None = None
 
 
-Statement = Action | If | Loop | WaitWhile | Repeat | Define | Timed
+@dataclass(frozen=True, slots=True)
+class MacroUse:
+    """What one use of a macro or a mission's phrase expanded to: its instructions take `span`
+    (the sentence that used it) as their source and `macro` as their macro (the outermost use wins)."""
+
+    body: tuple["Statement", ...]
+    span: Span = NO_SPAN
+    macro: str | None = None
+
+
+Statement = Action | If | Loop | WaitWhile | Repeat | Define | Timed | MacroUse
 
 
 @dataclass(frozen=True, slots=True)
