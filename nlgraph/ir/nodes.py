@@ -263,7 +263,7 @@ class MacroUse:
     """What one use of a macro or a mission's phrase expanded to: its instructions take `span`
     (the sentence that used it) as their source and `macro` as their macro (the outermost use wins)."""
 
-    body: tuple["Statement", ...]
+    body: tuple[Statement, ...]
     span: Span = NO_SPAN
     macro: str | None = None
 
