@@ -263,6 +263,14 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
         return fail("E203", f"missing information: after `{last.text}` the sentence needs {what}",
                     span, help_text or f"complete the sentence at column {source.position(end)[1]}")
     term = token.term
+    here = terms.index(term) if term in terms else 0
+    before = terms[here - 1] if here > 0 else None
+    if before is not None and before.type in ("OR", "CAND") and token.type not in ("VAR", "CAR", "CAMERA", "BALL",
+                                                                                    "OBSTACLE", "EXISTS"):
+        # "… or, stop": the conjunction is what is wrong, not the word after it
+        return fail("E203", f"missing information: `{before.text}` must be followed by another condition",
+                    before.span, f"finish the condition, e.g. `{before.text} the camera sees the ball`, or remove "
+                    f"`{before.text}`")
     if token.type in ACTION_STARTS and ({"COMMA", "AND"} & expected):
         here = terms.index(term)
         first = here - 1

@@ -95,32 +95,36 @@ def action(a: ir.Action) -> str:
     raise TypeError(type(a).__name__)
 
 
-def reading(statement: ir.Statement, depth: int = 0) -> list[str]:
+def reading(statement: ir.Statement, depth: int = 0, phrases: dict | None = None) -> list[str]:
+    """The statement as indented lines; a use of a mission's phrase shows what it runs."""
     pad = INDENT * depth
+    if isinstance(statement, ir.UsePhrase) and phrases and statement.name in phrases:
+        return [pad + action(statement) + ", which runs:"] + _sequence(phrases[statement.name].body, depth + 1)
     if isinstance(statement, ir.If):
-        lines = [pad + line for line in _sequence(statement.prelude, 0)]
+        lines = [pad + line for line in _sequence(statement.prelude, 0, phrases)]
         for k, branch in enumerate(statement.branches):
             head = "otherwise:" if branch.condition is None else \
                 f"{'if' if k == 0 else 'otherwise if'} {condition(branch.condition)}:"
             lines.append(pad + head)
-            lines.extend(_sequence(branch.body, depth + 1))
+            lines.extend(_sequence(branch.body, depth + 1, phrases))
         return lines
     if isinstance(statement, ir.Loop):
-        return [pad + f"while {condition(statement.condition)}:"] + _sequence(statement.body, depth + 1)
+        return [pad + f"while {condition(statement.condition)}:"] + _sequence(statement.body, depth + 1, phrases)
     if isinstance(statement, ir.Timed):
         return [pad + f"for {_number(statement.seconds)} s (checked between passes), again and again:"] + \
-            _sequence(statement.body, depth + 1) + [pad + "then stop"]
+            _sequence(statement.body, depth + 1, phrases) + [pad + "then stop"]
     if isinstance(statement, ir.Repeat):
-        return [pad + f"{statement.count} times:"] + _sequence(statement.body, depth + 1)
+        return [pad + f"{statement.count} times:"] + _sequence(statement.body, depth + 1, phrases)
     if isinstance(statement, ir.Define):
-        return [pad + f"define `{statement.name}` (runs only where it is used):"] + _sequence(statement.body, depth + 1)
+        return [pad + f"define `{statement.name}` (runs only where it is used):"] + \
+            _sequence(statement.body, depth + 1, phrases)
     if isinstance(statement, ir.WaitWhile):
         return [pad + f"wait until {condition(ir.negate(statement.condition))}"]
     return [pad + action(statement)]
 
 
-def _sequence(statements, depth: int) -> list[str]:
-    return [line for s in statements for line in reading(s, depth)]
+def _sequence(statements, depth: int, phrases: dict | None = None) -> list[str]:
+    return [line for s in statements for line in reading(s, depth, phrases)]
 
 
 def _position(data: dict, start: bool) -> tuple[int, int]:
@@ -130,6 +134,7 @@ def _position(data: dict, start: bool) -> tuple[int, int]:
 def explain(statements, instructions: list[dict], text: str, sentences=()) -> list[Step]:
     """One step per sentence (or per group of sentences that one block spans: an `if` and its
     `otherwise`), with the reading of its statements and the instructions made from them."""
+    phrases = {s.name: s for s in statements if isinstance(s, ir.Define)}
     groups: list[tuple[Span, list]] = []
     for statement in statements:
         span = _widen(statement.span, sentences)
@@ -145,7 +150,7 @@ def explain(statements, instructions: list[dict], text: str, sentences=()) -> li
                       if isinstance(ins.get("source"), dict)
                       and first <= _position(ins["source"], True) and _position(ins["source"], False) <= last)
         steps.append(Step(span.line, span.column, " ".join(text[span.start:span.end].split()),
-                          tuple(line for s in members for line in reading(s)), owned))
+                          tuple(line for s in members for line in reading(s, 0, phrases)), owned))
     return steps
 
 
