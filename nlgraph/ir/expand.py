@@ -1,7 +1,9 @@
 """Macro expansion (thesis §4.2.2): macro actions and conditions → basic statements.
 
-Macros are English templates in grammars/macros.yaml, compiled by the same front end. Every
-statement a macro makes keeps the span of the sentence that used the macro and the macro's name.
+Macros are English templates in grammars/macros.yaml, compiled by the same front end (and
+compiled once per lexicon: the templates are cached in the CompileContext). What one use of a
+macro or a mission's phrase expands to is wrapped in a MacroUse, whose span (the sentence that
+used it) and name the lowering gives to every instruction made from it.
 """
 
 from __future__ import annotations
@@ -61,7 +63,8 @@ def _field_names(cls) -> tuple[str, ...]:
 
 
 def _respan(node, span: Span, macro: str):
-    """The node with every span set to `span` and every `macro` field set (recursively)."""
+    """The node with every span set to `span` and every `macro` field set (recursively): for the
+    conditions a macro condition stands for, which live in the user's own check or loop."""
     if isinstance(node, tuple):
         return tuple([_respan(n, span, macro) for n in node])
     kind = type(node)
