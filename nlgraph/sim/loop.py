@@ -132,110 +132,133 @@ def _clearance(physics: Physics) -> float:
     return best
 
 
+class Simulation:
+    """One run: set up the world, the rover's simulated hardware and the thesis's nodes on a bus;
+    advance one physics step at a time (the nodes run every CONTROL_EVERY steps); sum it up."""
+
+    def __init__(self, instructions: list[dict], world: World, seed: int = 0, spec: RoverSpec | None = None,
+                 record_trace: bool = True, cull_camera: bool = True):
+        self.world = world
+        self.seed = seed
+        self.spec = spec or RoverSpec()
+        self.record_trace = record_trace
+        self.cull_camera = cull_camera
+        self.physics = Physics(world, self.spec)
+        self.caster = RayCaster(world)
+        self.hardware = _Hardware(self.physics, self.caster, seed)
+        self.bus = Bus()
+        Arbiter(self.bus.port("arbiter"))
+        self.movement = Movement(self.bus.port("movement"), self.hardware, self.spec)
+        self.pan = Pan(self.bus.port("pan"), self.hardware.head)
+        self.ultrasonic = Ultrasonic(self.bus.port("ultrasonic"), self.hardware)
+        self.timer = Timer(self.bus.port("timer"))
+        self.tracking = BallTracking(self.bus.port("ball_tracking"))
+        self.broker = MessageBroker(self.bus.port("message_broker"), instructions, self.spec.acceleration)
+        self.camera_port = self.bus.port("camera")
+        self.empty_view = background()
+        self.trace: list[dict] = []
+        self.path = [self.physics.pose[:2]]
+        self.starts: list[tuple[int, float, float]] = []
+        self.seen_events = 0
+        self.min_clearance = _clearance(self.physics)
+        self.length = 0.0
+        self.settle_until: float | None = None
+
+    def run(self, max_time: float, progress=None) -> SimResult:
+        steps = int(round(max_time / DT))
+        step = 0
+        for step in range(steps + 1):
+            if self.physics.contacts:
+                break
+            if step % CONTROL_EVERY == 0 and self.control_tick(step):
+                break
+            self.physics.step(*self.hardware.wanted, DT)
+            if progress is not None and step % 500 == 0:
+                progress(step * DT, max_time)
+        return self.result(step * DT)
+
+    def control_tick(self, step: int) -> bool:
+        """The nodes' turn (the world stands still meanwhile); True when the run is over."""
+        now = step * DT
+        control_dt = CONTROL_EVERY * DT
+        hardware, tracking, ultrasonic, broker = self.hardware, self.tracking, self.ultrasonic, self.broker
+        hardware.new_tick(control_dt)
+        x, y, heading = hardware.pose
+        self.length += math.dist(self.path[-1], (x, y))
+        self.path.append((x, y))
+        if step % PING_EVERY == 0:
+            ultrasonic.ping()
+            self.min_clearance = min(self.min_clearance, _clearance(self.physics))
+            if self.record_trace:
+                self.trace.append({"t": round(now, 3), "event": "sensors", "front_in": round(ultrasonic.latest["front"], 2),
+                                   "back_in": round(ultrasonic.latest["back"], 2),
+                                   "pan_in": round(ultrasonic.latest["pan"], 2),
+                                   "pan_deg": hardware.head.angle, "ball_seen": tracking.seen})
+        if step % FRAME_EVERY == 0:
+            cx, cy, facing = hardware.mount("pan")
+            visible = not self.cull_camera or ball_in_view(self.world.ball, cx, cy, facing)
+            frame = render(self.caster, self.world.ball, cx, cy, facing) if visible else self.empty_view
+            self.camera_port.publish("/camera1/image_raw", {"frame": frame})
+        if self.record_trace and step % POSE_EVERY == 0:
+            self.trace.append({"t": round(now, 3), "event": "pose", "x_in": round(x, 3), "y_in": round(y, 3),
+                               "heading_deg": round(heading % 360, 3)})
+        self.timer.update(now)
+        self.bus.spin()
+        broker.tick(now)
+        self.bus.spin()
+        self.pan.update(control_dt)
+        self.movement.update(control_dt)
+        self.bus.spin()
+        for event in broker.events[self.seen_events:]:
+            if event.kind == "start":
+                self.starts.append((event.inst, x, y))
+            if self.record_trace:
+                self.trace.append({"t": round(event.time, 3), "event": "instruction_" + event.kind
+                                   if event.kind in ("start", "end") else event.kind, "inst": event.inst, **event.detail})
+        self.seen_events = len(broker.events)
+        if broker.outcome is not None:
+            # the system stop is out: let the rover come to rest, so a late contact still counts
+            self.settle_until = now + SETTLE_TIME if self.settle_until is None else self.settle_until
+            if self.movement.mode == "idle" or now >= self.settle_until:
+                return True
+        return False
+
+    def result(self, sim_time: float) -> SimResult:
+        physics, broker, tracking, world = self.physics, self.broker, self.tracking, self.world
+        if physics.contacts:  # a contact is a collision even after a safety stop
+            outcome = Outcome.COLLISION
+            self.trace.append({"t": round(sim_time, 3), "event": "collision", "inst": broker.pc})
+        elif broker.outcome is None:
+            outcome = Outcome.TIMEOUT
+        else:
+            outcome = broker.outcome
+        x, y, heading = physics.pose
+        summary = {
+            "outcome": outcome,
+            "world": world.name,
+            "seed": self.seed,
+            "sim_time_s": round(sim_time, 3),
+            "instructions_executed": broker.executed,
+            "collisions": physics.contacts,
+            "min_clearance_in": round(self.min_clearance, 3),
+            "safety_stops": broker.safety_stops,
+            "ball_seen": tracking.ever_seen,
+            "ball_seen_at_end": tracking.seen,
+            "goal_reached": bool(world.goal and world.goal.contains(x, y)),
+            "ball_reached": ball_reached(world, (x, y, heading)),
+            "final_pose": {"x_in": round(x, 3), "y_in": round(y, 3), "heading_deg": round(heading % 360, 3)},
+            "path_length_in": round(self.length, 3),
+        }
+        stop = next((e for e in broker.events if e.kind == "safety_stop"), None)
+        if stop is not None:
+            summary["safety_stop"] = {"inst": stop.inst, "t": round(stop.time, 3), **stop.detail}
+        if outcome == Outcome.COLLISION:
+            summary["collision_inst"] = broker.pc
+        return SimResult(summary, self.trace, self.path, self.starts)
+
+
 def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: float = 300.0,
              spec: RoverSpec | None = None, record_trace: bool = True, progress=None,
              cull_camera: bool = True) -> SimResult:
-    spec = spec or RoverSpec()
-    physics = Physics(world, spec)
-    caster = RayCaster(world)
-    hardware = _Hardware(physics, caster, seed)
-    bus = Bus()
-    Arbiter(bus.port("arbiter"))
-    movement = Movement(bus.port("movement"), hardware, spec)
-    pan = Pan(bus.port("pan"), hardware.head)
-    ultrasonic = Ultrasonic(bus.port("ultrasonic"), hardware)
-    timer = Timer(bus.port("timer"))
-    tracking = BallTracking(bus.port("ball_tracking"))
-    broker = MessageBroker(bus.port("message_broker"), instructions, spec.acceleration)
-    camera_port = bus.port("camera")
-    empty_view = background()
-
-    trace: list[dict] = []
-    path = [physics.pose[:2]]
-    starts: list[tuple[int, float, float]] = []
-    seen_events = 0
-    min_clearance = _clearance(physics)
-    steps = int(round(max_time / DT))
-    step = 0
-    length = 0.0
-    settle_until = None
-    control_dt = CONTROL_EVERY * DT
-    for step in range(steps + 1):
-        if physics.contacts:
-            break
-        if step % CONTROL_EVERY:
-            physics.step(*hardware.wanted, DT)
-            continue
-        now = step * DT
-        hardware.new_tick(control_dt)
-        x, y, heading = hardware.pose
-        length += math.dist(path[-1], (x, y))
-        path.append((x, y))
-        if step % PING_EVERY == 0:
-            ultrasonic.ping()
-            min_clearance = min(min_clearance, _clearance(physics))
-            if record_trace:
-                trace.append({"t": round(now, 3), "event": "sensors", "front_in": round(ultrasonic.latest["front"], 2),
-                              "back_in": round(ultrasonic.latest["back"], 2), "pan_in": round(ultrasonic.latest["pan"], 2),
-                              "pan_deg": hardware.head.angle, "ball_seen": tracking.seen})
-        if step % FRAME_EVERY == 0:
-            cx, cy, facing = hardware.mount("pan")
-            visible = not cull_camera or ball_in_view(world.ball, cx, cy, facing)
-            frame = render(caster, world.ball, cx, cy, facing) if visible else empty_view
-            camera_port.publish("/camera1/image_raw", {"frame": frame})
-        if record_trace and step % POSE_EVERY == 0:
-            trace.append({"t": round(now, 3), "event": "pose", "x_in": round(x, 3), "y_in": round(y, 3),
-                          "heading_deg": round(heading % 360, 3)})
-        timer.update(now)
-        bus.spin()
-        broker.tick(now)
-        bus.spin()
-        pan.update(control_dt)
-        movement.update(control_dt)
-        bus.spin()
-        for event in broker.events[seen_events:]:
-            if event.kind == "start":
-                starts.append((event.inst, x, y))
-            if record_trace:
-                trace.append({"t": round(event.time, 3), "event": "instruction_" + event.kind
-                              if event.kind in ("start", "end") else event.kind, "inst": event.inst, **event.detail})
-        seen_events = len(broker.events)
-        if broker.outcome is not None:
-            # the system stop is out: let the rover come to rest, so a late contact still counts
-            settle_until = now + SETTLE_TIME if settle_until is None else settle_until
-            if movement.mode == "idle" or now >= settle_until:
-                break
-        physics.step(*hardware.wanted, DT)
-        if progress is not None and step % 500 == 0:
-            progress(now, max_time)
-    sim_time = step * DT
-    if physics.contacts:  # a contact is a collision even after a safety stop
-        outcome = Outcome.COLLISION
-        trace.append({"t": round(sim_time, 3), "event": "collision", "inst": broker.pc})
-    elif broker.outcome is None:
-        outcome = Outcome.TIMEOUT
-    else:
-        outcome = broker.outcome
-    x, y, heading = physics.pose
-    summary = {
-        "outcome": outcome,
-        "world": world.name,
-        "seed": seed,
-        "sim_time_s": round(sim_time, 3),
-        "instructions_executed": broker.executed,
-        "collisions": physics.contacts,
-        "min_clearance_in": round(min_clearance, 3),
-        "safety_stops": broker.safety_stops,
-        "ball_seen": tracking.ever_seen,
-        "ball_seen_at_end": tracking.seen,
-        "goal_reached": bool(world.goal and world.goal.contains(x, y)),
-        "ball_reached": ball_reached(world, (x, y, heading)),
-        "final_pose": {"x_in": round(x, 3), "y_in": round(y, 3), "heading_deg": round(heading % 360, 3)},
-        "path_length_in": round(length, 3),
-    }
-    stop = next((e for e in broker.events if e.kind == "safety_stop"), None)
-    if stop is not None:
-        summary["safety_stop"] = {"inst": stop.inst, "t": round(stop.time, 3), **stop.detail}
-    if outcome == Outcome.COLLISION:
-        summary["collision_inst"] = broker.pc
-    return SimResult(summary, trace, path, starts)
+    """Run `instructions` in `world`: the same instructions, world and seed give the same result."""
+    return Simulation(instructions, world, seed, spec, record_trace, cull_camera).run(max_time, progress)
