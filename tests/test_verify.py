@@ -209,3 +209,50 @@ def test_any_json_array_is_verified_without_raising(elements):
     instructions, diagnostics = parse_instruction_json(text, Source("i.json", text))
     if instructions is not None:
         verify_instructions(instructions)
+
+
+# --- the rules are registered, documented, and read graph facts networkx agrees with ---
+
+def _documented_rules():
+    """(code, severity) of every row of docs/verify.md's check tables."""
+    import re
+    from conftest import ROOT
+    rows = {}
+    section = None
+    for line in (ROOT / "docs" / "verify.md").read_text(encoding="utf-8").splitlines():
+        if line.startswith("## "):
+            section = "error" if "Structural" in line else "semantic" if "Semantic" in line else None
+        match = re.match(r"\| (V\d{3}) \|(?: (error|warning) \|)?", line)
+        if match and section:
+            rows[match.group(1)] = match.group(2) or "error"
+    return rows
+
+
+def test_every_rule_is_documented_with_its_severity_and_every_documented_check_is_a_rule():
+    from nlgraph.verify import RULES
+    registered = {rule.code: str(rule.severity) for rule in RULES}
+    assert len({rule.check for rule in RULES}) == len(RULES)
+    assert _documented_rules() == registered
+
+
+edges_of = st.integers(min_value=2, max_value=14).flatmap(lambda n: st.lists(
+    st.tuples(st.integers(-1, n - 1), st.integers(-1, n - 1), st.booleans()), min_size=n, max_size=n))
+
+
+@settings(max_examples=150, deadline=None)
+@given(edges_of)
+def test_reachability_and_components_match_networkx(spec):
+    import networkx as nx
+    from nlgraph.verify.cfg import ProgramGraph
+    instructions = [{"tier": 0, "inst_type": "check" if conditional else "run", "inst_count": i, "inst_next": a,
+                     "inst_fail_next": b if conditional else a, "parameters": {"count": 0}}
+                    for i, (a, b, conditional) in enumerate(spec)]
+    graph = ProgramGraph(instructions)
+    reference = build_cfg(instructions)
+    assert graph.reachable == ({0} | nx.descendants(reference, 0)) - {END}
+    assert sorted(graph.ends) == sorted(reference.predecessors(END))
+    reference.remove_node(END)
+    components = {}
+    for index, component in enumerate(graph.components):
+        components.setdefault(component, set()).add(index)
+    assert sorted(map(sorted, components.values())) == sorted(map(sorted, nx.strongly_connected_components(reference)))

@@ -1,19 +1,23 @@
-"""Verification of instruction graphs: structure (errors) first, then semantics (data flow)."""
+"""Verification of instruction graphs: structure (errors) first, then semantics (data flow).
+Every check is a rule (`RULES`), documented in docs/verify.md."""
 
 from __future__ import annotations
 
-from nlgraph.diagnostics import Diagnostic, Source, has_errors
+from nlgraph.diagnostics import Diagnostic, Source, Span, has_errors
 from nlgraph.gcpause import paused_gc
-from nlgraph.verify.cfg import successor_lists
-from nlgraph.verify.semantics import check_semantics
-from nlgraph.verify.structure import check_structure
+from nlgraph.verify.cfg import ProgramGraph
+from nlgraph.verify.semantics import SEMANTIC_RULES, check_semantics
+from nlgraph.verify.structure import FIELD_RULES, GRAPH_RULES, check_structure
+
+RULES = FIELD_RULES + GRAPH_RULES + SEMANTIC_RULES
 
 
 @paused_gc
-def verify_instructions(instructions: list[dict], source: Source | None = None, spans=None) -> list[Diagnostic]:
+def verify_instructions(instructions: list[dict], source: Source | None = None,
+                        spans: list[Span] | None = None) -> list[Diagnostic]:
     """Every finding about the graph; semantic checks run only on a structurally sound graph."""
-    succ = successor_lists(instructions)
-    diagnostics = check_structure(instructions, spans, succ)
+    graph = ProgramGraph(instructions, spans)
+    diagnostics = check_structure(graph)
     if has_errors(diagnostics):
         return diagnostics
-    return diagnostics + check_semantics(instructions, spans, succ)
+    return diagnostics + check_semantics(graph)

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import json
 from collections import deque
+from dataclasses import dataclass
+from functools import cached_property
 from typing import TYPE_CHECKING
 
-from nlgraph.diagnostics import Diagnostic, Source, Span, fail
+from nlgraph.diagnostics import NO_SPAN, Diagnostic, Source, Span, fail
 from nlgraph.kinds import InstType
 
 if TYPE_CHECKING:
@@ -16,6 +18,7 @@ END = "END"
 CONDITIONAL = {InstType.CHECK, InstType.CHECK_ALT, InstType.LOOP, InstType.LOOP_WAIT}
 BASIC = {InstType.GET, InstType.SET, InstType.RUN, InstType.CHECK_FIN}
 TYPES = CONDITIONAL | BASIC
+Edges = list[list[tuple[int, str]]]  # by position: (target, kind) pairs, END = -1
 
 
 def inst_type(instruction) -> str | None:
@@ -34,7 +37,7 @@ def edges(instruction: dict) -> list[tuple[object, str]]:
     return [(target(instruction.get("inst_next")), "next")]
 
 
-def successor_lists(instructions: list[dict]) -> list[list[tuple[int, str]]]:
+def successor_lists(instructions: list[dict]) -> Edges:
     """Adjacency by position (END = -1), for the checks, which must be fast on large graphs."""
     n = len(instructions)
     result = []
@@ -47,6 +50,70 @@ def successor_lists(instructions: list[dict]) -> list[list[tuple[int, str]]]:
         result.append([(t, kind) for t, kind in pairs
                        if type(t) is int and -1 <= t < n])
     return result
+
+
+@dataclass
+class ProgramGraph:
+    """The instruction array as every check reads it: successor and predecessor lists by position
+    (END = -1), what is reachable, and where each instruction came from. `build_cfg`'s networkx
+    graph is the reference these lists are tested against; building it alone for 100k instructions
+    takes longer than the verifier's whole budget (docs/verify.md), so the checks do not use it."""
+
+    instructions: list[dict]
+    spans: list[Span] | None = None
+
+    @cached_property
+    def succ(self) -> Edges:
+        return successor_lists(self.instructions)
+
+    @cached_property
+    def preds(self) -> Edges:
+        preds: Edges = [[] for _ in self.instructions]
+        for source, out in enumerate(self.succ):
+            for target, kind in out:
+                if target >= 0:
+                    preds[target].append((source, kind))
+        return preds
+
+    @cached_property
+    def ends(self) -> list[int]:
+        """Instructions with an edge to END."""
+        return [i for i, out in enumerate(self.succ) if any(t < 0 for t, _ in out)]
+
+    @cached_property
+    def reachable(self) -> set[int]:
+        """Instructions some path from instruction 0 reaches."""
+        return closure([0], self.succ)
+
+    @cached_property
+    def components(self) -> list[int]:
+        return scc_ids(self.succ)
+
+    def span(self, index: int) -> Span:
+        return instruction_span(self.instructions[index], self.spans[index] if self.spans else NO_SPAN)
+
+    def tier(self, index: int) -> int:
+        return self.instructions[index]["tier"]
+
+    def kind(self, index: int) -> str:
+        return self.instructions[index]["inst_type"]
+
+    def body(self, header: int, start: int | None = None) -> list[int]:
+        return loop_body(header, self.instructions, self.succ, start)
+
+
+def closure(starts, adjacency: Edges) -> set[int]:
+    """Every instruction reachable from `starts` (included) along `adjacency` (successor lists
+    for what can be reached, predecessor lists for what can reach them); END is not a node."""
+    seen = set(starts)
+    queue = deque(starts)
+    while queue:
+        node = queue.popleft()
+        for other, _ in adjacency[node]:
+            if other >= 0 and other not in seen:
+                seen.add(other)
+                queue.append(other)
+    return seen
 
 
 def build_cfg(instructions: list[dict]) -> nx.MultiDiGraph:
@@ -112,7 +179,7 @@ def parse_instruction_json(text: str, source: Source) -> tuple[list[dict] | None
     return instructions, diagnostics
 
 
-def scc_ids(succ: list[list[tuple[int, str]]]) -> list[int]:
+def scc_ids(succ: Edges) -> list[int]:
     """Strongly connected component id of every instruction (iterative Tarjan; END ignored)."""
     n = len(succ)
     index_of = [-1] * n

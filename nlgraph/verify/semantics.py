@@ -5,11 +5,15 @@ units, always-true tests, programs that end with the rover moving."""
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Iterator
+from dataclasses import dataclass
 
 from nlgraph.conditions import comparisons
-from nlgraph.diagnostics import NO_SPAN, WARNING, Diagnostic, fail, warn
+from nlgraph.diagnostics import WARNING, Diagnostic, fail, warn
+from nlgraph.kinds import Severity
 from nlgraph.vocabulary import DISTANCES, SENSED_DISTANCES, SENSOR_RANGE, has_default, is_live
-from nlgraph.verify.cfg import instruction_span, loop_body, successor_lists
+from nlgraph.verify.cfg import ProgramGraph
+from nlgraph.verify.rules import Findings, rule, run_rules
 
 TESTS = {"check", "check_alt", "loop", "loop_wait"}
 
@@ -98,84 +102,147 @@ def _always(op: str, c: float) -> bool | None:
     return results[0]
 
 
-def check_semantics(instructions: list[dict], spans, succ=None) -> list[Diagnostic]:
-    succ = succ if succ is not None else successor_lists(instructions)
-    effects = [_effects(ins) for ins in instructions]
-    defined, pan, motion = _flow(instructions, succ, effects)
-    def span(i: int):
-        return instruction_span(instructions[i], spans[i] if spans else NO_SPAN)
-    out: list[Diagnostic] = []
-    ended_moving = False
-    for index, ins in enumerate(instructions):
-        if defined[index] is None:
-            continue  # unreachable: reported by the structural checks
-        kind = ins["inst_type"]
-        params = ins["parameters"]
-        for name in _vars(ins):
-            if not is_live(name) and name not in defined[index] and not has_default(name):
-                how = f"get {_words(name)}" if name != "measurement_value" else "set the measurement value to …"
-                out.append(warn("V201", f"{_words(name)} may be used before it is measured (on some path nothing "
-                                f"stores it first)", span(index), f"add `{how}` before this sentence"))
-        if kind == "get" and params["get_param"] in ("left_distance", "right_distance"):
-            side = params["get_param"].split("_")[0]
-            if side not in pan[index]:
-                faces = " or ".join(sorted(pan[index]))
-                out.append(warn("V204", f"the pan head faces {faces} on every path here, so this reads the "
-                                f"{faces} distance, not the {side} distance", span(index),
-                                f"pan the camera {side} before `get the {side} distance`"))
-        for comparison in comparisons(params) if kind in TESTS else ():
-            first = comparison["param_1"]
-            unit = comparison.get("unit")
-            second = comparison["param_2"]
-            if first == "ball_seen" and not isinstance(second, bool):
-                out.append(fail("V205", "`ball_seen` is compared with a number; it is true or false", span(index),
-                                "compare `ball_seen` with true or false"))
-            elif isinstance(second, bool) and comparison["equality"] not in ("equal", "not_equal"):
-                out.append(fail("V205", f"a true/false value cannot be `{comparison['equality']}`", span(index),
-                                "compare true/false values with `equal` or `not_equal`"))
-            elif first in DISTANCES and unit in ("s", "deg", "percent"):
-                shown = {"s": "seconds", "deg": "degrees", "percent": "percent"}[unit]
-                out.append(fail("V205", f"{_words(first)} is a distance in inches but is compared with {shown}",
-                                span(index), "compare distances with inches, e.g. `less than 30 inches`"))
-            elif first == "speed" and unit in ("in", "s", "deg"):
-                out.append(fail("V205", "the speed is a percentage but is compared with a distance, time or angle",
-                                span(index), "compare the speed with a number from 0 to 100"))
-            elif first in SENSED_DISTANCES and isinstance(second, (int, float)) \
-                    and not isinstance(second, bool):
-                always = _always(comparison["equality"], float(second))
-                if always is not None:
-                    lo, hi = SENSOR_RANGE
-                    out.append(warn("V206", f"this test is always {str(always).lower()}: the sensors read "
-                                    f"{lo:g}–{hi:g} inches", span(index),
-                                    f"use a distance between {lo:g} and {hi:g} inches"))
-        if kind == "loop":
-            stored = [v for v in _vars(ins) if not is_live(v)]
-            if stored and len(stored) == len(_vars(ins)):
-                body = loop_body(index, instructions, succ)
-                writes = {instructions[b]["parameters"].get("get_param") or instructions[b]["parameters"].get("set_param")
-                          for b in body if instructions[b]["inst_type"] in ("get", "set")}
-                if not writes & set(stored):
-                    path = " → ".join(str(i) for i in [index, *body, index])
-                    names = " or ".join(f"`{_words(v)}`" for v in stored)
-                    out.append(Diagnostic(
-                        "V202", WARNING, f"this loop's condition can never change: nothing in its body measures {names}",
-                        span(index), f"measure it inside the loop, e.g. `…, get {_words(stored[0])}, move forward`",
-                        (f"the loop's path: {path}",)))
-        if kind == "loop_wait":
-            names = _vars(ins)
-            if all(not is_live(v) for v in names):
-                out.append(warn("V203", f"this wait can never end: {_words(names[0])} is a stored value and "
-                                f"nothing measures it while waiting", span(index),
-                                "wait on a live reading (the forward distance, the camera) or use a `while` loop "
-                                "that measures the value"))
-            elif "stopped" in motion[index]:
-                out.append(warn("V203", "nothing is moving while this waits, so its condition may never come true",
-                                span(index), "start an action before it, e.g. `move forward. when the car is 30 "
-                                "inches from the wall, stop`"))
-        if not ended_moving and any(t < 0 for t, _ in succ[index]):
-            if "moving" in (effects[index][2] or motion[index]):
-                ended_moving = True
-                out.append(warn("V207", "the program can end with the rover still moving (the message broker "
-                                "then stops it)", span(index), "end the mission with `stop`"))
-    return out
+@dataclass(frozen=True, slots=True)
+class Flow:
+    """The graph with its data-flow facts at the entry of every instruction."""
 
+    graph: ProgramGraph
+    effects: list[tuple[str | None, frozenset | None, frozenset | None]]
+    defined: list[frozenset | None]  # None: unreachable
+    pan: list[frozenset]
+    motion: list[frozenset]
+    reached: list[tuple[int, dict]]  # what some path reaches (the structural rules report the rest)
+
+    @classmethod
+    def of(cls, graph: ProgramGraph) -> Flow:
+        effects = [_effects(ins) for ins in graph.instructions]
+        defined, pan, motion = _flow(graph.instructions, graph.succ, effects)
+        reached = [(i, ins) for i, ins in enumerate(graph.instructions) if defined[i] is not None]
+        return cls(graph, effects, defined, pan, motion, reached)
+
+    def tests(self) -> Iterator[tuple[int, dict]]:
+        """(instruction, comparison) for every comparison a reached test makes."""
+        for index, ins in self.reached:
+            if ins["inst_type"] in TESTS:
+                for comparison in comparisons(ins["parameters"]):
+                    yield index, comparison
+
+
+W, E = Severity.WARNING, Severity.ERROR
+
+
+@rule("V201", W, "a stored value is read before anything stores it, on some path")
+def measured_before_read(flow: Flow) -> Findings:
+    for index, ins in flow.reached:
+        for name in _vars(ins):
+            if not is_live(name) and name not in flow.defined[index] and not has_default(name):  # type: ignore[operator]
+                how = f"get {_words(name)}" if name != "measurement_value" else "set the measurement value to …"
+                yield index, warn("V201", f"{_words(name)} may be used before it is measured (on some path nothing "
+                                  f"stores it first)", flow.graph.span(index), f"add `{how}` before this sentence")
+
+
+@rule("V204", W, "a GET of the left/right distance while the pan head faces elsewhere on every path")
+def pan_faces_the_side_read(flow: Flow) -> Findings:
+    for index, ins in flow.reached:
+        if ins["inst_type"] == "get" and ins["parameters"]["get_param"] in ("left_distance", "right_distance"):
+            side = ins["parameters"]["get_param"].split("_")[0]
+            if side not in flow.pan[index]:
+                faces = " or ".join(sorted(flow.pan[index]))
+                yield index, warn("V204", f"the pan head faces {faces} on every path here, so this reads the "
+                                  f"{faces} distance, not the {side} distance", flow.graph.span(index),
+                                  f"pan the camera {side} before `get the {side} distance`")
+
+
+def _unit_problem(comparison: dict) -> tuple[str, str] | None:
+    """(what is wrong, how to fix it) when a comparison mixes kinds of quantity."""
+    first, unit, second = comparison["param_1"], comparison.get("unit"), comparison["param_2"]
+    if first == "ball_seen" and not isinstance(second, bool):
+        return "`ball_seen` is compared with a number; it is true or false", "compare `ball_seen` with true or false"
+    if isinstance(second, bool) and comparison["equality"] not in ("equal", "not_equal"):
+        return (f"a true/false value cannot be `{comparison['equality']}`",
+                "compare true/false values with `equal` or `not_equal`")
+    if first in DISTANCES and unit in ("s", "deg", "percent"):
+        shown = {"s": "seconds", "deg": "degrees", "percent": "percent"}[unit]
+        return (f"{_words(first)} is a distance in inches but is compared with {shown}",
+                "compare distances with inches, e.g. `less than 30 inches`")
+    if first == "speed" and unit in ("in", "s", "deg"):
+        return ("the speed is a percentage but is compared with a distance, time or angle",
+                "compare the speed with a number from 0 to 100")
+    return None
+
+
+@rule("V205", E, "a comparison in the wrong unit, or of true/false with an ordering")
+def units_match(flow: Flow) -> Findings:
+    for index, comparison in flow.tests():
+        problem = _unit_problem(comparison)
+        if problem:
+            yield index, fail("V205", problem[0], flow.graph.span(index), problem[1])
+
+
+@rule("V206", W, "a test that is always true or always false for the ultrasonic sensors' range")
+def tests_can_differ(flow: Flow) -> Findings:
+    for index, comparison in flow.tests():
+        second = comparison["param_2"]
+        if comparison["param_1"] in SENSED_DISTANCES and isinstance(second, (int, float)) \
+                and not isinstance(second, bool) and _unit_problem(comparison) is None:
+            always = _always(comparison["equality"], float(second))
+            if always is not None:
+                lo, hi = SENSOR_RANGE
+                yield index, warn("V206", f"this test is always {str(always).lower()}: the sensors read "
+                                  f"{lo:g}–{hi:g} inches", flow.graph.span(index),
+                                  f"use a distance between {lo:g} and {hi:g} inches")
+
+
+@rule("V202", W, "a loop's condition reads only stored values that nothing in its body measures")
+def loop_conditions_change(flow: Flow) -> Findings:
+    instructions = flow.graph.instructions
+    for index, ins in flow.reached:
+        if ins["inst_type"] != "loop":
+            continue
+        stored = [v for v in _vars(ins) if not is_live(v)]
+        if stored and len(stored) == len(_vars(ins)):
+            body = flow.graph.body(index)
+            writes = {instructions[b]["parameters"].get("get_param") or instructions[b]["parameters"].get("set_param")
+                      for b in body if instructions[b]["inst_type"] in ("get", "set")}
+            if not writes & set(stored):
+                path = " → ".join(str(i) for i in [index, *body, index])
+                names = " or ".join(f"`{_words(v)}`" for v in stored)
+                yield index, Diagnostic(
+                    "V202", WARNING, f"this loop's condition can never change: nothing in its body measures {names}",
+                    flow.graph.span(index), f"measure it inside the loop, e.g. `…, get {_words(stored[0])}, move forward`",
+                    (f"the loop's path: {path}",))
+
+
+@rule("V203", W, "a loop_wait that nothing can end")
+def waits_can_end(flow: Flow) -> Findings:
+    for index, ins in flow.reached:
+        if ins["inst_type"] != "loop_wait":
+            continue
+        names = _vars(ins)
+        if all(not is_live(v) for v in names):
+            yield index, warn("V203", f"this wait can never end: {_words(names[0])} is a stored value and "
+                              f"nothing measures it while waiting", flow.graph.span(index),
+                              "wait on a live reading (the forward distance, the camera) or use a `while` loop "
+                              "that measures the value")
+        elif "stopped" in flow.motion[index]:
+            yield index, warn("V203", "nothing is moving while this waits, so its condition may never come true",
+                              flow.graph.span(index), "start an action before it, e.g. `move forward. when the car "
+                              "is 30 inches from the wall, stop`")
+
+
+@rule("V207", W, "the program can end with the rover still moving")
+def ends_stopped(flow: Flow) -> Findings:
+    for index in flow.graph.ends:
+        if flow.defined[index] is not None and "moving" in (flow.effects[index][2] or flow.motion[index]):
+            yield index, warn("V207", "the program can end with the rover still moving (the message broker "
+                              "then stops it)", flow.graph.span(index), "end the mission with `stop`")
+            return  # one report is enough
+
+
+SEMANTIC_RULES = (measured_before_read, pan_faces_the_side_read, units_match, tests_can_differ,
+                  loop_conditions_change, waits_can_end, ends_stopped)
+
+
+def check_semantics(graph: ProgramGraph) -> list[Diagnostic]:
+    """Every semantic finding, sorted by instruction (run only on a structurally sound graph)."""
+    return run_rules(SEMANTIC_RULES, Flow.of(graph), by_instruction=True)

@@ -3,22 +3,19 @@ tiers, check chains, loops. Every finding points at the sentence that made the i
 
 from __future__ import annotations
 
-from collections import deque
 from numbers import Number
 
 from nlgraph.conditions import shape_problems
 from nlgraph.diagnostics import Diagnostic, NO_SPAN, fail
+from nlgraph.kinds import Severity
 from nlgraph.vocabulary import TIMER_PREFIX, VARIABLES
-from nlgraph.verify.cfg import BASIC, CONDITIONAL, TYPES, instruction_span, loop_body, scc_ids, successor_lists
+from nlgraph.verify.cfg import BASIC, CONDITIONAL, TYPES, ProgramGraph, closure
+from nlgraph.verify.rules import Findings, run_rules, rule
 
 EQUALITIES = {"less", "greater", "equal", "not_equal", "less_equal", "greater_equal"}
 HEADERS = {"check", "check_alt"}
 MAX_FIELD_REPORTS = 20
 MAX_TIER = 64  # the compiler's nesting limit too; it keeps every check below linear in the array
-
-
-def _is_int(value) -> bool:
-    return type(value) is int
 
 
 def _known(name) -> bool:
@@ -51,14 +48,15 @@ def _fields(index: int, ins: dict, n: int) -> list[str]:
     inst_type = ins.get("inst_type")
     if not isinstance(inst_type, str) or inst_type not in TYPES:
         return [f"`inst_type` is {inst_type!r}; it must be one of {', '.join(sorted(TYPES))}"]
-    if not _is_int(ins.get("tier")) or not 0 <= ins["tier"] <= MAX_TIER:
+    tier = ins.get("tier")
+    if type(tier) is not int or not 0 <= tier <= MAX_TIER:
         problems.append(f"`tier` must be a whole number from 0 to {MAX_TIER} (docs/limits.md)")
     for key in ("inst_next", "inst_fail_next"):
         value = ins.get(key)
-        if not _is_int(value) or not (value == -1 or 0 <= value < n):
+        if type(value) is not int or not -1 <= value < n:
             problems.append(f"`{key}` is {value!r}; it must name an instruction (0…{n - 1}) or be -1 for END")
     params = ins.get("parameters")
-    if not isinstance(params, dict) or not _is_int(params.get("count")):
+    if type(params) is not dict or type(params.get("count")) is not int:
         problems.append("`parameters` must be an object with a whole-number `count`")
         return problems
     if inst_type in ("get", "set"):
@@ -95,130 +93,131 @@ def _fields(index: int, ins: dict, n: int) -> list[str]:
     return problems
 
 
-def _closure(starts, adjacency) -> set[int]:
-    """Every instruction reachable from `starts` (included) along `adjacency` (successor lists
-    for what can be reached, predecessor lists for what can reach them); END is not a node."""
-    seen = set(starts)
-    queue = deque(starts)
-    while queue:
-        node = queue.popleft()
-        for other, _ in adjacency[node]:
-            if other >= 0 and other not in seen:
-                seen.add(other)
-                queue.append(other)
-    return seen
+ERROR = Severity.ERROR
 
 
-def check_structure(instructions: list[dict], spans, succ=None) -> list[Diagnostic]:
-    n = len(instructions)
-    def span(i: int):
-        return instruction_span(instructions[i], spans[i] if spans else NO_SPAN)
-    diagnostics: list[Diagnostic] = []
-    if n == 0:
-        return [fail("V100", "the instruction array is empty", NO_SPAN, "a mission needs at least one instruction")]
-    broken = set()
-    for index, ins in enumerate(instructions):
+@rule("V100", ERROR, "the array is not empty")
+def not_empty(graph: ProgramGraph) -> Findings:
+    if not graph.instructions:
+        yield 0, fail("V100", "the instruction array is empty", NO_SPAN, "a mission needs at least one instruction")
+
+
+@rule("V102", ERROR, "`inst_count` is unique and equals the position")
+def counts_are_positions(graph: ProgramGraph) -> Findings:
+    for index, ins in enumerate(graph.instructions):
         if ins.get("inst_count") != index:
-            diagnostics.append(fail("V102", f"instruction {index} has `inst_count` {ins.get('inst_count')!r}",
-                                    span(index), f"`inst_count` must be unique and equal to the position, here {index}"))
+            yield index, fail("V102", f"instruction {index} has `inst_count` {ins.get('inst_count')!r}",
+                              graph.span(index), f"`inst_count` must be unique and equal to the position, here {index}")
+
+
+@rule("V101", ERROR, "each instruction has the fields of its `inst_type`, and names only known variables")
+def fields_are_complete(graph: ProgramGraph) -> Findings:
+    n = len(graph.instructions)
+    for index, ins in enumerate(graph.instructions):
         for problem in _fields(index, ins, n):
-            broken.add(index)
-            diagnostics.append(fail("V101", f"instruction {index} ({ins.get('inst_type')}): {problem}", span(index),
-                                    "see docs/instructions.md for the fields of each instruction type"))
-    if broken:
-        if len(diagnostics) > MAX_FIELD_REPORTS:  # the first ones show the pattern; do not flood
-            more = len(diagnostics) - MAX_FIELD_REPORTS
-            diagnostics = diagnostics[:MAX_FIELD_REPORTS] + [fail(
-                "V101", f"and {more} more problems of the same kind", diagnostics[MAX_FIELD_REPORTS].span,
-                "fix the ones above first")]
-        return diagnostics  # graph checks on malformed instructions would only repeat these
-    succ = succ if succ is not None else successor_lists(instructions)
-    preds: list[list[tuple[int, str]]] = [[] for _ in range(n)]
-    reaches_end = []
-    for source, out in enumerate(succ):
-        for target, kind in out:
-            if target >= 0:
-                preds[target].append((source, kind))
-            else:
-                reaches_end.append(source)
-    forward = _closure([0], succ)
-    for index in range(n):
-        if index not in forward:
-            diagnostics.append(fail("V105", f"instruction {index} can never run: no path from instruction 0 reaches it",
-                                    span(index), "remove it, or route an earlier instruction's next to it"))
+            yield index, fail("V101", f"instruction {index} ({ins.get('inst_type')}): {problem}", graph.span(index),
+                              "see docs/instructions.md for the fields of each instruction type")
+
+
+@rule("V105", ERROR, "every instruction is reachable from instruction 0")
+def all_reachable(graph: ProgramGraph) -> Findings:
+    for index in range(len(graph.instructions)):
+        if index not in graph.reachable:
+            yield index, fail("V105", f"instruction {index} can never run: no path from instruction 0 reaches it",
+                              graph.span(index), "remove it, or route an earlier instruction's next to it")
+
+
+@rule("V106", ERROR, "every reachable instruction can reach END (or a loop marked to run forever)")
+def all_can_end(graph: ProgramGraph) -> Findings:
     # what can reach END, or a loop marked to run forever: one backward search each, from them
-    can_end = _closure(reaches_end, preds)
-    forever = [i for i, ins in enumerate(instructions) if ins.get("parameters", {}).get("forever") is True]
-    can_run_on = _closure(forever, preds)
-    for index in sorted(forward - can_end):
+    can_end = closure(graph.ends, graph.preds)
+    forever = [i for i, ins in enumerate(graph.instructions) if ins.get("parameters", {}).get("forever") is True]
+    can_run_on = closure(forever, graph.preds)
+    for index in sorted(graph.reachable - can_end):
         if index not in can_run_on:
-            diagnostics.append(fail("V106", f"instruction {index} can never reach the end of the program", span(index),
-                                    "give every loop a way out; mark a loop meant to run forever with "
-                                    "`\"forever\": true` in its parameters"))
-            break  # one report per stuck region is enough
-    tier = [ins["tier"] for ins in instructions]
-    if tier[0] != 0:
-        diagnostics.append(fail("V107", f"the program starts at tier {tier[0]}; instruction 0 must be at tier 0",
-                                span(0), "set the first instruction's tier to 0"))
-    for index, ins in enumerate(instructions):
-        kind_type = ins["inst_type"]
-        for target, kind in succ[index]:
+            yield index, fail("V106", f"instruction {index} can never reach the end of the program", graph.span(index),
+                              "give every loop a way out; mark a loop meant to run forever with "
+                              "`\"forever\": true` in its parameters")
+            return  # one report per stuck region is enough
+
+
+@rule("V107", ERROR, "the program starts at tier 0")
+def starts_at_tier_zero(graph: ProgramGraph) -> Findings:
+    if graph.tier(0) != 0:
+        yield 0, fail("V107", f"the program starts at tier {graph.tier(0)}; instruction 0 must be at tier 0",
+                      graph.span(0), "set the first instruction's tier to 0")
+
+
+@rule("V107", ERROR, "a body is entered one tier deeper, and only by a check's, loop's or check_fin's edge")
+def tiers_nest(graph: ProgramGraph) -> Findings:
+    tiers = [ins["tier"] for ins in graph.instructions]
+    for index, out in enumerate(graph.succ):
+        kind_type, tier = graph.kind(index), tiers[index]
+        for target, kind in out:
             if target < 0 or (kind_type == "loop_wait" and kind == "true"):
                 continue
             into_body = (kind == "true" and kind_type in ("check", "check_alt", "loop")) or kind_type == "check_fin"
-            if into_body and tier[target] != tier[index] + 1:
-                diagnostics.append(fail("V107", f"instruction {index} ({kind_type}) starts a body at tier {tier[target]}; "
-                                        f"a body must be one tier deeper ({tier[index] + 1})", span(index),
-                                        f"set the tier of instruction {target} to {tier[index] + 1}"))
-            elif not into_body and tier[target] > tier[index]:
-                diagnostics.append(fail("V107", f"instruction {index} jumps from tier {tier[index]} into tier "
-                                        f"{tier[target]} (instruction {target}) without a check or loop",
-                                        span(index), "only a check's or loop's true edge may enter a deeper tier"))
-    for index, ins in enumerate(instructions):
-        if ins["inst_type"] not in ("check_alt", "check_fin"):
+            if into_body and tiers[target] != tier + 1:
+                yield index, fail("V107", f"instruction {index} ({kind_type}) starts a body at tier {tiers[target]}; "
+                                  f"a body must be one tier deeper ({tier + 1})", graph.span(index),
+                                  f"set the tier of instruction {target} to {tier + 1}")
+            elif not into_body and tiers[target] > tier:
+                yield index, fail("V107", f"instruction {index} jumps from tier {tier} into tier "
+                                  f"{tiers[target]} (instruction {target}) without a check or loop",
+                                  graph.span(index), "only a check's or loop's true edge may enter a deeper tier")
+
+
+@rule("V108", ERROR, "a check_alt/check_fin is reached only by the failed test of a check or check_alt of its tier")
+def alternatives_follow_checks(graph: ProgramGraph) -> Findings:
+    for index in range(len(graph.instructions)):
+        if graph.kind(index) not in ("check_alt", "check_fin"):
             continue
-        feeders = preds[index]
-        good = [s for s, kind in feeders
-                if kind == "false" and instructions[s]["inst_type"] in HEADERS and tier[s] == tier[index]]
+        feeders = graph.preds[index]
+        good = [s for s, kind in feeders if kind == "false" and graph.kind(s) in HEADERS and graph.tier(s) == graph.tier(index)]
         if not good or len(good) != len(feeders):
-            diagnostics.append(fail("V108", f"instruction {index} ({ins['inst_type']}) must follow the failed test of a "
-                                    f"check or check_alt of the same tier (tier {tier[index]})", span(index),
-                                    "an `otherwise` belongs after an `if`, and nothing of the choice after its final `otherwise`"))
-    for index in range(n):
-        for target, _ in succ[index]:
-            if 0 <= target <= index and instructions[target]["inst_type"] != "loop" and not (
-                    target == index and instructions[index]["inst_type"] == "loop_wait"):
-                diagnostics.append(fail("V110", f"instruction {index} jumps back to instruction {target}, which is "
-                                        f"not a loop", span(index), "only the end of a loop's body may jump back, "
-                                        "and only to its loop instruction"))
-    diagnostics.extend(_check_chains(instructions, succ, span))
-    component = scc_ids(succ)
-    for index, ins in enumerate(instructions):
+            yield index, fail("V108", f"instruction {index} ({graph.kind(index)}) must follow the failed test of a "
+                              f"check or check_alt of the same tier (tier {graph.tier(index)})", graph.span(index),
+                              "an `otherwise` belongs after an `if`, and nothing of the choice after its final `otherwise`")
+
+
+@rule("V110", ERROR, "only the end of a loop's body jumps backwards, and only to its loop instruction")
+def back_edges_reach_loops(graph: ProgramGraph) -> Findings:
+    for index in range(len(graph.instructions)):
+        for target, _ in graph.succ[index]:
+            if 0 <= target <= index and graph.kind(target) != "loop" and not (
+                    target == index and graph.kind(index) == "loop_wait"):
+                yield index, fail("V110", f"instruction {index} jumps back to instruction {target}, which is "
+                                  f"not a loop", graph.span(index), "only the end of a loop's body may jump back, "
+                                  "and only to its loop instruction")
+
+
+@rule("V109", ERROR, "every loop has a back edge and an exit, and nothing leaves its body but back to the loop")
+def loops_are_closed(graph: ProgramGraph) -> Findings:
+    component = graph.components
+    for index, ins in enumerate(graph.instructions):
         if ins["inst_type"] != "loop":
             continue
         body_start = ins["inst_next"]
-        exit_target = ins["inst_fail_next"]
         if body_start in (index, -1) or component[body_start] != component[index]:
-            diagnostics.append(fail("V109", f"loop {index} has no back edge: its body never returns to it", span(index),
-                                    "end the loop's body with a jump back to the loop instruction"))
+            yield index, fail("V109", f"loop {index} has no back edge: its body never returns to it", graph.span(index),
+                              "end the loop's body with a jump back to the loop instruction")
         else:
-            body = set(loop_body(index, instructions, succ))
-            leaks = [(b, t) for b in sorted(body) for t, _ in succ[b] if t != index and t not in body]
+            body = set(graph.body(index))
+            leaks = [(b, t) for b in sorted(body) for t, _ in graph.succ[b] if t != index and t not in body]
             if leaks:
                 b, t = leaks[0]
                 where = "END" if t < 0 else f"instruction {t}"
-                diagnostics.append(fail("V109", f"instruction {b} leaves the body of loop {index} for {where} "
-                                        f"instead of returning to the loop", span(b),
-                                        f"route the end of the loop's body back to instruction {index}"))
-        if exit_target == index:
-            diagnostics.append(fail("V109", f"loop {index} has no exit: its false edge returns to itself", span(index),
-                                    "route `inst_fail_next` past the loop"))
-    return diagnostics
+                yield b, fail("V109", f"instruction {b} leaves the body of loop {index} for {where} "
+                              f"instead of returning to the loop", graph.span(b),
+                              f"route the end of the loop's body back to instruction {index}")
+        if ins["inst_fail_next"] == index:
+            yield index, fail("V109", f"loop {index} has no exit: its false edge returns to itself", graph.span(index),
+                              "route `inst_fail_next` past the loop")
 
 
-def _check_chains(instructions, succ, span) -> list[Diagnostic]:
-    """Every branch of an if / otherwise-if / otherwise choice must rejoin at one instruction."""
-    found = []
+@rule("V108", ERROR, "no instruction belongs to two branches of a choice, and all branches continue at one instruction")
+def branches_rejoin(graph: ProgramGraph) -> Findings:
+    instructions, succ = graph.instructions, graph.succ
     for index, ins in enumerate(instructions):
         if ins["inst_type"] != "check":
             continue
@@ -229,12 +228,12 @@ def _check_chains(instructions, succ, span) -> list[Diagnostic]:
         header = index
         while True:
             kind = instructions[header]["inst_type"]
-            body = set(loop_body(header, instructions, succ, instructions[header]["inst_next"]))
+            body = set(graph.body(header, instructions[header]["inst_next"]))
             shared = body & bodies
             if shared:
-                found.append(fail("V108", f"instruction {min(shared)} belongs to two branches of the choice at "
-                                  f"instruction {index}", span(min(shared)),
-                                  "a branch must not jump into another branch of the same choice"))
+                yield min(shared), fail("V108", f"instruction {min(shared)} belongs to two branches of the choice "
+                                        f"at instruction {index}", graph.span(min(shared)),
+                                        "a branch must not jump into another branch of the same choice")
             bodies |= body
             for b in body:
                 exits.update(t for t, _ in succ[b] if t not in body and (t < 0 or instructions[t]["tier"] <= tier))
@@ -250,7 +249,25 @@ def _check_chains(instructions, succ, span) -> list[Diagnostic]:
             break
         if len(exits) > 1:
             where = ", ".join("END" if t < 0 else str(t) for t in sorted(exits))
-            found.append(fail("V108", f"the branches of the choice at instruction {index} do not meet again "
-                              f"(they continue at {where})", span(index),
-                              "every branch of an if/otherwise choice must continue at the same instruction"))
-    return found
+            yield index, fail("V108", f"the branches of the choice at instruction {index} do not meet again "
+                              f"(they continue at {where})", graph.span(index),
+                              "every branch of an if/otherwise choice must continue at the same instruction")
+
+
+FIELD_RULES = (not_empty, counts_are_positions, fields_are_complete)
+GRAPH_RULES = (all_reachable, all_can_end, starts_at_tier_zero, tiers_nest, alternatives_follow_checks,
+               back_edges_reach_loops, branches_rejoin, loops_are_closed)
+
+
+def check_structure(graph: ProgramGraph) -> list[Diagnostic]:
+    """The fields first (graph rules on malformed instructions would only repeat them), then the
+    graph rules in order."""
+    diagnostics = run_rules(FIELD_RULES, graph, by_instruction=True)
+    if any(d.code in ("V100", "V101") for d in diagnostics):
+        if len(diagnostics) > MAX_FIELD_REPORTS:  # the first ones show the pattern; do not flood
+            more = len(diagnostics) - MAX_FIELD_REPORTS
+            diagnostics = diagnostics[:MAX_FIELD_REPORTS] + [fail(
+                "V101", f"and {more} more problems of the same kind", diagnostics[MAX_FIELD_REPORTS].span,
+                "fix the ones above first")]
+        return diagnostics
+    return diagnostics + run_rules(GRAPH_RULES, graph, by_instruction=False)
