@@ -16,6 +16,7 @@ from nlgraph.grammar.correct import correct
 from nlgraph.grammar.keyterms import keyterms
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
 from nlgraph.grammar.sentences import Sentence, sentences, world_directive
+from nlgraph.instruction import Instruction
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.blocks import ParsedSentence, blocks
 from nlgraph.ir.build import build
@@ -30,7 +31,7 @@ MAX_SENTENCE_TERMS = 400
 class Compiled:
     source: Source
     program: ir.Program | None  # after macro expansion
-    instructions: list[dict]
+    instructions: list[Instruction]
     diagnostics: list[Diagnostic] = field(default_factory=list)
     statements: tuple[ir.Statement, ...] = ()  # as the user wrote them: macros not expanded
     sentences: tuple[Span, ...] = ()

@@ -24,7 +24,7 @@ class Span:
     end_column: int = 1
 
     def to_json(self, text: str | None = None) -> dict:
-        data = {
+        data: dict[str, int | str] = {
             "line": self.line,
             "column": self.column,
             "end_line": self.end_line,

@@ -301,3 +301,20 @@ def test_the_lexicon_is_frozen():
         lexicon.words = frozenset()
     with pytest.raises(TypeError):
         lexicon.phrases[("scoot",)] = (("MOVE", "scoot"),)
+
+
+def test_compiled_instructions_have_exactly_the_fields_of_the_instruction_type():
+    """`nlgraph.instruction.Instruction` is the format: every key the compiler writes is declared
+    there with its type, and every required key is present."""
+    import typing
+    from nlgraph.instruction import Instruction, SourceRef
+
+    hints = typing.get_type_hints(Instruction)
+    source_hints = typing.get_type_hints(SourceRef)
+    for mission in CORPUS:
+        for ins in compile_mission(mission.read_text(encoding="utf-8")).instructions:
+            assert Instruction.__required_keys__ <= ins.keys() <= hints.keys(), (mission.stem, ins)
+            for key, value in ins.items():
+                expected = typing.get_origin(hints[key]) or hints[key]
+                assert isinstance(value, dict if expected is SourceRef else expected), (mission.stem, key, value)
+            assert ins["source"].keys() <= source_hints.keys()

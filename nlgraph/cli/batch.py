@@ -3,11 +3,13 @@ mission at once, in parallel processes, summed up per world."""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 import json
 import re
 import time
 from concurrent.futures import ProcessPoolExecutor
 
+from nlgraph.instruction import InstructionLike
 from nlgraph.cli.common import UsageError
 
 MAX_RUNS = 100_000
@@ -39,7 +41,7 @@ def _one(job: tuple) -> tuple[str, int, dict, float]:
     return world.name, seed, summary, time.perf_counter() - started
 
 
-def run_batch(instructions: list[dict], worlds: list, seeds: list[int], max_time: float, jobs: int,
+def run_batch(instructions: Sequence[InstructionLike], worlds: list, seeds: list[int], max_time: float, jobs: int,
               as_json: bool, progress_stream) -> int:
     work = [(instructions, world, seed, max_time) for world in worlds for seed in seeds]
     results = []
@@ -75,8 +77,8 @@ def run_batch(instructions: list[dict], worlds: list, seeds: list[int], max_time
     else:
         print(f"{'world':24s} {'runs':>5s}  {'outcomes':34s} {'collided':>8s} {'goal':>5s} {'ball':>5s} {'closest in':>10s}")
         for row in rows:
-            outcomes = ", ".join(f"{k} {v}" for k, v in sorted(row["outcomes"].items()))
-            print(f"{row['world'][:24]:24s} {row['runs']:5d}  {outcomes:34s} {row['collisions']:8d} "
+            counts = ", ".join(f"{k} {v}" for k, v in sorted(row["outcomes"].items()))
+            print(f"{row['world'][:24]:24s} {row['runs']:5d}  {counts:34s} {row['collisions']:8d} "
                   f"{row['goal_reached']:5d} {row['ball_seen_at_end']:5d} {row['min_clearance_in']:10.1f}")
             if row["failed_seeds"]:
                 shown = ", ".join(map(str, row["failed_seeds"][:12])) + (" …" if len(row["failed_seeds"]) > 12 else "")

@@ -13,8 +13,8 @@ def _instruction_file(path: str) -> tuple[FileResult, int]:
     from nlgraph.verify.cfg import parse_instruction_json
 
     name, text, problem = read_text(path)
-    if problem is not None:
-        return FileResult(name, None, None, [problem]), 0
+    if text is None:
+        return FileResult(name, None, None, [problem] if problem else []), 0
     source = Source(name, text)
     instructions, diagnostics = parse_instruction_json(text, source)
     return FileResult(name, source, None, verified(instructions, source, diagnostics)), len(instructions or [])

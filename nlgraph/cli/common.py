@@ -3,11 +3,13 @@ diagnostics, writing outputs, exit codes. Commands import this; this imports onl
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 import os
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from nlgraph.instruction import Instruction, InstructionLike
 from nlgraph.compiler import Compiled, compile_mission
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, fail, has_errors, render
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
@@ -33,12 +35,30 @@ class FileResult:
     def ok(self) -> bool:
         return self.compiled is not None and not has_errors(self.diagnostics)
 
-    @property
-    def instructions(self) -> list[dict] | None:
-        return self.compiled.instructions if self.ok and self.compiled else None
+    def mission(self) -> Mission | None:
+        """The mission, when it compiled and verified without errors."""
+        return Mission(self.name, self.compiled, self.diagnostics) if self.ok and self.compiled else None
 
     def shown_source(self) -> Source:
         return self.source or Source(self.name, "")
+
+
+@dataclass(frozen=True, slots=True)
+class Mission:
+    """A mission file that compiled and verified without errors (warnings may remain)."""
+
+    name: str
+    compiled: Compiled
+    diagnostics: list[Diagnostic]
+
+    @property
+    def instructions(self) -> list[Instruction]:
+        return self.compiled.instructions
+
+    @property
+    def world(self) -> str | None:
+        """The world its `# world:` comment names, if any."""
+        return self.compiled.program.world if self.compiled.program else None
 
 
 def read_capped(path: str, limit: int) -> bytes:
@@ -91,7 +111,7 @@ def print_diagnostics(diagnostics, source: Source, stream) -> None:
         print(render(diagnostic, source), file=stream)
 
 
-def verified(instructions: list[dict] | None, source: Source | None, diagnostics: list[Diagnostic]) -> list[Diagnostic]:
+def verified(instructions: Sequence[InstructionLike] | None, source: Source | None, diagnostics: list[Diagnostic]) -> list[Diagnostic]:
     """The diagnostics plus the verifier's findings, in source order (verified only when the
     instructions exist and nothing before was an error)."""
     from nlgraph.verify import verify_instructions
@@ -106,8 +126,8 @@ def check_file(path: str, args) -> FileResult:
     """Compile one mission and verify what it compiled to: what every command that takes a
     mission needs, so `compile`, `graph`, `explain` and `run` refuse exactly what `check` calls an error."""
     name, text, problem = read_text(path)
-    if problem is not None:
-        return FileResult(name, None, None, [problem])
+    if text is None:
+        return FileResult(name, None, None, [problem] if problem else [])
     try:
         compiled = compile_mission(text, name, lexicon_of(args))
     except CompileError as error:  # a broken user lexicon file
@@ -116,11 +136,11 @@ def check_file(path: str, args) -> FileResult:
     return FileResult(name, compiled.source, compiled, verified(instructions, compiled.source, list(compiled.diagnostics)))
 
 
-def compile_or_report(args, path: str | None = None) -> FileResult | None:
+def compile_or_report(args, path: str | None = None) -> Mission | None:
     """check_file with its diagnostics on stderr; None when the mission has errors."""
     result = check_file(path or args.file, args)
     print_diagnostics(result.diagnostics, result.shown_source(), sys.stderr)
-    return result if result.ok else None
+    return result.mission()
 
 
 def write_output(data: str | bytes, out: str | None) -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import sys
 
+from nlgraph.instruction import InstructionLike
 from nlgraph.cli.common import compile_or_report, lexicon_option
 from nlgraph.compiler import Compiled
 from nlgraph.ir.explain import explain
@@ -16,7 +17,7 @@ def _target(index: int) -> str:
     return "END" if index == -1 else str(index)
 
 
-def _instruction_line(ins: dict) -> str:
+def _instruction_line(ins: InstructionLike) -> str:
     kind = ins["inst_type"]
     if kind in CONDITIONAL and kind != "loop_wait":
         route = f"true → {_target(ins['inst_next'])}, false → {_target(ins['inst_fail_next'])}"
@@ -39,17 +40,17 @@ def explained_text(name: str, compiled: Compiled) -> str:
 
 
 def run(args) -> int:
-    result = compile_or_report(args)
-    if result is None:
+    mission = compile_or_report(args)
+    if mission is None:
         return 1
-    compiled = result.compiled
+    compiled = mission.compiled
     if args.format == "json":
         steps = explain(compiled.statements, compiled.instructions, compiled.source.text, compiled.sentences)
-        print(json.dumps({"path": result.name, "steps": [
+        print(json.dumps({"path": mission.name, "steps": [
             {"line": s.line, "column": s.column, "text": s.text, "reading": "\n".join(s.reading),
              "instructions": list(s.instructions)} for s in steps]}, indent=2, ensure_ascii=False))
         return 0
-    sys.stdout.write(explained_text(result.name, compiled))
+    sys.stdout.write(explained_text(mission.name, compiled))
     return 0
 
 

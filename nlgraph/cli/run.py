@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 import json
 import math
 import os
@@ -9,7 +10,8 @@ import sys
 import time
 from pathlib import Path, PurePath
 
-from nlgraph.cli.common import UsageError, check_file, lexicon_option, print_diagnostics, write_output
+from nlgraph.instruction import InstructionLike
+from nlgraph.cli.common import Mission, UsageError, check_file, lexicon_option, print_diagnostics, write_output
 from nlgraph.data import data_path
 from nlgraph.diagnostics import CompileError, render
 from nlgraph.kinds import Outcome
@@ -64,7 +66,7 @@ def _load_world(name: str):
         raise UsageError(f"{name}: cannot read world file ({exc.__class__.__name__})") from None
 
 
-def _batch(args, result, path: str) -> int:
+def _batch(args, mission: Mission, path: str) -> int:
     from nlgraph.cli.batch import parse_seeds, run_batch
 
     if args.trace or args.plot:
@@ -72,7 +74,7 @@ def _batch(args, result, path: str) -> int:
     if not 1 <= args.jobs <= 64:
         raise UsageError("--jobs must be from 1 to 64")
     seeds = parse_seeds(args.seeds) if args.seeds is not None else [args.seed]
-    names = args.worlds or [_world_name(args, result.compiled.program.world, path)]
+    names = args.worlds or [_world_name(args, mission.world, path)]
     worlds = []
     for name in names:
         world, problem = _load_world(name)
@@ -80,7 +82,7 @@ def _batch(args, result, path: str) -> int:
             print(problem, file=sys.stderr)
             return 1
         worlds.append(world)
-    return run_batch(result.instructions, worlds, seeds, args.max_time, args.jobs, args.format == "json",
+    return run_batch(mission.instructions, worlds, seeds, args.max_time, args.jobs, args.format == "json",
                      sys.stderr if args.format == "text" else None)
 
 
@@ -107,18 +109,19 @@ def run(args) -> int:
     title = f"thesis table 6.7 (maze 1, path 3): {DEFAULT_MISSION}" if built_in else Path(path).name
     result = check_file(path, args)
     name = f"{DEFAULT_MISSION} (built in: thesis table 6.7, maze 1, path 3)" if built_in else result.name
-    if not result.ok:
+    mission = result.mission()
+    if mission is None:
         print_diagnostics(result.diagnostics, result.shown_source(), sys.stderr)
         return 1
     if args.format == "text" and not built_in:
         print_diagnostics(result.diagnostics, result.shown_source(), sys.stderr)  # warnings: the run goes ahead
     if args.seeds is not None or args.worlds:
-        return _batch(args, result, path)
-    world, problem = _load_world(_world_name(args, result.compiled.program.world, path))
+        return _batch(args, mission, path)
+    world, problem = _load_world(_world_name(args, mission.world, path))
     if world is None:
         print(problem, file=sys.stderr)
         return 1
-    instructions = result.instructions
+    instructions = mission.instructions
     started = time.perf_counter()
     outcome = simulate(instructions, world, seed=args.seed, max_time=args.max_time,
                        record_trace=args.trace is not None,
@@ -143,7 +146,7 @@ def run(args) -> int:
     return 0 if summary["outcome"] == Outcome.COMPLETED else EXIT_NOT_COMPLETED
 
 
-def _with_text(record: dict, instructions: list[dict]) -> dict:
+def _with_text(record: dict, instructions: Sequence[InstructionLike]) -> dict:
     inst = record.get("inst")
     if isinstance(inst, int) and 0 <= inst < len(instructions) and record["event"] != "instruction_end":
         source = instructions[inst].get("source") or {}
@@ -151,7 +154,7 @@ def _with_text(record: dict, instructions: list[dict]) -> dict:
     return record
 
 
-def _print_summary(summary: dict, instructions: list[dict], world) -> None:
+def _print_summary(summary: dict, instructions: Sequence[InstructionLike], world) -> None:
     pose = summary["final_pose"]
     print(f"mission   {summary['mission']}")
     print(f"world     {world.name}: {world.description.splitlines()[0] if world.description else ''}")

@@ -141,11 +141,11 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             continue
         word, start, end = words[i]
         if terms and terms[-1].type == "NUMBER" and lexicon.phrases.get((word,)) == (("TIMES", "times"),):
-            number = terms.pop()  # "3 times" is one count
+            counted = terms.pop()  # "3 times" is one count
             last = span_of(start, end)
-            span = Span(number.span.start, last.end, number.span.line, number.span.column,
+            span = Span(counted.span.start, last.end, counted.span.line, counted.span.column,
                         last.end_line, last.end_column)
-            terms.append(KeyTerm("COUNT", number.value, span, source.text[span.start:span.end]))
+            terms.append(KeyTerm("COUNT", counted.value, span, source.text[span.start:span.end]))
             i += 1
             continue
         if word == "away" and terms and terms[-1].type == "INCHES":  # "20 inches away": how far, not where

@@ -188,7 +188,7 @@ def _add_data(phrases: dict, data, path: str, token_types: frozenset[str] | None
 def load_lexicon(extra_paths: tuple[str, ...] = ()) -> Lexicon:
     """The built-in lexicon plus user files (later files override earlier phrases). Kept while
     the files are unchanged: an edited lexicon file is read again."""
-    stamps = []
+    stamps: list[tuple[str, int | None, int | None]] = []
     for path in extra_paths:
         try:
             info = Path(path).stat()

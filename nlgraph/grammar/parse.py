@@ -81,6 +81,7 @@ class TermToken(Token):
     rule's `meta` is the span of the words it covers."""
 
     __slots__ = ("term",)
+    term: KeyTerm
 
 
 def term_token(term: KeyTerm) -> TermToken:
@@ -262,6 +263,7 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
         what = describe_expected(wanted) if wanted else "more words"
         return fail("E203", f"missing information: after `{last.text}` the sentence needs {what}",
                     span, help_text or f"complete the sentence at column {source.position(end)[1]}")
+    assert isinstance(token, TermToken), "the parser reads only key-term tokens"
     term = token.term
     here = terms.index(term) if term in terms else 0
     before = terms[here - 1] if here > 0 else None
@@ -273,10 +275,10 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
                     f"`{before.text}`")
     if token.type in ACTION_STARTS and ({"COMMA", "AND"} & expected):
         here = terms.index(term)
-        first = here - 1
-        while first > 0 and terms[first - 1].type not in ACTION_BOUNDARIES:
-            first -= 1
-        previous = source.text[terms[first].span.start:terms[here - 1].span.end]
+        action_start = here - 1
+        while action_start > 0 and terms[action_start - 1].type not in ACTION_BOUNDARIES:
+            action_start -= 1
+        previous = source.text[terms[action_start].span.start:terms[here - 1].span.end]
         following = source.text[term.span.start:sentence_span.end].rstrip(" .!?\n")
         return fail("E201", f"actions are not separated: put a comma between `{previous}` and `{term.text}`",
                     term.span, f"write `{previous}, {following}`; each action in a list needs a comma")

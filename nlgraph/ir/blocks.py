@@ -102,7 +102,7 @@ class _Assembler:
             return ir.Repeat(frame.head.count or 1, tuple(frame.branches[0][1]), span=span)
         if frame.head.kind == "for":
             return ir.Timed(frame.head.seconds or 0.0, tuple(frame.branches[0][1]), span=span)
-        condition = frame.head.condition
+        condition = frame.head.test
         if frame.head.kind == "until":
             condition = ir.negate(condition)
         return ir.Loop(condition, tuple(frame.branches[0][1]), span=span)
@@ -136,7 +136,7 @@ class _Assembler:
             self.close(self.floor())
         actions_here: list = []  # actions this sentence added at the current level
         trailing_if: int | None = None  # depth of an `A if C` block, closed by what follows
-        previous = None
+        previous: object = None
         for k, item in enumerate(items):
             if isinstance(item, Sep):
                 previous = item
@@ -173,11 +173,11 @@ class _Assembler:
                 self.stack.append(_Frame(item, [(item, [last])]))
                 trailing_if = len(self.stack)
                 actions_here = []
-            elif item.kind in ("until", "while") and after_action and _repeats(last):
+            elif item.kind in ("until", "while") and last is not None and _repeats(last):
                 # "keep turning right 5 degrees until C", "turn right 5 degrees until C": again and again
                 self.body().pop()
                 action = last.action if isinstance(last, Keep) else last
-                condition = ir.negate(item.condition) if item.kind == "until" else item.condition
+                condition = ir.negate(item.test) if item.kind == "until" else item.test
                 self.body().append(ir.Loop(condition, (action,), span=_merge(last.span, item.span)))
             elif item.kind == "when" or (after_action and item.kind in ("until", "while")):
                 # "A until C" / "A when C" (no comma): a wait attached to A; what follows a
@@ -216,7 +216,7 @@ class _Assembler:
     def wait(self, head: Head, actions_here: list, trailing: bool) -> None:
         """`when C, A` waits for C, then does A; `A until C` does A, waits for C, then stops."""
         body = self.body()
-        waiting = ir.WaitWhile(ir.negate(head.condition) if head.kind in ("when", "until") else head.condition,
+        waiting = ir.WaitWhile(ir.negate(head.test) if head.kind in ("when", "until") else head.test,
                                span=head.span)
         if head.kind == "when" and trailing:
             moved = body.pop()  # "stop when C": the action comes after the wait

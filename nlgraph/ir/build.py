@@ -9,7 +9,7 @@ from lark import Token, Transformer
 
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, warn
 from nlgraph.grammar.keyterms import KeyTerm
-from nlgraph.grammar.parse import parse, take_paces
+from nlgraph.grammar.parse import TermToken, parse, take_paces
 from nlgraph.ir import nodes as ir
 from nlgraph.vocabulary import DISTANCES, MEASURABLE, SETTABLE
 
@@ -24,6 +24,12 @@ class Head:
     span: Span
     count: int | None = None  # repeat: how many times
     seconds: float | None = None  # for / after: how long
+
+    @property
+    def test(self) -> ir.Condition:
+        """The condition of a head that has one (all but `otherwise`, `repeat`, `for`)."""
+        assert self.condition is not None, f"a `{self.kind}` head has no condition"
+        return self.condition
 
 
 @dataclass(frozen=True, slots=True)
@@ -77,7 +83,7 @@ def _magnitude(number, unit) -> float:
 def _edge(child, last: bool) -> Span | None:
     if child is None:
         return None
-    if isinstance(child, Token):
+    if isinstance(child, TermToken):
         return child.term.span
     span = getattr(child, "span", None)
     if isinstance(span, Span):
@@ -102,6 +108,7 @@ class _Builder(Transformer):
     @staticmethod
     def _span(children) -> Span:
         first, last = _edge(children, False), _edge(children, True)
+        assert first is not None and last is not None, "every rule covers at least one key term"
         return Span(first.start, last.end, first.line, first.column, last.end_line, last.end_column)
 
     @staticmethod
@@ -492,7 +499,7 @@ def _apply_paces(items: list, paces: list[tuple[float, Span]]) -> list:
     for speed, span in paces:
         target = _pace_target(items, span)
         motion = _motion_of(items[target]) if target is not None else None
-        if motion is None:
+        if target is None or motion is None:
             raise CompileError([fail("E213", "a speed word needs a motion to apply to", span,
                                      "put it with a motion, e.g. `move forward slowly` or `turn left at 30 percent`")])
         if motion.speed is not None:

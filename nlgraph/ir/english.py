@@ -169,7 +169,7 @@ class Writer:
         times = {2: ["twice", "2 times", "two times"], 3: ["3 times", "three times", "thrice"]}.get(
             s.count, [f"{s.count} times"])
         count = self.choose(times)
-        if len(s.body) == 1 and not isinstance(s.body[0], (ir.If, ir.Loop, ir.Repeat, ir.Timed)):
+        if len(s.body) == 1 and ir.is_action(s.body[0]):
             return self.choose([f"{self.action(s.body[0])} {count}", f"repeat {count}, {self.inline(s.body)}"])
         return f"repeat {self.choose(times[1:] or times)}, {self.inline(s.body)}"
 
@@ -208,9 +208,9 @@ class Writer:
         if branch.condition is None:
             return f"otherwise, {self.inline(branch.body)}"
         head = "if" if k == 0 else "otherwise if"
-        single = len(branch.body) == 1 and not isinstance(branch.body[0], (ir.If, ir.Loop, ir.Repeat, ir.Timed))
-        if k == 0 and single:
-            action = self.action(branch.body[0])
+        first = branch.body[0]
+        if k == 0 and len(branch.body) == 1 and ir.is_action(first):
+            action = self.action(first)
             forms = [f"if {self.condition(branch.condition)}, {action}", f"{action} if {self.condition(branch.condition)}"]
             opposite = ir.negate(branch.condition)
             if writable(opposite):
@@ -219,7 +219,7 @@ class Writer:
         return f"{head} {self.condition(branch.condition)}, {self.inline(branch.body)}"
 
     def sentences(self, statements) -> list[str]:
-        out = []
+        out: list[str] = []
         for s in statements:
             if isinstance(s, ir.If):
                 out.extend(self.branch(b, k) for k, b in enumerate(s.branches))

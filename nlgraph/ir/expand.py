@@ -58,7 +58,7 @@ def english(value: ir.Value) -> str:
 
 
 @cache
-def _field_names(cls) -> tuple[str, ...]:
+def _field_names(cls: type) -> tuple[str, ...]:
     return tuple(f.name for f in dataclasses.fields(cls))
 
 
@@ -67,7 +67,7 @@ def _respan(node, span: Span, macro: str):
     conditions a macro condition stands for, which live in the user's own check or loop."""
     if isinstance(node, tuple):
         return tuple([_respan(n, span, macro) for n in node])
-    kind = type(node)
+    kind: type = type(node)
     if not hasattr(kind, "__dataclass_fields__"):
         return node
     values = []
@@ -165,8 +165,9 @@ class _Expander:
         prelude = ()
         if macro.prelude:
             prelude = self._compile(self._fill(macro.prelude, args), condition.span, condition.name, depth, False)
-        wrapped = self.frontend(f"if {self._fill(macro.condition or '', args)}, stop")
-        inner = _respan(wrapped[0].branches[0].condition, condition.span, condition.name)
+        wrapped = self.frontend(f"if {self._fill(macro.condition or '', args)}, stop")[0]
+        assert isinstance(wrapped, ir.If), "an `if …, stop` sentence is one choice"
+        inner = _respan(wrapped.branches[0].condition, condition.span, condition.name)
         prelude_more, inner = self.condition(inner, depth + 1)
         inner = ir.negate(inner) if condition.negated else inner
         return prelude + prelude_more, inner

@@ -7,8 +7,10 @@ instructions it became. Pure: statements and instructions in, data out.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
+from nlgraph.instruction import InstructionLike
 from nlgraph.diagnostics import Span
 from nlgraph.ir import nodes as ir
 
@@ -120,6 +122,8 @@ def reading(statement: ir.Statement, depth: int = 0, phrases: dict | None = None
             _sequence(statement.body, depth + 1, phrases)
     if isinstance(statement, ir.WaitWhile):
         return [pad + f"wait until {condition(ir.negate(statement.condition))}"]
+    if not ir.is_action(statement):
+        raise TypeError(type(statement).__name__)
     return [pad + action(statement)]
 
 
@@ -131,7 +135,7 @@ def _position(data: dict, start: bool) -> tuple[int, int]:
     return (data.get("line", 0), data.get("column", 0)) if start else (data.get("end_line", 0), data.get("end_column", 0))
 
 
-def explain(statements, instructions: list[dict], text: str, sentences=()) -> list[Step]:
+def explain(statements, instructions: Sequence[InstructionLike], text: str, sentences=()) -> list[Step]:
     """One step per sentence (or per group of sentences that one block spans: an `if` and its
     `otherwise`), with the reading of its statements and the instructions made from them."""
     phrases = {s.name: s for s in statements if isinstance(s, ir.Define)}

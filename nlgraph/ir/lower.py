@@ -6,7 +6,10 @@ target — which are patched to whatever is emitted next, or to -1 (END) at the 
 
 from __future__ import annotations
 
+from typing import Any, cast
+
 from nlgraph.diagnostics import Source, Span
+from nlgraph.instruction import Instruction
 from nlgraph.ir import nodes as ir
 from nlgraph.vocabulary import TIMER_PREFIX, owner
 
@@ -23,7 +26,7 @@ def _active() -> dict:
 class _Lowerer:
     def __init__(self, source: Source | None):
         self.source = source
-        self.out: list[dict] = []
+        self.out: list[dict[str, Any]] = []  # Instructions once every exit is patched
         self.using: tuple[Span, str] | None = None  # the outermost macro use being lowered
 
     # ---- emission helpers
@@ -71,6 +74,7 @@ class _Lowerer:
             return {kind: [cls.condition(term) for term in condition.terms]}
         if isinstance(condition, ir.BallSeen):
             return {"param_1": "ball_seen", "param_2": condition.seen, "equality": "equal"}
+        assert isinstance(condition, ir.Compare), "macro conditions are expanded before lowering"
         right = condition.right
         params = {"param_1": condition.left.name,
                   "param_2": right.name if isinstance(right, ir.Var) else right.value,
@@ -206,7 +210,10 @@ class _Lowerer:
         end of every pass, so the back edge always returns to the loop header itself."""
         prelude = getattr(node, "prelude", ())
         exits = self.sequence(prelude, tier, incoming)
-        header = self._emit(tier, "loop", test or self.condition(node.condition), node)
+        if test is None:
+            assert isinstance(node, ir.Loop), "a timed loop's test is the timer's"
+            test = self.condition(node.condition)
+        header = self._emit(tier, "loop", test, node)
         self._patch(exits, header)
         body_exits = self.sequence(node.body + prelude, tier + 1, [(header, "next")])
         self._patch(body_exits, header)
@@ -225,9 +232,10 @@ def _moves(statements) -> bool:
     return False
 
 
-def lower(program: ir.Program, source: Source | None = None) -> list[dict]:
+def lower(program: ir.Program, source: Source | None = None) -> list[Instruction]:
     """The instruction array: index = inst_count, -1 = END."""
     lowerer = _Lowerer(source)
     exits = lowerer.sequence(program.statements, 0, [])
     lowerer._patch(exits, END)
-    return lowerer.out
+    assert all(i["inst_next"] is not None and i["inst_fail_next"] is not None for i in lowerer.out), "unrouted exit"
+    return cast(list[Instruction], lowerer.out)

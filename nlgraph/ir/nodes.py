@@ -6,6 +6,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TypeGuard
 
 from nlgraph.diagnostics import NO_SPAN, Span
 
@@ -188,6 +189,13 @@ class UsePhrase:
 
 
 Action = Move | Turn | Veer | Pan | Stop | Wait | Get | SetVar | MacroAction | UsePhrase
+ACTIONS = (Move, Turn, Veer, Pan, Stop, Wait, Get, SetVar, MacroAction, UsePhrase)
+
+
+def is_action(statement: object) -> TypeGuard[Action]:
+    """A single motion, measurement, setting or use (not a block that holds statements)."""
+    return isinstance(statement, ACTIONS)
+
 
 # ---- statements
 

@@ -8,8 +8,10 @@ not block still lets the world move.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
+from nlgraph.instruction import InstructionLike
 from nlgraph.conditions import evaluate
 from nlgraph.kinds import Outcome
 from nlgraph.vocabulary import BROADCAST, TIMER_PREFIX, VARIABLES
@@ -37,15 +39,22 @@ def compare(left, op: str, right) -> bool:
             "greater_equal": left >= right}[op]
 
 
+def _default(name: str) -> float | bool:
+    """A broadcast reading's value before the first message (every broadcast variable has one)."""
+    default = VARIABLES[name].default
+    assert default is not None, name
+    return default
+
+
 class MessageBroker:
-    def __init__(self, port, instructions: list[dict], deceleration: float):
+    def __init__(self, port, instructions: Sequence[InstructionLike], deceleration: float):
         self.port = port
         self.instructions = instructions
         self.deceleration = deceleration
         self.pc = 0 if instructions else -1
         self.variables: dict[str, object] = {n: v.default for n, v in VARIABLES.items()
                                              if not v.live and v.default is not None}
-        self.live: dict[str, object] = {n: VARIABLES[n].default for n in BROADCAST}
+        self.live: dict[str, float | bool] = {n: _default(n) for n in BROADCAST}
         self.pending: dict[str, bool] | None = None
         self.outcome: Outcome | None = None
         self.events: list[Event] = []
@@ -66,7 +75,7 @@ class MessageBroker:
             self.live["ball_seen"] = bool(message["seen"])
         elif sensor in ("timer", "movement", "pan"):
             if sensor == "timer":
-                self.expired.add(message.get("inst_count"))
+                self.expired.add(message["inst_count"])
             if self.pending is not None and message.get("inst_count") == self.pc and sensor in self.pending:
                 self.pending[sensor] = True
 
@@ -78,6 +87,7 @@ class MessageBroker:
             return
         motion = self.port.call("get_movement_data", {})
         direction = motion["direction"]
+        guards: tuple[tuple[str, float], ...]
         if direction == "turning":
             guards = (("forward_distance", PIVOT_CLEARANCE), ("back_distance", PIVOT_CLEARANCE))
         elif direction in ("forward", "backward"):
@@ -114,7 +124,7 @@ class MessageBroker:
     def _compare(self, p: dict) -> bool:
         return compare(self.value(p["param_1"]), p["equality"], self.value(p["param_2"]))
 
-    def _test(self, ins: dict) -> bool:
+    def _test(self, ins: InstructionLike) -> bool:
         return evaluate(ins["parameters"], self._compare)
 
     def _go(self, target: int) -> bool:

@@ -7,11 +7,13 @@ instructions, world and seed always give the same trace and summary.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from nlgraph.instruction import InstructionLike
 from nlgraph.kinds import Outcome
 from nlgraph.sim.broker import MessageBroker
 from nlgraph.sim.bus import Bus
@@ -60,7 +62,7 @@ class _Hardware:
         self.head = _Head()
         self.caster = caster
         self.wanted = (0.0, 0.0)
-        self._imu = None
+        self._imu: dict | None = None
         self._previous_velocity = (0.0, 0.0)
         self._velocity_now = (0.0, 0.0)
         self._forward_velocity = 0.0
@@ -85,7 +87,8 @@ class _Hardware:
         self._previous_velocity = self._velocity_now
         self._imu = None
         self._dt = dt
-        self._velocity_now = tuple(self.physics.body.velocity)
+        velocity = self.physics.body.velocity
+        self._velocity_now = (velocity.x, velocity.y)
         self._forward_velocity = self.physics.forward_velocity
         self.pose = self.physics.pose
 
@@ -136,7 +139,7 @@ class Simulation:
     """One run: set up the world, the rover's simulated hardware and the thesis's nodes on a bus;
     advance one physics step at a time (the nodes run every CONTROL_EVERY steps); sum it up."""
 
-    def __init__(self, instructions: list[dict], world: World, seed: int = 0, spec: RoverSpec | None = None,
+    def __init__(self, instructions: Sequence[InstructionLike], world: World, seed: int = 0, spec: RoverSpec | None = None,
                  record_trace: bool = True, cull_camera: bool = True):
         self.world = world
         self.seed = seed
@@ -257,7 +260,7 @@ class Simulation:
         return SimResult(summary, self.trace, self.path, self.starts)
 
 
-def simulate(instructions: list[dict], world: World, seed: int = 0, max_time: float = 300.0,
+def simulate(instructions: Sequence[InstructionLike], world: World, seed: int = 0, max_time: float = 300.0,
              spec: RoverSpec | None = None, record_trace: bool = True, progress=None,
              cull_camera: bool = True) -> SimResult:
     """Run `instructions` in `world`: the same instructions, world and seed give the same result."""

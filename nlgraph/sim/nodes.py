@@ -159,7 +159,7 @@ class Pan:
         port.subscribe("pan", self.on_pan)
 
     def on_pan(self, message: dict) -> None:
-        direction = message.get("direction")
+        direction: str = message["direction"]
         self.inst = message.get("inst_count", -1)
         if direction in TILT_ANGLES:
             self.head.tilt = TILT_ANGLES[direction]
@@ -198,7 +198,7 @@ class Ultrasonic:
         self.running = message.get("status") != "system_stop"
 
     def get_data(self, request: dict) -> float:
-        param = request.get("param")
+        param: str = request["param"]
         return {"forward_distance": self.latest["front"], "back_distance": self.latest["back"]}.get(param, self.latest["pan"])
 
     def ping(self) -> None:

@@ -39,7 +39,7 @@ class Physics:
         self.space.gravity = (0, 0)
         static = self.space.static_body
         radius = world.wall_thickness / 2
-        shapes = [pymunk.Segment(static, (w.x1, w.y1), (w.x2, w.y2), radius) for w in world.walls]
+        shapes: list[pymunk.Shape] = [pymunk.Segment(static, (w.x1, w.y1), (w.x2, w.y2), radius) for w in world.walls]
         for box in world.boxes:
             corners = [(box.x, box.y), (box.x + box.width, box.y), (box.x + box.width, box.y + box.height),
                        (box.x, box.y + box.height)]
@@ -58,10 +58,10 @@ class Physics:
         self.body = pymunk.Body(mass, pymunk.moment_for_box(mass, (spec.length, spec.width)))
         self.body.position = (world.start.x, world.start.y)
         self.body.angle = math.radians(world.start.heading)
-        shape = pymunk.Poly.create_box(self.body, (spec.length, spec.width), radius=0.2)
-        shape.collision_type = ROVER_TYPE
-        shape.filter = pymunk.ShapeFilter(categories=ROVER_CATEGORY, mask=WORLD_CATEGORY)
-        shape.friction = 0.6
+        rover = pymunk.Poly.create_box(self.body, (spec.length, spec.width), radius=0.2)
+        rover.collision_type = ROVER_TYPE
+        rover.filter = pymunk.ShapeFilter(categories=ROVER_CATEGORY, mask=WORLD_CATEGORY)
+        rover.friction = 0.6
         self.control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
         self.control.position = self.body.position
         self.control.angle = self.body.angle
@@ -72,7 +72,7 @@ class Physics:
         gear.error_bias = 0
         gear.max_bias = 2.0
         gear.max_force = 50000
-        self.space.add(self.body, shape, self.control, pivot, gear)
+        self.space.add(self.body, rover, self.control, pivot, gear)
         self.contacts = 0
         self.touching = 0
         self.space.on_collision(ROVER_TYPE, SOLID_TYPE, begin=self._begin, separate=self._separate)

@@ -10,6 +10,7 @@ import math
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
+from typing import TypeGuard
 
 import yaml
 
@@ -92,7 +93,7 @@ MAX_WALLS = 100_000
 MAX_THICKNESS = 24.0
 
 
-def _finite(value) -> bool:
+def _finite(value: object) -> TypeGuard[int | float]:
     """A number a world can use: finite and within MAX_COORDINATE (a 400-digit integer is not)."""
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         return False
@@ -112,9 +113,15 @@ def _problem(path: str, line: int, message: str, help: str) -> CompileError:
     return CompileError([fail("E010", message, Span(0, 0, line, 1, line, 1), help, file=path)])
 
 
+def _line(item: dict, default: int, key: str | None = None) -> int:
+    """The line of a mapping (or of one of its keys) as the YAML loader recorded it."""
+    value = item.get(KEY_LINES, {}).get(key) if key else item.get(LINE)
+    return value if isinstance(value, int) else default
+
+
 def _number(data: dict, key: str, path: str, line: int, positive: bool = False) -> float:
     value = data.get(key)
-    line = data.get(KEY_LINES, {}).get(key, line)
+    line = _line(data, line, key)
     if not _finite(value):
         raise _problem(path, line, f"`{key}` must be a finite number (inches or degrees) of at most "
                        f"{MAX_COORDINATE:g}, got {_shown(value)}", f"write e.g. `{key}: 24`")
@@ -132,28 +139,27 @@ def parse_world(text: str, path: str) -> World:
                        "check the indentation and brackets of this line (YAML, no aliases)") from None
     if not isinstance(data, dict):
         raise _problem(path, 1, "a world file is a mapping with `walls`, `start`, …", "see docs/sim.md, section Worlds")
-    top = data.get(LINE, 1)
-    lines = data.get(KEY_LINES, {})
+    top = _line(data, 1)
     for key in ("walls", "boxes"):
         if not isinstance(data.get(key) or [], list):
-            raise _problem(path, lines.get(key, top), f"`{key}` must be a list", f"write `{key}:` and one `- …` line per item")
+            raise _problem(path, _line(data, top, key), f"`{key}` must be a list", f"write `{key}:` and one `- …` line per item")
     walls = []
     if len(data.get("walls") or []) > MAX_WALLS:
-        raise _problem(path, lines.get("walls", top), f"more than {MAX_WALLS} walls", "join walls that touch into longer ones")
+        raise _problem(path, _line(data, top, "walls"), f"more than {MAX_WALLS} walls", "join walls that touch into longer ones")
     for item in data.get("walls") or []:
         if not (isinstance(item, list) and len(item) == 4 and all(_finite(v) for v in item)):
-            raise _problem(path, lines.get("walls", top), f"each wall is `[x1, y1, x2, y2]`: four finite numbers of "
+            raise _problem(path, _line(data, top, "walls"), f"each wall is `[x1, y1, x2, y2]`: four finite numbers of "
                            f"inches, at most {MAX_COORDINATE:g}; got {_shown(item)}", "write e.g. `- [0, 0, 0, 120]`")
         segment = Segment(*map(float, item))
         if (segment.x1, segment.y1) == (segment.x2, segment.y2):
-            raise _problem(path, lines.get("walls", top), f"the wall {_shown(item)} has no length",
+            raise _problem(path, _line(data, top, "walls"), f"the wall {_shown(item)} has no length",
                            "give its two different ends")
         walls.append(segment)
     boxes = []
     for item in data.get("boxes") or []:
         if not isinstance(item, dict):
             raise _problem(path, top, "each box is `{x, y, width, height}`", "write e.g. `- {x: 90, y: 100, width: 60, height: 40}`")
-        line = item.get(LINE, top)
+        line = _line(item, top)
         boxes.append(Box(_number(item, "x", path, line), _number(item, "y", path, line),
                          _number(item, "width", path, line, True), _number(item, "height", path, line, True)))
     ball = None
@@ -161,7 +167,7 @@ def parse_world(text: str, path: str) -> World:
         item = data["ball"]
         if not isinstance(item, dict):
             raise _problem(path, top, "`ball` is `{x, y, radius, color}`", "write e.g. `ball: {x: 0, y: 60, radius: 4}`")
-        line = item.get(LINE, top)
+        line = _line(item, top)
         color = item.get("color", "orange")
         if not isinstance(color, str) or color not in COLORS:
             raise _problem(path, line, f"unknown ball colour {_shown(color)}", "use one of: " + ", ".join(COLORS))
@@ -171,13 +177,13 @@ def parse_world(text: str, path: str) -> World:
     if not isinstance(start, dict):
         raise _problem(path, top, "the world needs a `start: {x, y, heading}` for the rover",
                        "write e.g. `start: {x: 24, y: 20, heading: 90}`")
-    line = start.get(LINE, top)
+    line = _line(start, top)
     pose = Pose(_number(start, "x", path, line), _number(start, "y", path, line),
                 _number(start, "heading", path, line) if "heading" in start else 90.0)
     goal = None
     if data.get("goal") is not None:
         item = data["goal"]
-        line = item.get(LINE, top) if isinstance(item, dict) else top
+        line = _line(item, top) if isinstance(item, dict) else top
         if not isinstance(item, dict):
             raise _problem(path, line, "`goal` is `{x_min, y_min, x_max, y_max}`", "write the goal region's corners")
         goal = Region(*(_number(item, k, path, line) for k in ("x_min", "y_min", "x_max", "y_max")))
@@ -187,11 +193,11 @@ def parse_world(text: str, path: str) -> World:
         raise _problem(path, top, "the world has no walls or boxes", "add `walls:` (segments in inches)")
     thickness = _number(data, "wall_thickness", path, top, positive=True) if "wall_thickness" in data else 1.0
     if thickness > MAX_THICKNESS:
-        raise _problem(path, lines.get("wall_thickness", top), f"`wall_thickness` must be at most {MAX_THICKNESS:g} inches",
+        raise _problem(path, _line(data, top, "wall_thickness"), f"`wall_thickness` must be at most {MAX_THICKNESS:g} inches",
                        "write e.g. `wall_thickness: 1`")
     if ball is not None and ball.radius > 100:
-        raise _problem(path, lines.get("ball", top), "the ball's radius must be at most 100 inches", "write e.g. `radius: 4`")
-    _check_start(pose, walls, boxes, thickness, path, start.get(LINE, top))
+        raise _problem(path, _line(data, top, "ball"), "the ball's radius must be at most 100 inches", "write e.g. `radius: 4`")
+    _check_start(pose, walls, boxes, thickness, path, _line(start, top))
     return World(str(data.get("name") or Path(path).stem), str(data.get("description", "")).strip(),
                  tuple(walls), tuple(boxes), ball, pose, goal, thickness)
 

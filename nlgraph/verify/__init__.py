@@ -3,6 +3,8 @@ Every check is a rule (`RULES`), documented in docs/verify.md."""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from nlgraph.instruction import InstructionLike
 from nlgraph.diagnostics import Diagnostic, Source, Span, has_errors
 from nlgraph.gcpause import paused_gc
 from nlgraph.verify.cfg import ProgramGraph
@@ -13,7 +15,7 @@ RULES = FIELD_RULES + GRAPH_RULES + SEMANTIC_RULES
 
 
 @paused_gc
-def verify_instructions(instructions: list[dict], source: Source | None = None,
+def verify_instructions(instructions: Sequence[InstructionLike], source: Source | None = None,
                         spans: list[Span] | None = None) -> list[Diagnostic]:
     """Every finding about the graph; semantic checks run only on a structurally sound graph."""
     graph = ProgramGraph(instructions, spans)

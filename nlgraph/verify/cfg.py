@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 import json
 from collections import deque
 from dataclasses import dataclass
 from functools import cached_property
 from typing import TYPE_CHECKING
 
+from nlgraph.instruction import InstructionLike
 from nlgraph.diagnostics import NO_SPAN, Diagnostic, Source, Span, fail
 from nlgraph.kinds import InstType
 
@@ -27,7 +29,7 @@ def inst_type(instruction) -> str | None:
     return kind if isinstance(kind, str) else None
 
 
-def edges(instruction: dict) -> list[tuple[object, str]]:
+def edges(instruction: InstructionLike) -> list[tuple[object, str]]:
     """(target, kind) pairs: kind is "true"/"false" for conditionals, "next" otherwise; -1 → END."""
     def target(value):
         return END if value == -1 else value
@@ -37,16 +39,13 @@ def edges(instruction: dict) -> list[tuple[object, str]]:
     return [(target(instruction.get("inst_next")), "next")]
 
 
-def successor_lists(instructions: list[dict]) -> Edges:
+def successor_lists(instructions: Sequence[InstructionLike]) -> Edges:
     """Adjacency by position (END = -1), for the checks, which must be fast on large graphs."""
     n = len(instructions)
     result = []
     for instruction in instructions:
         nxt, fail = instruction.get("inst_next"), instruction.get("inst_fail_next")
-        if inst_type(instruction) in CONDITIONAL:
-            pairs = ((nxt, "true"), (fail, "false"))
-        else:
-            pairs = ((nxt, "next"),)
+        pairs = ((nxt, "true"), (fail, "false")) if inst_type(instruction) in CONDITIONAL else ((nxt, "next"),)
         result.append([(t, kind) for t, kind in pairs
                        if type(t) is int and -1 <= t < n])
     return result
@@ -59,7 +58,7 @@ class ProgramGraph:
     graph is the reference these lists are tested against; building it alone for 100k instructions
     takes longer than the verifier's whole budget (docs/verify.md), so the checks do not use it."""
 
-    instructions: list[dict]
+    instructions: Sequence[InstructionLike]
     spans: list[Span] | None = None
 
     @cached_property
@@ -116,7 +115,7 @@ def closure(starts, adjacency: Edges) -> set[int]:
     return seen
 
 
-def build_cfg(instructions: list[dict]) -> nx.MultiDiGraph:
+def build_cfg(instructions: Sequence[InstructionLike]) -> nx.MultiDiGraph:
     """Nodes are inst_counts plus END; each edge has `kind` true/false/next."""
     import networkx as nx  # only for callers that want the graph object: the checks read successor lists
 
@@ -131,13 +130,13 @@ def build_cfg(instructions: list[dict]) -> nx.MultiDiGraph:
     return graph
 
 
-def instruction_span(instruction: dict, fallback: Span) -> Span:
+def instruction_span(instruction: InstructionLike, fallback: Span) -> Span:
     source = instruction.get("source") if isinstance(instruction, dict) else None
     if isinstance(source, dict) and isinstance(source.get("line"), int) and isinstance(source.get("column"), int):
         line, column = source["line"], source["column"]
-        end_line = source.get("end_line", line) if isinstance(source.get("end_line"), int) else line
-        end_column = source.get("end_column", column + 1) if isinstance(source.get("end_column"), int) else column + 1
-        return Span(0, 0, line, column, end_line, end_column)
+        end_line, end_column = source.get("end_line"), source.get("end_column")
+        return Span(0, 0, line, column, end_line if isinstance(end_line, int) else line,
+                    end_column if isinstance(end_column, int) else column + 1)
     return fallback
 
 

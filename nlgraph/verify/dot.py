@@ -4,6 +4,8 @@ edges drawn bold; the instructions a macro made are grouped in a cluster named a
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from nlgraph.instruction import InstructionLike
 from nlgraph.conditions import describe
 from nlgraph.verify.cfg import CONDITIONAL, edges
 
@@ -21,7 +23,7 @@ def _short(text: str) -> str:
     return text if len(text) <= MAX_LABEL else text[: MAX_LABEL - 1] + "…"
 
 
-def describe_instruction(ins: dict) -> str:
+def describe_instruction(ins: InstructionLike) -> str:
     """A few words for what an instruction does: for macro expansions and hand-written arrays."""
     params = ins.get("parameters", {})
     kind = ins.get("inst_type")
@@ -52,7 +54,12 @@ def describe_instruction(ins: dict) -> str:
     return " ".join(words)
 
 
-def to_dot(instructions: list[dict], title: str = "mission") -> str:
+def _source(instruction: InstructionLike) -> dict:
+    source = instruction.get("source")
+    return source if isinstance(source, dict) else {}
+
+
+def to_dot(instructions: Sequence[InstructionLike], title: str = "mission") -> str:
     lines = [f"digraph {_quote(title)} {{",
              '  graph [rankdir=TB, fontname="Helvetica", labelloc=t, label=' + _quote(title) + "];",
              '  node [fontname="Helvetica", fontsize=10, style=filled, fillcolor="#f4f4f4"];',
@@ -60,7 +67,7 @@ def to_dot(instructions: list[dict], title: str = "mission") -> str:
              '  END [shape=doublecircle, label="END", fillcolor="#dddddd"];']
     clusters: list[tuple[str, list[int]]] = []
     for index, ins in enumerate(instructions):
-        source = ins.get("source") if isinstance(ins.get("source"), dict) else {}
+        source = _source(ins)
         macro = source.get("macro")
         key = f"{macro}@{source.get('line')}:{source.get('column')}" if macro else None
         if key and clusters and clusters[-1][0] == key:
@@ -69,11 +76,11 @@ def to_dot(instructions: list[dict], title: str = "mission") -> str:
             clusters.append((key, [index]))
     in_cluster = {i for _, members in clusters for i in members}
 
-    def node_line(index: int, ins: dict) -> str:
-        source = ins.get("source") if isinstance(ins.get("source"), dict) else {}
+    def node_line(index: int, ins: InstructionLike) -> str:
+        source = _source(ins)
         text = _short(describe_instruction(ins) if source.get("macro") or not source.get("text") else source["text"])
         label = f"{index} {ins.get('inst_type')}\n{text}"
-        shape = SHAPES.get(ins.get("inst_type"), "box")
+        shape = SHAPES.get(str(ins.get("inst_type")), "box")
         return f"  n{index} [shape={shape}, label={_quote(label)}];"
 
     for index, ins in enumerate(instructions):

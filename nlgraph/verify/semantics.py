@@ -5,14 +5,15 @@ units, always-true tests, programs that end with the rover moving."""
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
+from nlgraph.instruction import InstructionLike
 from nlgraph.conditions import comparisons
 from nlgraph.diagnostics import WARNING, Diagnostic, fail, warn
 from nlgraph.kinds import Severity
 from nlgraph.vocabulary import DISTANCES, SENSED_DISTANCES, SENSOR_RANGE, has_default, is_live
-from nlgraph.verify.cfg import ProgramGraph
+from nlgraph.verify.cfg import Edges, ProgramGraph
 from nlgraph.verify.rules import Findings, rule, run_rules
 
 TESTS = {"check", "check_alt", "loop", "loop_wait"}
@@ -22,7 +23,7 @@ def _words(name: str) -> str:
     return "the " + name.replace("_", " ")
 
 
-def _vars(ins: dict) -> list[str]:
+def _vars(ins: InstructionLike) -> list[str]:
     params = ins["parameters"]
     names = []
     if ins["inst_type"] in TESTS:
@@ -38,7 +39,10 @@ def _vars(ins: dict) -> list[str]:
 MOVING, STOPPED = frozenset({"moving"}), frozenset({"stopped"})
 
 
-def _effects(ins: dict) -> tuple[str | None, frozenset | None, frozenset | None]:
+Effects = tuple[str | None, frozenset | None, frozenset | None]  # (variable stored, pan facing, motion)
+
+
+def _effects(ins: InstructionLike) -> Effects:
     """What one instruction does to the flow facts: (variable it stores, pan facing, motion)."""
     kind = ins["inst_type"]
     params = ins["parameters"]
@@ -55,7 +59,8 @@ def _effects(ins: dict) -> tuple[str | None, frozenset | None, frozenset | None]
     return stores, pan, motion
 
 
-def _flow(instructions, succ, effects):
+def _flow(instructions: Sequence[InstructionLike], succ: Edges, effects: list[Effects]
+          ) -> tuple[list[frozenset | None], list[frozenset], list[frozenset]]:
     """Facts at the entry of every instruction: (defined on every path, pan may face, may be moving)."""
     n = len(instructions)
     defined: list[frozenset | None] = [None] * n
@@ -69,7 +74,9 @@ def _flow(instructions, succ, effects):
         node = queue.popleft()
         queued[node] = False
         stores, facing, moving = effects[node]
-        out_defined = defined[node] | {stores} if stores else defined[node]
+        here = defined[node]
+        assert here is not None, "only reached instructions are queued"
+        out_defined = here | {stores} if stores else here
         out_pan = facing or pan[node]
         out_motion = moving or motion[node]
         for target, _ in succ[node]:
@@ -107,11 +114,11 @@ class Flow:
     """The graph with its data-flow facts at the entry of every instruction."""
 
     graph: ProgramGraph
-    effects: list[tuple[str | None, frozenset | None, frozenset | None]]
+    effects: list[Effects]
     defined: list[frozenset | None]  # None: unreachable
     pan: list[frozenset]
     motion: list[frozenset]
-    reached: list[tuple[int, dict]]  # what some path reaches (the structural rules report the rest)
+    reached: list[tuple[int, InstructionLike]]  # what some path reaches (the structural rules report the rest)
 
     @classmethod
     def of(cls, graph: ProgramGraph) -> Flow:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from numbers import Number
 
+from nlgraph.instruction import InstructionLike
 from nlgraph.conditions import shape_problems
 from nlgraph.diagnostics import Diagnostic, NO_SPAN, fail
 from nlgraph.kinds import Severity
@@ -42,7 +43,7 @@ def _comparison(inst_type: str, params: dict) -> list[str]:
     return problems
 
 
-def _fields(index: int, ins: dict, n: int) -> list[str]:
+def _fields(index: int, ins: InstructionLike, n: int) -> list[str]:
     """What is wrong with the fields of one instruction (empty when nothing)."""
     problems = []
     inst_type = ins.get("inst_type")
