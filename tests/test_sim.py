@@ -160,6 +160,17 @@ def test_timed_move_covers_speed_times_time():
     assert 20.0 < s["final_pose"]["y_in"] - 100.0 < 26.0  # 12 in/s for 2 s, less the acceleration
 
 
+def test_distance_moves_are_counted_by_wheels_that_are_off_by_a_few_percent():
+    """`move forward 40 inches` ends where the encoders say 40: not exactly 40, different per
+    seed, the same for the same seed."""
+    compiled = compile_mission("move forward 40 inches")
+    ends = [simulate(compiled.instructions, load_world("open"), seed=seed, record_trace=False).summary["final_pose"]["y_in"]
+            for seed in (0, 1, 2, 3, 0)]
+    travelled = [y - 100.0 for y in ends]
+    assert all(34.0 < t < 46.0 for t in travelled), travelled
+    assert len({round(t, 2) for t in travelled[:4]}) == 4 and travelled[0] == travelled[4]
+
+
 def test_timeout():
     compiled = compile_mission("while the camera can not see the ball, turn left 5 degrees")
     s = simulate(compiled.instructions, load_world("open"), max_time=5, record_trace=False).summary

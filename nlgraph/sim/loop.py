@@ -32,6 +32,7 @@ POSE_EVERY = 10  # steps between pose records in the trace
 SETTLE_TIME = 3.0  # seconds allowed for the rover to come to rest after the program ends
 BALL_REACH = 36.0  # inches from the rover's centre to the ball's centre that count as reaching it
 BALL_FACING = 30.0  # degrees: the ball must be within this of the rover's heading
+ODOMETRY_SCALE_NOISE = 0.02  # wheel encoders: σ of the run's distance scale error (2 %)
 
 
 def ball_reached(world: World, pose: tuple[float, float, float]) -> bool:
@@ -57,8 +58,10 @@ class _Hardware:
 
     def __init__(self, physics: Physics, caster: RayCaster, seed: int):
         self.physics = physics
-        names = ("front", "back", "pan", "imu")  # one generator per noise source
+        names = ("front", "back", "pan", "imu", "odometry")  # one generator per noise source
         self.rng = {name: np.random.default_rng(s) for name, s in zip(names, np.random.SeedSequence(seed).spawn(len(names)), strict=True)}
+        # wheel encoders: a scale error (wheel diameter, slip) fixed for the run
+        self.odometry_scale = 1.0 + ODOMETRY_SCALE_NOISE * float(self.rng["odometry"].normal())
         self.head = _Head()
         self.caster = caster
         self.wanted = (0.0, 0.0)
@@ -72,6 +75,10 @@ class _Hardware:
     # drive
     def command(self, speed: float, turn_rate: float) -> None:
         self.wanted = (speed, turn_rate)
+
+    def odometry(self, dt: float) -> float:
+        """Inches the wheel encoders count this tick (as a real rover's, off by a few percent)."""
+        return abs(self._forward_velocity) * dt * self.odometry_scale
 
     def forward_velocity(self) -> float:
         return self._forward_velocity

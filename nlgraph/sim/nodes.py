@@ -54,7 +54,7 @@ class Movement:
 
     def __init__(self, port, drive, spec):
         self.port = port
-        self.drive = drive  # .imu() -> dict, .command(speed, turn_rate), .forward_velocity()
+        self.drive = drive  # .imu() -> dict, .command(speed, turn_rate), .forward_velocity(), .odometry(dt)
         self.spec = spec
         self.speed_setting = 50.0
         self.motion_speed: float | None = None  # a speed given with the current motion only ("slowly")
@@ -120,7 +120,7 @@ class Movement:
             error = math.radians(wrap(self.reference + offset - heading))
             rate = max(-MAX_HOLD_RATE, min(MAX_HOLD_RATE, HEADING_GAIN * error))
             speed = -top if self.mode == "backward" else top
-            self.travelled += abs(self.drive.forward_velocity()) * dt
+            self.travelled += self.drive.odometry(dt)
             if self.goal is not None and self.travelled >= self.goal:
                 self.mode = "stopping"
                 self.goal = None
