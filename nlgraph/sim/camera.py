@@ -24,11 +24,20 @@ ORANGE_HIGH = np.array([25, 255, 255], dtype=np.uint8)
 MIN_BALL_AREA = 6.0  # pixels
 
 
-def background() -> np.ndarray:
+def _background() -> np.ndarray:
     frame = np.empty((HEIGHT, WIDTH, 3), dtype=np.uint8)
     frame[: HEIGHT // 2] = (210, 200, 190)
     frame[HEIGHT // 2 :] = (90, 90, 90)
+    frame.flags.writeable = False  # shared by every frame: copied, never changed
     return frame
+
+
+BACKGROUND = _background()
+
+
+def background() -> np.ndarray:
+    """Sky and floor, nothing else: a new frame to draw on."""
+    return BACKGROUND.copy()
 
 
 def ball_in_view(ball, x: float, y: float, angle: float) -> bool:
@@ -52,7 +61,6 @@ ROWS = np.arange(HEIGHT)[:, None]
 
 def render(caster: RayCaster, ball, x: float, y: float, angle: float) -> np.ndarray:
     """A BGR frame seen from (x, y) looking along `angle` (radians): one ray per column."""
-    frame = background()
     horizon = HEIGHT / 2
     rays = angle + COLUMN_ANGLES
     distance, on_ball = caster.cast(x, y, rays, VIEW_RANGE)
@@ -71,14 +79,23 @@ def render(caster: RayCaster, ball, x: float, y: float, angle: float) -> np.ndar
         bottom = np.where(on_ball, centre + FOCAL * half / depth, bottom)
         colors[on_ball] = ball.color
     mask = seen[None, :] & (ROWS >= np.floor(top)[None, :]) & (ROWS < np.ceil(bottom)[None, :])
-    frame[mask] = np.broadcast_to(colors[None, :, :], (HEIGHT, WIDTH, 3))[mask]
-    return frame
+    return np.where(mask[:, :, None], colors[None, :, :], BACKGROUND)
+
+
+def _orange(frame: np.ndarray) -> np.ndarray:
+    return cv2.inRange(cv2.cvtColor(frame, cv2.COLOR_BGR2HSV), ORANGE_LOW, ORANGE_HIGH)
+
+
+def ball_box(frame: np.ndarray) -> tuple[int, int, int, int]:
+    """(x, y, width, height) in pixels around every orange pixel of a frame in which the tracker
+    sees the ball: what a recording draws on its camera frames."""
+    x, y, w, h = cv2.boundingRect(_orange(frame))
+    return int(x), int(y), int(w), int(h)
 
 
 def track_ball(frame: np.ndarray) -> tuple[bool, float | None, float]:
     """(seen, horizontal centre in pixels, area) of the largest orange blob."""
-    hsv = cv2.cvtColor(frame, cv2.COLOR_BGR2HSV)
-    mask = cv2.inRange(hsv, ORANGE_LOW, ORANGE_HIGH)
+    mask = _orange(frame)
     contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
     if not contours:
         return False, None, 0.0
