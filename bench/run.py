@@ -1,13 +1,15 @@
-"""Benchmarks, one command: `python bench/run.py [compile|verify|sim|scale|cold]...` (all by default).
+"""Benchmarks, one command: `python bench/run.py [compile|verify|sim|scale|cold|record]...` (all by default).
 
 Every figure is measured in this run and printed beside the ratio that matters, so a noisy
 machine shows up as noise in both numbers rather than as a wrong conclusion.
 Targets: compile >= 10,000 sentences/s warm and linear; verify 100k instructions <= 1 s and
-linear; simulate the maze missions >= 1,000x real time (headless, all sensors and the camera).
+linear; simulate the maze missions >= 1,000x real time (headless, all sensors and the camera);
+a recorded run <= 1.3x the plain run.
 """
 
 from __future__ import annotations
 
+import os
 import statistics
 import sys
 import time
@@ -149,11 +151,58 @@ def bench_cold() -> None:
           f"(target <= x1.25: {verdict(check / floor <= 1.25)})")
 
 
+def _cpu_with_children() -> float:
+    """CPU time of this process and the children it waited for (ffmpeg encodes the videos)."""
+    t = os.times()
+    return t.user + t.system + t.children_user + t.children_system
+
+
+def bench_record() -> None:
+    """Recording overhead: a run with the recording observer and its MCAP file (target <= 1.3x
+    the plain run), and with a video as well, as ratios of the plain run measured here."""
+    import tempfile
+
+    from nlgraph.sim.loop import simulate
+    from nlgraph.sim.mcap import write_mcap
+    from nlgraph.sim.recording import Recorder
+    from nlgraph.sim.video import write_video
+    from nlgraph.sim.world import load_world
+
+    text = (ROOT / "corpus" / "table_6_7_maze1_path3.txt").read_text(encoding="utf-8")
+    instructions = compile_mission(text).instructions
+    world = load_world("maze1")
+    folder = Path(tempfile.mkdtemp())
+
+    def recorded(video: bool) -> None:
+        recorder = Recorder(text)
+        simulate(instructions, world, seed=0, record_trace=False, observer=recorder)
+        assert recorder.timeline is not None
+        write_mcap(recorder.timeline, folder / "run.mcap")
+        if video:
+            write_video(recorder.timeline, folder / "run.mp4")
+
+    def median(fn, runs: int = 5) -> float:
+        times = []
+        for _ in range(runs):
+            started = _cpu_with_children()
+            fn()
+            times.append(_cpu_with_children() - started)
+        return statistics.median(times)
+
+    plain = median(lambda: simulate(instructions, world, seed=0, record_trace=False))
+    record = median(lambda: recorded(False))
+    video = median(lambda: recorded(True), 3)
+    size = (folder / "run.mcap").stat().st_size
+    print(f"record:  plain run {plain:.3f} s, recorded {record:.3f} s = x{record / plain:.2f} "
+          f"({'met' if record / plain <= 1.3 else 'NOT met'}: target <= 1.3x), MCAP {size / 1e6:.2f} MB; "
+          f"with an MP4 video {video:.3f} s = x{video / plain:.2f}")
+
+
 def main(argv: list[str]) -> None:
-    chosen = argv or ["compile", "verify", "sim", "scale", "cold"]
+    chosen = argv or ["compile", "verify", "sim", "scale", "cold", "record"]
     for name in chosen:
         {"compile": bench_compile, "verify": bench_verify, "sim": bench_sim, "scale": bench_scale,
-         "cold": bench_cold}[name]()
+         "cold": bench_cold, "record": bench_record}[name]()
 
 
 if __name__ == "__main__":

@@ -1,19 +1,21 @@
-"""`nlgraph run`: a mission on the simulated rover; one summary, optional trace and plot."""
+"""`nlgraph run`: a mission on the simulated rover; one summary, optional trace, plot, recording
+and video (or many runs: nlgraph/cli/batch.py)."""
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 import json
 import math
 import os
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path, PurePath
 
-from nlgraph.instruction import InstructionLike
+from nlgraph.cli import recordings
 from nlgraph.cli.common import Mission, UsageError, check_file, lexicon_option, print_diagnostics, write_output
 from nlgraph.data import data_path
 from nlgraph.diagnostics import CompileError, render
+from nlgraph.instruction import InstructionLike
 from nlgraph.kinds import Outcome
 
 DEFAULT_MISSION = "table_6_7_maze1_path3.txt"  # thesis table 6.7: maze 1, path 3
@@ -98,6 +100,7 @@ def _check_arguments(args) -> None:
             folder = Path(out).parent
             if not folder.is_dir() or not os.access(folder, os.W_OK) or Path(out).is_dir():
                 raise UsageError(f"{out}: cannot write there")
+    recordings.check_options(args)
 
 
 def run(args) -> int:
@@ -122,11 +125,14 @@ def run(args) -> int:
         print(problem, file=sys.stderr)
         return 1
     instructions = mission.instructions
+    observer = recordings.observer_for(args, mission.compiled.source.text, sys.stderr)
     started = time.perf_counter()
     outcome = simulate(instructions, world, seed=args.seed, max_time=args.max_time,
                        record_trace=args.trace is not None,
-                       progress=_progress(sys.stderr) if args.format == "text" else None)
+                       progress=_progress(sys.stderr) if args.format == "text" and not args.live else None,
+                       observer=observer)
     wall = time.perf_counter() - started
+    recordings.write_files(args, observer)
     summary = dict(outcome.summary)
     summary["mission"] = name
     summary["wall_time_s"] = round(wall, 4)
@@ -191,6 +197,7 @@ def register(sub) -> None:
     run_parser.add_argument("--seeds", metavar="RANGE", help="many runs: seeds such as 0-99 or 1,4,9 (a table of outcomes)")
     run_parser.add_argument("--worlds", nargs="+", metavar="NAME|PATH", help="many runs: these worlds (each with every seed)")
     run_parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel processes for many runs")
+    recordings.add_options(run_parser)
     run_parser.add_argument("--format", choices=["text", "json"], default="text")
     lexicon_option(run_parser)
     run_parser.set_defaults(func=run)

@@ -7,9 +7,10 @@ instructions, world and seed always give the same trace and summary.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import Protocol
 
 import numpy as np
 
@@ -119,6 +120,16 @@ class _Hardware:
         return dict(zip(names, readings, strict=True))
 
 
+class Observer(Protocol):
+    """Watches a run from outside (recordings, a live view): called after each control tick
+    with that tick's camera frame (every FRAME_EVERY steps, else None), whether the sonars
+    pinged, and the broker's new events; then once with the result."""
+
+    def tick(self, sim: Simulation, now: float, frame: np.ndarray | None, pinged: bool, events: list) -> None: ...
+
+    def finish(self, sim: Simulation, result: SimResult) -> None: ...
+
+
 @dataclass
 class SimResult:
     summary: dict
@@ -147,8 +158,10 @@ class Simulation:
     advance one physics step at a time (the nodes run every CONTROL_EVERY steps); sum it up."""
 
     def __init__(self, instructions: Sequence[InstructionLike], world: World, seed: int = 0, spec: RoverSpec | None = None,
-                 record_trace: bool = True, cull_camera: bool = True):
+                 record_trace: bool = True, cull_camera: bool = True, observer: Observer | None = None):
         self.world = world
+        self.instructions = instructions
+        self.observer = observer
         self.seed = seed
         self.spec = spec or RoverSpec()
         self.record_trace = record_trace
@@ -204,6 +217,7 @@ class Simulation:
                                    "back_in": round(ultrasonic.latest["back"], 2),
                                    "pan_in": round(ultrasonic.latest["pan"], 2),
                                    "pan_deg": hardware.head.angle, "ball_seen": tracking.seen})
+        frame = None
         if step % FRAME_EVERY == 0:
             cx, cy, facing = hardware.mount("pan")
             visible = not self.cull_camera or ball_in_view(self.world.ball, cx, cy, facing)
@@ -225,6 +239,8 @@ class Simulation:
             if self.record_trace:
                 self.trace.append({"t": round(event.time, 3), "event": "instruction_" + event.kind
                                    if event.kind in ("start", "end") else event.kind, "inst": event.inst, **event.detail})
+        if self.observer is not None:
+            self.observer.tick(self, now, frame, step % PING_EVERY == 0, broker.events[self.seen_events:])
         self.seen_events = len(broker.events)
         if broker.outcome is not None:
             # the system stop is out: let the rover come to rest, so a late contact still counts
@@ -264,11 +280,17 @@ class Simulation:
             summary["safety_stop"] = {"inst": stop.inst, "t": round(stop.time, 3), **stop.detail}
         if outcome == Outcome.COLLISION:
             summary["collision_inst"] = broker.pc
-        return SimResult(summary, self.trace, self.path, self.starts)
+        result = SimResult(summary, self.trace, self.path, self.starts)
+        if self.observer is not None:
+            self.observer.finish(self, result)
+        return result
 
 
 def simulate(instructions: Sequence[InstructionLike], world: World, seed: int = 0, max_time: float = 300.0,
              spec: RoverSpec | None = None, record_trace: bool = True, progress=None,
-             cull_camera: bool = True) -> SimResult:
-    """Run `instructions` in `world`: the same instructions, world and seed give the same result."""
-    return Simulation(instructions, world, seed, spec, record_trace, cull_camera).run(max_time, progress)
+             cull_camera: bool = True, observer: Observer | None = None) -> SimResult:
+    """Run `instructions` in `world`: the same instructions, world and seed give the same result.
+    An observer (a recording) sees every control tick; it cannot change the run."""
+    if observer is not None:
+        cull_camera = False  # a recording shows every frame (culling changes no result: tests)
+    return Simulation(instructions, world, seed, spec, record_trace, cull_camera, observer).run(max_time, progress)

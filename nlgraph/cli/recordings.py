@@ -1,0 +1,166 @@
+"""What `nlgraph run` and `nlgraph replay` share for recordings: the options (--record, --video,
+--gif, --fps, --speed), their checks before a long run, and writing the files at its end; and
+`--live`, which serves the run to Foxglove over a WebSocket on loopback while it runs."""
+
+from __future__ import annotations
+
+import os
+import time
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from nlgraph.cli.common import UsageError
+from nlgraph.sim.recording import Recorder, Timeline
+
+if TYPE_CHECKING:
+    from nlgraph.sim.mcap import Channels
+
+MAX_FPS = 60.0
+MAX_SPEED = 100.0
+
+
+def add_video_options(parser) -> None:
+    parser.add_argument("--video", metavar="OUT.mp4", help="write a video of the run (H.264 MP4, plays in browsers)")
+    parser.add_argument("--gif", metavar="OUT.gif", help="write the video as an animated GIF")
+    parser.add_argument("--fps", type=float, default=10.0, help="video frames per second of video (default 10)")
+    parser.add_argument("--speed", type=float, default=1.0,
+                        help="sim seconds per video second (default 1: a 40 s run is a 40 s video)")
+
+
+def add_options(parser) -> None:
+    parser.add_argument("--record", metavar="OUT.mcap", help="record the run for Foxglove (MCAP: scene, pose, sonar, "
+                        "IMU, camera, sentences; docs/recordings.md)")
+    add_video_options(parser)
+    parser.add_argument("--live", action="store_true", help="serve the run to Foxglove on ws://127.0.0.1:PORT while "
+                        "it runs, in real time")
+    parser.add_argument("--rate", type=float, default=1.0, help="with --live: sim seconds per wall second (default 1)")
+    parser.add_argument("--port", type=int, default=8765, help="with --live: the WebSocket port (default 8765)")
+
+
+def _writable(out: str, suffixes: tuple[str, ...], what: str) -> None:
+    if Path(out).suffix.lower() not in suffixes:
+        raise UsageError(f"{out}: {what}; give a name ending in {' or '.join(suffixes)}")
+    folder = Path(out).parent
+    if not folder.is_dir() or not os.access(folder, os.W_OK) or Path(out).is_dir():
+        raise UsageError(f"{out}: cannot write there")
+
+
+def check_video_options(args) -> None:
+    if args.video:
+        _writable(args.video, (".mp4",), "the video is an MP4 file")
+    if args.gif:
+        _writable(args.gif, (".gif",), "--gif writes a GIF file")
+    if not 0 < args.fps <= MAX_FPS:
+        raise UsageError(f"--fps must be greater than 0 and at most {MAX_FPS:g}")
+    if not 0 < args.speed <= MAX_SPEED:
+        raise UsageError(f"--speed must be greater than 0 and at most {MAX_SPEED:g}")
+
+
+def check_options(args) -> None:
+    """Fail before a long run, not after it."""
+    if args.record:
+        _writable(args.record, (".mcap",), "a recording is an MCAP file")
+    check_video_options(args)
+    if not 0 < args.rate <= MAX_SPEED:
+        raise UsageError(f"--rate must be greater than 0 and at most {MAX_SPEED:g}")
+    if not 1 <= args.port <= 65535:
+        raise UsageError("--port must be from 1 to 65535")
+    if (args.record or args.video or args.gif or args.live) and (args.seeds is not None or args.worlds):
+        raise UsageError("--record, --video, --gif and --live show one run; leave them out with --seeds/--worlds")
+    _require_extra(args)
+
+
+def _require_extra(args) -> None:
+    """The recording extra's packages, checked before the run."""
+    needed = []
+    if args.record or args.live:
+        needed.append(("foxglove", "foxglove-sdk"))
+    if args.video or args.gif:
+        needed.append(("imageio_ffmpeg", "imageio-ffmpeg"))
+    for module, package in needed:
+        try:
+            __import__(module)
+        except ImportError:
+            raise UsageError(f"{package} is not installed; install the recording extra: "
+                             "pip install 'nlgraph[record]'") from None
+
+
+def wanted(args) -> bool:
+    return bool(args.record or args.video or args.gif or args.live)
+
+
+class LiveView(Recorder):
+    """A recorder that also serves what it records to Foxglove as the run goes, paced so that
+    `rate` sim seconds pass per wall second (the pacing happens here, never inside the sim)."""
+
+    def __init__(self, mission: str, rate: float, port: int):
+        super().__init__(mission)
+        import foxglove
+
+        self.context = foxglove.Context()
+        self.server = foxglove.start_server(name="nlgraph", host="127.0.0.1", port=port, context=self.context)
+        self.rate = rate
+        self.channels: Channels | None = None
+        self.logged: dict[str, float] = {}
+        self.started = time.perf_counter()
+
+    def tick(self, sim, now, frame, pinged, events) -> None:
+        from nlgraph.sim.mcap import Channels
+
+        super().tick(sim, now, frame, pinged, events)
+        if self.channels is None:
+            self.channels = Channels(self.context, sim.world)
+            self.channels.start()
+        self._publish()
+        ahead = now / self.rate - (time.perf_counter() - self.started)
+        if ahead > 0:
+            time.sleep(ahead)
+
+    def _publish(self) -> None:
+        """What the timeline gained since the last tick."""
+        from nlgraph.sim.mcap import replay_into
+
+        if self.channels is not None and self.timeline is not None:
+            self.logged = replay_into(self.channels, self.timeline, self.logged)
+
+    def finish(self, sim, result) -> None:
+        super().finish(sim, result)
+        self._publish()
+        self.server.stop()
+
+
+def observer_for(args, mission: str, stream) -> Recorder | None:
+    if not wanted(args):
+        return None
+    if args.live:
+        view = LiveView(mission, args.rate, args.port)
+        print(f"live: open Foxglove and connect to ws://127.0.0.1:{view.server.port}", file=stream)
+        return view
+    return Recorder(mission)
+
+
+def write_videos(args, timeline: Timeline) -> None:
+    from nlgraph.sim.video import write_video
+
+    for out in (args.video, args.gif):
+        if out:
+            write_video(timeline, _temporary(out), args.fps, args.speed)
+            os.replace(_temporary(out), out)
+
+
+def _temporary(out: str) -> str:
+    """Beside the output, with the same suffix (ffmpeg picks the format by it); renamed when whole."""
+    path = Path(out)
+    return str(path.with_name(f".{path.stem}.partial{path.suffix}"))
+
+
+def write_files(args, observer: Recorder | None) -> None:
+    """The recording and videos of the run that `observer` watched."""
+    if observer is None or observer.timeline is None:
+        return
+    if args.record:
+        from nlgraph.sim.mcap import write_mcap
+
+        write_mcap(observer.timeline, _temporary(args.record))
+        os.replace(_temporary(args.record), args.record)
+    write_videos(args, observer.timeline)
