@@ -128,6 +128,9 @@ def test_a_recording_reads_back_as_the_timeline_it_was_written_from(world1_run):
         assert (t, x, y) == pytest.approx((t2, x2, y2), abs=1e-6)
         assert abs((heading - heading2 + 180) % 360 - 180) < 1e-6
     assert back.sonar == timeline.sonar and back.imu == timeline.imu and back.pan == timeline.pan
+    assert len(back.cones) == len(timeline.cones) and all(
+        abs(a - b) < 2e-3 for ping, again in zip(back.cones, timeline.cones, strict=True)
+        for row, row2 in zip(ping, again, strict=True) for a, b in zip(row, row2, strict=True))
     assert back.frames == timeline.frames and back.running == timeline.running and back.events == timeline.events
     assert back.mission == timeline.mission and back.seed == timeline.seed and back.world == timeline.world
     assert back.summary["outcome"] == "completed"

@@ -22,7 +22,7 @@ from nlgraph.sim.camera import background, ball_in_view, render
 from nlgraph.sim.nodes import Arbiter, BallTracking, Movement, Pan, Timer, Ultrasonic
 from nlgraph.sim.physics import RAY_FILTER, Physics, RoverSpec
 from nlgraph.sim.rays import RayCaster
-from nlgraph.sim.sensors import imu_reading, ultrasonic_readings
+from nlgraph.sim.sensors import cone_rays, imu_reading, readings_of
 from nlgraph.sim.world import World
 
 DT = 0.01  # seconds of physics per step (100 Hz)
@@ -72,6 +72,7 @@ class _Hardware:
         self._forward_velocity = 0.0
         self._dt = DT
         self.pose = physics.pose
+        self.cones = np.zeros((3, 0))  # the last ping's ray distances: front, back, pan rows
 
     # drive
     def command(self, speed: float, turn_rate: float) -> None:
@@ -114,9 +115,10 @@ class _Hardware:
         return x + d * math.cos(a), y + d * math.sin(a), facing
 
     def ping_all(self) -> dict[str, float]:
-        """One ping of the front, back and pan-head sensors."""
+        """One ping of the front, back and pan-head sensors (their cones' rays kept for recordings)."""
         names = ("front", "back", "pan")
-        readings = ultrasonic_readings(self.caster, [self.mount(n) for n in names], [self.rng[n] for n in names])
+        self.cones = cone_rays(self.caster, [self.mount(n) for n in names])
+        readings = readings_of(self.cones, [self.rng[n] for n in names])
         return dict(zip(names, readings, strict=True))
 
 

@@ -12,7 +12,7 @@ from typing import Any
 from nlgraph.sim.generate import to_yaml, variant
 from nlgraph.sim.physics import RoverSpec
 from nlgraph.sim.recording import Frame, Running, Timeline
-from nlgraph.sim.sensors import CONE_DEGREES, CONE_RAYS
+from nlgraph.sim.sensors import CONE_DEGREES
 from nlgraph.sim.world import World, parse_world
 
 METRES = 0.0254  # per inch
@@ -25,10 +25,10 @@ TOPICS = {  # topic -> what it carries (docs/recordings.md is checked against th
     "/rover/path": "the path driven so far (SceneUpdate, every second)",
     "/rover/pose": "the rover's pose in the world frame (PoseInFrame, 50 Hz)",
     "/tf": "world → base_link → pan_head, and the sonar frames (FrameTransforms)",
-    "/ultrasonic/front": "the front sonar's cone and reading (LaserScan)",
-    "/ultrasonic/back": "the back sonar's cone and reading (LaserScan)",
-    "/ultrasonic/pan": "the pan-head sonar's cone and reading (LaserScan)",
-    "/ultrasonic/readings": "the three readings in inches, for a plot (JSON)",
+    "/ultrasonic/front": "the front sonar's cone: the distance along each of its rays (LaserScan)",
+    "/ultrasonic/back": "the back sonar's cone: the distance along each of its rays (LaserScan)",
+    "/ultrasonic/pan": "the pan-head sonar's cone: the distance along each of its rays (LaserScan)",
+    "/ultrasonic/readings": "the three readings (shortest ray plus noise) in inches, for a plot (JSON)",
     "/imu": "heading, yaw rate and accelerations (JSON)",
     "/pan": "the pan head's angle (JointStates)",
     "/camera/image": "the pan camera's frames with the ball detection drawn (CompressedImage, JPEG, 10 Hz)",
@@ -152,11 +152,14 @@ class Channels:
                 points=[m.Point3(x=x * METRES, y=y * METRES, z=0.0) for x, y in points],
                 color=self.colour(0.1, 0.4, 0.9))])]), log_time=_ns(t))
 
-    def sonar(self, t: float, front: float, back: float, pan: float) -> None:
+    def sonar(self, t: float, front: float, back: float, pan: float, cones: tuple[tuple[float, ...], ...]) -> None:
+        """Each sonar's cone as a scan of its rays (the geometry; nearest hit per ray), and the
+        three readings (the shortest ray plus the sensor's noise) as JSON."""
         half = math.radians(CONE_DEGREES / 2)
-        for name, reading, frame in (("front", front, "sonar_front"), ("back", back, "sonar_back"), ("pan", pan, "pan_head")):
+        for (name, frame), rays in zip((("front", "sonar_front"), ("back", "sonar_back"), ("pan", "pan_head")), cones,
+                                       strict=True):
             self.scans[name].log(self.m.LaserScan(timestamp=self.stamp(t), frame_id=frame, pose=self.pose3(0.0, 0.0, 0.0),
-                                                  start_angle=-half, end_angle=half, ranges=[reading * METRES] * CONE_RAYS),
+                                                  start_angle=-half, end_angle=half, ranges=[r * METRES for r in rays]),
                                  log_time=_ns(t))
         self.readings.log({"t": t, "front_in": front, "back_in": back, "pan_in": pan}, log_time=_ns(t))
 
@@ -208,8 +211,9 @@ def replay_into(channels: Channels, timeline: Timeline, since: dict[str, float] 
             channels.path(t, [(px, py) for _, px, py, _ in poses[:k + 1]])
     for t, angle in pans[pan_index:]:
         channels.pan(t, angle)
-    for t, front, back, pan in timeline.sonar[int(done.get("sonar", 0)):]:
-        channels.sonar(t, front, back, pan)
+    first = int(done.get("sonar", 0))
+    for (t, front, back, pan), cones in zip(timeline.sonar[first:], timeline.cones[first:], strict=True):
+        channels.sonar(t, front, back, pan, cones)
     for sample in timeline.imu[int(done.get("imu", 0)):]:
         channels.imu(*sample)
     for frame in timeline.frames[int(done.get("frames", 0)):]:
@@ -271,9 +275,11 @@ def read_mcap(path: str | Path) -> Timeline:
         stream.seek(0)
         reader = make_reader(stream, decoder_factories=factories)
         boxes: dict[float, tuple[int, int, int, int] | None] = {}
+        scans: dict[float, dict[str, tuple[float, ...]]] = {}
         jpegs: list[tuple[float, bytes]] = []
         for _, channel, message, decoded in reader.iter_decoded_messages(
-                topics=["/rover/pose", "/pan", "/ultrasonic/readings", "/imu", "/camera/image", "/camera/detection",
+                topics=["/rover/pose", "/pan", "/ultrasonic/readings", "/ultrasonic/front", "/ultrasonic/back",
+                        "/ultrasonic/pan", "/imu", "/camera/image", "/camera/detection",
                         "/mission/state", "/events"]):
             t = message.log_time / 1e9
             topic = channel.topic
@@ -285,6 +291,8 @@ def read_mcap(path: str | Path) -> Timeline:
                 timeline.pan.append((t, math.degrees(decoded.joints[0].position)))
             elif topic == "/ultrasonic/readings":
                 timeline.sonar.append((t, decoded["front_in"], decoded["back_in"], decoded["pan_in"]))
+            elif topic.startswith("/ultrasonic/"):
+                scans.setdefault(t, {})[topic] = tuple(round(r / METRES, 3) for r in decoded.ranges)
             elif topic == "/imu":
                 timeline.imu.append((t, decoded["heading_deg"], decoded["yaw_rate_rad_s"], decoded["accel_forward_in_s2"],
                                      decoded["accel_left_in_s2"]))
@@ -297,4 +305,6 @@ def read_mcap(path: str | Path) -> Timeline:
             elif topic == "/events":
                 timeline.events.append((t, "error" if decoded.level == ERROR_LEVEL else "warning", decoded.message))
         timeline.frames = [Frame(t, jpeg, boxes.get(t)) for t, jpeg in jpegs]
+        timeline.cones = [tuple(scans[t][f"/ultrasonic/{name}"] for name in ("front", "back", "pan"))
+                          for t, *_ in timeline.sonar]
     return timeline

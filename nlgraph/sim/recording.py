@@ -50,6 +50,7 @@ class Timeline:
     poses: list[tuple[float, float, float, float]] = field(default_factory=list)  # t, x, y (in), heading (deg)
     pan: list[tuple[float, float]] = field(default_factory=list)  # t, pan head angle (deg, 0 = ahead, left +)
     sonar: list[tuple[float, float, float, float]] = field(default_factory=list)  # t, front, back, pan (in)
+    cones: list[tuple[tuple[float, ...], ...]] = field(default_factory=list)  # per ping: each sonar's ray distances (in)
     imu: list[tuple[float, float, float, float, float]] = field(default_factory=list)  # t, heading, yaw rate, ax, ay
     frames: list[Frame] = field(default_factory=list)
     running: list[Running] = field(default_factory=list)  # one entry per change of instruction
@@ -90,6 +91,7 @@ class Recorder:
         if pinged:
             latest = sim.ultrasonic.latest
             timeline.sonar.append((t, latest["front"], latest["back"], latest["pan"]))
+            timeline.cones.append(tuple(tuple(round(float(d), 3) for d in row) for row in sim.hardware.cones))
         if frame is not None:
             imu = sim.hardware.imu()
             timeline.imu.append((t, imu["heading"], imu["yaw_rate"], imu["accel_forward"], imu["accel_left"]))

@@ -20,15 +20,26 @@ ACCEL_NOISE = 0.5  # in/s²
 CONE_OFFSETS = np.radians(np.linspace(-CONE_DEGREES / 2, CONE_DEGREES / 2, CONE_RAYS))
 
 
-def ultrasonic_readings(caster: RayCaster, mounts, rngs) -> list[float]:
-    """HC-SR04-like sensors, one per (x, y, angle) mount: the shortest of a few rays across each
-    cone, plus that sensor's noise, clipped to the sensor's range. All cones are cast at once."""
+def cone_rays(caster: RayCaster, mounts) -> np.ndarray:
+    """The distance along each ray of each (x, y, angle) mount's cone, one row per mount (MAX_RANGE
+    where a ray meets nothing). All cones are cast at once."""
     xs = np.repeat([m[0] for m in mounts], CONE_RAYS)
     ys = np.repeat([m[1] for m in mounts], CONE_RAYS)
     angles = (np.array([m[2] for m in mounts])[:, None] + CONE_OFFSETS[None, :]).ravel()
     distances, _ = caster.cast(xs, ys, angles, MAX_RANGE)
+    return distances.reshape(len(mounts), CONE_RAYS)
+
+
+def ultrasonic_readings(caster: RayCaster, mounts, rngs) -> list[float]:
+    """HC-SR04-like sensors, one per (x, y, angle) mount: the shortest of a few rays across each
+    cone, plus that sensor's noise, clipped to the sensor's range."""
+    return readings_of(cone_rays(caster, mounts), rngs)
+
+
+def readings_of(cones: np.ndarray, rngs) -> list[float]:
+    """What sensors with these cones (one row of ray distances each) read, with their noise."""
     readings = []
-    for best, rng in zip(distances.reshape(len(mounts), CONE_RAYS).min(axis=1), rngs, strict=True):
+    for best, rng in zip(cones.min(axis=1), rngs, strict=True):
         if best < MAX_RANGE:
             best += float(rng.normal(0.0, RANGE_NOISE))
         readings.append(float(min(MAX_RANGE, max(MIN_RANGE, best))))
