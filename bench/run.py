@@ -1,4 +1,4 @@
-"""Benchmarks, one command: `python bench/run.py [compile|verify|sim|scale|cold|record]...` (all by default).
+"""Benchmarks, one command: `python bench/run.py [compile|verify|sim|scale|cold|record|prove]...` (all by default).
 
 Every figure is measured in this run and printed beside the ratio that matters, so a noisy
 machine shows up as noise in both numbers rather than as a wrong conclusion.
@@ -198,11 +198,29 @@ def bench_record() -> None:
           f"with an MP4 video {video:.3f} s = x{video / plain:.2f}")
 
 
+def bench_prove() -> None:
+    """Model checking (SPIN): states, time and memory of the safety property for every corpus
+    mission, and for missions ten times longer (each mission's text ten times over)."""
+    from nlgraph.verify.prove import ToolMissing, check
+
+    try:
+        for path in CORPUS:
+            text = path.read_text(encoding="utf-8")
+            for label, mission in (("", text), (" x10", "\n".join([text] * 10))):
+                compiled = compile_mission(mission)
+                result = check(compiled.instructions, "safety", time_limit=300)
+                print(f"prove:   {path.stem + label:28s} {len(compiled.instructions):5d} instructions  "
+                      f"{result.status:12s} {result.states:>11,} states {result.seconds:7.2f} s {result.memory_mb:6.0f} MB"
+                      + (f"  ({result.note})" if result.note else ""))
+    except ToolMissing as missing:
+        print(f"prove:   skipped: {missing}")
+
+
 def main(argv: list[str]) -> None:
-    chosen = argv or ["compile", "verify", "sim", "scale", "cold", "record"]
+    chosen = argv or ["compile", "verify", "sim", "scale", "cold", "record", "prove"]
     for name in chosen:
         {"compile": bench_compile, "verify": bench_verify, "sim": bench_sim, "scale": bench_scale,
-         "cold": bench_cold, "record": bench_record}[name]()
+         "cold": bench_cold, "record": bench_record, "prove": bench_prove}[name]()
 
 
 if __name__ == "__main__":

@@ -9,7 +9,7 @@ from conftest import ROOT
 def _codes_in_code() -> set[str]:
     found = set()
     for path in (ROOT / "nlgraph").rglob("*.py"):
-        found |= set(re.findall(r'"([EVW]\d{3})"', path.read_text(encoding="utf-8")))
+        found |= set(re.findall(r'"([EVWP]\d{3})"', path.read_text(encoding="utf-8")))
     return found
 
 

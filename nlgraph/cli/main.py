@@ -11,10 +11,10 @@ import argparse
 import sys
 
 from nlgraph import __version__
-from nlgraph.cli import check, compile, explain, graph, replay, run, worlds
+from nlgraph.cli import check, compile, explain, graph, prove, replay, run, worlds
 from nlgraph.cli.common import EXIT_USAGE, UsageError
 
-COMMANDS = (check, compile, explain, graph, run, replay, worlds)
+COMMANDS = (check, compile, explain, graph, prove, run, replay, worlds)
 
 
 def build_parser() -> argparse.ArgumentParser:

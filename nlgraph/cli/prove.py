@@ -1,0 +1,139 @@
+"""`nlgraph prove FILE`: model-check a mission with SPIN (docs/verify.md, "Proofs"), and `nlgraph
+export --promela FILE` for people who run SPIN themselves."""
+
+from __future__ import annotations
+
+import json
+import re
+import sys
+
+from nlgraph.cli.common import EXIT_USAGE, Mission, UsageError, compile_or_report, lexicon_option, write_output
+from nlgraph.diagnostics import Diagnostic, NO_SPAN, Span, fail, render, warn
+from nlgraph.verify.cfg import instruction_span
+from nlgraph.verify.promela import ENVIRONMENTS, PROPERTIES, PROPOSITIONS, to_promela
+
+CODES = {"safety": "P101", "pan": "P102", "measured": "P103", "ltl": "P110", "sanity": "P100"}
+WHAT = {
+    "safety": ("the rover can drive toward something closer than its stopping distance here: the program relies "
+               "on the safety stop", "look before this motion, e.g. `while the forward distance is greater than "
+               "20 inches, move forward`"),
+    "pan": ("this reads the side distance while the pan head faces elsewhere on some path",
+            "pan the camera to that side before this sentence on every path to it"),
+    "measured": ("on some path this test reads a stored distance before anything measured it",
+                 "get the distance before this sentence on every path to it"),
+    "ltl": ("the property given with --ltl does not hold", "the counterexample below shows a run that breaks it"),
+}
+LTL_WORDS = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
+LTL_OPERATORS = {"X", "U", "V", "W", "true", "false"}
+
+
+def _check_ltl(formula: str) -> None:
+    unknown = sorted({w for w in LTL_WORDS.findall(formula)} - set(PROPOSITIONS) - LTL_OPERATORS)
+    if unknown:
+        raise UsageError(f"--ltl: unknown proposition {', '.join(unknown)}; use {', '.join(PROPOSITIONS)} with "
+                         "[] (always), <> (eventually), !, &&, ||, ->, U")
+    if not re.fullmatch(r"[A-Za-z_0-9\s()\[\]<>!&|\-UXVW]+", formula):
+        raise UsageError("--ltl: only propositions, [] <> ! && || -> U X and parentheses are allowed")
+
+
+def _span(mission: Mission, index: int | None) -> Span:
+    if index is None or not 0 <= index < len(mission.instructions):
+        return NO_SPAN
+    return instruction_span(mission.instructions[index], NO_SPAN)
+
+
+def _sentence(mission: Mission, index: int) -> str:
+    return str((mission.instructions[index].get("source") or {}).get("text", ""))
+
+
+def _table(mission: Mission, result) -> tuple[str, ...]:
+    rows = ["counterexample (shortest first), tick by tick:"]
+    for tick in result.trail[-12:]:
+        ran = "; ".join(f"{i} `{_sentence(mission, i)}`" for i in tick.instructions) or "(waiting)"
+        rows.append(f"tick {tick.number}: ran {ran}" + (f" -> front {tick.front}, back {tick.back}, pan {tick.pan}, "
+                                                         f"rover {tick.motion}, pan head {tick.pan_dir}"
+                                                         f"{', ball seen' if tick.ball else ''}" if tick.motion else ""))
+    if len(result.trail) > 12:
+        rows.insert(1, f"({len(result.trail) - 12} earlier ticks not shown)")
+    return tuple(rows)
+
+
+def diagnostic_for(mission: Mission, result) -> Diagnostic | None:
+    where = f"under the {result.environment} world"
+    if result.status == "holds":
+        return None
+    if result.status == "inconclusive":
+        return warn(CODES.get(result.prop, "P100"), f"{result.prop}: inconclusive {where}: {result.note}", NO_SPAN,
+                    "give it more time with --time-limit, or prove a shorter mission")
+    message, help_text = WHAT[result.prop]
+    if result.prop == "safety" and result.detail:
+        message = message.replace("something", f"something ({result.detail} sensor)")
+    found = fail(CODES[result.prop], f"{message} ({where})", _span(mission, result.at), help_text)
+    return Diagnostic(found.code, found.severity, found.message, found.span, found.help, _table(mission, result))
+
+
+def run(args) -> int:
+    from nlgraph.verify.prove import ToolMissing, prove
+
+    properties = PROPERTIES if args.property == "all" else (args.property,)
+    if args.ltl is not None:
+        _check_ltl(args.ltl)
+    if not 0 < args.time_limit <= 3600:
+        raise UsageError("--time-limit must be greater than 0 and at most 3600 seconds")
+    mission = compile_or_report(args)
+    if mission is None:
+        return 1
+    try:
+        results = prove(mission.instructions, properties, args.env, args.ltl, args.time_limit)
+    except ToolMissing as missing:
+        print(f"nlgraph: error: {missing}", file=sys.stderr)
+        return EXIT_USAGE
+    diagnostics = [d for d in (diagnostic_for(mission, r) for r in results) if d is not None]
+    if args.format == "json":
+        print(json.dumps({"path": mission.name, "environment": args.env, "results": [
+            {"property": r.prop, "status": r.status, "states": r.states, "seconds": r.seconds, "memory_mb": r.memory_mb,
+             "instruction": r.at, "note": r.note,
+             "trail": [{"tick": t.number, "instructions": list(t.instructions), "front": t.front, "back": t.back,
+                        "pan": t.pan, "motion": t.motion, "pan_head": t.pan_dir, "ball_seen": t.ball}
+                       for t in r.trail]} for r in results]}, indent=2))
+    else:
+        for diagnostic in diagnostics:
+            print(render(diagnostic, mission.compiled.source), file=sys.stdout)
+        for r in results:
+            figures = f" ({r.states:,} states, {r.seconds:.2f} s, {r.memory_mb:.0f} MB)" if r.states else ""
+            print(f"{mission.name}: {r.prop}: {r.status} under the {r.environment} world{figures}")
+    return 1 if any(r.status == "fails" for r in results) else 0
+
+
+def export(args) -> int:
+    if args.ltl is not None:
+        _check_ltl(args.ltl)
+    mission = compile_or_report(args)
+    if mission is None:
+        return 1
+    prop = "safety" if args.property == "all" else args.property
+    write_output(to_promela(mission.instructions, args.env, prop, args.ltl), args.output)
+    return 0
+
+
+def _common(parser) -> None:
+    parser.add_argument("file", metavar="FILE")
+    parser.add_argument("--env", choices=ENVIRONMENTS, default="static",
+                        help="static: the world stands still (default); free: any reading at any tick")
+    parser.add_argument("--ltl", metavar="FORMULA", help=f"a property of your own over {', '.join(PROPOSITIONS)}")
+    lexicon_option(parser)
+
+
+def register(sub) -> None:
+    parser = sub.add_parser("prove", help="model-check a mission with SPIN: safety, pan head, measured values, --ltl")
+    _common(parser)
+    parser.add_argument("--property", choices=(*PROPERTIES, "all"), default="all")
+    parser.add_argument("--time-limit", type=float, default=60.0, metavar="S", help="seconds per property (default 60)")
+    parser.add_argument("--format", choices=["text", "json"], default="text")
+    parser.set_defaults(func=run)
+    exporter = sub.add_parser("export", help="write a mission's Promela model (for your own SPIN runs)")
+    exporter.add_argument("--promela", action="store_true", required=True, help="the Promela model (the only format)")
+    _common(exporter)
+    exporter.add_argument("--property", choices=(*PROPERTIES, "all"), default="safety")
+    exporter.add_argument("-o", "--output", metavar="OUT.pml")
+    exporter.set_defaults(func=export)

@@ -1,0 +1,152 @@
+"""Model checking with SPIN: each property of nlgraph/verify/promela.py checked on its own model,
+under a stated environment, with a time and memory budget. A failed property comes back with its
+shortest counterexample (depth-first search first, then breadth-first for the shortest trail) as
+a table of ticks. SPIN (Debian's `spin`) and a C compiler must be on PATH."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import tempfile
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from nlgraph.instruction import InstructionLike
+from nlgraph.verify.promela import PROPERTIES, levels_for, to_promela
+
+MAX_DEPTH = 300_000
+MEMORY_MB = 2048
+MOTION_NAMES = {0: "stopped", 1: "forward", 2: "backward", 3: "turning", 4: "veering"}
+PAN_NAMES = {0: "center", 1: "left", 2: "right"}
+MISSING = ("model checking needs SPIN and a C compiler on PATH; on Debian or Ubuntu: "
+           "`sudo apt-get install spin gcc`")
+
+
+class ToolMissing(RuntimeError):
+    pass
+
+
+@dataclass(frozen=True, slots=True)
+class Tick:
+    """One tick of a counterexample: the instructions run in it, then the readings."""
+
+    number: int
+    instructions: tuple[int, ...]
+    front: str
+    back: str
+    pan: str
+    motion: str
+    pan_dir: str
+    ball: bool
+
+
+@dataclass(frozen=True, slots=True)
+class Result:
+    prop: str  # safety | pan | measured | ltl
+    environment: str
+    status: str  # holds | fails | inconclusive
+    states: int = 0
+    seconds: float = 0.0
+    memory_mb: float = 0.0
+    at: int | None = None  # the instruction the failure concerns
+    detail: str = ""  # e.g. "front" for safety
+    trail: tuple[Tick, ...] = field(default=())
+    note: str = ""
+
+
+def tools() -> tuple[str, str]:
+    spin, cc = shutil.which("spin"), shutil.which("gcc") or shutil.which("cc")
+    if not spin or not cc:
+        raise ToolMissing(MISSING)
+    return spin, cc
+
+
+def _run(command: list[str], folder: Path, timeout: float) -> str:
+    done = subprocess.run(command, cwd=folder, capture_output=True, text=True, timeout=timeout)
+    return done.stdout + done.stderr
+
+
+def _numbers(output: str) -> tuple[int, float, float]:
+    states = re.search(r"(\d+) states, stored", output)
+    seconds = re.search(r"pan: elapsed time ([\d.e+-]+) seconds", output)
+    memory = re.search(r"([\d.]+)\s+total actual memory usage", output)
+    return (int(states.group(1)) if states else 0, float(seconds.group(1)) if seconds else 0.0,
+            float(memory.group(1)) if memory else 0.0)
+
+
+def _trail(spin: str, folder: Path, scales, timeout: float) -> tuple[tuple[Tick, ...], int | None, str]:
+    """The counterexample SPIN left: ticks, the instruction it concerns, what failed."""
+    output = _run([spin, "-t", "-T", "model.pml"], folder, timeout)
+    ticks: list[Tick] = []
+    pending: list[int] = []
+    at, detail = None, ""
+    for line in output.splitlines():
+        line = line.strip()
+        if line.startswith("@inst "):
+            pending.append(int(line.split()[1]))
+        elif line.startswith("@tick "):
+            fields = dict(part.split("=") for part in line.split()[1:])
+            ticks.append(Tick(len(ticks) + 1, tuple(pending), scales.ahead.describe(int(fields["front"])),
+                              scales.ahead.describe(int(fields["back"])), scales.side.describe(int(fields["pan"])),
+                              MOTION_NAMES.get(int(fields["motion"]), "?"), PAN_NAMES.get(int(fields["pan_dir"]), "?"),
+                              fields["ball"] == "1"))
+            pending = []
+        elif line.startswith("@fail "):
+            words = line.split()
+            if len(words) > 2 and words[2].lstrip("-").isdigit():
+                at = int(words[2])
+            detail = " ".join(words[3:])
+    if pending:
+        ticks.append(Tick(len(ticks) + 1, tuple(pending), "", "", "", "", "", False))
+    return tuple(ticks), (at if at is not None and at >= 0 else None), detail
+
+
+def check(instructions: Sequence[InstructionLike], prop: str, environment: str = "static", ltl: str | None = None,
+          time_limit: float = 60.0) -> Result:
+    """One property under one environment."""
+    spin, cc = tools()
+    name = "ltl" if ltl is not None else prop
+    scales = levels_for(instructions, near=prop == "safety")
+    with tempfile.TemporaryDirectory(prefix="nlgraph-prove-") as tmp:
+        folder = Path(tmp)
+        (folder / "model.pml").write_text(to_promela(instructions, environment, prop, ltl), encoding="utf-8")
+        try:
+            generated = _run([spin, "-a", "model.pml"], folder, time_limit)
+            if not (folder / "pan.c").exists():
+                return Result(name, environment, "inconclusive", note=f"SPIN could not read the model: {generated[-300:]}")
+            flags = ["-DSAFETY"] if ltl is None else []
+            _run([cc, "-O0", f"-DMEMLIM={MEMORY_MB}", *flags, "-o", "pan", "pan.c"], folder, time_limit)
+            output = _run(["./pan", f"-m{MAX_DEPTH}", *(["-a"] if ltl is not None else [])], folder, time_limit)
+            states, seconds, memory = _numbers(output)
+            if "errors: 0" in output:
+                if "max search depth too small" in output or "out of memory" in output.lower():
+                    return Result(name, environment, "inconclusive", states, seconds, memory,
+                                  note="the search ran out of depth or memory")
+                return Result(name, environment, "holds", states, seconds, memory)
+            if not re.search(r"errors: [1-9]", output):
+                return Result(name, environment, "inconclusive", states, seconds, memory,
+                              note="SPIN stopped without a verdict (budget)")
+            if ltl is None:  # the shortest trail: breadth-first, to the same error
+                _run([cc, "-O0", f"-DMEMLIM={MEMORY_MB}", "-DSAFETY", "-DBFS", "-o", "pan_bfs", "pan.c"], folder,
+                     time_limit)
+                _run(["./pan_bfs", f"-m{MAX_DEPTH}"], folder, time_limit)
+            trail, at, detail = _trail(spin, folder, scales, time_limit)
+            return Result(name, environment, "fails", states, seconds, memory, at, detail, trail)
+        except subprocess.TimeoutExpired:
+            return Result(name, environment, "inconclusive", note=f"over the time budget of {time_limit:g} s")
+
+
+def prove(instructions: Sequence[InstructionLike], properties: Sequence[str] = PROPERTIES,
+          environment: str = "static", ltl: str | None = None, time_limit: float = 60.0) -> list[Result]:
+    """Every asked property; first a sanity run that must fail (else every "holds" would be
+    vacuous: the environment would allow no run at all)."""
+    sanity = check(instructions, "sanity", environment, time_limit=time_limit)
+    if sanity.status != "fails":
+        return [Result("sanity", environment, "inconclusive",
+                       note="the model allows no run at all, so nothing can be proved about it")]
+    results = [check(instructions, prop, environment, time_limit=time_limit) for prop in properties]
+    if ltl is not None:
+        results.append(check(instructions, "ltl", environment, ltl, time_limit))
+    return results

@@ -1,0 +1,62 @@
+/* nlgraph model: environment static, property pan; front and back as levels of 0, 1, 5, 20, 160 in; the pan reading and stored values of 0, 1, 20, 160 in; safe distance 5 in */
+#define STOPPED 0
+#define FORWARD 1
+#define BACKWARD 2
+#define TURNING 3
+#define VEER 4
+#define SAFE 5
+byte front = 9; byte back = 9; byte pan = 7; byte step;
+byte v_left = 1; byte v_right = 1; byte v_meas = 5;
+bool m_left, m_right, ball, pan_moved; byte motion = STOPPED; byte pan_dir = 0; byte speed = 50;
+bool t_run[1]; bool t_exp[1]; bool coin[1];
+short pc = 0; short last_move = -1; byte floor = 0;  /* 5 instructions; floor: see floor_for */
+#define READ_AHEAD(x) select(x : 4 .. 9); if :: (x % 2 == 1 && x != 9) -> x = x + 1 :: else -> skip fi
+#define READ_SIDE(x) select(x : 4 .. 7); if :: (x % 2 == 1 && x != 7) -> x = x + 1 :: else -> skip fi
+inline env_tick() {
+  atomic {
+    if
+    :: motion == FORWARD || motion == VEER -> if :: skip :: front > 4 && front - 2 + (front % 2) >= floor -> front = front - 2 + (front % 2) :: READ_AHEAD(step); if :: step > front -> front = step :: else -> skip fi; step = 0 fi; skip
+    :: motion == BACKWARD -> skip; READ_AHEAD(front)
+    :: motion == TURNING -> READ_AHEAD(front); skip
+    :: else -> skip
+    fi;
+    if :: motion != STOPPED || pan_moved -> READ_SIDE(pan); skip :: else -> skip fi;
+    pan_moved = false;
+    if :: t_run[0] -> if :: t_exp[0] = true :: skip fi :: else -> skip fi;
+    skip
+  }
+  printf("@tick front=%d back=%d pan=%d motion=%d pan_dir=%d ball=%d\n", front, back, pan, motion, pan_dir, ball);
+}
+active proctype mission() {
+  atomic { READ_AHEAD(front); READ_SIDE(pan) }  /* the start: any readings */
+I0: /* run: veer left */
+  pc = 0; printf("@inst 0\n");
+  motion = VEER; last_move = 0; floor = 0;
+  goto I1;
+I1: /* loop: while the forward distance is greater than 20 inches, get the right distance */
+  pc = 1; printf("@inst 1\n");
+  if :: (front > 7) -> 
+  goto I2;
+  :: else -> 
+  goto I3;
+  fi;
+I2: /* get: get the right distance */
+  pc = 2; printf("@inst 2\n");
+  if :: pan_dir != 2 -> printf("@fail pan 2 right\n"); assert(false) :: else -> skip fi;
+  v_right = pan; m_right = true;
+  env_tick(); goto I1;
+I3: /* run: stop */
+  pc = 3; printf("@inst 3\n");
+  motion = STOPPED; last_move = 3; floor = 0;
+W3:
+  env_tick(); if :: skip :: goto W3 fi;
+  goto I4;
+I4: /* run: pan the camera right */
+  pc = 4; printf("@inst 4\n");
+W4:
+  env_tick(); if :: pan_dir == 2 -> skip :: else -> if :: skip :: goto W4 fi fi;
+  pan_dir = 2; pan_moved = true;
+  goto FINISHED;
+FINISHED: pc = -1; printf("@end\n");
+  skip
+}

@@ -1,0 +1,178 @@
+"""Model checking: the Promela translator's output (golden files), and each property with a
+mission that breaks it and one that keeps it, checked by SPIN (skipped, saying why, without it)."""
+
+import json
+import os
+import shutil
+import subprocess
+
+import pytest
+
+from nlgraph.cli import main
+from nlgraph.compiler import compile_mission
+from nlgraph.verify.promela import PROPOSITIONS, levels_for, stopping_distance, to_promela
+
+from conftest import ROOT
+
+GOLDEN = ROOT / "tests" / "golden" / "promela"
+HAVE_SPIN = shutil.which("spin") is not None and (shutil.which("gcc") or shutil.which("cc")) is not None
+needs_spin = pytest.mark.skipif(not HAVE_SPIN, reason="SPIN and gcc are not installed (apt-get install spin gcc)")
+
+MODELS = {  # golden file -> (mission, environment, property)
+    "look_then_stop": ("move forward\nwhen the forward distance is less than 30 inches, stop", "static", "safety"),
+    "blind_move": ("move forward 10 inches", "free", "safety"),
+    "side_reading": ("if the forward distance is less than 30 inches, pan the camera left\nget the left distance",
+                     "static", "pan"),
+    "compare_stored": ("pan the camera right\nget the right distance\nset the measurement value to 30\n"
+                       "if the right distance is greater than the measurement value, turn left", "static", "measured"),
+    "many_kinds": ("for 5 seconds, move forward\nif the camera sees the orange ball and the forward distance is equal to "
+                   "30 inches, move backward 5 inches\nset the speed of the car to 30\nif the speed is less than 40 or "
+                   "the back distance is less than 10 inches, stop\nwait 2 seconds", "free", "safety"),
+    "veer_then_look": ("veer left\nwhile the forward distance is greater than 20 inches, get the right distance\n"
+                       "stop\npan the camera right", "static", "pan"),
+}
+
+
+def instructions(text):
+    compiled = compile_mission(text)
+    assert compiled.ok, compiled.diagnostics
+    return compiled.instructions
+
+
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_promela_models_are_golden(name):
+    text, environment, prop = MODELS[name]
+    model = to_promela(instructions(text), environment, prop)
+    path = GOLDEN / f"{name}.pml"
+    if os.environ.get("NLGRAPH_UPDATE_SNAPSHOTS"):
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(model, encoding="utf-8")
+    assert path.exists(), f"missing golden model {path}; write it with NLGRAPH_UPDATE_SNAPSHOTS=1"
+    assert model == path.read_text(encoding="utf-8")
+
+
+def test_levels_cut_the_line_at_the_missions_thresholds():
+    scales = levels_for(instructions("while the forward distance is greater than 30 inches, move forward\nstop"))
+    ahead = scales.ahead
+    assert 30.0 in ahead.thresholds and scales.safe in ahead.thresholds
+    assert scales.safe == pytest.approx(stopping_distance(50)) == pytest.approx(5.0)
+    assert ahead.of(29.0) < ahead.of(30.0) < ahead.of(31.0) and ahead.of(30.0) % 2 == 1 and ahead.of(31.0) % 2 == 0
+    assert ahead.describe(ahead.of(31.0)).startswith("30–")
+
+
+def test_a_faster_mission_needs_a_longer_stopping_distance():
+    slow = levels_for(instructions("move forward"))
+    fast = levels_for(instructions("set the speed of the car to 100\nmove forward"))
+    assert fast.safe > slow.safe
+
+
+@needs_spin
+@pytest.mark.parametrize("prop, breaks, keeps", [
+    ("safety", "move forward 10 inches",
+     "move forward\nwhen the forward distance is less than 30 inches, stop"),
+    ("pan", "if the forward distance is less than 30 inches, pan the camera left\nget the left distance",
+     "pan the camera left\nget the left distance"),
+    ("measured", "pan the camera left\nif the forward distance is less than 30 inches, get the left distance\n"
+                 "if the left distance is less than 20 inches, stop",
+     "pan the camera left\nget the left distance\nif the left distance is less than 20 inches, stop"),
+])
+def test_each_property_has_a_mission_that_breaks_it_and_one_that_keeps_it(prop, breaks, keeps):
+    from nlgraph.verify.prove import check
+    bad, good = check(instructions(breaks), prop), check(instructions(keeps), prop)
+    assert (bad.status, good.status) == ("fails", "holds"), (bad, good)
+    assert bad.trail and bad.states > 0 and good.states > 0
+
+
+@needs_spin
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_every_golden_model_is_checked_to_a_verdict(name):
+    """SPIN reads each model and reaches holds or fails: no syntax it rejects, no budget run out."""
+    from nlgraph.verify.prove import check
+    text, environment, prop = MODELS[name]
+    assert check(instructions(text), prop, environment).status in ("holds", "fails")
+
+
+@needs_spin
+def test_path_sensitive_where_the_data_flow_warning_is_not():
+    """V204 looks at every path at once: the pan head faces left on one path, so it says nothing;
+    the model checker finds the path where it still faces ahead."""
+    text = MODELS["side_reading"][0]
+    assert not [d for d in compile_mission(text).diagnostics if d.code == "V204"]
+    from nlgraph.verify.prove import check
+    result = check(instructions(text), "pan")
+    assert result.status == "fails" and result.at == 2  # the GET
+
+
+@needs_spin
+def test_the_free_world_breaks_what_the_static_world_keeps():
+    from nlgraph.verify.prove import check
+    program = instructions(MODELS["look_then_stop"][0])
+    assert check(program, "safety", "static").status == "holds"
+    free = check(program, "safety", "free")
+    assert free.status == "fails" and free.environment == "free"
+
+
+@needs_spin
+def test_the_shortest_counterexample_is_a_table_of_ticks(capsys, tmp_path):
+    mission = tmp_path / "blind.txt"
+    mission.write_text("turn left\nmove forward 20 inches\n", encoding="utf-8")
+    assert main(["prove", str(mission), "--property", "safety"]) == 1
+    out = capsys.readouterr().out
+    assert "blind.txt:2:1: error[P101]" in out and "under the static world" in out
+    assert "tick 1: ran 0 `turn left`" in out and "`move forward 20 inches`" in out
+    assert "safety: fails under the static world" in out
+
+
+@needs_spin
+def test_prove_json_lists_every_property(tmp_path, capsys):
+    mission = tmp_path / "ok.txt"
+    mission.write_text(MODELS["look_then_stop"][0] + "\n", encoding="utf-8")
+    assert main(["prove", str(mission), "--format", "json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert [r["property"] for r in data["results"]] == ["safety", "pan", "measured"]
+    assert all(r["status"] == "holds" and r["states"] > 0 for r in data["results"]) and data["environment"] == "static"
+
+
+@needs_spin
+@pytest.mark.parametrize("formula, wanted", [("[] (driving -> !front_close)", 0), ("<> ended", 1)])
+def test_user_ltl_properties(formula, wanted, tmp_path, capsys):
+    mission = tmp_path / "m.txt"
+    mission.write_text(MODELS["look_then_stop"][0] + "\n", encoding="utf-8")
+    # the second never ends when the world keeps the front far: the static world lets it
+    assert main(["prove", str(mission), "--property", "safety", "--ltl", formula]) == wanted
+    assert ("ltl: holds" if wanted == 0 else "ltl: fails") in capsys.readouterr().out
+
+
+@needs_spin
+def test_the_thesis_maze_mission_proves_safe():
+    from nlgraph.verify.prove import prove
+    program = instructions((ROOT / "corpus" / "table_6_7_maze1_path3.txt").read_text(encoding="utf-8"))
+    assert [r.status for r in prove(program, ("safety",))] == ["holds"]
+
+
+@needs_spin
+def test_exported_models_are_promela_spin_accepts(tmp_path):
+    mission = tmp_path / "m.txt"
+    mission.write_text(MODELS["side_reading"][0] + "\n", encoding="utf-8")
+    out = tmp_path / "m.pml"
+    assert main(["export", "--promela", str(mission), "-o", str(out), "--property", "pan"]) == 0
+    done = subprocess.run(["spin", "-a", "m.pml"], cwd=tmp_path, capture_output=True, text=True)
+    assert done.returncode == 0 and (tmp_path / "pan.c").exists(), done.stdout + done.stderr
+
+
+def test_without_spin_prove_says_what_to_install(monkeypatch, tmp_path, capsys):
+    monkeypatch.setattr(shutil, "which", lambda name: None)
+    mission = tmp_path / "m.txt"
+    mission.write_text("stop\n", encoding="utf-8")
+    assert main(["prove", str(mission)]) == 2
+    assert "apt-get install spin gcc" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("formula", ["[] (flying)", "<> ended; system(1)"])
+def test_ltl_formulas_name_only_known_propositions(formula, tmp_path, capsys):
+    mission = tmp_path / "m.txt"
+    mission.write_text("stop\n", encoding="utf-8")
+    assert main(["prove", str(mission), "--ltl", formula]) == 2
+    err = capsys.readouterr().err
+    assert "--ltl" in err and ("driving" in err or "only propositions" in err)
+    assert set(PROPOSITIONS) >= {"driving", "front_close", "ended"}
