@@ -176,3 +176,42 @@ def test_ltl_formulas_name_only_known_propositions(formula, tmp_path, capsys):
     err = capsys.readouterr().err
     assert "--ltl" in err and ("driving" in err or "only propositions" in err)
     assert set(PROPOSITIONS) >= {"driving", "front_close", "ended"}
+
+
+@needs_spin
+def test_a_branch_an_earlier_test_already_decides_is_dead(tmp_path, capsys):
+    mission = tmp_path / "dead.txt"
+    mission.write_text("pan the camera left\nget the left distance\nif the left distance is greater than 30 inches, stop\n"
+                       "otherwise, if the left distance is greater than 40 inches, turn left\n", encoding="utf-8")
+    assert main(["prove", str(mission)]) == 0  # a dead branch is a warning
+    out = capsys.readouterr().out
+    assert "dead.txt:4:60: warning[P120]: this never runs under the static world" in out
+    assert "dead branches: 1" in out
+
+
+@needs_spin
+def test_a_loop_whose_test_stays_true_never_ends():
+    from nlgraph.verify.prove import dead_branches
+    program = instructions("pan the camera left\nwhile the left distance is less than 200 inches, get the left distance\n"
+                           "stop")
+    dead, search = dead_branches(program)
+    assert search.status == "holds" and [(d.test, d.loop_never_ends) for d in dead] == [(1, True)]
+    assert dead_branches(instructions(MODELS["look_then_stop"][0]))[0] == []
+
+
+@needs_spin
+def test_check_prove_adds_the_proofs_to_the_check(tmp_path, capsys):
+    mission = tmp_path / "blind.txt"
+    mission.write_text("move forward 10 inches\n", encoding="utf-8")
+    assert main(["check", str(mission)]) == 0
+    assert main(["check", "--prove", str(mission)]) == 1
+    assert "error[P101]" in capsys.readouterr().out
+
+
+def test_check_prove_without_spin_notes_it_and_keeps_the_check(monkeypatch, tmp_path, capsys):
+    monkeypatch.setattr(shutil, "which", lambda name: None)
+    mission = tmp_path / "m.txt"
+    mission.write_text("stop\n", encoding="utf-8")
+    assert main(["check", "--prove", str(mission)]) == 0
+    captured = capsys.readouterr()
+    assert "--prove skipped" in captured.err and "m.txt: ok" in captured.out

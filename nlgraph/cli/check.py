@@ -20,6 +20,23 @@ def _instruction_file(path: str) -> tuple[FileResult, int]:
     return FileResult(name, source, None, verified(instructions, source, diagnostics)), len(instructions or [])
 
 
+def _with_proofs(result: FileResult, stream) -> None:
+    """The model checker's findings added to a mission that checked without errors (docs/verify.md)."""
+    from nlgraph.cli.prove import proof_diagnostics, proofs
+    from nlgraph.verify.prove import ToolMissing
+    from nlgraph.verify.promela import PROPERTIES
+
+    mission = result.mission()
+    if mission is None:
+        return
+    try:
+        results, dead, reach = proofs(mission, PROPERTIES, "static", None, 60.0, with_branches=True)
+    except ToolMissing as missing:
+        print(f"note: --prove skipped for {result.name}: {missing}", file=stream)
+        return
+    result.diagnostics.extend(proof_diagnostics(mission, results, dead, reach, "static"))
+
+
 def run(args) -> int:
     reports = []
     for path in args.files:
@@ -28,6 +45,8 @@ def run(args) -> int:
         else:
             result = check_file(path, args)
             count = len(result.compiled.instructions) if result.compiled and result.compiled.ok else 0
+            if args.prove:
+                _with_proofs(result, sys.stderr)
         reports.append((result, not has_errors(result.diagnostics), count))
     if args.format == "json":
         print(json.dumps({"files": [{"path": r.name, "ok": ok, "instructions": count,
@@ -50,5 +69,7 @@ def register(sub) -> None:
     check.add_argument("--format", choices=["text", "json"], default="text")
     check.add_argument("--instructions", action="store_true",
                        help="the files are instruction arrays (JSON) to verify, not English")
+    check.add_argument("--prove", action="store_true",
+                       help="also model-check each mission with SPIN under the static world (nlgraph prove)")
     lexicon_option(check)
     check.set_defaults(func=run)

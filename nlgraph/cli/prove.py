@@ -72,8 +72,38 @@ def diagnostic_for(mission: Mission, result) -> Diagnostic | None:
     return Diagnostic(found.code, found.severity, found.message, found.span, found.help, _table(mission, result))
 
 
+def dead_diagnostic(mission: Mission, dead, environment: str) -> Diagnostic:
+    test = _sentence(mission, dead.test)
+    if dead.loop_never_ends:
+        return warn("P120", f"this loop never ends under the {environment} world: its test `{test}` stays true in "
+                    "every run", _span(mission, dead.test), "measure what the test reads inside the loop, or give it "
+                    "a condition the rover's own motion can change")
+    return warn("P120", f"this never runs under the {environment} world: the test before it (`{test}`, instruction "
+                f"{dead.test}) is never {dead.edge} when it gets here", _span(mission, dead.inst),
+                "remove it, or change the test: an earlier test already decides it")
+
+
+def proofs(mission: Mission, properties, environment: str, ltl: str | None, time_limit: float, with_branches: bool):
+    """(property results, dead branches, the dead-branch search's result or None); raises
+    ToolMissing without SPIN."""
+    from nlgraph.verify.prove import dead_branches, prove
+
+    results = prove(mission.instructions, properties, environment, ltl, time_limit)
+    dead, reach = dead_branches(mission.instructions, environment, time_limit) if with_branches else ([], None)
+    return results, dead, reach
+
+
+def proof_diagnostics(mission: Mission, results, dead, reach, environment: str) -> list[Diagnostic]:
+    diagnostics = [d for d in (diagnostic_for(mission, r) for r in results) if d is not None]
+    diagnostics += [dead_diagnostic(mission, d, environment) for d in dead]
+    if reach is not None and reach.status == "inconclusive":
+        diagnostics.append(warn("P100", f"dead branches: inconclusive under the {environment} world: {reach.note}",
+                                NO_SPAN, "give it more time with --time-limit"))
+    return diagnostics
+
+
 def run(args) -> int:
-    from nlgraph.verify.prove import ToolMissing, prove
+    from nlgraph.verify.prove import ToolMissing
 
     properties = PROPERTIES if args.property == "all" else (args.property,)
     if args.ltl is not None:
@@ -84,24 +114,29 @@ def run(args) -> int:
     if mission is None:
         return 1
     try:
-        results = prove(mission.instructions, properties, args.env, args.ltl, args.time_limit)
+        results, dead, reach = proofs(mission, properties, args.env, args.ltl, args.time_limit,
+                                      with_branches=args.property == "all")
     except ToolMissing as missing:
         print(f"nlgraph: error: {missing}", file=sys.stderr)
         return EXIT_USAGE
-    diagnostics = [d for d in (diagnostic_for(mission, r) for r in results) if d is not None]
+    diagnostics = proof_diagnostics(mission, results, dead, reach, args.env)
     if args.format == "json":
         print(json.dumps({"path": mission.name, "environment": args.env, "results": [
             {"property": r.prop, "status": r.status, "states": r.states, "seconds": r.seconds, "memory_mb": r.memory_mb,
              "instruction": r.at, "note": r.note,
              "trail": [{"tick": t.number, "instructions": list(t.instructions), "front": t.front, "back": t.back,
                         "pan": t.pan, "motion": t.motion, "pan_head": t.pan_dir, "ball_seen": t.ball}
-                       for t in r.trail]} for r in results]}, indent=2))
+                       for t in r.trail]} for r in results],
+            "dead_branches": [{"instruction": d.inst, "test": d.test, "edge": d.edge, "loop_never_ends": d.loop_never_ends}
+                              for d in dead]}, indent=2))
     else:
         for diagnostic in diagnostics:
             print(render(diagnostic, mission.compiled.source), file=sys.stdout)
         for r in results:
             figures = f" ({r.states:,} states, {r.seconds:.2f} s, {r.memory_mb:.0f} MB)" if r.states else ""
             print(f"{mission.name}: {r.prop}: {r.status} under the {r.environment} world{figures}")
+        if reach is not None and reach.status == "holds":
+            print(f"{mission.name}: dead branches: {len(dead)} under the {args.env} world")
     return 1 if any(r.status == "fails" for r in results) else 0
 
 

@@ -27,7 +27,9 @@ Properties (each model carries only the assertions of the one asked for):
 - `ltl`: a user formula over the propositions in PROPOSITIONS, as they stand at each tick (the
   instructions between two ticks run at once, as in the broker);
 - `sanity`: fails as soon as the program runs a tick or ends, so that a model whose environment
-  allows nothing at all cannot make every property hold vacuously.
+  allows nothing at all cannot make every property hold vacuously;
+- `reach`: no assertion at all: a full search whose unreached statements are the instructions no
+  run ever reaches (dead branches, loops that never end).
 The model prints `@tick` and `@inst` lines, so a SPIN trail replays as a table of ticks.
 """
 
@@ -275,17 +277,17 @@ class _Writer:
         lengths = move_lengths([ins], self.speed)
         return next(iter(lengths)) if lengths else None
 
-    def floor_for(self, reading: str, length: float) -> str:
-        """`floor = ...`: the lowest level `reading` can reach during a move of `length` inches."""
+    def bound_for(self, reading: str, length: float) -> str:
+        """`bound = ...`: the lowest level `reading` can reach during a move of `length` inches."""
         t = self.scales.ahead.thresholds
         options = []
         for level in range(0, 2 * len(t) + 1):
             if level % 2 and level != self.level(SENSOR_MAX, "front"):
                 continue
             lowest = (t[level // 2 - 1] if level % 2 == 0 else t[level // 2]) if level > 0 else 0.0
-            bound = self.level(lowest - length, "front") if lowest - length > 0 else 0
-            options.append(f":: {reading} == {level} -> floor = {bound + bound % 2}")
-        return "  if " + " ".join(options) + " :: else -> floor = 0 fi;"
+            lowest_level = self.level(lowest - length, "front") if lowest - length > 0 else 0
+            options.append(f":: {reading} == {level} -> bound = {lowest_level + lowest_level % 2}")
+        return "  if " + " ".join(options) + " :: else -> bound = 0 fi;"
 
     def reset(self, first: int) -> str:
         """Clear the coins a test used, so they are not part of the state after it."""
@@ -310,10 +312,10 @@ class _Writer:
             direction = movement.get("direction")
             motion = {"forward": "FORWARD", "backward": "BACKWARD", "veer_left": "VEER", "veer_right": "VEER",
                       "stop": "STOPPED"}.get(direction, "TURNING")
-            self.emit(f"  motion = {motion}; last_move = {index}; floor = 0;")
+            self.emit(f"  motion = {motion}; last_move = {index}; bound = 0;")
             length = self.length(ins)
             if length is not None and self.prop == "safety":
-                self.emit(self.floor_for("back" if direction == "backward" else "front", length))
+                self.emit(self.bound_for("back" if direction == "backward" else "front", length))
         if timer is not None and isinstance(params.get("timer"), dict) and params["timer"].get("status") == "inactive":
             slot = self.timers.index(int(timer["inst_count"]))
             self.emit(f"  t_run[{slot}] = true; t_exp[{slot}] = false;")
@@ -334,7 +336,7 @@ class _Writer:
         elif pan is not None:
             self.emit("  pan_moved = true;")
         if movement is not None and (movement.get("then_stop") or "distance" in movement or "angle" in movement):
-            self.emit("  motion = STOPPED; floor = 0;")
+            self.emit("  motion = STOPPED; bound = 0;")
         target = ins["inst_next"]
         self.emit("  goto FINISHED;" if target == -1 else f"  goto I{target};")  # the wait was the tick
 
@@ -418,7 +420,7 @@ class _Writer:
         if self.environment == "free":
             self.emit(f"    {reading('front')}; {reading('back')}; {reading('pan')}; {ball};")
         else:
-            nearer = {name: (f"if :: skip :: {name} > {low} && {name} - 2 + ({name} % 2) >= floor -> "
+            nearer = {name: (f"if :: skip :: {name} > {low} && {name} - 2 + ({name} % 2) >= bound -> "
                              f"{name} = {name} - 2 + ({name} % 2) :: READ_AHEAD(step); "
                              f"if :: step > {name} -> {name} = step :: else -> skip fi; step = 0 fi")
                       if uses[name] else "skip" for name in ("front", "back")}
@@ -469,7 +471,7 @@ class _Writer:
         self.emit(f"byte v_left = {self.level(0.0)}; byte v_right = {self.level(0.0)}; byte v_meas = {self.level(20.0)};")
         self.emit("bool m_left, m_right, ball, pan_moved; byte motion = STOPPED; byte pan_dir = 0; byte speed = 50;")
         self.emit(f"bool t_run[{len(self.timers)}]; bool t_exp[{len(self.timers)}]; bool coin[{max(1, self.coins)}];")
-        self.emit(f"short pc = 0; short last_move = -1; byte floor = 0;  /* {n} instructions; floor: see floor_for */")
+        self.emit(f"short pc = 0; short last_move = -1; byte bound = 0;  /* {n} instructions; bound: see bound_for */")
         if self.ltl is not None:
             self.emit("bool " + ", ".join(f"seen_{name}" for name in PROPOSITIONS) + ";")
         self.env()
@@ -500,6 +502,6 @@ def to_promela(instructions: Sequence[InstructionLike], environment: str = "stat
     property (`ltl` replaces the property by a user formula over PROPOSITIONS)."""
     if environment not in ENVIRONMENTS:
         raise ValueError(f"unknown environment `{environment}`; use {' or '.join(ENVIRONMENTS)}")
-    if ltl is None and prop not in PROPERTIES + ("sanity",):
+    if ltl is None and prop not in PROPERTIES + ("sanity", "reach"):
         raise ValueError(f"unknown property `{prop}`; use {', '.join(PROPERTIES)}")
     return _Writer(instructions, environment, "ltl" if ltl is not None else prop, ltl).write()

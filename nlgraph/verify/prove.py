@@ -138,6 +138,45 @@ def check(instructions: Sequence[InstructionLike], prop: str, environment: str =
             return Result(name, environment, "inconclusive", note=f"over the time budget of {time_limit:g} s")
 
 
+@dataclass(frozen=True, slots=True)
+class Dead:
+    """An instruction no run reaches, and the test whose edge to it is never taken."""
+
+    inst: int
+    test: int  # the conditional instruction before it
+    edge: str  # "true" | "false"
+    loop_never_ends: bool
+
+
+def dead_branches(instructions: Sequence[InstructionLike], environment: str = "static",
+                  time_limit: float = 60.0) -> tuple[list[Dead], Result]:
+    """The branches no run takes under the environment: a full search of the model without
+    assertions, whose unreached statements SPIN lists. Each unreached region is reported once, at
+    the edge that would enter it."""
+    spin, cc = tools()
+    with tempfile.TemporaryDirectory(prefix="nlgraph-prove-") as tmp:
+        folder = Path(tmp)
+        (folder / "model.pml").write_text(to_promela(instructions, environment, "reach"), encoding="utf-8")
+        try:
+            _run([spin, "-a", "model.pml"], folder, time_limit)
+            _run([cc, "-O0", f"-DMEMLIM={MEMORY_MB}", "-DSAFETY", "-o", "pan", "pan.c"], folder, time_limit)
+            output = _run(["./pan", f"-m{MAX_DEPTH}"], folder, time_limit)
+        except subprocess.TimeoutExpired:
+            return [], Result("reach", environment, "inconclusive", note=f"over the time budget of {time_limit:g} s")
+    states, seconds, memory = _numbers(output)
+    if "errors: 0" not in output or "max search depth too small" in output:
+        return [], Result("reach", environment, "inconclusive", states, seconds, memory, note="the search was not complete")
+    unreached = {int(k) for k in re.findall(r'"pc = (\d+)"', output.split("unreached in proctype mission", 1)[-1])}
+    found = []
+    for index, ins in enumerate(instructions):
+        if index in unreached or ins["inst_type"] not in ("check", "check_alt", "loop", "loop_wait"):
+            continue
+        for edge, target in (("true", ins["inst_next"]), ("false", ins["inst_fail_next"])):
+            if target in unreached and target != index:
+                found.append(Dead(target, index, edge, ins["inst_type"] == "loop" and edge == "false"))
+    return found, Result("reach", environment, "holds", states, seconds, memory)
+
+
 def prove(instructions: Sequence[InstructionLike], properties: Sequence[str] = PROPERTIES,
           environment: str = "static", ltl: str | None = None, time_limit: float = 60.0) -> list[Result]:
     """Every asked property; first a sanity run that must fail (else every "holds" would be

@@ -9,7 +9,7 @@ byte front = 7; byte back = 7; byte pan = 9; byte step;
 byte v_left = 1; byte v_right = 1; byte v_meas = 5;
 bool m_left, m_right, ball, pan_moved; byte motion = STOPPED; byte pan_dir = 0; byte speed = 50;
 bool t_run[1]; bool t_exp[1]; bool coin[1];
-short pc = 0; short last_move = -1; byte floor = 0;  /* 5 instructions; floor: see floor_for */
+short pc = 0; short last_move = -1; byte bound = 0;  /* 5 instructions; bound: see bound_for */
 #define READ_AHEAD(x) select(x : 4 .. 7); if :: (x % 2 == 1 && x != 7) -> x = x + 1 :: else -> skip fi
 #define READ_SIDE(x) select(x : 4 .. 9); if :: (x % 2 == 1 && x != 9) -> x = x + 1 :: else -> skip fi
 inline env_tick() {
@@ -54,10 +54,10 @@ I3: /* check: if the right distance is greater than the measurement value */
   fi;
 I4: /* run: turn left */
   pc = 4; printf("@inst 4\n");
-  motion = TURNING; last_move = 4; floor = 0;
+  motion = TURNING; last_move = 4; bound = 0;
 W4:
   env_tick(); if :: skip :: goto W4 fi;
-  motion = STOPPED; floor = 0;
+  motion = STOPPED; bound = 0;
   goto FINISHED;
 FINISHED: pc = -1; printf("@end\n");
   skip

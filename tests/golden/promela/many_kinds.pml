@@ -9,7 +9,7 @@ byte front = 33; byte back = 33; byte pan = 7; byte step;
 byte v_left = 1; byte v_right = 1; byte v_meas = 5;
 bool m_left, m_right, ball, pan_moved; byte motion = STOPPED; byte pan_dir = 0; byte speed = 50;
 bool t_run[2]; bool t_exp[2]; bool coin[1];
-short pc = 0; short last_move = -1; byte floor = 0;  /* 10 instructions; floor: see floor_for */
+short pc = 0; short last_move = -1; byte bound = 0;  /* 10 instructions; bound: see bound_for */
 #define READ_AHEAD(x) select(x : 4 .. 33); if :: (x % 2 == 1 && x != 33) -> x = x + 1 :: else -> skip fi
 #define READ_SIDE(x) select(x : 4 .. 7); if :: (x % 2 == 1 && x != 7) -> x = x + 1 :: else -> skip fi
 inline env_tick() {
@@ -40,11 +40,11 @@ I1: /* loop: for 5 seconds, move forward */
   fi;
 I2: /* run: move forward */
   pc = 2; printf("@inst 2\n");
-  motion = FORWARD; last_move = 2; floor = 0;
+  motion = FORWARD; last_move = 2; bound = 0;
   env_tick(); goto I1;
 I3: /* run: for 5 seconds, move forward */
   pc = 3; printf("@inst 3\n");
-  motion = STOPPED; last_move = 3; floor = 0;
+  motion = STOPPED; last_move = 3; bound = 0;
 W3:
   env_tick(); if :: skip :: goto W3 fi;
   goto I4;
@@ -57,11 +57,11 @@ I4: /* check: if the camera sees the orange ball and the forward distance is equ
   fi;
 I5: /* run: move backward 5 inches */
   pc = 5; printf("@inst 5\n");
-  motion = BACKWARD; last_move = 5; floor = 0;
-  if :: back == 0 -> floor = 0 :: back == 2 -> floor = 0 :: back == 4 -> floor = 0 :: back == 6 -> floor = 0 :: back == 8 -> floor = 0 :: back == 10 -> floor = 0 :: back == 12 -> floor = 4 :: back == 14 -> floor = 6 :: back == 16 -> floor = 8 :: back == 18 -> floor = 10 :: back == 20 -> floor = 18 :: back == 22 -> floor = 18 :: back == 24 -> floor = 18 :: back == 26 -> floor = 20 :: back == 28 -> floor = 22 :: back == 30 -> floor = 24 :: back == 32 -> floor = 30 :: back == 33 -> floor = 32 :: back == 34 -> floor = 32 :: else -> floor = 0 fi;
+  motion = BACKWARD; last_move = 5; bound = 0;
+  if :: back == 0 -> bound = 0 :: back == 2 -> bound = 0 :: back == 4 -> bound = 0 :: back == 6 -> bound = 0 :: back == 8 -> bound = 0 :: back == 10 -> bound = 0 :: back == 12 -> bound = 4 :: back == 14 -> bound = 6 :: back == 16 -> bound = 8 :: back == 18 -> bound = 10 :: back == 20 -> bound = 18 :: back == 22 -> bound = 18 :: back == 24 -> bound = 18 :: back == 26 -> bound = 20 :: back == 28 -> bound = 22 :: back == 30 -> bound = 24 :: back == 32 -> bound = 30 :: back == 33 -> bound = 32 :: back == 34 -> bound = 32 :: else -> bound = 0 fi;
 W5:
   env_tick(); if :: skip :: goto W5 fi;
-  motion = STOPPED; floor = 0;
+  motion = STOPPED; bound = 0;
   goto I6;
 I6: /* set: set the speed of the car to 30 */
   pc = 6; printf("@inst 6\n");
@@ -76,7 +76,7 @@ I7: /* check: if the speed is less than 40 or the back distance is less than 10 
   fi;
 I8: /* run: stop */
   pc = 8; printf("@inst 8\n");
-  motion = STOPPED; last_move = 8; floor = 0;
+  motion = STOPPED; last_move = 8; bound = 0;
 W8:
   env_tick(); if :: skip :: goto W8 fi;
   goto I9;

@@ -9,13 +9,13 @@ byte front = 9; byte back = 9; byte pan = 7; byte step;
 byte v_left = 1; byte v_right = 1; byte v_meas = 5;
 bool m_left, m_right, ball, pan_moved; byte motion = STOPPED; byte pan_dir = 0; byte speed = 50;
 bool t_run[1]; bool t_exp[1]; bool coin[1];
-short pc = 0; short last_move = -1; byte floor = 0;  /* 3 instructions; floor: see floor_for */
+short pc = 0; short last_move = -1; byte bound = 0;  /* 3 instructions; bound: see bound_for */
 #define READ_AHEAD(x) select(x : 4 .. 9); if :: (x % 2 == 1 && x != 9) -> x = x + 1 :: else -> skip fi
 #define READ_SIDE(x) select(x : 4 .. 7); if :: (x % 2 == 1 && x != 7) -> x = x + 1 :: else -> skip fi
 inline env_tick() {
   atomic {
     if
-    :: motion == FORWARD || motion == VEER -> if :: skip :: front > 4 && front - 2 + (front % 2) >= floor -> front = front - 2 + (front % 2) :: READ_AHEAD(step); if :: step > front -> front = step :: else -> skip fi; step = 0 fi; skip
+    :: motion == FORWARD || motion == VEER -> if :: skip :: front > 4 && front - 2 + (front % 2) >= bound -> front = front - 2 + (front % 2) :: READ_AHEAD(step); if :: step > front -> front = step :: else -> skip fi; step = 0 fi; skip
     :: motion == BACKWARD -> skip; READ_AHEAD(front)
     :: motion == TURNING -> READ_AHEAD(front); skip
     :: else -> skip
