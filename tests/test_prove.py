@@ -215,3 +215,15 @@ def test_check_prove_without_spin_notes_it_and_keeps_the_check(monkeypatch, tmp_
     assert main(["check", "--prove", str(mission)]) == 0
     captured = capsys.readouterr()
     assert "--prove skipped" in captured.err and "m.txt: ok" in captured.out
+
+
+@needs_spin
+def test_a_test_the_model_cannot_express_is_inconclusive_not_a_wrong_proof(tmp_path, capsys):
+    mission = tmp_path / "speed.txt"
+    mission.write_text("set the measurement value to 40\nif the speed is less than the measurement value, stop\n",
+                       encoding="utf-8")
+    assert main(["prove", str(mission)]) == 0
+    out = capsys.readouterr().out
+    assert "warning[P100]" in out and "cannot model the test `speed < measurement_value`" in out
+    assert "holds" not in out
+    assert main(["export", "--promela", str(mission)]) == 1

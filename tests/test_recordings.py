@@ -240,6 +240,16 @@ def test_live_view_paces_the_run_and_stops_its_server(capsys):
         socket.create_connection(("127.0.0.1", port), timeout=1).close()
 
 
+def test_a_taken_port_is_a_usage_error(capsys):
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        port = taken.getsockname()[1]
+        assert main(["run", "--live", "--port", str(port)]) == 2
+    err = capsys.readouterr().err
+    assert f"cannot serve on 127.0.0.1:{port}" in err and "Traceback" not in err
+
+
 def test_recording_options_need_the_recording_extra(monkeypatch, capsys, tmp_path):
     import builtins
     real_import = builtins.__import__

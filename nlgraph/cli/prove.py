@@ -36,6 +36,12 @@ def _check_ltl(formula: str) -> None:
         raise UsageError("--ltl: only propositions, [] <> ! && || -> U X and parentheses are allowed")
 
 
+def _inconclusive_help(note: str) -> str:
+    if any(word in note for word in ("budget", "depth or memory", "not complete")):
+        return "give it more time with --time-limit, or prove a shorter mission"
+    return "see docs/verify.md, section Proofs, for what the model covers"
+
+
 def _span(mission: Mission, index: int | None) -> Span:
     if index is None or not 0 <= index < len(mission.instructions):
         return NO_SPAN
@@ -63,8 +69,8 @@ def diagnostic_for(mission: Mission, result) -> Diagnostic | None:
     if result.status == "holds":
         return None
     if result.status == "inconclusive":
-        return warn(CODES.get(result.prop, "P100"), f"{result.prop}: inconclusive {where}: {result.note}", NO_SPAN,
-                    "give it more time with --time-limit, or prove a shorter mission")
+        return warn("P100", f"{result.prop}: inconclusive {where}: {result.note}", NO_SPAN,
+                    _inconclusive_help(result.note))
     message, help_text = WHAT[result.prop]
     if result.prop == "safety" and result.detail:
         message = message.replace("something", f"something ({result.detail} sensor)")
@@ -98,7 +104,7 @@ def proof_diagnostics(mission: Mission, results, dead, reach, environment: str) 
     diagnostics += [dead_diagnostic(mission, d, environment) for d in dead]
     if reach is not None and reach.status == "inconclusive":
         diagnostics.append(warn("P100", f"dead branches: inconclusive under the {environment} world: {reach.note}",
-                                NO_SPAN, "give it more time with --time-limit"))
+                                NO_SPAN, _inconclusive_help(reach.note)))
     return diagnostics
 
 
@@ -147,7 +153,12 @@ def export(args) -> int:
     if mission is None:
         return 1
     prop = "safety" if args.property == "all" else args.property
-    write_output(to_promela(mission.instructions, args.env, prop, args.ltl), args.output)
+    try:
+        model = to_promela(mission.instructions, args.env, prop, args.ltl)
+    except ValueError as unsupported:
+        print(f"{mission.name}: error: {unsupported}", file=sys.stderr)
+        return 1
+    write_output(model, args.output)
     return 0
 
 

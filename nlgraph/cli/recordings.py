@@ -98,7 +98,10 @@ class LiveView(Recorder):
         import foxglove
 
         self.context = foxglove.Context()
-        self.server = foxglove.start_server(name="nlgraph", host="127.0.0.1", port=port, context=self.context)
+        try:
+            self.server = foxglove.start_server(name="nlgraph", host="127.0.0.1", port=port, context=self.context)
+        except RuntimeError as error:  # e.g. the port is taken
+            raise UsageError(f"--live: cannot serve on 127.0.0.1:{port} ({error}); choose another --port") from None
         self.rate = rate
         self.channels: Channels | None = None
         self.logged: dict[str, float] = {}

@@ -231,7 +231,10 @@ class _Writer:
             right = str(int(round(float(second))))
             return f"({left} {_OPS[op]} {right})"
         if not distance:
-            right, _ = self.operand(second)
+            right, other_distance = self.operand(second)
+            if first == "speed" or other_distance or op not in ("equal", "not_equal"):
+                raise ValueError(f"the model checker cannot model the test `{first} {_OPS[op]} {second}` (it compares "
+                                 "distances, true/false values and the speed with a number)")
             return f"({left} {'==' if op == 'equal' else '!='} {right})"
         if isinstance(second, (int, float)) and op in ("equal", "not_equal"):
             low, high = self.level(float(second) - 0.5, first), self.level(float(second) + 0.5, first)

@@ -109,9 +109,13 @@ def check(instructions: Sequence[InstructionLike], prop: str, environment: str =
     spin, cc = tools()
     name = "ltl" if ltl is not None else prop
     scales = levels_for(instructions, near=prop == "safety")
+    try:
+        model = to_promela(instructions, environment, prop, ltl)
+    except ValueError as unsupported:
+        return Result(name, environment, "inconclusive", note=str(unsupported))
     with tempfile.TemporaryDirectory(prefix="nlgraph-prove-") as tmp:
         folder = Path(tmp)
-        (folder / "model.pml").write_text(to_promela(instructions, environment, prop, ltl), encoding="utf-8")
+        (folder / "model.pml").write_text(model, encoding="utf-8")
         try:
             generated = _run([spin, "-a", "model.pml"], folder, time_limit)
             if not (folder / "pan.c").exists():
@@ -154,9 +158,13 @@ def dead_branches(instructions: Sequence[InstructionLike], environment: str = "s
     assertions, whose unreached statements SPIN lists. Each unreached region is reported once, at
     the edge that would enter it."""
     spin, cc = tools()
+    try:
+        model = to_promela(instructions, environment, "reach")
+    except ValueError as unsupported:
+        return [], Result("reach", environment, "inconclusive", note=str(unsupported))
     with tempfile.TemporaryDirectory(prefix="nlgraph-prove-") as tmp:
         folder = Path(tmp)
-        (folder / "model.pml").write_text(to_promela(instructions, environment, "reach"), encoding="utf-8")
+        (folder / "model.pml").write_text(model, encoding="utf-8")
         try:
             _run([spin, "-a", "model.pml"], folder, time_limit)
             _run([cc, "-O0", f"-DMEMLIM={MEMORY_MB}", "-DSAFETY", "-o", "pan", "pan.c"], folder, time_limit)
@@ -184,7 +192,7 @@ def prove(instructions: Sequence[InstructionLike], properties: Sequence[str] = P
     sanity = check(instructions, "sanity", environment, time_limit=time_limit)
     if sanity.status != "fails":
         return [Result("sanity", environment, "inconclusive",
-                       note="the model allows no run at all, so nothing can be proved about it")]
+                       note=sanity.note or "the model allows no run at all, so nothing can be proved about it")]
     results = [check(instructions, prop, environment, time_limit=time_limit) for prop in properties]
     if ltl is not None:
         results.append(check(instructions, "ltl", environment, ltl, time_limit))
