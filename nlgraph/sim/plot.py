@@ -15,6 +15,19 @@ MARGIN = 30
 MARK_SPACING = 36.0  # inches between two marks of the same instruction
 
 
+def draw_world(image: np.ndarray, world: World, px, scale: float) -> None:
+    """The goal region, walls, boxes and ball, top-down; `px` maps inches to pixels."""
+    if world.goal is not None:
+        g = world.goal
+        cv2.rectangle(image, px(g.x_min, g.y_max), px(g.x_max, g.y_min), (200, 240, 200), -1)
+    for wall in world.walls:
+        cv2.line(image, px(wall.x1, wall.y1), px(wall.x2, wall.y2), (40, 40, 40), max(2, int(world.wall_thickness * scale)))
+    for box in world.boxes:
+        cv2.rectangle(image, px(box.x, box.y + box.height), px(box.x + box.width, box.y), (90, 90, 90), -1)
+    if world.ball is not None:
+        cv2.circle(image, px(world.ball.x, world.ball.y), max(3, int(world.ball.radius * scale)), world.ball.color, -1)
+
+
 def plot_run(world: World, path, starts, summary: dict, title: str) -> np.ndarray:
     bounds = world.bounds()
     xs = [p[0] for p in path] + [bounds.x_min, bounds.x_max]
@@ -27,15 +40,7 @@ def plot_run(world: World, path, starts, summary: dict, title: str) -> np.ndarra
     def px(x: float, y: float) -> tuple[int, int]:
         return int(MARGIN + (x - x0) * SCALE), int(height - MARGIN - (y - y0) * SCALE)
 
-    if world.goal is not None:
-        g = world.goal
-        cv2.rectangle(image, px(g.x_min, g.y_max), px(g.x_max, g.y_min), (200, 240, 200), -1)
-    for wall in world.walls:
-        cv2.line(image, px(wall.x1, wall.y1), px(wall.x2, wall.y2), (40, 40, 40), max(2, int(world.wall_thickness * SCALE)))
-    for box in world.boxes:
-        cv2.rectangle(image, px(box.x, box.y + box.height), px(box.x + box.width, box.y), (90, 90, 90), -1)
-    if world.ball is not None:
-        cv2.circle(image, px(world.ball.x, world.ball.y), max(3, int(world.ball.radius * SCALE)), world.ball.color, -1)
+    draw_world(image, world, px, SCALE)
     points = np.array([px(x, y) for x, y in path], dtype=np.int32)
     if len(points) > 1:
         cv2.polylines(image, [points], False, (200, 80, 20), 2, cv2.LINE_AA)

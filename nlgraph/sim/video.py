@@ -14,6 +14,7 @@ import cv2
 import numpy as np
 
 from nlgraph.sim.physics import RoverSpec
+from nlgraph.sim.plot import draw_world
 from nlgraph.sim.recording import Timeline
 from nlgraph.sim.world import World
 
@@ -34,16 +35,7 @@ def _canvas(world: World) -> tuple[np.ndarray, tuple[float, float, float]]:
     def px(x: float, y: float) -> tuple[int, int]:
         return int(round((x - x0) * SCALE)), int(round((y1 - y) * SCALE))
 
-    if world.goal is not None:
-        g = world.goal
-        cv2.rectangle(image, px(g.x_min, g.y_max), px(g.x_max, g.y_min), (200, 235, 200), -1)
-    for wall in world.walls:
-        cv2.line(image, px(wall.x1, wall.y1), px(wall.x2, wall.y2), (40, 40, 40), max(2, int(world.wall_thickness * SCALE)))
-    for box in world.boxes:
-        cv2.rectangle(image, px(box.x, box.y + box.height), px(box.x + box.width, box.y), (90, 90, 90), -1)
-    if world.ball is not None:
-        cv2.circle(image, px(world.ball.x, world.ball.y), max(3, int(world.ball.radius * SCALE)), world.ball.color, -1,
-                   cv2.LINE_AA)
+    draw_world(image, world, px, SCALE)
     return image, (x0, y1, SCALE)
 
 
