@@ -142,13 +142,24 @@ def observer_for(args, mission: str, stream) -> Recorder | None:
     return Recorder(mission)
 
 
+def _write_whole(out: str, write) -> None:
+    """`write(path)` to a temporary file beside `out`, renamed over it when complete; a failure
+    leaves the old file and no partial one."""
+    partial = _temporary(out)
+    try:
+        write(partial)
+        os.replace(partial, out)
+    finally:
+        if os.path.exists(partial):
+            os.remove(partial)
+
+
 def write_videos(args, timeline: Timeline) -> None:
     from nlgraph.sim.video import write_video
 
     for out in (args.video, args.gif):
         if out:
-            write_video(timeline, _temporary(out), args.fps, args.speed)
-            os.replace(_temporary(out), out)
+            _write_whole(out, lambda path: write_video(timeline, path, args.fps, args.speed))
 
 
 def _temporary(out: str) -> str:
@@ -164,6 +175,6 @@ def write_files(args, observer: Recorder | None) -> None:
     if args.record:
         from nlgraph.sim.mcap import write_mcap
 
-        write_mcap(observer.timeline, _temporary(args.record))
-        os.replace(_temporary(args.record), args.record)
+        timeline = observer.timeline
+        _write_whole(args.record, lambda path: write_mcap(timeline, path))
     write_videos(args, observer.timeline)
