@@ -227,3 +227,47 @@ def test_a_test_the_model_cannot_express_is_inconclusive_not_a_wrong_proof(tmp_p
     assert "warning[P100]" in out and "cannot model the test `speed < measurement_value`" in out
     assert "holds" not in out
     assert main(["export", "--promela", str(mission)]) == 1
+
+
+@needs_spin
+@pytest.mark.parametrize("mission", ["table_6_3_complex2", "table_6_9_maze2_path2", "section_6_2_collision"])
+def test_corpus_counterexamples_replay_to_the_runtimes_safety_stop(mission):
+    """The proof and the runtime agree: the real nodes, fed the counterexample's readings, stop
+    the rover with the broker's safety stop."""
+    from nlgraph.verify.prove import check
+    from nlgraph.verify.replay import replay
+    program = instructions((ROOT / "corpus" / f"{mission}.txt").read_text(encoding="utf-8"))
+    result = check(program, "safety")
+    replayed = replay(program, result)
+    assert result.status == "fails" and replayed.agrees, replayed.summary
+    assert "safety stop" in replayed.summary
+
+
+@needs_spin
+def test_prove_replay_shows_the_runtime_meeting_the_same_fault(tmp_path, capsys):
+    mission = tmp_path / "side.txt"
+    mission.write_text(MODELS["side_reading"][0] + "\n", encoding="utf-8")
+    assert main(["prove", str(mission), "--property", "pan", "--replay", "--format", "json"]) == 1
+    result = json.loads(capsys.readouterr().out)["results"][0]
+    assert result["status"] == "fails" and result["replay"]["agrees"]
+    assert "pan head faced 0°" in result["replay"]["summary"] and result["replay"]["instruction"] == 2
+
+
+def test_a_proof_that_holds_has_nothing_to_replay():
+    from nlgraph.verify.prove import Result
+    from nlgraph.verify.replay import reading, replay
+    assert not replay([], Result("safety", "static", "holds")).agrees
+    assert reading("20–28 in") == pytest.approx(27.75) and reading("160 in") == 160.0 and reading("30–inf in") < 160
+
+
+@needs_spin
+def test_a_wait_nothing_can_end_is_found_exactly():
+    """The sensors never read more than 160 in, so this wait, whatever the data flow guesses,
+    never ends in any run; one that a forward motion can end is not reported."""
+    from nlgraph.verify.prove import dead_branches
+    never = instructions("pan the camera left\nget the left distance\n"
+                         "when the forward distance is greater than 300 inches, stop")
+    dead, _ = dead_branches(never)
+    assert [(d.test, d.loop_never_ends) for d in dead] == [(2, True)]
+    ends = instructions("move forward\nwhen the forward distance is less than 30 inches, stop")
+    assert dead_branches(ends)[0] == []

@@ -56,7 +56,8 @@ def _table(mission: Mission, result) -> tuple[str, ...]:
     rows = ["counterexample (shortest first), tick by tick:"]
     for tick in result.trail[-12:]:
         ran = "; ".join(f"{i} `{_sentence(mission, i)}`" for i in tick.instructions) or "(waiting)"
-        rows.append(f"tick {tick.number}: ran {ran}" + (f" -> front {tick.front}, back {tick.back}, pan {tick.pan}, "
+        head = "start: " if tick.number == 0 else f"tick {tick.number}: ran {ran} -> "
+        rows.append(head + (f"front {tick.front}, back {tick.back}, pan {tick.pan}, "
                                                          f"rover {tick.motion}, pan head {tick.pan_dir}"
                                                          f"{', ball seen' if tick.ball else ''}" if tick.motion else ""))
     if len(result.trail) > 12:
@@ -64,7 +65,7 @@ def _table(mission: Mission, result) -> tuple[str, ...]:
     return tuple(rows)
 
 
-def diagnostic_for(mission: Mission, result) -> Diagnostic | None:
+def diagnostic_for(mission: Mission, result, replayed=None) -> Diagnostic | None:
     where = f"under the {result.environment} world"
     if result.status == "holds":
         return None
@@ -75,13 +76,18 @@ def diagnostic_for(mission: Mission, result) -> Diagnostic | None:
     if result.prop == "safety" and result.detail:
         message = message.replace("something", f"something ({result.detail} sensor)")
     found = fail(CODES[result.prop], f"{message} ({where})", _span(mission, result.at), help_text)
-    return Diagnostic(found.code, found.severity, found.message, found.span, found.help, _table(mission, result))
+    notes = _table(mission, result)
+    if replayed is not None:
+        notes += (f"replayed on the runtime nodes with these readings: {replayed.summary}"
+                  + (" — the same fault" if replayed.agrees else ""),)
+    return Diagnostic(found.code, found.severity, found.message, found.span, found.help, notes)
 
 
 def dead_diagnostic(mission: Mission, dead, environment: str) -> Diagnostic:
     test = _sentence(mission, dead.test)
     if dead.loop_never_ends:
-        return warn("P120", f"this loop never ends under the {environment} world: its test `{test}` stays true in "
+        what = "wait" if mission.instructions[dead.test]["inst_type"] == "loop_wait" else "loop"
+        return warn("P120", f"this {what} never ends under the {environment} world: its test `{test}` stays true in "
                     "every run", _span(mission, dead.test), "measure what the test reads inside the loop, or give it "
                     "a condition the rover's own motion can change")
     return warn("P120", f"this never runs under the {environment} world: the test before it (`{test}`, instruction "
@@ -99,8 +105,9 @@ def proofs(mission: Mission, properties, environment: str, ltl: str | None, time
     return results, dead, reach
 
 
-def proof_diagnostics(mission: Mission, results, dead, reach, environment: str) -> list[Diagnostic]:
-    diagnostics = [d for d in (diagnostic_for(mission, r) for r in results) if d is not None]
+def proof_diagnostics(mission: Mission, results, dead, reach, environment: str, replays=None) -> list[Diagnostic]:
+    replays = replays or {}
+    diagnostics = [d for d in (diagnostic_for(mission, r, replays.get(r.prop)) for r in results) if d is not None]
     diagnostics += [dead_diagnostic(mission, d, environment) for d in dead]
     if reach is not None and reach.status == "inconclusive":
         diagnostics.append(warn("P100", f"dead branches: inconclusive under the {environment} world: {reach.note}",
@@ -125,11 +132,19 @@ def run(args) -> int:
     except ToolMissing as missing:
         print(f"nlgraph: error: {missing}", file=sys.stderr)
         return EXIT_USAGE
-    diagnostics = proof_diagnostics(mission, results, dead, reach, args.env)
+    replays = {}
+    if args.replay:
+        from nlgraph.verify.replay import replay
+
+        replays = {r.prop: replay(mission.instructions, r) for r in results
+                   if r.status == "fails" and r.prop in ("safety", "pan")}
+    diagnostics = proof_diagnostics(mission, results, dead, reach, args.env, replays)
     if args.format == "json":
         print(json.dumps({"path": mission.name, "environment": args.env, "results": [
             {"property": r.prop, "status": r.status, "states": r.states, "seconds": r.seconds, "memory_mb": r.memory_mb,
              "instruction": r.at, "note": r.note,
+             **({"replay": {"agrees": replays[r.prop].agrees, "summary": replays[r.prop].summary,
+                            "instruction": replays[r.prop].at}} if r.prop in replays else {}),
              "trail": [{"tick": t.number, "instructions": list(t.instructions), "front": t.front, "back": t.back,
                         "pan": t.pan, "motion": t.motion, "pan_head": t.pan_dir, "ball_seen": t.ball}
                        for t in r.trail]} for r in results],
@@ -175,6 +190,8 @@ def register(sub) -> None:
     _common(parser)
     parser.add_argument("--property", choices=(*PROPERTIES, "all"), default="all")
     parser.add_argument("--time-limit", type=float, default=60.0, metavar="S", help="seconds per property (default 60)")
+    parser.add_argument("--replay", action="store_true",
+                        help="run the runtime nodes on each counterexample's readings (scripted sensors) to show the fault")
     parser.add_argument("--format", choices=["text", "json"], default="text")
     parser.set_defaults(func=run)
     exporter = sub.add_parser("export", help="write a mission's Promela model (for your own SPIN runs)")

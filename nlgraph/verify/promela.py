@@ -487,6 +487,8 @@ class _Writer:
         start_readings = "; ".join(f"{'READ_SIDE' if name == 'pan' else 'READ_AHEAD'}({name})"
                                    for name in ("front", "back", "pan") if uses[name]) or "skip"
         self.emit(f"  atomic {{ {start_readings} }}  /* the start: any readings */")
+        self.emit('  printf("@start front=%d back=%d pan=%d motion=%d pan_dir=%d ball=%d\\n", front, back, pan, motion, '
+                  "pan_dir, ball);")
         self.lines.extend(body)
         self.emit('FINISHED: pc = -1; printf("@end\\n");')
         if self.prop == "sanity":

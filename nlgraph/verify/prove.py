@@ -30,7 +30,8 @@ class ToolMissing(RuntimeError):
 
 @dataclass(frozen=True, slots=True)
 class Tick:
-    """One tick of a counterexample: the instructions run in it, then the readings."""
+    """One tick of a counterexample: the instructions run in it, then the readings (tick 0: the
+    readings at the start, before any instruction)."""
 
     number: int
     instructions: tuple[int, ...]
@@ -86,9 +87,9 @@ def _trail(spin: str, folder: Path, scales, timeout: float) -> tuple[tuple[Tick,
         line = line.strip()
         if line.startswith("@inst "):
             pending.append(int(line.split()[1]))
-        elif line.startswith("@tick "):
+        elif line.startswith(("@tick ", "@start ")):
             fields = dict(part.split("=") for part in line.split()[1:])
-            ticks.append(Tick(len(ticks) + 1, tuple(pending), scales.ahead.describe(int(fields["front"])),
+            ticks.append(Tick(len(ticks), tuple(pending), scales.ahead.describe(int(fields["front"])),
                               scales.ahead.describe(int(fields["back"])), scales.side.describe(int(fields["pan"])),
                               MOTION_NAMES.get(int(fields["motion"]), "?"), PAN_NAMES.get(int(fields["pan_dir"]), "?"),
                               fields["ball"] == "1"))
@@ -99,7 +100,7 @@ def _trail(spin: str, folder: Path, scales, timeout: float) -> tuple[tuple[Tick,
                 at = int(words[2])
             detail = " ".join(words[3:])
     if pending:
-        ticks.append(Tick(len(ticks) + 1, tuple(pending), "", "", "", "", "", False))
+        ticks.append(Tick(len(ticks), tuple(pending), "", "", "", "", "", False))
     return tuple(ticks), (at if at is not None and at >= 0 else None), detail
 
 
@@ -181,7 +182,7 @@ def dead_branches(instructions: Sequence[InstructionLike], environment: str = "s
             continue
         for edge, target in (("true", ins["inst_next"]), ("false", ins["inst_fail_next"])):
             if target in unreached and target != index:
-                found.append(Dead(target, index, edge, ins["inst_type"] == "loop" and edge == "false"))
+                found.append(Dead(target, index, edge, ins["inst_type"] in ("loop", "loop_wait") and edge == "false"))
     return found, Result("reach", environment, "holds", states, seconds, memory)
 
 

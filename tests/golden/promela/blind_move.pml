@@ -26,6 +26,7 @@ inline env_tick() {
 }
 active proctype mission() {
   atomic { READ_AHEAD(front) }  /* the start: any readings */
+  printf("@start front=%d back=%d pan=%d motion=%d pan_dir=%d ball=%d\n", front, back, pan, motion, pan_dir, ball);
 I0: /* run: move forward 10 inches */
   pc = 0; printf("@inst 0\n");
   motion = FORWARD; last_move = 0; bound = 0;

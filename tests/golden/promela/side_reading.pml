@@ -29,6 +29,7 @@ inline env_tick() {
 }
 active proctype mission() {
   atomic { READ_AHEAD(front); READ_SIDE(pan) }  /* the start: any readings */
+  printf("@start front=%d back=%d pan=%d motion=%d pan_dir=%d ball=%d\n", front, back, pan, motion, pan_dir, ball);
 I0: /* check: if the forward distance is less than 30 inches */
   pc = 0; printf("@inst 0\n");
   if :: (front < 7) -> 

@@ -29,6 +29,7 @@ inline env_tick() {
 }
 active proctype mission() {
   atomic { READ_AHEAD(front); READ_SIDE(pan) }  /* the start: any readings */
+  printf("@start front=%d back=%d pan=%d motion=%d pan_dir=%d ball=%d\n", front, back, pan, motion, pan_dir, ball);
 I0: /* run: veer left */
   pc = 0; printf("@inst 0\n");
   motion = VEER; last_move = 0; bound = 0;
