@@ -65,16 +65,18 @@ macros:
   follow_wall:
     thesis: tables 6.5, 6.6, 6.9 (follow the right wall [using the measurement value])
     description: >
-      one step of wall following: face the pan head to that side, measure the wall, and bend
-      toward it when too far, away from it when too close — but only while the way ahead is clear
-      (over 20 inches); otherwise stop. Used inside a loop it holds the distance; on its own it
+      one step of wall following: face the pan head to that side, measure the wall, and go straight
+      on at the setpoint (within half an inch, as `equal` reads), bend toward the wall when too far,
+      away from it when too close — but only while the way ahead is clear (over 20 inches);
+      otherwise stop. Used inside a loop it holds the distance; on its own it
       repeats until the wall ahead is within 30 inches.
     defaults: {setpoint: the measurement value}
     body: |
       pan the camera {side}
       get the {side} distance
       if the forward distance is greater than 20 inches:
-          if the {side} distance is greater than {setpoint}, veer {side}.
+          if the {side} distance is equal to {setpoint}, move forward.
+          otherwise if the {side} distance is greater than {setpoint}, veer {side}.
           otherwise, veer {other_side}.
       otherwise, stop.
     standalone: while the forward distance is greater than 30 inches, follow the {side} wall using {setpoint}

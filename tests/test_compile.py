@@ -201,8 +201,9 @@ def test_follow_the_wall_is_a_real_behaviour():
     guard = body[2]["parameters"]
     assert (guard["param_1"], guard["equality"]) == ("forward_distance", "greater")  # looks before moving on
     assert body[3]["parameters"]["param_2"] == "measurement_value"
+    assert body[3]["parameters"]["equality"] == "equal"  # at the setpoint (within 0.5 in) it drives straight
     moves = {i["movement"]["direction"] for i in body if i["inst_type"] == "run" and "movement" in i}
-    assert moves == {"veer_right", "veer_left", "stop"}
+    assert moves == {"forward", "veer_right", "veer_left", "stop"}
 
 
 def test_a_macro_condition_in_a_loop_is_measured_on_every_pass():

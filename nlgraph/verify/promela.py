@@ -88,6 +88,13 @@ class Levels:
                 return 2 * k
         return 2 * len(self.thresholds)
 
+    def within(self, width: float) -> int:
+        """How many levels apart two values at most `width` apart can be (for `equal`, which the
+        broker reads within ±0.5)."""
+        t = self.thresholds
+        most = max((sum(1 for u in t if v <= u <= v + width) for v in t), default=0)
+        return 2 * most + 1
+
     def describe(self, level: int) -> str:
         t = self.thresholds
         if level % 2:
@@ -243,16 +250,18 @@ class _Writer:
         right, _ = self.operand(second, first)
         if isinstance(second, (int, float)):
             return f"({left} {_OPS[op]} {right})"
-        # two stored values: in one open interval either may be larger
+        # two stored values: in one open interval either may be larger; close enough, they may be equal
         coin = f"coin[{self.coins}]"
         self.coins += 1
         same = f"({left} == {right} && ({left} % 2) == 0)"
+        near = self.scales.of(first).within(0.5)
+        close = f"({left} - {right} <= {near} && {right} - {left} <= {near})"
         strict = {"less": f"({left} < {right} || ({same} && {coin}))",
                   "greater": f"({left} > {right} || ({same} && {coin}))",
                   "less_equal": f"({left} < {right} || ({left} == {right} && (({left} % 2) == 1 || {coin})))",
                   "greater_equal": f"({left} > {right} || ({left} == {right} && (({left} % 2) == 1 || {coin})))",
-                  "equal": f"({left} == {right} && (({left} % 2) == 1 || {coin}))",
-                  "not_equal": f"!({left} == {right} && (({left} % 2) == 1 || {coin}))"}
+                  "equal": f"({close} && {coin})",
+                  "not_equal": f"!({close} && {coin})"}
         return strict[op]
 
     def condition(self, params) -> str:
