@@ -5,15 +5,13 @@
 from __future__ import annotations
 
 import os
-import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from nlgraph.cli.common import UsageError
-from nlgraph.sim.recording import Recorder, Timeline
 
-if TYPE_CHECKING:
-    from nlgraph.sim.mcap import Channels
+if TYPE_CHECKING:  # the simulator's recording side loads only when a run records
+    from nlgraph.sim.recording import Recorder, Timeline
 
 MAX_FPS = 60.0
 MAX_SPEED = 100.0
@@ -89,52 +87,12 @@ def wanted(args) -> bool:
     return bool(args.record or args.video or args.gif or args.live)
 
 
-class LiveView(Recorder):
-    """A recorder that also serves what it records to Foxglove as the run goes, paced so that
-    `rate` sim seconds pass per wall second (the pacing happens here, never inside the sim)."""
-
-    def __init__(self, mission: str, rate: float, port: int):
-        super().__init__(mission)
-        import foxglove
-
-        self.context = foxglove.Context()
-        try:
-            self.server = foxglove.start_server(name="nlgraph", host="127.0.0.1", port=port, context=self.context)
-        except RuntimeError as error:  # e.g. the port is taken
-            raise UsageError(f"--live: cannot serve on 127.0.0.1:{port} ({error}); choose another --port") from None
-        self.rate = rate
-        self.channels: Channels | None = None
-        self.logged: dict[str, float] = {}
-        self.started = time.perf_counter()
-
-    def tick(self, sim, now, frame, pinged, events) -> None:
-        from nlgraph.sim.mcap import Channels
-
-        super().tick(sim, now, frame, pinged, events)
-        if self.channels is None:
-            self.channels = Channels(self.context, sim.world)
-            self.channels.start()
-        self._publish()
-        ahead = now / self.rate - (time.perf_counter() - self.started)
-        if ahead > 0:
-            time.sleep(ahead)
-
-    def _publish(self) -> None:
-        """What the timeline gained since the last tick."""
-        from nlgraph.sim.mcap import replay_into
-
-        if self.channels is not None and self.timeline is not None:
-            self.logged = replay_into(self.channels, self.timeline, self.logged)
-
-    def finish(self, sim, result) -> None:
-        super().finish(sim, result)
-        self._publish()
-        self.server.stop()
-
-
 def observer_for(args, mission: str, stream) -> Recorder | None:
     if not wanted(args):
         return None
+    from nlgraph.cli.live import LiveView
+    from nlgraph.sim.recording import Recorder
+
     if args.live:
         view = LiveView(mission, args.rate, args.port)
         print(f"live: open Foxglove and connect to ws://127.0.0.1:{view.server.port}", file=stream)
