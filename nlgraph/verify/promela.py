@@ -36,10 +36,10 @@ The model prints `@tick` and `@inst` lines, so a SPIN trail replays as a table o
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
-from nlgraph.conditions import compound_kind
+from nlgraph.conditions import comparisons, compound_kind
 from nlgraph.instruction import InstructionLike
 from nlgraph.vocabulary import TIMER_PREFIX
 
@@ -52,6 +52,7 @@ NEAR_STEPS = 3  # 1-inch intervals above the stopping distance
 MOTIONS = {"STOPPED": 0, "FORWARD": 1, "BACKWARD": 2, "TURNING": 3, "VEER": 4}
 PANS = {"center": 0, "left": 1, "right": 2}
 STRAIGHT = ("forward", "backward", "veer_left", "veer_right")
+TESTS = ("check", "check_alt", "loop", "loop_wait")
 DISTANCE_NAMES = {"forward_distance": "front", "back_distance": "back", "left_distance": "v_left",
                   "right_distance": "v_right", "measurement_value": "v_meas"}
 STORED = {"left_distance": "m_left", "right_distance": "m_right"}
@@ -105,11 +106,11 @@ class Levels:
         return f"{low}–{high} in"
 
 
-def _comparisons(params) -> list[dict]:
-    kind = compound_kind(params)
-    if kind is None:
-        return [params]
-    return [c for part in params[kind] if isinstance(part, dict) for c in _comparisons(part)]
+def _tested(instructions: Sequence[InstructionLike]) -> Iterator[dict]:
+    """Every simple comparison the program's tests make."""
+    for ins in instructions:
+        if ins["inst_type"] in TESTS:
+            yield from comparisons(ins["parameters"])
 
 
 AHEAD = frozenset({"forward_distance", "back_distance"})  # the fixed sensors
@@ -125,6 +126,7 @@ class Scales:
     ahead: Levels
     side: Levels
     safe: float
+    speed: float  # the fastest speed setting the mission uses, in percent
 
     def of(self, name: str) -> Levels:
         return self.ahead if name in AHEAD or name in ("front", "back") else self.side
@@ -139,8 +141,8 @@ def levels_for(instructions: Sequence[InstructionLike], near: bool = True) -> Sc
     mixed = False
     for ins in instructions:
         params = ins["parameters"]
-        if ins["inst_type"] in ("check", "check_alt", "loop", "loop_wait"):
-            for c in _comparisons(params):
+        if ins["inst_type"] in TESTS:
+            for c in comparisons(params):
                 first, second = c["param_1"], c["param_2"]
                 if first not in DISTANCE_NAMES:
                     continue
@@ -174,7 +176,7 @@ def levels_for(instructions: Sequence[InstructionLike], near: bool = True) -> Sc
     def scale(values: set[float]) -> Levels:
         return Levels(tuple(sorted(v for v in values if math.isfinite(v))))
 
-    return Scales(scale(ahead), scale(side), safe)
+    return Scales(scale(ahead), scale(side), safe, max(speeds))
 
 
 def move_lengths(instructions: Sequence[InstructionLike], speed: float) -> set[float]:
@@ -199,9 +201,6 @@ class _Writer:
         self.ltl = ltl
         self.scales = levels_for(instructions, near=prop == "safety")
         self.safe = self.scales.safe
-        self.speed = max([DEFAULT_SPEED] + [float(i["parameters"]["value"]) for i in instructions
-                                            if i["inst_type"] == "set" and i["parameters"].get("set_param") == "speed"
-                                            and isinstance(i["parameters"].get("value"), (int, float))])
         self.lines: list[str] = []
         self.coins = 0
         self.timers = sorted({int(ins["timer"]["inst_count"]) for ins in instructions
@@ -276,7 +275,7 @@ class _Writer:
         first_coin = self.coins
         expression = self.condition(params)
         if self.prop == "measured":
-            for c in _comparisons(params):
+            for c in comparisons(params):
                 for name in (c["param_1"], c["param_2"]):
                     if isinstance(name, str) and name in STORED:
                         self.emit(f'  if :: !{STORED[name]} -> printf("@fail measured {index} {name}\\n"); '
@@ -286,7 +285,7 @@ class _Writer:
         return expression
 
     def length(self, ins: InstructionLike) -> float | None:
-        lengths = move_lengths([ins], self.speed)
+        lengths = move_lengths([ins], self.scales.speed)
         return next(iter(lengths)) if lengths else None
 
     def bound_for(self, reading: str, length: float) -> str:
@@ -399,10 +398,7 @@ class _Writer:
     # ---- the environment
     def _uses(self) -> dict[str, bool]:
         """Which readings matter: the others stay fixed, so SPIN need not try their values."""
-        names = {c["param_1"] for ins in self.instructions if ins["inst_type"] in ("check", "check_alt", "loop", "loop_wait")
-                 for c in _comparisons(ins["parameters"])}
-        names |= {c["param_2"] for ins in self.instructions if ins["inst_type"] in ("check", "check_alt", "loop", "loop_wait")
-                  for c in _comparisons(ins["parameters"]) if isinstance(c["param_2"], str)}
+        names = {name for c in _tested(self.instructions) for name in (c["param_1"], c["param_2"]) if isinstance(name, str)}
         motions = {ins["movement"].get("direction") for ins in self.instructions if isinstance(ins.get("movement"), dict)}
         gets = {ins["parameters"].get("get_param") for ins in self.instructions if ins["inst_type"] == "get"}
         return {"front": "forward_distance" in names or bool(motions & {"forward", "veer_left", "veer_right"}),

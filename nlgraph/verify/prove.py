@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from nlgraph.instruction import InstructionLike
-from nlgraph.verify.promela import PROPERTIES, levels_for, to_promela
+from nlgraph.verify.promela import PROPERTIES, TESTS, levels_for, to_promela
 
 MAX_DEPTH = 300_000
 MEMORY_MB = 2048
@@ -104,29 +104,35 @@ def _trail(spin: str, folder: Path, scales, timeout: float) -> tuple[tuple[Tick,
     return tuple(ticks), (at if at is not None and at >= 0 else None), detail
 
 
+def _search(spin: str, cc: str, folder: Path, model: str, time_limit: float, liveness: bool = False) -> str:
+    """Write the model, have SPIN generate its verifier, compile it (-O0) and run it: pan's output.
+    Raises ValueError when SPIN cannot read the model."""
+    (folder / "model.pml").write_text(model, encoding="utf-8")
+    generated = _run([spin, "-a", "model.pml"], folder, time_limit)
+    if not (folder / "pan.c").exists():
+        raise ValueError(f"SPIN could not read the model: {generated[-300:]}")
+    flags = [] if liveness else ["-DSAFETY"]
+    _run([cc, "-O0", f"-DMEMLIM={MEMORY_MB}", *flags, "-o", "pan", "pan.c"], folder, time_limit)
+    return _run(["./pan", f"-m{MAX_DEPTH}", *(["-a"] if liveness else [])], folder, time_limit)
+
+
+def _incomplete(output: str) -> bool:
+    return "max search depth too small" in output or "out of memory" in output.lower()
+
+
 def check(instructions: Sequence[InstructionLike], prop: str, environment: str = "static", ltl: str | None = None,
           time_limit: float = 60.0) -> Result:
     """One property under one environment."""
     spin, cc = tools()
     name = "ltl" if ltl is not None else prop
-    scales = levels_for(instructions, near=prop == "safety")
-    try:
-        model = to_promela(instructions, environment, prop, ltl)
-    except ValueError as unsupported:
-        return Result(name, environment, "inconclusive", note=str(unsupported))
     with tempfile.TemporaryDirectory(prefix="nlgraph-prove-") as tmp:
         folder = Path(tmp)
-        (folder / "model.pml").write_text(model, encoding="utf-8")
         try:
-            generated = _run([spin, "-a", "model.pml"], folder, time_limit)
-            if not (folder / "pan.c").exists():
-                return Result(name, environment, "inconclusive", note=f"SPIN could not read the model: {generated[-300:]}")
-            flags = ["-DSAFETY"] if ltl is None else []
-            _run([cc, "-O0", f"-DMEMLIM={MEMORY_MB}", *flags, "-o", "pan", "pan.c"], folder, time_limit)
-            output = _run(["./pan", f"-m{MAX_DEPTH}", *(["-a"] if ltl is not None else [])], folder, time_limit)
+            output = _search(spin, cc, folder, to_promela(instructions, environment, prop, ltl), time_limit,
+                             liveness=ltl is not None)
             states, seconds, memory = _numbers(output)
             if "errors: 0" in output:
-                if "max search depth too small" in output or "out of memory" in output.lower():
+                if _incomplete(output):
                     return Result(name, environment, "inconclusive", states, seconds, memory,
                                   note="the search ran out of depth or memory")
                 return Result(name, environment, "holds", states, seconds, memory)
@@ -137,8 +143,10 @@ def check(instructions: Sequence[InstructionLike], prop: str, environment: str =
                 _run([cc, "-O0", f"-DMEMLIM={MEMORY_MB}", "-DSAFETY", "-DBFS", "-o", "pan_bfs", "pan.c"], folder,
                      time_limit)
                 _run(["./pan_bfs", f"-m{MAX_DEPTH}"], folder, time_limit)
-            trail, at, detail = _trail(spin, folder, scales, time_limit)
+            trail, at, detail = _trail(spin, folder, levels_for(instructions, near=prop == "safety"), time_limit)
             return Result(name, environment, "fails", states, seconds, memory, at, detail, trail)
+        except ValueError as unsupported:  # a test the model cannot express, or a model SPIN rejects
+            return Result(name, environment, "inconclusive", note=str(unsupported))
         except subprocess.TimeoutExpired:
             return Result(name, environment, "inconclusive", note=f"over the time budget of {time_limit:g} s")
 
@@ -159,26 +167,20 @@ def dead_branches(instructions: Sequence[InstructionLike], environment: str = "s
     assertions, whose unreached statements SPIN lists. Each unreached region is reported once, at
     the edge that would enter it."""
     spin, cc = tools()
-    try:
-        model = to_promela(instructions, environment, "reach")
-    except ValueError as unsupported:
-        return [], Result("reach", environment, "inconclusive", note=str(unsupported))
     with tempfile.TemporaryDirectory(prefix="nlgraph-prove-") as tmp:
-        folder = Path(tmp)
-        (folder / "model.pml").write_text(model, encoding="utf-8")
         try:
-            _run([spin, "-a", "model.pml"], folder, time_limit)
-            _run([cc, "-O0", f"-DMEMLIM={MEMORY_MB}", "-DSAFETY", "-o", "pan", "pan.c"], folder, time_limit)
-            output = _run(["./pan", f"-m{MAX_DEPTH}"], folder, time_limit)
+            output = _search(spin, cc, Path(tmp), to_promela(instructions, environment, "reach"), time_limit)
+        except ValueError as unsupported:
+            return [], Result("reach", environment, "inconclusive", note=str(unsupported))
         except subprocess.TimeoutExpired:
             return [], Result("reach", environment, "inconclusive", note=f"over the time budget of {time_limit:g} s")
     states, seconds, memory = _numbers(output)
-    if "errors: 0" not in output or "max search depth too small" in output:
+    if "errors: 0" not in output or _incomplete(output):
         return [], Result("reach", environment, "inconclusive", states, seconds, memory, note="the search was not complete")
     unreached = {int(k) for k in re.findall(r'"pc = (\d+)"', output.split("unreached in proctype mission", 1)[-1])}
     found = []
     for index, ins in enumerate(instructions):
-        if index in unreached or ins["inst_type"] not in ("check", "check_alt", "loop", "loop_wait"):
+        if index in unreached or ins["inst_type"] not in TESTS:
             continue
         for edge, target in (("true", ins["inst_next"]), ("false", ins["inst_fail_next"])):
             if target in unreached and target != index:
