@@ -44,10 +44,10 @@ class LiveView(Recorder):
 
     def _publish(self) -> None:
         """What the timeline gained since the last tick."""
-        from nlgraph.sim.mcap import replay_into
+        from nlgraph.sim.mcap import log_new
 
         if self.channels is not None and self.timeline is not None:
-            self.logged = replay_into(self.channels, self.timeline, self.logged)
+            self.logged = log_new(self.channels, self.timeline, self.logged)
 
     def finish(self, sim, result) -> None:
         super().finish(sim, result)

@@ -193,7 +193,7 @@ class Channels:
                               message=text, name="broker"), log_time=_ns(t))
 
 
-def replay_into(channels: Channels, timeline: Timeline, since: dict[str, float] | None = None) -> dict[str, float]:
+def log_new(channels: Channels, timeline: Timeline, since: dict[str, float] | None = None) -> dict[str, float]:
     """Log what the timeline holds beyond `since` (how many of each kind were logged before), in
     time order within each kind; returns the new counts. A recording logs everything at once,
     the live view a tick's worth at a time."""
@@ -237,7 +237,7 @@ def write_mcap(timeline: Timeline, path: str | Path) -> None:
     with foxglove.open_mcap(str(path), allow_overwrite=True, context=context, writer_options=options) as writer:
         channels = Channels(context, timeline.world)
         channels.start()
-        replay_into(channels, timeline)
+        log_new(channels, timeline)
         end = _ns(timeline.poses[-1][0]) if timeline.poses else 0
         writer.write_metadata("run", {"seed": str(timeline.seed), "world": timeline.world.name,
                                       "summary": json.dumps(timeline.summary, sort_keys=True, default=str)})

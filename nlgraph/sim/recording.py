@@ -57,15 +57,6 @@ class Timeline:
     events: list[tuple[float, str, str]] = field(default_factory=list)  # t, "warning" | "error", what happened
     summary: dict[str, Any] = field(default_factory=dict)
 
-    def sentence_at(self, t: float) -> Running | None:
-        """The instruction running at time t (the last change at or before it)."""
-        current = None
-        for entry in self.running:
-            if entry.t > t:
-                break
-            current = entry
-        return current
-
 
 def sentence_of(instruction: InstructionLike) -> tuple[str, int]:
     source = instruction.get("source") or {}

@@ -100,7 +100,7 @@ def frames(timeline: Timeline, fps: float = 10.0, speed: float = 1.0) -> Iterato
             view[8:8 + h, WIDTH - 8 - w:WIDTH - 8] = inset
             cv2.rectangle(view, (WIDTH - 9 - w, 7), (WIDTH - 8, 8 + h), (0, 0, 0), 1)
         cv2.putText(view, f"t = {t:5.1f} s", (10, 24), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (0, 0, 0), 1, cv2.LINE_AA)
-        running = timeline.sentence_at(t)
+        running = _latest(timeline.running, t, key=lambda r: r.t)  # thousands of changes: search, not scan
         cv2.rectangle(view, (0, HEIGHT), (WIDTH, HEIGHT + CAPTION), (40, 40, 40), -1)
         if running is not None:
             text = f"line {running.line}: {running.sentence}" if running.line else running.sentence
