@@ -141,8 +141,9 @@ W, E = Severity.WARNING, Severity.ERROR
 @rule("V201", W, "a stored value is read before anything stores it, on some path")
 def measured_before_read(flow: Flow) -> Findings:
     for index, ins in flow.reached:
+        stored = flow.defined[index] or frozenset()  # reached: never None
         for name in _vars(ins):
-            if not is_live(name) and name not in flow.defined[index] and not has_default(name):  # type: ignore[operator]
+            if not is_live(name) and name not in stored and not has_default(name):
                 how = f"get {_words(name)}" if name != "measurement_value" else "set the measurement value to …"
                 yield index, warn("V201", f"{_words(name)} may be used before it is measured (on some path nothing "
                                   f"stores it first)", flow.graph.span(index), f"add `{how}` before this sentence")
