@@ -28,6 +28,7 @@ class Outcome(Name):
     SAFETY_STOP = "safety_stop"  # the broker stopped the rover before a contact
     COLLISION = "collision"  # the rover touched something
     TIMEOUT = "timeout"  # --max-time ran out first
+    WATCHDOG_STOP = "watchdog_stop"  # on real ROS: a node or the sensor data went silent (docs/ros.md)
 
 
 class InstType(Name):

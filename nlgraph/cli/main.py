@@ -11,10 +11,10 @@ import argparse
 import sys
 
 from nlgraph import __version__
-from nlgraph.cli import check, compile, explain, graph, prove, replay, run, worlds
+from nlgraph.cli import check, compile, explain, graph, node, prove, replay, run, worlds
 from nlgraph.cli.common import EXIT_USAGE, UsageError
 
-COMMANDS = (check, compile, explain, graph, prove, run, replay, worlds)
+COMMANDS = (check, compile, explain, graph, prove, run, replay, node, worlds)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -32,6 +32,9 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.func(args)
     except UsageError as error:
+        print(f"nlgraph: error: {error}", file=sys.stderr)
+        return EXIT_USAGE
+    except ImportError as error:  # a missing extra or a broken install: the message says what to install
         print(f"nlgraph: error: {error}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:

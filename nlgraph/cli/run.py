@@ -101,6 +101,14 @@ def _check_arguments(args) -> None:
             if not folder.is_dir() or not os.access(folder, os.W_OK) or Path(out).is_dir():
                 raise UsageError(f"{out}: cannot write there")
     recordings.check_options(args)
+    if args.ros2:
+        clashing = [o for o, v in (("--trace", args.trace), ("--seeds", args.seeds), ("--worlds", args.worlds),
+                                   ("--live", args.live)) if v] + [o for o in ("record", "video", "gif") if getattr(args, o)]
+        if clashing:
+            raise UsageError(f"--ros2 runs one mission on real middleware; leave out {', '.join(clashing)} "
+                             "(record the in-process run instead)")
+        if not 0.1 <= args.rate <= 4:
+            raise UsageError("--rate with --ros2 must be from 0.1 to 4 (the watchdog's bounds are in robot time)")
 
 
 def run(args) -> int:
@@ -125,6 +133,8 @@ def run(args) -> int:
         print(problem, file=sys.stderr)
         return 1
     instructions = mission.instructions
+    if args.ros2:
+        return _finish(args, _on_ros(args, instructions, world), instructions, world, name, title, None)
     observer = recordings.observer_for(args, mission.compiled.source.text, sys.stderr)
     started = time.perf_counter()
     outcome = simulate(instructions, world, seed=args.seed, max_time=args.max_time,
@@ -134,11 +144,34 @@ def run(args) -> int:
     wall = time.perf_counter() - started
     recordings.write_files(args, observer)
     summary = dict(outcome.summary)
-    summary["mission"] = name
     summary["wall_time_s"] = round(wall, 4)
-    summary["real_time_factor"] = round(summary["sim_time_s"] / wall, 1) if wall > 0 else None
     if args.trace:
         write_output("".join(json.dumps(_with_text(r, instructions)) + "\n" for r in outcome.trace), args.trace)
+    outcome.summary = summary
+    return _finish(args, outcome, instructions, world, name, title, observer)
+
+
+def _on_ros(args, instructions, world):
+    """The run with every node in its own process on ROS 2 (nlgraph/ros), summed up the same way."""
+    from nlgraph.ros.launch import LaunchError, run_on_ros
+    from nlgraph.sim.loop import SimResult
+
+    if args.format == "text":
+        print(f"starting the seven nodes on ROS 2 (each its own process) and the sim robot, at {args.rate:g}x "
+              "real time …", file=sys.stderr)
+    try:
+        ros = run_on_ros(instructions, world, seed=args.seed, max_time=args.max_time, rate=args.rate)
+    except LaunchError as error:
+        raise UsageError(f"ROS 2: {error}") from None
+    return SimResult(ros.summary, [], ros.path, [])
+
+
+def _finish(args, outcome, instructions, world, name: str, title: str, observer) -> int:
+    """Sum the run up (plot, JSON or text) and return its exit code."""
+    summary = outcome.summary
+    summary["mission"] = name
+    wall = summary["wall_time_s"]
+    summary["real_time_factor"] = round(summary["sim_time_s"] / wall, 1) if wall > 0 else None
     if args.plot:
         from nlgraph.sim.plot import encode_png, plot_run
 
@@ -166,6 +199,9 @@ def _print_summary(summary: dict, instructions: Sequence[InstructionLike], world
     print(f"world     {world.name}: {world.description.splitlines()[0] if world.description else ''}")
     print(f"outcome   {summary['outcome']} after {summary['sim_time_s']:.2f} s simulated "
           f"({summary['wall_time_s']:.2f} s wall, {summary['real_time_factor']}x real time), seed {summary['seed']}")
+    watchdog = summary.get("watchdog")
+    if watchdog:
+        print(f"watchdog  stopped the rover at {watchdog['t']:.2f} s: lost {watchdog['lost']} (docs/ros.md)")
     stop = summary.get("safety_stop")
     if stop:
         text = (instructions[stop["inst"]].get("source") or {}).get("text", "") if 0 <= stop["inst"] < len(instructions) else ""
@@ -198,6 +234,8 @@ def register(sub) -> None:
     run_parser.add_argument("--worlds", nargs="+", metavar="NAME|PATH", help="many runs: these worlds (each with every seed)")
     run_parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel processes for many runs")
     recordings.add_options(run_parser)
+    run_parser.add_argument("--ros2", action="store_true", help="run the thesis's nodes on ROS 2, each its own process, "
+                            "with the sim as the robot, at --rate x real time (needs nlgraph[ros2]; docs/ros.md)")
     run_parser.add_argument("--format", choices=["text", "json"], default="text")
     lexicon_option(run_parser)
     run_parser.set_defaults(func=run)

@@ -21,6 +21,10 @@ from nlgraph.data import read_data
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, warn
 from nlgraph.grammar.keyterms import KeyTerm
 
+if int(lark.__version__.split(".")[0]) < 1:  # lark-parser 0.x (the ROS 2 wheels' dependency) wrote over lark
+    raise ImportError(f"nlgraph needs lark 1.2 or newer, but lark-parser {lark.__version__} has been installed over it "
+                      "(the ROS 2 wheels depend on it): pip install --force-reinstall --no-deps 'lark>=1.2'")
+
 ACTION_STARTS = {"MOVE", "TURN", "PAN", "STOP", "GET", "SET", "AVOID", "FOLLOW", "VEER", "WAIT"}
 # Words that may be dropped to reach the closest sentence form: they never change what a
 # sentence means (a dropped NOT, number or direction would).
@@ -161,7 +165,8 @@ def condition_conjunctions(terms: list[KeyTerm]) -> list[KeyTerm]:
 def accepted_after(prefix: list[KeyTerm]) -> frozenset[str] | None:
     """The token types the grammar can take after `prefix` (None when the prefix itself does not
     fit any sentence form). `$END` stands for the end of the sentence."""
-    interactive = make_parser().parse_interactive([])
+    # (the ignores: lark-parser 0.12, which the ROS 2 wheels pull in, ships stubs of the old API)
+    interactive = make_parser().parse_interactive([])  # type: ignore[arg-type, unused-ignore]
     try:
         for term in condition_conjunctions(take_paces(prefix)[0]):
             interactive.feed_token(term_token(term))
@@ -223,7 +228,7 @@ def _cache_file(grammar: str, transformer_class) -> str | bool:
 def make_parser(transformer_class=None) -> Lark:
     """The LALR parser; with a transformer class, the IR is built during parsing (no tree)."""
     grammar = read_data("grammars", "mission.lark")
-    return Lark(grammar, parser="lalr", lexer=_KeyTermLexer, strict=True, maybe_placeholders=True,
+    return Lark(grammar, parser="lalr", lexer=_KeyTermLexer, strict=True, maybe_placeholders=True,  # type: ignore[call-arg, unused-ignore]
                 transformer=transformer_class() if transformer_class else None,
                 cache=_cache_file(grammar, transformer_class))
 
@@ -298,7 +303,7 @@ def parse(terms: list[KeyTerm], sentence_span: Span, source: Source, transformer
     first_error: Diagnostic | None = None
     while True:
         try:
-            tree = parser.parse(kept)
+            tree = parser.parse(kept)  # type: ignore[arg-type, unused-ignore]
         except VisitError as error:  # a callback of an inline transformer refused the sentence
             raise error.orig_exc if isinstance(error.orig_exc, CompileError) else error from None
         except UnexpectedInput as error:

@@ -103,11 +103,20 @@ class MessageBroker:
                 self._finish(Outcome.SAFETY_STOP, {"sensor": sensor, "distance_in": round(self.live[guard], 2)})
                 return
 
+    def lost(self, what: str) -> None:
+        """A node or a sensor stream went silent (the watchdog on real ROS): stop the rover."""
+        if self.outcome is None:
+            self._finish(Outcome.WATCHDOG_STOP, {"lost": what})
+
     def _finish(self, outcome: Outcome, detail: dict | None = None) -> None:
         self.outcome = outcome
+        detail = detail or {}
         self.events.append(Event(self.now, "safety_stop" if outcome == Outcome.SAFETY_STOP else "finished",
-                                 self.pc, detail or {}))
-        self.port.publish("status", {"status": "system_stop"})
+                                 self.pc, detail))
+        # the outcome rides along, so whoever sums up a run on real ROS hears how it ended
+        self.port.publish("status", {"status": "system_stop", "outcome": str(outcome), "inst": self.pc,
+                                     "t": self.now, "detail": detail, "executed": self.executed,
+                                     "safety_stops": self.safety_stops})
 
     # ---- execution
     def value(self, name):

@@ -46,7 +46,7 @@ def ball_reached(world: World, pose: tuple[float, float, float]) -> bool:
     return math.hypot(dx, dy) <= BALL_REACH and abs((bearing - heading + 180.0) % 360.0 - 180.0) <= BALL_FACING
 
 
-class _Head:
+class PanHead:
     """The pan/tilt head: angle in degrees relative to the rover's heading."""
 
     def __init__(self):
@@ -54,7 +54,7 @@ class _Head:
         self.tilt = 0.0
 
 
-class _Hardware:
+class RoverHardware:
     """The simulated rover's drivers: drive and IMU, ultrasonic sensors, pan head, camera."""
 
     def __init__(self, physics: Physics, caster: RayCaster, seed: int):
@@ -63,7 +63,7 @@ class _Hardware:
         self.rng = {name: np.random.default_rng(s) for name, s in zip(names, np.random.SeedSequence(seed).spawn(len(names)), strict=True)}
         # wheel encoders: a scale error (wheel diameter, slip) fixed for the run
         self.odometry_scale = 1.0 + ODOMETRY_SCALE_NOISE * float(self.rng["odometry"].normal())
-        self.head = _Head()
+        self.head = PanHead()
         self.caster = caster
         self.wanted = (0.0, 0.0)
         self._imu: dict | None = None
@@ -140,7 +140,7 @@ class SimResult:
     starts: list[tuple[int, float, float]] = field(default_factory=list)  # (inst, x, y)
 
 
-def _clearance(physics: Physics) -> float:
+def clearance(physics: Physics) -> float:
     """Distance (inches) from the rover's outline to the nearest solid: the closest of the
     distances measured from its corners and edge midpoints."""
     x, y, heading = physics.pose
@@ -170,7 +170,7 @@ class Simulation:
         self.cull_camera = cull_camera
         self.physics = Physics(world, self.spec)
         self.caster = RayCaster(world)
-        self.hardware = _Hardware(self.physics, self.caster, seed)
+        self.hardware = RoverHardware(self.physics, self.caster, seed)
         self.bus = Bus()
         Arbiter(self.bus.port("arbiter"))
         self.movement = Movement(self.bus.port("movement"), self.hardware, self.spec)
@@ -185,7 +185,7 @@ class Simulation:
         self.path = [self.physics.pose[:2]]
         self.starts: list[tuple[int, float, float]] = []
         self.seen_events = 0
-        self.min_clearance = _clearance(self.physics)
+        self.min_clearance = clearance(self.physics)
         self.length = 0.0
         self.settle_until: float | None = None
 
@@ -213,7 +213,7 @@ class Simulation:
         self.path.append((x, y))
         if step % PING_EVERY == 0:
             ultrasonic.ping()
-            self.min_clearance = min(self.min_clearance, _clearance(self.physics))
+            self.min_clearance = min(self.min_clearance, clearance(self.physics))
             if self.record_trace:
                 self.trace.append({"t": round(now, 3), "event": "sensors", "front_in": round(ultrasonic.latest["front"], 2),
                                    "back_in": round(ultrasonic.latest["back"], 2),

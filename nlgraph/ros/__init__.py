@@ -1,0 +1,18 @@
+"""The thesis's nodes on real ROS (docs/ros.md): a link per middleware, the node runner, the sim as
+the robot, and the launcher behind `nlgraph run --ros2` and `nlgraph node`.
+
+Nothing here is imported by the in-process path: ROS stays an optional extra (`nlgraph[ros2]`).
+"""
+
+from __future__ import annotations
+
+TRANSPORTS = ("ros2",)
+
+
+def open_link(transport: str, name: str):
+    """A middleware link for the node called `name`; ImportError says what to install."""
+    if transport == "ros2":
+        from nlgraph.ros.ros2 import Ros2Link
+
+        return Ros2Link(name)
+    raise ValueError(f"unknown transport {transport!r}: one of {', '.join(TRANSPORTS)}")

@@ -1,0 +1,94 @@
+"""The simulated rover as a ROS robot: it publishes what a real rover's driver would (sonar ranges,
+IMU, wheel odometry, camera, pan/tilt joints) plus the sim's `/clock`, and obeys `/cmd_vel` and the
+pan/tilt command. A real rover's driver replaces exactly this node (docs/ros.md).
+
+Same physics, sensors and noise as the in-process sim (nlgraph.sim.loop); what differs is that the
+nodes now run beside it, not inside its step.
+"""
+
+from __future__ import annotations
+
+import math
+
+import cv2
+
+from nlgraph.sim.camera import BACKGROUND, ball_in_view, render
+from nlgraph.sim.loop import CONTROL_EVERY, DT, FRAME_EVERY, PING_EVERY, RoverHardware, clearance
+from nlgraph.sim.physics import Physics, RoverSpec
+from nlgraph.sim.rays import RayCaster
+from nlgraph.sim.world import World
+
+COMMAND_TIMEOUT = 0.25  # seconds without /cmd_vel before the motors stop (as a rover's driver does)
+
+
+class SimRobot:
+    def __init__(self, world: World, link, seed: int = 0, spec: RoverSpec | None = None):
+        self.world = world
+        self.link = link
+        self.spec = spec or RoverSpec()
+        self.physics = Physics(world, self.spec)
+        self.caster = RayCaster(world)
+        self.hardware = RoverHardware(self.physics, self.caster, seed)
+        self.step_count = 0
+        self.wanted = (0.0, 0.0)
+        self.command_time = -math.inf
+        self.last_drive_command = -math.inf  # when a command last asked the wheels to move
+        self.min_clearance = clearance(self.physics)
+        self.path = [self.physics.pose[:2]]
+        self.length = 0.0
+        self.readings = {"front": 160.0, "back": 160.0, "pan": 160.0}
+        link.on_cmd_vel(self._on_cmd_vel)
+        link.on_pan(self._on_pan)
+
+    @property
+    def now(self) -> float:
+        return self.step_count * DT
+
+    def _on_cmd_vel(self, speed: float, turn_rate: float) -> None:  # the link's thread: plain assignments
+        self.wanted = (speed, turn_rate)
+        self.command_time = self.now
+        if abs(speed) > 1e-6 or abs(turn_rate) > 1e-6:
+            self.last_drive_command = self.now
+
+    def _on_pan(self, pan: float, tilt: float) -> None:
+        self.hardware.head.angle, self.hardware.head.tilt = pan, tilt
+
+    def publish_state(self, ping: bool = True, frame: bool = True, clock: bool = True) -> None:
+        """Publish the robot's state at the current time (also before the clock starts, without the
+        clock, so every node has its inputs at time 0 and the run starts only when all are ready)."""
+        t, hardware, link = self.now, self.hardware, self.link
+        hardware.new_tick(CONTROL_EVERY * DT)
+        imu = hardware.imu()
+        if clock:
+            link.publish_clock(t)
+        link.publish_imu(t, imu)
+        link.publish_odom(t, hardware.pose, hardware.forward_velocity() * hardware.odometry_scale, imu["yaw_rate"])
+        link.publish_joints(t, hardware.head.angle, hardware.head.tilt)
+        if ping:
+            self.readings = hardware.ping_all()
+            for name, inches in self.readings.items():
+                link.publish_range(t, name, inches)
+            self.min_clearance = min(self.min_clearance, clearance(self.physics))
+        if frame:
+            cx, cy, facing = hardware.mount("pan")
+            image = render(self.caster, self.world.ball, cx, cy, facing) \
+                if ball_in_view(self.world.ball, cx, cy, facing) else BACKGROUND
+            ok, jpeg = cv2.imencode(".jpg", image, [cv2.IMWRITE_JPEG_QUALITY, 80])
+            link.publish_image(t, image, jpeg.tobytes() if ok else None)
+
+    def step(self) -> None:
+        """One physics step; the robot's topics at their rates (as the in-process sim's)."""
+        step = self.step_count
+        if step % CONTROL_EVERY == 0:
+            self.publish_state(ping=step % PING_EVERY == 0, frame=step % FRAME_EVERY == 0)
+            x, y, _ = self.hardware.pose
+            self.length += math.dist(self.path[-1], (x, y))
+            self.path.append((x, y))
+        if self.now - self.command_time > COMMAND_TIMEOUT:
+            self.wanted = (0.0, 0.0)  # the movement node went silent: never drive on an old command
+        self.physics.step(*self.wanted, DT)
+        self.step_count += 1
+
+    @property
+    def at_rest(self) -> bool:
+        return abs(self.physics.forward_velocity) < 0.3 and abs(self.physics.body.angular_velocity) < 0.05

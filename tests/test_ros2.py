@@ -1,0 +1,110 @@
+"""The thesis's nodes on real ROS 2 (rclpy from the PyPI wheels), each node its own process, the sim as
+the robot, on loopback in a domain of the run's own: the same outcomes as the in-process bus, the
+topics docs/ros.md lists, and the watchdog when a node dies."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+pytest.importorskip("rclpy", reason="ROS 2 wheels not installed: pip install 'nlgraph[ros2]'")
+
+from nlgraph.compiler import compile_mission  # noqa: E402
+from nlgraph.kinds import Outcome  # noqa: E402
+from nlgraph.ros.launch import Fault, LaunchError, Launcher, run_on_ros  # noqa: E402
+from nlgraph.ros.topics import HARDWARE_TOPICS, all_topic_names  # noqa: E402
+from nlgraph.sim.loop import simulate  # noqa: E402
+from nlgraph.sim.world import load_world  # noqa: E402
+
+from conftest import ROOT  # noqa: E402
+
+RATE = 2.0  # robot seconds per wall second: the watchdog's bounds are in robot time; 2 keeps CI short
+
+
+def mission(name: str):
+    return compile_mission((ROOT / "corpus" / f"{name}.txt").read_text(), name).instructions
+
+
+def both(name: str, world: str, max_time: float, faults=()):
+    instructions = mission(name)
+    in_process = simulate(instructions, load_world(world), seed=0, max_time=max_time).summary
+    return in_process, run_on_ros(instructions, load_world(world), seed=0, max_time=max_time, rate=RATE, faults=faults)
+
+
+@pytest.fixture(scope="module")
+def safety_stop():
+    return both("section_6_2_collision", "open", 40)
+
+
+def test_the_safety_stop_holds_on_ros2_as_on_the_bus(safety_stop):
+    in_process, ros = safety_stop
+    assert in_process["outcome"] == ros.summary["outcome"] == Outcome.SAFETY_STOP
+    assert ros.summary["collisions"] == 0 and ros.summary["safety_stops"] == 1
+    assert ros.summary["safety_stop"]["sensor"] == "front" and 0 < ros.summary["safety_stop"]["distance_in"] < 8
+    assert abs(ros.summary["final_pose"]["y_in"] - in_process["final_pose"]["y_in"]) < 3  # stops where the bus does
+
+
+def test_the_graph_has_the_documented_topics_and_types(safety_stop):
+    topics = safety_stop[1].topics
+    assert all_topic_names() <= set(topics)
+    for topic, (kind, _, _) in HARDWARE_TOPICS.items():
+        assert topics[topic] == [kind], topic
+    for topic in ("/instruction", "/status", "/sensors", "/movement", "/get_movement_data/request"):
+        assert topics[topic] == ["std_msgs/msg/String"]
+
+
+def test_every_node_process_exits_at_shutdown(safety_stop):
+    assert safety_stop[1].shutdown_s < 3.0  # each node left on SIGTERM, none needed SIGKILL
+
+
+def test_table_6_4_tracks_the_ball_on_ros2():
+    in_process, ros = both("table_6_4_world1", "world1", 60)
+    assert in_process["outcome"] == ros.summary["outcome"] == Outcome.COMPLETED
+    assert in_process["ball_seen_at_end"] and ros.summary["ball_seen_at_end"]
+    assert abs(ros.summary["sim_time_s"] - in_process["sim_time_s"]) < 5
+
+
+def test_a_maze_mission_reaches_its_goal_on_ros2():
+    in_process, ros = both("table_6_7_maze1_path3", "maze1", 120)
+    for summary in (in_process, ros.summary):
+        assert summary["outcome"] == Outcome.COMPLETED and summary["goal_reached"] and summary["ball_seen"]
+        assert summary["collisions"] == 0
+
+
+@pytest.mark.parametrize("node", ["movement", "message_broker", "ultrasonic"])
+def test_killing_a_node_stops_the_rover(node):
+    ros = run_on_ros(mission("section_6_2_collision"), load_world("open"), max_time=20, rate=RATE,
+                     faults=[Fault(2.0, "kill", node)])
+    summary = ros.summary
+    assert summary["outcome"] == Outcome.WATCHDOG_STOP and summary["watchdog"]["lost"].startswith(node)
+    assert summary["collisions"] == 0
+    assert ros.stopped_after_fault_s is not None and ros.stopped_after_fault_s < 1.5  # docs/ros.md: the bound
+    assert summary["sim_time_s"] < 6
+
+
+def test_a_restarted_node_never_drives_on_old_commands():
+    ros = run_on_ros(mission("section_6_2_collision"), load_world("open"), max_time=20, rate=RATE,
+                     faults=[Fault(2.0, "restart", "movement")])
+    assert ros.summary["outcome"] == Outcome.WATCHDOG_STOP
+    assert ros.drive_commands_after_restart == 0
+    assert ros.stopped_after_fault_s is not None and ros.stopped_after_fault_s < 1.5
+
+
+def test_a_node_that_cannot_start_is_reported_with_its_output():
+    launcher = Launcher([], load_world("open"))
+    try:
+        with pytest.raises(LaunchError, match="navigator node exited at start-up") as error:
+            launcher.start(["navigator"])
+        assert "invalid choice" in str(error.value)
+    finally:
+        launcher.stop()
+
+
+def test_nlgraph_run_ros2_prints_the_summary_and_its_exit_code(tmp_path):
+    out = subprocess.run([sys.executable, "-m", "nlgraph", "run", str(ROOT / "corpus" / "table_6_1_basic.txt"),
+                          "--ros2", "--rate", "2", "--format", "json"], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    summary = json.loads(out.stdout)
+    assert summary["outcome"] == "completed" and summary["transport"] == "ros2"
+    assert summary["instructions_executed"] == 6
