@@ -91,7 +91,7 @@ def test_an_unanswered_call_gives_up_within_its_timeout(monkeypatch):
     with pytest.raises(ServiceUnavailable, match="get_movement_data"):
         port.call("get_movement_data", {})
     requests = [m for t, m in link.sent if t == "get_movement_data/request"]
-    assert 2 <= len(requests) <= 4  # retried (a request lost to discovery), then gave up at 0.25 s
+    assert 4 <= len(requests) <= 7  # retried (a request lost to discovery), then gave up after 0.5 s
 
 
 def test_the_broker_waits_for_every_node_then_stops_the_rover_when_one_falls_silent():

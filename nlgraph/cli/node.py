@@ -1,5 +1,5 @@
-"""`nlgraph node NAME --ros2`: one of the thesis's nodes alone on ROS 2, for a real rover (or the sim
-robot, `nlgraph node sim`, standing in for one). `nlgraph run --ros2` starts them all itself."""
+"""`nlgraph node NAME --ros2|--ros1`: one of the thesis's nodes alone on real ROS, for a real rover
+(or the sim robot, `nlgraph node sim`, standing in for one). `nlgraph run --ros2` starts them all."""
 
 from __future__ import annotations
 
@@ -11,6 +11,7 @@ from nlgraph.cli.common import UsageError, check_file, lexicon_option, print_dia
 from nlgraph.cli.run import EXIT_NOT_COMPLETED
 from nlgraph.kinds import Outcome
 
+SHOWN = {"ros2": "ROS 2", "ros1": "ROS 1"}
 NODE_NAMES = ("message_broker", "arbiter", "movement", "pan", "ultrasonic", "timer", "ball_tracking", "sim")
 
 
@@ -47,8 +48,8 @@ def _sim(args) -> int:
     from nlgraph.sim.world import load_world
 
     world = load_world(args.world)
-    ros_environment(isolated=False)
-    link = open_link("ros2", "sim")
+    ros_environment()
+    link = open_link(_transport(args), "sim")
     robot = SimRobot(world, link, args.seed)
     print(f"sim robot in {world.name} at {args.rate:g}x real time; Ctrl-C stops it", file=sys.stderr)
     began = time.monotonic()
@@ -63,9 +64,13 @@ def _sim(args) -> int:
     return 0
 
 
+def _transport(args) -> str:
+    return "ros1" if args.ros1 else "ros2"
+
+
 def run(args) -> int:
-    if not args.ros2:
-        raise UsageError("say which middleware: --ros2 (the in-process nodes run inside `nlgraph run`)")
+    if not (args.ros2 or args.ros1):
+        raise UsageError("say which middleware: --ros2 or --ros1 (the in-process nodes run inside `nlgraph run`)")
     if not 0.1 <= args.rate <= 4:
         raise UsageError("--rate must be from 0.1 to 4")
     if args.name == "sim":
@@ -75,10 +80,10 @@ def run(args) -> int:
     from nlgraph.ros.runner import NodeRunner
 
     instructions = _instructions(args) if args.name == "message_broker" else []
-    ros_environment(isolated=False)
-    link = open_link("ros2", args.name)
+    ros_environment()
+    link = open_link(_transport(args), args.name)
     runner = NodeRunner(args.name, link, args.run_id, instructions, sim_time=args.use_sim_time)
-    print(f"{args.name} node on ROS 2 ({'sim time from /clock' if args.use_sim_time else 'wall clock'}); "
+    print(f"{args.name} node on {SHOWN[_transport(args)]} ({'sim time from /clock' if args.use_sim_time else 'wall clock'}); "
           "Ctrl-C stops it", file=sys.stderr)
     if args.name == "message_broker":
         runner.report = lambda event: _report(event, instructions)
@@ -105,9 +110,11 @@ def _report(event, instructions) -> None:
 
 
 def register(sub) -> None:
-    parser = sub.add_parser("node", help="run one of the thesis's nodes alone on ROS 2 (for a real rover; docs/ros.md)")
+    parser = sub.add_parser("node", help="run one of the thesis's nodes alone on ROS 2 or ROS 1 (for a real rover; docs/ros.md)")
     parser.add_argument("name", choices=NODE_NAMES, help="the node (sim: the simulated rover as a robot)")
-    parser.add_argument("--ros2", action="store_true", help="on ROS 2 (needs nlgraph[ros2])")
+    middleware = parser.add_mutually_exclusive_group()
+    middleware.add_argument("--ros2", action="store_true", help="on ROS 2 (needs nlgraph[ros2])")
+    middleware.add_argument("--ros1", action="store_true", help="on ROS 1 (ROS_MASTER_URI names the master; docs/ros.md)")
     parser.add_argument("--mission", metavar="FILE", help="message_broker: the mission to run")
     parser.add_argument("--instructions", metavar="FILE.json", help="message_broker: an instruction array instead")
     parser.add_argument("--use-sim-time", action="store_true", help="follow /clock (with `nlgraph node sim`), not the wall clock")

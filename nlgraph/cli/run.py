@@ -101,14 +101,14 @@ def _check_arguments(args) -> None:
             if not folder.is_dir() or not os.access(folder, os.W_OK) or Path(out).is_dir():
                 raise UsageError(f"{out}: cannot write there")
     recordings.check_options(args)
-    if args.ros2:
+    if args.ros2 or args.ros1:
         clashing = [o for o, v in (("--trace", args.trace), ("--seeds", args.seeds), ("--worlds", args.worlds),
                                    ("--live", args.live)) if v] + [o for o in ("record", "video", "gif") if getattr(args, o)]
         if clashing:
-            raise UsageError(f"--ros2 runs one mission on real middleware; leave out {', '.join(clashing)} "
+            raise UsageError(f"--ros2/--ros1 run one mission on real middleware; leave out {', '.join(clashing)} "
                              "(record the in-process run instead)")
         if not 0.1 <= args.rate <= 4:
-            raise UsageError("--rate with --ros2 must be from 0.1 to 4 (the watchdog's bounds are in robot time)")
+            raise UsageError("--rate with --ros2/--ros1 must be from 0.1 to 4 (the watchdog's bounds are in robot time)")
 
 
 def run(args) -> int:
@@ -133,7 +133,7 @@ def run(args) -> int:
         print(problem, file=sys.stderr)
         return 1
     instructions = mission.instructions
-    if args.ros2:
+    if args.ros2 or args.ros1:
         return _finish(args, _on_ros(args, instructions, world), instructions, world, name, title, None)
     observer = recordings.observer_for(args, mission.compiled.source.text, sys.stderr)
     started = time.perf_counter()
@@ -152,17 +152,19 @@ def run(args) -> int:
 
 
 def _on_ros(args, instructions, world):
-    """The run with every node in its own process on ROS 2 (nlgraph/ros), summed up the same way."""
+    """The run with every node in its own process on ROS 2 or ROS 1 (nlgraph/ros), summed up the same way."""
     from nlgraph.ros.launch import LaunchError, run_on_ros
     from nlgraph.sim.loop import SimResult
 
+    transport, shown = ("ros1", "ROS 1") if args.ros1 else ("ros2", "ROS 2")
     if args.format == "text":
-        print(f"starting the seven nodes on ROS 2 (each its own process) and the sim robot, at {args.rate:g}x "
+        print(f"starting the seven nodes on {shown} (each its own process) and the sim robot, at {args.rate:g}x "
               "real time …", file=sys.stderr)
     try:
-        ros = run_on_ros(instructions, world, seed=args.seed, max_time=args.max_time, rate=args.rate)
+        ros = run_on_ros(instructions, world, seed=args.seed, max_time=args.max_time, rate=args.rate,
+                         transport=transport)
     except LaunchError as error:
-        raise UsageError(f"ROS 2: {error}") from None
+        raise UsageError(f"{shown}: {error}") from None
     return SimResult(ros.summary, [], ros.path, [])
 
 
@@ -234,8 +236,11 @@ def register(sub) -> None:
     run_parser.add_argument("--worlds", nargs="+", metavar="NAME|PATH", help="many runs: these worlds (each with every seed)")
     run_parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel processes for many runs")
     recordings.add_options(run_parser)
-    run_parser.add_argument("--ros2", action="store_true", help="run the thesis's nodes on ROS 2, each its own process, "
+    middleware = run_parser.add_mutually_exclusive_group()
+    middleware.add_argument("--ros2", action="store_true", help="run the thesis's nodes on ROS 2, each its own process, "
                             "with the sim as the robot, at --rate x real time (needs nlgraph[ros2]; docs/ros.md)")
+    middleware.add_argument("--ros1", action="store_true", help="the same on ROS 1, on a rosmaster of the run's own "
+                            "(needs Debian's python3-rospy & co.; docs/ros.md)")
     run_parser.add_argument("--format", choices=["text", "json"], default="text")
     lexicon_option(run_parser)
     run_parser.set_defaults(func=run)

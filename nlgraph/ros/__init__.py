@@ -6,13 +6,18 @@ Nothing here is imported by the in-process path: ROS stays an optional extra (`n
 
 from __future__ import annotations
 
-TRANSPORTS = ("ros2",)
+TRANSPORTS = ("ros2", "ros1")
 
 
-def open_link(transport: str, name: str):
-    """A middleware link for the node called `name`; ImportError says what to install."""
+def open_link(transport: str, name: str, domain: int | None = None):
+    """A middleware link for the node called `name` (on ROS 2 `domain`, else ROS_DOMAIN_ID's);
+    ImportError says what to install."""
     if transport == "ros2":
         from nlgraph.ros.ros2 import Ros2Link
 
-        return Ros2Link(name)
+        return Ros2Link(name, domain)
+    if transport == "ros1":
+        from nlgraph.ros.ros1 import Ros1Link
+
+        return Ros1Link(name)
     raise ValueError(f"unknown transport {transport!r}: one of {', '.join(TRANSPORTS)}")

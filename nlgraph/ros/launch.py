@@ -8,18 +8,24 @@ the ball was seen.
 
 from __future__ import annotations
 
+import fcntl
 import json
+import pickle
 import math
 import os
 import queue
 import random
+import shutil
+import socket
 import signal
 import subprocess
 import sys
 import tempfile
 import time
 import uuid
+import xmlrpc.client
 from collections.abc import Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -29,6 +35,7 @@ from nlgraph.ros.runner import CONTROL_PERIOD, NODES, SERVICE_TIMEOUT, WATCHDOG
 from nlgraph.sim.loop import CONTROL_EVERY, SETTLE_TIME, ball_reached
 from nlgraph.sim.world import World
 
+DOMAINS = 101  # ROS 2 domain ids 1..101 (each uses its own UDP ports)
 START_TIMEOUT = 60.0  # wall seconds for every node to start, hear the others and get its inputs
 STOP_GRACE = 3.0  # wall seconds a node has to exit after SIGTERM before it is killed
 
@@ -56,36 +63,49 @@ class RosRun:
     path: list[tuple[float, float]] = field(default_factory=list)
 
 
-def ros_environment(isolated: bool = True) -> int:
-    """Loopback discovery unless the user chose otherwise (a sim needs no network). A whole run gets a
-    domain of its own unless ROS_DOMAIN_ID is set, so two runs on one machine never hear each other;
-    a node started alone stays on the user's domain (ROS's default 0)."""
+def ros_environment() -> None:
+    """Loopback discovery unless the user chose otherwise (a sim needs no network)."""
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    if not isolated:
-        return int(os.environ.get("ROS_DOMAIN_ID") or 0)
-    if not os.environ.get("ROS_DOMAIN_ID"):
-        os.environ["ROS_DOMAIN_ID"] = str(random.SystemRandom().randint(1, 101))
-    return int(os.environ["ROS_DOMAIN_ID"])
+
+
+def claim_domain():
+    """A ROS 2 domain for one run: ROS_DOMAIN_ID when the user set it, else the first domain from a
+    random start that no other nlgraph run on this machine holds (a lock file held for the run), so
+    two runs never hear each other. Returns (domain, the lock to keep open)."""
+    if os.environ.get("ROS_DOMAIN_ID"):
+        return int(os.environ["ROS_DOMAIN_ID"]), None
+    start = random.SystemRandom().randrange(DOMAINS)
+    for offset in range(DOMAINS):
+        domain = (start + offset) % DOMAINS + 1
+        lock = open(Path(tempfile.gettempdir()) / f"nlgraph-ros-domain-{domain}.lock", "w")
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            lock.close()
+            continue
+        return domain, lock
+    raise LaunchError(f"all {DOMAINS} ROS domains are taken by other nlgraph runs; set ROS_DOMAIN_ID")
 
 
 class Launcher:
     def __init__(self, instructions: Sequence[InstructionLike], world: World, seed: int = 0,
-                 transport: str = "ros2", rate: float = 1.0, log=None):
+                 transport: str = "ros2", rate: float = 1.0):
         from nlgraph.ros import open_link
         from nlgraph.ros.simnode import SimRobot
 
-        self.domain = ros_environment()
+        ros_environment()
+        # ROS 2 runs are kept apart by their domain, ROS 1 runs by their own master (ros1_master)
+        self.domain, self._domain_lock = claim_domain() if transport == "ros2" else (None, None)
         self.transport = transport
         self.rate = rate
         self.run_id = uuid.uuid4().hex[:8]
         self.world = world
         self.seed = seed
-        self.log = log
         self.folder = Path(tempfile.mkdtemp(prefix="nlgraph-ros-"))
         self.instructions_file = self.folder / "instructions.json"
         self.instructions_file.write_text(json.dumps(list(instructions)), encoding="utf-8")
         self.processes: dict[str, subprocess.Popen] = {}
-        self.link = open_link(transport, "sim")
+        self.link = open_link(transport, "sim", self.domain)
         self.robot = SimRobot(world, self.link, seed)
         self.events: queue.SimpleQueue = queue.SimpleQueue()
         self.beats: dict[str, dict] = {}
@@ -107,7 +127,11 @@ class Launcher:
         if name == "message_broker":
             command += ["--instructions", str(self.instructions_file)]
         stderr = open(self.folder / f"{name}.log", "ab")
-        self.processes[name] = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=stderr, stderr=stderr)
+        environment = dict(os.environ)
+        if self.domain is not None:
+            environment["ROS_DOMAIN_ID"] = str(self.domain)
+        self.processes[name] = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=stderr, stderr=stderr,
+                                                env=environment)
         stderr.close()
 
     def kill(self, name: str) -> None:
@@ -166,6 +190,9 @@ class Launcher:
                 process.kill()
                 process.wait()
         self.link.close()
+        if self._domain_lock is not None:
+            self._domain_lock.close()
+            self._domain_lock = None
         return time.monotonic() - began
 
     # ---- the run
@@ -246,7 +273,7 @@ class Launcher:
             "path_length_in": round(robot.length, 3),
             "transport": self.transport,
             "rate": self.rate,
-            "ros_domain_id": self.domain,
+            **({"ros_domain_id": self.domain} if self.domain is not None else {}),
             "wall_time_s": round(wall, 3),
         }
         if final is not None and outcome == Outcome.SAFETY_STOP:
@@ -261,6 +288,12 @@ class Launcher:
 def run_on_ros(instructions: Sequence[InstructionLike], world: World, seed: int = 0, max_time: float = 300.0,
                transport: str = "ros2", rate: float = 1.0, faults: Sequence[Fault] = ()) -> RosRun:
     """Run a mission with every node in its own process on real middleware; always shuts down."""
+    if transport == "ros1":
+        return _on_ros1(instructions, world, seed, max_time, rate, faults)
+    return _launch(instructions, world, seed, max_time, transport, rate, faults)
+
+
+def _launch(instructions, world, seed, max_time, transport, rate, faults) -> RosRun:
     launcher = Launcher(instructions, world, seed, transport, rate)
     try:
         launcher.start()
@@ -272,3 +305,82 @@ def run_on_ros(instructions: Sequence[InstructionLike], world: World, seed: int 
     except BaseException:
         launcher.stop()
         raise
+
+
+def _free_port() -> int:
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+@contextmanager
+def ros1_master():
+    """A ROS 1 master of the run's own on a free loopback port (`rosmaster --core`); stopped after."""
+    executable = shutil.which("rosmaster")
+    if executable is None:
+        from nlgraph.ros.ros1 import HOW_TO_GET_ROSPY
+
+        raise LaunchError("rosmaster is not installed. " + HOW_TO_GET_ROSPY)
+    port = _free_port()
+    uri = f"http://127.0.0.1:{port}/"
+    master = subprocess.Popen([executable, "--core", "-p", str(port)], stdin=subprocess.DEVNULL,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 20.0
+        while True:
+            try:
+                xmlrpc.client.ServerProxy(uri).getPid("/nlgraph")
+                break
+            except OSError:
+                if master.poll() is not None or time.monotonic() > deadline:
+                    raise LaunchError(f"rosmaster did not start on port {port}") from None
+                time.sleep(0.1)
+        yield uri
+    finally:
+        master.terminate()
+        try:
+            master.wait(timeout=STOP_GRACE)
+        except subprocess.TimeoutExpired:
+            master.kill()
+            master.wait()
+
+
+def _on_ros1(instructions, world, seed, max_time, rate, faults) -> RosRun:
+    """rospy allows one node per process, once: the sim robot and referee run in a process of
+    their own (this module's main), the seven nodes beside it, all on a master of the run's own."""
+    from nlgraph.ros.ros1 import HOW_TO_GET_ROSPY
+
+    try:
+        import rospy  # noqa: F401  (only: can this Python run the nodes?)
+    except ImportError:
+        raise LaunchError(HOW_TO_GET_ROSPY) from None
+    with ros1_master() as uri, tempfile.TemporaryDirectory(prefix="nlgraph-ros1-") as folder:
+        job, answer = Path(folder) / "job.pickle", Path(folder) / "result.pickle"
+        job.write_bytes(pickle.dumps((list(instructions), world, seed, max_time, rate, list(faults))))
+        environment = {**os.environ, "ROS_MASTER_URI": uri, "ROS_HOSTNAME": "127.0.0.1"}
+        referee = subprocess.run([sys.executable, "-m", "nlgraph.ros.launch", str(job), str(answer)],
+                                 env=environment, stdin=subprocess.DEVNULL, capture_output=True, text=True)
+        if referee.returncode != 0 or not answer.exists():
+            lines = "\n".join("    " + line for line in referee.stderr.strip().splitlines()[-12:])
+            raise LaunchError(f"the ROS 1 run failed (code {referee.returncode}):\n{lines}")
+        result = pickle.loads(answer.read_bytes())
+    if isinstance(result, LaunchError):
+        raise result
+    return result
+
+
+def main(argv: Sequence[str]) -> int:
+    """The ROS 1 referee process: run the job in `argv[0]`, write the RosRun (or LaunchError) to `argv[1]`."""
+    instructions, world, seed, max_time, rate, faults = pickle.loads(Path(argv[0]).read_bytes())
+    try:
+        result: RosRun | LaunchError = _launch(instructions, world, seed, max_time, "ros1", rate, faults)
+    except LaunchError as error:
+        result = error
+    Path(argv[1]).write_bytes(pickle.dumps(result))
+    return 0
+
+
+if __name__ == "__main__":
+    from nlgraph.ros import launch  # the module by its name, so what main pickles names it so too
+
+    sys.exit(launch.main(sys.argv[1:]))

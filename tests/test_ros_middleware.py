@@ -1,14 +1,17 @@
-"""The thesis's nodes on real ROS 2 (rclpy from the PyPI wheels), each node its own process, the sim as
-the robot, on loopback in a domain of the run's own: the same outcomes as the in-process bus, the
-topics docs/ros.md lists, and the watchdog when a node dies."""
+"""The thesis's nodes on real middleware — ROS 2 (rclpy from the PyPI wheels) and ROS 1 (rospy from
+Debian, on a rosmaster of the run's own) — each node its own process, the sim as the robot, on
+loopback: the same outcomes as the in-process bus, the topics docs/ros.md lists, and the watchdog
+when a node dies.
 
+ROS 1's rospy imports only under Debian's own Python: .ci/run runs the `ros1` cases in a venv made
+from /usr/bin/python3; under any other Python they are skipped, saying so."""
+
+import importlib.util
 import json
 import subprocess
 import sys
 
 import pytest
-
-pytest.importorskip("rclpy", reason="ROS 2 wheels not installed: pip install 'nlgraph[ros2]'")
 
 from nlgraph.compiler import compile_mission  # noqa: E402
 from nlgraph.kinds import Outcome  # noqa: E402
@@ -19,25 +22,37 @@ from nlgraph.sim.world import load_world  # noqa: E402
 
 from conftest import ROOT  # noqa: E402
 
-RATE = 2.0  # robot seconds per wall second: the watchdog's bounds are in robot time; 2 keeps CI short
+MISSING = {"ros2": "ROS 2 wheels not installed: pip install 'nlgraph[ros2]'",
+           "ros1": "rospy does not import under this Python (Debian's /usr/bin/python3 only; .ci/run runs these there)"}
+
+
+@pytest.fixture(scope="module", params=["ros2", "ros1"])
+def transport(request):
+    if importlib.util.find_spec("rclpy" if request.param == "ros2" else "rospy") is None:
+        pytest.skip(MISSING[request.param])
+    return request.param
+
+
+RATE = 1.0  # real time, as on a rover: the watchdog's bounds are robot time, and CI machines are loaded
 
 
 def mission(name: str):
     return compile_mission((ROOT / "corpus" / f"{name}.txt").read_text(), name).instructions
 
 
-def both(name: str, world: str, max_time: float, faults=()):
+def both(transport: str, name: str, world: str, max_time: float):
     instructions = mission(name)
     in_process = simulate(instructions, load_world(world), seed=0, max_time=max_time).summary
-    return in_process, run_on_ros(instructions, load_world(world), seed=0, max_time=max_time, rate=RATE, faults=faults)
+    return in_process, run_on_ros(instructions, load_world(world), seed=0, max_time=max_time, rate=RATE,
+                                  transport=transport)
 
 
 @pytest.fixture(scope="module")
-def safety_stop():
-    return both("section_6_2_collision", "open", 40)
+def safety_stop(transport):
+    return both(transport, "section_6_2_collision", "open", 40)
 
 
-def test_the_safety_stop_holds_on_ros2_as_on_the_bus(safety_stop):
+def test_the_safety_stop_holds_on_ros_as_on_the_bus(safety_stop):
     in_process, ros = safety_stop
     assert in_process["outcome"] == ros.summary["outcome"] == Outcome.SAFETY_STOP
     assert ros.summary["collisions"] == 0 and ros.summary["safety_stops"] == 1
@@ -58,24 +73,24 @@ def test_every_node_process_exits_at_shutdown(safety_stop):
     assert safety_stop[1].shutdown_s < 3.0  # each node left on SIGTERM, none needed SIGKILL
 
 
-def test_table_6_4_tracks_the_ball_on_ros2():
-    in_process, ros = both("table_6_4_world1", "world1", 60)
+def test_table_6_4_tracks_the_ball_on_ros(transport):
+    in_process, ros = both(transport, "table_6_4_world1", "world1", 60)
     assert in_process["outcome"] == ros.summary["outcome"] == Outcome.COMPLETED
     assert in_process["ball_seen_at_end"] and ros.summary["ball_seen_at_end"]
     assert abs(ros.summary["sim_time_s"] - in_process["sim_time_s"]) < 5
 
 
-def test_a_maze_mission_reaches_its_goal_on_ros2():
-    in_process, ros = both("table_6_7_maze1_path3", "maze1", 120)
+def test_a_maze_mission_reaches_its_goal_on_ros(transport):
+    in_process, ros = both(transport, "table_6_7_maze1_path3", "maze1", 120)
     for summary in (in_process, ros.summary):
         assert summary["outcome"] == Outcome.COMPLETED and summary["goal_reached"] and summary["ball_seen"]
         assert summary["collisions"] == 0
 
 
 @pytest.mark.parametrize("node", ["movement", "message_broker", "ultrasonic"])
-def test_killing_a_node_stops_the_rover(node):
+def test_killing_a_node_stops_the_rover(transport, node):
     ros = run_on_ros(mission("section_6_2_collision"), load_world("open"), max_time=20, rate=RATE,
-                     faults=[Fault(2.0, "kill", node)])
+                     transport=transport, faults=[Fault(2.0, "kill", node)])
     summary = ros.summary
     assert summary["outcome"] == Outcome.WATCHDOG_STOP and summary["watchdog"]["lost"].startswith(node)
     assert summary["collisions"] == 0
@@ -83,15 +98,17 @@ def test_killing_a_node_stops_the_rover(node):
     assert summary["sim_time_s"] < 6
 
 
-def test_a_restarted_node_never_drives_on_old_commands():
+def test_a_restarted_node_never_drives_on_old_commands(transport):
     ros = run_on_ros(mission("section_6_2_collision"), load_world("open"), max_time=20, rate=RATE,
-                     faults=[Fault(2.0, "restart", "movement")])
+                     transport=transport, faults=[Fault(2.0, "restart", "movement")])
     assert ros.summary["outcome"] == Outcome.WATCHDOG_STOP
     assert ros.drive_commands_after_restart == 0
     assert ros.stopped_after_fault_s is not None and ros.stopped_after_fault_s < 1.5
 
 
 def test_a_node_that_cannot_start_is_reported_with_its_output():
+    if importlib.util.find_spec("rclpy") is None:
+        pytest.skip(MISSING["ros2"])
     launcher = Launcher([], load_world("open"))
     try:
         with pytest.raises(LaunchError, match="navigator node exited at start-up") as error:
@@ -101,10 +118,10 @@ def test_a_node_that_cannot_start_is_reported_with_its_output():
         launcher.stop()
 
 
-def test_nlgraph_run_ros2_prints_the_summary_and_its_exit_code(tmp_path):
+def test_nlgraph_run_on_ros_prints_the_summary_and_its_exit_code(transport):
     out = subprocess.run([sys.executable, "-m", "nlgraph", "run", str(ROOT / "corpus" / "table_6_1_basic.txt"),
-                          "--ros2", "--rate", "2", "--format", "json"], capture_output=True, text=True, timeout=120)
+                          f"--{transport}", "--format", "json"], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     summary = json.loads(out.stdout)
-    assert summary["outcome"] == "completed" and summary["transport"] == "ros2"
+    assert summary["outcome"] == "completed" and summary["transport"] == transport
     assert summary["instructions_executed"] == 6
