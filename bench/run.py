@@ -1,4 +1,4 @@
-"""Benchmarks, one command: `python bench/run.py [compile|verify|sim|scale|cold|record|prove]...` (all by default).
+"""Benchmarks, one command: `python bench/run.py [compile|verify|sim|scale|cold|record|prove|ros]...` (all by default).
 
 Every figure is measured in this run and printed beside the ratio that matters, so a noisy
 machine shows up as noise in both numbers rather than as a wrong conclusion.
@@ -216,11 +216,18 @@ def bench_prove() -> None:
         print(f"prove:   skipped: {missing}")
 
 
+def bench_ros() -> None:
+    """The transports side by side: bench/ros.py."""
+    import runpy
+
+    runpy.run_path(str(ROOT / "bench" / "ros.py"), run_name="bench_ros")["main"]([])
+
+
 def main(argv: list[str]) -> None:
-    chosen = argv or ["compile", "verify", "sim", "scale", "cold", "record", "prove"]
+    chosen = argv or ["compile", "verify", "sim", "scale", "cold", "record", "prove", "ros"]
     for name in chosen:
         {"compile": bench_compile, "verify": bench_verify, "sim": bench_sim, "scale": bench_scale,
-         "cold": bench_cold, "record": bench_record, "prove": bench_prove}[name]()
+         "cold": bench_cold, "record": bench_record, "prove": bench_prove, "ros": bench_ros}[name]()
 
 
 if __name__ == "__main__":

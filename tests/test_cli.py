@@ -154,3 +154,28 @@ def test_malformed_user_lexicons_are_reported(capsys, tmp_path, text, words):
     mission.write_text("turn left\n")
     code, out, _ = run(capsys, "check", str(mission), "--lexicon", str(lexicon))
     assert code == 1 and words in out and str(lexicon) in out
+
+
+def test_node_refuses_without_a_middleware_or_a_mission(tmp_path):
+    assert main(["node", "movement"]) == 2
+    assert main(["node", "message_broker", "--ros2"]) == 2
+    bad = tmp_path / "graph.json"
+    bad.write_text('[{"inst_count": 0}]')
+    assert main(["node", "message_broker", "--ros2", "--instructions", str(bad)]) == 2
+    assert main(["node", "message_broker", "--ros2", "--instructions", str(tmp_path / "missing.json")]) == 2
+    broken = tmp_path / "broken.txt"
+    broken.write_text("move the car sideways\n")
+    assert main(["node", "message_broker", "--ros2", "--mission", str(broken)]) == 2
+    assert main(["node", "sim", "--ros2", "--rate", "9"]) == 2
+
+
+def test_run_on_ros_refuses_what_it_cannot_record(tmp_path, capsys):
+    mission = str(ROOT / "corpus" / "table_6_1_basic.txt")
+    assert main(["run", mission, "--ros2", "--trace", str(tmp_path / "t.jsonl")]) == 2
+    assert "leave out --trace" in capsys.readouterr().err
+    assert main(["run", mission, "--ros2", "--rate", "10"]) == 2
+    assert main(["run", mission, "--ros1", "--record", str(tmp_path / "run.mcap")]) == 2
+    assert "rosbag (.bag)" in capsys.readouterr().err
+    assert main(["run", mission, "--ros2", "--record", str(tmp_path / "missing" / "run.mcap")]) == 2
+    with pytest.raises(SystemExit):  # one middleware at a time (argparse says so)
+        main(["run", mission, "--ros2", "--ros1"])

@@ -8,19 +8,20 @@ from /usr/bin/python3; under any other Python they are skipped, saying so."""
 
 import importlib.util
 import json
+import os
 import subprocess
 import sys
 
 import pytest
 
-from nlgraph.compiler import compile_mission  # noqa: E402
-from nlgraph.kinds import Outcome  # noqa: E402
-from nlgraph.ros.launch import Fault, LaunchError, Launcher, run_on_ros  # noqa: E402
-from nlgraph.ros.topics import HARDWARE_TOPICS, all_topic_names  # noqa: E402
-from nlgraph.sim.loop import simulate  # noqa: E402
-from nlgraph.sim.world import load_world  # noqa: E402
+from nlgraph.compiler import compile_mission
+from nlgraph.kinds import Outcome
+from nlgraph.ros.launch import Fault, LaunchError, Launcher, run_on_ros
+from nlgraph.ros.topics import HARDWARE_TOPICS, all_topic_names
+from nlgraph.sim.loop import simulate
+from nlgraph.sim.world import load_world
 
-from conftest import ROOT  # noqa: E402
+from conftest import ROOT
 
 MISSING = {"ros2": "ROS 2 wheels not installed: pip install 'nlgraph[ros2]'",
            "ros1": "rospy does not import under this Python (Debian's /usr/bin/python3 only; .ci/run runs these there)"}
@@ -125,3 +126,79 @@ def test_nlgraph_run_on_ros_prints_the_summary_and_its_exit_code(transport):
     summary = json.loads(out.stdout)
     assert summary["outcome"] == "completed" and summary["transport"] == transport
     assert summary["instructions_executed"] == 6
+
+
+def _recorded(transport: str, path) -> dict[str, list]:
+    """topic -> its messages, decoded, read back from the run's recording."""
+    messages: dict[str, list] = {}
+    if transport == "ros2":
+        from mcap.reader import make_reader
+        from mcap_ros2.decoder import DecoderFactory
+
+        with open(path, "rb") as stream:
+            reader = make_reader(stream, decoder_factories=[DecoderFactory()])
+            assert reader.get_header().profile == "ros2"
+            for _, channel, _, message in reader.iter_decoded_messages():
+                messages.setdefault(channel.topic, []).append(message)
+    else:
+        import rosbag
+
+        with rosbag.Bag(str(path)) as bag:
+            for topic, message, _ in bag.read_messages():
+                messages.setdefault(topic, []).append(message)
+    return messages
+
+
+def test_a_recording_holds_the_runs_topics_decodable(transport, tmp_path):
+    path = tmp_path / ("run.bag" if transport == "ros1" else "run.mcap")
+    ros = run_on_ros(mission("table_6_1_basic"), load_world("open"), max_time=30, rate=RATE, transport=transport,
+                     record=str(path))
+    assert ros.summary["outcome"] == Outcome.COMPLETED
+    messages = _recorded(transport, path)
+    silent = {"/set_movement_data/request", "/set_movement_data/reply", "/get_ultrasonic_data/request",
+              "/get_ultrasonic_data/reply", "/ultrasonic", "/pan", "/pan_tilt/command"}  # table 6.1 sets no speed, never pans
+    assert all_topic_names() - silent <= set(messages)
+    assert max(m.linear.x for m in messages["/cmd_vel"]) > 0.1  # m/s: the rover drove
+    assert {m.radiation_type for m in messages["/ultrasonic/front"]} == {0}  # ULTRASOUND
+    statuses = [json.loads(m.data) for m in messages["/status"]]
+    assert statuses[-1]["outcome"] == "completed"
+    instructions = [json.loads(m.data)["inst_count"] for m in messages["/instruction"]]
+    assert instructions == list(range(6))  # the six RUN instructions, in order
+
+
+def test_nodes_started_alone_run_a_mission_as_on_a_rover(transport):
+    """`nlgraph node NAME` for each node, `nlgraph node sim` standing in for the rover's driver."""
+    from contextlib import nullcontext
+
+    from nlgraph.ros.launch import claim_domain, ros1_master
+
+    environment = dict(os.environ)
+    domain, lock = claim_domain() if transport == "ros2" else (None, None)
+    flag = f"--{transport}"
+    started = []
+    try:
+        with ros1_master() if transport == "ros1" else nullcontext() as uri:
+            if uri:
+                environment.update(ROS_MASTER_URI=uri, ROS_HOSTNAME="127.0.0.1")
+            else:
+                environment["ROS_DOMAIN_ID"] = str(domain)
+            nlgraph = [sys.executable, "-m", "nlgraph", "node"]
+            started.append(subprocess.Popen(nlgraph + ["sim", flag, "--world", "open", "--max-time", "60"],
+                                            env=environment, stderr=subprocess.DEVNULL))
+            for name in ("arbiter", "movement", "pan", "ultrasonic", "timer", "ball_tracking"):
+                started.append(subprocess.Popen(nlgraph + [name, flag, "--use-sim-time"], env=environment,
+                                                stderr=subprocess.DEVNULL))
+            broker = subprocess.run(nlgraph + ["message_broker", flag, "--use-sim-time", "--mission",
+                                               str(ROOT / "corpus" / "table_6_1_basic.txt")],
+                                    env=environment, capture_output=True, text=True, timeout=90)
+    finally:
+        for process in started:
+            process.terminate()
+            process.wait(timeout=10)
+        if lock is not None:
+            lock.close()
+    assert broker.returncode == 0, broker.stderr
+    assert "waiting for the other six nodes" in broker.stderr
+    lines = broker.stdout.splitlines()
+    assert [line.split("instruction")[1].split()[0] for line in lines if " instruction " in line] == list("012345")
+    assert lines[-1] == "outcome   completed after 6 instructions"

@@ -100,15 +100,28 @@ def _check_arguments(args) -> None:
             folder = Path(out).parent
             if not folder.is_dir() or not os.access(folder, os.W_OK) or Path(out).is_dir():
                 raise UsageError(f"{out}: cannot write there")
-    recordings.check_options(args)
     if args.ros2 or args.ros1:
-        clashing = [o for o, v in (("--trace", args.trace), ("--seeds", args.seeds), ("--worlds", args.worlds),
-                                   ("--live", args.live)) if v] + [o for o in ("record", "video", "gif") if getattr(args, o)]
-        if clashing:
-            raise UsageError(f"--ros2/--ros1 run one mission on real middleware; leave out {', '.join(clashing)} "
-                             "(record the in-process run instead)")
-        if not 0.1 <= args.rate <= 4:
-            raise UsageError("--rate with --ros2/--ros1 must be from 0.1 to 4 (the watchdog's bounds are in robot time)")
+        _check_ros_arguments(args)
+    else:
+        recordings.check_options(args)
+
+
+def _check_ros_arguments(args) -> None:
+    clashing = [o for o, v in (("--trace", args.trace), ("--seeds", args.seeds), ("--worlds", args.worlds),
+                               ("--live", args.live), ("--video", args.video), ("--gif", args.gif)) if v]
+    if clashing:
+        raise UsageError(f"--ros2/--ros1 run one mission on real middleware; leave out {', '.join(clashing)} "
+                         "(record the in-process run for those)")
+    if not 0.1 <= args.rate <= 4:
+        raise UsageError("--rate with --ros2/--ros1 must be from 0.1 to 4 (the watchdog's bounds are in robot time)")
+    if args.record:
+        suffix = ".bag" if args.ros1 else ".mcap"
+        if Path(args.record).suffix.lower() != suffix:
+            raise UsageError(f"{args.record}: on {'ROS 1 a recording is a rosbag (.bag)' if args.ros1 else 'ROS 2 a recording is an MCAP file (.mcap)'}; "
+                             f"give a name ending in {suffix}")
+        folder = Path(args.record).parent
+        if not folder.is_dir() or not os.access(folder, os.W_OK) or Path(args.record).is_dir():
+            raise UsageError(f"{args.record}: cannot write there")
 
 
 def run(args) -> int:
@@ -162,7 +175,7 @@ def _on_ros(args, instructions, world):
               "real time …", file=sys.stderr)
     try:
         ros = run_on_ros(instructions, world, seed=args.seed, max_time=args.max_time, rate=args.rate,
-                         transport=transport)
+                         transport=transport, record=str(Path(args.record).resolve()) if args.record else None)
     except LaunchError as error:
         raise UsageError(f"{shown}: {error}") from None
     return SimResult(ros.summary, [], ros.path, [])

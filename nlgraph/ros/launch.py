@@ -28,6 +28,7 @@ from collections.abc import Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import IO
 
 from nlgraph.instruction import InstructionLike
 from nlgraph.kinds import Outcome
@@ -89,12 +90,14 @@ def claim_domain():
 
 class Launcher:
     def __init__(self, instructions: Sequence[InstructionLike], world: World, seed: int = 0,
-                 transport: str = "ros2", rate: float = 1.0):
+                 transport: str = "ros2", rate: float = 1.0, record: str | None = None):
         from nlgraph.ros import open_link
         from nlgraph.ros.simnode import SimRobot
 
         ros_environment()
         # ROS 2 runs are kept apart by their domain, ROS 1 runs by their own master (ros1_master)
+        self.domain: int | None
+        self._domain_lock: IO | None
         self.domain, self._domain_lock = claim_domain() if transport == "ros2" else (None, None)
         self.transport = transport
         self.rate = rate
@@ -114,6 +117,12 @@ class Launcher:
         self.link.subscribe_json("heartbeat", lambda beat: self.events.put(("heartbeat", beat)))
         self.link.subscribe_json("status", lambda status: self.events.put(("status", status)))
         self.link.subscribe_json("sensors", self._on_sensors)
+        self.recorder = None
+        if record is not None:
+            from nlgraph.ros.bag import Ros1Recorder, Ros2Recorder
+
+            self.recorder = Ros1Recorder(record) if transport == "ros1" else \
+                Ros2Recorder(self.link, record, lambda: self.robot.now)
 
     def _on_sensors(self, message: dict) -> None:
         if message.get("sensor") == "ball":
@@ -180,6 +189,9 @@ class Launcher:
     def stop(self) -> float:
         """SIGTERM every node, SIGKILL what is left after STOP_GRACE; the wall seconds it took."""
         began = time.monotonic()
+        if self.recorder is not None:
+            self.recorder.close()  # before the nodes go: the recording ends with the run
+            self.recorder = None
         for process in self.processes.values():
             if process.poll() is None:
                 process.send_signal(signal.SIGTERM)
@@ -286,15 +298,17 @@ class Launcher:
 
 
 def run_on_ros(instructions: Sequence[InstructionLike], world: World, seed: int = 0, max_time: float = 300.0,
-               transport: str = "ros2", rate: float = 1.0, faults: Sequence[Fault] = ()) -> RosRun:
-    """Run a mission with every node in its own process on real middleware; always shuts down."""
+               transport: str = "ros2", rate: float = 1.0, faults: Sequence[Fault] = (),
+               record: str | None = None) -> RosRun:
+    """Run a mission with every node in its own process on real middleware (recording every topic
+    to `record` when given: MCAP on ROS 2, a rosbag on ROS 1); always shuts down."""
     if transport == "ros1":
-        return _on_ros1(instructions, world, seed, max_time, rate, faults)
-    return _launch(instructions, world, seed, max_time, transport, rate, faults)
+        return _on_ros1(instructions, world, seed, max_time, rate, faults, record)
+    return _launch(instructions, world, seed, max_time, transport, rate, faults, record)
 
 
-def _launch(instructions, world, seed, max_time, transport, rate, faults) -> RosRun:
-    launcher = Launcher(instructions, world, seed, transport, rate)
+def _launch(instructions, world, seed, max_time, transport, rate, faults, record=None) -> RosRun:
+    launcher = Launcher(instructions, world, seed, transport, rate, record)
     try:
         launcher.start()
     except BaseException:
@@ -345,7 +359,7 @@ def ros1_master():
             master.wait()
 
 
-def _on_ros1(instructions, world, seed, max_time, rate, faults) -> RosRun:
+def _on_ros1(instructions, world, seed, max_time, rate, faults, record) -> RosRun:
     """rospy allows one node per process, once: the sim robot and referee run in a process of
     their own (this module's main), the seven nodes beside it, all on a master of the run's own."""
     from nlgraph.ros.ros1 import HOW_TO_GET_ROSPY
@@ -356,7 +370,7 @@ def _on_ros1(instructions, world, seed, max_time, rate, faults) -> RosRun:
         raise LaunchError(HOW_TO_GET_ROSPY) from None
     with ros1_master() as uri, tempfile.TemporaryDirectory(prefix="nlgraph-ros1-") as folder:
         job, answer = Path(folder) / "job.pickle", Path(folder) / "result.pickle"
-        job.write_bytes(pickle.dumps((list(instructions), world, seed, max_time, rate, list(faults))))
+        job.write_bytes(pickle.dumps((list(instructions), world, seed, max_time, rate, list(faults), record)))
         environment = {**os.environ, "ROS_MASTER_URI": uri, "ROS_HOSTNAME": "127.0.0.1"}
         referee = subprocess.run([sys.executable, "-m", "nlgraph.ros.launch", str(job), str(answer)],
                                  env=environment, stdin=subprocess.DEVNULL, capture_output=True, text=True)
@@ -371,9 +385,9 @@ def _on_ros1(instructions, world, seed, max_time, rate, faults) -> RosRun:
 
 def main(argv: Sequence[str]) -> int:
     """The ROS 1 referee process: run the job in `argv[0]`, write the RosRun (or LaunchError) to `argv[1]`."""
-    instructions, world, seed, max_time, rate, faults = pickle.loads(Path(argv[0]).read_bytes())
+    instructions, world, seed, max_time, rate, faults, record = pickle.loads(Path(argv[0]).read_bytes())
     try:
-        result: RosRun | LaunchError = _launch(instructions, world, seed, max_time, "ros1", rate, faults)
+        result: RosRun | LaunchError = _launch(instructions, world, seed, max_time, "ros1", rate, faults, record)
     except LaunchError as error:
         result = error
     Path(argv[1]).write_bytes(pickle.dumps(result))

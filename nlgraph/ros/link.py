@@ -11,6 +11,7 @@ ROS messages carry metres and radians (REP 103).
 from __future__ import annotations
 
 import importlib
+from abc import ABC, abstractmethod
 import json
 import math
 from collections.abc import Callable
@@ -38,7 +39,7 @@ def _set_yaw(q, heading_deg: float) -> None:
     q.z, q.w = math.sin(half), math.cos(half)
 
 
-class Link:
+class Link(ABC):
     """Subclasses provide `_create_publisher(topic, cls, depth)`, `_subscribe(topic, cls, callback,
     depth)`, `stamp(t)`, `seconds(stamp)`, `close()` and `topics()`."""
 
@@ -63,13 +64,21 @@ class Link:
         kind, depth = message_type(topic)
         self._subscribe(topic, message_class(kind), convert, depth)
 
-    def _create_publisher(self, topic: str, cls, depth: int): ...
+    @abstractmethod
+    def _create_publisher(self, topic: str, cls, depth: int):
+        """A publisher of `cls` messages on `topic`, keeping `depth` messages."""
 
-    def _subscribe(self, topic: str, cls, callback: Callable[[Any], None], depth: int) -> None: ...
+    @abstractmethod
+    def _subscribe(self, topic: str, cls, callback: Callable[[Any], None], depth: int) -> None:
+        """Call `callback` (on the middleware's thread) with each `cls` message on `topic`."""
 
-    def stamp(self, t: float): ...
+    @abstractmethod
+    def stamp(self, t: float):
+        """The middleware's time stamp for `t` seconds."""
 
-    def seconds(self, stamp) -> float: ...
+    @abstractmethod
+    def seconds(self, stamp) -> float:
+        """A time stamp back in seconds."""
 
     def _header(self, message, t: float, frame: str) -> None:
         message.header.stamp = self.stamp(t)
@@ -108,8 +117,10 @@ class Link:
         self._on("/odom", lambda m: callback(m.twist.twist.linear.x / IN_TO_M))
 
     def on_range(self, callback: Callable[[str, float], None]) -> None:
+        def reader(name: str) -> Callable[[Any], None]:
+            return lambda m: callback(name, m.range / IN_TO_M)
         for name in ("front", "back", "pan"):
-            self._on(f"/ultrasonic/{name}", lambda m, name=name: callback(name, m.range / IN_TO_M))
+            self._on(f"/ultrasonic/{name}", reader(name))
 
     def on_image(self, callback: Callable[[np.ndarray], None]) -> None:
         self._on("/camera/image_raw",
@@ -120,7 +131,10 @@ class Link:
         self._on("/cmd_vel", lambda m: callback(m.linear.x / IN_TO_M, m.angular.z))
 
     def on_pan(self, callback: Callable[[float, float], None]) -> None:
-        self._on("/pan_tilt/command", lambda m: callback(*(math.degrees(p) for p in m.position)))
+        def convert(m) -> None:
+            pan, tilt = m.position
+            callback(math.degrees(pan), math.degrees(tilt))
+        self._on("/pan_tilt/command", convert)
 
     def publish_range(self, t: float, name: str, inches: float) -> None:
         cls = message_class("sensor_msgs/Range")
