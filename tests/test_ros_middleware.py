@@ -121,8 +121,9 @@ def test_a_node_that_cannot_start_is_reported_with_its_output():
 
 def test_nlgraph_run_on_ros_prints_the_summary_and_its_exit_code(transport):
     out = subprocess.run([sys.executable, "-m", "nlgraph", "run", str(ROOT / "corpus" / "table_6_1_basic.txt"),
-                          f"--{transport}", "--format", "json"], capture_output=True, text=True, timeout=120)
-    assert out.returncode == 0, out.stderr
+                          f"--{transport}", "--format", "json", "--max-time", "60"], capture_output=True, text=True,
+                         timeout=150)
+    assert out.returncode == 0, out.stdout + out.stderr
     summary = json.loads(out.stdout)
     assert summary["outcome"] == "completed" and summary["transport"] == transport
     assert summary["instructions_executed"] == 6

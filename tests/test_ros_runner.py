@@ -8,13 +8,14 @@ import pytest
 from nlgraph.kinds import Outcome
 from nlgraph.ros import runner as runner_module
 from nlgraph.ros.runner import NODES, WATCHDOG, NodeRunner, QueuedPort, ServiceUnavailable
-from nlgraph.ros.topics import NODE_PUBLISHES, all_topic_names, message_type
+from nlgraph.ros.topics import NODE_PUBLISHES, all_topic_names, message_type, unmatched
 
 
 class FakeLink:
     """Topics within one process: publish calls every subscriber at once."""
 
     def __init__(self):
+        self.subscribed = set()
         self.subscribers = defaultdict(list)
         self.sent = []
         self.drive = []
@@ -26,6 +27,9 @@ class FakeLink:
 
     def subscribe_json(self, topic, callback):
         self.subscribers[topic].append(callback)
+
+    def matched(self):
+        return {}
 
     def on_clock(self, callback):
         self.subscribers["/clock"].append(callback)
@@ -207,3 +211,13 @@ def test_the_topic_table_names_a_type_for_every_topic_a_node_publishes():
     assert published <= all_topic_names()
     assert message_type("sensors") == ("std_msgs/msg/String", 200)
     assert message_type("/ultrasonic/front")[0] == "sensor_msgs/msg/Range"
+
+
+def test_publishers_count_as_connected_only_when_every_announced_subscriber_is():
+    beats = [{"node": "arbiter", "subscribes": ["/instruction", "/status"], "matched": {"/timer": 0}},
+             {"node": "timer", "subscribes": ["/timer"], "matched": {"/sensors": 1}},
+             {"node": "message_broker", "subscribes": ["/sensors"], "matched": {"/instruction": 1}}]
+    assert unmatched(beats) == ["arbiter /timer"]
+    beats[0]["matched"]["/timer"] = 1
+    assert unmatched(beats) == []
+    assert unmatched(beats, {"sim": {"/sensors"}}) == ["timer /sensors"]  # the launcher listens too

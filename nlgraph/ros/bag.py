@@ -76,6 +76,7 @@ class Ros2Recorder:
             channel = writer.register_channel(topic, "cdr", schema)
             link.node.create_subscription(message_class(kind), topic,
                                           lambda data, channel=channel: self._write(channel, data), depth, raw=True)
+            link.subscribed.add(topic)  # so the start waits for the nodes' publishers to reach the recorder
 
     def _write(self, channel: int, data: bytes) -> None:
         with self._lock:

@@ -33,6 +33,7 @@ from typing import IO
 from nlgraph.instruction import InstructionLike
 from nlgraph.kinds import Outcome
 from nlgraph.ros.runner import CONTROL_PERIOD, NODES, SERVICE_TIMEOUT, WATCHDOG
+from nlgraph.ros.topics import all_topic_names, unmatched
 from nlgraph.sim.loop import CONTROL_EVERY, SETTLE_TIME, ball_reached
 from nlgraph.sim.world import World
 
@@ -180,11 +181,20 @@ class Launcher:
                     raise LaunchError(f"the {name} node exited at start-up (code {process.returncode}):\n{self._tail(name)}")
             ready = [n for n in nodes if self.beats.get(n, {}).get("ready")
                      and set(self.beats[n]["heard"]) >= others - {n}]
-            if len(ready) == len(nodes):
+            beats = [self.beats[n] for n in ready]
+            if len(ready) == len(nodes) and not unmatched(beats, self._listeners()):
                 return
             if time.monotonic() > deadline:
-                missing = ", ".join(n for n in nodes if n not in ready)
-                raise LaunchError(f"these nodes did not get ready within {START_TIMEOUT:g} s: {missing}")
+                missing = ", ".join([n for n in nodes if n not in ready] + unmatched(beats, self._listeners()))
+                raise LaunchError(f"not ready within {START_TIMEOUT:g} s (not up, or not connected yet): {missing}")
+
+    def _listeners(self) -> dict[str, set[str]]:
+        """What this process (and on ROS 1 `rosbag record`) subscribes to: the nodes' publishers must
+        reach it too. (ROS 2's recorder subscribes through this process's own link.)"""
+        listeners = {"sim": set(self.link.subscribed)}
+        if self.recorder is not None and self.transport == "ros1":
+            listeners["recorder"] = all_topic_names()
+        return listeners
 
     def stop(self) -> float:
         """SIGTERM every node, SIGKILL what is left after STOP_GRACE; the wall seconds it took."""

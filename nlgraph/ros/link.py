@@ -46,6 +46,7 @@ class Link(ABC):
     def __init__(self, name: str):
         self.name = name
         self._publishers: dict[str, Any] = {}
+        self.subscribed: set[str] = set()  # topic names, with their leading slash
 
     def open_publishers(self) -> None:
         """Every publisher this node will use, made at start: discovery runs while the nodes start,
@@ -63,6 +64,11 @@ class Link(ABC):
     def _on(self, topic: str, convert: Callable[[Any], None]) -> None:
         kind, depth = message_type(topic)
         self._subscribe(topic, message_class(kind), convert, depth)
+        self.subscribed.add("/" + topic.lstrip("/"))
+
+    def matched(self) -> dict[str, int]:
+        """How many subscribers each of this node's publishers is connected to now."""
+        return {"/" + topic.lstrip("/"): self._subscriber_count(publisher) for topic, publisher in self._publishers.items()}
 
     @abstractmethod
     def _create_publisher(self, topic: str, cls, depth: int):
@@ -71,6 +77,10 @@ class Link(ABC):
     @abstractmethod
     def _subscribe(self, topic: str, cls, callback: Callable[[Any], None], depth: int) -> None:
         """Call `callback` (on the middleware's thread) with each `cls` message on `topic`."""
+
+    @abstractmethod
+    def _subscriber_count(self, publisher) -> int:
+        """Subscribers a publisher is connected to (discovery done for them)."""
 
     @abstractmethod
     def stamp(self, t: float):

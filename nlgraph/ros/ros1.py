@@ -37,6 +37,9 @@ class Ros1Link(Link):
     def _subscribe(self, topic: str, cls, callback: Callable[[Any], None], depth: int) -> None:
         self._rospy.Subscriber(topic, cls, callback, queue_size=depth, tcp_nodelay=True)
 
+    def _subscriber_count(self, publisher) -> int:
+        return publisher.get_num_connections()
+
     def stamp(self, t: float):
         return self._rospy.Time.from_sec(max(0.0, t))
 

@@ -52,6 +52,9 @@ class Ros2Link(Link):
     def _subscribe(self, topic: str, cls, callback: Callable[[Any], None], depth: int) -> None:
         self.node.create_subscription(cls, topic, callback, depth)
 
+    def _subscriber_count(self, publisher) -> int:
+        return publisher.get_subscription_count()
+
     def stamp(self, t: float):
         sec = int(math.floor(t))
         return self._Time(sec=sec, nanosec=min(999_999_999, int(round((t - sec) * 1e9))))

@@ -20,7 +20,7 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from nlgraph.instruction import InstructionLike
-from nlgraph.ros.topics import SERVICES
+from nlgraph.ros.topics import SERVICES, unmatched
 from nlgraph.sim.broker import MessageBroker
 from nlgraph.sim.loop import CONTROL_EVERY, DT, PING_EVERY
 from nlgraph.sim.nodes import Arbiter, BallTracking, Movement, Pan, Timer, Ultrasonic
@@ -216,9 +216,10 @@ class NodeRunner:
         self.armed = False  # the broker: every node has been heard, ready
         self.report: Callable | None = None  # the broker alone: told each new event (instruction start, stop…)
         self._reported = 0
+        self.beats: dict[str, dict] = {}  # node -> its last heartbeat
         self.exit_when_done = False
         self.deferred: list[tuple[Any, Any]] = []
-        self._next: dict[str, float] = {}
+        self._last: dict[str, float] = {}
         self.sensors_heard = 0.0
         spec = spec or RoverSpec()
         self.node: Any
@@ -268,6 +269,7 @@ class NodeRunner:
         node = beat["node"]
         previous = self.heard.get(node)
         self.heard[node] = (beat["incarnation"], self.now, bool(beat.get("ready")))
+        self.beats[node] = beat
         if self.name == "message_broker" and previous is not None and previous[0] != beat["incarnation"] and self.armed:
             self.node.lost(f"{node} (restarted)")  # its state is gone: never carry on with a fresh node
 
@@ -277,17 +279,18 @@ class NodeRunner:
 
     def _heartbeat(self) -> None:
         beat: dict = {"node": self.name, "run": self.run_id, "incarnation": self.incarnation, "t": self.now,
-                      "ready": self.ready, "heard": sorted(n for n in self.heard if n in NODES)}
+                      "ready": self.ready, "heard": sorted(n for n in self.heard if n in NODES),
+                      "subscribes": sorted(self.link.subscribed), "matched": self.link.matched()}
         if self.name == "message_broker":
             beat.update(pc=self.node.pc, executed=self.node.executed)
         self.link.publish_json("heartbeat", beat)
 
     def _due(self, task: str, period: float) -> float | None:
         """The time since this task last ran when it is due again, else None."""
-        last = self._next.get(task)
+        last = self._last.get(task)
         if last is not None and self.now < last + period - 1e-9:
             return None
-        self._next[task] = self.now
+        self._last[task] = self.now
         return self.now - last if last is not None else period
 
     def _periodic(self) -> None:
@@ -301,8 +304,10 @@ class NodeRunner:
         if dt is None:
             return
         if self.name == "message_broker":
-            if not self.armed:  # the mission starts once every node is up with its inputs
-                self.armed = all(self.heard.get(n, ("", 0.0, False))[2] for n in NODES if n != self.name)
+            if not self.armed:  # the mission starts once every node is up, has its inputs and is connected
+                own = {"node": self.name, "subscribes": sorted(self.link.subscribed), "matched": self.link.matched()}
+                self.armed = all(self.heard.get(n, ("", 0.0, False))[2] for n in NODES if n != self.name) \
+                    and not unmatched([*self.beats.values(), own])
                 self.sensors_heard = self.now
                 return
             self._watch()

@@ -60,6 +60,21 @@ NODE_PUBLISHES = {
 }
 
 
+def unmatched(beats, extra: dict[str, set[str]] | None = None) -> list[str]:
+    """`node topic` for each publisher not yet connected to every subscriber the heartbeats (and
+    `extra`: participant -> its subscriptions) announce: until there are none, a message could be
+    lost to discovery."""
+    subscriptions = {beat["node"]: set(beat.get("subscribes", ())) for beat in beats}
+    subscriptions.update(extra or {})
+    missing = []
+    for beat in beats:
+        for topic, connected in beat.get("matched", {}).items():
+            wanted = sum(topic in topics for node, topics in subscriptions.items() if node != beat["node"])
+            if connected < wanted:
+                missing.append(f"{beat['node']} {topic}")
+    return missing
+
+
 def publishers_of(node: str) -> tuple[str, ...]:
     return NODE_PUBLISHES.get(node, ())
 
