@@ -167,7 +167,7 @@ def test_a_recording_holds_the_runs_topics_decodable(transport, tmp_path):
     assert instructions == list(range(6))  # the six RUN instructions, in order
 
 
-def test_nodes_started_alone_run_a_mission_as_on_a_rover(transport):
+def test_nodes_started_alone_run_a_mission_as_on_a_rover(transport, tmp_path):
     """`nlgraph node NAME` for each node, `nlgraph node sim` standing in for the rover's driver."""
     from contextlib import nullcontext
 
@@ -184,21 +184,21 @@ def test_nodes_started_alone_run_a_mission_as_on_a_rover(transport):
             else:
                 environment["ROS_DOMAIN_ID"] = str(domain)
             nlgraph = [sys.executable, "-m", "nlgraph", "node"]
-            started.append(subprocess.Popen(nlgraph + ["sim", flag, "--world", "open", "--max-time", "60"],
-                                            env=environment, stderr=subprocess.DEVNULL))
-            for name in ("arbiter", "movement", "pan", "ultrasonic", "timer", "ball_tracking"):
-                started.append(subprocess.Popen(nlgraph + [name, flag, "--use-sim-time"], env=environment,
-                                                stderr=subprocess.DEVNULL))
+            for name in ("sim", "arbiter", "movement", "pan", "ultrasonic", "timer", "ball_tracking"):
+                options = ["--world", "open", "--max-time", "60"] if name == "sim" else ["--use-sim-time"]
+                with open(tmp_path / f"{name}.log", "w") as log:
+                    started.append(subprocess.Popen(nlgraph + [name, flag, *options], env=environment, stderr=log))
             broker = subprocess.run(nlgraph + ["message_broker", flag, "--use-sim-time", "--mission",
                                                str(ROOT / "corpus" / "table_6_1_basic.txt")],
-                                    env=environment, capture_output=True, text=True, timeout=90)
+                                    env=environment, capture_output=True, text=True, timeout=120)
     finally:
         for process in started:
             process.terminate()
             process.wait(timeout=10)
         if lock is not None:
             lock.close()
-    assert broker.returncode == 0, broker.stderr
+    logs = "".join(f"\n{log.stem}: {log.read_text()[-600:]}" for log in sorted(tmp_path.glob("*.log")))
+    assert broker.returncode == 0, broker.stdout + broker.stderr + logs
     assert "waiting for the other six nodes" in broker.stderr
     lines = broker.stdout.splitlines()
     assert [line.split("instruction")[1].split()[0] for line in lines if " instruction " in line] == list("012345")

@@ -221,3 +221,15 @@ def test_publishers_count_as_connected_only_when_every_announced_subscriber_is()
     beats[0]["matched"]["/timer"] = 1
     assert unmatched(beats) == []
     assert unmatched(beats, {"sim": {"/sensors"}}) == ["timer /sensors"]  # the launcher listens too
+
+
+def test_the_broker_stops_when_the_robots_clock_stands_still(monkeypatch):
+    """Robot time stops with the sim, and every watchdog on it: the wall clock notices instead."""
+    link = FakeLink()
+    broker = NodeRunner("message_broker", link, "r", [])
+    broker.exit_when_done = True
+    link.hardware("/clock", 1.0)
+    broker.clock_heard -= runner_module.CLOCK_STALL + 1  # the last /clock came long ago
+    broker.run()  # returns: the mission is over
+    assert broker.node.outcome == Outcome.WATCHDOG_STOP
+    assert broker.node.events[-1].detail == {"lost": "the robot (no /clock for 2 s)"}

@@ -14,6 +14,7 @@ import importlib
 from abc import ABC, abstractmethod
 import json
 import math
+import sys
 from collections.abc import Callable
 from typing import Any
 
@@ -63,7 +64,15 @@ class Link(ABC):
 
     def _on(self, topic: str, convert: Callable[[Any], None]) -> None:
         kind, depth = message_type(topic)
-        self._subscribe(topic, message_class(kind), convert, depth)
+
+        def guarded(message) -> None:
+            # a bad message must not take the middleware's thread down with it: say so and go on
+            try:
+                convert(message)
+            except Exception as error:
+                print(f"nlgraph {self.name}: a message on {topic} was not understood "
+                      f"({error.__class__.__name__}: {error})", file=sys.stderr, flush=True)
+        self._subscribe(topic, message_class(kind), guarded, depth)
         self.subscribed.add("/" + topic.lstrip("/"))
 
     def matched(self) -> dict[str, int]:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import sys
 import threading
 from collections.abc import Callable
 from typing import Any
@@ -34,8 +35,10 @@ class Ros2Link(Link):
     def _spin(self) -> None:
         try:
             self._executor.spin()
-        except Exception:  # the context was shut down under the executor
-            return
+        except Exception as error:  # the context shut down under the executor, or worse: say which
+            if self.context.ok():
+                print(f"nlgraph {self.name}: ROS 2 stopped delivering ({error.__class__.__name__}: {error})",
+                      file=sys.stderr, flush=True)
 
     def close(self) -> None:
         try:

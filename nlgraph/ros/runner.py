@@ -34,6 +34,7 @@ WATCHDOG = 0.5  # seconds of silence (a node's heartbeat, the sonar data) before
 SERVICE_TIMEOUT = 0.5  # seconds of robot time a service call waits for its reply (retrying)
 SERVICE_WALL_LIMIT = 2.0  # wall seconds, whatever the robot's clock does
 SERVICE_RETRY = 0.05
+CLOCK_STALL = 2.0  # wall seconds without /clock, once it ran, before the robot counts as gone
 SERVICE_OWNER = {"get_movement_data": "movement", "set_movement_data": "movement", "get_ultrasonic_data": "ultrasonic"}
 _CLOCK = object()  # an inbox item: the robot's time moved on
 
@@ -208,6 +209,7 @@ class NodeRunner:
         self.sim_time = sim_time
         self._start = time.monotonic()
         self.latest_clock = 0.0  # written by the link's thread: a service call's deadline reads it
+        self.clock_heard = math.inf  # wall time /clock was last heard
         self.port = QueuedPort(link, name, self.inbox, self._robot_time)
         self.stopping = threading.Event()
         self.now = 0.0
@@ -250,6 +252,7 @@ class NodeRunner:
 
     def _on_clock(self, t: float) -> None:  # the link's thread
         self.latest_clock = t
+        self.clock_heard = time.monotonic()
         self.inbox.put((_CLOCK, t))
 
     def _robot_time(self) -> float:
@@ -383,6 +386,11 @@ class NodeRunner:
             if not self.sim_time:
                 self.now = self._robot_time()
                 self.started = True
+            if self.sim_time and self.name == "message_broker" and time.monotonic() - self.clock_heard > CLOCK_STALL:
+                # robot time stands still when the sim is gone, and every watchdog with it
+                self.node.lost(f"the robot (no /clock for {CLOCK_STALL:g} s)")
+                if self.exit_when_done:
+                    self.stopping.set()
             if not self.started and time.monotonic() - last_beat >= HEARTBEAT_PERIOD:
                 last_beat = time.monotonic()  # before the clock starts: heartbeats on the wall clock
                 self._heartbeat()
