@@ -34,7 +34,7 @@ from nlgraph.instruction import InstructionLike
 from nlgraph.kinds import Outcome
 from nlgraph.ros.runner import CONTROL_PERIOD, NODES, SERVICE_TIMEOUT, WATCHDOG
 from nlgraph.ros.topics import all_topic_names, unmatched
-from nlgraph.sim.loop import CONTROL_EVERY, SETTLE_TIME, ball_reached
+from nlgraph.sim.loop import CONTROL_EVERY, SETTLE_TIME, summarize
 from nlgraph.sim.world import World
 
 DOMAINS = 101  # ROS 2 domain ids 1..101 (each uses its own UDP ports)
@@ -270,7 +270,6 @@ class Launcher:
 
     def summary(self, final: dict | None, sim_time: float, wall: float) -> dict:
         robot, world = self.robot, self.world
-        x, y, heading = robot.physics.pose
         if robot.physics.contacts:
             outcome = Outcome.COLLISION
         elif final is None:
@@ -278,26 +277,13 @@ class Launcher:
         else:
             outcome = Outcome(final["outcome"])
         broker = self.beats.get("message_broker", {})
-        summary = {
-            "outcome": outcome,
-            "world": world.name,
-            "seed": self.seed,
-            "sim_time_s": round(sim_time, 3),
-            "instructions_executed": final["executed"] if final else broker.get("executed", 0),
-            "collisions": robot.physics.contacts,
-            "min_clearance_in": round(robot.min_clearance, 3),
-            "safety_stops": final["safety_stops"] if final else 0,
-            "ball_seen": self.ball_seen,
-            "ball_seen_at_end": self.ball_seen_now,
-            "goal_reached": bool(world.goal and world.goal.contains(x, y)),
-            "ball_reached": ball_reached(world, (x, y, heading)),
-            "final_pose": {"x_in": round(x, 3), "y_in": round(y, 3), "heading_deg": round(heading % 360, 3)},
-            "path_length_in": round(robot.length, 3),
-            "transport": self.transport,
-            "rate": self.rate,
-            **({"ros_domain_id": self.domain} if self.domain is not None else {}),
-            "wall_time_s": round(wall, 3),
-        }
+        summary = summarize(outcome, world, self.seed, sim_time,
+                            final["executed"] if final else broker.get("executed", 0), robot.physics.contacts,
+                            robot.min_clearance, final["safety_stops"] if final else 0, self.ball_seen,
+                            self.ball_seen_now, robot.physics.pose, robot.length)
+        summary.update(transport=self.transport, rate=self.rate, wall_time_s=round(wall, 3))
+        if self.domain is not None:
+            summary["ros_domain_id"] = self.domain
         if final is not None and outcome == Outcome.SAFETY_STOP:
             summary["safety_stop"] = {"inst": final["inst"], "t": round(final["t"], 3), **final["detail"]}
         if final is not None and outcome == Outcome.WATCHDOG_STOP:

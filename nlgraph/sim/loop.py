@@ -140,6 +140,29 @@ class SimResult:
     starts: list[tuple[int, float, float]] = field(default_factory=list)  # (inst, x, y)
 
 
+def summarize(outcome: Outcome, world: World, seed: int, sim_time: float, executed: int, contacts: int,
+              min_clearance: float, safety_stops: int, ball_seen: bool, ball_seen_at_end: bool,
+              pose: tuple[float, float, float], path_length: float) -> dict:
+    """A run's summary (`run --format json`; docs/sim.md), the same for the in-process and ROS runs."""
+    x, y, heading = pose
+    return {
+        "outcome": outcome,
+        "world": world.name,
+        "seed": seed,
+        "sim_time_s": round(sim_time, 3),
+        "instructions_executed": executed,
+        "collisions": contacts,
+        "min_clearance_in": round(min_clearance, 3),
+        "safety_stops": safety_stops,
+        "ball_seen": ball_seen,
+        "ball_seen_at_end": ball_seen_at_end,
+        "goal_reached": bool(world.goal and world.goal.contains(x, y)),
+        "ball_reached": ball_reached(world, pose),
+        "final_pose": {"x_in": round(x, 3), "y_in": round(y, 3), "heading_deg": round(heading % 360, 3)},
+        "path_length_in": round(path_length, 3),
+    }
+
+
 def clearance(physics: Physics) -> float:
     """Distance (inches) from the rover's outline to the nearest solid: the closest of the
     distances measured from its corners and edge midpoints."""
@@ -260,23 +283,9 @@ class Simulation:
             outcome = Outcome.TIMEOUT
         else:
             outcome = broker.outcome
-        x, y, heading = physics.pose
-        summary = {
-            "outcome": outcome,
-            "world": world.name,
-            "seed": self.seed,
-            "sim_time_s": round(sim_time, 3),
-            "instructions_executed": broker.executed,
-            "collisions": physics.contacts,
-            "min_clearance_in": round(self.min_clearance, 3),
-            "safety_stops": broker.safety_stops,
-            "ball_seen": tracking.ever_seen,
-            "ball_seen_at_end": tracking.seen,
-            "goal_reached": bool(world.goal and world.goal.contains(x, y)),
-            "ball_reached": ball_reached(world, (x, y, heading)),
-            "final_pose": {"x_in": round(x, 3), "y_in": round(y, 3), "heading_deg": round(heading % 360, 3)},
-            "path_length_in": round(self.length, 3),
-        }
+        summary = summarize(outcome, world, self.seed, sim_time, broker.executed, physics.contacts,
+                            self.min_clearance, broker.safety_stops, tracking.ever_seen, tracking.seen,
+                            physics.pose, self.length)
         stop = next((e for e in broker.events if e.kind == "safety_stop"), None)
         if stop is not None:
             summary["safety_stop"] = {"inst": stop.inst, "t": round(stop.time, 3), **stop.detail}
