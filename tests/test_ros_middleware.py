@@ -119,16 +119,6 @@ def test_a_node_that_cannot_start_is_reported_with_its_output():
         launcher.stop()
 
 
-def test_nlgraph_run_on_ros_prints_the_summary_and_its_exit_code(transport):
-    out = subprocess.run([sys.executable, "-m", "nlgraph", "run", str(ROOT / "corpus" / "table_6_1_basic.txt"),
-                          f"--{transport}", "--format", "json", "--max-time", "60"], capture_output=True, text=True,
-                         timeout=150)
-    assert out.returncode == 0, out.stdout + out.stderr
-    summary = json.loads(out.stdout)
-    assert summary["outcome"] == "completed" and summary["transport"] == transport
-    assert summary["instructions_executed"] == 6
-
-
 def _recorded(transport: str, path) -> dict[str, list]:
     """topic -> its messages, decoded, read back from the run's recording."""
     messages: dict[str, list] = {}
@@ -150,14 +140,18 @@ def _recorded(transport: str, path) -> dict[str, list]:
     return messages
 
 
-def test_a_recording_holds_the_runs_topics_decodable(transport, tmp_path):
+def test_nlgraph_run_on_ros_prints_the_summary_and_records_every_topic(transport, tmp_path):
     path = tmp_path / ("run.bag" if transport == "ros1" else "run.mcap")
-    ros = run_on_ros(mission("table_6_1_basic"), load_world("open"), max_time=30, rate=RATE, transport=transport,
-                     record=str(path))
-    assert ros.summary["outcome"] == Outcome.COMPLETED
+    out = subprocess.run([sys.executable, "-m", "nlgraph", "run", str(ROOT / "corpus" / "table_6_1_basic.txt"),
+                          f"--{transport}", "--format", "json", "--max-time", "60", "--record", str(path)],
+                         capture_output=True, text=True, timeout=150)
+    assert out.returncode == 0, out.stdout + out.stderr
+    summary = json.loads(out.stdout)
+    assert summary["outcome"] == "completed" and summary["transport"] == transport
+    assert summary["instructions_executed"] == 6
     messages = _recorded(transport, path)
     silent = {"/set_movement_data/request", "/set_movement_data/reply", "/get_ultrasonic_data/request",
-              "/get_ultrasonic_data/reply", "/ultrasonic", "/pan", "/pan_tilt/command"}  # table 6.1 sets no speed, never pans
+              "/get_ultrasonic_data/reply", "/ultrasonic", "/pan", "/pan_tilt/command"}  # 6.1 sets no speed, never pans
     assert all_topic_names() - silent <= set(messages)
     assert max(m.linear.x for m in messages["/cmd_vel"]) > 0.1  # m/s: the rover drove
     assert {m.radiation_type for m in messages["/ultrasonic/front"]} == {0}  # ULTRASOUND
