@@ -13,7 +13,7 @@ import math
 import cv2
 
 from nlgraph.sim.camera import BACKGROUND, ball_in_view, render
-from nlgraph.sim.loop import CONTROL_EVERY, DT, FRAME_EVERY, PING_EVERY, RoverHardware, clearance
+from nlgraph.sim.loop import CONTROL_EVERY, DT, FRAME_EVERY, PING_EVERY, RoverHardware, clearance, closest_approach
 from nlgraph.sim.physics import Physics, RoverSpec
 from nlgraph.sim.rays import RayCaster
 from nlgraph.sim.world import World
@@ -68,7 +68,7 @@ class SimRobot:
             self.readings = hardware.ping_all()
             for name, inches in self.readings.items():
                 link.publish_range(t, name, inches)
-            self.min_clearance = min(self.min_clearance, clearance(self.physics))
+            self.min_clearance = closest_approach(self.physics, self.min_clearance)
         if frame:
             cx, cy, facing = hardware.mount("pan")
             image = render(self.caster, self.world.ball, cx, cy, facing) \

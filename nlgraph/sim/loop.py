@@ -178,6 +178,20 @@ def clearance(physics: Physics) -> float:
     return best
 
 
+def closest_approach(physics: Physics, so_far: float) -> float:
+    """min(so_far, clearance(physics)), skipping the eight queries when one at the centre proves
+    they cannot go lower: every point of the outline lies within the half-diagonal of the centre,
+    so none can be nearer a solid than the centre's distance minus it. Same result, a fraction of
+    the queries while the rover is away from walls."""
+    spec = physics.spec
+    reach = math.hypot(spec.length / 2, spec.width / 2)
+    x, y, _ = physics.pose
+    hit = physics.space.point_query_nearest((x, y), so_far + reach, RAY_FILTER)
+    if hit is None or hit.distance - reach >= so_far:
+        return so_far
+    return min(so_far, clearance(physics))
+
+
 class Simulation:
     """One run: set up the world, the rover's simulated hardware and the thesis's nodes on a bus;
     advance one physics step at a time (the nodes run every CONTROL_EVERY steps); sum it up."""
@@ -204,6 +218,7 @@ class Simulation:
         self.broker = MessageBroker(self.bus.port("message_broker"), instructions, self.spec.acceleration)
         self.camera_port = self.bus.port("camera")
         self.empty_view = background()
+        self.empty_view.flags.writeable = False  # the same pixels every time (ball tracking may reuse its answer)
         self.trace: list[dict] = []
         self.path = [self.physics.pose[:2]]
         self.starts: list[tuple[int, float, float]] = []
@@ -236,7 +251,7 @@ class Simulation:
         self.path.append((x, y))
         if step % PING_EVERY == 0:
             ultrasonic.ping()
-            self.min_clearance = min(self.min_clearance, clearance(self.physics))
+            self.min_clearance = closest_approach(self.physics, self.min_clearance)
             if self.record_trace:
                 self.trace.append({"t": round(now, 3), "event": "sensors", "front_in": round(ultrasonic.latest["front"], 2),
                                    "back_in": round(ultrasonic.latest["back"], 2),

@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from nlgraph.sim.camera import track_ball
 
 VEER_DEGREES = 8.0
@@ -238,10 +240,15 @@ class BallTracking:
         self.port = port
         self.seen = False
         self.ever_seen = False
+        self._frame: np.ndarray | None = None
+        self._answer: tuple = (False, None, 0.0)
         port.subscribe("/camera1/image_raw", self.on_image)
 
     def on_image(self, message: dict) -> None:
-        seen, cx, area = track_ball(message["frame"])
+        frame: np.ndarray = message["frame"]
+        if frame is not self._frame or frame.flags.writeable:  # a read-only frame seen last time: same answer
+            self._frame, self._answer = frame, track_ball(frame)
+        seen, cx, area = self._answer
         self.seen = seen
         self.ever_seen |= seen
         self.port.publish("sensors", {"sensor": "ball", "seen": seen, "x": cx, "area": area})
