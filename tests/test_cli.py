@@ -179,3 +179,16 @@ def test_run_on_ros_refuses_what_it_cannot_record(tmp_path, capsys):
     assert main(["run", mission, "--ros2", "--record", str(tmp_path / "missing" / "run.mcap")]) == 2
     with pytest.raises(SystemExit):  # one middleware at a time (argparse says so)
         main(["run", mission, "--ros2", "--ros1"])
+
+
+def test_a_missing_middleware_says_what_to_install_before_starting_anything(monkeypatch, capsys):
+    import importlib.util
+
+    real = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None if name in ("rclpy", "rospy") else real(name, *a))
+    mission = str(ROOT / "corpus" / "table_6_1_basic.txt")
+    assert main(["run", mission, "--ros2"]) == 2
+    err = capsys.readouterr().err
+    assert "pip install 'nlgraph[ros2]'" in err and "starting" not in err
+    assert main(["node", "timer", "--ros1"]) == 2
+    assert "python3-rospy" in capsys.readouterr().err

@@ -73,6 +73,9 @@ def run(args) -> int:
         raise UsageError("say which middleware: --ros2 or --ros1 (the in-process nodes run inside `nlgraph run`)")
     if not 0.1 <= args.rate <= 4:
         raise UsageError("--rate must be from 0.1 to 4")
+    from nlgraph.ros import require
+
+    require(_transport(args))
     if args.name == "sim":
         return _sim(args)
     from nlgraph.ros import open_link

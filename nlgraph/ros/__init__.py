@@ -9,6 +9,18 @@ from __future__ import annotations
 TRANSPORTS = ("ros2", "ros1")
 
 
+def require(transport: str) -> None:
+    """Raise ImportError, saying what to install, when this Python cannot run `transport`."""
+    import importlib.util
+
+    if transport == "ros2" and importlib.util.find_spec("rclpy") is None:
+        raise ImportError("ROS 2 is not installed (rclpy): pip install 'nlgraph[ros2]'")
+    if transport == "ros1" and importlib.util.find_spec("rospy") is None:
+        from nlgraph.ros.ros1 import HOW_TO_GET_ROSPY
+
+        raise ImportError(HOW_TO_GET_ROSPY)
+
+
 def open_link(transport: str, name: str, domain: int | None = None):
     """A middleware link for the node called `name` (on ROS 2 `domain`, else ROS_DOMAIN_ID's);
     ImportError says what to install."""
