@@ -136,13 +136,12 @@ class Launcher:
                    "--run-id", self.run_id]
         if name == "message_broker":
             command += ["--instructions", str(self.instructions_file)]
-        stderr = open(self.folder / f"{name}.log", "ab")
         environment = dict(os.environ)
         if self.domain is not None:
             environment["ROS_DOMAIN_ID"] = str(self.domain)
-        self.processes[name] = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=stderr, stderr=stderr,
-                                                env=environment)
-        stderr.close()
+        with open(self.folder / f"{name}.log", "ab") as log:  # what the node prints, shown if it fails to start
+            self.processes[name] = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=log, stderr=log,
+                                                    env=environment)
 
     def kill(self, name: str) -> None:
         process = self.processes[name]
@@ -215,6 +214,7 @@ class Launcher:
         if self._domain_lock is not None:
             self._domain_lock.close()
             self._domain_lock = None
+        shutil.rmtree(self.folder, ignore_errors=True)
         return time.monotonic() - began
 
     # ---- the run
@@ -231,7 +231,7 @@ class Launcher:
         started_at = robot.now
         while robot.now < max_time:
             robot.step()
-            if self.physics_contact():
+            if robot.physics.contacts:
                 break
             if robot.step_count % CONTROL_EVERY:
                 continue  # the rest at the control rate
@@ -264,9 +264,6 @@ class Launcher:
         topics = self.link.topics()
         summary = self.summary(final, robot.now, time.monotonic() - began)
         return RosRun(summary, stopped_after, drive_after_restart, self.stop(), topics, robot.path)
-
-    def physics_contact(self) -> bool:
-        return self.robot.physics.contacts > 0
 
     def summary(self, final: dict | None, sim_time: float, wall: float) -> dict:
         robot, world = self.robot, self.world
