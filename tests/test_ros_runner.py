@@ -1,5 +1,5 @@
 """The node runner's logic without middleware: a fake link that delivers at once, in this thread.
-(tests/test_ros2.py runs the same nodes on real ROS 2, each in its own process.)"""
+(tests/test_ros_middleware.py runs the same nodes on real ROS 2 and ROS 1, each in its own process.)"""
 
 from collections import defaultdict
 
