@@ -167,6 +167,14 @@ def test_node_refuses_without_a_middleware_or_a_mission(tmp_path):
     broken.write_text("move the car sideways\n")
     assert main(["node", "message_broker", "--ros2", "--mission", str(broken)]) == 2
     assert main(["node", "sim", "--ros2", "--rate", "9"]) == 2
+    assert main(["node", "sim", "--ros2", "--seed", "-1"]) == 2
+    assert main(["node", "sim", "--ros2", "--max-time", "-3"]) == 2
+
+
+def test_node_sim_refuses_an_unknown_world_with_a_located_error(capsys):
+    pytest.importorskip("rclpy")
+    assert main(["node", "sim", "--ros2", "--world", "nowhere"]) == 1
+    assert "error[E011]: no world named `nowhere`" in capsys.readouterr().err
 
 
 def test_run_on_ros_refuses_what_it_cannot_record(tmp_path, capsys):

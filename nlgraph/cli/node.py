@@ -8,7 +8,7 @@ import sys
 import time
 
 from nlgraph.cli.common import UsageError, check_file, lexicon_option, print_diagnostics
-from nlgraph.cli.run import EXIT_NOT_COMPLETED
+from nlgraph.cli.run import EXIT_NOT_COMPLETED, MAX_SIM_TIME, check_seed_and_max_time, load_world_or_problem
 from nlgraph.kinds import Outcome
 
 SHOWN = {"ros2": "ROS 2", "ros1": "ROS 1"}
@@ -45,9 +45,11 @@ def _sim(args) -> int:
     from nlgraph.ros import open_link
     from nlgraph.ros.launch import ros_environment
     from nlgraph.ros.simnode import SimRobot
-    from nlgraph.sim.world import load_world
 
-    world = load_world(args.world)
+    world, problem = load_world_or_problem(args.world)
+    if world is None:
+        print(problem, file=sys.stderr)
+        return 1
     ros_environment()
     link = open_link(_transport(args), "sim")
     robot = SimRobot(world, link, args.seed)
@@ -73,6 +75,7 @@ def run(args) -> int:
         raise UsageError("say which middleware: --ros2 or --ros1 (the in-process nodes run inside `nlgraph run`)")
     if not 0.1 <= args.rate <= 4:
         raise UsageError("--rate must be from 0.1 to 4")
+    check_seed_and_max_time(args)
     from nlgraph.ros import require
 
     require(_transport(args))
@@ -125,6 +128,6 @@ def register(sub) -> None:
     parser.add_argument("--world", default="maze1", help="sim: the world (default maze1)")
     parser.add_argument("--seed", type=int, default=0, help="sim: the noise seed")
     parser.add_argument("--rate", type=float, default=1.0, help="sim: robot seconds per wall second (default 1)")
-    parser.add_argument("--max-time", type=float, default=24 * 3600.0, help="sim: stop after this many robot seconds")
+    parser.add_argument("--max-time", type=float, default=MAX_SIM_TIME, help="sim: stop after this many robot seconds")
     lexicon_option(parser)
     parser.set_defaults(func=run, format="text")

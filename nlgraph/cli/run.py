@@ -57,7 +57,7 @@ def _world_name(args, directive: str | None, mission_path: str) -> str:
     return str(Path(mission_path).parent / relative)
 
 
-def _load_world(name: str):
+def load_world_or_problem(name: str):
     from nlgraph.sim.world import load_world
 
     try:
@@ -79,7 +79,7 @@ def _batch(args, mission: Mission, path: str) -> int:
     names = args.worlds or [_world_name(args, mission.world, path)]
     worlds = []
     for name in names:
-        world, problem = _load_world(name)
+        world, problem = load_world_or_problem(name)
         if world is None:
             print(problem, file=sys.stderr)
             return 1
@@ -88,11 +88,15 @@ def _batch(args, mission: Mission, path: str) -> int:
                      sys.stderr if args.format == "text" else None)
 
 
-def _check_arguments(args) -> None:
+def check_seed_and_max_time(args) -> None:
     if not 0 <= args.seed <= MAX_SEED:
         raise UsageError(f"--seed must be a whole number from 0 to {MAX_SEED}")
     if not (math.isfinite(args.max_time) and 0 < args.max_time <= MAX_SIM_TIME):
         raise UsageError(f"--max-time must be a number of seconds greater than 0 and at most {MAX_SIM_TIME:g}")
+
+
+def _check_arguments(args) -> None:
+    check_seed_and_max_time(args)
     if args.plot and Path(args.plot).suffix.lower() != ".png":
         raise UsageError(f"{args.plot}: the plot is a PNG picture; give a name ending in .png")
     for out in (args.trace, args.plot):
@@ -141,7 +145,7 @@ def run(args) -> int:
         print_diagnostics(result.diagnostics, result.shown_source(), sys.stderr)  # warnings: the run goes ahead
     if args.seeds is not None or args.worlds:
         return _batch(args, mission, path)
-    world, problem = _load_world(_world_name(args, mission.world, path))
+    world, problem = load_world_or_problem(_world_name(args, mission.world, path))
     if world is None:
         print(problem, file=sys.stderr)
         return 1
