@@ -197,3 +197,12 @@ def test_nodes_started_alone_run_a_mission_as_on_a_rover(transport, tmp_path):
     lines = broker.stdout.splitlines()
     assert [line.split("instruction")[1].split()[0] for line in lines if " instruction " in line] == list("012345")
     assert lines[-1] == "outcome   completed after 6 instructions"
+
+
+def test_a_ros1_node_without_a_master_says_so_instead_of_waiting():
+    if importlib.util.find_spec("rospy") is None:
+        pytest.skip(MISSING["ros1"])
+    out = subprocess.run([sys.executable, "-m", "nlgraph", "node", "timer", "--ros1"], capture_output=True, text=True,
+                         timeout=60, env={**os.environ, "ROS_MASTER_URI": "http://127.0.0.1:1/"})
+    assert out.returncode == 2
+    assert "no ROS master answers at http://127.0.0.1:1/: start `roscore`" in out.stderr

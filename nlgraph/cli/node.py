@@ -42,7 +42,6 @@ def _instructions(args) -> list:
 
 def _sim(args) -> int:
     """The sim robot alone: publishes the robot's topics and /clock at --rate, obeys /cmd_vel."""
-    from nlgraph.ros import open_link
     from nlgraph.ros.launch import ros_environment
     from nlgraph.ros.simnode import SimRobot
 
@@ -51,7 +50,7 @@ def _sim(args) -> int:
         print(problem, file=sys.stderr)
         return 1
     ros_environment()
-    link = open_link(_transport(args), "sim")
+    link = _open(args, "sim")
     robot = SimRobot(world, link, args.seed)
     print(f"sim robot in {world.name} at {args.rate:g}x real time; Ctrl-C stops it", file=sys.stderr)
     began = time.monotonic()
@@ -64,6 +63,15 @@ def _sim(args) -> int:
     finally:
         link.close()
     return 0
+
+
+def _open(args, name: str):
+    from nlgraph.ros import open_link
+
+    try:
+        return open_link(_transport(args), name)
+    except ConnectionError as error:
+        raise UsageError(str(error)) from None
 
 
 def _transport(args) -> str:
@@ -81,13 +89,12 @@ def run(args) -> int:
     require(_transport(args))
     if args.name == "sim":
         return _sim(args)
-    from nlgraph.ros import open_link
     from nlgraph.ros.launch import ros_environment
     from nlgraph.ros.runner import NodeRunner
 
     instructions = _instructions(args) if args.name == "message_broker" else []
     ros_environment()
-    link = open_link(_transport(args), args.name)
+    link = _open(args, args.name)
     runner = NodeRunner(args.name, link, args.run_id, instructions, sim_time=args.use_sim_time)
     print(f"{args.name} node on {SHOWN[_transport(args)]} ({'sim time from /clock' if args.use_sim_time else 'wall clock'}); "
           "Ctrl-C stops it", file=sys.stderr)

@@ -19,9 +19,13 @@ HOW_TO_GET_ROSPY = ("ROS 1's rospy is not importable from this Python. It comes 
 class Ros1Link(Link):
     def __init__(self, name: str):
         try:
+            import rosgraph
             import rospy
         except ImportError:
             raise ImportError(HOW_TO_GET_ROSPY) from None
+        if not rosgraph.is_master_online():  # rospy would wait for one for ever, saying little
+            raise ConnectionError(f"no ROS master answers at {rosgraph.get_master_uri()}: start `roscore`, "
+                                  "or set ROS_MASTER_URI to the rover's master")
         super().__init__(name)
         self._rospy = rospy
         # our own signal handling (the runner's), our own clock (/clock is read by the runner)
