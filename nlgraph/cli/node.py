@@ -11,7 +11,6 @@ from nlgraph.cli.common import UsageError, check_file, lexicon_option, print_dia
 from nlgraph.cli.run import EXIT_NOT_COMPLETED, MAX_SIM_TIME, check_seed_and_max_time, load_world_or_problem
 from nlgraph.kinds import Outcome
 
-SHOWN = {"ros2": "ROS 2", "ros1": "ROS 1"}
 NODE_NAMES = ("message_broker", "arbiter", "movement", "pan", "ultrasonic", "timer", "ball_tracking", "sim")
 
 
@@ -89,6 +88,7 @@ def run(args) -> int:
     require(_transport(args))
     if args.name == "sim":
         return _sim(args)
+    from nlgraph.ros import TRANSPORTS
     from nlgraph.ros.launch import ros_environment
     from nlgraph.ros.runner import NodeRunner
 
@@ -96,7 +96,7 @@ def run(args) -> int:
     ros_environment()
     link = _open(args, args.name)
     runner = NodeRunner(args.name, link, args.run_id, instructions, sim_time=args.use_sim_time)
-    print(f"{args.name} node on {SHOWN[_transport(args)]} ({'sim time from /clock' if args.use_sim_time else 'wall clock'}); "
+    print(f"{args.name} node on {TRANSPORTS[_transport(args)]} ({'sim time from /clock' if args.use_sim_time else 'wall clock'}); "
           "Ctrl-C stops it", file=sys.stderr)
     if args.name == "message_broker":
         runner.report = lambda event: _report(event, instructions)

@@ -173,9 +173,10 @@ def _on_ros(args, instructions, world):
     from nlgraph.ros.launch import LaunchError, run_on_ros
     from nlgraph.sim.loop import SimResult
 
-    from nlgraph.ros import require
+    from nlgraph.ros import TRANSPORTS, require
 
-    transport, shown = ("ros1", "ROS 1") if args.ros1 else ("ros2", "ROS 2")
+    transport = "ros1" if args.ros1 else "ros2"
+    shown = TRANSPORTS[transport]
     require(transport)
     if args.format == "text":
         print(f"starting the seven nodes on {shown} (each its own process) and the sim robot, at {args.rate:g}x "

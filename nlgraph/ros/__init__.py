@@ -6,7 +6,7 @@ Nothing here is imported by the in-process path: ROS stays an optional extra (`n
 
 from __future__ import annotations
 
-TRANSPORTS = ("ros2", "ros1")
+TRANSPORTS = {"ros2": "ROS 2", "ros1": "ROS 1"}  # each transport and how the messages name it
 
 
 def require(transport: str) -> None:

@@ -70,10 +70,12 @@ class Ros2Recorder:
         self._clock = clock
         self._sequence = 0
         self.messages = 0
+        schemas: dict[str, int] = {}
         for topic in sorted(all_topic_names()):
             kind, depth = message_type(topic)
-            schema = writer.register_schema(kind, "ros2msg", ros2_definition(kind).encode())
-            channel = writer.register_channel(topic, "cdr", schema)
+            if kind not in schemas:  # one schema per type, its .msg files read once
+                schemas[kind] = writer.register_schema(kind, "ros2msg", ros2_definition(kind).encode())
+            channel = writer.register_channel(topic, "cdr", schemas[kind])
             link.node.create_subscription(message_class(kind), topic,
                                           lambda data, channel=channel: self._write(channel, data), depth, raw=True)
             link.subscribed.add(topic)  # so the start waits for the nodes' publishers to reach the recorder

@@ -20,9 +20,10 @@ from typing import Any
 
 import numpy as np
 
+from nlgraph.sim.sensors import CONE_DEGREES
 from nlgraph.ros.topics import IN_TO_M, json_default, message_type, publishers_of, range_limits
 
-SONAR_FIELD_OF_VIEW = math.radians(15.0)  # the sim's cone (sensors.CONE_DEGREES)
+SONAR_FIELD_OF_VIEW = math.radians(CONE_DEGREES)  # the sim's cone
 
 
 def message_class(kind: str):
@@ -74,6 +75,10 @@ class Link(ABC):
                       f"({error.__class__.__name__}: {error})", file=sys.stderr, flush=True)
         self._subscribe(topic, message_class(kind), guarded, depth)
         self.subscribed.add("/" + topic.lstrip("/"))
+
+    def listened(self, topic: str) -> bool:
+        """Whether anyone subscribes to this node's `topic` now (so work only they need can be skipped)."""
+        return self._subscriber_count(self._publisher(topic)) > 0
 
     def matched(self) -> dict[str, int]:
         """How many subscribers each of this node's publishers is connected to now."""

@@ -403,11 +403,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     import json
     import signal
 
-    from nlgraph.ros import open_link
+    from nlgraph.ros import TRANSPORTS, open_link
 
     parser = argparse.ArgumentParser(prog="nlgraph node")
     parser.add_argument("name", choices=NODES)
-    parser.add_argument("--transport", choices=["ros2", "ros1"], default="ros2")
+    parser.add_argument("--transport", choices=list(TRANSPORTS), default="ros2")
     parser.add_argument("--instructions", help="the broker's instruction array (JSON file)")
     parser.add_argument("--run-id", default="")
     parser.add_argument("--wall-time", action="store_true", help="the robot's time is the wall clock (no /clock)")

@@ -73,8 +73,11 @@ class SimRobot:
             cx, cy, facing = hardware.mount("pan")
             image = render(self.caster, self.world.ball, cx, cy, facing) \
                 if ball_in_view(self.world.ball, cx, cy, facing) else BACKGROUND
-            ok, jpeg = cv2.imencode(".jpg", image, [cv2.IMWRITE_JPEG_QUALITY, 80])
-            link.publish_image(t, image, jpeg.tobytes() if ok else None)
+            jpeg = None
+            if link.listened("/camera/image_raw/compressed"):  # JPEG only for whoever views or records it
+                ok, encoded = cv2.imencode(".jpg", image, [cv2.IMWRITE_JPEG_QUALITY, 80])
+                jpeg = encoded.tobytes() if ok else None
+            link.publish_image(t, image, jpeg)
 
     def step(self) -> None:
         """One physics step; the robot's topics at their rates (as the in-process sim's)."""
