@@ -177,13 +177,16 @@ def test_node_sim_refuses_an_unknown_world_with_a_located_error(capsys):
     assert "error[E011]: no world named `nowhere`" in capsys.readouterr().err
 
 
-def test_run_on_ros_refuses_what_it_cannot_record(tmp_path, capsys):
+def test_run_on_ros_refuses_what_it_cannot_record(tmp_path, capsys, monkeypatch):
     mission = str(ROOT / "corpus" / "table_6_1_basic.txt")
     assert main(["run", mission, "--ros2", "--trace", str(tmp_path / "t.jsonl")]) == 2
     assert "leave out --trace" in capsys.readouterr().err
     assert main(["run", mission, "--ros2", "--rate", "10"]) == 2
     assert main(["run", mission, "--ros1", "--record", str(tmp_path / "run.mcap")]) == 2
     assert "rosbag (.bag)" in capsys.readouterr().err
+    monkeypatch.setattr("shutil.which", lambda name: None)
+    assert main(["run", mission, "--ros1", "--record", str(tmp_path / "run.bag")]) == 2
+    assert "apt-get install python3-rosbag" in capsys.readouterr().err
     assert main(["run", mission, "--ros2", "--record", str(tmp_path / "missing" / "run.mcap")]) == 2
     with pytest.raises(SystemExit):  # one middleware at a time (argparse says so)
         main(["run", mission, "--ros2", "--ros1"])

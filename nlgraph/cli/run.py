@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import shutil
 import sys
 import time
 from collections.abc import Sequence
@@ -126,6 +127,8 @@ def _check_ros_arguments(args) -> None:
         folder = Path(args.record).parent
         if not folder.is_dir() or not os.access(folder, os.W_OK) or Path(args.record).is_dir():
             raise UsageError(f"{args.record}: cannot write there")
+        if args.ros1 and shutil.which("rosbag") is None:
+            raise UsageError("recording on ROS 1 needs rosbag: apt-get install python3-rosbag (docs/ros.md)")
 
 
 def run(args) -> int:
