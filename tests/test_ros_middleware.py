@@ -157,7 +157,8 @@ def test_nlgraph_run_on_ros_prints_the_summary_and_records_every_topic(transport
     assert {m.radiation_type for m in messages["/ultrasonic/front"]} == {0}  # ULTRASOUND
     statuses = [json.loads(m.data) for m in messages["/status"]]
     assert statuses[-1]["outcome"] == "completed"
-    instructions = [json.loads(m.data)["inst_count"] for m in messages["/instruction"]]
+    sent = [json.loads(m.data) for m in messages["/instruction"]]
+    instructions = [m["inst_count"] for m in sent if "inst_type" in m]  # (the rest: stops after timed moves)
     assert instructions == list(range(6))  # the six RUN instructions, in order
 
 

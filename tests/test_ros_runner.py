@@ -233,3 +233,27 @@ def test_the_broker_stops_when_the_robots_clock_stands_still(monkeypatch):
     broker.run()  # returns: the mission is over
     assert broker.node.outcome == Outcome.WATCHDOG_STOP
     assert broker.node.events[-1].detail == {"lost": "the robot (no /clock for 2 s)"}
+
+
+def test_the_stop_after_a_timed_move_takes_the_instructions_path():
+    """Two publishers on one topic keep no order between them on real middleware: the stop that
+    ends a timed move goes through the arbiter like the next instruction, so it cannot overtake it."""
+    from nlgraph.compiler import compile_mission
+    from nlgraph.sim.broker import MessageBroker
+    from nlgraph.sim.bus import Bus
+    from nlgraph.sim.nodes import Arbiter
+
+    bus = Bus()
+    sent = []
+    for topic in ("instruction", "movement"):
+        bus.port("probe").subscribe(topic, lambda m, topic=topic: sent.append((topic, m)))
+    Arbiter(bus.port("arbiter"))
+    broker = MessageBroker(bus.port("message_broker"), compile_mission("move forward for 2 seconds\nturn right\n").instructions, 40.0)
+    broker.tick(0.0)
+    bus.spin()
+    broker.pending = {k: True for k in broker.pending}  # the timer ran out
+    broker.tick(2.0)
+    bus.spin()
+    movement = [m for topic, m in sent if topic == "movement"]
+    assert [m["direction"] for m in movement] == ["forward", "stop", "right"]  # in this order
+    assert ("instruction", {"inst_count": 0, "movement": {"direction": "stop"}}) in sent

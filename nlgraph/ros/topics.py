@@ -13,7 +13,7 @@ LOGICAL_QOS_DEPTH = 200  # the sim may run faster than real time: keep bursts, n
 # The thesis's topics (section 5.3), each carrying its node messages as JSON text in a
 # std_msgs/String (the instruction dicts are JSON already). `heartbeat` is ours: the watchdog's.
 LOGICAL_TOPICS = {
-    "instruction": "the message broker's RUN instructions, to the arbiter",
+    "instruction": "the message broker's RUN instructions (and the stop after a timed move), to the arbiter",
     "status": "system stop (and the mission's outcome when it ends), from the broker",
     "sensors": "achieved / reading messages from movement, pan, timer, ultrasonic, ball tracking",
     "movement": "motion commands, arbiter to movement",

@@ -153,7 +153,9 @@ class MessageBroker:
             ins = self.instructions[self.pc]
             self.pending = None
             if ins.get("movement", {}).get("then_stop"):
-                self.port.publish("movement", {"inst_count": self.pc, "direction": "stop"})
+                # through the arbiter, like the next instruction: on real middleware two publishers on
+                # one topic keep no order between them, and a stop overtaken by the next turn stopped it
+                self.port.publish("instruction", {"inst_count": self.pc, "movement": {"direction": "stop"}})
             if self._go(ins["inst_next"]):
                 return
         for _ in range(MAX_PER_TICK):
