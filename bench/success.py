@@ -2,7 +2,8 @@
 
 Every thesis mission in its world and in variants nobody shaped for it (corridors 25 % narrower
 and wider, wall ends jittered), over N seeds; and table 6.7's follow-the-maze mission in generated
-perfect mazes (5 x 5 cells) of three corridor widths. A run succeeds when it does what its text
+perfect mazes (5 x 5 cells) of three corridor widths (36, 48 and 60 in), as written and as the bare
+`while the camera can not see the orange ball, follow the maze`. A run succeeds when it does what its text
 asks for (the thesis's own measure) with no collision. Prints the table and writes it to
 bench/results/success_matrix.md. Target: >= 98 % success and 0 collisions everywhere.
 """
@@ -42,12 +43,15 @@ MISSIONS = {
 }
 VARIANTS = [("as shipped", 1.0, 0.0), ("corridors x0.75", 0.75, 0.0), ("corridors x1.25", 1.25, 0.0),
             ("walls jittered 2 in", 1.0, 2.0)]
-MAZE_WIDTHS = (40.0, 48.0, 56.0)
+MAZE_WIDTHS = (36.0, 48.0, 60.0)  # the narrowest, the thesis's and the widest the issue names
 MAZE_MISSION = "table_6_7_maze1_path3"
+BARE_MAZE = "follow the maze alone"  # no pan, no measurement first: the macro sets itself up
+BARE_MAZE_TEXT = "while the camera can not see the orange ball, follow the maze\nstop\n"
 
 
 def _instructions(name: str) -> list[dict]:
-    compiled = compile_mission((ROOT / "corpus" / f"{name}.txt").read_text(encoding="utf-8"), name)
+    text = BARE_MAZE_TEXT if name == BARE_MAZE else (ROOT / "corpus" / f"{name}.txt").read_text(encoding="utf-8")
+    compiled = compile_mission(text, name)
     assert compiled.ok, name
     return compiled.instructions
 
@@ -81,10 +85,11 @@ def jobs(seeds: int, mazes: int) -> list[tuple]:
             for seed in range(seeds):
                 out.append((mission, "ball at the leg's end", mission, ("variant", "maze1_end", 1.0, 0.0, seed), seed,
                             wanted))
-    for width in MAZE_WIDTHS:
-        for k in range(mazes):
-            out.append((f"{MAZE_MISSION} in generated 5x5 mazes", f"corridors {width:g} in", MAZE_MISSION,
-                        ("maze", width, 1000 + k), k, MISSIONS[MAZE_MISSION][1]))
+    for mission in (MAZE_MISSION, BARE_MAZE):
+        for width in MAZE_WIDTHS:
+            for k in range(mazes):
+                out.append((f"{mission} in generated 5x5 mazes", f"corridors {width:g} in", mission,
+                            ("maze", width, 1000 + k), k, MISSIONS[MAZE_MISSION][1]))
     return out
 
 

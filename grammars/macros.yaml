@@ -87,12 +87,15 @@ macros:
       one step of the left-hand rule, the pan head facing left. Seeing the ball on the left, stop
       (the camera keeps facing it). An opening on the left (over 44 inches: in corridors of 36 to
       60 inches the rover holds the left wall at under 32, and an opening reads at least its
-      width): move up to its middle if the way is clear, turn left, and go on until the new
+      width): move up to its middle (16 inches on when the way is clear, else up to 14 inches from
+      the wall ahead: in a corner that is the middle of any corridor from 36 to 60 inches; turning
+      at the opening's near edge clips its corner), turn left, and go on until the new
       corridor's left wall is beside the rover (under 34 inches: the gap between the thresholds
       keeps a wall's edge from reading as an opening). The way
       ahead clear (over 20 inches): hold the left wall at the setpoint. Blocked ahead: stop and look
-      ahead for the ball; if it is not there, take an opening on the right (over 44 inches), else
-      turn around. Every forward move is guarded by the front sensor.
+      ahead and then to the right for the ball (passing a ball in the middle of a wide dead end,
+      the rover sees it only there); if it is not there, take an opening on the right (over 44
+      inches), else turn around. Every forward move is guarded by the front sensor.
     defaults: {setpoint: the measurement value}
     body: |
       pan the camera left
@@ -100,7 +103,8 @@ macros:
       if the camera sees the orange ball:
           stop
       otherwise if the left distance is greater than 44 inches:
-          if the forward distance is greater than 28 inches, move forward 16 inches.
+          if the forward distance is greater than 30 inches, move forward 16 inches.
+          otherwise, move forward until the forward distance is less than 14 inches.
           turn the car left
           get the left distance
           while the left distance is greater than 34 inches and the forward distance is greater than 20 inches, get the left distance, move forward.
@@ -114,6 +118,7 @@ macros:
           if the camera can not see the orange ball:
               pan the camera right
               get the right distance
-              if the right distance is greater than 44 inches, turn the car right.
+              if the camera sees the orange ball, stop.
+              otherwise if the right distance is greater than 44 inches, turn the car right.
               otherwise, turn the car around.
     standalone: until the camera sees the orange ball, follow the maze using {setpoint}

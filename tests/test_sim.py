@@ -416,27 +416,42 @@ def test_any_world_file_loads_or_reports(data):
 
 
 # ---- worlds nobody shaped for the missions (the full matrix: python bench/success.py)
-@pytest.mark.parametrize("width,seed", [(40.0, 1), (48.0, 2), (56.0, 3)])
-def test_follow_the_maze_finds_the_ball_in_generated_mazes(width, seed):
+# the 36-in mazes are ones where the rover once turned at an opening's near edge (a collision, a
+# cycle that never ended); the 60-in one had the ball on the right at a dead end
+@pytest.mark.parametrize("width,maze_seed,seed", [(36.0, 3, 0), (36.0, 6, 0), (48.0, 2, 2), (60.0, 2, 0)])
+def test_follow_the_maze_finds_the_ball_in_generated_mazes(width, maze_seed, seed):
     from nlgraph.sim.generate import maze, to_world
 
-    world = to_world(maze(5, 5, width, seed))
+    world = to_world(maze(5, 5, width, maze_seed))
     s = simulate(mission("table_6_7_maze1_path3").instructions, world, seed=seed, record_trace=False).summary
     assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
+    assert s["min_clearance_in"] > 5.0, s  # it turned in the opening's middle, not at its edge
 
 
 def test_follow_the_maze_sees_a_ball_at_the_end_of_the_last_leg():
+    """Blocked at the end of the second leg, the rover looks right, up the last leg, and sees the
+    ball at its far end: what the mission's text asks for."""
     for seed in range(3):
         s = simulate(mission("table_6_7_maze1_path3").instructions, load_world("maze1_end"), seed=seed,
                      record_trace=False).summary
-        assert (s["outcome"], s["collisions"], s["ball_seen_at_end"], s["goal_reached"]) == ("completed", 0, True, True)
+        assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
 
 
 def test_follow_the_maze_alone_sets_up_what_it_needs():
     """No pan, no measurement first: the macro faces its pan head and uses the default setpoint."""
-    s = simulate(compile_mission("while the camera can not see the orange ball, follow the maze").instructions,
-                 load_world("maze1"), record_trace=False).summary
+    instructions = compile_mission("while the camera can not see the orange ball, follow the maze").instructions
+    s = simulate(instructions, load_world("maze1"), record_trace=False).summary
     assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True)
+
+
+def test_follow_the_maze_looks_right_for_the_ball_at_a_dead_end():
+    """Holding the default 20 in from the left wall of a 60-in maze, the rover passes the ball in the
+    middle of its dead end; it sees it when it looks right there, instead of turning round into it."""
+    from nlgraph.sim.generate import maze, to_world
+
+    instructions = compile_mission("while the camera can not see the orange ball, follow the maze").instructions
+    s = simulate(instructions, to_world(maze(5, 5, 60.0, 2)), record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["safety_stops"], s["ball_seen_at_end"]) == ("completed", 0, 0, True), s
 
 
 def test_a_contact_after_a_safety_stop_is_a_collision(monkeypatch):
