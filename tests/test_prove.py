@@ -30,6 +30,7 @@ MODELS = {  # golden file -> (mission, environment, property)
                    "the back distance is less than 10 inches, stop\nwait 2 seconds", "free", "safety"),
     "veer_then_look": ("veer left\nwhile the forward distance is greater than 20 inches, get the right distance\n"
                        "stop\npan the camera right", "static", "pan"),
+    "ball_search": ("while the camera cannot see the orange ball, turn the car right 5 degrees", "static", "termination"),
 }
 
 
@@ -129,7 +130,7 @@ def test_prove_json_lists_every_property(tmp_path, capsys):
     mission.write_text(MODELS["look_then_stop"][0] + "\n", encoding="utf-8")
     assert main(["prove", str(mission), "--format", "json"]) == 0
     data = json.loads(capsys.readouterr().out)
-    assert [r["property"] for r in data["results"]] == ["safety", "pan", "measured"]
+    assert [r["property"] for r in data["results"]] == ["safety", "pan", "measured", "termination"]
     assert all(r["status"] == "holds" and r["states"] > 0 for r in data["results"]) and data["environment"] == "static"
 
 
@@ -271,3 +272,41 @@ def test_a_wait_nothing_can_end_is_found_exactly():
     assert [(d.test, d.loop_never_ends) for d in dead] == [(2, True)]
     ends = instructions("move forward\nwhen the forward distance is less than 30 inches, stop")
     assert dead_branches(ends)[0] == []
+
+
+# ---- termination under stated fairness (P104)
+@needs_spin
+def test_a_search_for_the_ball_ends_under_a_fair_camera_and_only_under_it():
+    from nlgraph.verify.prove import check
+    program = instructions("while the camera cannot see the orange ball, turn the car right 5 degrees")
+    assert check(program, "termination").status == "holds"
+    # without the assumption a camera may hide the ball for ever: the same search need not end
+    assert check(program, "ltl", ltl="<> ended").status == "fails"
+
+
+@needs_spin
+def test_a_drive_ends_in_a_bounded_world():
+    from nlgraph.verify.prove import check
+    assert check(instructions(MODELS["look_then_stop"][0]), "termination").status == "holds"
+
+
+@needs_spin
+def test_a_rover_waiting_still_for_a_reading_never_ends(tmp_path, capsys):
+    mission = tmp_path / "wait.txt"
+    mission.write_text("pan the camera left\nget the left distance\n"
+                       "while the left distance is less than 40 inches, get the left distance\nstop\n", encoding="utf-8")
+    assert main(["prove", str(mission), "--property", "termination"]) == 1
+    out = capsys.readouterr().out
+    assert "wait.txt:3:1: error[P104]: a run can go round here for ever" in out
+    assert "termination: fails under the static world" in out
+
+
+@needs_spin
+def test_a_wall_follow_blocked_ahead_waits_for_ever():
+    """Table 6.5's second loop holds the right wall while the right distance is under 50 in; blocked
+    ahead, its step stops the rover, and a stopped rover's reading never changes: the loop never
+    ends (in the simulator: the timeouts of table 6.6 in narrow corridors)."""
+    from nlgraph.verify.prove import check
+    result = check(instructions((ROOT / "corpus" / "table_6_5_maze1_path1.txt").read_text(encoding="utf-8")),
+                   "termination")
+    assert result.status == "fails" and result.detail.startswith("cycle")

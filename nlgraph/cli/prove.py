@@ -12,7 +12,7 @@ from nlgraph.diagnostics import Diagnostic, NO_SPAN, Span, fail, render, warn
 from nlgraph.verify.cfg import instruction_span
 from nlgraph.verify.promela import ENVIRONMENTS, PROPERTIES, PROPOSITIONS, to_promela
 
-CODES = {"safety": "P101", "pan": "P102", "measured": "P103", "ltl": "P110", "sanity": "P100"}
+CODES = {"safety": "P101", "pan": "P102", "measured": "P103", "termination": "P104", "ltl": "P110", "sanity": "P100"}
 WHAT = {
     "safety": ("the rover can drive toward something closer than its stopping distance here: the program relies "
                "on the safety stop", "look before this motion, e.g. `while the forward distance is greater than "
@@ -21,6 +21,10 @@ WHAT = {
             "pan the camera to that side before this sentence on every path to it"),
     "measured": ("on some path this test reads a stored distance before anything measured it",
                  "get the distance before this sentence on every path to it"),
+    "termination": ("a run can go round here for ever: the program does not end by itself, even though the nodes "
+                    "answer, the world is bounded and the camera shows the ball at some of the tests that look for it",
+                    "give the loop a way out that the rover's own motion brings about (e.g. a test of the distance "
+                    "ahead), or stop the rover where it can wait for ever"),
     "ltl": ("the property given with --ltl does not hold", "the counterexample below shows a run that breaks it"),
 }
 LTL_WORDS = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
@@ -186,7 +190,7 @@ def _common(parser) -> None:
 
 
 def register(sub) -> None:
-    parser = sub.add_parser("prove", help="model-check a mission with SPIN: safety, pan head, measured values, --ltl")
+    parser = sub.add_parser("prove", help="model-check a mission with SPIN: safety, pan head, measured values, termination, --ltl")
     _common(parser)
     parser.add_argument("--property", choices=(*PROPERTIES, "all"), default="all")
     parser.add_argument("--time-limit", type=float, default=60.0, metavar="S", help="seconds per property (default 60)")

@@ -36,6 +36,7 @@ The model prints `@tick` and `@inst` lines, so a SPIN trail replays as a table o
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
@@ -44,7 +45,7 @@ from nlgraph.instruction import InstructionLike
 from nlgraph.vocabulary import TIMER_PREFIX
 
 ENVIRONMENTS = ("static", "free")
-PROPERTIES = ("safety", "pan", "measured")
+PROPERTIES = ("safety", "pan", "measured", "termination")
 SENSOR_MIN, SENSOR_MAX = 1.0, 160.0
 TOP_SPEED, DECELERATION, SAFETY_MARGIN, SENSOR_LATENCY = 24.0, 40.0, 2.0, 0.1  # as the sim's rover and broker
 DEFAULT_SPEED = 50.0
@@ -66,7 +67,31 @@ PROPOSITIONS = {  # for `--ltl`: name -> Promela expression (docs/verify.md)
     "pan_left": "(pan_dir == 1)",
     "pan_right": "(pan_dir == 2)",
     "ended": "(pc == -1)",
+    "waiting": "(waiting)",
+    "ball_tested": "(tested_ball)",
+    "ball_tested_seen": "(saw_ball)",
+    "driving_clear": "(((motion == FORWARD || motion == VEER) && front >= SAFE) || (motion == BACKWARD && back >= SAFE))",
+    "timer_pending": "(timer_pending)",
 }
+# Termination under stated assumptions (docs/verify.md): the nodes answer within WAIT_BOUND ticks
+# (in the model, not the formula: SPIN's LTL translation of four fairness conjuncts takes minutes),
+# and, as fairness in the formula, each only where the mission can need it: the world is bounded
+# (the rover cannot drive for ever with room ahead), a camera the program keeps testing shows the
+# ball at some of those tests, every timer expires.
+WAIT_BOUND = 3
+FAIRNESS = {"drives": "([]<> !driving_clear)", "ball": "(([]<> ball_tested) -> ([]<> ball_tested_seen))",
+            "timers": "([]<> !timer_pending)"}
+
+
+def termination_formula(instructions: Sequence[InstructionLike]) -> str:
+    """`<> ended` under the fairness assumptions this mission can need."""
+    names = {name for c in _tested(instructions) for name in (c["param_1"], c["param_2"]) if isinstance(name, str)}
+    needs = {"drives": any(isinstance(ins.get("movement"), dict) and ins["movement"].get("direction") in STRAIGHT
+                           for ins in instructions),
+             "ball": "ball_seen" in names,
+             "timers": any(isinstance(ins.get("timer"), dict) for ins in instructions)}
+    assumed = [FAIRNESS[k] for k, needed in needs.items() if needed]
+    return f"({' && '.join(assumed)}) -> <> ended" if assumed else "<> ended"
 
 
 def stopping_distance(speed_percent: float) -> float:
@@ -194,8 +219,13 @@ def move_lengths(instructions: Sequence[InstructionLike], speed: float) -> set[f
 
 
 class _Writer:
-    def __init__(self, instructions: Sequence[InstructionLike], environment: str, prop: str, ltl: str | None):
+    def __init__(self, instructions: Sequence[InstructionLike], environment: str, prop: str, ltl: str | None,
+                 wait_bound: int | None = None):
         self.instructions = instructions
+        self.wait_bound = wait_bound  # the nodes answer within this many ticks (None: any number)
+        # only the propositions the formula names are kept at each tick: each one more doubles the states
+        words = set(re.findall(r"[A-Za-z_][A-Za-z_0-9]*", ltl or ""))
+        self.propositions = [name for name in PROPOSITIONS if name in words]
         self.environment = environment
         self.prop = prop
         self.ltl = ltl
@@ -282,6 +312,8 @@ class _Writer:
                                   f"assert(false) :: else -> skip fi;")
         for k in range(first_coin, self.coins):
             self.emit(f"  if :: coin[{k}] = true :: coin[{k}] = false fi;")
+        if {"ball_tested", "ball_tested_seen"} & set(self.propositions) and any("ball_seen" in (c["param_1"], c["param_2"]) for c in comparisons(params)):
+            self.emit("  tested_ball = true; if :: ball -> saw_ball = true :: else -> skip fi;")
         return expression
 
     def length(self, ins: InstructionLike) -> float | None:
@@ -336,18 +368,31 @@ class _Writer:
             return
         # the nodes take at least one tick, and may take any number; a pan head already facing
         # where it is sent answers at the next tick
-        self.emit(f"W{index}:")
-        if active == ["pan"] and pan is not None and pan.get("direction") in PANS:
-            self.emit(f"  env_tick(); if :: pan_dir == {PANS[pan['direction']]} -> skip :: else -> "
-                      f"if :: skip :: goto W{index} fi fi;")
-        else:
-            self.emit(f"  env_tick(); if :: skip :: goto W{index} fi;")
+        again = f"goto W{index}" if self.wait_bound is None else f"waited < {self.wait_bound} -> waited++; goto W{index}"
+        if self.wait_bound is not None:
+            self.emit("  waited = 0;")
+        # the pan head turns during the wait, so what the side sensor and the camera see changes
+        # before the instructions after it read them (and not again after it has arrived)
         if pan is not None and pan.get("direction") in PANS:
-            self.emit(f"  pan_dir = {PANS[pan['direction']]}; pan_moved = true;")
+            self.emit(f"  if :: pan_dir != {PANS[pan['direction']]} -> pan_moved = true :: else -> skip fi;")
         elif pan is not None:
             self.emit("  pan_moved = true;")
+        self.emit(f"W{index}:")
+        if "waiting" in self.propositions:
+            self.emit("  waiting = true;")
+        if active == ["pan"] and pan is not None and pan.get("direction") in PANS:
+            self.emit(f"  env_tick(); if :: pan_dir == {PANS[pan['direction']]} -> skip :: else -> "
+                      f"if :: skip :: {again} fi fi;")
+        else:
+            self.emit(f"  env_tick(); if :: skip :: {again} fi;")
+        if self.wait_bound is not None:
+            self.emit("  waited = 0;")
+        if pan is not None and pan.get("direction") in PANS:
+            self.emit(f"  pan_dir = {PANS[pan['direction']]};")
         if movement is not None and (movement.get("then_stop") or "distance" in movement or "angle" in movement):
             self.emit("  motion = STOPPED; bound = 0;")
+        if "waiting" in self.propositions:
+            self.emit("  waiting = false;")
         target = ins["inst_next"]
         self.emit("  goto FINISHED;" if target == -1 else f"  goto I{target};")  # the wait was the tick
 
@@ -454,8 +499,10 @@ class _Writer:
         elif self.prop == "sanity":
             self.emit('  printf("@fail sanity\\n"); assert(false);')
         elif self.prop == "ltl":  # what a formula sees: the state at each tick, held until the next
-            self.emit("  atomic { " + " ".join(f"seen_{name} = {expression};" for name, expression in PROPOSITIONS.items())
-                      + " }")
+            pending = " || ".join(f"(t_run[{slot}] && !t_exp[{slot}])" for slot in range(len(self.timers)))
+            self.emit("  atomic { " + (f"timer_pending = {pending}; " if "timer_pending" in self.propositions else "")
+                      + " ".join(f"seen_{name} = {PROPOSITIONS[name]};" for name in self.propositions)
+                      + " tested_ball = false; saw_ball = false }")
         self.emit("}")
 
     def write(self) -> str:
@@ -481,10 +528,11 @@ class _Writer:
         self.emit(f"bool t_run[{len(self.timers)}]; bool t_exp[{len(self.timers)}]; bool coin[{max(1, self.coins)}];")
         self.emit(f"short pc = 0; short last_move = -1; byte bound = 0;  /* {n} instructions; bound: see bound_for */")
         if self.ltl is not None:
-            self.emit("bool " + ", ".join(f"seen_{name}" for name in PROPOSITIONS) + ";")
+            self.emit("bool " + ", ".join(f"seen_{name}" for name in self.propositions) + ";")
+            self.emit("bool waiting, tested_ball, saw_ball, timer_pending; byte waited;")
         self.env()
         if self.ltl is not None:
-            for name in PROPOSITIONS:
+            for name in self.propositions:
                 self.emit(f"#define {name} seen_{name}")
             self.emit(f"ltl user {{ {self.ltl} }}")
         self.emit("active proctype mission() {")
@@ -514,4 +562,6 @@ def to_promela(instructions: Sequence[InstructionLike], environment: str = "stat
         raise ValueError(f"unknown environment `{environment}`; use {' or '.join(ENVIRONMENTS)}")
     if ltl is None and prop not in PROPERTIES + ("sanity", "reach"):
         raise ValueError(f"unknown property `{prop}`; use {', '.join(PROPERTIES)}")
+    if prop == "termination" and ltl is None:
+        return _Writer(instructions, environment, "ltl", termination_formula(instructions), WAIT_BOUND).write()
     return _Writer(instructions, environment, "ltl" if ltl is not None else prop, ltl).write()

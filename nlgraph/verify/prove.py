@@ -83,8 +83,13 @@ def _trail(spin: str, folder: Path, scales, timeout: float) -> tuple[tuple[Tick,
     ticks: list[Tick] = []
     pending: list[int] = []
     at, detail = None, ""
+    cycle: list[int] | None = None  # a liveness trail's lasso: the instructions it repeats
     for line in output.splitlines():
         line = line.strip()
+        if "START OF CYCLE" in line:
+            cycle = []
+        elif line.startswith("@inst ") and cycle is not None:
+            cycle.append(int(line.split()[1]))
         if line.startswith("@inst "):
             pending.append(int(line.split()[1]))
         elif line.startswith(("@tick ", "@start ")):
@@ -101,6 +106,8 @@ def _trail(spin: str, folder: Path, scales, timeout: float) -> tuple[tuple[Tick,
             detail = " ".join(words[3:])
     if pending:
         ticks.append(Tick(len(ticks), tuple(pending), "", "", "", "", "", False))
+    if cycle:  # where the run goes round for ever: the first instruction of the repeated part
+        at, detail = min(cycle), "cycle " + " ".join(str(i) for i in sorted(set(cycle)))
     return tuple(ticks), (at if at is not None and at >= 0 else None), detail
 
 
@@ -125,11 +132,12 @@ def check(instructions: Sequence[InstructionLike], prop: str, environment: str =
     """One property under one environment."""
     spin, cc = tools()
     name = "ltl" if ltl is not None else prop
+    liveness = ltl is not None or prop == "termination"
     with tempfile.TemporaryDirectory(prefix="nlgraph-prove-") as tmp:
         folder = Path(tmp)
         try:
             output = _search(spin, cc, folder, to_promela(instructions, environment, prop, ltl), time_limit,
-                             liveness=ltl is not None)
+                             liveness=liveness)
             states, seconds, memory = _numbers(output)
             if "errors: 0" in output:
                 if _incomplete(output):
@@ -139,7 +147,7 @@ def check(instructions: Sequence[InstructionLike], prop: str, environment: str =
             if not re.search(r"errors: [1-9]", output):
                 return Result(name, environment, "inconclusive", states, seconds, memory,
                               note="SPIN stopped without a verdict (budget)")
-            if ltl is None:  # the shortest trail: breadth-first, to the same error
+            if not liveness:  # the shortest trail: breadth-first, to the same error
                 _run([cc, "-O0", f"-DMEMLIM={MEMORY_MB}", "-DSAFETY", "-DBFS", "-o", "pan_bfs", "pan.c"], folder,
                      time_limit)
                 _run(["./pan_bfs", f"-m{MAX_DEPTH}"], folder, time_limit)

@@ -32,9 +32,10 @@ active proctype mission() {
   printf("@start front=%d back=%d pan=%d motion=%d pan_dir=%d ball=%d\n", front, back, pan, motion, pan_dir, ball);
 I0: /* run: pan the camera right */
   pc = 0; printf("@inst 0\n");
+  if :: pan_dir != 2 -> pan_moved = true :: else -> skip fi;
 W0:
   env_tick(); if :: pan_dir == 2 -> skip :: else -> if :: skip :: goto W0 fi fi;
-  pan_dir = 2; pan_moved = true;
+  pan_dir = 2;
   goto I1;
 I1: /* get: get the right distance */
   pc = 1; printf("@inst 1\n");

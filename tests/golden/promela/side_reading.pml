@@ -39,9 +39,10 @@ I0: /* check: if the forward distance is less than 30 inches */
   fi;
 I1: /* run: pan the camera left */
   pc = 1; printf("@inst 1\n");
+  if :: pan_dir != 1 -> pan_moved = true :: else -> skip fi;
 W1:
   env_tick(); if :: pan_dir == 1 -> skip :: else -> if :: skip :: goto W1 fi fi;
-  pan_dir = 1; pan_moved = true;
+  pan_dir = 1;
   goto I2;
 I2: /* get: get the left distance */
   pc = 2; printf("@inst 2\n");

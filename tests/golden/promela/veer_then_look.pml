@@ -54,9 +54,10 @@ W3:
   goto I4;
 I4: /* run: pan the camera right */
   pc = 4; printf("@inst 4\n");
+  if :: pan_dir != 2 -> pan_moved = true :: else -> skip fi;
 W4:
   env_tick(); if :: pan_dir == 2 -> skip :: else -> if :: skip :: goto W4 fi fi;
-  pan_dir = 2; pan_moved = true;
+  pan_dir = 2;
   goto FINISHED;
 FINISHED: pc = -1; printf("@end\n");
   skip
