@@ -10,7 +10,7 @@ import sys
 from nlgraph.cli.common import EXIT_USAGE, Mission, UsageError, compile_or_report, lexicon_option, write_output
 from nlgraph.diagnostics import Diagnostic, NO_SPAN, Span, fail, render, warn
 from nlgraph.verify.cfg import instruction_span
-from nlgraph.verify.promela import ENVIRONMENTS, PROPERTIES, PROPOSITIONS, to_promela
+from nlgraph.verify.promela import ENVIRONMENTS, LTL_WORDS, PROPERTIES, PROPOSITIONS, to_promela
 
 CODES = {"safety": "P101", "pan": "P102", "measured": "P103", "termination": "P104", "ltl": "P110", "sanity": "P100"}
 WHAT = {
@@ -27,7 +27,6 @@ WHAT = {
                     "ahead), or stop the rover where it can wait for ever"),
     "ltl": ("the property given with --ltl does not hold", "the counterexample below shows a run that breaks it"),
 }
-LTL_WORDS = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 LTL_OPERATORS = {"X", "U", "V", "W", "true", "false"}
 
 

@@ -24,6 +24,8 @@ Properties (each model carries only the assertions of the one asked for):
   program never relies on the broker's safety stop (turns in place are not driving);
 - `pan`: a GET of the left or right distance happens only while the pan head faces that side;
 - `measured`: every stored distance is measured before a test reads it;
+- `termination`: every run ends, under the assumptions of `termination_formula` (an LTL property
+  checked like `ltl`, with the nodes' answers bounded to WAIT_BOUND ticks);
 - `ltl`: a user formula over the propositions in PROPOSITIONS, as they stand at each tick (the
   instructions between two ticks run at once, as in the broker);
 - `sanity`: fails as soon as the program runs a tick or ends, so that a model whose environment
@@ -73,6 +75,7 @@ PROPOSITIONS = {  # for `--ltl`: name -> Promela expression (docs/verify.md)
     "driving_clear": "(((motion == FORWARD || motion == VEER) && front >= SAFE) || (motion == BACKWARD && back >= SAFE))",
     "timer_pending": "(timer_pending)",
 }
+LTL_WORDS = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 # Termination under stated assumptions (docs/verify.md): the nodes answer within WAIT_BOUND ticks
 # (in the model, not the formula: SPIN's LTL translation of four fairness conjuncts takes minutes),
 # and, as fairness in the formula, each only where the mission can need it: the world is bounded
@@ -224,7 +227,7 @@ class _Writer:
         self.instructions = instructions
         self.wait_bound = wait_bound  # the nodes answer within this many ticks (None: any number)
         # only the propositions the formula names are kept at each tick: each one more doubles the states
-        words = set(re.findall(r"[A-Za-z_][A-Za-z_0-9]*", ltl or ""))
+        words = set(LTL_WORDS.findall(ltl or ""))
         self.propositions = [name for name in PROPOSITIONS if name in words]
         self.environment = environment
         self.prop = prop
@@ -366,8 +369,8 @@ class _Writer:
         if not active:
             self.jump(index, ins["inst_next"])
             return
-        # the nodes take at least one tick, and may take any number; a pan head already facing
-        # where it is sent answers at the next tick
+        # the nodes take at least one tick, and may take any number (at most wait_bound when it is
+        # set); a pan head already facing where it is sent answers at the next tick
         again = f"goto W{index}" if self.wait_bound is None else f"waited < {self.wait_bound} -> waited++; goto W{index}"
         if self.wait_bound is not None:
             self.emit("  waited = 0;")
