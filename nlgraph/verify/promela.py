@@ -88,11 +88,9 @@ FAIRNESS = {"drives": "([]<> !driving_clear)", "ball": "(([]<> ball_tested) -> (
 
 def termination_formula(instructions: Sequence[InstructionLike]) -> str:
     """`<> ended` under the fairness assumptions this mission can need."""
-    names = {name for c in _tested(instructions) for name in (c["param_1"], c["param_2"]) if isinstance(name, str)}
-    needs = {"drives": any(isinstance(ins.get("movement"), dict) and ins["movement"].get("direction") in STRAIGHT
-                           for ins in instructions),
-             "ball": "ball_seen" in names,
-             "timers": any(isinstance(ins.get("timer"), dict) for ins in instructions)}
+    needs = {"drives": bool(_motions(instructions) & set(STRAIGHT)),
+             "ball": "ball_seen" in _tested_names(instructions),
+             "timers": any(_starts_timer(ins) for ins in instructions)}
     assumed = [FAIRNESS[k] for k, needed in needs.items() if needed]
     return f"({' && '.join(assumed)}) -> <> ended" if assumed else "<> ended"
 
@@ -139,6 +137,21 @@ def _tested(instructions: Sequence[InstructionLike]) -> Iterator[dict]:
     for ins in instructions:
         if ins["inst_type"] in TESTS:
             yield from comparisons(ins["parameters"])
+
+
+def _tested_names(instructions: Sequence[InstructionLike]) -> set[str]:
+    return {name for c in _tested(instructions) for name in (c["param_1"], c["param_2"]) if isinstance(name, str)}
+
+
+def _motions(instructions: Sequence[InstructionLike]) -> set:
+    return {ins["movement"].get("direction") for ins in instructions if isinstance(ins.get("movement"), dict)}
+
+
+def _starts_timer(ins: InstructionLike) -> bool:
+    """A RUN that starts a timer without waiting for it (`for 5 seconds, …`): `timer_N` runs on."""
+    params = ins["parameters"]
+    return (isinstance(ins.get("timer"), dict) and isinstance(params.get("timer"), dict)
+            and params["timer"].get("status") == "inactive")
 
 
 AHEAD = frozenset({"forward_distance", "back_distance"})  # the fixed sensors
@@ -362,7 +375,7 @@ class _Writer:
             length = self.length(ins)
             if length is not None and self.prop == "safety":
                 self.emit(self.bound_for("back" if direction == "backward" else "front", length))
-        if timer is not None and isinstance(params.get("timer"), dict) and params["timer"].get("status") == "inactive":
+        if timer is not None and _starts_timer(ins):
             slot = self.timers.index(int(timer["inst_count"]))
             self.emit(f"  t_run[{slot}] = true; t_exp[{slot}] = false;")
         active = [k for k, v in params.items() if k != "count" and isinstance(v, dict) and v.get("status") == "active"]
@@ -446,8 +459,8 @@ class _Writer:
     # ---- the environment
     def _uses(self) -> dict[str, bool]:
         """Which readings matter: the others stay fixed, so SPIN need not try their values."""
-        names = {name for c in _tested(self.instructions) for name in (c["param_1"], c["param_2"]) if isinstance(name, str)}
-        motions = {ins["movement"].get("direction") for ins in self.instructions if isinstance(ins.get("movement"), dict)}
+        names = _tested_names(self.instructions)
+        motions = _motions(self.instructions)
         gets = {ins["parameters"].get("get_param") for ins in self.instructions if ins["inst_type"] == "get"}
         return {"front": "forward_distance" in names or bool(motions & {"forward", "veer_left", "veer_right"}),
                 "back": "back_distance" in names or "backward" in motions,
