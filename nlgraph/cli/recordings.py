@@ -35,7 +35,7 @@ def add_options(parser) -> None:
     parser.add_argument("--port", type=int, default=8765, help="with --live: the WebSocket port (default 8765)")
 
 
-def _writable(out: str, suffixes: tuple[str, ...], what: str) -> None:
+def writable(out: str, suffixes: tuple[str, ...], what: str) -> None:
     if Path(out).suffix.lower() not in suffixes:
         raise UsageError(f"{out}: {what}; give a name ending in {' or '.join(suffixes)}")
     folder = Path(out).parent
@@ -45,9 +45,9 @@ def _writable(out: str, suffixes: tuple[str, ...], what: str) -> None:
 
 def check_video_options(args) -> None:
     if args.video:
-        _writable(args.video, (".mp4",), "the video is an MP4 file")
+        writable(args.video, (".mp4",), "the video is an MP4 file")
     if args.gif:
-        _writable(args.gif, (".gif",), "--gif writes a GIF file")
+        writable(args.gif, (".gif",), "--gif writes a GIF file")
     if not 0 < args.fps <= MAX_FPS:
         raise UsageError(f"--fps must be greater than 0 and at most {MAX_FPS:g}")
     if not 0 < args.speed <= MAX_SPEED:
@@ -57,7 +57,7 @@ def check_video_options(args) -> None:
 def check_options(args) -> None:
     """Fail before a long run, not after it."""
     if args.record:
-        _writable(args.record, (".mcap",), "a recording is an MCAP file")
+        writable(args.record, (".mcap",), "a recording is an MCAP file")
     check_video_options(args)
     if not 0 < args.rate <= MAX_SPEED:
         raise UsageError(f"--rate must be greater than 0 and at most {MAX_SPEED:g}")

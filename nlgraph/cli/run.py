@@ -120,13 +120,10 @@ def _check_ros_arguments(args) -> None:
     if not 0.1 <= args.rate <= 4:
         raise UsageError("--rate with --ros2/--ros1 must be from 0.1 to 4 (the watchdog's bounds are in robot time)")
     if args.record:
-        suffix = ".bag" if args.ros1 else ".mcap"
-        if Path(args.record).suffix.lower() != suffix:
-            raise UsageError(f"{args.record}: on {'ROS 1 a recording is a rosbag (.bag)' if args.ros1 else 'ROS 2 a recording is an MCAP file (.mcap)'}; "
-                             f"give a name ending in {suffix}")
-        folder = Path(args.record).parent
-        if not folder.is_dir() or not os.access(folder, os.W_OK) or Path(args.record).is_dir():
-            raise UsageError(f"{args.record}: cannot write there")
+        if args.ros1:
+            recordings.writable(args.record, (".bag",), "on ROS 1 a recording is a rosbag (.bag)")
+        else:
+            recordings.writable(args.record, (".mcap",), "on ROS 2 a recording is an MCAP file (.mcap)")
         if args.ros1 and shutil.which("rosbag") is None:
             raise UsageError("recording on ROS 1 needs rosbag: apt-get install python3-rosbag (docs/ros.md)")
 
@@ -173,10 +170,9 @@ def run(args) -> int:
 
 def _on_ros(args, instructions, world):
     """The run with every node in its own process on ROS 2 or ROS 1 (nlgraph/ros), summed up the same way."""
+    from nlgraph.ros import TRANSPORTS, require
     from nlgraph.ros.launch import LaunchError, run_on_ros
     from nlgraph.sim.loop import SimResult
-
-    from nlgraph.ros import TRANSPORTS, require
 
     transport = "ros1" if args.ros1 else "ros2"
     shown = TRANSPORTS[transport]
