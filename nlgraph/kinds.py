@@ -42,3 +42,7 @@ class InstType(Name):
     CHECK_FIN = "check_fin"
     LOOP = "loop"
     LOOP_WAIT = "loop_wait"
+
+
+# The thesis's seven ROS nodes (section 5.3), as `nlgraph node` and the ROS launcher name them.
+NODES = ("message_broker", "arbiter", "movement", "pan", "ultrasonic", "timer", "ball_tracking")

@@ -9,9 +9,9 @@ import time
 
 from nlgraph.cli.common import UsageError, check_file, lexicon_option, print_diagnostics
 from nlgraph.cli.run import EXIT_NOT_COMPLETED, MAX_SIM_TIME, check_seed_and_max_time, load_world_or_problem
-from nlgraph.kinds import Outcome
+from nlgraph.kinds import NODES, Outcome
 
-NODE_NAMES = ("message_broker", "arbiter", "movement", "pan", "ultrasonic", "timer", "ball_tracking", "sim")
+NODE_NAMES = (*NODES, "sim")
 
 
 def _instructions(args) -> list:

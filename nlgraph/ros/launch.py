@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import fcntl
 import json
-import pickle
 import math
 import os
+import pickle
 import queue
 import random
 import shutil
@@ -31,8 +31,8 @@ from pathlib import Path
 from typing import IO
 
 from nlgraph.instruction import InstructionLike
-from nlgraph.kinds import Outcome
-from nlgraph.ros.runner import CONTROL_PERIOD, NODES, SERVICE_TIMEOUT, WATCHDOG
+from nlgraph.kinds import NODES, Outcome
+from nlgraph.ros.runner import CONTROL_PERIOD, SERVICE_TIMEOUT, WATCHDOG
 from nlgraph.ros.topics import all_topic_names, unmatched
 from nlgraph.sim.loop import CONTROL_EVERY, SETTLE_TIME, summarize
 from nlgraph.sim.world import World
@@ -304,11 +304,7 @@ def _launch(instructions, world, seed, max_time, transport, rate, faults, record
     launcher = Launcher(instructions, world, seed, transport, rate, record)
     try:
         launcher.start()
-    except BaseException:
-        launcher.stop()
-        raise
-    try:
-        return launcher.run(max_time, faults)
+        return launcher.run(max_time, faults)  # which shuts down itself when it ends
     except BaseException:
         launcher.stop()
         raise

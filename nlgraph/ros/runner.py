@@ -20,13 +20,13 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from nlgraph.instruction import InstructionLike
+from nlgraph.kinds import NODES
 from nlgraph.ros.topics import SERVICES, unmatched
 from nlgraph.sim.broker import MessageBroker
 from nlgraph.sim.loop import CONTROL_EVERY, DT, PING_EVERY
 from nlgraph.sim.nodes import Arbiter, BallTracking, Movement, Pan, Timer, Ultrasonic
 from nlgraph.sim.physics import RoverSpec
 
-NODES = ("message_broker", "arbiter", "movement", "pan", "ultrasonic", "timer", "ball_tracking")
 CONTROL_PERIOD = CONTROL_EVERY * DT
 PING_PERIOD = PING_EVERY * DT
 HEARTBEAT_PERIOD = 0.1  # seconds of robot time between heartbeats
