@@ -236,8 +236,11 @@ def test_live_view_paces_the_run_and_stops_its_server(capsys):
     assert main(["run", mission, "--live", "--rate", "20", "--port", str(port), "--format", "json"]) == 3
     summary = json.loads(capsys.readouterr().out)
     assert time.monotonic() - started >= summary["sim_time_s"] / 20 * 0.9  # paced: not faster than --rate
-    with pytest.raises(OSError):  # the server is gone once the run ends
-        socket.create_connection(("127.0.0.1", port), timeout=1).close()
+    deadline = time.monotonic() + 5  # the server is gone once the run ends (its threads stop within moments)
+    with pytest.raises(OSError):
+        while time.monotonic() < deadline:
+            socket.create_connection(("127.0.0.1", port), timeout=1).close()
+            time.sleep(0.1)
 
 
 def test_a_taken_port_is_a_usage_error(capsys):
