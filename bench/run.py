@@ -214,6 +214,25 @@ def bench_prove() -> None:
                       + (f"  ({result.note})" if result.note else ""))
     except ToolMissing as missing:
         print(f"prove:   skipped: {missing}")
+    bench_branches()
+
+
+def bench_branches() -> None:
+    """Edges no path takes (z3, each loop unrolled 3 passes): states and time for every corpus
+    mission and ten times longer, under the static world."""
+    try:
+        from nlgraph.verify.branches import branches
+    except ImportError:
+        print("branches: skipped: z3 is not installed (pip install 'nlgraph[prove]')")
+        return
+    for path in CORPUS:
+        text = path.read_text(encoding="utf-8")
+        for label, mission in (("", text), (" x10", "\n".join([text] * 10))):
+            compiled = compile_mission(mission)
+            found = branches(compiled.instructions, time_limit=300)
+            print(f"branches: {path.stem + label:27s} {len(compiled.instructions):5d} instructions  "
+                  f"{'complete' if found.complete else 'inconclusive':12s} {found.states:>9,} states "
+                  f"{found.seconds:7.2f} s  {len(found.never)} edges never taken" + (f"  ({found.note})" if found.note else ""))
 
 
 def bench_ros() -> None:

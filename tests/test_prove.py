@@ -310,3 +310,48 @@ def test_a_wall_follow_blocked_ahead_waits_for_ever():
     result = check(instructions((ROOT / "corpus" / "table_6_5_maze1_path1.txt").read_text(encoding="utf-8")),
                    "termination")
     assert result.status == "fails" and result.detail.startswith("cycle")
+
+
+# ---- replaying every kind of counterexample on the runtime
+@needs_spin
+def test_a_termination_counterexample_replays_as_the_runtime_going_round(tmp_path, capsys):
+    mission = tmp_path / "wait.txt"
+    mission.write_text("pan the camera left\nget the left distance\n"
+                       "while the left distance is less than 40 inches, get the left distance\nstop\n", encoding="utf-8")
+    assert main(["prove", str(mission), "--property", "termination", "--replay", "--format", "json"]) == 1
+    result = json.loads(capsys.readouterr().out)["results"][0]
+    assert result["replay"]["agrees"] and result["replay"]["instruction"] == 2
+    assert "went round the counterexample's cycle (instructions 2, 3) 3 times" in result["replay"]["summary"]
+
+
+@needs_spin
+def test_a_termination_counterexample_the_safety_stop_ends_replays_as_that_stop():
+    """Table 6.3's loop watches the left only; driving on, only the broker's safety stop ends it."""
+    from nlgraph.verify.prove import check
+    from nlgraph.verify.replay import replay
+    program = instructions((ROOT / "corpus" / "table_6_3_complex2.txt").read_text(encoding="utf-8"))
+    replayed = replay(program, check(program, "termination"))
+    assert replayed.agrees and "safety stop" in replayed.summary and "did not end by itself" in replayed.summary
+
+
+@needs_spin
+def test_a_measured_counterexample_replays_as_the_broker_reading_an_unmeasured_value(tmp_path, capsys):
+    mission = tmp_path / "unmeasured.txt"
+    mission.write_text("pan the camera right\nif the right distance is greater than 30 inches, stop\n", encoding="utf-8")
+    assert main(["prove", str(mission), "--property", "measured", "--replay"]) == 1
+    out = capsys.readouterr().out
+    assert ("replayed on the runtime nodes with these readings: the runtime's broker tested the right distance at "
+            "instruction 1 before anything measured it (it read 0 in) — the same fault") in out
+
+
+@needs_spin
+def test_ltl_counterexamples_replay_as_the_same_run_or_say_why_not():
+    """`[] !stopped` fails at the start, and the runtime starts the same way; `<> ended` fails in
+    the model only because a node may never answer, and the runtime's nodes do answer."""
+    from nlgraph.verify.prove import check
+    from nlgraph.verify.replay import replay
+    program = instructions(MODELS["look_then_stop"][0])
+    same = replay(program, check(program, "ltl", ltl="[] !stopped"))
+    assert same.agrees and "starting the same instructions in each" in same.summary
+    other = replay(program, check(program, "ltl", ltl="<> ended"))
+    assert not other.agrees and "ran the program to its end" in other.summary

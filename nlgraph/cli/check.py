@@ -30,11 +30,11 @@ def _with_proofs(result: FileResult, stream) -> None:
     if mission is None:
         return
     try:
-        results, dead, reach = proofs(mission, PROPERTIES, "static", None, 60.0, with_branches=True)
+        found = proofs(mission, PROPERTIES, "static", None, 60.0, with_branches=True)
     except ToolMissing as missing:
         print(f"note: --prove skipped for {result.name}: {missing}", file=stream)
         return
-    result.diagnostics.extend(proof_diagnostics(mission, results, dead, reach, "static"))
+    result.diagnostics.extend(proof_diagnostics(mission, found, "static"))
 
 
 def run(args) -> int:

@@ -6,12 +6,16 @@ from __future__ import annotations
 import json
 import re
 import sys
+from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
 
 from nlgraph.cli.common import EXIT_USAGE, Mission, UsageError, compile_or_report, lexicon_option, write_output
 from nlgraph.diagnostics import Diagnostic, NO_SPAN, Span, fail, render, warn
 from nlgraph.verify.cfg import instruction_span
 from nlgraph.verify.promela import ENVIRONMENTS, LTL_WORDS, PROPERTIES, PROPOSITIONS, to_promela
 
+Z3_MISSING = ("finding the branches no path takes needs z3: `pip install 'nlgraph[prove]'` (or prove one property "
+              "with --property)")
 CODES = {"safety": "P101", "pan": "P102", "measured": "P103", "termination": "P104", "ltl": "P110", "sanity": "P100"}
 WHAT = {
     "safety": ("the rover can drive toward something closer than its stopping distance here: the program relies "
@@ -27,6 +31,10 @@ WHAT = {
                     "ahead), or stop the rover where it can wait for ever"),
     "ltl": ("the property given with --ltl does not hold", "the counterexample below shows a run that breaks it"),
 }
+if TYPE_CHECKING:
+    from nlgraph.verify.branches import Branches
+    from nlgraph.verify.prove import Dead, Result
+
 LTL_OPERATORS = {"X", "U", "V", "W", "true", "false"}
 
 
@@ -82,39 +90,83 @@ def diagnostic_for(mission: Mission, result, replayed=None) -> Diagnostic | None
     notes = _table(mission, result)
     if replayed is not None:
         notes += (f"replayed on the runtime nodes with these readings: {replayed.summary}"
-                  + (" — the same fault" if replayed.agrees else ""),)
+                  + ((" — the same run" if result.prop == "ltl" else " — the same fault") if replayed.agrees else ""),)
     return Diagnostic(found.code, found.severity, found.message, found.span, found.help, notes)
 
 
-def dead_diagnostic(mission: Mission, dead, environment: str) -> Diagnostic:
+def _why(decided, test: int, edge: str) -> tuple[str, ...]:
+    """z3's reasons an edge is never taken, as notes (none when z3 did not find it)."""
+    for found in decided.never if decided is not None else ():
+        if (found.test, found.edge) == (test, edge) and found.reasons:
+            return (f"why (z3, every path with each loop unrolled {decided.unroll} passes): "
+                    + "; ".join(found.reasons),)
+    return ()
+
+
+def dead_diagnostic(mission: Mission, dead, environment: str, decided=None) -> Diagnostic:
     test = _sentence(mission, dead.test)
     if dead.loop_never_ends:
         what = "wait" if mission.instructions[dead.test]["inst_type"] == "loop_wait" else "loop"
         return warn("P120", f"this {what} never ends under the {environment} world: its test `{test}` stays true in "
                     "every run", _span(mission, dead.test), "measure what the test reads inside the loop, or give it "
                     "a condition the rover's own motion can change")
-    return warn("P120", f"this never runs under the {environment} world: the test before it (`{test}`, instruction "
-                f"{dead.test}) is never {dead.edge} when it gets here", _span(mission, dead.inst),
-                "remove it, or change the test: an earlier test already decides it")
+    found = warn("P120", f"this never runs under the {environment} world: the test before it (`{test}`, instruction "
+                 f"{dead.test}) is never {dead.edge} when it gets here", _span(mission, dead.inst),
+                 "remove it, or change the test: an earlier test already decides it")
+    return replace(found, notes=_why(decided, dead.test, dead.edge))
 
 
-def proofs(mission: Mission, properties, environment: str, ltl: str | None, time_limit: float, with_branches: bool):
-    """(property results, dead branches, the dead-branch search's result or None); raises
-    ToolMissing without SPIN."""
-    from nlgraph.verify.prove import dead_branches, prove
+def decided_diagnostic(mission: Mission, edge, environment: str, decided) -> Diagnostic:
+    """A test z3 finds always true (or always false) where it runs, though what its other edge
+    leads to runs on other paths."""
+    always = "false" if edge.edge == "true" else "true"
+    found = warn("P121", f"this test is always {always} here under the {environment} world: its {edge.edge} edge is "
+                 "never taken", _span(mission, edge.test),
+                 "remove the test, or change it: earlier tests (or the sensors' range) already decide it")
+    return replace(found, notes=_why(decided, edge.test, edge.edge))
 
+
+@dataclass(frozen=True, slots=True)
+class Proofs:
+    results: list[Result]  # one per property
+    dead: list[Dead] = field(default_factory=list)  # SPIN's dead branches
+    reach: Result | None = None  # the dead-branch search's result, or None when not asked
+    decided: Branches | None = None  # z3's edges no path takes, or None when not asked
+
+
+def proofs(mission: Mission, properties, environment: str, ltl: str | None, time_limit: float, with_branches: bool,
+           unroll: int = 3) -> Proofs:
+    """The properties, and with `with_branches` the dead branches (SPIN's full search) and the
+    edges no path takes (z3); raises ToolMissing without SPIN, or without z3 for the branches."""
+    from nlgraph.verify.prove import ToolMissing, dead_branches, prove
+
+    if with_branches:
+        try:
+            from nlgraph.verify.branches import branches
+        except ImportError:
+            raise ToolMissing(Z3_MISSING) from None
     results = prove(mission.instructions, properties, environment, ltl, time_limit)
-    dead, reach = dead_branches(mission.instructions, environment, time_limit) if with_branches else ([], None)
-    return results, dead, reach
+    if not with_branches:
+        return Proofs(results)
+    dead, reach = dead_branches(mission.instructions, environment, time_limit)
+    return Proofs(results, dead, reach, branches(mission.instructions, environment, unroll, time_limit))
 
 
-def proof_diagnostics(mission: Mission, results, dead, reach, environment: str, replays=None) -> list[Diagnostic]:
+def proof_diagnostics(mission: Mission, found: Proofs, environment: str, replays=None) -> list[Diagnostic]:
     replays = replays or {}
-    diagnostics = [d for d in (diagnostic_for(mission, r, replays.get(r.prop)) for r in results) if d is not None]
-    diagnostics += [dead_diagnostic(mission, d, environment) for d in dead]
-    if reach is not None and reach.status == "inconclusive":
-        diagnostics.append(warn("P100", f"dead branches: inconclusive under the {environment} world: {reach.note}",
-                                NO_SPAN, _inconclusive_help(reach.note)))
+    diagnostics = [d for d in (diagnostic_for(mission, r, replays.get(r.prop)) for r in found.results) if d is not None]
+    diagnostics += [dead_diagnostic(mission, d, environment, found.decided) for d in found.dead]
+    if found.reach is not None and found.reach.status == "inconclusive":
+        diagnostics.append(warn("P100", f"dead branches: inconclusive under the {environment} world: "
+                                f"{found.reach.note}", NO_SPAN, _inconclusive_help(found.reach.note)))
+    decided = found.decided
+    if decided is not None and not decided.complete:
+        diagnostics.append(warn("P100", f"branches (z3): inconclusive under the {environment} world: {decided.note}",
+                                NO_SPAN, "give it more time with --time-limit, or a smaller --unroll"))
+    elif decided is not None:
+        spin = {(d.test, d.edge) for d in found.dead}
+        diagnostics += [decided_diagnostic(mission, e, environment, decided) for e in decided.never
+                        if (e.test, e.edge) not in spin]
     return diagnostics
 
 
@@ -129,39 +181,54 @@ def run(args) -> int:
     mission = compile_or_report(args)
     if mission is None:
         return 1
+    if not 1 <= args.unroll <= 20:
+        raise UsageError("--unroll must be a whole number from 1 to 20")
     try:
-        results, dead, reach = proofs(mission, properties, args.env, args.ltl, args.time_limit,
-                                      with_branches=args.property == "all")
+        found = proofs(mission, properties, args.env, args.ltl, args.time_limit,
+                       with_branches=args.property == "all", unroll=args.unroll)
     except ToolMissing as missing:
         print(f"nlgraph: error: {missing}", file=sys.stderr)
         return EXIT_USAGE
+    results = found.results
     replays = {}
     if args.replay:
         from nlgraph.verify.replay import replay
 
-        replays = {r.prop: replay(mission.instructions, r) for r in results
-                   if r.status == "fails" and r.prop in ("safety", "pan")}
-    diagnostics = proof_diagnostics(mission, results, dead, reach, args.env, replays)
+        replays = {r.prop: replay(mission.instructions, r) for r in results if r.status == "fails"}
+    diagnostics = proof_diagnostics(mission, found, args.env, replays)
     if args.format == "json":
-        print(json.dumps({"path": mission.name, "environment": args.env, "results": [
-            {"property": r.prop, "status": r.status, "states": r.states, "seconds": r.seconds, "memory_mb": r.memory_mb,
-             "instruction": r.at, "note": r.note,
-             **({"replay": {"agrees": replays[r.prop].agrees, "summary": replays[r.prop].summary,
-                            "instruction": replays[r.prop].at}} if r.prop in replays else {}),
-             "trail": [{"tick": t.number, "instructions": list(t.instructions), "front": t.front, "back": t.back,
-                        "pan": t.pan, "motion": t.motion, "pan_head": t.pan_dir, "ball_seen": t.ball}
-                       for t in r.trail]} for r in results],
-            "dead_branches": [{"instruction": d.inst, "test": d.test, "edge": d.edge, "loop_never_ends": d.loop_never_ends}
-                              for d in dead]}, indent=2))
+        print(json.dumps(_json(mission, found, args.env, replays), indent=2))
     else:
         for diagnostic in diagnostics:
             print(render(diagnostic, mission.compiled.source), file=sys.stdout)
         for r in results:
             figures = f" ({r.states:,} states, {r.seconds:.2f} s, {r.memory_mb:.0f} MB)" if r.states else ""
             print(f"{mission.name}: {r.prop}: {r.status} under the {r.environment} world{figures}")
-        if reach is not None and reach.status == "holds":
-            print(f"{mission.name}: dead branches: {len(dead)} under the {args.env} world")
+        if found.reach is not None and found.reach.status == "holds":
+            print(f"{mission.name}: dead branches: {len(found.dead)} under the {args.env} world")
+        if found.decided is not None and found.decided.complete:
+            d = found.decided
+            print(f"{mission.name}: edges no path takes (z3, each loop unrolled {d.unroll} passes): {len(d.never)} "
+                  f"({d.states:,} states, {d.seconds:.2f} s)")
     return 1 if any(r.status == "fails" for r in results) else 0
+
+
+def _json(mission: Mission, found: Proofs, environment: str, replays: dict) -> dict:
+    decided = found.decided
+    return {"path": mission.name, "environment": environment, "results": [
+        {"property": r.prop, "status": r.status, "states": r.states, "seconds": r.seconds, "memory_mb": r.memory_mb,
+         "instruction": r.at, "note": r.note,
+         **({"replay": {"agrees": replays[r.prop].agrees, "summary": replays[r.prop].summary,
+                        "instruction": replays[r.prop].at}} if r.prop in replays else {}),
+         "trail": [{"tick": t.number, "instructions": list(t.instructions), "front": t.front, "back": t.back,
+                    "pan": t.pan, "motion": t.motion, "pan_head": t.pan_dir, "ball_seen": t.ball}
+                   for t in r.trail]} for r in found.results],
+        "dead_branches": [{"instruction": d.inst, "test": d.test, "edge": d.edge, "loop_never_ends": d.loop_never_ends}
+                          for d in found.dead],
+        **({"branches": {"complete": decided.complete, "unroll": decided.unroll, "states": decided.states,
+                         "seconds": round(decided.seconds, 3), "note": decided.note,
+                         "never_taken": [{"test": e.test, "edge": e.edge, "reasons": list(e.reasons)}
+                                         for e in decided.never]}} if decided is not None else {})}
 
 
 def export(args) -> int:
@@ -193,6 +260,8 @@ def register(sub) -> None:
     _common(parser)
     parser.add_argument("--property", choices=(*PROPERTIES, "all"), default="all")
     parser.add_argument("--time-limit", type=float, default=60.0, metavar="S", help="seconds per property (default 60)")
+    parser.add_argument("--unroll", type=int, default=3, metavar="N",
+                        help="passes of each loop z3 follows when it looks for edges no path takes (default 3)")
     parser.add_argument("--replay", action="store_true",
                         help="run the runtime nodes on each counterexample's readings (scripted sensors) to show the fault")
     parser.add_argument("--format", choices=["text", "json"], default="text")

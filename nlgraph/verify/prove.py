@@ -45,7 +45,7 @@ class Tick:
 
 @dataclass(frozen=True, slots=True)
 class Result:
-    prop: str  # safety | pan | measured | ltl
+    prop: str  # safety | pan | measured | termination | ltl
     environment: str
     status: str  # holds | fails | inconclusive
     states: int = 0
@@ -55,6 +55,8 @@ class Result:
     detail: str = ""  # e.g. "front" for safety
     trail: tuple[Tick, ...] = field(default=())
     note: str = ""
+    cycle_from: int | None = None  # a liveness counterexample: the tick the run repeats from, to its end
+    cycle: tuple[int, ...] = ()  # the instructions it repeats, in order
 
 
 def tools() -> tuple[str, str]:
@@ -77,17 +79,20 @@ def _numbers(output: str) -> tuple[int, float, float]:
             float(memory.group(1)) if memory else 0.0)
 
 
-def _trail(spin: str, folder: Path, scales, timeout: float) -> tuple[tuple[Tick, ...], int | None, str]:
-    """The counterexample SPIN left: ticks, the instruction it concerns, what failed."""
+def _trail(spin: str, folder: Path, scales, timeout: float) -> tuple[tuple[Tick, ...], int | None, str, int | None,
+                                                                   tuple[int, ...]]:
+    """The counterexample SPIN left: ticks, the instruction it concerns, what failed, and (for a
+    liveness trail) the tick from which it repeats and the instructions it repeats."""
     output = _run([spin, "-t", "-T", "model.pml"], folder, timeout)
     ticks: list[Tick] = []
     pending: list[int] = []
     at, detail = None, ""
     cycle: list[int] | None = None  # a liveness trail's lasso: the instructions it repeats
+    cycle_from = None
     for line in output.splitlines():
         line = line.strip()
         if "START OF CYCLE" in line:
-            cycle = []
+            cycle, cycle_from = [], len(ticks)
         elif line.startswith("@inst ") and cycle is not None:
             cycle.append(int(line.split()[1]))
         if line.startswith("@inst "):
@@ -108,7 +113,7 @@ def _trail(spin: str, folder: Path, scales, timeout: float) -> tuple[tuple[Tick,
         ticks.append(Tick(len(ticks), tuple(pending), "", "", "", "", "", False))
     if cycle:  # where the run goes round for ever: the first instruction of the repeated part
         at, detail = min(cycle), "cycle " + " ".join(str(i) for i in sorted(set(cycle)))
-    return tuple(ticks), (at if at is not None and at >= 0 else None), detail
+    return tuple(ticks), (at if at is not None and at >= 0 else None), detail, cycle_from, tuple(cycle or ())
 
 
 def _search(spin: str, cc: str, folder: Path, model: str, time_limit: float, liveness: bool = False) -> str:
@@ -151,8 +156,11 @@ def check(instructions: Sequence[InstructionLike], prop: str, environment: str =
                 _run([cc, "-O0", f"-DMEMLIM={MEMORY_MB}", "-DSAFETY", "-DBFS", "-o", "pan_bfs", "pan.c"], folder,
                      time_limit)
                 _run(["./pan_bfs", f"-m{MAX_DEPTH}"], folder, time_limit)
-            trail, at, detail = _trail(spin, folder, levels_for(instructions, near=prop == "safety"), time_limit)
-            return Result(name, environment, "fails", states, seconds, memory, at, detail, trail)
+            trail, at, detail, cycle_from, cycle = _trail(spin, folder, levels_for(instructions, near=prop == "safety"),
+                                                          time_limit)
+            repeats = cycle_from is not None and cycle_from < len(trail)
+            return Result(name, environment, "fails", states, seconds, memory, at, detail, trail,
+                          cycle_from=cycle_from if repeats else None, cycle=cycle if repeats else ())
         except ValueError as unsupported:  # a test the model cannot express, or a model SPIN rejects
             return Result(name, environment, "inconclusive", note=str(unsupported))
         except subprocess.TimeoutExpired:
