@@ -355,3 +355,14 @@ def test_ltl_counterexamples_replay_as_the_same_run_or_say_why_not():
     assert same.agrees and "starting the same instructions in each" in same.summary
     other = replay(program, check(program, "ltl", ltl="<> ended"))
     assert not other.agrees and "ran the program to its end" in other.summary
+
+
+@needs_spin
+def test_the_camera_may_see_the_ball_from_the_start(tmp_path, capsys):
+    """A first test of the camera can go either way: it is not a dead branch (the model once
+    started with the ball unseen)."""
+    mission = tmp_path / "ball.txt"
+    mission.write_text("if the camera sees the orange ball, stop\notherwise, turn left\n", encoding="utf-8")
+    assert main(["prove", str(mission)]) == 0
+    out = capsys.readouterr().out
+    assert "P120" not in out and "dead branches: 0" in out

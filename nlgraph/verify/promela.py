@@ -553,8 +553,10 @@ class _Writer:
             self.emit(f"ltl user {{ {self.ltl} }}")
         self.emit("active proctype mission() {")
         uses = self._uses()
-        start_readings = "; ".join(f"{'READ_SIDE' if name == 'pan' else 'READ_AHEAD'}({name})"
-                                   for name in ("front", "back", "pan") if uses[name]) or "skip"
+        # the camera may see the ball from the start, as the readings may be anything
+        start_readings = "; ".join([f"{'READ_SIDE' if name == 'pan' else 'READ_AHEAD'}({name})"
+                                    for name in ("front", "back", "pan") if uses[name]]
+                                   + (["if :: ball = true :: ball = false fi"] if uses["ball"] else [])) or "skip"
         self.emit(f"  atomic {{ {start_readings} }}  /* the start: any readings */")
         self.emit('  printf("@start front=%d back=%d pan=%d motion=%d pan_dir=%d ball=%d\\n", front, back, pan, motion, '
                   "pan_dir, ball);")

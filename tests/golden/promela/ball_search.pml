@@ -35,7 +35,7 @@ inline env_tick() {
 #define ball_tested_seen seen_ball_tested_seen
 ltl user { ((([]<> ball_tested) -> ([]<> ball_tested_seen))) -> <> ended }
 active proctype mission() {
-  atomic { skip }  /* the start: any readings */
+  atomic { if :: ball = true :: ball = false fi }  /* the start: any readings */
   printf("@start front=%d back=%d pan=%d motion=%d pan_dir=%d ball=%d\n", front, back, pan, motion, pan_dir, ball);
 I0: /* loop: while the camera cannot see the orange ball, turn the car right 5 degrees */
   pc = 0; printf("@inst 0\n");

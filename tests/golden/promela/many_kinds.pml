@@ -26,7 +26,7 @@ inline env_tick() {
   :: else -> skip fi;
 }
 active proctype mission() {
-  atomic { READ_AHEAD(front); READ_AHEAD(back) }  /* the start: any readings */
+  atomic { READ_AHEAD(front); READ_AHEAD(back); if :: ball = true :: ball = false fi }  /* the start: any readings */
   printf("@start front=%d back=%d pan=%d motion=%d pan_dir=%d ball=%d\n", front, back, pan, motion, pan_dir, ball);
 I0: /* run: for 5 seconds, move forward */
   pc = 0; printf("@inst 0\n");
