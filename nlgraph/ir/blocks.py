@@ -166,7 +166,11 @@ class _Assembler:
                 self.alternative(item)
                 actions_here = []
             elif item.kind == "after":  # "after 2 seconds, stop": wait, then go on at this level
-                self.body().append(ir.Wait(item.seconds or 0.0, span=item.span))
+                waiting = ir.Wait(item.seconds or 0.0, span=item.span)
+                if after_action and last is not None:  # "stop after 2 seconds": the wait comes first
+                    self.body()[-1:] = [waiting, last]
+                else:
+                    self.body().append(waiting)
             elif item.kind == "if" and after_action and last is not None:
                 # "turn left if C": C guards the action right before it (no comma between)
                 self.body().pop()
