@@ -1,4 +1,4 @@
-"""Benchmarks, one command: `python bench/run.py [compile|verify|sim|scale|cold|record|prove|ros]...` (all by default).
+"""Benchmarks, one command: `python bench/run.py [compile|memory|verify|sim|scale|cold|record|prove|ros]...` (all by default).
 
 Every figure is measured in this run and printed beside the ratio that matters, so a noisy
 machine shows up as noise in both numbers rather than as a wrong conclusion.
@@ -63,6 +63,28 @@ def bench_compile() -> None:
         growth = f", x{seconds / previous:.1f} for x10 sentences" if previous else ""
         print(f"compile: {size:>7,} sentences {seconds:8.3f} s ({size / seconds:,.0f}/s){growth}")
         previous = seconds
+
+
+def bench_memory() -> None:
+    """Peak memory of `nlgraph compile -o` on 100k sentences beside `nlgraph check` of the same
+    file, each a new process: the JSON is written in pieces, so compiling costs no more than checking."""
+    import subprocess
+    import tempfile
+
+    lines = corpus_lines()
+    measure = ("import resource, sys; from nlgraph.cli import main; main(sys.argv[1:]); "
+               "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, file=sys.stderr)")
+    with tempfile.TemporaryDirectory() as folder:
+        mission = Path(folder) / "big.txt"
+        mission.write_text("\n".join(lines[i % len(lines)] for i in range(100_000)) + "\n", encoding="utf-8")
+        peaks = {}
+        for command in (["check", str(mission)], ["compile", str(mission), "-o", str(Path(folder) / "big.json")]):
+            done = subprocess.run([sys.executable, "-c", measure, *command], capture_output=True, text=True, check=False)
+            peaks[command[0]] = int(done.stderr.strip().splitlines()[-1]) / 1024  # ru_maxrss: KiB on Linux
+        size = (Path(folder) / "big.json").stat().st_size / 1e6
+    ratio = peaks["compile"] / peaks["check"]
+    print(f"memory:  100,000 sentences: check peaks at {peaks['check']:,.0f} MB, compile -o ({size:,.0f} MB of JSON) "
+          f"at {peaks['compile']:,.0f} MB: x{ratio:.2f} (target <= x1.1: {verdict(ratio <= 1.1)})")
 
 
 def program_of(size: int) -> list[dict]:
@@ -243,9 +265,9 @@ def bench_ros() -> None:
 
 
 def main(argv: list[str]) -> None:
-    chosen = argv or ["compile", "verify", "sim", "scale", "cold", "record", "prove", "ros"]
+    chosen = argv or ["compile", "memory", "verify", "sim", "scale", "cold", "record", "prove", "ros"]
     for name in chosen:
-        {"compile": bench_compile, "verify": bench_verify, "sim": bench_sim, "scale": bench_scale,
+        {"compile": bench_compile, "memory": bench_memory, "verify": bench_verify, "sim": bench_sim, "scale": bench_scale,
          "cold": bench_cold, "record": bench_record, "prove": bench_prove, "ros": bench_ros}[name]()
 
 

@@ -6,6 +6,7 @@ import sys
 import pytest
 
 from nlgraph.cli import main
+from nlgraph.compiler import compile_mission
 
 from conftest import ROOT
 
@@ -67,6 +68,10 @@ def test_compile_writes_json(capsys, tmp_path):
     out_file = tmp_path / "out.json"
     code, _, _ = run(capsys, "compile", str(MISSION), "-o", str(out_file))
     assert code == 0 and len(json.loads(out_file.read_text())) == 12
+    # written in pieces, the file and standard output are the whole array, exactly as one dump
+    code, out, _ = run(capsys, "compile", str(MISSION))
+    instructions = compile_mission(MISSION.read_text(encoding="utf-8")).instructions
+    assert out == out_file.read_text(encoding="utf-8") == json.dumps(instructions, indent=2) + "\n"
 
 
 def test_compile_errors_go_to_stderr(capsys, tmp_path):

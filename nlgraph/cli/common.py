@@ -3,7 +3,7 @@ diagnostics, writing outputs, exit codes. Commands import this; this imports onl
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 import os
 import sys
 from dataclasses import dataclass, field
@@ -143,14 +143,15 @@ def compile_or_report(args, path: str | None = None) -> Mission | None:
     return result.mission()
 
 
-def write_output(data: str | bytes, out: str | None) -> None:
+def write_output(data: str | bytes | Iterable[str], out: str | None) -> None:
     """Standard output, or the file `out` written whole: to a temporary file beside it, renamed
-    when complete, so a failure never leaves half a file or destroys the old one."""
+    when complete, so a failure never leaves half a file or destroys the old one. Text may come
+    in pieces (`json.JSONEncoder.iterencode`): a large array is then never one string in memory."""
     if out in (None, "-"):
         if isinstance(data, bytes):
             sys.stdout.buffer.write(data)
         else:
-            sys.stdout.write(data)
+            sys.stdout.writelines([data] if isinstance(data, str) else data)
         return
     target = Path(out)
     temporary = target.with_name(f".{target.name}.{os.getpid()}.tmp")
@@ -158,7 +159,8 @@ def write_output(data: str | bytes, out: str | None) -> None:
         if isinstance(data, bytes):
             temporary.write_bytes(data)
         else:
-            temporary.write_text(data, encoding="utf-8")
+            with temporary.open("w", encoding="utf-8") as handle:
+                handle.writelines([data] if isinstance(data, str) else data)
         os.replace(temporary, target)
     except OSError as exc:
         temporary.unlink(missing_ok=True)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 
 from nlgraph.cli.common import compile_or_report, lexicon_option, write_output
@@ -11,7 +12,9 @@ def run(args) -> int:
     result = compile_or_report(args)
     if result is None:
         return 1
-    write_output(json.dumps(result.instructions, indent=2) + "\n", args.output)
+    # in pieces: 100k sentences make ~150 MB of JSON, which as one string doubled the peak memory
+    pieces = json.JSONEncoder(indent=2).iterencode(result.instructions)
+    write_output(itertools.chain(pieces, ["\n"]), args.output)
     return 0
 
 
