@@ -43,6 +43,12 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[Ke
             diagnostics.append(fail("E208", f"{rest} more unknown word{'s' * (rest != 1)} in this sentence",
                                     term.span, "fix the words above first; each must be a key term or filler"))
             break
+        if term.value == "again":  # never a misspelling: a repetition nlgraph will not guess
+            failed = True
+            diagnostics.append(fail("E208", "`again` here would repeat something, and nlgraph does not guess what",
+                                    term.span, "write the action out again, or say how many times: `turn left "
+                                    "twice`, `repeat 3 times, move forward 1 foot, turn left`"))
+            continue
         if failed:  # the sentence is wrong already: say what the word is, without retrying the grammar
             diagnostics.append(fail("E208", f"unknown word `{term.text}`: it is not a key term, and nlgraph "
                                     "does not guess what it means", term.span,

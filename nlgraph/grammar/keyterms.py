@@ -109,6 +109,16 @@ def _and_a_half(words, value: float, j: int) -> tuple[float, int]:
     return value, j
 
 
+def _again_adds_nothing(terms: list[KeyTerm], words, i: int) -> bool:
+    """`again` right after an action says only that it happened before ("then turn left again").
+    After a comma or `and` ("…, and again", "do that again") or as "again and again" it asks for
+    a repetition nlgraph would have to guess: then it is an unknown word, an error."""
+    if not terms or terms[-1].type in ("COMMA", "AND"):
+        return False
+    following = [w for w, _, _ in words[i + 1:i + 3]]
+    return following != ["and", "again"]
+
+
 def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
              replaced: dict[int, str] | None = None) -> list[KeyTerm]:
     """The key terms of one sentence; words that are neither key terms nor filler come out as
@@ -149,6 +159,9 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             i += 1
             continue
         if word == "away" and terms and terms[-1].type == "INCHES":  # "20 inches away": how far, not where
+            i += 1
+            continue
+        if word == "again" and _again_adds_nothing(terms, words, i):  # "turn left again": one more turn
             i += 1
             continue
         if word in _AFTER_NUMBER and terms and terms[-1].type == "NUMBER":
