@@ -178,11 +178,11 @@ def run(args) -> int:
         _check_ltl(args.ltl)
     if not 0 < args.time_limit <= 3600:
         raise UsageError("--time-limit must be greater than 0 and at most 3600 seconds")
+    if not 1 <= args.unroll <= 20:
+        raise UsageError("--unroll must be a whole number from 1 to 20")
     mission = compile_or_report(args)
     if mission is None:
         return 1
-    if not 1 <= args.unroll <= 20:
-        raise UsageError("--unroll must be a whole number from 1 to 20")
     try:
         found = proofs(mission, properties, args.env, args.ltl, args.time_limit,
                        with_branches=args.property == "all", unroll=args.unroll)
