@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 from nlgraph.diagnostics import Diagnostic, Span, fail
 from nlgraph.ir import nodes as ir
-from nlgraph.ir.build import Head, Item, Keep, Sep
+from nlgraph.ir.build import Head, Item, Keep, Sep, WaitOn
 
 MOTIONS = (ir.Move, ir.Turn, ir.Veer)
 MAX_NESTING = 64  # docs/limits.md: deeper nesting is refused before any stage recurses into it
@@ -146,7 +146,7 @@ class _Assembler:
                     self.close(trailing_if - 1)
                 trailing_if = None  # an `otherwise` makes it an ordinary choice
             after_action = previous is not None and not isinstance(previous, (Sep, Head))
-            previous = item
+            before, previous = previous, item
             if isinstance(item, Keep):
                 following = items[k + 1] if k + 1 < len(items) else None
                 if not (isinstance(following, Head) and following.kind in ("until", "while")):
@@ -157,6 +157,18 @@ class _Assembler:
                             "camera sees the ball`"))
                         continue
                     item = item.action  # "keep moving forward" is the motion itself
+            if isinstance(item, WaitOn):
+                following = items[k + 1] if k + 1 < len(items) else None
+                if not (isinstance(following, Head) and following.kind in ("until", "while", "when")):
+                    self.errors.append(fail("E203", "missing information: `wait` needs a time or a condition",
+                                            item.span, "write e.g. `wait 2 seconds` or `wait until the camera sees "
+                                            "the orange ball`"))
+                    return
+                continue  # the condition that follows makes the wait
+            if isinstance(before, WaitOn) and isinstance(item, Head):  # "wait until C": a wait, and nothing else
+                test = item.test if item.kind == "while" else ir.negate(item.test)
+                self.body().append(ir.WaitWhile(test, span=_merge(before.span, item.span)))
+                continue
             if not isinstance(item, Head):
                 self.body().append(item)
                 actions_here.append(item)

@@ -56,7 +56,14 @@ class Sep:
     span: Span
 
 
-Item = ir.Action | ir.Repeat | Head | Sep | Keep
+@dataclass(frozen=True, slots=True)
+class WaitOn:
+    """`wait` with no time: it waits on the condition that must follow (`wait until C`, `wait while C`)."""
+
+    span: Span
+
+
+Item = ir.Action | ir.Repeat | Head | Sep | Keep | WaitOn
 
 
 class Word(str):
@@ -408,6 +415,9 @@ class _Builder(Transformer):
             raise CompileError([fail("E301", "a wait must last more than zero seconds", self._span(children),
                                      "use a positive time, e.g. `wait for 2 seconds`")])
         return ir.Wait(value, span=self._span(children))
+
+    def wait_on(self, children):
+        return WaitOn(self._span(children))
 
 
 MAX_REPEAT = 100
