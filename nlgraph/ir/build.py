@@ -358,6 +358,11 @@ class _Builder(Transformer):
                                      term.span, f"set it instead: `set the {term.text} to the left distance`")])
         return ir.Get(ir.Var(token.value, term.span), span=self._span(children))
 
+    def set_equal(self, children):
+        """"set the measurement value equal to the left distance"."""
+        set_word, token, car, _equal, to, value = children
+        return self.set([set_word, token, car, to, value])
+
     def set(self, children):
         _set, token, _car, _to, value = children
         term = self._term(token)
