@@ -309,8 +309,10 @@ class NodeRunner:
         if self.name == "message_broker":
             if not self.armed:  # the mission starts once every node is up, has its inputs and is connected
                 own = {"node": self.name, "subscribes": sorted(self.link.subscribed), "matched": self.link.matched()}
-                self.armed = all(self.heard.get(n, ("", 0.0, False))[2] for n in NODES if n != self.name) \
-                    and not unmatched([*self.beats.values(), own])
+                # and each was heard lately: a node whose beats stopped after its first would be "lost"
+                # by the watchdog at the mission's first tick
+                self.armed = all(n in self.heard and self.heard[n][2] and self.now - self.heard[n][1] <= WATCHDOG / 2
+                                 for n in NODES if n != self.name) and not unmatched([*self.beats.values(), own])
                 self.sensors_heard = self.now
                 return
             self._watch()
