@@ -137,6 +137,7 @@ class _Assembler:
         actions_here: list = []  # actions this sentence added at the current level
         trailing_if: int | None = None  # depth of an `A if C` block, closed by what follows
         previous: object = None
+        last_item: object = None
         for k, item in enumerate(items):
             if isinstance(item, Sep):
                 previous = item
@@ -147,16 +148,19 @@ class _Assembler:
                 trailing_if = None  # an `otherwise` makes it an ordinary choice
             after_action = previous is not None and not isinstance(previous, (Sep, Head))
             before, previous = previous, item
+            head_before, last_item = last_item, item  # the item before this one, separators aside
             if isinstance(item, Keep):
                 following = items[k + 1] if k + 1 < len(items) else None
                 if not (isinstance(following, Head) and following.kind in ("until", "while")):
-                    if _bounded(item.action) or not isinstance(item.action, MOTIONS):
+                    # "while C, keep following the wall": the loop does the keeping
+                    in_loop = isinstance(head_before, Head) and head_before.kind in ("while", "until")
+                    if not in_loop and (_bounded(item.action) or not isinstance(item.action, MOTIONS)):
                         self.errors.append(fail(
                             "E203", "missing information: `keep …` needs to know when to stop", item.span,
                             "add a condition right after it, e.g. `keep turning right 5 degrees until the "
                             "camera sees the ball`"))
                         continue
-                    item = item.action  # "keep moving forward" is the motion itself
+                    item = item.action  # "keep moving forward" is the motion itself (or the loop's body)
             if isinstance(item, WaitOn):
                 following = items[k + 1] if k + 1 < len(items) else None
                 if not (isinstance(following, Head) and following.kind in ("until", "while", "when")):

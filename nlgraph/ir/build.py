@@ -265,6 +265,14 @@ class _Builder(Transformer):
         span = self._span(children)
         return self._compare(ir.Var("forward_distance", span), (negation is not None, relation, value, span), span)
 
+    def side_obstacle_distance(self, children):
+        """"the wall in front is more than 30 inches away", "the wall on the left is under 20 inches"."""
+        _obstacle, direction, _is, negation, relation, value = children
+        span = self._span(children)
+        name = {"forward": "forward_distance", "backward": "back_distance", "left": "left_distance",
+                "right": "right_distance"}[direction]
+        return self._compare(ir.Var(name, span), (negation is not None, relation, value, span), span)
+
     def ability(self, children):
         _car, _can, negation, _turn, direction = children
         return ir.MacroCondition("can_turn", (("direction", direction),), negation is not None, self._span(children))
