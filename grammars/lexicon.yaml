@@ -70,8 +70,8 @@ terms:
   - {category: Conditionals, name: Continuation, token: ALSO, value: also, values: [also, additionally, in addition, and also, as well]}
 
   # ---- Macros
-  - {category: Macros, name: Avoid Action, token: AVOID, values: [avoid, evade, dodge, steer clear of, go around], inflect: verb}
-  - {category: Macros, name: Capability Action, token: CAN, values: [can, able, able to, is able to, could, may]}
+  - {category: Macros, name: Avoid Action, token: AVOID, values: [avoid, evade, dodge, steer clear of, go around, stay away from, keep away from, keep clear of], inflect: verb}
+  - {category: Macros, name: Capability Action, token: CAN, values: [can, able, able to, is able to, could, may, possible to, is possible to, it is possible to]}
   - {category: Macros, name: Existence Action, token: EXISTS, values: [exists, exist, there is, there are, there's]}
   - {category: Macros, name: Existence Action (copula), token: IS, values: [is, are, be, being, becomes]}
   - {category: Macros, name: Collision Action, token: HIT, values: [hit, hits, bump, bumps, crash into, crashes into, collide with, collides with, run into, runs into, touch, touches]}
@@ -81,6 +81,8 @@ terms:
   - {category: Negations, name: Negations, token: NOT, values: [not, "no", never, haven't, don't, doesn't, does not, do not, did not, didn't, has not, hasn't, have not, no longer, not any more, not anymore]}
   - {category: Actions, name: Backing up, tokens: [MOVE, BACKWARD], values: [back up, backs up, backing up, backed up]}
   - {category: Actions, name: Reversing, tokens: [MOVE, BACKWARD], values: [reverse], inflect: verb}
+  - {category: Actions, name: Left turn, tokens: [TURN, LEFT], values: [make a left turn, make a left, take a left turn, take a left, hang a left, do a left turn]}
+  - {category: Actions, name: Right turn, tokens: [TURN, RIGHT], values: [make a right turn, make a right, take a right turn, take a right, hang a right, do a right turn]}
   - {category: Actions, name: U-turn, tokens: [TURN, AROUND], values: [u-turn, u turn, uturn, make a u-turn, do a u-turn, make a u turn, do a u turn, turn back, turn round]}
   - {category: Negations, name: Nothing, tokens: [NOT, OBSTACLE], values: [nothing, no obstacle, no obstacles]}
   - {category: Negations, name: Negated Copula, tokens: [IS, NOT], values: ["isn't", "aren't", is not, are not, "is no", "are no"]}
