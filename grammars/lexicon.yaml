@@ -35,7 +35,7 @@ terms:
   - {category: Actions, name: Veer Action, token: VEER, values: [veer, steer, bear, drift], inflect: verb}
   - {category: Actions, name: Wait Action, token: WAIT, values: [wait, pause, sit, stay], inflect: verb}
   - {category: Actions, name: Get Action, token: GET, values: [get, measure, read, obtain, record, sense, take, check, remember, note], inflect: verb}
-  - {category: Actions, name: Set Action, token: SET, values: [set, change, assign, store, make], inflect: verb}
+  - {category: Actions, name: Set Action, token: SET, values: [set, change, assign, store, make, save], inflect: verb}
   - {category: Actions, name: Follow Action, token: FOLLOW, values: [follow, track, hug, trace, solve, navigate], inflect: verb}
 
   # ---- Units
@@ -73,7 +73,7 @@ terms:
   - {category: Macros, name: Avoid Action, token: AVOID, values: [avoid, evade, dodge, steer clear of, go around, stay away from, keep away from, keep clear of], inflect: verb}
   - {category: Macros, name: Capability Action, token: CAN, values: [can, able, able to, is able to, could, may, possible to, is possible to, it is possible to]}
   - {category: Macros, name: Existence Action, token: EXISTS, values: [exists, exist, there is, there are, there's]}
-  - {category: Macros, name: Existence Action (copula), token: IS, values: [is, are, be, being, becomes]}
+  - {category: Macros, name: Existence Action (copula), token: IS, values: [is, are, be, being, becomes, stays, remains, remain]}
   - {category: Macros, name: Collision Action, token: HIT, values: [hit, hits, bump, bumps, crash into, crashes into, collide with, collides with, run into, runs into, touch, touches]}
   - {category: Macros, name: Sight Action, token: SEE, values: [see, sees, detect, detects, spot, spots, find, finds, notice, notices, seeing, detecting, saw, seen, detected, spotted, found, noticed, sighted, visible, in view, in sight, in the picture]}
 
@@ -111,6 +111,7 @@ terms:
 
   # ---- Connectives
   - {category: Connectives, name: Comma, token: COMMA, values: [",", ";", ":"]}
+  - {category: Connectives, name: As, token: AS, values: [as]}  # "store the left distance as the measurement value"
   - {category: Connectives, name: And, token: AND, values: [and, then, and then, after that, next, afterwards]}
   - {category: Connectives, name: Or, token: OR, values: [or]}
   - {category: Connectives, name: For, token: FOR, values: [for, during]}

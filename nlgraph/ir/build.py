@@ -371,6 +371,11 @@ class _Builder(Transformer):
         set_word, token, car, _equal, to, value = children
         return self.set([set_word, token, car, to, value])
 
+    def set_as(self, children):
+        """"store the left distance as the measurement value", "save 30 inches in the measurement value"."""
+        set_word, value, _as, token = children
+        return self.set([set_word, token, None, None, value])
+
     def set(self, children):
         _set, token, _car, _to, value = children
         term = self._term(token)
