@@ -10,12 +10,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from nlgraph.context import CompileContext, context_for
-from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, has_errors
+from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, has_errors, warn
 from nlgraph.gcpause import paused_gc
 from nlgraph.grammar.correct import correct
-from nlgraph.grammar.keyterms import keyterms
+from nlgraph.grammar.keyterms import UNKNOWN, keyterms
+from nlgraph.grammar.parse import accepted_after
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
-from nlgraph.grammar.sentences import Sentence, sentences, world_directive
+from nlgraph.grammar.sentences import Sentence, sentences, trailing_comments, world_directive
 from nlgraph.instruction import Instruction
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.blocks import ParsedSentence, blocks
@@ -68,6 +69,22 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
     return parsed
 
 
+def _instruction_comments(source: Source, lexicon: Lexicon) -> list[Diagnostic]:
+    """W105 for a comment after an instruction that reads as one: nlgraph skips it, and the user
+    may not know (`move forward # then turn left` only moves)."""
+    found = []
+    for comment in trailing_comments(source):
+        terms = keyterms(comment, source, lexicon)
+        if len(terms) > MAX_SENTENCE_TERMS or any(t.type == UNKNOWN for t in terms):
+            continue
+        accepted = accepted_after(terms) if terms else None
+        if accepted is not None and "$END" in accepted:
+            found.append(warn("W105", f"this comment reads as an instruction (`{comment.text}`), and nlgraph "
+                              "skips everything after `#`", comment.span,
+                              "remove the `#` to run it, or reword the comment"))
+    return found
+
+
 def front_end(source: Source, lexicon: Lexicon | CompileContext) -> tuple[list[ir.Statement], list[Diagnostic], list[Span]]:
     """Text → nested statements with macros still unexpanded (phrase definitions as `Define`
     statements where they stand), every diagnostic found, and the span of every sentence."""
@@ -77,6 +94,8 @@ def front_end(source: Source, lexicon: Lexicon | CompileContext) -> tuple[list[i
     diagnostics.extend(notes)
     context = context.with_lexicon(with_phrases(context.lexicon, definitions))
     parsed = _parse(rest, source, context, diagnostics)
+    if source.name != "<macro>":
+        diagnostics.extend(_instruction_comments(source, context.lexicon))
     statements, notes = blocks(parsed)
     diagnostics.extend(notes)
     spans = [p.span for p in parsed]

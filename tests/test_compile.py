@@ -50,6 +50,15 @@ def test_comments_keep_line_numbers():
     assert sentences(source)[0].span.line == 3
 
 
+def test_a_comment_after_an_instruction_that_reads_as_one_is_shown():
+    """`stop # and wait 2 seconds` only stops: nlgraph says so (W105, at the comment); a comment
+    that is prose, or a whole line commented out, is quiet."""
+    compiled = compile_mission("move forward 1 foot # then turn left\nstop # done, the car is at the wall\n# turn left\n")
+    warned = [(d.code, d.span.line, d.span.column) for d in compiled.diagnostics if d.code == "W105"]
+    assert compiled.ok and warned == [("W105", 1, 23)]
+    assert len(compiled.instructions) == 2
+
+
 # ---- key terms
 def test_multi_word_terms_and_negations():
     assert kinds("if the left distance is not greater than 30") == [

@@ -50,6 +50,25 @@ def world_directive(text: str) -> str | None:
     return None
 
 
+def trailing_comments(source: Source) -> list[Sentence]:
+    """The comments that follow an instruction on its line (`move forward # then turn left`), as
+    sentences of their own: the compiler warns when one reads as an instruction."""
+    found = []
+    for match in _LINE.finditer(source.text):
+        if match.start() == match.end():
+            break
+        raw = match.group().rstrip("\n")
+        comment = raw.find("#")
+        if comment <= 0 or not raw[:comment].strip():
+            continue
+        text = raw[comment + 1:]
+        start = match.start() + comment + 1 + (len(text) - len(text.lstrip()))
+        end = match.start() + len(raw.rstrip())
+        if end > start:
+            found.append(Sentence(source.text[start:end], source.span(start, end), 0, 0))
+    return found
+
+
 def sentences(source: Source) -> list[Sentence]:
     """Split a mission into sentences.
 
