@@ -328,3 +328,34 @@ def test_compiled_instructions_have_exactly_the_fields_of_the_instruction_type()
                 expected = typing.get_origin(hints[key]) or hints[key]
                 assert isinstance(value, dict if expected is SourceRef else expected), (mission.stem, key, value)
             assert ins["source"].keys() <= source_hints.keys()
+
+
+# ---- the same meaning in two word orders is the same program
+ACTIONS = ["stop", "turn left", "move forward 10 inches", "pan the camera right", "move backward for 2 seconds",
+           "get the left distance", "turn right 45 degrees"]
+
+
+def _graph(text):
+    compiled = compile_mission(text)
+    assert compiled.ok, [d.message for d in compiled.diagnostics]
+    return [{k: v for k, v in ins.items() if k != "source"} for ins in compiled.instructions]
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.sampled_from(ACTIONS), st.integers(1, 30), st.sampled_from(ACTIONS))
+def test_an_action_after_a_time_waits_first_in_either_word_order(action, seconds, then):
+    """`A after N seconds` is `after N seconds, A`: the wait comes first (it once came after A)."""
+    unit = "second" if seconds == 1 else "seconds"
+    assert _graph(f"{action} after {seconds} {unit}, then {then}") == \
+        _graph(f"after {seconds} {unit}, {action}, then {then}") == \
+        _graph(f"wait {seconds} {unit}. {action}. {then}")
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.sampled_from(["move forward", "turn left", "follow the right wall", "get the left distance"]),
+       st.sampled_from(["the forward distance is greater than 20 inches", "the camera can not see the orange ball"]))
+def test_keeping_inside_a_loop_is_the_loop(action, condition):
+    """`while C, keep A` is `while C, A`: the loop does the keeping."""
+    keep = action.replace("move", "moving").replace("turn", "turning").replace("follow", "following")
+    keep = keep.replace("get", "getting")
+    assert _graph(f"while {condition}, keep {keep}") == _graph(f"while {condition}, {action}")
