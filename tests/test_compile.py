@@ -359,3 +359,16 @@ def test_keeping_inside_a_loop_is_the_loop(action, condition):
     keep = action.replace("move", "moving").replace("turn", "turning").replace("follow", "following")
     keep = keep.replace("get", "getting")
     assert _graph(f"while {condition}, keep {keep}") == _graph(f"while {condition}, {action}")
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.sampled_from(["follow the right wall", "follow the left wall using the measurement value", "follow the maze",
+                        "avoid the wall"]),
+       st.sampled_from(["the forward distance is less than 20 inches", "the camera sees the orange ball",
+                        "the right distance is greater than 50 inches"]),
+       st.booleans())
+def test_a_macro_until_a_condition_repeats_its_step_until_then(action, condition, keep):
+    """`follow the right wall until C` is `until C, follow the right wall`: the step again and again
+    until C (it was the whole standalone follow, then a wait for C that a stopped rover never ends)."""
+    said = action.replace("follow", "keep following").replace("avoid", "keep avoiding") if keep else action
+    assert _graph(f"{said} until {condition}") == _graph(f"until {condition}, {action}")

@@ -259,8 +259,12 @@ def _bounded(action) -> bool:
 
 
 def _repeats(item) -> bool:
-    """Whether `item until C` means doing the item again and again (a motion that ends by itself)."""
-    return _bounded(item.action if isinstance(item, Keep) else item)
+    """Whether `item until C` means doing the item again and again: a motion that ends by itself,
+    or a macro's step ("follow the right wall until C" is one step of wall following again and
+    again until C, as "until C, follow the right wall" is — not the whole standalone follow, then a
+    wait for C)."""
+    action = item.action if isinstance(item, Keep) else item
+    return _bounded(action) or isinstance(action, ir.MacroAction)
 
 
 def _describe(head: Head) -> str:
