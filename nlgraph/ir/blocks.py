@@ -205,7 +205,8 @@ class _Assembler:
                 if isinstance(last, Keep):
                     self.body()[-1] = last = last.action
                     actions_here[-1] = last
-                if isinstance(last, ir.Turn) and last.degrees is None and last.seconds is None:
+                if item.kind != "when" and isinstance(last, ir.Turn) and last.degrees is None and last.seconds is None:
+                    # "turn left until C" turns until C; "turn left when C" waits, then turns 90°
                     self.body()[-1] = last = dataclasses.replace(last, continuous=True)
                     actions_here[-1] = last
                 self.wait(item, actions_here, trailing=after_action)
