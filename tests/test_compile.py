@@ -372,3 +372,15 @@ def test_a_macro_until_a_condition_repeats_its_step_until_then(action, condition
     until C (it was the whole standalone follow, then a wait for C that a stopped rover never ends)."""
     said = action.replace("follow", "keep following").replace("avoid", "keep avoiding") if keep else action
     assert _graph(f"{said} until {condition}") == _graph(f"until {condition}, {action}")
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.sampled_from(ACTIONS + ["turn left", "move forward", "follow the right wall"]),
+       st.sampled_from(["the forward distance is less than 20 inches", "the camera sees the orange ball",
+                        "the car can turn left"]))
+def test_a_condition_before_or_after_its_action_is_the_same_program(action, condition):
+    """`A unless C` = `unless C, A` = `if not C, A`; `A when C` = `when C, A` (`turn left when C`
+    once turned until C)."""
+    assert _graph(f"{action} unless {condition}") == _graph(f"unless {condition}, {action}") == \
+        _graph(f"if not {condition}, {action}")
+    assert _graph(f"{action} when {condition}") == _graph(f"when {condition}, {action}")

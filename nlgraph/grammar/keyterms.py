@@ -119,6 +119,23 @@ def _again_adds_nothing(terms: list[KeyTerm], words, i: int) -> bool:
     return following != ["and", "again"]
 
 
+ACTION_STARTS = frozenset({"MOVE", "TURN", "STOP", "PAN", "GET", "SET", "FOLLOW", "AVOID", "VEER", "WAIT", "KEEP",
+                           "REPEAT", "PHRASE", "CENTER"})
+
+
+def _if_not(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """`if not` before a condition is `unless` ("if not the camera sees the ball, …"); before an
+    action, or a comma, it is `otherwise` ("… if not, turn right", "if not turn right")."""
+    for k, term in enumerate(terms):
+        if term.type != "UNLESS" or term.value != "if not":
+            continue
+        following = [t.type for t in terms[k + 1:k + 3]]
+        if not following or following[0] in ACTION_STARTS or following[:1] == ["CAR"] and following[1:] and \
+                following[1] in ACTION_STARTS:
+            terms[k] = KeyTerm("OTHERWISE", "otherwise", term.span, term.text)
+    return terms
+
+
 def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
              replaced: dict[int, str] | None = None) -> list[KeyTerm]:
     """The key terms of one sentence; words that are neither key terms nor filler come out as
@@ -174,6 +191,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             if n > 1 and (i + n > len(words) or tuple(w for w, _, _ in words[i + 1:i + n]) != phrase[1:]):
                 continue
             meaning = lexicon.phrases[phrase]
+            if phrase == ("if", "not") and i + n < len(words) and words[i + n][0] != ",":
+                meaning = (("UNLESS", "if not"),)  # "if not C, A" is "unless C, A"; see _if_not
             span = span_of(words[i][1], words[i + n - 1][2])
             text = source.text[span.start:span.end]
             terms.extend(KeyTerm(t, v, span, text) for t, v in meaning)
@@ -186,4 +205,4 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
-    return terms
+    return _if_not(terms)
