@@ -64,7 +64,7 @@ terms:
   - {category: Conditionals, name: Inverted Conditionals, token: UNTIL, value: until, values: [until, till, til, up until]}
   - {category: Conditionals, name: Normal Conditionals, token: WHILE, value: while, values: [while, as long as, whilst, for as long as]}
   - {category: Conditionals, name: Wait Conditionals, token: WHEN, value: when, values: [when, after, whenever, as soon as, once]}
-  - {category: Conditionals, name: Check Conditionals, token: IF, value: if, values: [if, in case]}
+  - {category: Conditionals, name: Check Conditionals, token: IF, value: if, values: [if, in case, only if, if and only if]}
   - {category: Conditionals, name: Negated Conditionals, token: UNLESS, value: unless, values: [unless, except if, except when]}
   - {category: Conditionals, name: Alternative, token: OTHERWISE, value: otherwise, values: [otherwise, else, or else, if not]}
   - {category: Conditionals, name: Continuation, token: ALSO, value: also, values: [also, additionally, in addition, and also, as well]}
@@ -112,7 +112,7 @@ terms:
   # ---- Connectives
   - {category: Connectives, name: Comma, token: COMMA, values: [",", ";", ":"]}
   - {category: Connectives, name: As, token: AS, values: [as]}  # "store the left distance as the measurement value"
-  - {category: Connectives, name: And, token: AND, values: [and, then, and then, after that, next, afterwards]}
+  - {category: Connectives, name: And, token: AND, values: [and, then, and then, after that, and after that, next, and next, afterwards, and afterwards]}
   - {category: Connectives, name: Or, token: OR, values: [or]}
   - {category: Connectives, name: For, token: FOR, values: [for, during]}
   - {category: Connectives, name: To, token: TO, values: [to, toward, towards, into]}

@@ -383,4 +383,7 @@ def test_a_condition_before_or_after_its_action_is_the_same_program(action, cond
     once turned until C)."""
     assert _graph(f"{action} unless {condition}") == _graph(f"unless {condition}, {action}") == \
         _graph(f"if not {condition}, {action}")
-    assert _graph(f"{action} when {condition}") == _graph(f"when {condition}, {action}")
+    assert _graph(f"{action} when {condition}") == _graph(f"when {condition}, {action}") == \
+        _graph(f"{action}, when {condition}")  # a comma before a last condition changes nothing
+    assert _graph(f"{action}, if {condition}") == _graph(f"{action} only if {condition}") == \
+        _graph(f"if {condition}, {action}")

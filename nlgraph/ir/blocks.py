@@ -149,6 +149,10 @@ class _Assembler:
             after_action = previous is not None and not isinstance(previous, (Sep, Head))
             before, previous = previous, item
             head_before, last_item = last_item, item  # the item before this one, separators aside
+            if (isinstance(item, Head) and item.kind in ("if", "when", "until", "while") and isinstance(before, Sep)
+                    and head_before is not None and not isinstance(head_before, (Head, WaitOn))
+                    and all(isinstance(rest, Sep) for rest in items[k + 1:])):
+                after_action = True  # "turn left, when C" ends the sentence: C belongs to the action before it
             if isinstance(item, Keep):
                 following = items[k + 1] if k + 1 < len(items) else None
                 if not (isinstance(following, Head) and following.kind in ("until", "while")):
