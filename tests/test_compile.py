@@ -45,6 +45,11 @@ def test_decimals_do_not_split_and_full_stops_do():
     assert texts("move forward for 2.5 seconds. turn left.") == ["move forward for 2.5 seconds.", "turn left."]
 
 
+def test_a_full_stop_after_a_number_ends_the_sentence():
+    assert texts("set the speed to 25. move forward for 2.5 seconds. stop") == [
+        "set the speed to 25.", "move forward for 2.5 seconds.", "stop"]
+
+
 def test_comments_keep_line_numbers():
     source = Source("m.txt", "# world: maze1\n# a note\nturn left\n")
     assert sentences(source)[0].span.line == 3

@@ -25,6 +25,7 @@ class Sentence:
 
 
 _LINE = re.compile(r"[^\n]*\n?")
+_NUMBER_STOP = re.compile(r"(?<=\d)\.(?=\s+[A-Za-z])")  # "set the speed to 25. move forward"
 _INNER_STOP = re.compile(r"[.!?]")  # a full stop (or ! ?) before a chunk's last character
 # "1. move forward", "2) turn left", "- stop", "* stop": a list marker is not part of the step
 _LIST_MARKER = re.compile(r"(?:\d{1,3}[.)]|[-*•])\s+")
@@ -126,5 +127,13 @@ def sentences(source: Source) -> list[Sentence]:
             result.append(Sentence(chunk, source.span(start, end), par, indent))
             continue
         for a, b in tokenizer.span_tokenize(chunk):
-            result.append(Sentence(chunk[a:b], source.span(start + a, start + b), par, indent))
+            # Punkt keeps "25. move" together (a number, then a lower-case word, looks like an
+            # ordinal to it); in a mission that full stop ends "set the speed to 25"
+            cuts = [a] + [a + m.end() for m in _NUMBER_STOP.finditer(chunk[a:b])] + [b]
+            for x, y in zip(cuts, cuts[1:], strict=False):
+                piece = chunk[x:y].rstrip()
+                lead = len(piece) - len(piece.lstrip())
+                if piece.strip():
+                    result.append(Sentence(piece.strip(), source.span(start + x + lead, start + x + len(piece)), par,
+                                           indent))
     return result
