@@ -38,3 +38,20 @@ class Instruction(_Fields, total=False):
 
 
 InstructionLike = Mapping[str, Any]  # an instruction not yet verified, e.g. read from a JSON file
+
+
+def awaited(parameters: Mapping[str, Any]) -> list[str]:
+    """What a RUN waits for before the next instruction: its parameters marked active."""
+    return [k for k, v in parameters.items() if k != "count" and isinstance(v, dict) and v.get("status") == "active"]
+
+
+def stops_by_itself(movement: Mapping[str, Any]) -> bool:
+    """A motion with an end of its own: a distance, an angle or a time (`then_stop`)."""
+    return any(k in movement for k in ("angle", "distance", "then_stop"))
+
+
+def starts_timer(ins: InstructionLike) -> bool:
+    """A RUN that starts a timer without waiting for it (`for 5 seconds, …`): `timer_N` runs on."""
+    params = ins["parameters"]
+    return (isinstance(ins.get("timer"), dict) and isinstance(params.get("timer"), dict)
+            and params["timer"].get("status") == "inactive")

@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from nlgraph.instruction import InstructionLike
+from nlgraph.instruction import InstructionLike, awaited
 from nlgraph.conditions import evaluate
 from nlgraph.kinds import Outcome
 from nlgraph.vocabulary import BROADCAST, TIMER_PREFIX, VARIABLES
@@ -182,8 +182,7 @@ class MessageBroker:
                 target = ins["inst_next"]
             elif kind == "run":
                 self.port.publish("instruction", ins)
-                active = {k: False for k, v in params.items()
-                          if k != "count" and isinstance(v, dict) and v.get("status") == "active"}
+                active = {k: False for k in awaited(params)}
                 if active:
                     self.pending = active
                     return

@@ -30,7 +30,7 @@ from dataclasses import dataclass, field, replace
 import z3
 
 from nlgraph.conditions import comparisons, compound_kind, describe
-from nlgraph.instruction import InstructionLike
+from nlgraph.instruction import InstructionLike, awaited, starts_timer, stops_by_itself
 from nlgraph.verify.promela import SENSOR_MAX, SENSOR_MIN, TESTS, TOP_SPEED
 from nlgraph.vocabulary import TIMER_PREFIX
 
@@ -43,7 +43,6 @@ SHORT = {"forward_distance": "front", "back_distance": "back", "left_distance": 
          "measurement_value": "measurement value", "ball_seen": "ball seen"}
 OPS = {"less": "<", "greater": ">", "less_equal": "<=", "greater_equal": ">=", "equal": "=", "not_equal": "!="}
 NEGATED = {"less": ">=", "greater": "<=", "less_equal": ">", "greater_equal": "<", "equal": "!=", "not_equal": "="}
-BOUNDED_MOVES = ("then_stop", "distance", "angle")
 MOTIONS = {"forward": "forward", "veer_left": "forward", "veer_right": "forward", "backward": "backward",
            "stop": "stopped"}  # what a movement does to the readings ahead; any other turns
 # the sonar pings every 60 ms (nlgraph/sim/loop.py: PING_EVERY × DT), so at top speed a new reading
@@ -448,12 +447,12 @@ class _Search:
         timer = ins.get("timer") if isinstance(ins.get("timer"), dict) else None
         if movement is not None:
             state = replace(state, motion=MOTIONS.get(movement.get("direction"), "turning"))
-        if timer is not None and isinstance(params.get("timer"), dict) and params["timer"].get("status") == "inactive":
+        if timer is not None and starts_timer(ins):
             timers = dict(state.timers)
             timers[int(timer["inst_count"])] = z3.BoolVal(False)
             state = replace(state, timers=tuple(sorted(timers.items(), key=lambda kv: kv[0])),
                             running=state.running | {int(timer["inst_count"])})
-        active = [k for k, v in params.items() if k != "count" and isinstance(v, dict) and v.get("status") == "active"]
+        active = awaited(params)
         if not active:
             return self.go(pc, ins["inst_next"], state)
         # a pan head already facing its side answers at the next tick; anything else may take longer
@@ -463,7 +462,7 @@ class _Search:
         state = self.tick(state, once)
         if pan is not None:
             state = replace(state, pan_dir=str(pan.get("direction")))
-        if movement is not None and any(movement.get(k) for k in BOUNDED_MOVES):
+        if movement is not None and stops_by_itself(movement):
             state = replace(state, motion="stopped")
         return ins["inst_next"], state  # the wait was the tick
 
@@ -556,21 +555,18 @@ def _canonical(terms: list) -> tuple[str, ...]:
     return tuple(texts)
 
 
-def _show(c: dict) -> str:
+def _show(c: dict, ops: dict = OPS) -> str:
     second = c["param_2"]
     shown = SHORT.get(second, second) if isinstance(second, str) else (str(second).lower() if isinstance(second, bool)
                                                                          else f"{second:g}")
-    return f"{SHORT.get(c['param_1'], c['param_1'])} {OPS.get(c['equality'], c['equality'])} {shown}"
+    return f"{SHORT.get(c['param_1'], c['param_1'])} {ops.get(c['equality'], c['equality'])} {shown}"
 
 
 def _requirement(ins: InstructionLike, edge: str, text: str) -> str:
     if edge == "true":
         return text
     params = ins["parameters"]
-    if compound_kind(params) is None:
-        return _show({**params, "equality": "~" + params["equality"]}).replace(
-            f"~{params['equality']}", NEGATED.get(params["equality"], "not " + params["equality"]))
-    return f"not ({text})"
+    return _show(params, NEGATED) if compound_kind(params) is None else f"not ({text})"
 
 
 def branches(instructions: Sequence[InstructionLike], environment: str = "static", unroll: int = UNROLL,
@@ -579,7 +575,10 @@ def branches(instructions: Sequence[InstructionLike], environment: str = "static
     the environment; with the requirements that rule each one out (z3's unsat core)."""
     started = time.monotonic()
     search = _Search(instructions, environment, unroll)
-    complete = search.search(started + time_limit)
+    try:
+        complete = search.search(started + time_limit)
+    except z3.Z3Exception as problem:  # a formula z3 cannot take: claim nothing rather than fail
+        return Branches((), False, unroll, search.states, time.monotonic() - started, f"z3 stopped: {problem}")
     seconds = time.monotonic() - started
     if not complete:
         note = (f"over the time budget of {time_limit:g} s" if time.monotonic() - started >= time_limit

@@ -43,7 +43,7 @@ from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 from nlgraph.conditions import comparisons, compound_kind
-from nlgraph.instruction import InstructionLike
+from nlgraph.instruction import InstructionLike, awaited, starts_timer, stops_by_itself
 from nlgraph.vocabulary import TIMER_PREFIX
 
 ENVIRONMENTS = ("static", "free")
@@ -90,7 +90,7 @@ def termination_formula(instructions: Sequence[InstructionLike]) -> str:
     """`<> ended` under the fairness assumptions this mission can need."""
     needs = {"drives": bool(_motions(instructions) & set(STRAIGHT)),
              "ball": "ball_seen" in _tested_names(instructions),
-             "timers": any(_starts_timer(ins) for ins in instructions)}
+             "timers": any(starts_timer(ins) for ins in instructions)}
     assumed = [FAIRNESS[k] for k, needed in needs.items() if needed]
     return f"({' && '.join(assumed)}) -> <> ended" if assumed else "<> ended"
 
@@ -145,13 +145,6 @@ def _tested_names(instructions: Sequence[InstructionLike]) -> set[str]:
 
 def _motions(instructions: Sequence[InstructionLike]) -> set:
     return {ins["movement"].get("direction") for ins in instructions if isinstance(ins.get("movement"), dict)}
-
-
-def _starts_timer(ins: InstructionLike) -> bool:
-    """A RUN that starts a timer without waiting for it (`for 5 seconds, …`): `timer_N` runs on."""
-    params = ins["parameters"]
-    return (isinstance(ins.get("timer"), dict) and isinstance(params.get("timer"), dict)
-            and params["timer"].get("status") == "inactive")
 
 
 AHEAD = frozenset({"forward_distance", "back_distance"})  # the fixed sensors
@@ -375,10 +368,10 @@ class _Writer:
             length = self.length(ins)
             if length is not None and self.prop == "safety":
                 self.emit(self.bound_for("back" if direction == "backward" else "front", length))
-        if timer is not None and _starts_timer(ins):
+        if timer is not None and starts_timer(ins):
             slot = self.timers.index(int(timer["inst_count"]))
             self.emit(f"  t_run[{slot}] = true; t_exp[{slot}] = false;")
-        active = [k for k, v in params.items() if k != "count" and isinstance(v, dict) and v.get("status") == "active"]
+        active = awaited(params)
         if not active:
             self.jump(index, ins["inst_next"])
             return
@@ -405,7 +398,7 @@ class _Writer:
             self.emit("  waited = 0;")
         if pan is not None and pan.get("direction") in PANS:
             self.emit(f"  pan_dir = {PANS[pan['direction']]};")
-        if movement is not None and (movement.get("then_stop") or "distance" in movement or "angle" in movement):
+        if movement is not None and stops_by_itself(movement):
             self.emit("  motion = STOPPED; bound = 0;")
         if "waiting" in self.propositions:
             self.emit("  waiting = false;")

@@ -8,7 +8,7 @@ from collections import deque
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
-from nlgraph.instruction import InstructionLike
+from nlgraph.instruction import InstructionLike, stops_by_itself
 from nlgraph.conditions import comparisons
 from nlgraph.diagnostics import WARNING, Diagnostic, fail, warn
 from nlgraph.kinds import Severity
@@ -54,7 +54,7 @@ def _effects(ins: InstructionLike) -> Effects:
             pan = frozenset({head["direction"]})
         movement = ins.get("movement")
         if isinstance(movement, dict):
-            bounded = movement.get("direction") == "stop" or any(k in movement for k in ("angle", "distance", "then_stop"))
+            bounded = movement.get("direction") == "stop" or stops_by_itself(movement)
             motion = STOPPED if bounded else MOVING
     return stores, pan, motion
 
