@@ -94,8 +94,6 @@ def front_end(source: Source, lexicon: Lexicon | CompileContext) -> tuple[list[i
     diagnostics.extend(notes)
     context = context.with_lexicon(with_phrases(context.lexicon, definitions))
     parsed = _parse(rest, source, context, diagnostics)
-    if source.name != "<macro>":
-        diagnostics.extend(_instruction_comments(source, context.lexicon))
     statements, notes = blocks(parsed)
     diagnostics.extend(notes)
     spans = [p.span for p in parsed]
@@ -133,6 +131,7 @@ def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = 
     context = context_for(lexicon or load_lexicon())
     source = Source(name, text)
     statements, diagnostics, sentence_spans = front_end(source, context)
+    diagnostics.extend(_instruction_comments(source, context.lexicon))  # the user's text only, not macro templates
     diagnostics.sort(key=lambda d: (d.span.start, d.severity != "error"))
     if not any(not isinstance(s, ir.Define) for s in statements) and not has_errors(diagnostics):
         diagnostics.append(fail("E200", "the mission has no instructions", source.span(0, 0),

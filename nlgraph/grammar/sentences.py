@@ -51,20 +51,25 @@ def world_directive(text: str) -> str | None:
     return None
 
 
+def _lines(text: str):
+    """(where the line starts, the line without its newline, where its `#` is or -1), line by line."""
+    for match in _LINE.finditer(text):
+        if match.start() == match.end():
+            break
+        raw = match.group().rstrip("\n")
+        yield match.start(), raw, raw.find("#")
+
+
 def trailing_comments(source: Source) -> list[Sentence]:
     """The comments that follow an instruction on its line (`move forward # then turn left`), as
     sentences of their own: the compiler warns when one reads as an instruction."""
     found = []
-    for match in _LINE.finditer(source.text):
-        if match.start() == match.end():
-            break
-        raw = match.group().rstrip("\n")
-        comment = raw.find("#")
+    for line_start, raw, comment in _lines(source.text):
         if comment <= 0 or not raw[:comment].strip():
             continue
         text = raw[comment + 1:]
-        start = match.start() + comment + 1 + (len(text) - len(text.lstrip()))
-        end = match.start() + len(raw.rstrip())
+        start = line_start + comment + 1 + (len(text) - len(text.lstrip()))
+        end = line_start + len(raw.rstrip())
         if end > start:
             found.append(Sentence(source.text[start:end], source.span(start, end), 0, 0))
     return found
@@ -87,12 +92,7 @@ def sentences(source: Source) -> list[Sentence]:
     group_start: int | None = None
     group_end = 0
     group_indent = 0
-    for match in _LINE.finditer(text):
-        if match.start() == match.end():
-            break
-        line_start = match.start()
-        raw = match.group().rstrip("\n")
-        comment = raw.find("#")
+    for line_start, raw, comment in _lines(text):
         if comment >= 0:
             raw = raw[:comment]
         stripped = raw.strip()
