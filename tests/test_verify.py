@@ -142,6 +142,25 @@ def test_ends_moving():
     assert "V207" not in codes(program("move forward for 2 seconds"))
 
 
+@pytest.mark.parametrize("text", ["move forward. turn left. stop", "move forward then back. stop",
+                                  "move forward. get the left distance. stop",
+                                  "move forward. if the left distance is greater than 30 inches, turn left. stop",
+                                  "while the forward distance is greater than 20 inches, move forward, turn left 10 "
+                                  "degrees. stop"])
+def test_motion_replaced_at_once(text):
+    # the rover would not move at all: it must not pass silently
+    found = [d for d in verify_instructions(program(text)) if d.code == "V208"]
+    assert found and "replaces it at once: the rover does not move forward" in found[0].message
+
+
+@pytest.mark.parametrize("text", ["move forward. pan the camera left. stop", "move forward. wait 2 seconds. stop",
+                                  "move forward. move forward 10 inches. stop",
+                                  "move forward\nwhen the car is 30 inches from the wall, stop",
+                                  "while the forward distance is greater than 20 inches, move forward\nstop"])
+def test_motion_that_lasts(text):
+    assert "V208" not in codes(program(text))
+
+
 # ---- mutations of valid graphs are caught
 VALID = [program(p.read_text(encoding="utf-8")) for p in CORPUS if "6_" in p.name]
 

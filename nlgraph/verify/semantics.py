@@ -8,12 +8,13 @@ from collections import deque
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
-from nlgraph.instruction import InstructionLike, stops_by_itself
+from nlgraph.instruction import InstructionLike, awaited, stops_by_itself
 from nlgraph.conditions import comparisons
 from nlgraph.diagnostics import WARNING, Diagnostic, fail, warn
 from nlgraph.kinds import Severity
 from nlgraph.vocabulary import DISTANCES, SENSED_DISTANCES, SENSOR_RANGE, has_default, is_live
 from nlgraph.verify.cfg import Edges, ProgramGraph
+from nlgraph.verify.dot import describe_instruction
 from nlgraph.verify.rules import Findings, rule, run_rules
 
 TESTS = {"check", "check_alt", "loop", "loop_wait"}
@@ -247,8 +248,53 @@ def ends_stopped(flow: Flow) -> Findings:
             return  # one report is enough
 
 
+def _replacing_motion(flow: Flow, start: int) -> int | None:
+    """The first other motion some path reaches from the motion at `start` before any time passes:
+    through GETs, SETs and tests, up to a RUN that waits, a `loop_wait` or a loop (whose next pass
+    is the next tick)."""
+    instructions = flow.graph.instructions
+    direction = instructions[start]["movement"].get("direction")
+    seen = {start}
+    queue = deque(target for target, _ in flow.graph.succ[start])
+    while queue:
+        node = queue.popleft()
+        if node < 0 or node in seen:
+            continue
+        seen.add(node)
+        ins = instructions[node]
+        kind = ins["inst_type"]
+        movement = ins.get("movement") if kind == "run" else None
+        if isinstance(movement, dict):
+            if movement.get("direction") != direction:
+                return node
+            continue
+        if kind in ("loop", "loop_wait") or (kind == "run" and awaited(ins["parameters"])):
+            continue
+        queue.extend(target for target, _ in flow.graph.succ[node])
+    return None
+
+
+@rule("V208", W, "a motion without an end that the next motion replaces before any time passes")
+def motions_last(flow: Flow) -> Findings:
+    for index, ins in flow.reached:
+        if flow.effects[index][2] is not MOVING:
+            continue
+        replacing = _replacing_motion(flow, index)
+        if replacing is not None:
+            movement = {k: v for k, v in ins["movement"].items() if k != "speed"}
+            what = describe_instruction({**ins, "movement": movement})
+            then = describe_instruction(flow.graph.instructions[replacing])
+            line = flow.graph.span(replacing).line
+            far = "" if what.startswith("veer") else f"`{what} 10 inches`, "
+            yield index, warn(
+                "V208", f"`{what}` has no end, and `{then}` (line {line}) replaces it at once: the rover does not "
+                f"{what}", flow.graph.span(index),
+                f"say how far, how long or until when, e.g. {far}`{what} for 2 seconds` or "
+                f"`{what} until the forward distance is less than 20 inches`")
+
+
 SEMANTIC_RULES = (measured_before_read, pan_faces_the_side_read, units_match, tests_can_differ,
-                  loop_conditions_change, waits_can_end, ends_stopped)
+                  loop_conditions_change, waits_can_end, ends_stopped, motions_last)
 
 
 def check_semantics(graph: ProgramGraph) -> list[Diagnostic]:
