@@ -63,7 +63,7 @@ terms:
   # ---- Conditionals
   - {category: Conditionals, name: Inverted Conditionals, token: UNTIL, value: until, values: [until, till, til, up until]}
   - {category: Conditionals, name: Normal Conditionals, token: WHILE, value: while, values: [while, as long as, whilst, for as long as]}
-  - {category: Conditionals, name: Wait Conditionals, token: WHEN, value: when, values: [when, after, whenever, as soon as, once]}
+  - {category: Conditionals, name: Wait Conditionals, token: WHEN, value: when, values: [when, after, as soon as, once]}
   - {category: Conditionals, name: Check Conditionals, token: IF, value: if, values: [if, in case, only if, if and only if]}
   - {category: Conditionals, name: Negated Conditionals, token: UNLESS, value: unless, values: [unless, except if, except when]}
   - {category: Conditionals, name: Alternative, token: OTHERWISE, value: otherwise, values: [otherwise, else, or else, if not]}
@@ -103,6 +103,13 @@ terms:
   # `N times` is read as one COUNT term; these say it in one word
   - {category: Repetition, name: Twice, token: COUNT, value: "2.0", values: [twice, two times over]}
   - {category: Repetition, name: Thrice, token: COUNT, value: "3.0", values: [thrice]}
+  # `once` before the sentence's end, a comma or `and`/`then` says one time, as without it ("turn
+  # left once"); before a condition it is `when` ("once the camera sees the ball, stop")
+  # Words that ask for a repetition or a reading nlgraph does not guess: always an error (E208),
+  # whose help is the entry's value. A user's lexicon can refuse words the same way.
+  - {category: Refused, name: Every time, token: REFUSED, value: "`when …` acts once, the first time its condition holds; to act every time it holds, test it inside a loop: `while the camera does not see the ball, if the forward distance is less than 20 inches, turn left`", values: [whenever, every time, each time]}
+  - {category: Refused, name: Endless, token: REFUSED, value: "nlgraph runs nothing without an end: say how many times or until when, e.g. `repeat 3 times, turn left` or `until the camera sees the ball, turn left 10 degrees`", values: [forever, for ever, always, continuously, continually, repeatedly, constantly, endlessly, every, each]}
+  - {category: Refused, name: Again, token: REFUSED, value: "write the action out again, or say how many times: `turn left twice`, `repeat 3 times, move forward 1 foot, turn left`", values: [again]}
 
   # ---- Speeds (percent of top speed) for one motion
   - {category: Speeds, name: Slow, token: PACE, value: "25", values: [slowly, slow, at low speed, at a slow speed, gently, carefully]}

@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from nlgraph.diagnostics import Diagnostic, Source, fail, warn
-from nlgraph.grammar.keyterms import UNKNOWN, KeyTerm, keyterms
+from nlgraph.grammar.keyterms import REFUSED, UNKNOWN, KeyTerm, keyterms
 from nlgraph.grammar.lexicon import Lexicon
 from nlgraph.grammar.parse import accepted_after, describe_expected
 from nlgraph.grammar.sentences import Sentence
@@ -31,23 +31,22 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[Ke
     """The sentence's terms with every UNKNOWN settled, plus W101 warnings or E208 errors;
     `suggestions(word)` gives the lexicon words a misspelling may have meant (a cached
     close_words)."""
-    if not any(t.type == UNKNOWN for t in terms):
+    if not any(t.type in (UNKNOWN, REFUSED) for t in terms):
         return terms, []
     diagnostics: list[Diagnostic] = []
     replaced: dict[int, str] = {}
     failed = False
-    unknown = [t for t in terms if t.type == UNKNOWN]
+    unknown = [t for t in terms if t.type in (UNKNOWN, REFUSED)]
     for number, term in enumerate(unknown):
         if failed and number >= MAX_REPORTED:
             rest = len(unknown) - number
             diagnostics.append(fail("E208", f"{rest} more unknown word{'s' * (rest != 1)} in this sentence",
                                     term.span, "fix the words above first; each must be a key term or filler"))
             break
-        if term.value == "again":  # never a misspelling: a repetition nlgraph will not guess
+        if term.type == REFUSED:  # the lexicon's value says what to write instead
             failed = True
-            diagnostics.append(fail("E208", "`again` here would repeat something, and nlgraph does not guess what",
-                                    term.span, "write the action out again, or say how many times: `turn left "
-                                    "twice`, `repeat 3 times, move forward 1 foot, turn left`"))
+            diagnostics.append(fail("E208", f"`{term.text}` here asks for something nlgraph does not guess",
+                                    term.span, term.value))
             continue
         if failed:  # the sentence is wrong already: say what the word is, without retrying the grammar
             diagnostics.append(fail("E208", f"unknown word `{term.text}`: it is not a key term, and nlgraph "

@@ -16,6 +16,7 @@ from nlgraph.grammar.sentences import Sentence
 from nlgraph.grammar.words import words_of
 
 UNKNOWN = "UNKNOWN"
+REFUSED = "REFUSED"  # a lexicon word that is always an error, with the entry's value as help
 # punctuation that carries no meaning (a comma or semicolon is a key term)
 QUIET = frozenset({".", "!", "?", "'", '"', "(", ")", "-", "–", "—", "`"})
 # unit marks that only mean a unit right after a number: "12 in", 12", 5'
@@ -109,6 +110,9 @@ def _and_a_half(words, value: float, j: int) -> tuple[float, int]:
     return value, j
 
 
+_ONCE_ENDS = frozenset({",", ";", "and", "then"})  # after these `once` is a count; before a condition, `when`
+
+
 def _again_adds_nothing(terms: list[KeyTerm], words, i: int) -> bool:
     """`again` right after an action says only that it happened before ("then turn left again").
     After a comma or `and` ("…, and again", "do that again") or as "again and again" it asks for
@@ -180,6 +184,9 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             continue
         if word == "again" and _again_adds_nothing(terms, words, i):  # "turn left again": one more turn
             i += 1
+            continue
+        if word == "once" and terms and (i + 1 == len(words) or words[i + 1][0] in _ONCE_ENDS):
+            i += 1  # "turn left once": one time, as without it
             continue
         if word in _AFTER_NUMBER and terms and terms[-1].type == "NUMBER":
             span = span_of(start, end)
