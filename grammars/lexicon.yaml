@@ -53,11 +53,11 @@ terms:
   - {category: Units, name: Speed Units, token: PERCENT, value: percent, values: [percent, "%", per cent]}
 
   # ---- Magnitudes (comparisons)
-  - {category: Magnitudes, name: Larger Magnitudes, token: GREATER, value: greater, values: [greater, more, above, larger, bigger, higher, farther, further, over, longer, greater than or equal]}
+  - {category: Magnitudes, name: Larger Magnitudes, token: GREATER, value: greater, values: [greater, more, above, larger, bigger, higher, farther, further, over, longer]}
   - {category: Magnitudes, name: Smaller Magnitudes, token: LESS, value: less, values: [less, fewer, below, smaller, lower, closer, nearer, under, shorter]}
   - {category: Magnitudes, name: Equivalent Magnitudes, token: EQUAL, value: equal, values: [same, equal, equals, exactly, the same as]}
-  - {category: Magnitudes, name: At Least, token: ATLEAST, value: greater_equal, values: [at least, no less than, not less than]}
-  - {category: Magnitudes, name: At Most, token: ATMOST, value: less_equal, values: [at most, no more than, not more than, within]}
+  - {category: Magnitudes, name: At Least, token: ATLEAST, value: greater_equal, values: [at least, no less than, not less than, greater than or equal to, greater than or equal, more than or equal to, greater or equal to, equal to or greater than, equal to or more than, greater than or equals]}
+  - {category: Magnitudes, name: At Most, token: ATMOST, value: less_equal, values: [at most, no more than, not more than, within, less than or equal to, less than or equal, equal to or less than, less or equal to, smaller than or equal to, less than or equals]}
   - {category: Magnitudes, name: Than, token: THAN, values: [than, as]}
 
   # ---- Conditionals

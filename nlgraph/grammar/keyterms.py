@@ -110,6 +110,22 @@ def _and_a_half(words, value: float, j: int) -> tuple[float, int]:
     return value, j
 
 
+_ABOUT_A_NUMBER = ("before a number this reads as \"roughly\", which nlgraph does not guess; `turn around` alone is a "
+                   "half turn (180°), and for an angle say which way and how far: `turn left 45 degrees`")
+
+
+def _roughly(words, j: int) -> bool:
+    """A number of degrees (or none) after `around`/`about`: "turn about 45 degrees" means roughly
+    45, not a half turn. A count ("turn around 3 times") and 180 itself are a half turn."""
+    if j >= len(words) or not (words[j][0][0].isdigit() or words[j][0] in _NUMBER_WORDS):
+        return False
+    number = _read_number(words, j)
+    if number is None:
+        return False
+    value, after = number
+    return value != 180 and (after >= len(words) or words[after][0] not in ("times", "time"))
+
+
 _ONCE_ENDS = frozenset({",", ";", "and", "then"})  # after these `once` is a count; before a condition, `when`
 
 
@@ -200,6 +216,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             meaning = lexicon.phrases[phrase]
             if phrase == ("if", "not") and i + n < len(words) and words[i + n][0] != ",":
                 meaning = (("UNLESS", "if not"),)  # "if not C, A" is "unless C, A"; see _if_not
+            if meaning == (("AROUND", "around"),) and _roughly(words, i + n):
+                meaning = ((REFUSED, _ABOUT_A_NUMBER),)  # "turn about 45 degrees": roughly, not a half turn
             span = span_of(words[i][1], words[i + n - 1][2])
             text = source.text[span.start:span.end]
             terms.extend(KeyTerm(t, v, span, text) for t, v in meaning)
