@@ -2,8 +2,9 @@
 
 Every thesis mission in its world and in variants nobody shaped for it (corridors 25 % narrower
 and wider, wall ends jittered), over N seeds; and table 6.7's follow-the-maze mission in generated
-perfect mazes (5 x 5 cells) of three corridor widths (36, 48 and 60 in), as written and as the bare
-`while the camera can not see the orange ball, follow the maze`. A run succeeds when it does what its text
+perfect mazes (5 x 5 cells) of three corridor widths (36, 48 and 60 in), as written, as the bare
+`while the camera can not see the orange ball, follow the maze`, and as `follow the left wall` and
+`follow the right wall` until the camera sees the ball. A run succeeds when it does what its text
 asks for (the thesis's own measure) with no collision. Prints the table and writes it to
 bench/results/success_matrix.md. Target: >= 98 % success and 0 collisions everywhere.
 """
@@ -45,12 +46,17 @@ VARIANTS = [("as shipped", 1.0, 0.0), ("corridors x0.75", 0.75, 0.0), ("corridor
             ("walls jittered 2 in", 1.0, 2.0)]
 MAZE_WIDTHS = (36.0, 48.0, 60.0)  # the narrowest, the thesis's and the widest the issue names
 MAZE_MISSION = "table_6_7_maze1_path3"
-BARE_MAZE = "follow the maze alone"  # no pan, no measurement first: the macro sets itself up
-BARE_MAZE_TEXT = "while the camera can not see the orange ball, follow the maze\nstop\n"
+# missions written here rather than taken from the thesis: no pan, no measurement first, so each
+# macro sets itself up; the wall followers keep one hand on the wall (the right hand is the other rule)
+WRITTEN = {
+    "follow the maze alone": "while the camera can not see the orange ball, follow the maze\nstop\n",
+    "follow the left wall until the ball": "follow the left wall until the camera sees the orange ball\nstop\n",
+    "follow the right wall until the ball": "until the camera sees the orange ball, follow the right wall\nstop\n",
+}
 
 
 def _instructions(name: str) -> list[dict]:
-    text = BARE_MAZE_TEXT if name == BARE_MAZE else (ROOT / "corpus" / f"{name}.txt").read_text(encoding="utf-8")
+    text = WRITTEN.get(name) or (ROOT / "corpus" / f"{name}.txt").read_text(encoding="utf-8")
     compiled = compile_mission(text, name)
     assert compiled.ok, name
     return compiled.instructions
@@ -85,7 +91,7 @@ def jobs(seeds: int, mazes: int) -> list[tuple]:
             for seed in range(seeds):
                 out.append((mission, "ball at the leg's end", mission, ("variant", "maze1_end", 1.0, 0.0, seed), seed,
                             wanted))
-    for mission in (MAZE_MISSION, BARE_MAZE):
+    for mission in (MAZE_MISSION, *WRITTEN):
         for width in MAZE_WIDTHS:
             for k in range(mazes):
                 out.append((f"{mission} in generated 5x5 mazes", f"corridors {width:g} in", mission,

@@ -2,7 +2,9 @@
 # grammar. `{name}` fills in an argument: `direction`/`side` (left or right), `other_side` (the
 # opposite side), `setpoint` (the distance to hold: a number of inches or a quantity such as
 # `the measurement value`). A macro has a `body` (statements), or a `condition` with an optional
-# `prelude` (the measurements the condition needs, run before it is tested). `cases` chooses a
+# `prelude` (the measurements the condition needs, run before it is tested). A `navigate` body, if
+# given, is the step used when the macro alone is repeated until the camera sees something or for
+# a time (it finds its own way); a loop that tests a distance uses `body`. `cases` chooses a
 # definition by the value of an argument. Edit this file to change what the macros do; no Python
 # needs to change.
 
@@ -62,29 +64,11 @@ macros:
           pan the camera center
         condition: the right distance is less than 30 inches
 
-  follow_wall:
-    thesis: tables 6.5, 6.6, 6.9 (follow the right wall [using the measurement value])
-    description: >
-      one step of wall following: face the pan head to that side, measure the wall, and go straight
-      on at the setpoint (within half an inch, as `equal` reads), bend toward the wall when too far,
-      away from it when too close — but only while the way ahead is clear (over 20 inches);
-      otherwise stop. Used inside a loop it holds the distance; on its own it
-      repeats until the wall ahead is within 30 inches.
-    defaults: {setpoint: the measurement value}
-    body: |
-      pan the camera {side}
-      get the {side} distance
-      if the forward distance is greater than 20 inches:
-          if the {side} distance is equal to {setpoint}, move forward.
-          otherwise if the {side} distance is greater than {setpoint}, veer {side}.
-          otherwise, veer {other_side}.
-      otherwise, stop.
-    standalone: while the forward distance is greater than 30 inches, follow the {side} wall using {setpoint}
-
   follow_maze:
     thesis: tables 6.7, 6.8 (while the camera can not see the orange ball, follow the maze)
     description: >
-      one step of the left-hand rule, the pan head facing left. Seeing the ball on the left, stop
+      one step of the left-hand rule, the pan head facing left (written for either hand: `follow the
+      left/right wall` repeated until the camera sees something uses it with its own side). Seeing the ball on the left, stop
       (the camera keeps facing it). An opening on the left (over 44 inches: in corridors of 36 to
       60 inches the rover holds the left wall at under 32, and an opening reads at least its
       width): move up to its middle (16 inches on when the way is clear, else up to 14 inches from
@@ -96,29 +80,52 @@ macros:
       ahead and then to the right for the ball (passing a ball in the middle of a wide dead end,
       the rover sees it only there); if it is not there, take an opening on the right (over 44
       inches), else turn around. Every forward move is guarded by the front sensor.
-    defaults: {setpoint: the measurement value}
-    body: |
-      pan the camera left
-      get the left distance
+    defaults: {setpoint: the measurement value, side: left}
+    body: &hand_on_the_wall |
+      pan the camera {side}
+      get the {side} distance
       if the camera sees the orange ball:
           stop
-      otherwise if the left distance is greater than 44 inches:
+      otherwise if the {side} distance is greater than 44 inches:
           if the forward distance is greater than 30 inches, move forward 16 inches.
           otherwise, move forward until the forward distance is less than 14 inches.
-          turn the car left
-          get the left distance
-          while the left distance is greater than 34 inches and the forward distance is greater than 20 inches, get the left distance, move forward.
+          turn the car {side}
+          get the {side} distance
+          while the {side} distance is greater than 34 inches and the forward distance is greater than 20 inches, get the {side} distance, move forward.
           stop
       otherwise if the forward distance is greater than 20 inches:
-          if the left distance is greater than {setpoint}, veer left.
-          otherwise, veer right.
+          if the {side} distance is greater than {setpoint}, veer {side}.
+          otherwise, veer {other_side}.
       otherwise:
           stop
           pan the camera center
           if the camera can not see the orange ball:
-              pan the camera right
-              get the right distance
+              pan the camera {other_side}
+              get the {other_side} distance
               if the camera sees the orange ball, stop.
-              otherwise if the right distance is greater than 44 inches, turn the car right.
+              otherwise if the {other_side} distance is greater than 44 inches, turn the car {other_side}.
               otherwise, turn the car around.
     standalone: until the camera sees the orange ball, follow the maze using {setpoint}
+
+  follow_wall:
+    thesis: tables 6.5, 6.6, 6.9 (follow the right wall [using the measurement value])
+    description: >
+      one step of wall following: face the pan head to that side, measure the wall, and go straight
+      on at the setpoint (within half an inch, as `equal` reads), bend toward the wall when too far,
+      away from it when too close — but only while the way ahead is clear (over 20 inches);
+      otherwise stop. Used inside a loop that tests a distance (the thesis's tables), that loop
+      decides where the following ends. Repeated until the camera sees something, or for a time,
+      the step finds its own way with that hand on the wall (`navigate`): the step of `follow the
+      maze` above, with this side's hand (the left hand is the maze's own rule). On its own it
+      repeats until the wall ahead is within 30 inches.
+    defaults: {setpoint: the measurement value}
+    body: |
+      pan the camera {side}
+      get the {side} distance
+      if the forward distance is greater than 20 inches:
+          if the {side} distance is equal to {setpoint}, move forward.
+          otherwise if the {side} distance is greater than {setpoint}, veer {side}.
+          otherwise, veer {other_side}.
+      otherwise, stop.
+    navigate: *hand_on_the_wall  # the maze rule with this hand (follow_maze, above)
+    standalone: while the forward distance is greater than 30 inches, follow the {side} wall using {setpoint}

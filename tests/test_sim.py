@@ -454,6 +454,32 @@ def test_follow_the_maze_looks_right_for_the_ball_at_a_dead_end():
     assert (s["outcome"], s["collisions"], s["safety_stops"], s["ball_seen_at_end"]) == ("completed", 0, 0, True), s
 
 
+# the wall followers once stopped at the first corner for ever; with a hand on the wall they find the
+# ball in the narrowest and the widest corridors the issue names (mazes of bench/success.py)
+@pytest.mark.parametrize("text,width,maze_seed", [
+    ("follow the left wall until the camera sees the orange ball", 36.0, 1006),
+    ("follow the left wall until the camera sees the orange ball", 36.0, 1011),
+    ("until the camera sees the orange ball, follow the right wall", 36.0, 1004),
+    ("until the camera sees the orange ball, follow the right wall", 60.0, 1001),
+])
+def test_following_a_wall_until_the_ball_is_seen_finds_it_in_generated_mazes(text, width, maze_seed):
+    from nlgraph.sim.generate import maze, to_world
+
+    s = simulate(compile_mission(text + "\nstop").instructions, to_world(maze(5, 5, width, maze_seed)),
+                 record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
+
+
+def test_a_wall_follow_that_a_distance_ends_is_the_plain_step():
+    """The thesis's `while the right distance is less than 50 inches, follow the right wall` must stop
+    following where the wall ends, not turn into the opening itself; repeated until the ball is
+    seen, the same words turn at corners and openings."""
+    loop = compile_mission("while the right distance is less than 50 inches, follow the right wall").instructions
+    until = compile_mission("until the camera sees the orange ball, follow the right wall").instructions
+    assert not any(i.get("movement", {}).get("direction") in ("left", "right", "around") for i in loop)
+    assert {"right", "around"} <= {i.get("movement", {}).get("direction") for i in until}
+
+
 def test_a_contact_after_a_safety_stop_is_a_collision(monkeypatch):
     import nlgraph.sim.broker as broker
 

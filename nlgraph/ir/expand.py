@@ -27,6 +27,7 @@ MAX_DEPTH = 32
 class Macro:
     name: str
     body: str | None = None
+    navigate: str | None = None  # the step repeated until something is seen (it finds its own way)
     prelude: str | None = None
     condition: str | None = None
     standalone: str | None = None
@@ -38,7 +39,8 @@ class Macro:
 
 def _macro(name: str, data: dict) -> Macro:
     cases = tuple((str(k), _macro(name, v)) for k, v in (data.get("cases") or {}).items())
-    return Macro(name, data.get("body"), data.get("prelude"), data.get("condition"), data.get("standalone"),
+    return Macro(name, data.get("body"), data.get("navigate"), data.get("prelude"), data.get("condition"),
+                 data.get("standalone"),
                  tuple((str(k), str(v)) for k, v in (data.get("defaults") or {}).items()),
                  data.get("argument"), cases, str(data.get("description", "")).strip())
 
@@ -81,6 +83,16 @@ def _respan(node, span: Span, macro: str):
             value = _respan(value, span, macro)
         values.append(value)
     return kind(*values)
+
+
+def navigates(condition: ir.Condition | None, body: tuple[ir.Statement, ...]) -> bool:
+    """Whether a loop (condition None: one that runs for a time) repeats one macro step that must
+    find its own way: the macro's `navigate` step. Repeated until the camera sees something, the
+    step follows the wall round corners and into openings; in a loop that tests a distance (the
+    thesis's tables) the user's test decides where the following ends, so it is the plain step."""
+    until_seen = condition is None or all(isinstance(leaf, ir.BallSeen) for leaf in ir.leaves(condition))
+    return until_seen and len(body) == 1 and isinstance(body[0], ir.MacroAction) \
+        and bool(load_macros().get(body[0].name, Macro("")).navigate)
 
 
 class _Expander:
@@ -141,13 +153,22 @@ class _Expander:
             args["setpoint"] = english(setpoint)
         return args
 
-    def action(self, node: ir.MacroAction, depth: int, in_loop: bool) -> tuple[ir.Statement, ...]:
+    def action(self, node: ir.MacroAction, depth: int, in_loop: bool, navigating: bool = False
+               ) -> tuple[ir.Statement, ...]:
         macro = self._definition(node.name, dict(node.args), node.span)
         args = self._args(macro, node.args, node.setpoint)
         name = node.macro or node.name  # a macro inside a macro belongs to the outer one
         if not in_loop and macro.standalone:
             return self._compile(self._fill(macro.standalone, args), node.span, name, depth, in_loop)
-        return self._compile(self._fill(macro.body or "", args), node.span, name, depth, True)
+        step = macro.navigate if navigating and macro.navigate else macro.body
+        return self._compile(self._fill(step or "", args), node.span, name, depth, True)
+
+    def loop_body(self, condition: ir.Condition | None, body: tuple[ir.Statement, ...], depth: int
+                  ) -> tuple[ir.Statement, ...]:
+        if navigates(condition, body):
+            assert isinstance(body[0], ir.MacroAction)
+            return self.action(body[0], depth, True, navigating=True)
+        return tuple(self.statements(body, depth, True))
 
     def condition(self, condition: ir.Condition, depth: int) -> tuple[tuple[ir.Statement, ...], ir.Condition]:
         if isinstance(condition, (ir.AllOf, ir.AnyOf)):
@@ -197,10 +218,10 @@ class _Expander:
                 out.append(dataclasses.replace(node, branches=tuple(branches), prelude=tuple(prelude)))
             elif isinstance(node, ir.Loop):
                 more, condition = self.condition(node.condition, depth)
-                body = tuple(self.statements(node.body, depth, True))
+                body = self.loop_body(node.condition, node.body, depth)
                 out.append(dataclasses.replace(node, condition=condition, body=body, prelude=node.prelude + more))
             elif isinstance(node, ir.Timed):
-                out.append(dataclasses.replace(node, body=tuple(self.statements(node.body, depth, True))))
+                out.append(dataclasses.replace(node, body=self.loop_body(None, node.body, depth)))
             elif isinstance(node, ir.Repeat):
                 out.append(dataclasses.replace(node, body=tuple(self.statements(node.body, depth, in_loop))))
             elif isinstance(node, ir.WaitWhile):

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from nlgraph.instruction import InstructionLike
 from nlgraph.diagnostics import Span
 from nlgraph.ir import nodes as ir
+from nlgraph.ir.expand import navigates
 
 OPS = {"less": "<", "greater": ">", "equal": "=", "not_equal": "≠", "less_equal": "≤", "greater_equal": "≥"}
 UNITS = {"in": " in", "s": " s", "deg": "°", "percent": "%", None: ""}
@@ -111,10 +112,11 @@ def reading(statement: ir.Statement, depth: int = 0, phrases: dict | None = None
             lines.extend(_sequence(branch.body, depth + 1, phrases))
         return lines
     if isinstance(statement, ir.Loop):
-        return [pad + f"while {condition(statement.condition)}:"] + _sequence(statement.body, depth + 1, phrases)
+        return [pad + f"while {condition(statement.condition)}:"] + _body(statement.condition, statement.body,
+                                                                         depth + 1, phrases)
     if isinstance(statement, ir.Timed):
         return [pad + f"for {_number(statement.seconds)} s (checked between passes), again and again:"] + \
-            _sequence(statement.body, depth + 1, phrases) + [pad + "then stop"]
+            _body(None, statement.body, depth + 1, phrases) + [pad + "then stop"]
     if isinstance(statement, ir.Repeat):
         return [pad + f"{statement.count} times:"] + _sequence(statement.body, depth + 1, phrases)
     if isinstance(statement, ir.Define):
@@ -125,6 +127,14 @@ def reading(statement: ir.Statement, depth: int = 0, phrases: dict | None = None
     if not ir.is_action(statement):
         raise TypeError(type(statement).__name__)
     return [pad + action(statement)]
+
+
+def _body(test: ir.Condition | None, body, depth: int, phrases: dict | None) -> list[str]:
+    """A loop's body; a macro step that finds its own way there says so."""
+    lines = _sequence(body, depth, phrases)
+    if navigates(test, body):
+        lines[0] += " — finding its own way: round corners and into openings"
+    return lines
 
 
 def _sequence(statements, depth: int, phrases: dict | None = None) -> list[str]:
