@@ -153,6 +153,12 @@ def test_motion_replaced_at_once(text):
     assert found and "replaces it at once: the rover does not move forward" in found[0].message
 
 
+def test_motion_replaced_inside_the_sentence_of_a_loop_says_where_the_body_ends():
+    found = [d for d in verify_instructions(program("while the forward distance is greater than 20 inches, move "
+                                                    "forward, then stop")) if d.code == "V208"]
+    assert found and "runs to the end of its sentence" in found[0].notes[0]
+
+
 @pytest.mark.parametrize("text", ["move forward. pan the camera left. stop", "move forward. wait 2 seconds. stop",
                                   "move forward. move forward 10 inches. stop",
                                   "move forward\nwhen the car is 30 inches from the wall, stop",

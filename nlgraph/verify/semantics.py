@@ -286,11 +286,15 @@ def motions_last(flow: Flow) -> Findings:
             then = describe_instruction(flow.graph.instructions[replacing])
             line = flow.graph.span(replacing).line
             far = "" if what.startswith("veer") else f"`{what} 10 inches`, "
-            yield index, warn(
-                "V208", f"`{what}` has no end, and `{then}` (line {line}) replaces it at once: the rover does not "
-                f"{what}", flow.graph.span(index),
+            notes = ()
+            if flow.graph.tier(replacing) > 0 and flow.graph.span(replacing).line == flow.graph.span(index).line:
+                notes = (f"a loop's or an `if`'s body runs to the end of its sentence (thesis §4.2.1), so `{then}` "
+                         f"is part of it; to {then} after it, start a new sentence: `…, {what}. {then}`",)
+            yield index, Diagnostic(
+                "V208", WARNING, f"`{what}` has no end, and `{then}` (line {line}) replaces it at once: the rover does "
+                f"not {what}", flow.graph.span(index),
                 f"say how far, how long or until when, e.g. {far}`{what} for 2 seconds` or "
-                f"`{what} until the forward distance is less than 20 inches`")
+                f"`{what} until the forward distance is less than 20 inches`", notes)
 
 
 SEMANTIC_RULES = (measured_before_read, pan_faces_the_side_read, units_match, tests_can_differ,
