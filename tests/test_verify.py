@@ -153,6 +153,11 @@ def test_motion_replaced_at_once(text):
     assert found and "replaces it at once: the rover does not move forward" in found[0].message
 
 
+def test_waiting_for_a_distance_to_equal_a_number_can_miss_it():
+    assert "V209" in codes(program("move forward until the forward distance equals 10 inches"))
+    assert "V209" not in codes(program("move forward until the forward distance is less than 10 inches"))
+
+
 def test_motion_replaced_inside_the_sentence_of_a_loop_says_where_the_body_ends():
     found = [d for d in verify_instructions(program("while the forward distance is greater than 20 inches, move "
                                                     "forward, then stop")) if d.code == "V208"]

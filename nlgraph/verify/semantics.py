@@ -15,6 +15,7 @@ from nlgraph.kinds import Severity
 from nlgraph.vocabulary import DISTANCES, SENSED_DISTANCES, SENSOR_RANGE, has_default, is_live
 from nlgraph.verify.cfg import Edges, ProgramGraph
 from nlgraph.verify.dot import describe_instruction
+from nlgraph.verify.promela import TOP_SPEED
 from nlgraph.verify.rules import Findings, rule, run_rules
 
 TESTS = {"check", "check_alt", "loop", "loop_wait"}
@@ -297,8 +298,28 @@ def motions_last(flow: Flow) -> Findings:
                 f"`{what} until the forward distance is less than 20 inches`", notes)
 
 
+PING_TRAVEL = round(TOP_SPEED * 0.06, 2)  # inches the rover covers between two pings at top speed
+
+
+@rule("V209", W, "a wait for a sensed distance to equal a number, which the rover can pass between two pings")
+def waits_for_equal(flow: Flow) -> Findings:
+    for index, ins in flow.reached:
+        if ins["inst_type"] != "loop_wait":
+            continue
+        for comparison in comparisons(ins["parameters"]):
+            if comparison["equality"] == "not_equal" and comparison["param_1"] in SENSED_DISTANCES \
+                    and isinstance(comparison["param_2"], (int, float)) and not isinstance(comparison["param_2"], bool):
+                yield index, warn(
+                    "V209", f"this waits for {_words(comparison['param_1'])} to be {comparison['param_2']:g} in, within "
+                    f"the half inch `equal` allows, but the sonar reads every 60 ms and the rover covers up to "
+                    f"{PING_TRAVEL:g} in between readings, so it can pass {comparison['param_2']:g} in unseen and drive on",
+                    flow.graph.span(index), f"wait for `less than {comparison['param_2']:g} inches` (or `greater than`) "
+                    "instead")
+                break
+
+
 SEMANTIC_RULES = (measured_before_read, pan_faces_the_side_read, units_match, tests_can_differ,
-                  loop_conditions_change, waits_can_end, ends_stopped, motions_last)
+                  loop_conditions_change, waits_can_end, ends_stopped, motions_last, waits_for_equal)
 
 
 def check_semantics(graph: ProgramGraph) -> list[Diagnostic]:
