@@ -4,7 +4,8 @@ Every thesis mission in its world and in variants nobody shaped for it (corridor
 and wider, wall ends jittered), over N seeds; and table 6.7's follow-the-maze mission in generated
 perfect mazes (5 x 5 cells) of three corridor widths (36, 48 and 60 in), as written, as the bare
 `while the camera can not see the orange ball, follow the maze`, and as `follow the left wall` and
-`follow the right wall` until the camera sees the ball. A run succeeds when it does what its text
+`follow the right wall` until the camera sees the ball; table 6.3 also on the thesis's car, whose turns
+are arcs (section 5.2). A run succeeds when it does what its text
 asks for (the thesis's own measure) with no collision. Prints the table and writes it to
 bench/results/success_matrix.md. Target: >= 98 % success and 0 collisions everywhere.
 """
@@ -24,6 +25,7 @@ sys.path.insert(0, str(ROOT))
 from nlgraph.compiler import compile_mission  # noqa: E402
 from nlgraph.sim.generate import maze, to_world, variant  # noqa: E402
 from nlgraph.sim.loop import simulate  # noqa: E402
+from nlgraph.sim.physics import RoverSpec  # noqa: E402
 from nlgraph.sim.world import load_world  # noqa: E402
 
 # mission -> (its world, what its text asks for: summary keys that must hold)
@@ -42,6 +44,9 @@ MISSIONS = {
     "table_6_8_maze2_path1": ("maze2", {"outcome": "completed", "ball_seen_at_end": True}),
     "table_6_9_maze2_path2": ("maze2", {"outcome": "completed", "goal_reached": True}),
 }
+# missions run again on the thesis's car, whose turns are arcs (section 5.2: the simulated car was set
+# up to turn with the real Ackermann car's radius): table 6.3's 40-unit thresholds assume them
+ON_THE_THESIS_CAR = {"table_6_3_complex2": 10.0}
 VARIANTS = [("as shipped", 1.0, 0.0), ("corridors x0.75", 0.75, 0.0), ("corridors x1.25", 1.25, 0.0),
             ("walls jittered 2 in", 1.0, 2.0)]
 MAZE_WIDTHS = (36.0, 48.0, 60.0)  # the narrowest, the thesis's and the widest the issue names
@@ -73,8 +78,9 @@ def _world(spec: tuple):
 
 def run_one(job: tuple) -> tuple:
     """(row label, column label, success, collision, summary): one simulation."""
-    row, column, mission, world_spec, seed, wanted = job
-    summary = simulate(_instructions(mission), _world(world_spec), seed=seed, record_trace=False).summary
+    row, column, mission, world_spec, seed, wanted, radius = job
+    summary = simulate(_instructions(mission), _world(world_spec), seed=seed, spec=RoverSpec(turning_radius=radius),
+                       record_trace=False).summary
     ok = summary["collisions"] == 0 and all(summary[k] == v for k, v in wanted.items())
     return row, column, ok, summary["collisions"] > 0, summary
 
@@ -86,16 +92,20 @@ def jobs(seeds: int, mazes: int) -> list[tuple]:
             if world == "open" and label != "as shipped":
                 continue  # an open room has no corridors to vary
             for seed in range(seeds):
-                out.append((mission, label, mission, ("variant", world, scale, jitter, seed), seed, wanted))
+                out.append((mission, label, mission, ("variant", world, scale, jitter, seed), seed, wanted, 0.0))
+                if mission in ON_THE_THESIS_CAR:
+                    radius = ON_THE_THESIS_CAR[mission]
+                    out.append((f"{mission} on the thesis's car ({radius:g}-in turning radius)", label, mission,
+                                ("variant", world, scale, jitter, seed), seed, wanted, radius))
         if world == "maze1":  # the ball where nobody placed it for the camera: the end of the last leg
             for seed in range(seeds):
                 out.append((mission, "ball at the leg's end", mission, ("variant", "maze1_end", 1.0, 0.0, seed), seed,
-                            wanted))
+                            wanted, 0.0))
     for mission in (MAZE_MISSION, *WRITTEN):
         for width in MAZE_WIDTHS:
             for k in range(mazes):
                 out.append((f"{mission} in generated 5x5 mazes", f"corridors {width:g} in", mission,
-                            ("maze", width, 1000 + k), k, MISSIONS[MAZE_MISSION][1]))
+                            ("maze", width, 1000 + k), k, MISSIONS[MAZE_MISSION][1], 0.0))
     return out
 
 

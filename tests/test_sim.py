@@ -126,6 +126,35 @@ def test_obstacle_mission_as_written_needs_the_safety_stop():
         assert (s["outcome"], s["collisions"], s["goal_reached"]) == ("safety_stop", 0, False), s
 
 
+def test_obstacle_mission_goes_round_the_box_on_the_thesis_car():
+    """On the thesis's car (section 5.2), whose turns are arcs, `turn right` carries the rover toward
+    the box's side, the 40-unit loops run, and it ends north of the box: the thesis's mission."""
+    for seed in range(3):
+        s = run("table_6_3_complex2", seed, record_trace=False, spec=RoverSpec(turning_radius=10.0)).summary
+        assert (s["outcome"], s["collisions"], s["safety_stops"], s["goal_reached"]) == ("completed", 0, 0, True), s
+
+
+def test_a_car_turn_drives_an_arc_of_its_radius():
+    """In place the rover ends where it started; with a 10-in radius a left turn of 90° carries it
+    about 10 in ahead (north) and 10 in to the left (west)."""
+    instructions = compile_mission("turn left").instructions
+    pivot = simulate(instructions, load_world("open"), record_trace=False).summary["final_pose"]
+    arc = simulate(instructions, load_world("open"), spec=RoverSpec(turning_radius=10.0),
+                   record_trace=False).summary["final_pose"]
+    assert math.dist((pivot["x_in"], pivot["y_in"]), (120.0, 100.0)) < 0.5
+    assert abs(arc["x_in"] - 110.0) < 2.0 and abs(arc["y_in"] - 110.0) < 2.0, arc
+    assert abs(arc["heading_deg"] - 180.0) < 3.0
+
+
+def test_the_turning_radius_option(tmp_path, capsys):
+    mission_file = tmp_path / "m.txt"
+    mission_file.write_text("turn left\n", encoding="utf-8")
+    assert main(["run", str(mission_file), "--turning-radius", "10", "--format", "json"]) == 0
+    assert json.loads(capsys.readouterr().out)["final_pose"]["y_in"] > 105.0
+    assert main(["run", str(mission_file), "--turning-radius", "-1"]) == 2
+    assert "--turning-radius must be a number of inches from 0" in capsys.readouterr().err
+
+
 @pytest.mark.parametrize("name", ["table_6_1_basic", "table_6_2_complex1", "table_4_1_avoid"])
 def test_other_corpus_missions_complete(name):
     s = run(name, record_trace=False).summary

@@ -35,15 +35,15 @@ def parse_seeds(text: str) -> list[int]:
 def _one(job: tuple) -> tuple[str, int, dict, float]:
     from nlgraph.sim.loop import simulate
 
-    instructions, world, seed, max_time = job
+    instructions, world, seed, max_time, spec = job
     started = time.perf_counter()
-    summary = simulate(instructions, world, seed=seed, max_time=max_time, record_trace=False).summary
+    summary = simulate(instructions, world, seed=seed, max_time=max_time, spec=spec, record_trace=False).summary
     return world.name, seed, summary, time.perf_counter() - started
 
 
 def run_batch(instructions: Sequence[InstructionLike], worlds: list, seeds: list[int], max_time: float, jobs: int,
-              as_json: bool, progress_stream) -> int:
-    work = [(instructions, world, seed, max_time) for world in worlds for seed in seeds]
+              as_json: bool, progress_stream, spec=None) -> int:
+    work = [(instructions, world, seed, max_time, spec) for world in worlds for seed in seeds]
     results = []
     started = time.perf_counter()
     with ProcessPoolExecutor(max(1, jobs)) as pool:

@@ -23,6 +23,7 @@ DEFAULT_MISSION = "table_6_7_maze1_path3.txt"  # thesis table 6.7: maze 1, path 
 EXIT_NOT_COMPLETED = 3
 MAX_SEED = 2**32 - 1
 MAX_SIM_TIME = 24 * 3600.0
+MAX_TURNING_RADIUS = 1000.0  # inches
 
 
 def _progress(stream):
@@ -86,7 +87,17 @@ def _batch(args, mission: Mission, path: str) -> int:
             return 1
         worlds.append(world)
     return run_batch(mission.instructions, worlds, seeds, args.max_time, args.jobs, args.format == "json",
-                     sys.stderr if args.format == "text" else None)
+                     sys.stderr if args.format == "text" else None, rover_of(args))
+
+
+def rover_of(args):
+    """The rover the run drives: the default one, or with arcs for turns (--turning-radius)."""
+    from nlgraph.sim.physics import RoverSpec
+
+    radius = getattr(args, "turning_radius", 0.0)
+    if not (math.isfinite(radius) and 0 <= radius <= MAX_TURNING_RADIUS):
+        raise UsageError(f"--turning-radius must be a number of inches from 0 (turn in place) to {MAX_TURNING_RADIUS:g}")
+    return RoverSpec(turning_radius=radius)
 
 
 def check_seed_and_max_time(args) -> None:
@@ -98,6 +109,7 @@ def check_seed_and_max_time(args) -> None:
 
 def _check_arguments(args) -> None:
     check_seed_and_max_time(args)
+    rover_of(args)
     if args.plot and Path(args.plot).suffix.lower() != ".png":
         raise UsageError(f"{args.plot}: the plot is a PNG picture; give a name ending in .png")
     for out in (args.trace, args.plot):
@@ -113,7 +125,8 @@ def _check_arguments(args) -> None:
 
 def _check_ros_arguments(args) -> None:
     clashing = [o for o, v in (("--trace", args.trace), ("--seeds", args.seeds), ("--worlds", args.worlds),
-                               ("--live", args.live), ("--video", args.video), ("--gif", args.gif)) if v]
+                               ("--live", args.live), ("--video", args.video), ("--gif", args.gif),
+                               ("--turning-radius", args.turning_radius)) if v]
     if clashing:
         raise UsageError(f"--ros2/--ros1 run one mission on real middleware; leave out {', '.join(clashing)} "
                          "(record the in-process run for those)")
@@ -154,7 +167,7 @@ def run(args) -> int:
         return _finish(args, _on_ros(args, instructions, world), instructions, world, name, title, None)
     observer = recordings.observer_for(args, mission.compiled.source.text, sys.stderr)
     started = time.perf_counter()
-    outcome = simulate(instructions, world, seed=args.seed, max_time=args.max_time,
+    outcome = simulate(instructions, world, seed=args.seed, max_time=args.max_time, spec=rover_of(args),
                        record_trace=args.trace is not None,
                        progress=_progress(sys.stderr) if args.format == "text" and not args.live else None,
                        observer=observer)
@@ -255,6 +268,9 @@ def register(sub) -> None:
     run_parser.add_argument("--seeds", metavar="RANGE", help="many runs: seeds such as 0-99 or 1,4,9 (a table of outcomes)")
     run_parser.add_argument("--worlds", nargs="+", metavar="NAME|PATH", help="many runs: these worlds (each with every seed)")
     run_parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel processes for many runs")
+    run_parser.add_argument("--turning-radius", type=float, default=0.0, metavar="IN",
+                            help="turns drive an arc of this radius, as the thesis's car did (section 5.2; "
+                            "default 0: they pivot in place)")
     recordings.add_options(run_parser)
     middleware = run_parser.add_mutually_exclusive_group()
     middleware.add_argument("--ros2", action="store_true", help="run the thesis's nodes on ROS 2, each its own process, "

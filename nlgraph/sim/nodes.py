@@ -74,7 +74,7 @@ class Movement:
 
     def get_data(self, request: dict) -> dict:
         moving = {"forward": "forward", "veer_left": "forward", "veer_right": "forward", "backward": "backward",
-                  "pivot": "turning"}.get(self.mode)
+                  "pivot": "forward" if self.spec.turning_radius > 0 else "turning"}.get(self.mode)
         return {"direction": moving, "speed": self.drive.forward_velocity(), "speed_setting": self.speed_setting}
 
     def set_data(self, request: dict) -> dict:
@@ -143,6 +143,8 @@ class Movement:
                     self.goal = None
                     self._done()
                     speed, rate = 0.0, 0.0
+            if self.mode == "pivot":  # a car's turn: the arc's forward speed follows the turn rate
+                speed = abs(rate) * self.spec.turning_radius
         elif self.mode == "stopping":
             if abs(self.drive.forward_velocity()) < STOPPED_SPEED and abs(imu["yaw_rate"]) < 0.05:
                 self.mode = "idle"

@@ -29,6 +29,9 @@ class RoverSpec:
     acceleration: float = 40.0  # inches per second², both speeding up and braking
     angular_acceleration: float = 8.0  # radians per second²
     pivot_rate: float = 1.2  # radians per second at speed 50: turns pivot in place (skid steer)
+    # 0: turns pivot in place. Above 0, a turn drives an arc of this radius (inches) forward, as the
+    # thesis's Ackermann car did and its simulated car was set up to match (section 5.2; --turning-radius)
+    turning_radius: float = 0.0
     pan_offset: float = 2.0  # the pan head sits this far ahead of the rover's centre
 
 
