@@ -287,7 +287,7 @@ def motions_last(flow: Flow) -> Findings:
             then = describe_instruction(flow.graph.instructions[replacing])
             line = flow.graph.span(replacing).line
             far = "" if what.startswith("veer") else f"`{what} 10 inches`, "
-            notes = ()
+            notes: tuple[str, ...] = ()
             if flow.graph.tier(replacing) > 0 and flow.graph.span(replacing).line == flow.graph.span(index).line:
                 notes = (f"a loop's or an `if`'s body runs to the end of its sentence (thesis §4.2.1), so `{then}` "
                          f"is part of it; to {then} after it, start a new sentence: `…, {what}. {then}`",)
