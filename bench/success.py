@@ -132,9 +132,11 @@ def table(results: list[tuple]) -> str:
     total = len(results)
     good = sum(r[2] for r in results)
     hits = sum(r[3] for r in results)
+    default_rover = [r for r in results if "thesis's car" not in r[0]]
     lines.append("")
     lines.append(f"**{good}/{total} runs succeed ({100 * good / total:.1f} %), {hits} with a collision** "
-                 "(target: >= 98 % and 0).")
+                 "(target: >= 98 % and 0); on the default rover alone (turns in place), "
+                 f"{sum(r[2] for r in default_rover)}/{len(default_rover)}.")
     return "\n".join(lines) + "\n"
 
 
