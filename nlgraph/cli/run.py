@@ -94,7 +94,7 @@ def rover_of(args):
     """The rover the run drives: the default one, or with arcs for turns (--turning-radius)."""
     from nlgraph.sim.physics import RoverSpec
 
-    radius = getattr(args, "turning_radius", 0.0)
+    radius = args.turning_radius
     if not (math.isfinite(radius) and 0 <= radius <= MAX_TURNING_RADIUS):
         raise UsageError(f"--turning-radius must be a number of inches from 0 (turn in place) to {MAX_TURNING_RADIUS:g}")
     return RoverSpec(turning_radius=radius)

@@ -85,14 +85,15 @@ def _respan(node, span: Span, macro: str):
     return kind(*values)
 
 
-def navigates(condition: ir.Condition | None, body: tuple[ir.Statement, ...]) -> bool:
+def navigates(condition: ir.Condition | None, body: tuple[ir.Statement, ...], macros: dict[str, Macro] | None = None
+              ) -> bool:
     """Whether a loop (condition None: one that runs for a time) repeats one macro step that must
     find its own way: the macro's `navigate` step. Repeated until the camera sees something, the
     step follows the wall round corners and into openings; in a loop that tests a distance (the
     thesis's tables) the user's test decides where the following ends, so it is the plain step."""
     until_seen = condition is None or all(isinstance(leaf, ir.BallSeen) for leaf in ir.leaves(condition))
     return until_seen and len(body) == 1 and isinstance(body[0], ir.MacroAction) \
-        and bool(load_macros().get(body[0].name, Macro("")).navigate)
+        and bool((macros or load_macros()).get(body[0].name, Macro("")).navigate)
 
 
 class _Expander:
@@ -165,7 +166,7 @@ class _Expander:
 
     def loop_body(self, condition: ir.Condition | None, body: tuple[ir.Statement, ...], depth: int
                   ) -> tuple[ir.Statement, ...]:
-        if navigates(condition, body):
+        if navigates(condition, body, self.macros):
             assert isinstance(body[0], ir.MacroAction)
             return self.action(body[0], depth, True, navigating=True)
         return tuple(self.statements(body, depth, True))
