@@ -392,3 +392,13 @@ def test_a_condition_before_or_after_its_action_is_the_same_program(action, cond
         _graph(f"{action}, when {condition}")  # a comma before a last condition changes nothing
     assert _graph(f"{action}, if {condition}") == _graph(f"{action} only if {condition}") == \
         _graph(f"if {condition}, {action}")
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.sampled_from(["moving forward", "turning right 5 degrees", "following the right wall", "following the maze"]),
+       st.sampled_from(["the forward distance is less than 20 inches", "the camera sees the orange ball"]))
+def test_keep_unless_is_keep_until(action, condition):
+    """`keep A unless C` says how long to keep A: until C. Read as one `if not C` test, the rover
+    started A and the mission ended at once."""
+    assert _graph(f"keep {action} unless {condition}") == _graph(f"keep {action} until {condition}")
+    assert _graph(f"unless {condition}, keep {action}") == _graph(f"until {condition}, keep {action}")

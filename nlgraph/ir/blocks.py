@@ -129,7 +129,7 @@ class _Assembler:
         frame.branches.append((head, []))
 
     def sentence(self, sentence: ParsedSentence) -> None:
-        items = list(sentence.items)
+        items = _keep_unless(list(sentence.items))
         first = items[0] if items else None
         continues = sentence.also or (isinstance(first, Head) and first.kind in ("else", "elif"))
         if not continues:
@@ -250,6 +250,18 @@ class _Assembler:
         body.append(waiting)
         if trailing and any(isinstance(a, MOTIONS) for a in actions_here):
             body.append(ir.Stop(span=head.span))
+
+
+def _keep_unless(items: list) -> list:
+    """`keep A unless C` and `unless C, keep A` say how long to keep A: until C (read as a single
+    `if not C`, the rover would start A and the mission end at once)."""
+    out = list(items)
+    for k, item in enumerate(items):
+        if isinstance(item, Head) and item.unless:
+            near = [i for i in items[max(0, k - 2):k + 3] if not isinstance(i, Sep) and i is not item]
+            if any(isinstance(i, Keep) for i in near[:2]):
+                out[k] = Head("until", ir.negate(item.test), item.span)
+    return out
 
 
 def _bounded(action) -> bool:

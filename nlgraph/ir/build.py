@@ -24,6 +24,7 @@ class Head:
     span: Span
     count: int | None = None  # repeat: how many times
     seconds: float | None = None  # for / after: how long
+    unless: bool = False  # an `if` written `unless C` (kept as `if not C`)
 
     @property
     def test(self) -> ir.Condition:
@@ -138,7 +139,7 @@ class _Builder(Transformer):
     def cond_head(self, children):
         kw, condition = children
         if kw == "unless":
-            return Head("if", ir.negate(condition), self._span(children))
+            return Head("if", ir.negate(condition), self._span(children), unless=True)
         return Head(kw, condition, self._span(children))
 
     def else_head(self, children):
