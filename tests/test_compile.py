@@ -357,10 +357,11 @@ def test_an_action_after_a_time_waits_first_in_either_word_order(action, seconds
 
 
 @settings(max_examples=40, deadline=None)
-@given(st.sampled_from(["move forward", "turn left", "follow the right wall", "get the left distance"]),
+@given(st.sampled_from(["move forward", "turn left 10 degrees", "follow the right wall", "get the left distance"]),
        st.sampled_from(["the forward distance is greater than 20 inches", "the camera can not see the orange ball"]))
 def test_keeping_inside_a_loop_is_the_loop(action, condition):
-    """`while C, keep A` is `while C, A`: the loop does the keeping."""
+    """`while C, keep A` is `while C, A`: the loop does the keeping (`keep turning left` with no
+    angle turns on, where `turn left` is 90°: test_keep_says_how_a_motion_goes_on)."""
     keep = action.replace("move", "moving").replace("turn", "turning").replace("follow", "following")
     keep = keep.replace("get", "getting")
     assert _graph(f"while {condition}, keep {keep}") == _graph(f"while {condition}, {action}")
@@ -402,3 +403,14 @@ def test_keep_unless_is_keep_until(action, condition):
     started A and the mission ended at once."""
     assert _graph(f"keep {action} unless {condition}") == _graph(f"keep {action} until {condition}")
     assert _graph(f"unless {condition}, keep {action}") == _graph(f"until {condition}, keep {action}")
+
+
+def test_keep_says_how_a_motion_goes_on():
+    """`keep turning left` turns on (it turned 90°, the default angle); `keep moving forward for 3
+    seconds` is the timed move (it was E203); `keep turning right 5 degrees` alone still asks until when."""
+    turn = compile_mission("keep turning left").instructions
+    assert turn[0]["movement"] == {"direction": "left"}
+    assert _graph("keep moving forward for 3 seconds") == _graph("move forward for 3 seconds")
+    looped = compile_mission("while the camera does not see the ball, keep turning left").instructions
+    assert looped[1]["movement"] == {"direction": "left"}  # turning on between tests, not 90° at a time
+    assert not compile_mission("keep turning right 5 degrees").ok

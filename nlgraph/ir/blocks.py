@@ -158,13 +158,15 @@ class _Assembler:
                 if not (isinstance(following, Head) and following.kind in ("until", "while")):
                     # "while C, keep following the wall": the loop does the keeping
                     in_loop = isinstance(head_before, Head) and head_before.kind in ("while", "until")
-                    if not in_loop and (_bounded(item.action) or not isinstance(item.action, MOTIONS)):
+                    if not in_loop and (_steps(item.action) or not isinstance(item.action, MOTIONS)):
                         self.errors.append(fail(
                             "E203", "missing information: `keep …` needs to know when to stop", item.span,
                             "add a condition right after it, e.g. `keep turning right 5 degrees until the "
                             "camera sees the ball`"))
                         continue
-                    item = item.action  # "keep moving forward" is the motion itself (or the loop's body)
+                    # "keep moving forward [for 3 seconds]" is the motion itself (or the loop's body);
+                    # "keep turning left" turns on, not 90°
+                    item = _continued(item.action)
             if isinstance(item, WaitOn):
                 following = items[k + 1] if k + 1 < len(items) else None
                 if not (isinstance(following, Head) and following.kind in ("until", "while", "when")):
@@ -262,6 +264,19 @@ def _keep_unless(items: list) -> list:
             if any(isinstance(i, Keep) for i in near[:2]):
                 out[k] = Head("until", ir.negate(item.test), item.span)
     return out
+
+
+def _steps(action) -> bool:
+    """A motion that ends after a step, which `keep` would repeat without saying how often: a turn
+    by an angle ("keep turning right 5 degrees" needs an `until`)."""
+    return isinstance(action, ir.Turn) and action.degrees is not None or isinstance(action, ir.Wait)
+
+
+def _continued(action):
+    """The motion `keep` asks for on its own: a turn with neither angle nor time turns on."""
+    if isinstance(action, ir.Turn) and action.degrees is None and action.seconds is None:
+        return dataclasses.replace(action, continuous=True)
+    return action
 
 
 def _bounded(action) -> bool:
