@@ -13,6 +13,7 @@ import os
 import statistics
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -40,6 +41,26 @@ def best_of(runs: int, fn) -> float:
         fn()
         times.append(time.process_time() - started)
     return statistics.median(times)
+
+
+@dataclass(frozen=True)
+class Timing:
+    """CPU and wall seconds of repeated calls: the median and the best of each."""
+
+    cpu: float
+    cpu_min: float
+    wall: float
+    wall_min: float
+
+
+def timed(runs: int, fn) -> Timing:
+    cpu, wall = [], []
+    for _ in range(runs):
+        started, started_wall = time.process_time(), time.perf_counter()
+        fn()
+        cpu.append(time.process_time() - started)
+        wall.append(time.perf_counter() - started_wall)
+    return Timing(statistics.median(cpu), min(cpu), statistics.median(wall), min(wall))
 
 
 def verdict(met: bool) -> str:
@@ -119,9 +140,9 @@ def bench_sim() -> None:
         world = load_world(compiled.program.world)
         result = simulate(compiled.instructions, world, seed=0, record_trace=False)
         sim_time = result.summary["sim_time_s"]
-        wall = best_of(3, lambda: simulate(compiled.instructions, world, seed=0, record_trace=False))
-        wall_every_frame = best_of(3, lambda: simulate(compiled.instructions, world, seed=0, record_trace=False,
-                                                       cull_camera=False))
+        full = timed(3, lambda: simulate(compiled.instructions, world, seed=0, record_trace=False))
+        every_frame = timed(3, lambda: simulate(compiled.instructions, world, seed=0, record_trace=False,
+                                                cull_camera=False))
         steps = int(sim_time / DT)
 
         def physics_alone():
@@ -129,10 +150,12 @@ def bench_sim() -> None:
             for k in range(steps):
                 physics.step(6.0, 0.2 if (k // 200) % 2 else -0.2, DT)
 
-        baseline = best_of(3, physics_alone)
-        print(f"sim:     {name:24s} {sim_time:6.1f} s simulated: {sim_time / wall:6.0f}x real time "
-              f"(every frame rendered: {sim_time / wall_every_frame:5.0f}x; physics alone: "
-              f"{sim_time / baseline:6.0f}x; full/physics cost x{wall / baseline:.1f})  target >= 1000x")
+        floor = timed(3, physics_alone)
+        rtf = sim_time / full.cpu
+        print(f"sim:     {name:24s} {sim_time:6.1f} s simulated: {rtf:6.0f}x real time (CPU, median of 3; best "
+              f"{sim_time / full.cpu_min:.0f}x, wall {sim_time / full.wall:.0f}x) — every frame rendered: "
+              f"{sim_time / every_frame.cpu:5.0f}x; physics alone: {sim_time / floor.cpu:6.0f}x; full/physics cost "
+              f"x{full.cpu / floor.cpu:.1f}  (target >= 1000x: {verdict(rtf >= 1000)})")
 
 
 def bench_scale() -> None:
