@@ -171,6 +171,57 @@ def test_driving_at_a_wall_stops_before_contact():
         assert any(r["event"] == "safety_stop" for r in result.trace)
 
 
+ROOM_WITH_A_BALL = """walls:
+  - [0, 0, 240, 0]
+  - [240, 0, 240, 240]
+  - [240, 240, 0, 240]
+  - [0, 240, 0, 0]
+ball: {{x: {x}, y: 170, radius: 4}}
+start: {{x: 120, y: 20, heading: 90}}
+"""
+
+
+def test_a_ball_just_off_the_path_is_remembered_after_the_cone_loses_it():
+    """The ball's edge 0.6 in inside the rover's path: the 15° cone hears it from afar and loses it
+    as the rover comes near, so without the memory the rover met it side-on (a collision with no
+    safety stop: a generated room of the matrix). It stops on the remembered echo instead."""
+    world = parse_world(ROOM_WITH_A_BALL.format(x=126.9), "w.yaml")
+    s = simulate(compile_mission("move forward for 30 seconds").instructions, world, record_trace=False).summary
+    assert (s["outcome"], s["collisions"]) == ("safety_stop", 0), s
+    assert s["safety_stop"].get("remembered") is True, s
+
+
+def test_a_ball_clear_of_the_path_lets_the_rover_pass():
+    world = parse_world(ROOM_WITH_A_BALL.format(x=133.0), "w.yaml")
+    s = simulate(compile_mission("move forward for 15 seconds").instructions, world, record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["safety_stops"]) == ("completed", 0, 0), s
+    assert s["final_pose"]["y_in"] > 180.0  # past the ball
+
+
+def test_the_echo_memory_knows_the_rovers_and_the_sensors_sizes():
+    from nlgraph.sim import echoes
+    from nlgraph.sim.sensors import CONE_DEGREES
+
+    assert echoes.HALF_CONE == CONE_DEGREES / 2
+    assert echoes.SENSOR_OFFSET == RoverSpec().length / 2
+    assert echoes.SWEPT_HALF_WIDTH > RoverSpec().width / 2 + 0.2  # the rover's shell is 0.2 in
+
+
+def test_an_echo_is_rubbed_out_by_any_ping_that_saw_through_it():
+    from nlgraph.sim.echoes import ARC_POINTS, EchoMemory
+
+    memory = EchoMemory()
+    memory.hear(0.0, 0.0, 0.0, 30.0, 0.0)  # something 30 in ahead, somewhere in the cone
+    assert 29.0 < memory.ahead(0.0, 0.0, 0.0) <= 30.0
+    memory.hear(5.0, 0.0, 0.0, 100.0, 5.0)  # nearer now, and nothing within 100 in: it was not there
+    assert memory.ahead(5.0, 0.0, 0.0) is None
+    before = len(memory.points)  # the first arc's edges: out of the second cone, so still possible
+    memory.hear(10.0, 0.0, 0.0, 20.0, 10.0)  # its whole arc lies where the ping before saw nothing
+    assert len(memory.points) == before
+    memory.hear(10.0, 0.0, 90.0, 20.0, 10.0)  # to the side, where no ping looked: all of its arc is kept
+    assert len(memory.points) == before + ARC_POINTS
+
+
 def test_reversing_uses_the_back_sensor():
     compiled = compile_mission("move backward for 30 seconds")
     s = simulate(compiled.instructions, load_world("open"), record_trace=False).summary
@@ -282,6 +333,9 @@ class FakeDrive:
 
     def forward_velocity(self):
         return self.speed
+
+    def odometry(self, dt):
+        return abs(self.speed) * dt
 
 
 def test_movement_turn_finishes_on_the_imu_angle():

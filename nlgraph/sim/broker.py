@@ -8,10 +8,12 @@ not block still lets the world move.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 from nlgraph.instruction import InstructionLike, awaited
+from nlgraph.sim.echoes import SEEN_THROUGH, SENSOR_OFFSET, EchoMemory
 from nlgraph.conditions import evaluate
 from nlgraph.kinds import Outcome
 from nlgraph.vocabulary import BROADCAST, TIMER_PREFIX, VARIABLES
@@ -62,6 +64,7 @@ class MessageBroker:
         self.now = 0.0
         self.safety_stops = 0
         self.expired: set[int] = set()  # instructions whose timer has run out (the live values timer_N)
+        self.echoes = {"forward_distance": EchoMemory(), "back_distance": EchoMemory()}
         port.subscribe("sensors", self.on_sensors)
 
     # ---- inputs
@@ -88,20 +91,48 @@ class MessageBroker:
         motion = self.port.call("get_movement_data", {})
         direction = motion["direction"]
         guards: tuple[tuple[str, float], ...]
+        for side, memory in self.echoes.items():  # a memory lasts one drive in one direction (below)
+            if direction != {"forward_distance": "forward", "back_distance": "backward"}[side]:
+                memory.clear()
         if direction == "turning":
             guards = (("forward_distance", PIVOT_CLEARANCE), ("back_distance", PIVOT_CLEARANCE))
         elif direction in ("forward", "backward"):
             speed = abs(motion["speed"])
             stopping = SAFETY_MARGIN + speed * SENSOR_LATENCY + speed * speed / (2 * self.deceleration)
-            guards = (("forward_distance" if direction == "forward" else "back_distance", stopping),)
+            guard = "forward_distance" if direction == "forward" else "back_distance"
+            guards = ((guard, stopping),)
+            remembered = self._remembered_ahead(guard, motion)
+            if remembered is not None and remembered < stopping and self.live[guard] > remembered + SEEN_THROUGH:
+                self._safety_stop(guard, remembered, remembered=True)
+                return
         else:
             return
         for guard, needed in guards:
             if self.live[guard] < needed:
-                self.safety_stops += 1
-                sensor = "front" if guard == "forward_distance" else "back"
-                self._finish(Outcome.SAFETY_STOP, {"sensor": sensor, "distance_in": round(self.live[guard], 2)})
+                self._safety_stop(guard, self.live[guard])
                 return
+
+    def _remembered_ahead(self, guard: str, motion: dict) -> float | None:
+        """How far ahead a thing lies that the guarding sensor heard earlier and that is in the rover's
+        way, though the sensor's narrow cone no longer hears it (nlgraph/sim/echoes.py). The memory
+        lasts while the rover drives on that way: what it heard before a turn or a stop is
+        forgotten, because the arcs hold points where nothing may be that only a later ping from
+        the same way can rub out."""
+        x, y, heading = motion["pose"]
+        facing = heading if guard == "forward_distance" else heading + 180.0
+        a = math.radians(facing)
+        sx, sy = x + SENSOR_OFFSET * math.cos(a), y + SENSOR_OFFSET * math.sin(a)
+        memory = self.echoes[guard]
+        memory.hear(sx, sy, facing, float(self.live[guard]), motion["odometer"])
+        return memory.ahead(sx, sy, facing)
+
+    def _safety_stop(self, guard: str, distance: float, remembered: bool = False) -> None:
+        self.safety_stops += 1
+        detail: dict[str, object] = {"sensor": "front" if guard == "forward_distance" else "back",
+                                     "distance_in": round(float(distance), 2)}
+        if remembered:
+            detail["remembered"] = True  # heard earlier, out of the cone now
+        self._finish(Outcome.SAFETY_STOP, detail)
 
     def lost(self, what: str) -> None:
         """A node or a sensor stream went silent (the watchdog on real ROS): stop the rover."""

@@ -68,6 +68,8 @@ class Movement:
         self.turned = 0.0
         self.last_heading = None
         self.travelled = 0.0
+        self.position = (0.0, 0.0)  # dead reckoning from the wheels and the IMU, from where it started
+        self.odometer = 0.0  # inches the wheels have counted, all motions together
         port.subscribe("movement", self.on_movement)
         port.advertise("get_movement_data", self.get_data)
         port.advertise("set_movement_data", self.set_data)
@@ -75,7 +77,8 @@ class Movement:
     def get_data(self, request: dict) -> dict:
         moving = {"forward": "forward", "veer_left": "forward", "veer_right": "forward", "backward": "backward",
                   "pivot": "forward" if self.spec.turning_radius > 0 else "turning"}.get(self.mode)
-        return {"direction": moving, "speed": self.drive.forward_velocity(), "speed_setting": self.speed_setting}
+        return {"direction": moving, "speed": self.drive.forward_velocity(), "speed_setting": self.speed_setting,
+                "pose": [*self.position, self.drive.imu()["heading"]], "odometer": self.odometer}
 
     def set_data(self, request: dict) -> dict:
         if request.get("set_param") == "speed":
@@ -106,12 +109,21 @@ class Movement:
             self.sign = -1.0 if direction == "right" else 1.0
             self.goal = message.get("angle")
 
+    def _reckon(self, heading: float, dt: float) -> None:
+        """Where the rover is, as its wheels and IMU tell it (the safety stop's memory is kept in this frame)."""
+        counted = self.drive.odometry(dt)
+        step = math.copysign(counted, self.drive.forward_velocity())
+        x, y = self.position
+        self.position = (x + step * math.cos(math.radians(heading)), y + step * math.sin(math.radians(heading)))
+        self.odometer += counted
+
     def _done(self) -> None:
         self.port.publish("sensors", {"sensor": "movement", "inst_count": self.inst, "achieved": True})
 
     def update(self, dt: float) -> None:
         imu = self.drive.imu()
         heading = imu["heading"]
+        self._reckon(heading, dt)
         if self.reference is None:
             self.reference = heading
         setting = self.motion_speed if self.motion_speed is not None else self.speed_setting

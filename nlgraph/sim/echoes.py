@@ -1,0 +1,79 @@
+"""What the front and back sensors heard, kept where it was heard: the safety stop's memory.
+
+A sonar reading says that something lies at that range somewhere in the sensor's cone, and that
+nothing lies nearer anywhere in it. The cone is 15° wide, so close to the rover it is narrower than
+the rover: a ball or a box corner that the cone saw at 25 in, just off the rover's path, leaves the
+cone as the rover comes nearer and would meet the rover's side unseen. The memory keeps the arc of
+every echo (it cannot tell where on the arc the echo came from), in the rover's dead-reckoned frame,
+and rubs out the parts a later ping sees through (a nearer thing there would have answered). What
+is left and lies within the rover's width of its path is still ahead of it, though no sensor hears
+it any more (the occupancy-grid reasoning of Moravec and Elfes, with arcs instead of cells).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+
+HALF_CONE = 7.5  # degrees: the HC-SR04's 15° cone (tested against the sensors' model)
+ARC_POINTS = 7  # points kept across an echo's arc
+SENSOR_OFFSET = 5.0  # inches from the rover's centre to its front and back sensors (half its length)
+SWEPT_HALF_WIDTH = 3.7 + 0.2  # the rover's outline (3.5 in and its 0.2-in shell) plus a margin
+SEEN_THROUGH = 1.0  # inches nearer than a reading that a remembered point must lie to be rubbed out (noise)
+KEEP_TRAVEL = 40.0  # inches of driving after which a ping or a point is forgotten (dead reckoning drifts)
+NEAR = 40.0  # inches: farther echoes are not kept (the rover reaches nothing that far before it hears it again)
+
+
+def _sees_through(ping: tuple[float, float, float, float, float], px: float, py: float) -> bool:
+    """Whether a ping (sensor x, y, cos, sin of its facing, reading) would have answered nearer
+    than its reading had something stood at (px, py): the point lies in its cone, nearer."""
+    x, y, c, s, reading = ping
+    dx, dy = px - x, py - y
+    ahead = dx * c + dy * s
+    return ahead > 0 and math.hypot(dx, dy) < reading - SEEN_THROUGH \
+        and abs(math.atan2(-dx * s + dy * c, ahead)) <= math.radians(HALF_CONE)
+
+
+class EchoMemory:
+    """Remembered echo points (x, y, odometer when heard) in the dead-reckoned frame, and the
+    recent pings (with the odometer) that tell where nothing stands."""
+
+    def __init__(self) -> None:
+        self.points: list[tuple[float, float, float]] = []
+        self.pings: deque[tuple[tuple[float, float, float, float, float], float]] = deque()
+
+    def clear(self) -> None:
+        self.points.clear()
+        self.pings.clear()
+
+    def hear(self, x: float, y: float, facing: float, reading: float, odometer: float) -> None:
+        """A ping from a sensor at (x, y) facing `facing` degrees that read `reading` inches. The
+        world stands still, so any ping, earlier or later, that saw through a point rubs it out."""
+        a = math.radians(facing)
+        ping = (x, y, math.cos(a), math.sin(a), reading)
+        pings = self.pings
+        while pings and odometer - pings[0][1] > KEEP_TRAVEL:
+            pings.popleft()
+        if self.points:
+            self.points = [(px, py, heard) for px, py, heard in self.points
+                           if odometer - heard <= KEEP_TRAVEL and not _sees_through(ping, px, py)]
+        if reading < NEAR:
+            half = math.radians(HALF_CONE)
+            for k in range(ARC_POINTS):
+                b = a + half * (2 * k / (ARC_POINTS - 1) - 1)
+                px, py = x + reading * math.cos(b), y + reading * math.sin(b)
+                if not any(_sees_through(earlier, px, py) for earlier, _ in self.pings):
+                    self.points.append((px, py, odometer))
+        self.pings.append((ping, odometer))
+    def ahead(self, x: float, y: float, facing: float) -> float | None:
+        """How far ahead of a sensor at (x, y) facing `facing` the nearest remembered point lies that
+        the rover would sweep driving on that way (None when there is none)."""
+        a = math.radians(facing)
+        c, s = math.cos(a), math.sin(a)
+        nearest = None
+        for px, py, _ in self.points:
+            dx, dy = px - x, py - y
+            forward, side = dx * c + dy * s, -dx * s + dy * c
+            if forward > 0 and abs(side) < SWEPT_HALF_WIDTH and (nearest is None or forward < nearest):
+                nearest = forward
+        return nearest
