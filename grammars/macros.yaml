@@ -68,8 +68,8 @@ macros:
     thesis: tables 6.7, 6.8 (while the camera can not see the orange ball, follow the maze)
     description: >
       one step of the left-hand rule, the pan head facing left (written for either hand: `follow the
-      left/right wall` repeated until the camera sees something uses it with its own side). Seeing the ball on the left, stop
-      (the camera keeps facing it). An opening on the left (over 44 inches: in corridors of 36 to
+      left/right wall` repeated until the camera sees something uses it with its own side). Seeing
+      the ball on the left, stop (the camera keeps facing it). An opening on the left (over 44 inches: in corridors of 36 to
       60 inches the rover holds the left wall at under 32, and an opening reads at least its
       width): move up to its middle (16 inches on when the way is clear, else up to 14 inches from
       the wall ahead: in a corner that is the middle of any corridor from 36 to 60 inches; turning
