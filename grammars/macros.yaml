@@ -3,8 +3,8 @@
 # opposite side), `setpoint` (the distance to hold: a number of inches or a quantity such as
 # `the measurement value`). A macro has a `body` (statements), or a `condition` with an optional
 # `prelude` (the measurements the condition needs, run before it is tested). A `navigate` body, if
-# given, is the step used when the macro alone is repeated until the camera sees something or for
-# a time (it finds its own way); a loop that tests a distance uses `body`. `cases` chooses a
+# given, is the step used when the macro alone is repeated until the camera sees the ball (it finds
+# its own way); a loop that tests a distance, or runs for a time, uses `body`. `cases` chooses a
 # definition by the value of an argument. Edit this file to change what the macros do; no Python
 # needs to change.
 
@@ -68,18 +68,18 @@ macros:
     thesis: tables 6.7, 6.8 (while the camera can not see the orange ball, follow the maze)
     description: >
       one step of the left-hand rule, the pan head facing left (written for either hand: `follow the
-      left/right wall` repeated until the camera sees something uses it with its own side). Seeing
-      the ball on the left, stop (the camera keeps facing it). An opening on the left (over 44 inches: in corridors of 36 to
-      60 inches the rover holds the left wall at under 32, and an opening reads at least its
-      width): move up to its middle (16 inches on when the way is clear, else up to 14 inches from
-      the wall ahead: in a corner that is the middle of any corridor from 36 to 60 inches; turning
-      at the opening's near edge clips its corner), turn left, and go on until the new
-      corridor's left wall is beside the rover (under 34 inches: the gap between the thresholds
-      keeps a wall's edge from reading as an opening). The way
-      ahead clear (over 20 inches): hold the left wall at the setpoint. Blocked ahead: stop and look
-      ahead and then to the right for the ball (passing a ball in the middle of a wide dead end,
-      the rover sees it only there); if it is not there, take an opening on the right (over 44
-      inches), else turn around. Every forward move is guarded by the front sensor.
+      left/right wall` repeated until the camera sees the ball uses it with its own side). Seeing
+      the ball on the left, stop (the camera keeps facing it). An opening on the left (over 44
+      inches: in corridors of 36 to 60 inches the rover holds the left wall at under 32, and an
+      opening reads at least its width): move up to its middle (16 inches on when the way is clear,
+      else up to 14 inches from the wall ahead: in a corner that is the middle of any corridor from
+      36 to 60 inches; turning at the opening's near edge clips its corner), turn left, and go on
+      until the new corridor's left wall is beside the rover (under 34 inches: the gap between the
+      thresholds keeps a wall's edge from reading as an opening). The way ahead clear (over 20
+      inches): hold the left wall at the setpoint. Blocked ahead: stop and look ahead and then to
+      the right for the ball (passing a ball in the middle of a wide dead end, the rover sees it
+      only there); if it is not there, take an opening on the right (over 44 inches), else turn
+      around. Every forward move is guarded by the front sensor.
     defaults: {setpoint: the measurement value, side: left}
     body: &hand_on_the_wall |
       pan the camera {side}
@@ -114,8 +114,8 @@ macros:
       on at the setpoint (within half an inch, as `equal` reads), bend toward the wall when too far,
       away from it when too close — but only while the way ahead is clear (over 20 inches);
       otherwise stop. Used inside a loop that tests a distance (the thesis's tables), that loop
-      decides where the following ends. Repeated until the camera sees something, or for a time,
-      the step finds its own way with that hand on the wall (`navigate`): the step of `follow the
+      decides where the following ends (and so for a time). Repeated until the camera sees the
+      ball, the step finds its own way with that hand on the wall (`navigate`): the step of `follow the
       maze` above, with this side's hand (the left hand is the maze's own rule). On its own it
       repeats until the wall ahead is within 30 inches.
     defaults: {setpoint: the measurement value}

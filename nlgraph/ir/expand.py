@@ -85,13 +85,14 @@ def _respan(node, span: Span, macro: str):
     return kind(*values)
 
 
-def navigates(condition: ir.Condition | None, body: tuple[ir.Statement, ...], macros: dict[str, Macro] | None = None
+def navigates(condition: ir.Condition, body: tuple[ir.Statement, ...], macros: dict[str, Macro] | None = None
               ) -> bool:
-    """Whether a loop (condition None: one that runs for a time) repeats one macro step that must
-    find its own way: the macro's `navigate` step. Repeated until the camera sees something, the
-    step follows the wall round corners and into openings; in a loop that tests a distance (the
-    thesis's tables) the user's test decides where the following ends, so it is the plain step."""
-    until_seen = condition is None or all(isinstance(leaf, ir.BallSeen) for leaf in ir.leaves(condition))
+    """Whether a loop repeats one macro step that must find its own way: the macro's `navigate`
+    step. Repeated until the camera sees the ball, the step follows the wall round corners and
+    into openings (and stops when it sees the ball, as the loop then ends); in a loop that tests a
+    distance (the thesis's tables) the user's test decides where the following ends, so it is the
+    plain step, and so it is for a time (`for 10 seconds, …`)."""
+    until_seen = all(isinstance(leaf, ir.BallSeen) for leaf in ir.leaves(condition))
     return until_seen and len(body) == 1 and isinstance(body[0], ir.MacroAction) \
         and bool((macros or load_macros()).get(body[0].name, Macro("")).navigate)
 
@@ -164,7 +165,7 @@ class _Expander:
         step = macro.navigate if navigating and macro.navigate else macro.body
         return self._compile(self._fill(step or "", args), node.span, name, depth, True)
 
-    def loop_body(self, condition: ir.Condition | None, body: tuple[ir.Statement, ...], depth: int
+    def loop_body(self, condition: ir.Condition, body: tuple[ir.Statement, ...], depth: int
                   ) -> tuple[ir.Statement, ...]:
         if navigates(condition, body, self.macros):
             assert isinstance(body[0], ir.MacroAction)
@@ -222,7 +223,7 @@ class _Expander:
                 body = self.loop_body(node.condition, node.body, depth)
                 out.append(dataclasses.replace(node, condition=condition, body=body, prelude=node.prelude + more))
             elif isinstance(node, ir.Timed):
-                out.append(dataclasses.replace(node, body=self.loop_body(None, node.body, depth)))
+                out.append(dataclasses.replace(node, body=tuple(self.statements(node.body, depth, True))))
             elif isinstance(node, ir.Repeat):
                 out.append(dataclasses.replace(node, body=tuple(self.statements(node.body, depth, in_loop))))
             elif isinstance(node, ir.WaitWhile):

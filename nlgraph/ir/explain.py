@@ -116,7 +116,7 @@ def reading(statement: ir.Statement, depth: int = 0, phrases: dict | None = None
                                                                          depth + 1, phrases)
     if isinstance(statement, ir.Timed):
         return [pad + f"for {_number(statement.seconds)} s (checked between passes), again and again:"] + \
-            _body(None, statement.body, depth + 1, phrases) + [pad + "then stop"]
+            _sequence(statement.body, depth + 1, phrases) + [pad + "then stop"]
     if isinstance(statement, ir.Repeat):
         return [pad + f"{statement.count} times:"] + _sequence(statement.body, depth + 1, phrases)
     if isinstance(statement, ir.Define):
@@ -129,7 +129,7 @@ def reading(statement: ir.Statement, depth: int = 0, phrases: dict | None = None
     return [pad + action(statement)]
 
 
-def _body(test: ir.Condition | None, body, depth: int, phrases: dict | None) -> list[str]:
+def _body(test: ir.Condition, body, depth: int, phrases: dict | None) -> list[str]:
     """A loop's body; a macro step that finds its own way there says so."""
     lines = _sequence(body, depth, phrases)
     if navigates(test, body):
