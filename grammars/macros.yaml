@@ -113,10 +113,10 @@ macros:
       one step of wall following: face the pan head to that side, measure the wall, and go straight
       on at the setpoint (within half an inch, as `equal` reads), bend toward the wall when too far,
       away from it when too close — but only while the way ahead is clear (over 20 inches);
-      otherwise stop. Used inside a loop that tests a distance (the thesis's tables), that loop
-      decides where the following ends (and so for a time). Repeated until the camera sees the
-      ball, the step finds its own way with that hand on the wall (`navigate`): the step of `follow the
-      maze` above, with this side's hand (the left hand is the maze's own rule). On its own it
+      otherwise stop. In a loop that tests a distance (the thesis's tables) or runs for a time, that
+      is all it does: the loop decides where the following ends. Repeated until the camera sees the
+      ball, the step finds its own way with that hand on the wall (`navigate`): the step of `follow
+      the maze` above, with this side's hand (the left hand is the maze's own rule). On its own it
       repeats until the wall ahead is within 30 inches.
     defaults: {setpoint: the measurement value}
     body: |
