@@ -468,6 +468,13 @@ def _implied_warnings(items) -> list[Diagnostic]:
         for condition in ir.leaves(getattr(item, "condition", None)):
             if not (isinstance(condition, ir.Compare) and condition.implied):
                 continue
+            if getattr(item, "kind", None) == "while" and condition.op in ("less_equal", "greater"):
+                # "while the car is 40 inches from the wall": go on while nearer, or while farther?
+                found.append(fail("E203", "missing information: how long should this go on — while the "
+                                  "distance is more than the number, or less?", condition.span,
+                                  "say `more than` or `less than`, e.g. `while the car is more than 40 inches "
+                                  "from the wall`"))
+                continue
             shown = {"less_equal": "at most", "greater": "more than", "equal": "equal to",
                      "not_equal": "not equal to"}.get(condition.op, condition.op)
             found.append(warn("W104", f"no comparison word: read as `{shown}`", condition.span,
