@@ -31,7 +31,7 @@ import z3
 
 from nlgraph.conditions import comparisons, compound_kind, describe
 from nlgraph.instruction import InstructionLike, awaited, starts_timer, stops_by_itself
-from nlgraph.verify.promela import SENSOR_MAX, SENSOR_MIN, TESTS, TOP_SPEED
+from nlgraph.verify.promela import DRIVE_PER_TICK, SENSOR_MAX, SENSOR_MIN, TESTS
 from nlgraph.vocabulary import TIMER_PREFIX
 
 UNROLL = 3  # passes of each loop per entry
@@ -45,9 +45,6 @@ OPS = {"less": "<", "greater": ">", "less_equal": "<=", "greater_equal": ">=", "
 NEGATED = {"less": ">=", "greater": "<=", "less_equal": ">", "greater_equal": "<", "equal": "!=", "not_equal": "="}
 MOTIONS = {"forward": "forward", "veer_left": "forward", "veer_right": "forward", "backward": "backward",
            "stop": "stopped"}  # what a movement does to the readings ahead; any other turns
-# the sonar pings every 60 ms (nlgraph/sim/loop.py: PING_EVERY × DT), so at top speed a new reading
-# ahead is at most this much nearer than the one before (tested against the sim's constants)
-DRIVE_PER_TICK = round(TOP_SPEED * 0.06, 3)
 VARIABLE = re.compile(r"\b[a-z]+_\d+\b")
 
 

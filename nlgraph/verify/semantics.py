@@ -15,7 +15,7 @@ from nlgraph.kinds import Severity
 from nlgraph.vocabulary import DISTANCES, SENSED_DISTANCES, SENSOR_RANGE, has_default, is_live
 from nlgraph.verify.cfg import Edges, ProgramGraph
 from nlgraph.verify.dot import describe_instruction
-from nlgraph.verify.promela import TOP_SPEED
+from nlgraph.verify.promela import DRIVE_PER_TICK
 from nlgraph.verify.rules import Findings, rule, run_rules
 
 TESTS = {"check", "check_alt", "loop", "loop_wait"}
@@ -298,9 +298,6 @@ def motions_last(flow: Flow) -> Findings:
                 f"`{what} until the forward distance is less than 20 inches`", notes)
 
 
-PING_TRAVEL = round(TOP_SPEED * 0.06, 2)  # inches the rover covers between two pings at top speed
-
-
 @rule("V209", W, "a wait for a sensed distance to equal a number, which the rover can pass between two pings")
 def waits_for_equal(flow: Flow) -> Findings:
     for index, ins in flow.reached:
@@ -312,7 +309,7 @@ def waits_for_equal(flow: Flow) -> Findings:
                 yield index, warn(
                     "V209", f"this waits for {_words(comparison['param_1'])} to be {comparison['param_2']:g} in, within "
                     f"the half inch `equal` allows, but the sonar reads every 60 ms and the rover covers up to "
-                    f"{PING_TRAVEL:g} in between readings, so it can pass {comparison['param_2']:g} in unseen and drive on",
+                    f"{DRIVE_PER_TICK:g} in between readings, so it can pass {comparison['param_2']:g} in unseen and drive on",
                     flow.graph.span(index), f"wait for `less than {comparison['param_2']:g} inches` (or `greater than`) "
                     "instead")
                 break
