@@ -211,9 +211,9 @@ class _Assembler:
                 if isinstance(last, Keep):
                     self.body()[-1] = last = last.action
                     actions_here[-1] = last
-                if item.kind != "when" and isinstance(last, ir.Turn) and last.degrees is None and last.seconds is None:
+                if item.kind != "when":
                     # "turn left until C" turns until C; "turn left when C" waits, then turns 90°
-                    self.body()[-1] = last = dataclasses.replace(last, continuous=True)
+                    self.body()[-1] = last = _continued(last)
                     actions_here[-1] = last
                 self.wait(item, actions_here, trailing=after_action)
             else:
@@ -257,12 +257,12 @@ class _Assembler:
 def _keep_unless(items: list) -> list:
     """`keep A unless C` and `unless C, keep A` say how long to keep A: until C (read as a single
     `if not C`, the rover would start A and the mission end at once)."""
+    words = [(k, item) for k, item in enumerate(items) if not isinstance(item, Sep)]
     out = list(items)
-    for k, item in enumerate(items):
-        if isinstance(item, Head) and item.unless:
-            near = [i for i in items[max(0, k - 2):k + 3] if not isinstance(i, Sep) and i is not item]
-            if any(isinstance(i, Keep) for i in near[:2]):
-                out[k] = Head("until", ir.negate(item.test), item.span)
+    for n, (k, item) in enumerate(words):
+        near = words[max(0, n - 1):n + 2]  # the items right before and after it
+        if isinstance(item, Head) and item.unless and any(isinstance(i, Keep) for _, i in near):
+            out[k] = Head("until", ir.negate(item.test), item.span)
     return out
 
 

@@ -462,7 +462,8 @@ def _fmt(number: ir.Number) -> str:
     return f"{number.value:g}" + (f" {number.unit}" if number.unit else "")
 
 
-def _implied_warnings(items) -> list[Diagnostic]:
+def _implied_comparisons(items) -> list[Diagnostic]:
+    """A condition with no comparison word: W104 for the reading taken, E203 after `while`."""
     found = []
     for item in items:
         for condition in ir.leaves(getattr(item, "condition", None)):
@@ -582,4 +583,4 @@ def build(terms: list[KeyTerm], source: Source, sentence: Span) -> tuple[list[It
     if items and not also:
         first = items[0]
         items[0] = dataclasses.replace(first, span=source.span(sentence.start, first.span.end))
-    return items, also, warnings + _implied_warnings(items)
+    return items, also, warnings + _implied_comparisons(items)
