@@ -35,22 +35,16 @@ def corpus_lines() -> list[str]:
 def best_of(runs: int, fn) -> float:
     """The median CPU time of `runs` calls (CPU time: another process on the machine does not
     count against us; the median: one lucky or unlucky run does not decide)."""
-    times = []
-    for _ in range(runs):
-        started = time.process_time()
-        fn()
-        times.append(time.process_time() - started)
-    return statistics.median(times)
+    return timed(runs, fn).cpu
 
 
 @dataclass(frozen=True)
 class Timing:
-    """CPU and wall seconds of repeated calls: the median and the best of each."""
+    """Seconds of repeated calls: CPU, median and best; wall, median."""
 
     cpu: float
     cpu_min: float
     wall: float
-    wall_min: float
 
 
 def timed(runs: int, fn) -> Timing:
@@ -60,7 +54,7 @@ def timed(runs: int, fn) -> Timing:
         fn()
         cpu.append(time.process_time() - started)
         wall.append(time.perf_counter() - started_wall)
-    return Timing(statistics.median(cpu), min(cpu), statistics.median(wall), min(wall))
+    return Timing(statistics.median(cpu), min(cpu), statistics.median(wall))
 
 
 def verdict(met: bool) -> str:

@@ -117,9 +117,7 @@ _ABOUT_A_NUMBER = ("before a number this reads as \"roughly\", which nlgraph doe
 def _roughly(words, j: int) -> bool:
     """A number of degrees (or none) after `around`/`about`: "turn about 45 degrees" means roughly
     45, not a half turn. A count ("turn around 3 times") and 180 itself are a half turn."""
-    if j >= len(words) or not (words[j][0][0].isdigit() or words[j][0] in _NUMBER_WORDS):
-        return False
-    number = _read_number(words, j)
+    number = _read_number(words, j) if j < len(words) else None
     if number is None:
         return False
     value, after = number
