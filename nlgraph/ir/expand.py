@@ -27,7 +27,7 @@ MAX_DEPTH = 32
 class Macro:
     name: str
     body: str | None = None
-    navigate: str | None = None  # the step repeated until something is seen (it finds its own way)
+    navigate: str | None = None  # the step repeated until the camera sees the ball (it finds its own way)
     prelude: str | None = None
     condition: str | None = None
     standalone: str | None = None
@@ -165,13 +165,6 @@ class _Expander:
         step = macro.navigate if navigating and macro.navigate else macro.body
         return self._compile(self._fill(step or "", args), node.span, name, depth, True)
 
-    def loop_body(self, condition: ir.Condition, body: tuple[ir.Statement, ...], depth: int
-                  ) -> tuple[ir.Statement, ...]:
-        if navigates(condition, body, self.macros):
-            assert isinstance(body[0], ir.MacroAction)
-            return self.action(body[0], depth, True, navigating=True)
-        return tuple(self.statements(body, depth, True))
-
     def condition(self, condition: ir.Condition, depth: int) -> tuple[tuple[ir.Statement, ...], ir.Condition]:
         if isinstance(condition, (ir.AllOf, ir.AnyOf)):
             prelude: tuple[ir.Statement, ...] = ()
@@ -220,7 +213,11 @@ class _Expander:
                 out.append(dataclasses.replace(node, branches=tuple(branches), prelude=tuple(prelude)))
             elif isinstance(node, ir.Loop):
                 more, condition = self.condition(node.condition, depth)
-                body = self.loop_body(node.condition, node.body, depth)
+                step = node.body[0] if node.body else None
+                if isinstance(step, ir.MacroAction) and navigates(node.condition, node.body, self.macros):
+                    body = self.action(step, depth, True, navigating=True)
+                else:
+                    body = tuple(self.statements(node.body, depth, True))
                 out.append(dataclasses.replace(node, condition=condition, body=body, prelude=node.prelude + more))
             elif isinstance(node, ir.Timed):
                 out.append(dataclasses.replace(node, body=tuple(self.statements(node.body, depth, True))))
