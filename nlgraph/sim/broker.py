@@ -23,6 +23,7 @@ SAFETY_MARGIN = 2.0  # inches kept between the rover and what its sensor sees wh
 SENSOR_LATENCY = 0.1  # seconds between two pings plus the time to react
 # a 10 x 7 in rover turning in place sweeps its corners 1.1 in past its ends
 PIVOT_CLEARANCE = SAFETY_MARGIN + 1.1
+GUARDED_WHEN = {"forward_distance": "forward", "back_distance": "backward"}  # the sensor that faces the motion
 
 
 @dataclass(slots=True)
@@ -84,15 +85,16 @@ class MessageBroker:
 
     def _safety(self) -> None:
         """Stop before a collision. Driving forward (veers too), the front sensor guards; reversing,
-        the back one; the distance needed grows with speed (reaction plus braking distance). A
+        the back one; the distance needed grows with speed (reaction plus braking distance), and
+        it holds for what that sensor heard earlier and its cone has lost (`_remembered_ahead`). A
         turn in place sweeps the rover's corners past its ends, so both ends must have room."""
         if self.outcome is not None:
             return
         motion = self.port.call("get_movement_data", {})
         direction = motion["direction"]
         guards: tuple[tuple[str, float], ...]
-        for side, memory in self.echoes.items():  # a memory lasts one drive in one direction (below)
-            if direction != {"forward_distance": "forward", "back_distance": "backward"}[side]:
+        for sensor, memory in self.echoes.items():  # a memory lasts one drive in one direction (below)
+            if direction != GUARDED_WHEN[sensor]:
                 memory.clear()
         if direction == "turning":
             guards = (("forward_distance", PIVOT_CLEARANCE), ("back_distance", PIVOT_CLEARANCE))
