@@ -414,3 +414,16 @@ def test_keep_says_how_a_motion_goes_on():
     looped = compile_mission("while the camera does not see the ball, keep turning left").instructions
     assert looped[1]["movement"] == {"direction": "left"}  # turning on between tests, not 90° at a time
     assert not compile_mission("keep turning right 5 degrees").ok
+
+
+def test_a_users_lexicon_can_refuse_a_word(tmp_path):
+    """A REFUSED entry makes its word an error wherever it stands, with the entry's value as the
+    help, or a help of its own when the entry gives none."""
+    words = tmp_path / "words.yaml"
+    words.write_text('terms:\n  - {token: REFUSED, value: "say how far", values: [somewhat]}\n'
+                     '  - {token: REFUSED, values: [somehow]}\n', encoding="utf-8")
+    lexicon = load_lexicon((str(words),))
+    for text, help_text in (("move forward somewhat", "say how far"), ("turn left somehow", "a lexicon refuses")):
+        result = compile_mission(text, lexicon=lexicon)
+        assert not result.ok and result.diagnostics[0].code == "E208", result.diagnostics
+        assert help_text in result.diagnostics[0].help

@@ -117,6 +117,9 @@ def _split_phrase(phrase: str) -> tuple[str, ...]:
     return tuple(w for w, _, _ in words_of(phrase.lower()))
 
 
+REFUSED_HELP = "a lexicon refuses this word: say it another way (docs/lexicon.md)"  # a REFUSED entry with no value
+
+
 def _entry_error(path: str, line: int, message: str, help: str) -> CompileError:
     return CompileError([fail("E001", message, Span(0, 0, line, 1, line, 1), help, file=path)])
 
@@ -172,7 +175,7 @@ def _add_data(phrases: dict, data, path: str, token_types: frozenset[str] | None
                 words = _split_phrase(form)
                 if not words:
                     continue
-                value = str(entry.get("value", phrase))
+                value = str(entry.get("value", REFUSED_HELP if "REFUSED" in tokens else phrase))
                 if scale != 1:
                     value = f"{value}*{scale!r}"
                 phrases[words] = tuple((t, value) for t in tokens)
