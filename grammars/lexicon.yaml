@@ -109,6 +109,7 @@ terms:
   # whose help is the entry's value. A user's lexicon can refuse words the same way.
   - {category: Refused, name: Every time, token: REFUSED, value: "`when …` acts once, the first time its condition holds; to act every time it holds, test it inside a loop: `while the camera does not see the ball, if the forward distance is less than 20 inches, turn left`", values: [whenever, every time, each time]}
   - {category: Refused, name: Endless, token: REFUSED, value: "nlgraph runs nothing without an end: say how many times or until when, e.g. `repeat 3 times, turn left` or `until the camera sees the ball, turn left 10 degrees`", values: [forever, for ever, always, continuously, continually, repeatedly, constantly, endlessly, every, each]}
+  - {category: Refused, name: Distances, token: REFUSED, value: "name one distance at a time (`the left distance`, `the right distance`, `the forward distance`, `the back distance`); for two, write two conditions: `if the left distance is less than 10 inches and the right distance is less than 10 inches`", values: [distances]}
   - {category: Refused, name: Again, token: REFUSED, value: "write the action out again, or say how many times: `turn left twice`, `repeat 3 times, move forward 1 foot, turn left`", values: [again]}
 
   # ---- Speeds (percent of top speed) for one motion

@@ -137,6 +137,31 @@ def _again_adds_nothing(terms: list[KeyTerm], words, i: int) -> bool:
     return following != ["and", "again"]
 
 
+# After one of these a filler word is a noun the sentence is about ("go back to the start", "take
+# the first left"), so it is not skipped: dropping it would leave a different sentence.
+_DETERMINERS = frozenset({"the", "a", "an", "its", "your", "this", "these", "those"})
+# `either … or`, `both … and` only stress a pair the sentence writes out; before a bare noun
+# ("if either distance is …", "get both distances") they ask for readings nlgraph would guess.
+_PAIRED = {"either": "or", "both": "and"}
+_PAIRED_HELP = ("`{word}` before a word for a sensor asks for more than one reading: write each condition out, "
+                "e.g. `if the left distance is less than 10 inches {pair} the right distance is less than 10 inches`")
+_NOUN_HELP = ("after `{before}`, `{word}` names something nlgraph has no key term for, so it is not skipped as filler: "
+              "say it another way, or add it to a lexicon file (docs/lexicon.md)")
+
+
+def _meaningful_filler(words, i: int) -> str | None:
+    """Why the filler word at words[i] carries meaning here and must not be skipped, or None.
+    A correctly spelt word is refused, never read as a misspelling of a key term."""
+    word = words[i][0]
+    if i > 0 and words[i - 1][0] in _DETERMINERS and word not in _DETERMINERS:
+        return _NOUN_HELP.format(before=words[i - 1][0], word=word)
+    pair = _PAIRED.get(word)
+    if pair is not None and not (i + 1 < len(words) and words[i + 1][0] == "the"
+                                 and any(w == pair for w, _, _ in words[i + 2:])):
+        return _PAIRED_HELP.format(word=word, pair=pair)
+    return None
+
+
 ACTION_STARTS = frozenset({"MOVE", "TURN", "STOP", "PAN", "GET", "SET", "FOLLOW", "AVOID", "VEER", "WAIT", "KEEP",
                            "REPEAT", "PHRASE", "CENTER"})
 
@@ -212,6 +237,9 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             if n > 1 and (i + n > len(words) or tuple(w for w, _, _ in words[i + 1:i + n]) != phrase[1:]):
                 continue
             meaning = lexicon.phrases[phrase]
+            refusal = _meaningful_filler(words, i) if not meaning and n == 1 else None
+            if refusal is not None:
+                meaning = ((REFUSED, refusal),)
             if phrase == ("if", "not") and i + n < len(words) and words[i + n][0] != ",":
                 meaning = (("UNLESS", "if not"),)  # "if not C, A" is "unless C, A"; see _if_not
             if meaning == (("AROUND", "around"),) and _roughly(words, i + n):

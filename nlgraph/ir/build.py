@@ -387,6 +387,10 @@ class _Builder(Transformer):
             if not 0 <= value.value <= 100 or value.unit not in (None, "percent"):
                 raise CompileError([fail("E302", f"speed must be between 0 and 100 (percent of top speed), not {_fmt(value)}",
                                          value.span, "write e.g. `set the speed of the car to 50`")])
+            if 0 < value.value < 1:  # "set the speed to half": a fraction, not a percent under 1
+                raise CompileError([fail("E302", f"a speed of {_fmt(value)} is under 1 percent of top speed",
+                                         value.span, f"speed is a percent of top speed: for "
+                                         f"{value.value * 100:g} percent write `{value.value * 100:g} percent`")])
         if token.value == "measurement_value" and isinstance(value, ir.Number):
             if value.value < 0 or value.unit not in (None, "in"):
                 raise CompileError([fail("E302", f"the measurement value is a distance in inches, not {_fmt(value)}",
