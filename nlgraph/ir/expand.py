@@ -97,6 +97,28 @@ def navigates(condition: ir.Condition, body: tuple[ir.Statement, ...], macros: d
         and bool((macros or load_macros()).get(body[0].name, Macro("")).navigate)
 
 
+def _args(macro: Macro, node_args, setpoint: ir.Value | None) -> dict[str, str]:
+    args = dict(macro.defaults)
+    args.update(dict(node_args))
+    if "side" in args:
+        args["other_side"] = OTHER_SIDE[args["side"]]
+    if setpoint is not None:
+        args["setpoint"] = english(setpoint)
+    return args
+
+
+def standalone(node: ir.MacroAction, macros: dict[str, Macro] | None = None) -> str | None:
+    """The sentence a macro action stands for when it is in no loop ("follow the maze" alone
+    repeats until the camera sees the ball), or None when it runs once."""
+    macro = (macros or load_macros()).get(node.name)
+    if macro is not None and macro.cases:
+        chosen = dict(macro.cases).get(dict(node.args).get(macro.argument or "", ""))
+        macro = chosen and dataclasses.replace(chosen, defaults=macro.defaults)
+    if macro is None or not macro.standalone:
+        return None
+    return macro.standalone.format(**_args(macro, node.args, node.setpoint))
+
+
 class _Expander:
     def __init__(self, frontend: Frontend, macros: dict[str, Macro], phrases: dict[str, ir.Define]):
         self.frontend = frontend
@@ -146,19 +168,10 @@ class _Expander:
         body = tuple(self.statements(tuple(self.frontend(text)), depth + 1, in_loop))
         return (ir.MacroUse(body, span, name),)
 
-    def _args(self, macro: Macro, node_args, setpoint: ir.Value | None) -> dict[str, str]:
-        args = dict(macro.defaults)
-        args.update(dict(node_args))
-        if "side" in args:
-            args["other_side"] = OTHER_SIDE[args["side"]]
-        if setpoint is not None:
-            args["setpoint"] = english(setpoint)
-        return args
-
     def action(self, node: ir.MacroAction, depth: int, in_loop: bool, navigating: bool = False
                ) -> tuple[ir.Statement, ...]:
         macro = self._definition(node.name, dict(node.args), node.span)
-        args = self._args(macro, node.args, node.setpoint)
+        args = _args(macro, node.args, node.setpoint)
         name = node.macro or node.name  # a macro inside a macro belongs to the outer one
         if not in_loop and macro.standalone:
             return self._compile(self._fill(macro.standalone, args), node.span, name, depth, in_loop)
@@ -177,7 +190,7 @@ class _Expander:
         if not isinstance(condition, ir.MacroCondition):
             return (), condition
         macro = self._definition(condition.name, dict(condition.args), condition.span)
-        args = self._args(macro, condition.args, None)
+        args = _args(macro, condition.args, None)
         prelude = ()
         if macro.prelude:
             prelude = self._compile(self._fill(macro.prelude, args), condition.span, condition.name, depth, False)

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from nlgraph.instruction import InstructionLike
 from nlgraph.diagnostics import Span
 from nlgraph.ir import nodes as ir
-from nlgraph.ir.expand import navigates
+from nlgraph.ir.expand import navigates, standalone
 
 OPS = {"less": "<", "greater": ">", "equal": "=", "not_equal": "≠", "less_equal": "≤", "greater_equal": "≥"}
 UNITS = {"in": " in", "s": " s", "deg": "°", "percent": "%", None: ""}
@@ -98,47 +98,50 @@ def action(a: ir.Action) -> str:
     raise TypeError(type(a).__name__)
 
 
-def reading(statement: ir.Statement, depth: int = 0, phrases: dict | None = None) -> list[str]:
-    """The statement as indented lines; a use of a mission's phrase shows what it runs."""
+def reading(statement: ir.Statement, depth: int = 0, phrases: dict | None = None, looped: bool = False) -> list[str]:
+    """The statement as indented lines; a use of a mission's phrase shows what it runs. `looped`:
+    inside a loop, where a macro runs one step (alone it may repeat: its `standalone` sentence)."""
     pad = INDENT * depth
     if isinstance(statement, ir.UsePhrase) and phrases and statement.name in phrases:
-        return [pad + action(statement) + ", which runs:"] + _sequence(phrases[statement.name].body, depth + 1)
+        return [pad + action(statement) + ", which runs:"] + _sequence(phrases[statement.name].body, depth + 1,
+                                                                       looped=looped)
     if isinstance(statement, ir.If):
-        lines = [pad + line for line in _sequence(statement.prelude, 0, phrases)]
+        lines = [pad + line for line in _sequence(statement.prelude, 0, phrases, looped)]
         for k, branch in enumerate(statement.branches):
             head = "otherwise:" if branch.condition is None else \
                 f"{'if' if k == 0 else 'otherwise if'} {condition(branch.condition)}:"
             lines.append(pad + head)
-            lines.extend(_sequence(branch.body, depth + 1, phrases))
+            lines.extend(_sequence(branch.body, depth + 1, phrases, looped))
         return lines
     if isinstance(statement, ir.Loop):
         return [pad + f"while {condition(statement.condition)}:"] + _body(statement.condition, statement.body,
                                                                          depth + 1, phrases)
     if isinstance(statement, ir.Timed):
         return [pad + f"for {_number(statement.seconds)} s (checked between passes), again and again:"] + \
-            _sequence(statement.body, depth + 1, phrases) + [pad + "then stop"]
+            _sequence(statement.body, depth + 1, phrases, True) + [pad + "then stop"]
     if isinstance(statement, ir.Repeat):
-        return [pad + f"{statement.count} times:"] + _sequence(statement.body, depth + 1, phrases)
-    if isinstance(statement, ir.Define):
+        return [pad + f"{statement.count} times:"] + _sequence(statement.body, depth + 1, phrases, looped)
+    if isinstance(statement, ir.Define):  # read as a step: where it is used, the use's reading says more
         return [pad + f"define `{statement.name}` (runs only where it is used):"] + \
-            _sequence(statement.body, depth + 1, phrases)
+            _sequence(statement.body, depth + 1, phrases, True)
     if isinstance(statement, ir.WaitWhile):
         return [pad + f"wait until {condition(ir.negate(statement.condition))}"]
     if not ir.is_action(statement):
         raise TypeError(type(statement).__name__)
-    return [pad + action(statement)]
+    repeated = standalone(statement) if isinstance(statement, ir.MacroAction) and not looped else None
+    return [pad + action(statement) + (f" — on its own it runs as: {repeated}" if repeated else "")]
 
 
 def _body(test: ir.Condition, body, depth: int, phrases: dict | None) -> list[str]:
     """A loop's body; a macro step that finds its own way there says so."""
-    lines = _sequence(body, depth, phrases)
+    lines = _sequence(body, depth, phrases, True)
     if navigates(test, body):
         lines[0] += " — finding its own way: round corners and into openings"
     return lines
 
 
-def _sequence(statements, depth: int, phrases: dict | None = None) -> list[str]:
-    return [line for s in statements for line in reading(s, depth, phrases)]
+def _sequence(statements, depth: int, phrases: dict | None = None, looped: bool = False) -> list[str]:
+    return [line for s in statements for line in reading(s, depth, phrases, looped)]
 
 
 def _position(data: dict, start: bool) -> tuple[int, int]:
