@@ -49,7 +49,7 @@ terms:
   - {category: Units, name: Distance Units, token: INCHES, value: in, scale: 0.393700787, values: [centimeter, centimeters, centimetre, centimetres, cm]}
   - {category: Units, name: Distance Units, token: INCHES, value: in, scale: 0.0393700787, values: [millimeter, millimeters, millimetre, millimetres, mm]}
   - {category: Units, name: Distance Units, token: INCHES, value: in, scale: 39.3700787, values: [meter, meters, metre, metres, m]}
-  - {category: Units, name: Rotation Units, token: DEGREES, value: deg, values: [degrees, degree, deg, °]}
+  - {category: Units, name: Rotation Units, token: DEGREES, value: deg, values: [degrees, degree, deg, °, º]}
   - {category: Units, name: Speed Units, token: PERCENT, value: percent, values: [percent, "%", per cent]}
 
   # ---- Magnitudes (comparisons)

@@ -162,6 +162,10 @@ def _meaningful_filler(words, i: int) -> str | None:
     return None
 
 
+def _is_unit(meaning) -> bool:
+    return meaning is not None and len(meaning) == 1 and meaning[0][0] in ("SECONDS", "INCHES", "DEGREES")
+
+
 ACTION_STARTS = frozenset({"MOVE", "TURN", "STOP", "PAN", "GET", "SET", "FOLLOW", "AVOID", "VEER", "WAIT", "KEEP",
                            "REPEAT", "PHRASE", "CENTER"})
 
@@ -210,6 +214,11 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             i = j
             continue
         word, start, end = words[i]
+        if word in ("a", "an") and i + 1 < len(words) and _is_unit(lexicon.phrases.get((words[i + 1][0],))):
+            span = span_of(start, end)  # "wait a second", "move forward a foot": one of the unit
+            terms.append(KeyTerm("NUMBER", repr(1.0), span, source.text[span.start:span.end]))
+            i += 1
+            continue
         if terms and terms[-1].type == "NUMBER" and lexicon.phrases.get((word,)) == (("TIMES", "times"),):
             counted = terms.pop()  # "3 times" is one count
             last = span_of(start, end)
