@@ -35,10 +35,11 @@ def instructions(text):
 
 
 def test_a_dead_branch_comes_with_the_tests_that_rule_it_out():
+    """`otherwise, if …` is the choice's `otherwise if` (check_alt I4), as the thesis writes it."""
     found = branches(instructions(DEAD))
     assert found.complete
     assert [(e.test, e.edge, e.reasons) for e in found.never] == [
-        (5, "true", ("I2 (line 3) requires left <= 30", "I5 (line 4) requires left > 40"))]
+        (4, "true", ("I2 (line 3) requires left <= 30", "I4 (line 4) requires left > 40"))]
 
 
 def test_a_test_inside_a_loop_that_already_decides_it_is_always_true():
@@ -72,7 +73,7 @@ def test_driving_the_front_nears_by_a_bounded_step_a_tick_in_the_static_world_on
     assert [(e.test, e.edge) for e in static.never] == [(4, "false")]
     assert any("nears by at most 1.44 in a tick" in reason for reason in static.never[0].reasons)
     assert branches(instructions(text), "free").never == ()
-    assert [e.test for e in branches(instructions(DEAD), "free").never] == [5]
+    assert [e.test for e in branches(instructions(DEAD), "free").never] == [4]
 
 
 def test_a_bound_per_tick_ahead_matches_the_simulated_sonar():
@@ -153,7 +154,7 @@ def test_prove_explains_the_dead_branch_and_reports_the_always_true_test(tmp_pat
     out = capsys.readouterr().out
     assert "dead.txt:4:60: warning[P120]: this never runs under the static world" in out
     assert ("note: why (z3, every path with each loop unrolled 3 passes): I2 (line 3) requires left <= 30; "
-            "I5 (line 4) requires left > 40") in out
+            "I4 (line 4) requires left > 40") in out
     assert "edges no path takes (z3, each loop unrolled 3 passes): 1" in out
     assert main(["prove", str(always), "--format", "json"]) == 0
     report = json.loads(capsys.readouterr().out)["branches"]

@@ -49,7 +49,7 @@ MISSIONS = sorted((FOLDER / "missions").glob("*.txt"))
 
 @pytest.mark.parametrize("path", MISSIONS, ids=[p.stem for p in MISSIONS])
 def test_a_thesis_mission_in_other_words_is_the_same_graph(path):
-    """corpus/paraphrases/missions/NAME.txt says corpus/NAME.txt in other words ("the wall in
+    """corpus/paraphrases/missions/NAME[.N].txt says corpus/NAME.txt in other words ("the wall in
     front is more than 40 inches away", "keep following the right wall", "set … equal to …"):
     the same instructions, only their sources differ."""
     from conftest import ROOT
@@ -59,5 +59,5 @@ def test_a_thesis_mission_in_other_words_is_the_same_graph(path):
         assert compiled.ok, [d.message for d in compiled.diagnostics]
         return [{k: v for k, v in ins.items() if k != "source"} for ins in compiled.instructions]
 
-    original = (ROOT / "corpus" / path.name).read_text(encoding="utf-8")
+    original = (ROOT / "corpus" / f"{path.name.split('.')[0]}.txt").read_text(encoding="utf-8")
     assert graph(path.read_text(encoding="utf-8")) == graph(original)

@@ -96,8 +96,12 @@ class _Assembler:
         start = first.span if first.span.start < frame.head.span.start else frame.head.span
         span = _merge(start, getattr(last, "span", frame.head.span))
         if frame.is_if:
-            branches = tuple(ir.Branch(h.condition, tuple(b), h.span) for h, b in frame.branches)
-            return ir.If(branches, span=span)
+            branches = [ir.Branch(h.condition, tuple(b), h.span) for h, b in frame.branches]
+            alternative = branches[-1]
+            if alternative.condition is None and len(alternative.body) == 1 and isinstance(alternative.body[0], ir.If):
+                # "otherwise, if C, A": the same choice as "otherwise if C, A", so the same graph
+                branches[-1:] = alternative.body[0].branches
+            return ir.If(tuple(branches), span=span)
         if frame.head.kind == "repeat":
             return ir.Repeat(frame.head.count or 1, tuple(frame.branches[0][1]), span=span)
         if frame.head.kind == "for":
