@@ -71,7 +71,7 @@ terms:
 
   # ---- Macros
   - {category: Macros, name: Avoid Action, token: AVOID, values: [avoid, evade, dodge, steer clear of, go around, stay away from, keep away from, keep clear of], inflect: verb}
-  - {category: Macros, name: Capability Action, token: CAN, values: [can, able, able to, is able to, could, may, possible to, is possible to, it is possible to]}
+  - {category: Macros, name: Capability Action, token: CAN, values: [can, able, able to, is able to, could, may, possible to, is possible to, it is possible to, has room to, has enough room to, has space to, has enough space to, there is room to, there is enough room to, there is space to, there is enough space to]}
   - {category: Macros, name: Existence Action, token: EXISTS, values: [exists, exist, there is, there are, there's]}
   - {category: Macros, name: Existence Action (copula), token: IS, values: [is, are, be, being, becomes, stays, remains, remain]}
   - {category: Macros, name: Collision Action, token: HIT, values: [hit, hits, bump, bumps, crash into, crashes into, collide with, collides with, run into, runs into, touch, touches, about to hit, is about to hit, going to hit, is going to hit]}
@@ -86,7 +86,7 @@ terms:
   - {category: Actions, name: U-turn, tokens: [TURN, AROUND], values: [u-turn, u turn, uturn, make a u-turn, do a u-turn, make a u turn, do a u turn, turn back, turn round]}
   - {category: Negations, name: Nothing, tokens: [NOT, OBSTACLE], values: [nothing, no obstacle, no obstacles]}
   - {category: Negations, name: Negated Copula, tokens: [IS, NOT], values: ["isn't", "aren't", is not, are not, "is no", "are no"]}
-  - {category: Negations, name: Negated Capability, tokens: [CAN, NOT], values: [cannot, "can't", can not, "couldn't", could not, unable to, not able to, is unable to, is not able to]}
+  - {category: Negations, name: Negated Capability, tokens: [CAN, NOT], values: [cannot, "can't", can not, "couldn't", could not, unable to, not able to, is unable to, is not able to, has no room to, has no space to, has not enough room to, there is no room to, there is no space to, there is not enough room to, "there isn't room to", "there isn't enough room to", does not have room to, does not have enough room to, "doesn't have room to", "doesn't have enough room to"]}
 
   # ---- Quantities (variables of the message broker and sensors)
   - {category: Quantities, name: Left distance, token: VAR, value: left_distance, values: [left distance, distance on the left, distance to the left, left side distance, distance to the left wall, left wall distance]}
