@@ -35,10 +35,14 @@ CHUNK = 500
 
 
 def _corpus_lines() -> list[str]:
+    """The thesis missions' lines and the accepted paraphrases (each case whole): every sentence
+    form nlgraph reads, to mutate."""
     lines = []
     for path in sorted((ROOT / "corpus").glob("*.txt")):
         lines += [line for line in path.read_text(encoding="utf-8").splitlines() if line and not line.startswith("#")]
-    return lines
+    accepted = (ROOT / "corpus" / "paraphrases" / "accepted.txt").read_text(encoding="utf-8")
+    cases = accepted.split("\n=== ")[1:]
+    return lines + [case.partition("\n")[2].strip() for case in cases if case.partition("\n")[2].strip()]
 
 
 def mission_text(rng: random.Random, words: list[str], lines: list[str]) -> str:

@@ -93,12 +93,20 @@ def test_random_text_never_raises(text):
     compile_mission(text)
 
 
-@settings(max_examples=200, deadline=None)
-@given(st.sampled_from(sorted(Path(__file__).parent.parent.joinpath("corpus").glob("*.txt"))),
+def _corpus_texts() -> list[str]:
+    """The thesis missions, and the accepted paraphrases (many more sentence forms)."""
+    from paraphrases import FOLDER, cases
+    corpus = Path(__file__).parent.parent / "corpus"
+    return [p.read_text(encoding="utf-8") for p in sorted(corpus.glob("*.txt"))] + \
+        [text for _, text in cases(FOLDER / "accepted.txt")]
+
+
+@settings(max_examples=400, deadline=None)
+@given(st.sampled_from(_corpus_texts()),
        st.integers(min_value=0, max_value=10_000), st.sampled_from(["delete", "duplicate", "swap", "insert"]),
-       st.sampled_from(WORDS))
-def test_mutated_corpus_never_raises(path, position, how, word):
-    text = path.read_text(encoding="utf-8")
+       st.sampled_from(WORDS + ["twice", "keep", "wait", "repeat", "3 times", "for", "after", "once", "again"]))
+def test_mutated_corpus_never_raises(text, position, how, word):
+    """Mutations of every accepted sentence form, not only the thesis's missions."""
     tokens = text.split(" ")
     i = position % len(tokens)
     if how == "delete":

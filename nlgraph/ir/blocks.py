@@ -209,7 +209,7 @@ class _Assembler:
                 action = last.action if isinstance(last, Keep) else last
                 condition = ir.negate(item.test) if item.kind == "until" else item.test
                 self.body().append(ir.Loop(condition, (action,), span=_merge(last.span, item.span)))
-            elif item.kind == "when" or (after_action and item.kind in ("until", "while")):
+            elif item.kind == "when" or (after_action and last is not None and item.kind in ("until", "while")):
                 # "A until C" / "A when C" (no comma): a wait attached to A; what follows a
                 # comma goes on at the same level. "A, while C, B" nests B in a loop instead.
                 if isinstance(last, Keep):

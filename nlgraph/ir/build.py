@@ -172,6 +172,11 @@ class _Builder(Transformer):
 
     def repeated(self, children):
         action, count = children[-2], children[-1]
+        if isinstance(action, WaitOn):  # "wait twice until C": what would come twice?
+            raise CompileError([fail("E203", "missing information: a `wait` with no time cannot be counted",
+                                     self._span(children),
+                                     "give the wait a time (`wait 2 seconds twice`), or repeat a whole action: "
+                                     "`repeat 2 times, move forward 1 foot`")])
         return ir.Repeat(_count(count), (action,), self._span(children))
 
     def bare_action(self, children):
