@@ -70,12 +70,21 @@ conditions = st.one_of(
 )
 
 
+def choice(branches) -> ir.If:
+    """A choice as nlgraph reads it: an `otherwise` whose only statement is a choice is that
+    choice's `otherwise if` ("otherwise, if C, A" reads as "otherwise if C, A")."""
+    last = branches[-1]
+    if last.condition is None and len(last.body) == 1 and isinstance(last.body[0], ir.If):
+        branches = list(branches[:-1]) + list(last.body[0].branches)
+    return ir.If(tuple(branches))
+
+
 def _if(body):
     def make(conds, bodies, has_else, else_body):
         branches = [ir.Branch(c, b) for c, b in zip(conds, bodies, strict=True)]
         if has_else:
             branches.append(ir.Branch(None, else_body))
-        return ir.If(tuple(branches))
+        return choice(branches)
     return st.integers(1, 3).flatmap(lambda k: st.builds(
         make, st.lists(conditions, min_size=k, max_size=k), st.lists(body, min_size=k, max_size=k),
         st.booleans(), body))
@@ -104,7 +113,7 @@ def _last_only(inner):
             branches.append(ir.Branch(None, last))
         else:
             branches.append(ir.Branch(conds[-1], last))
-        return ir.If(tuple(branches))
+        return choice(branches)
     return st.integers(1, 3).flatmap(lambda k: st.builds(
         make, st.lists(conditions, min_size=k, max_size=k), st.lists(flat, min_size=k, max_size=k), inner, st.booleans()))
 
@@ -151,7 +160,7 @@ def nested(draw, depth=3):
                 branches.append(ir.Branch(draw(conditions), draw(nested(depth - 1))))
             if draw(st.booleans()):
                 branches.append(ir.Branch(None, draw(nested(depth - 1))))
-            items.append(ir.If(tuple(branches)))
+            items.append(choice(branches))
         elif kind == "loop":
             items.append(ir.Loop(draw(conditions), draw(nested(depth - 1))))
         elif kind == "repeat":
