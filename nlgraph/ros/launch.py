@@ -65,9 +65,18 @@ class RosRun:
     path: list[tuple[float, float]] = field(default_factory=list)
 
 
+LOOPBACK_PROFILE = Path(__file__).with_name("fastdds_loopback.xml")
+
+
 def ros_environment() -> None:
-    """Loopback discovery unless the user chose otherwise (a sim needs no network)."""
-    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    """The loopback interface only, unless the user chose otherwise (a sim needs no network):
+    Fast DDS over UDP on 127.0.0.1 (fastdds_loopback.xml says why not ROS's LOCALHOST range,
+    which adds shared memory)."""
+    if "FASTDDS_DEFAULT_PROFILES_FILE" in os.environ or "ROS_AUTOMATIC_DISCOVERY_RANGE" in os.environ:
+        os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+        return
+    os.environ["FASTDDS_DEFAULT_PROFILES_FILE"] = str(LOOPBACK_PROFILE)
+    os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "SYSTEM_DEFAULT"  # the profile decides
 
 
 def claim_domain():
