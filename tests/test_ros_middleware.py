@@ -11,6 +11,7 @@ import json
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -88,10 +89,18 @@ def test_a_maze_mission_reaches_its_goal_on_ros(transport):
         assert summary["collisions"] == 0
 
 
+def _shared_memory() -> set[str]:
+    folder = Path("/dev/shm")
+    return {p.name for p in folder.glob("fastdds_*")} if folder.is_dir() else set()
+
+
 @pytest.mark.parametrize("node", ["movement", "message_broker", "ultrasonic"])
 def test_killing_a_node_stops_the_rover(transport, node):
+    before = _shared_memory()
     ros = run_on_ros(mission("section_6_2_collision"), load_world("open"), max_time=20, rate=RATE,
                      transport=transport, faults=[Fault(2.0, "kill", node)])
+    # Fast DDS talks over UDP: a killed node leaves no shared-memory port that could stall the sim
+    assert _shared_memory() - before == set()
     summary = ros.summary
     assert summary["outcome"] == Outcome.WATCHDOG_STOP and summary["watchdog"]["lost"].startswith(node)
     assert summary["collisions"] == 0
