@@ -91,7 +91,7 @@ terms:
   # ---- Quantities (variables of the message broker and sensors)
   - {category: Quantities, name: Left distance, token: VAR, value: left_distance, values: [left distance, distance on the left, distance to the left, left side distance, distance to the left wall, left wall distance]}
   - {category: Quantities, name: Right distance, token: VAR, value: right_distance, values: [right distance, distance on the right, distance to the right, right side distance, distance to the right wall, right wall distance]}
-  - {category: Quantities, name: Forward distance, token: VAR, value: forward_distance, values: [forward distance, front distance, distance ahead, distance in front, distance to the wall, distance from the wall, distance to the obstacle, distance from the obstacle, distance to the barrier, distance, front sensor, forward sensor]}
+  - {category: Quantities, name: Forward distance, token: VAR, value: forward_distance, values: [forward distance, front distance, distance ahead, distance in front, distance to the wall, distance from the wall, distance to the obstacle, distance from the obstacle, distance to the barrier, front sensor, forward sensor]}
   - {category: Quantities, name: Back distance, token: VAR, value: back_distance, values: [back distance, rear distance, backward distance, distance behind, back sensor, rear sensor]}
   - {category: Quantities, name: Measurement value, token: VAR, value: measurement_value, values: [measurement value, measurement distance, measured value, measured distance, measurement, reference distance, reference value]}
   - {category: Quantities, name: Speed, token: VAR, value: speed, values: [speed, speed of the car, velocity, car speed, movement speed]}
@@ -109,6 +109,7 @@ terms:
   # whose help is the entry's value. A user's lexicon can refuse words the same way.
   - {category: Refused, name: Every time, token: REFUSED, value: "`when …` acts once, the first time its condition holds; to act every time it holds, test it inside a loop: `while the camera does not see the ball, if the forward distance is less than 20 inches, turn left`", values: [whenever, every time, each time]}
   - {category: Refused, name: Endless, token: REFUSED, value: "nlgraph runs nothing without an end: say how many times or until when, e.g. `repeat 3 times, turn left` or `until the camera sees the ball, turn left 10 degrees`", values: [forever, for ever, always, continuously, continually, repeatedly, constantly, endlessly, every, each]}
+  - {category: Refused, name: Which distance, token: REFUSED, value: "say which sensor's distance: `the forward distance` (the front sensor), `the left distance` or `the right distance` (the pan head's sensor, facing that side), `the back distance`; `the distance to the wall` is the forward distance", values: [distance]}
   - {category: Refused, name: Distances, token: REFUSED, value: "name one distance at a time (`the left distance`, `the right distance`, `the forward distance`, `the back distance`); for two, write two conditions: `if the left distance is less than 10 inches and the right distance is less than 10 inches`", values: [distances]}
   - {category: Refused, name: Again, token: REFUSED, value: "write the action out again, or say how many times: `turn left twice`, `repeat 3 times, move forward 1 foot, turn left`", values: [again]}
 

@@ -43,6 +43,11 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[Ke
             diagnostics.append(fail("E208", f"{rest} more unknown word{'s' * (rest != 1)} in this sentence",
                                     term.span, "fix the words above first; each must be a key term or filler"))
             break
+        if replaced and not failed:  # a word corrected before may have made this one part of a phrase
+            current = keyterms(sentence, source, lexicon, replaced)
+            now = next((t for t in current if t.span.start == term.span.start), None)
+            if now is None or now.type not in (UNKNOWN, REFUSED):
+                continue  # "lefft distance": `left distance` once `lefft` reads as `left`
         if term.type == REFUSED:  # the lexicon's value says what to write instead
             failed = True
             diagnostics.append(fail("E208", f"`{term.text}` here asks for something nlgraph does not guess",

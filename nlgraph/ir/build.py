@@ -513,9 +513,10 @@ def _verbs_for_bare_directions(items: list) -> list:
             elif kind is ir.Veer and direction in ("left", "right") and item.bound is None:
                 item = ir.Veer(direction, span=item.span)
             else:
-                what = f"`{getattr(last, 'direction', '')}`" if last is not None else "nothing"
-                raise CompileError([fail("E203", f"missing information: `{direction}` has no verb, and the "
-                                         f"action before it ({what}) cannot go {direction}", item.span,
+                verb = {ir.Turn: "turn", ir.Move: "move", ir.Pan: "pan", ir.Veer: "veer"}.get(kind, "")
+                why = f"the motion before it (`{verb} {last.direction}`) cannot go {direction}" if last is not None \
+                    else f"no motion before it goes {direction}"
+                raise CompileError([fail("E203", f"missing information: `{direction}` has no verb, and {why}", item.span,
                                          f"say the verb, e.g. `turn {direction}` or `move {direction}`")])
         inner = _inner(item)
         if isinstance(inner, (ir.Move, ir.Turn, ir.Veer, ir.Pan)):
