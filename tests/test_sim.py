@@ -109,6 +109,16 @@ def test_driving_up_to_the_ball_reaches_it():
     assert not turned["ball_reached"]  # near it, but facing away
 
 
+def test_waiting_on_a_side_distance_measures_it_as_it_goes():
+    """`until the left distance is greater than 50 inches` once waited on the value stored before
+    the move, for ever: the rover drove past maze 1's opening into the wall (a safety stop)."""
+    text = "pan the camera left\nmove forward until the left distance is greater than 50 inches\nstop\n"
+    s = simulate(compile_mission(text).instructions, load_world("maze1"), record_trace=False).summary
+    x, y = s["final_pose"]["x_in"], s["final_pose"]["y_in"]
+    assert s["outcome"] == "completed" and s["safety_stops"] == 0 and s["collisions"] == 0
+    assert 100 < y < 130 and abs(x - 24) < 3  # beside the opening to the first corridor's left
+
+
 def test_world1_turns_until_the_camera_sees_the_ball():
     for seed in range(5):
         s = run("table_6_4_world1", seed, record_trace=False).summary

@@ -17,6 +17,7 @@ from nlgraph.data import read_data
 from nlgraph.diagnostics import CompileError, Span, fail
 from nlgraph.yamlfile import load_trusted
 from nlgraph.ir import nodes as ir
+from nlgraph.vocabulary import VARIABLES
 
 Frontend = Callable[[str], list[ir.Statement]]
 OTHER_SIDE = {"left": "right", "right": "left"}
@@ -95,6 +96,15 @@ def navigates(condition: ir.Condition, body: tuple[ir.Statement, ...], macros: d
     until_seen = all(isinstance(leaf, ir.BallSeen) for leaf in ir.leaves(condition))
     return until_seen and len(body) == 1 and isinstance(body[0], ir.MacroAction) \
         and bool((macros or load_macros()).get(body[0].name, Macro("")).navigate)
+
+
+def remeasured(condition: ir.Condition) -> tuple[str, ...]:
+    """The readings a wait on `condition` measures again while it waits: the stored sensor values
+    it reads (the left and right distance). Waiting on a stored value alone would never end:
+    "move forward until the right distance is greater than 50 inches" measures as it goes."""
+    names = [operand.name for leaf in ir.leaves(condition) if isinstance(leaf, ir.Compare)
+             for operand in (leaf.left, leaf.right) if isinstance(operand, ir.Var)]
+    return tuple(sorted({n for n in names if n in VARIABLES and VARIABLES[n].measurable and not VARIABLES[n].live}))
 
 
 def _args(macro: Macro, node_args, setpoint: ir.Value | None) -> dict[str, str]:
@@ -238,6 +248,7 @@ class _Expander:
                 out.append(dataclasses.replace(node, body=tuple(self.statements(node.body, depth, in_loop))))
             elif isinstance(node, ir.WaitWhile):
                 more, condition = self.condition(node.condition, depth)
+                more += tuple(ir.Get(ir.Var(name, node.span), span=node.span) for name in remeasured(condition))
                 if more:  # a condition that must be re-measured cannot wait on itself: loop instead
                     out.append(ir.Loop(condition, (), more, node.span, node.macro))  # body: the prelude
                 else:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from nlgraph.instruction import InstructionLike
 from nlgraph.diagnostics import Span
 from nlgraph.ir import nodes as ir
-from nlgraph.ir.expand import navigates, standalone
+from nlgraph.ir.expand import navigates, remeasured, standalone
 
 OPS = {"less": "<", "greater": ">", "equal": "=", "not_equal": "≠", "less_equal": "≤", "greater_equal": "≥"}
 UNITS = {"in": " in", "s": " s", "deg": "°", "percent": "%", None: ""}
@@ -125,7 +125,9 @@ def reading(statement: ir.Statement, depth: int = 0, phrases: dict | None = None
         return [pad + f"define `{statement.name}` (runs only where it is used):"] + \
             _sequence(statement.body, depth + 1, phrases, True)
     if isinstance(statement, ir.WaitWhile):
-        return [pad + f"wait until {condition(ir.negate(statement.condition))}"]
+        measured = " and ".join("the " + name.replace("_", " ") for name in remeasured(statement.condition))
+        return [pad + f"wait until {condition(ir.negate(statement.condition))}"
+                + (f", measuring {measured} as it waits" if measured else "")]
     if not ir.is_action(statement):
         raise TypeError(type(statement).__name__)
     repeated = standalone(statement) if isinstance(statement, ir.MacroAction) and not looped else None
