@@ -111,12 +111,15 @@ def test_read_before_measured():
 
 
 def test_loop_condition_that_never_changes_shows_the_path():
-    diagnostics = verify_instructions(program("pan the camera left\nget the left distance\n"
-                                              "while the left distance is less than 40 units, move forward"))
+    diagnostics = verify_instructions(program("set the measurement value to 10 inches\n"
+                                              "while the measurement value is less than 40 units, move forward"))
     finding = next(d for d in diagnostics if d.code == "V202")
-    assert finding.notes == ("the loop's path: 2 → 3 → 2",)
+    assert finding.notes == ("the loop's path: 1 → 2 → 1",)
     assert "V202" not in codes(program("pan the camera left\nget the left distance\nwhile the left distance is less "
                                        "than 40 units, get the left distance, move forward"))
+    # a sensor's stored reading is measured before every test when the body does not measure it
+    assert "V202" not in codes(program("pan the camera left\nwhile the left distance is less than 40 units, "
+                                       "move forward"))
 
 
 def test_wait_with_nothing_moving():

@@ -107,6 +107,18 @@ def remeasured(condition: ir.Condition) -> tuple[str, ...]:
     return tuple(sorted({n for n in names if n in VARIABLES and VARIABLES[n].measurable and not VARIABLES[n].live}))
 
 
+def measures(statements, name: str) -> bool:
+    """Whether any of the (expanded) statements, at any depth, measures the stored value `name`."""
+    for s in statements:
+        if isinstance(s, ir.Get) and s.var.name == name:
+            return True
+        inner = [b.body for b in s.branches] if isinstance(s, ir.If) else []
+        inner += [getattr(s, field, ()) for field in ("body", "prelude")]
+        if any(measures(part, name) for part in inner):
+            return True
+    return False
+
+
 def _args(macro: Macro, node_args, setpoint: ir.Value | None) -> dict[str, str]:
     args = dict(macro.defaults)
     args.update(dict(node_args))
@@ -241,6 +253,8 @@ class _Expander:
                     body = self.action(step, depth, True, navigating=True)
                 else:
                     body = tuple(self.statements(node.body, depth, True))
+                more += tuple(ir.Get(ir.Var(name, node.span), span=node.span) for name in remeasured(condition)
+                              if not measures(body + node.prelude + more, name))
                 out.append(dataclasses.replace(node, condition=condition, body=body, prelude=node.prelude + more))
             elif isinstance(node, ir.Timed):
                 out.append(dataclasses.replace(node, body=tuple(self.statements(node.body, depth, True))))

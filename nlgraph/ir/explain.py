@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from nlgraph.instruction import InstructionLike
 from nlgraph.diagnostics import Span
 from nlgraph.ir import nodes as ir
-from nlgraph.ir.expand import navigates, remeasured, standalone
+from nlgraph.ir.expand import measures, navigates, remeasured, standalone
 
 OPS = {"less": "<", "greater": ">", "equal": "=", "not_equal": "≠", "less_equal": "≤", "greater_equal": "≥"}
 UNITS = {"in": " in", "s": " s", "deg": "°", "percent": "%", None: ""}
@@ -114,8 +114,8 @@ def reading(statement: ir.Statement, depth: int = 0, phrases: dict | None = None
             lines.extend(_sequence(branch.body, depth + 1, phrases, looped))
         return lines
     if isinstance(statement, ir.Loop):
-        return [pad + f"while {condition(statement.condition)}:"] + _body(statement.condition, statement.body,
-                                                                         depth + 1, phrases)
+        return [pad + f"while {condition(statement.condition)}{_measuring(statement)}:"] + \
+            _body(statement.condition, statement.body, depth + 1, phrases)
     if isinstance(statement, ir.Timed):
         return [pad + f"for {_number(statement.seconds)} s (checked between passes), again and again:"] + \
             _sequence(statement.body, depth + 1, phrases, True) + [pad + "then stop"]
@@ -125,13 +125,30 @@ def reading(statement: ir.Statement, depth: int = 0, phrases: dict | None = None
         return [pad + f"define `{statement.name}` (runs only where it is used):"] + \
             _sequence(statement.body, depth + 1, phrases, True)
     if isinstance(statement, ir.WaitWhile):
-        measured = " and ".join("the " + name.replace("_", " ") for name in remeasured(statement.condition))
+        measured = _names(remeasured(statement.condition))
         return [pad + f"wait until {condition(ir.negate(statement.condition))}"
                 + (f", measuring {measured} as it waits" if measured else "")]
     if not ir.is_action(statement):
         raise TypeError(type(statement).__name__)
     repeated = standalone(statement) if isinstance(statement, ir.MacroAction) and not looped else None
     return [pad + action(statement) + (f" — on its own it runs as: {repeated}" if repeated else "")]
+
+
+def _names(names) -> str:
+    return " and ".join("the " + name.replace("_", " ") for name in names)
+
+
+def _measuring(loop: ir.Loop) -> str:
+    """The loop's note for the stored values its test reads and its body never measures: the
+    expander measures them before every test. A macro or phrase in the body may measure them
+    itself, so it gets no note (the instructions listed below show the GETs)."""
+    def opaque(statements) -> bool:
+        return any(isinstance(s, (ir.MacroAction, ir.UsePhrase)) or opaque(getattr(s, "body", ()))
+                   or (isinstance(s, ir.If) and any(opaque(b.body) for b in s.branches)) for s in statements)
+    if opaque(loop.body):
+        return ""
+    names = _names(n for n in remeasured(loop.condition) if not measures(loop.body + loop.prelude, n))
+    return f" (measuring {names} before each test)" if names else ""
 
 
 def _body(test: ir.Condition, body, depth: int, phrases: dict | None) -> list[str]:
