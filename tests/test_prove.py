@@ -337,11 +337,12 @@ def test_a_termination_counterexample_the_safety_stop_ends_replays_as_that_stop(
 @needs_spin
 def test_a_measured_counterexample_replays_as_the_broker_reading_an_unmeasured_value(tmp_path, capsys):
     mission = tmp_path / "unmeasured.txt"
-    mission.write_text("pan the camera right\nif the right distance is greater than 30 inches, stop\n", encoding="utf-8")
+    mission.write_text("pan the camera right\nif the camera sees the ball, get the right distance\n"
+                       "if the right distance is greater than 30 inches, stop\n", encoding="utf-8")
     assert main(["prove", str(mission), "--property", "measured", "--replay"]) == 1
     out = capsys.readouterr().out
     assert ("replayed on the runtime nodes with these readings: the runtime's broker tested the right distance at "
-            "instruction 1 before anything measured it (it read 0 in) — the same fault") in out
+            "instruction 3 before anything measured it (it read 0 in) — the same fault") in out
 
 
 @needs_spin

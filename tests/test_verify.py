@@ -105,7 +105,11 @@ def test_loop_wait_waits_on_itself():
 
 
 def test_read_before_measured():
-    assert "V201" in codes(program("if the right distance is greater than 30 inches, stop"))
+    """Measured on one path only; a choice that nothing measured for before measures first."""
+    assert "V201" in codes(program("if the camera sees the ball, get the right distance\n"
+                                   "if the right distance is greater than 30 inches, stop"))
+    first = program("if the right distance is greater than 30 inches, stop")
+    assert first[0]["inst_type"] == "get" and "V201" not in codes(first)
     assert "V201" not in codes(program("pan the camera right\nget the right distance\n"
                                        "if the right distance is greater than 30 inches, stop"))
 

@@ -279,4 +279,29 @@ def expand(statements: list[ir.Statement], frontend: Frontend, macros: dict[str,
     expander = _Expander(frontend, macros or load_macros(), phrases)
     for definition in phrases.values():  # a phrase that uses itself is wrong even if unused
         expander.phrase(ir.UsePhrase(definition.name, definition.span), 0, False)
-    return expander.statements(tuple(statements), 0, False)
+    return _measured_first(expander.statements(tuple(statements), 0, False), set())
+
+
+def _measured_first(statements, measured: set[str]) -> list[ir.Statement]:
+    """A choice that tests a stored sensor value nothing measured before it, in the text's order,
+    measures it first ("pan the camera left. if the left distance is greater than 30 inches, …"
+    would test a value never read, 0). `measured` collects what the statements so far measure."""
+    out: list[ir.Statement] = []
+    for s in statements:
+        if isinstance(s, ir.Get):
+            measured.add(s.var.name)
+        elif isinstance(s, ir.If):
+            prelude = tuple(_measured_first(s.prelude, measured))
+            unread = sorted({n for b in s.branches if b.condition is not None for n in remeasured(b.condition)}
+                            - measured)
+            measured.update(unread)
+            prelude = tuple(ir.Get(ir.Var(n, s.span), span=s.span) for n in unread) + prelude
+            branches = tuple(dataclasses.replace(b, body=tuple(_measured_first(b.body, measured))) for b in s.branches)
+            s = dataclasses.replace(s, prelude=prelude, branches=branches)
+        elif isinstance(s, ir.Loop):
+            prelude = tuple(_measured_first(s.prelude, measured))
+            s = dataclasses.replace(s, prelude=prelude, body=tuple(_measured_first(s.body, measured)))
+        elif isinstance(s, (ir.Repeat, ir.Timed, ir.MacroUse)):
+            s = dataclasses.replace(s, body=tuple(_measured_first(s.body, measured)))
+        out.append(s)
+    return out
