@@ -262,7 +262,8 @@ class _Expander:
                 out.append(dataclasses.replace(node, body=tuple(self.statements(node.body, depth, in_loop))))
             elif isinstance(node, ir.WaitWhile):
                 more, condition = self.condition(node.condition, depth)
-                more += tuple(ir.Get(ir.Var(name, node.span), span=node.span) for name in remeasured(condition))
+                more += tuple(ir.Get(ir.Var(name, node.span), span=node.span) for name in remeasured(condition)
+                              if not measures(more, name))  # a macro's condition measures its own
                 if more:  # a condition that must be re-measured cannot wait on itself: loop instead
                     out.append(ir.Loop(condition, (), more, node.span, node.macro))  # body: the prelude
                 else:
