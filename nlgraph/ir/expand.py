@@ -1,4 +1,5 @@
-"""Macro expansion (thesis §4.2.2): macro actions and conditions → basic statements.
+"""Macro expansion (thesis §4.2.2): macro actions and conditions → basic statements; and the
+measurements a test of a stored sensor reading needs (`remeasured`), where the text has none.
 
 Macros are English templates in grammars/macros.yaml, compiled by the same front end (and
 compiled once per lexicon: the templates are cached in the CompileContext). What one use of a
@@ -99,9 +100,10 @@ def navigates(condition: ir.Condition, body: tuple[ir.Statement, ...], macros: d
 
 
 def remeasured(condition: ir.Condition) -> tuple[str, ...]:
-    """The readings a wait on `condition` measures again while it waits: the stored sensor values
-    it reads (the left and right distance). Waiting on a stored value alone would never end:
-    "move forward until the right distance is greater than 50 inches" measures as it goes."""
+    """The stored sensor readings `condition` tests (the left and right distance): a GET must
+    bring them up to date, or the test reads an old value or one never read. A wait on one alone
+    would never end: "move forward until the right distance is greater than 50 inches" measures
+    as it goes."""
     names = [operand.name for leaf in ir.leaves(condition) if isinstance(leaf, ir.Compare)
              for operand in (leaf.left, leaf.right) if isinstance(operand, ir.Var)]
     return tuple(sorted({n for n in names if n in VARIABLES and VARIABLES[n].measurable and not VARIABLES[n].live}))
