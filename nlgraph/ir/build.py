@@ -168,7 +168,7 @@ class _Builder(Transformer):
 
     # ---- repetition
     def keep(self, children):
-        return Keep(children[1], self._span(children))
+        return Keep(children[-1], self._span(children))  # "[the car should] keep …"
 
     def repeated(self, children):
         action, count = children[-2], children[-1]
