@@ -365,7 +365,7 @@ class _Builder(Transformer):
         return ir.Timed(self._seconds(bound, "a repeated action"), (action,), span=span)
 
     def get(self, children):
-        token = children[1]
+        token = children[-1]
         term = self._term(token)
         if token.value not in MEASURABLE:
             raise CompileError([fail("E205", f"`{term.text}` is not a sensor reading, so it cannot be measured",
@@ -374,16 +374,16 @@ class _Builder(Transformer):
 
     def set_equal(self, children):
         """"set the measurement value equal to the left distance"."""
-        set_word, token, car, _equal, to, value = children
-        return self.set([set_word, token, car, to, value])
+        *_, set_word, token, car, _equal, to, value = children  # [the car should] set …
+        return self.set([None, set_word, token, car, to, value])
 
     def set_as(self, children):
         """"store the left distance as the measurement value", "save 30 inches in the measurement value"."""
-        set_word, value, _as, token = children
-        return self.set([set_word, token, None, None, value])
+        *_, set_word, value, _as, token = children
+        return self.set([None, set_word, token, None, None, value])
 
     def set(self, children):
-        _set, token, _car, _to, value = children
+        _subject, _set, token, _car, _to, value = children
         term = self._term(token)
         if token.value not in SETTABLE:
             raise CompileError([fail("E205", f"`{term.text}` is measured by the rover and cannot be set",
