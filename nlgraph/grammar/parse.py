@@ -28,7 +28,7 @@ if int(lark.__version__.split(".")[0]) < 1:  # lark-parser 0.x (the ROS 2 wheels
 ACTION_STARTS = {"MOVE", "TURN", "PAN", "STOP", "GET", "SET", "AVOID", "FOLLOW", "VEER", "WAIT"}
 # Words that may be dropped to reach the closest sentence form: they never change what a
 # sentence means (a dropped NOT, number or direction would).
-DROPPABLE = {"IS", "TO", "FOR", "THAN"}
+DROPPABLE = {"IS", "TO", "FOR"}  # never THAN: "is than 30 inches" lost its comparison word
 MAX_DROPS = 2
 # where an action begins: after a separator or a conditional's words
 ACTION_BOUNDARIES = {"COMMA", "AND", "IF", "WHILE", "UNTIL", "WHEN", "OTHERWISE", "ALSO"}
