@@ -291,6 +291,15 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
                 term.span, help_text or "see docs/language.md for the sentence forms nlgraph knows")
 
 
+def _to_a_number(kept: list[KeyTerm], token) -> bool:
+    """`to` before a number says where to, not how far: "turn left to 45 degrees" may mean a
+    heading, "move forward to 10 inches" a distance from the wall; dropping it would guess."""
+    if token.type != "TO":
+        return False
+    here = kept.index(token.term)
+    return here + 1 < len(kept) and kept[here + 1].type == "NUMBER"
+
+
 def parse(terms: list[KeyTerm], sentence_span: Span, source: Source, transformer_class=None):
     """Parse one sentence's key terms: (tree or transformed result, warnings).
     Raises CompileError when no sentence form fits."""
@@ -311,6 +320,12 @@ def parse(terms: list[KeyTerm], sentence_span: Span, source: Source, transformer
             if first_error is None:
                 first_error = diagnostic
             token = getattr(error, "token", None)
+            if token is not None and token.type != "$END" and _to_a_number(kept, token):
+                raise CompileError([fail(
+                    "E202", f"`{token.term.text}` before a number may say where to (a heading, a distance from the "
+                    "wall) or how far, so nlgraph does not guess", token.term.span,
+                    "for how far, leave it out (`turn left 45 degrees`); for where to, say until when: `move "
+                    "forward until the forward distance is less than 10 inches`")]) from None
             if (token is None or token.type == "$END" or token.type not in DROPPABLE
                     or len(dropped) >= MAX_DROPS or diagnostic.code == "E201" or len(kept) <= 1):
                 raise CompileError([first_error]) from None
