@@ -65,6 +65,7 @@ class EchoMemory:
                 if not any(_sees_through(earlier, px, py) for earlier, _ in self.pings):
                     self.points.append((px, py, odometer))
         self.pings.append((ping, odometer))
+
     def ahead(self, x: float, y: float, facing: float) -> float | None:
         """How far ahead of a sensor at (x, y) facing `facing` the nearest remembered point lies that
         the rover would sweep driving on that way (None when there is none)."""

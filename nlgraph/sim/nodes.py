@@ -109,13 +109,16 @@ class Movement:
             self.sign = -1.0 if direction == "right" else 1.0
             self.goal = message.get("angle")
 
-    def _reckon(self, heading: float, dt: float) -> None:
-        """Where the rover is, as its wheels and IMU tell it (the safety stop's memory is kept in this frame)."""
+    def _reckon(self, heading: float, dt: float) -> float:
+        """Where the rover is, as its wheels and IMU tell it (the safety stop's memory is kept in this
+        frame); returns the inches the wheels counted this tick."""
         counted = self.drive.odometry(dt)
         step = math.copysign(counted, self.drive.forward_velocity())
         x, y = self.position
-        self.position = (x + step * math.cos(math.radians(heading)), y + step * math.sin(math.radians(heading)))
+        a = math.radians(heading)
+        self.position = (x + step * math.cos(a), y + step * math.sin(a))
         self.odometer += counted
+        return counted
 
     def _done(self) -> None:
         self.port.publish("sensors", {"sensor": "movement", "inst_count": self.inst, "achieved": True})
@@ -123,7 +126,7 @@ class Movement:
     def update(self, dt: float) -> None:
         imu = self.drive.imu()
         heading = imu["heading"]
-        self._reckon(heading, dt)
+        counted = self._reckon(heading, dt)
         if self.reference is None:
             self.reference = heading
         setting = self.motion_speed if self.motion_speed is not None else self.speed_setting
@@ -134,7 +137,7 @@ class Movement:
             error = math.radians(wrap(self.reference + offset - heading))
             rate = max(-MAX_HOLD_RATE, min(MAX_HOLD_RATE, HEADING_GAIN * error))
             speed = -top if self.mode == "backward" else top
-            self.travelled += self.drive.odometry(dt)
+            self.travelled += counted
             if self.goal is not None and self.travelled >= self.goal:
                 self.mode = "stopping"
                 self.goal = None
