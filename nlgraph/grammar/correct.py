@@ -43,8 +43,8 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[Ke
             diagnostics.append(fail("E208", f"{rest} more unknown word{'s' * (rest != 1)} in this sentence",
                                     term.span, "fix the words above first; each must be a key term or filler"))
             break
-        if replaced and not failed:  # a word corrected before may have made this one part of a phrase
-            current = keyterms(sentence, source, lexicon, replaced)
+        current = keyterms(sentence, source, lexicon, replaced) if replaced and not failed else terms
+        if current is not terms:  # a word corrected before may have made this one part of a phrase
             now = next((t for t in current if t.span.start == term.span.start), None)
             if now is None or now.type not in (UNKNOWN, REFUSED):
                 continue  # "lefft distance": `left distance` once `lefft` reads as `left`
@@ -59,7 +59,6 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[Ke
                                     "remove the word, or add it to a lexicon file (docs/lexicon.md)"))
             continue
         offset = term.span.start - sentence.span.start
-        current = keyterms(sentence, source, lexicon, replaced) if replaced else terms
         position = next(k for k, t in enumerate(current) if t.span.start == term.span.start)
         accepted = accepted_after(current[:position])
         fitting: list[tuple[int, str, tuple]] = []
