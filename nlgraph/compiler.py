@@ -70,18 +70,19 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
 
 
 def _instruction_comments(source: Source, lexicon: Lexicon) -> list[Diagnostic]:
-    """W105 for a comment after an instruction that reads as one: nlgraph skips it, and the user
-    may not know (`move forward # then turn left` only moves)."""
+    """W105 for a comment after an instruction made only of key terms: nlgraph skips it, and the
+    user may not know (`move forward # then turn left` only moves; `move forward # slowly` moves at
+    the usual speed). A comment in prose (a word that is no key term) is quiet."""
     found = []
     for comment in trailing_comments(source):
         terms = keyterms(comment, source, lexicon)
-        if len(terms) > MAX_SENTENCE_TERMS or any(t.type == UNKNOWN for t in terms):
+        if not terms or len(terms) > MAX_SENTENCE_TERMS or any(t.type == UNKNOWN for t in terms):
             continue
-        accepted = accepted_after(terms) if terms else None
-        if accepted is not None and "$END" in accepted:
-            found.append(warn("W105", f"this comment reads as an instruction (`{comment.text}`), and nlgraph "
-                              "skips everything after `#`", comment.span,
-                              "remove the `#` to run it, or reword the comment"))
+        accepted = accepted_after(terms)
+        reads_as = "an instruction" if accepted is not None and "$END" in accepted else "part of an instruction"
+        found.append(warn("W105", f"this comment reads as {reads_as} (`{comment.text}`), and nlgraph "
+                          "skips everything after `#`", comment.span,
+                          "remove the `#` to run it, or reword the comment"))
     return found
 
 

@@ -56,12 +56,15 @@ def test_comments_keep_line_numbers():
 
 
 def test_a_comment_after_an_instruction_that_reads_as_one_is_shown():
-    """`stop # and wait 2 seconds` only stops: nlgraph says so (W105, at the comment); a comment
-    that is prose, or a whole line commented out, is quiet."""
-    compiled = compile_mission("move forward 1 foot # then turn left\nstop # done, the car is at the wall\n# turn left\n")
+    """`stop # and wait 2 seconds` only stops, `move forward # slowly` moves at the usual speed:
+    nlgraph says so (W105, at the comment); a comment that is prose, or a whole line commented
+    out, is quiet."""
+    compiled = compile_mission("move forward 1 foot # then turn left\nstop # done, the car is at the wall\n# turn left\n"
+                               "move forward 10 inches # slowly\n")
     warned = [(d.code, d.span.line, d.span.column) for d in compiled.diagnostics if d.code == "W105"]
-    assert compiled.ok and warned == [("W105", 1, 23)]
-    assert len(compiled.instructions) == 2
+    assert compiled.ok and warned == [("W105", 1, 23), ("W105", 4, 26)]
+    assert "part of an instruction (`slowly`)" in compiled.diagnostics[-1].message
+    assert len(compiled.instructions) == 3
 
 
 # ---- key terms
