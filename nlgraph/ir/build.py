@@ -593,4 +593,20 @@ def build(terms: list[KeyTerm], source: Source, sentence: Span) -> tuple[list[It
     if items and not also:
         first = items[0]
         items[0] = dataclasses.replace(first, span=source.span(sentence.start, first.span.end))
-    return items, also, warnings + _implied_comparisons(items)
+    return items, also, warnings + _implied_comparisons(items) + _counts_after_several(items, source)
+
+
+def _counts_after_several(items, source: Source) -> list[Diagnostic]:
+    """W106 for a count that ends a sentence of several actions ("turn left and move forward 5
+    inches twice"): it repeats the last action only, and the user may have meant them all."""
+    found = []
+    for k, item in enumerate(items):
+        before = [i for i in items[:k] if not isinstance(i, (Sep, Head))]
+        if isinstance(item, ir.Repeat) and before:
+            action = item.body[0].span
+            actions = source.text[before[0].span.start:action.end]
+            found.append(warn("W106", f"the count repeats only `{source.text[action.start:action.end]}`, not the "
+                              "actions before it in this sentence", item.span,
+                              f"to repeat them all, write `repeat {item.count} times, {actions}`; to repeat "
+                              "this one alone, give it a sentence of its own"))
+    return found
