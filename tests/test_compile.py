@@ -69,14 +69,16 @@ def test_a_comment_after_an_instruction_that_reads_as_one_is_shown():
 
 def test_a_count_after_several_actions_says_it_repeats_the_last_one_only():
     """"turn left and move forward 5 inches twice" turns once and moves twice: W106 says so, and
-    how to repeat both; a count on a sentence's only action, or on its first, is quiet."""
+    how to repeat both; a count on a sentence's only action, on its first, or on the only action of
+    an `otherwise`, is quiet."""
     compiled = compile_mission("turn left and move forward 5 inches twice\nturn left twice\n"
-                               "move forward 1 foot 3 times, then turn left\n")
+                               "move forward 1 foot 3 times, then turn left\n"
+                               "if the forward distance is less than 20 inches, stop, otherwise turn left twice\n")
     warned = [d for d in compiled.diagnostics if d.code == "W106"]
     assert compiled.ok and [(d.span.line, d.span.column) for d in warned] == [(1, 15)]
     assert "repeats only `move forward 5 inches`" in warned[0].message
     assert "`repeat 2 times, turn left and move forward 5 inches`" in warned[0].help
-    assert [i["inst_type"] for i in compiled.instructions].count("run") == 1 + 2 + 2 + 3 + 1
+    assert [i["inst_type"] for i in compiled.instructions].count("run") == 1 + 2 + 2 + 3 + 1 + 1 + 2
 
 
 # ---- key terms

@@ -600,13 +600,17 @@ def _counts_after_several(items, source: Source) -> list[Diagnostic]:
     """W106 for a count that ends a sentence of several actions ("turn left and move forward 5
     inches twice"): it repeats the last action only, and the user may have meant them all."""
     found = []
-    for k, item in enumerate(items):
-        before = [i for i in items[:k] if not isinstance(i, (Sep, Head))]
-        if isinstance(item, ir.Repeat) and before:
+    before: list = []  # the actions since the last `if …,` / `otherwise,`: they share the count's clause
+    for item in items:
+        if isinstance(item, Head):
+            before = []
+        elif isinstance(item, ir.Repeat) and before:
             action = item.body[0].span
             actions = source.text[before[0].span.start:action.end]
             found.append(warn("W106", f"the count repeats only `{source.text[action.start:action.end]}`, not the "
                               "actions before it in this sentence", item.span,
                               f"to repeat them all, write `repeat {item.count} times, {actions}`; to repeat "
                               "this one alone, give it a sentence of its own"))
+        elif not isinstance(item, Sep):
+            before.append(item)
     return found
