@@ -232,6 +232,32 @@ def test_an_echo_is_rubbed_out_by_any_ping_that_saw_through_it():
     assert len(memory.points) == before + ARC_POINTS
 
 
+ROOM_WITH_THE_ROVER_BACKED_UP = """walls:
+  - [0, 0, 240, 0]
+  - [240, 0, 240, 240]
+  - [240, 240, 0, 240]
+  - [0, 240, 0, 0]
+start: {{x: 120, y: {y}, heading: 90}}
+"""
+
+
+@pytest.mark.parametrize("centre, stops", [(9.0, False), (6.6, True)])
+def test_a_turn_in_place_stops_only_when_its_corners_would_meet_what_an_end_sensor_hears(centre, stops):
+    """The rover's back 3.5 in from a wall's face (its centre 8.5 in; the wall is 1 in thick): its
+    corners sweep 6.3 in round the centre, so the turn is safe and must run (it once stopped: the
+    margin for braking a drive was asked of a turn, which brings nothing nearer). Its centre 6.1 in
+    from the face: the corners would meet it, so the back sensor stops the turn before contact."""
+    world = parse_world(ROOM_WITH_THE_ROVER_BACKED_UP.format(y=centre), "w.yaml")
+    for seed in range(5):
+        s = simulate(compile_mission("turn left 90 degrees").instructions, world, seed=seed, record_trace=False).summary
+        assert s["collisions"] == 0, s
+        if stops:
+            assert (s["outcome"], s["safety_stop"]["sensor"]) == ("safety_stop", "back"), s
+        else:
+            assert (s["outcome"], s["safety_stops"]) == ("completed", 0), s
+            assert abs(s["final_pose"]["heading_deg"] - 180.0) < 3.0, s  # the turn ran to its end
+
+
 def test_reversing_uses_the_back_sensor():
     compiled = compile_mission("move backward for 30 seconds")
     s = simulate(compiled.instructions, load_world("open"), record_trace=False).summary

@@ -21,8 +21,11 @@ from nlgraph.vocabulary import BROADCAST, TIMER_PREFIX, VARIABLES
 MAX_PER_TICK = 500
 SAFETY_MARGIN = 2.0  # inches kept between the rover and what its sensor sees when it stops
 SENSOR_LATENCY = 0.1  # seconds between two pings plus the time to react
-# a 10 x 7 in rover turning in place sweeps its corners 1.1 in past its ends
-PIVOT_CLEARANCE = SAFETY_MARGIN + 1.1
+# A 10 x 7 in rover (and its 0.2-in shell) turning in place sweeps its corners 1.3 in past its
+# ends, where the end sensors sit. A turn brings nothing nearer the rover's centre, so what an end
+# sensor hears farther than that is never met: no braking margin, only three times the sensor's
+# noise (0.3 in), so a single ping does not stop a turn that has room.
+PIVOT_CLEARANCE = 1.3 + 3 * 0.3
 GUARDED_WHEN = {"forward_distance": "forward", "back_distance": "backward"}  # the sensor that faces the motion
 
 

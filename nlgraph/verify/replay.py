@@ -9,7 +9,7 @@ Ticks line up by what the broker runs: the readings of the counterexample's tick
 broker has started the instructions of tick k + 1 (a turn or a pan takes the runtime many control
 ticks, the model one or more); a tick in which the model only waited passes with one runtime
 tick in which nothing new started. A reading is taken just under its interval's upper end: the
-model does not know the broker's guard for turns in place (3.1 in at either end), so the farthest
+model does not know the broker's guard for turns in place (2.2 in at either end), so the farthest
 value the counterexample allows is the one that meets no other fault first."""
 
 from __future__ import annotations
