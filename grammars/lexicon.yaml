@@ -98,7 +98,7 @@ terms:
 
   # ---- Repetition (the thesis's future work: "for loop" with counts and timing)
   - {category: Repetition, name: Keep, token: KEEP, value: keep, values: [keep, continue, carry on], inflect: verb}
-  - {category: Repetition, name: Repeat, token: REPEAT, value: repeat, values: [repeat, do this], inflect: verb}
+  - {category: Repetition, name: Repeat, token: REPEAT, value: repeat, values: [repeat, do this, do the following, do these steps], inflect: verb}
   - {category: Repetition, name: Times, token: TIMES, value: times, values: [times, time]}
   # `N times` is read as one COUNT term; these say it in one word
   - {category: Repetition, name: Twice, token: COUNT, value: "2.0", values: [twice, two times over]}
@@ -139,4 +139,4 @@ filler: [the, a, an, should, please, must, will, shall, would, now, you, your, i
          make sure to, make sure you, start, starts, starting, begin, begins, beginning, us, me,
          we, i, so, has, have, had, do, does, did, been, there, here, value of, direction,
          instruction, program, step, okay, ok, either, both, now then, kindly, can you, could you, i want you to,
-         i would like you to, in place, on the spot]
+         i would like you to, in place, on the spot, the following, the following steps]

@@ -27,10 +27,12 @@ def _fits_up_to_next_unknown(terms: list[KeyTerm]) -> bool:
 
 
 def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[KeyTerm],
-            suggestions: Callable[[str], tuple[tuple[int, str], ...]]) -> tuple[list[KeyTerm], list[Diagnostic]]:
+            suggestions: Callable[[str], tuple[tuple[int, str], ...]],
+            is_english_word: Callable[[str], bool] = lambda word: False) -> tuple[list[KeyTerm], list[Diagnostic]]:
     """The sentence's terms with every UNKNOWN settled, plus W101 warnings or E208 errors;
     `suggestions(word)` gives the lexicon words a misspelling may have meant (a cached
-    close_words)."""
+    close_words). A word for which `is_english_word` holds is never corrected: the user wrote a
+    word, and most likely meant it."""
     if not any(t.type in (UNKNOWN, REFUSED) for t in terms):
         return terms, []
     diagnostics: list[Diagnostic] = []
@@ -68,13 +70,21 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[Ke
             if accepted is not None and meaning and meaning[0][0] in accepted and _fits_up_to_next_unknown(trial):
                 fitting.append((distance, word, meaning))
         best = [f for f in fitting if f[0] == fitting[0][0]] if fitting else []
-        if best and len({meaning for _, _, meaning in best}) == 1:
+        english = bool(best) and is_english_word(term.text)
+        if best and len({meaning for _, _, meaning in best}) == 1 and not english:
             word = best[0][1]
             replaced[offset] = word
             diagnostics.append(warn("W101", f"unknown word `{term.text}`, read as `{word}`", term.span,
                                     f"did you mean `{word}`? Correct the spelling to silence this warning"))
             continue
         failed = True
+        if english:
+            options = " or ".join(f"`{w}`" for _, w, _ in best[:MAX_SHOWN])
+            diagnostics.append(fail("E208", f"unknown word `{term.text}`: an English word, but not a key term, so "
+                                    f"nlgraph does not read it as {options}", term.span,
+                                    f"if you meant {options}, write that; otherwise reword the sentence "
+                                    "with key terms (docs/lexicon.md)"))
+            continue
         if best:
             options = ", ".join(f"`{w}`" for _, w, _ in best[:MAX_SHOWN])
             help_text = f"did you mean one of {options}? Write the word you mean"
