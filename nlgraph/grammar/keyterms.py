@@ -145,16 +145,24 @@ _DETERMINERS = frozenset({"the", "a", "an", "its", "your", "this", "these", "tho
 _PAIRED = {"either": "or", "both": "and"}
 _PAIRED_HELP = ("`{word}` before a word for a sensor asks for more than one reading: write each condition out, "
                 "e.g. `if the left distance is less than 10 inches {pair} the right distance is less than 10 inches`")
+_MOTION_WORDS = frozenset({"MOVE", "TURN", "VEER", "FORWARD", "BACKWARD", "LEFT", "RIGHT", "AROUND"})
+_PLACE_HELP = ("after a motion, `{word}` names a place nlgraph cannot find: say how far or until when, e.g. "
+               "`move forward 2 feet` or `move forward until the forward distance is less than 20 inches`")
+_QUESTION_HELP = ("a question is not an instruction, and nlgraph does not guess the command behind it: to act "
+                  "on an answer, test it (`if the car can turn left, turn left`); to give an order, end with a "
+                  "full stop")
 _NOUN_HELP = ("after `{before}`, `{word}` names something nlgraph has no key term for, so it is not skipped as filler: "
               "say it another way, or add it to a lexicon file (docs/lexicon.md)")
 
 
-def _meaningful_filler(words, i: int) -> str | None:
+def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
     """Why the filler word at words[i] carries meaning here and must not be skipped, or None.
     A correctly spelt word is refused, never read as a misspelling of a key term."""
     word = words[i][0]
     if i > 0 and words[i - 1][0] in _DETERMINERS and word not in _DETERMINERS:
         return _NOUN_HELP.format(before=words[i - 1][0], word=word)
+    if word in ("here", "there") and terms and terms[-1].type in _MOTION_WORDS:
+        return _PLACE_HELP.format(word=word)  # "go there": to a place, not on and on
     pair = _PAIRED.get(word)
     if pair is not None and not (i + 1 < len(words) and words[i + 1][0] == "the"
                                  and any(w == pair for w, _, _ in words[i + 2:])):
@@ -200,7 +208,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
     words = words_of(sentence.text)
     if replaced:
         words = [(replaced.get(start, word), start, end) for word, start, end in words]
-    if words and words[-1][0] in {".", "!", "?"}:
+    if words and words[-1][0] in {".", "!"}:
         words = words[:-1]
     terms: list[KeyTerm] = []
     i = 0
@@ -246,7 +254,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             if n > 1 and (i + n > len(words) or tuple(w for w, _, _ in words[i + 1:i + n]) != phrase[1:]):
                 continue
             meaning = lexicon.phrases[phrase]
-            refusal = _meaningful_filler(words, i) if not meaning and n == 1 else None
+            refusal = _meaningful_filler(words, i, terms) if not meaning and n == 1 else None
             if refusal is not None:
                 meaning = ((REFUSED, refusal),)
             if phrase == ("if", "not") and i + n < len(words) and words[i + n][0] != ",":
@@ -261,7 +269,10 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             break
         if matched:
             continue
-        if word not in QUIET:
+        if word == "?":  # "did the car turn left?" is no order to turn left
+            span = span_of(start, end)
+            terms.append(KeyTerm(REFUSED, _QUESTION_HELP, span, word))
+        elif word not in QUIET:
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
