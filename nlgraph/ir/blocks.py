@@ -58,6 +58,7 @@ class _Assembler:
         self.errors: list[Diagnostic] = []
         # open colon blocks: (indentation of the head's line, depth of its frame in the stack)
         self.indented: list[tuple[int, int]] = []
+        self.body_indents: list[int | None] = []  # per open colon block: its first body line's indentation
         self.too_deep = False
 
     def floor(self) -> int:
@@ -65,12 +66,26 @@ class _Assembler:
         line indented no deeper than the block's head ends it."""
         return self.indented[-1][1] if self.indented else 0
 
-    def dedent(self, indent: int) -> None:
+    def dedent(self, sentence: ParsedSentence) -> None:
         """A line indented no deeper than a block's head ends that block's body; at the head's own
-        depth the block's choice stays open for an `otherwise`, at a shallower one it ends too."""
+        depth the block's choice stays open for an `otherwise`, at a shallower one it ends too. A
+        line between the head's indentation and the body's is in neither for sure: an error."""
+        indent = sentence.indent
         while self.indented and indent <= self.indented[-1][0]:
             head_indent, depth = self.indented.pop()
+            self.body_indents.pop()
             self.close(depth if head_indent == indent else depth - 1)
+        if not self.indented:
+            return
+        body_indent = self.body_indents[-1]
+        if body_indent is None:
+            self.body_indents[-1] = indent
+        elif indent < body_indent:
+            self.errors.append(fail(
+                "E216", f"this line is indented less than the block's lines above it ({body_indent} columns) but "
+                f"more than the line that opens the block ({self.indented[-1][0]}): is it in the block or after it?",
+                sentence.span, f"indent it by {body_indent} to keep it in the block, or by {self.indented[-1][0]} "
+                "to end the block"))
 
     def body(self) -> list:
         return self.stack[-1].body if self.stack else self.root
@@ -238,6 +253,7 @@ class _Assembler:
         last = next((item for item in reversed(items) if not isinstance(item, Sep)), None)
         if isinstance(last, Head) and self.stack and not self.stack[-1].body:
             self.indented.append((sentence.indent, len(self.stack)))
+            self.body_indents.append(None)
             return
         self.errors.append(fail("E214", "a colon at the end of a line opens a block only after a condition, "
                                 "`otherwise` or `repeat N times`", sentence.span,
@@ -314,7 +330,7 @@ def blocks(sentences: list[ParsedSentence]) -> tuple[list[ir.Statement], list[Di
     assembler = _Assembler()
     paragraph = None
     for sentence in sentences:
-        assembler.dedent(sentence.indent)
+        assembler.dedent(sentence)
         if paragraph is not None and sentence.paragraph != paragraph:
             assembler.close(assembler.floor())
         paragraph = sentence.paragraph
