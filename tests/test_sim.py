@@ -258,6 +258,21 @@ def test_a_turn_in_place_stops_only_when_its_corners_would_meet_what_an_end_sens
             assert abs(s["final_pose"]["heading_deg"] - 180.0) < 3.0, s  # the turn ran to its end
 
 
+def test_a_large_world_gives_a_run_more_time():
+    """A maze of 7 x 6 cells is searched wall by wall: 300 s was too short to reach its far dead end.
+    The default time grows with the walls; the thesis's worlds keep about 300 s."""
+    from nlgraph.sim.generate import maze, to_world
+    from nlgraph.sim.world import time_allowed
+
+    assert time_allowed(load_world("maze1")) == 312 and time_allowed(load_world("open")) == 300
+    large = to_world(maze(7, 6, 60.0, 120))
+    assert time_allowed(large) == 840
+    s = simulate(compile_mission("while the camera can not see the ball, follow the maze").instructions, large,
+                 record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
+    assert s["sim_time_s"] > 300
+
+
 def test_reversing_uses_the_back_sensor():
     compiled = compile_mission("move backward for 30 seconds")
     s = simulate(compiled.instructions, load_world("open"), record_trace=False).summary

@@ -41,7 +41,7 @@ def _one(job: tuple) -> tuple[str, int, dict, float]:
     return world.name, seed, summary, time.perf_counter() - started
 
 
-def run_batch(instructions: Sequence[InstructionLike], worlds: list, seeds: list[int], max_time: float, jobs: int,
+def run_batch(instructions: Sequence[InstructionLike], worlds: list, seeds: list[int], max_time: float | None, jobs: int,
               as_json: bool, progress_stream, spec=None) -> int:
     work = [(instructions, world, seed, max_time, spec) for world in worlds for seed in seeds]
     results = []

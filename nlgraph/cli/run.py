@@ -103,7 +103,7 @@ def rover_of(args):
 def check_seed_and_max_time(args) -> None:
     if not 0 <= args.seed <= MAX_SEED:
         raise UsageError(f"--seed must be a whole number from 0 to {MAX_SEED}")
-    if not (math.isfinite(args.max_time) and 0 < args.max_time <= MAX_SIM_TIME):
+    if args.max_time is not None and not (math.isfinite(args.max_time) and 0 < args.max_time <= MAX_SIM_TIME):
         raise UsageError(f"--max-time must be a number of seconds greater than 0 and at most {MAX_SIM_TIME:g}")
 
 
@@ -262,7 +262,9 @@ def register(sub) -> None:
     run_parser.add_argument("--world", metavar="NAME|PATH", help="built-in world name or world file (default: the "
                             "mission's `# world:` line, else open)")
     run_parser.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
-    run_parser.add_argument("--max-time", type=float, default=300.0, metavar="S", help="simulated seconds before timeout")
+    run_parser.add_argument("--max-time", type=float, default=None, metavar="S",
+                            help="simulated seconds before timeout (default 300, more in a large world: a quarter "
+                                 "second per inch of wall)")
     run_parser.add_argument("--trace", metavar="OUT.jsonl", help="write the trace (instructions, sensors, poses, safety)")
     run_parser.add_argument("--plot", metavar="OUT.png", help="write a top-down picture of the path")
     run_parser.add_argument("--seeds", metavar="RANGE", help="many runs: seeds such as 0-99 or 1,4,9 (a table of outcomes)")

@@ -35,7 +35,7 @@ from nlgraph.kinds import NODES, Outcome
 from nlgraph.ros.runner import CONTROL_PERIOD, SERVICE_TIMEOUT, WATCHDOG
 from nlgraph.ros.topics import all_topic_names, unmatched
 from nlgraph.sim.loop import CONTROL_EVERY, SETTLE_TIME, summarize
-from nlgraph.sim.world import World
+from nlgraph.sim.world import World, time_allowed
 
 DOMAINS = 101  # ROS 2 domain ids 1..101 (each uses its own UDP ports)
 START_TIMEOUT = 60.0  # wall seconds for every node to start, hear the others and get its inputs
@@ -299,11 +299,14 @@ class Launcher:
         return summary
 
 
-def run_on_ros(instructions: Sequence[InstructionLike], world: World, seed: int = 0, max_time: float = 300.0,
+def run_on_ros(instructions: Sequence[InstructionLike], world: World, seed: int = 0, max_time: float | None = None,
                transport: str = "ros2", rate: float = 1.0, faults: Sequence[Fault] = (),
                record: str | None = None) -> RosRun:
     """Run a mission with every node in its own process on real middleware (recording every topic
-    to `record` when given: MCAP on ROS 2, a rosbag on ROS 1); always shuts down."""
+    to `record` when given: MCAP on ROS 2, a rosbag on ROS 1); always shuts down. With no
+    `max_time`, the run gets the world's `time_allowed`, as in the plain sim."""
+    if max_time is None:
+        max_time = time_allowed(world)
     if transport == "ros1":
         return _on_ros1(instructions, world, seed, max_time, rate, faults, record)
     return _launch(instructions, world, seed, max_time, transport, rate, faults, record)

@@ -23,7 +23,7 @@ from nlgraph.sim.nodes import Arbiter, BallTracking, Movement, Pan, Timer, Ultra
 from nlgraph.sim.physics import RAY_FILTER, Physics, RoverSpec
 from nlgraph.sim.rays import RayCaster
 from nlgraph.sim.sensors import cone_rays, imu_reading, readings_of
-from nlgraph.sim.world import World
+from nlgraph.sim.world import World, time_allowed
 
 DT = 0.01  # seconds of physics per step (100 Hz)
 CONTROL_EVERY = 2  # steps: the nodes and the message broker run at 50 Hz
@@ -312,11 +312,14 @@ class Simulation:
         return result
 
 
-def simulate(instructions: Sequence[InstructionLike], world: World, seed: int = 0, max_time: float = 300.0,
+def simulate(instructions: Sequence[InstructionLike], world: World, seed: int = 0, max_time: float | None = None,
              spec: RoverSpec | None = None, record_trace: bool = True, progress=None,
              cull_camera: bool = True, observer: Observer | None = None) -> SimResult:
     """Run `instructions` in `world`: the same instructions, world and seed give the same result.
-    An observer (a recording) sees every control tick; it cannot change the run."""
+    With no `max_time`, the run gets the world's `time_allowed`. An observer (a recording) sees
+    every control tick; it cannot change the run."""
+    if max_time is None:
+        max_time = time_allowed(world)
     if observer is not None:
         cull_camera = False  # a recording shows every frame (culling changes no result: tests)
     return Simulation(instructions, world, seed, spec, record_trace, cull_camera, observer).run(max_time, progress)
