@@ -75,7 +75,7 @@ terms:
   - {category: Macros, name: Existence Action, token: EXISTS, values: [exists, exist, there is, there are, there's]}
   - {category: Macros, name: Existence Action (copula), token: IS, values: [is, are, be, being, becomes, stays, remains, remain]}
   - {category: Macros, name: Collision Action, token: HIT, values: [hit, hits, bump, bumps, crash into, crashes into, collide with, collides with, run into, runs into, touch, touches, about to hit, is about to hit, going to hit, is going to hit]}
-  - {category: Macros, name: Sight Action, token: SEE, values: [see, sees, detect, detects, spot, spots, find, finds, notice, notices, seeing, detecting, saw, seen, detected, spotted, found, noticed, sighted, visible, in view, in sight, in the picture]}
+  - {category: Macros, name: Sight Action, token: SEE, values: [see, sees, detect, detects, spot, spots, find, finds, notice, notices, seeing, detecting, seen, detected, spotted, found, noticed, sighted, visible, in view, in sight, in the picture]}
 
   # ---- Negations
   - {category: Negations, name: Negations, token: NOT, values: [not, "no", never, haven't, don't, doesn't, does not, do not, did not, didn't, has not, hasn't, have not, no longer, not any more, not anymore]}
@@ -111,6 +111,7 @@ terms:
   - {category: Refused, name: Endless, token: REFUSED, value: "nlgraph runs nothing without an end: say how many times or until when, e.g. `repeat 3 times, turn left` or `until the camera sees the ball, turn left 10 degrees`", values: [forever, for ever, always, continuously, continually, repeatedly, constantly, endlessly, every, each]}
   - {category: Refused, name: Which distance, token: REFUSED, value: "say which sensor's distance: `the forward distance` (the front sensor), `the left distance` or `the right distance` (the pan head's sensor, facing that side), `the back distance`; `the distance to the wall` is the forward distance", values: [distance]}
   - {category: Refused, name: Distances, token: REFUSED, value: "name one distance at a time (`the left distance`, `the right distance`, `the forward distance`, `the back distance`); for two, write two conditions: `if the left distance is less than 10 inches and the right distance is less than 10 inches`", values: [distances]}
+  - {category: Refused, name: Seen before, token: REFUSED, value: "the camera's test is what it sees now, not what it saw before (nlgraph keeps no memory of it): write `if the camera sees the ball`, or store the moment yourself in a loop", values: [has seen, have seen, had seen, saw, has spotted, has detected, has found]}
   - {category: Refused, name: Again, token: REFUSED, value: "write the action out again, or say how many times: `turn left twice`, `repeat 3 times, move forward 1 foot, turn left`", values: [again]}
 
   # ---- Speeds (percent of top speed) for one motion
