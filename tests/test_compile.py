@@ -81,6 +81,17 @@ def test_a_count_after_several_actions_says_it_repeats_the_last_one_only():
     assert [i["inst_type"] for i in compiled.instructions].count("run") == 1 + 2 + 2 + 3 + 1 + 1 + 2
 
 
+def test_and_within_or_says_how_it_groups():
+    compiled = compile_mission("if the forward distance is less than 10 inches and the camera can not see the ball "
+                               "or the back distance is less than 5 inches, stop\n"
+                               "if the forward distance is less than 10 inches or the back distance is less than 5 "
+                               "inches, stop\n")
+    warned = [d for d in compiled.diagnostics if d.code == "W107"]
+    assert compiled.ok and [d.span.line for d in warned] == [1]
+    assert warned[0].message.endswith("(the forward distance < 10 in and the camera does not see the ball) or "
+                                      "the back distance < 5 in")
+
+
 # ---- key terms
 def test_multi_word_terms_and_negations():
     assert kinds("if the left distance is not greater than 30") == [

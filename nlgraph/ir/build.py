@@ -11,6 +11,7 @@ from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, wa
 from nlgraph.grammar.keyterms import KeyTerm
 from nlgraph.grammar.parse import TermToken, parse, take_paces
 from nlgraph.ir import nodes as ir
+from nlgraph.ir.explain import condition as condition_text
 from nlgraph.vocabulary import DISTANCES, MEASURABLE, SETTABLE
 
 
@@ -593,7 +594,22 @@ def build(terms: list[KeyTerm], source: Source, sentence: Span) -> tuple[list[It
     if items and not also:
         first = items[0]
         items[0] = dataclasses.replace(first, span=source.span(sentence.start, first.span.end))
-    return items, also, warnings + _implied_comparisons(items) + _counts_after_several(items, source)
+    return items, also, warnings + _implied_comparisons(items) + _counts_after_several(items, source) + \
+        _and_within_or(items)
+
+
+def _and_within_or(items) -> list[Diagnostic]:
+    """W107 for `and` and `or` in one condition: `and` binds tighter ("A and B or C" is "(A and B)
+    or C"), as in most languages, but a reader may mean "A and (B or C)"."""
+    found = []
+    for item in items:
+        condition = getattr(item, "condition", None)
+        if isinstance(condition, ir.AnyOf) and any(isinstance(t, ir.AllOf) for t in condition.terms):
+            found.append(warn("W107", "`and` and `or` in one condition: each `and` joins the two conditions beside "
+                              f"it first, then `or` joins the groups: {condition_text(condition)}", condition.span,
+                              "`nlgraph explain` shows the grouping; to group differently, split the test "
+                              "(`if A, if B or C, …`), or test the `or` inside its own `if`"))
+    return found
 
 
 def _counts_after_several(items, source: Source) -> list[Diagnostic]:
