@@ -419,11 +419,13 @@ class _Builder(Transformer):
         if side is None:
             raise CompileError([fail("E203", "missing information: which wall should the car follow?", span,
                                      "say `follow the left wall` or `follow the right wall`")])
+        _not_what_it_measures(setpoint, side, f"the {side} wall")
         return self._timed(ir.MacroAction("follow_wall", (("side", side),), setpoint, span=span), bound, span)
 
     def follow_maze(self, children):
         _car, _follow, _maze, _using, setpoint, bound = children
         span = self._span(children)
+        _not_what_it_measures(setpoint, "left", "the maze")  # the maze is followed with the left hand
         return self._timed(ir.MacroAction("follow_maze", (), setpoint, span=span), bound, span)
 
     def veer(self, children):
@@ -457,6 +459,17 @@ def _positive(seconds: float, number) -> float:
         raise CompileError([fail("E301", f"`{number.term.text}` must be greater than zero", number.term.span,
                                  "use a positive time, e.g. `for 5 seconds`")])
     return seconds
+
+
+def _not_what_it_measures(setpoint, side: str, followed: str) -> None:
+    """"follow the right wall using the right distance": each step measures the right distance
+    and compares it with itself, so the rover never steers. The thesis stores the reading first."""
+    if isinstance(setpoint, ir.Var) and setpoint.name == f"{side}_distance":
+        raise CompileError([fail("E217", f"the {side} distance changes as the wall is followed: each step measures "
+                                 "it again, so it cannot also be the distance to keep (the rover would never steer)",
+                                 setpoint.span, f"store it first and follow with the stored value: `set the "
+                                 f"measurement value to the {side} distance`, then `follow {followed} using the "
+                                 "measurement value`; or give a number: `using 20 inches`")])
 
 
 def _count(token) -> int:
