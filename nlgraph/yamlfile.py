@@ -13,6 +13,18 @@ KEY_LINES = "__lines__"
 MAX_DEPTH = 40
 
 
+class LinedList(list):
+    """A YAML sequence that knows the line of each of its items (`lines[k]`)."""
+
+    lines: list[int]
+
+
+def item_line(items, k: int, default: int) -> int:
+    """The line of the k-th item of a loaded sequence, or `default` when it is not known."""
+    lines = getattr(items, "lines", None)
+    return lines[k] if lines is not None and k < len(lines) else default
+
+
 class YAMLFileError(yaml.YAMLError):
     """A data file YAML cannot or must not load; `problem_mark` locates it when known."""
 
@@ -46,7 +58,14 @@ def _construct_mapping(loader, node):
     return mapping
 
 
+def _construct_sequence(loader, node):
+    items = LinedList(loader.construct_sequence(node, deep=True))
+    items.lines = [item.start_mark.line + 1 for item in node.value]
+    return items
+
+
 _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+_LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _construct_sequence)
 
 
 MAX_FILE_BYTES = 8 * 1024 * 1024  # a world or lexicon file (docs/limits.md)

@@ -457,7 +457,7 @@ def test_builtin_worlds():
 
 @pytest.mark.parametrize("text,line,words", [
     ("walls:\n  - [0, 0, 10, 0]\n", 1, "needs a `start"),
-    ("walls:\n  - [0, 0, 10]\nstart: {x: 0, y: 0}\n", 1, "[x1, y1, x2, y2]"),
+    ("walls:\n  - [0, 0, 10]\nstart: {x: 0, y: 0}\n", 2, "[x1, y1, x2, y2]"),  # the wall's own line
     ("walls:\n  - [0, 0, 10, 0]\nstart:\n  x: 0\n  y: north\n", 5, "`y` must be a finite number"),
     ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nball: {x: 1, y: 2, color: plaid}\n", 4, "unknown ball colour"),
     ("walls: [[0, 0, 10, 0]\nstart: {x: 0, y: 0}\n", 2, "not a world file nlgraph can read"),

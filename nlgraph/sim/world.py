@@ -15,7 +15,7 @@ from typing import TypeGuard
 import yaml
 
 from nlgraph.diagnostics import CompileError, Span, fail
-from nlgraph.yamlfile import KEY_LINES, LINE, YAMLFileError, error_line, load_with_lines, read_data_file
+from nlgraph.yamlfile import KEY_LINES, LINE, YAMLFileError, error_line, item_line, load_with_lines, read_data_file
 
 
 @dataclass(frozen=True, slots=True)
@@ -156,19 +156,20 @@ def parse_world(text: str, path: str) -> World:
     walls = []
     if len(data.get("walls") or []) > MAX_WALLS:
         raise _problem(path, _line(data, top, "walls"), f"more than {MAX_WALLS} walls", "join walls that touch into longer ones")
-    for item in data.get("walls") or []:
+    for k, item in enumerate(data.get("walls") or []):
+        line = item_line(data["walls"], k, _line(data, top, "walls"))
         if not (isinstance(item, list) and len(item) == 4 and all(_finite(v) for v in item)):
-            raise _problem(path, _line(data, top, "walls"), f"each wall is `[x1, y1, x2, y2]`: four finite numbers of "
+            raise _problem(path, line, f"each wall is `[x1, y1, x2, y2]`: four finite numbers of "
                            f"inches, at most {MAX_COORDINATE:g}; got {_shown(item)}", "write e.g. `- [0, 0, 0, 120]`")
         segment = Segment(*map(float, item))
         if (segment.x1, segment.y1) == (segment.x2, segment.y2):
-            raise _problem(path, _line(data, top, "walls"), f"the wall {_shown(item)} has no length",
+            raise _problem(path, line, f"the wall {_shown(item)} has no length",
                            "give its two different ends")
         walls.append(segment)
     boxes = []
-    for item in data.get("boxes") or []:
+    for k, item in enumerate(data.get("boxes") or []):
         if not isinstance(item, dict):
-            raise _problem(path, top, "each box is `{x, y, width, height}`", "write e.g. `- {x: 90, y: 100, width: 60, height: 40}`")
+            raise _problem(path, item_line(data["boxes"], k, top), "each box is `{x, y, width, height}`", "write e.g. `- {x: 90, y: 100, width: 60, height: 40}`")
         line = _line(item, top)
         boxes.append(Box(_number(item, "x", path, line), _number(item, "y", path, line),
                          _number(item, "width", path, line, True), _number(item, "height", path, line, True)))
