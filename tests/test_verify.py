@@ -126,6 +126,18 @@ def test_loop_condition_that_never_changes_shows_the_path():
                                        "move forward"))
 
 
+@pytest.mark.parametrize("mission, warned", [
+    ("while the camera can not see the ball, stop", True),
+    ("while the forward distance is greater than 20 inches, pan the camera left", True),
+    ("while the camera can not see the ball, pan the camera left", False),  # the head turns what it sees
+    ("while the camera can not see the ball, turn right 5 degrees", False),
+    ("move forward. while the forward distance is greater than 20 inches, pan the camera left", False),
+    ("while the forward distance is greater than 20 inches, move forward", False),
+])
+def test_a_loop_that_nothing_moves_in(mission, warned):
+    assert ("V210" in codes(program(mission))) == warned
+
+
 def test_wait_with_nothing_moving():
     assert "V203" in codes(program("when the car is 30 inches from the wall, stop"))
     assert "V203" not in codes(program("move forward\nwhen the car is 30 inches from the wall, stop"))

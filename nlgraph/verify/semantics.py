@@ -223,6 +223,24 @@ def loop_conditions_change(flow: Flow) -> Findings:
                     (f"the loop's path: {path}",))
 
 
+@rule("V210", W, "a loop whose condition reads what only motion changes, with the rover stopped and nothing moving in it")
+def loops_can_end(flow: Flow) -> Findings:
+    instructions = flow.graph.instructions
+    for index, ins in flow.reached:
+        names = set(_vars(ins))
+        if ins["inst_type"] != "loop" or not names or not names <= {"forward_distance", "back_distance", "ball_seen"} \
+                or flow.motion[index] != STOPPED:
+            continue
+        body = [instructions[b] for b in flow.graph.body(index) if instructions[b]["inst_type"] == "run"]
+        drives = any(isinstance(b.get("movement"), dict) and b["movement"].get("direction") != "stop" for b in body)
+        pans = any(isinstance(b.get("pan"), dict) for b in body)  # what the camera sees turns with the head
+        if not drives and not ("ball_seen" in names and pans):
+            yield index, warn("V210", "nothing moves while this loop runs: the rover is stopped and its body does not "
+                              "drive it, so its condition may never change and the loop never end",
+                              flow.graph.span(index), "drive the rover in the loop (`…, turn right 5 degrees`) or "
+                              "before it (`move forward. while the forward distance is greater than 20 inches, …`)")
+
+
 @rule("V203", W, "a loop_wait that nothing can end")
 def waits_can_end(flow: Flow) -> Findings:
     for index, ins in flow.reached:
@@ -316,7 +334,7 @@ def waits_for_equal(flow: Flow) -> Findings:
 
 
 SEMANTIC_RULES = (measured_before_read, pan_faces_the_side_read, units_match, tests_can_differ,
-                  loop_conditions_change, waits_can_end, ends_stopped, motions_last, waits_for_equal)
+                  loop_conditions_change, loops_can_end, waits_can_end, ends_stopped, motions_last, waits_for_equal)
 
 
 def check_semantics(graph: ProgramGraph) -> list[Diagnostic]:
