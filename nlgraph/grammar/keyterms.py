@@ -170,6 +170,20 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
     return None
 
 
+def _it_stored(terms: list[KeyTerm]) -> tuple:
+    """`it` as what is being stored, when it can only be what the sentence measured just before:
+    "measure the left distance and store it as the measurement value", "… and set the
+    measurement value to it". Anywhere else `it` is filler ("it should turn left")."""
+    measured = next((terms[k + 1] for k in range(len(terms) - 2, -1, -1)
+                     if terms[k].type == "GET" and terms[k + 1].type == "VAR"), None)
+    if measured is None or not terms:
+        return ()
+    last = terms[-1].type
+    if last == "SET" or last == "TO" and len(terms) >= 3 and terms[-2].type == "VAR" and terms[-3].type == "SET":
+        return (("VAR", measured.value),)
+    return ()
+
+
 def _is_unit(meaning) -> bool:
     return meaning is not None and len(meaning) == 1 and meaning[0][0] in ("SECONDS", "INCHES", "DEGREES")
 
@@ -254,6 +268,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             if n > 1 and (i + n > len(words) or tuple(w for w, _, _ in words[i + 1:i + n]) != phrase[1:]):
                 continue
             meaning = lexicon.phrases[phrase]
+            if not meaning and word == "it" and n == 1:
+                meaning = _it_stored(terms)
             refusal = _meaningful_filler(words, i, terms) if not meaning and n == 1 else None
             if refusal is not None:
                 meaning = ((REFUSED, refusal),)
