@@ -176,7 +176,7 @@ def _it_stored(terms: list[KeyTerm]) -> tuple:
     measurement value to it". Anywhere else `it` is filler ("it should turn left")."""
     measured = next((terms[k + 1] for k in range(len(terms) - 2, -1, -1)
                      if terms[k].type == "GET" and terms[k + 1].type == "VAR"), None)
-    if measured is None or not terms:
+    if measured is None:
         return ()
     last = terms[-1].type
     if last == "SET" or last == "TO" and len(terms) >= 3 and terms[-2].type == "VAR" and terms[-3].type == "SET":

@@ -620,8 +620,7 @@ def _and_within_or(items) -> list[Diagnostic]:
         if isinstance(condition, ir.AnyOf) and any(isinstance(t, ir.AllOf) for t in condition.terms):
             found.append(warn("W107", "`and` and `or` in one condition: each `and` joins the two conditions beside "
                               f"it first, then `or` joins the groups: {condition_text(condition)}", condition.span,
-                              "`nlgraph explain` shows the grouping; to group differently, split the test "
-                              "(`if A, if B or C, …`), or test the `or` inside its own `if`"))
+                              "to group differently, nest the tests: `if A, if B or C, …` is A and (B or C)"))
     return found
 
 
