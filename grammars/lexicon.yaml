@@ -25,7 +25,7 @@ terms:
   - {category: Directions, name: Right Directions, token: RIGHT, value: right, values: [right, rightward, rightwards, right side, right-hand, right hand, on the right, on the right side, to its right, clockwise]}
   - {category: Directions, name: Pan Directions, token: UP, value: up, values: [up, upward, upwards]}
   - {category: Directions, name: Pan Directions, token: DOWN, value: down, values: [down, downward, downwards]}
-  - {category: Directions, name: Pan Directions, token: CENTER, value: center, values: [center, centre, middle]}
+  - {category: Directions, name: Pan Directions, token: CENTER, value: center, values: [center, centre, middle, back to the center, back to center, back to the centre, back to the middle]}
 
   # ---- Actions
   - {category: Actions, name: Turning Actions, token: TURN, values: [turn, pivot, transition, rotate, spin, swing], inflect: verb}

@@ -279,6 +279,12 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 meaning = ((REFUSED, _ABOUT_A_NUMBER),)  # "turn about 45 degrees": roughly, not a half turn
             span = span_of(words[i][1], words[i + n - 1][2])
             text = source.text[span.start:span.end]
+            if meaning and meaning[0][0] == "AND" and word != "and" and terms and terms[-1].type == "CAR":
+                # "the car should then turn left" is "then the car should turn left"
+                terms.insert(len(terms) - 1, KeyTerm(meaning[0][0], meaning[0][1], span, text))
+                i += n
+                matched = True
+                break
             terms.extend(KeyTerm(t, v, span, text) for t, v in meaning)
             i += n
             matched = True
