@@ -170,18 +170,20 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
     return None
 
 
-def _it_stored(terms: list[KeyTerm]) -> tuple:
-    """`it` as what is being stored, when it can only be what the sentence measured just before:
-    "measure the left distance and store it as the measurement value", "… and set the
-    measurement value to it". Anywhere else `it` is filler ("it should turn left")."""
+def _it_measured(terms: list[KeyTerm], following: list[str]) -> tuple:
+    """`it` as what the sentence measured just before, where it can only be that: stored ("measure
+    the left distance and store it as the measurement value", "… and set the measurement value to
+    it") or compared ("get the left distance and if it is greater than 30 inches, turn left").
+    Anywhere else `it` is filler: "it should turn left", "… and if it can turn left" (the car)."""
     measured = next((terms[k + 1] for k in range(len(terms) - 2, -1, -1)
                      if terms[k].type == "GET" and terms[k + 1].type == "VAR"), None)
     if measured is None:
         return ()
     last = terms[-1].type
-    if last == "SET" or last == "TO" and len(terms) >= 3 and terms[-2].type == "VAR" and terms[-3].type == "SET":
-        return (("VAR", measured.value),)
-    return ()
+    stored = last == "SET" or last == "TO" and len(terms) >= 3 and terms[-2].type == "VAR" and terms[-3].type == "SET"
+    compared = last in ("IF", "WHILE", "UNTIL", "WHEN", "UNLESS") and following[:1] in (["is"], ["isn't"], ["stays"]) \
+        and not {"able", "unable"} & set(following)  # "if it is able to turn left": the car
+    return (("VAR", measured.value),) if stored or compared else ()
 
 
 def _is_unit(meaning) -> bool:
@@ -269,7 +271,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 continue
             meaning = lexicon.phrases[phrase]
             if not meaning and word == "it" and n == 1:
-                meaning = _it_stored(terms)
+                meaning = _it_measured(terms, [w for w, _, _ in words[i + 1:i + 4]])
             refusal = _meaningful_filler(words, i, terms) if not meaning and n == 1 else None
             if refusal is not None:
                 meaning = ((REFUSED, refusal),)
