@@ -321,6 +321,28 @@ def test_tokens_that_may_come_next_match_lark(words):
                 break
 
 
+def _common_words() -> list[str]:
+    from nlgraph.data import read_data
+
+    lexicon = load_lexicon()
+    lines = read_data("grammars", "common_words.txt").splitlines()
+    return [w for w in lines if w and not w.startswith("#") and (w,) not in lexicon.phrases]
+
+
+COMMON_WORDS = _common_words()
+SLOTS = ["move forward 10 inches {w}", "{w} turn left", "follow the {w} wall", "move forward until the {w} is less "
+         "than 10 inches", "repeat {w} 3 times: turn left", "pan the camera {w}", "move forward 10 {w}"]
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.sampled_from(COMMON_WORDS), st.sampled_from(SLOTS))
+def test_a_common_english_word_is_never_read_as_a_key_term(word, slot):
+    """Whatever English word stands where a key term could: it is never "corrected" into one
+    (W101); the sentence runs only if the word is one nlgraph knows (filler or key term)."""
+    compiled = compile_mission(slot.format(w=word))
+    assert not [d for d in compiled.diagnostics if d.code == "W101" and f"`{word}`" in d.message], compiled.diagnostics
+
+
 def test_an_edited_lexicon_file_is_read_again(tmp_path):
     import os
 
