@@ -257,6 +257,9 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         if word == "again" and _again_adds_nothing(terms, words, i):  # "turn left again": one more turn
             i += 1
             continue
+        if word == "another" and terms and i + 1 < len(words) and _read_number(words, i + 1) is not None:
+            i += 1  # "move forward for another 2 seconds": 2 seconds more, as without it
+            continue
         if word == "once" and terms and (i + 1 == len(words) or words[i + 1][0] in _ONCE_ENDS):
             i += 1  # "turn left once": one time, as without it
             continue
