@@ -13,7 +13,7 @@ from nlgraph.context import CompileContext, context_for
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, has_errors, warn
 from nlgraph.gcpause import paused_gc
 from nlgraph.grammar.correct import correct
-from nlgraph.grammar.keyterms import UNKNOWN, keyterms
+from nlgraph.grammar.keyterms import UNKNOWN, keyterms, measured_last
 from nlgraph.grammar.parse import accepted_after
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
 from nlgraph.grammar.sentences import Sentence, sentences, trailing_comments, world_directive
@@ -47,14 +47,19 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
     """Each sentence on its own (one bad sentence does not hide the others' diagnostics)."""
     lexicon = context.lexicon
     parsed: list[ParsedSentence] = []
+    measured, paragraph = None, None  # what `it` at a sentence's start may name ("… If it is …")
     for sentence in group:
-        terms = keyterms(sentence, source, lexicon)
+        if sentence.paragraph != paragraph:
+            measured, paragraph = None, sentence.paragraph
+        terms = keyterms(sentence, source, lexicon, measured_before=measured)
         if len(terms) > MAX_SENTENCE_TERMS:  # before any work that grows with the sentence
             diagnostics.append(fail("E207", f"sentence too long ({len(terms)} words; the limit is "
                                     f"{MAX_SENTENCE_TERMS})", sentence.span,
                                     "split it into several sentences with full stops"))
             continue
-        terms, notes = correct(sentence, source, lexicon, terms, context.suggestions, context.is_english_word)
+        terms, notes = correct(sentence, source, lexicon, terms, context.suggestions, context.is_english_word,
+                               measured)
+        measured = measured_last(terms) or measured
         diagnostics.extend(notes)
         if has_errors(notes):
             continue

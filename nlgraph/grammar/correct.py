@@ -28,7 +28,8 @@ def _fits_up_to_next_unknown(terms: list[KeyTerm]) -> bool:
 
 def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[KeyTerm],
             suggestions: Callable[[str], tuple[tuple[int, str], ...]],
-            is_english_word: Callable[[str], bool] = lambda word: False) -> tuple[list[KeyTerm], list[Diagnostic]]:
+            is_english_word: Callable[[str], bool] = lambda word: False,
+            measured_before: str | None = None) -> tuple[list[KeyTerm], list[Diagnostic]]:
     """The sentence's terms with every UNKNOWN settled, plus W101 warnings or E208 errors;
     `suggestions(word)` gives the lexicon words a misspelling may have meant (a cached
     close_words). A word for which `is_english_word` holds is never corrected: the user wrote a
@@ -45,7 +46,7 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[Ke
             diagnostics.append(fail("E208", f"{rest} more unknown word{'s' * (rest != 1)} in this sentence",
                                     term.span, "fix the words above first; each must be a key term or filler"))
             break
-        current = keyterms(sentence, source, lexicon, replaced) if replaced and not failed else terms
+        current = keyterms(sentence, source, lexicon, replaced, measured_before) if replaced and not failed else terms
         if current is not terms:  # a word corrected before may have made this one part of a phrase
             now = next((t for t in current if t.span.start == term.span.start), None)
             if now is None or now.type not in (UNKNOWN, REFUSED):
@@ -65,7 +66,7 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[Ke
         accepted = accepted_after(current[:position])
         fitting: list[tuple[int, str, tuple]] = []
         for distance, word in suggestions(term.value):
-            trial = keyterms(sentence, source, lexicon, {**replaced, offset: word})
+            trial = keyterms(sentence, source, lexicon, {**replaced, offset: word}, measured_before)
             meaning = tuple((t.type, t.value) for t in trial if t.span.start == term.span.start)
             if accepted is not None and meaning and meaning[0][0] in accepted and _fits_up_to_next_unknown(trial):
                 fitting.append((distance, word, meaning))
@@ -97,4 +98,4 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[Ke
                                 "does not guess what it means", term.span, help_text))
     if failed:
         return terms, diagnostics
-    return keyterms(sentence, source, lexicon, replaced), diagnostics
+    return keyterms(sentence, source, lexicon, replaced, measured_before), diagnostics

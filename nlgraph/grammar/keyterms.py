@@ -170,20 +170,29 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
     return None
 
 
-def _it_measured(terms: list[KeyTerm], following: list[str]) -> tuple:
-    """`it` as what the sentence measured just before, where it can only be that: stored ("measure
-    the left distance and store it as the measurement value", "… and set the measurement value to
-    it") or compared ("get the left distance and if it is greater than 30 inches, turn left").
-    Anywhere else `it` is filler: "it should turn left", "… and if it can turn left" (the car)."""
-    measured = next((terms[k + 1] for k in range(len(terms) - 2, -1, -1)
-                     if terms[k].type == "GET" and terms[k + 1].type == "VAR"), None)
-    if measured is None:
+def measured_last(terms: list[KeyTerm]) -> str | None:
+    """The variable the last `get …` among these terms measured."""
+    return next((terms[k + 1].value for k in range(len(terms) - 2, -1, -1)
+                 if terms[k].type == "GET" and terms[k + 1].type == "VAR"), None)
+
+
+def _it_measured(terms: list[KeyTerm], following: list[str], measured_before: str | None) -> tuple:
+    """`it` as what was measured just before, where it can only be that: stored ("measure the left
+    distance and store it as the measurement value", "… and set the measurement value to it") or
+    compared ("get the left distance and if it is greater than 30 inches, turn left"; at the start
+    of a sentence, what the sentences before it in the paragraph measured last: "Measure the left
+    distance. If it is greater than 30 inches, turn left."). Anywhere else `it` is filler: "it
+    should turn left", "if it can turn left", "if it is more than 30 inches from the wall" (the car)."""
+    measured = measured_last(terms)
+    if measured is None and len(terms) == 1:
+        measured = measured_before
+    if measured is None or not terms:
         return ()
     last = terms[-1].type
     stored = last == "SET" or last == "TO" and len(terms) >= 3 and terms[-2].type == "VAR" and terms[-3].type == "SET"
     compared = last in ("IF", "WHILE", "UNTIL", "WHEN", "UNLESS") and following[:1] in (["is"], ["isn't"], ["stays"]) \
-        and not {"able", "unable"} & set(following)  # "if it is able to turn left": the car
-    return (("VAR", measured.value),) if stored or compared else ()
+        and not {"able", "unable", "from", "away"} & set(following)  # the car: "if it is able to turn left"
+    return (("VAR", measured),) if stored or compared else ()
 
 
 def _is_unit(meaning) -> bool:
@@ -208,10 +217,11 @@ def _if_not(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 
 def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
-             replaced: dict[int, str] | None = None) -> list[KeyTerm]:
+             replaced: dict[int, str] | None = None, measured_before: str | None = None) -> list[KeyTerm]:
     """The key terms of one sentence; words that are neither key terms nor filler come out as
     UNKNOWN terms. `replaced` reads the word at a given offset (within the sentence) as another
-    word: the correction stage uses it to try what a misspelt word may have meant."""
+    word: the correction stage uses it to try what a misspelt word may have meant.
+    `measured_before` is what the sentences before it measured last (what `it` may name)."""
     base = sentence.span.start
     if "\n" in sentence.text:
         def span_of(start: int, end: int) -> Span:
@@ -274,7 +284,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 continue
             meaning = lexicon.phrases[phrase]
             if not meaning and word == "it" and n == 1:
-                meaning = _it_measured(terms, [w for w, _, _ in words[i + 1:i + 4]])
+                meaning = _it_measured(terms, [w for w, _, _ in words[i + 1:]], measured_before)
             refusal = _meaningful_filler(words, i, terms) if not meaning and n == 1 else None
             if refusal is not None:
                 meaning = ((REFUSED, refusal),)
