@@ -57,8 +57,7 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
                                     f"{MAX_SENTENCE_TERMS})", sentence.span,
                                     "split it into several sentences with full stops"))
             continue
-        terms, notes = correct(sentence, source, lexicon, terms, context.suggestions, context.is_english_word,
-                               measured)
+        terms, notes = correct(sentence, source, lexicon, terms, context.suggestions, measured)
         measured = measured_last(terms) or measured
         diagnostics.extend(notes)
         if has_errors(notes):

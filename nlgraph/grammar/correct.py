@@ -12,7 +12,7 @@ from collections.abc import Callable
 
 from nlgraph.diagnostics import Diagnostic, Source, fail, warn
 from nlgraph.grammar.keyterms import REFUSED, UNKNOWN, KeyTerm, keyterms
-from nlgraph.grammar.lexicon import Lexicon
+from nlgraph.grammar.lexicon import Lexicon, is_common_word
 from nlgraph.grammar.parse import accepted_after, describe_expected
 from nlgraph.grammar.sentences import Sentence
 
@@ -28,12 +28,11 @@ def _fits_up_to_next_unknown(terms: list[KeyTerm]) -> bool:
 
 def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[KeyTerm],
             suggestions: Callable[[str], tuple[tuple[int, str], ...]],
-            is_english_word: Callable[[str], bool] = lambda word: False,
             measured_before: str | None = None) -> tuple[list[KeyTerm], list[Diagnostic]]:
     """The sentence's terms with every UNKNOWN settled, plus W101 warnings or E208 errors;
     `suggestions(word)` gives the lexicon words a misspelling may have meant (a cached
-    close_words). A word for which `is_english_word` holds is never corrected: the user wrote a
-    word, and most likely meant it."""
+    close_words). A common English word is never corrected: the user wrote a word, and most
+    likely meant it. `measured_before` is what `it` may name (keyterms)."""
     if not any(t.type in (UNKNOWN, REFUSED) for t in terms):
         return terms, []
     diagnostics: list[Diagnostic] = []
@@ -71,7 +70,7 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[Ke
             if accepted is not None and meaning and meaning[0][0] in accepted and _fits_up_to_next_unknown(trial):
                 fitting.append((distance, word, meaning))
         best = [f for f in fitting if f[0] == fitting[0][0]] if fitting else []
-        english = bool(best) and is_english_word(term.text)
+        english = bool(best) and is_common_word(term.text)
         if best and len({meaning for _, _, meaning in best}) == 1 and not english:
             word = best[0][1]
             replaced[offset] = word

@@ -186,7 +186,7 @@ def _it_measured(terms: list[KeyTerm], following: list[str], measured_before: st
     measured = measured_last(terms)
     if measured is None and len(terms) == 1:
         measured = measured_before
-    if measured is None or not terms:
+    if measured is None:
         return ()
     last = terms[-1].type
     stored = last == "SET" or last == "TO" and len(terms) >= 3 and terms[-2].type == "VAR" and terms[-3].type == "SET"
@@ -294,13 +294,11 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 meaning = ((REFUSED, _ABOUT_A_NUMBER),)  # "turn about 45 degrees": roughly, not a half turn
             span = span_of(words[i][1], words[i + n - 1][2])
             text = source.text[span.start:span.end]
+            found = [KeyTerm(t, v, span, text) for t, v in meaning]
             if meaning and meaning[0][0] == "AND" and word != "and" and terms and terms[-1].type == "CAR":
-                # "the car should then turn left" is "then the car should turn left"
-                terms.insert(len(terms) - 1, KeyTerm(meaning[0][0], meaning[0][1], span, text))
-                i += n
-                matched = True
-                break
-            terms.extend(KeyTerm(t, v, span, text) for t, v in meaning)
+                terms[-1:-1] = found  # "the car should then turn left" is "then the car should turn left"
+            else:
+                terms.extend(found)
             i += n
             matched = True
             break

@@ -44,6 +44,18 @@ class Lexicon:
         return Lexicon.of({**self.phrases, **phrases}, self.token_types)
 
 
+@lru_cache(maxsize=1)
+def _common_words() -> frozenset[str]:
+    lines = read_data("grammars", "common_words.txt").splitlines()
+    return frozenset(w.strip().lower() for w in lines if w.strip() and not w.startswith("#"))
+
+
+def is_common_word(word: str) -> bool:
+    """Whether `word` is a common English word (grammars/common_words.txt, read on first need:
+    most compiles never correct a word). Such a word is never read as a key term it is close to."""
+    return word.lower() in _common_words()
+
+
 def close_words(word: str, lexicon: Lexicon) -> tuple[tuple[int, str], ...]:
     """(edit distance, lexicon word) pairs a misspelt `word` may have meant, closest first."""
     return _close_words(word, lexicon.words)
