@@ -267,6 +267,8 @@ def test_a_large_world_gives_a_run_more_time():
     assert time_allowed(load_world("maze1")) == 312 and time_allowed(load_world("open")) == 300
     large = to_world(maze(7, 6, 60.0, 120))
     assert time_allowed(large) == 840
+    vast = parse_world("walls:\n  - [0, 0, 90000, 0]\nstart: {x: 10, y: 10, heading: 45}\n", "vast.yaml")
+    assert time_allowed(vast) == 3600  # at most an hour unless told
     s = simulate(compile_mission("while the camera can not see the ball, follow the maze").instructions, large,
                  record_trace=False).summary
     assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s

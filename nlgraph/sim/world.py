@@ -88,10 +88,10 @@ def time_allowed(world: World) -> float:
     """The simulated seconds a run gets unless told: 300, or more in a large world. A wall
     follower drives along each wall about once, at about 8 in/s with its turns; a quarter second
     per inch of wall (and of box side) gives it that twice over (a 7 x 6 maze of 60-in corridors:
-    840 s)."""
+    840 s). At most an hour: a world drawn miles wide should not run for days by default."""
     walls = sum(math.dist((w.x1, w.y1), (w.x2, w.y2)) for w in world.walls)
     sides = sum(2 * (b.width + b.height) for b in world.boxes)
-    return max(300.0, round((walls + sides) / 4))
+    return min(3600.0, max(300.0, round((walls + sides) / 4)))
 
 
 COLORS = {"orange": (0, 140, 255), "red": (40, 40, 220), "green": (60, 200, 60), "blue": (220, 120, 40),
