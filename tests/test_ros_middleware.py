@@ -72,7 +72,7 @@ def test_the_graph_has_the_documented_topics_and_types(safety_stop):
 
 
 def test_every_node_process_exits_at_shutdown(safety_stop):
-    assert safety_stop[1].shutdown_s < 3.0  # each node left on SIGTERM, none needed SIGKILL
+    assert safety_stop[1].killed_at_shutdown == ()  # each node left on SIGTERM, none needed SIGKILL
 
 
 def test_table_6_4_tracks_the_ball_on_ros(transport):

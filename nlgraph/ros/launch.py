@@ -39,7 +39,9 @@ from nlgraph.sim.world import World, time_allowed
 
 DOMAINS = 101  # ROS 2 domain ids 1..101 (each uses its own UDP ports)
 START_TIMEOUT = 60.0  # wall seconds for every node to start, hear the others and get its inputs
-STOP_GRACE = 3.0  # wall seconds a node has to exit after SIGTERM before it is killed
+# wall seconds a node has to exit after SIGTERM before it is killed: well above a ROS 2 node's own
+# bounded close (executor 1 s + spin thread 2 s), so only a hung node is killed, even on a loaded machine
+STOP_GRACE = 10.0
 
 
 class LaunchError(RuntimeError):
@@ -60,7 +62,7 @@ class RosRun:
     summary: dict
     stopped_after_fault_s: float | None = None  # robot time from the first fault to the rover at rest
     drive_commands_after_restart: int = 0
-    shutdown_s: float = 0.0
+    killed_at_shutdown: tuple[str, ...] = ()  # nodes that ignored SIGTERM for STOP_GRACE and were killed
     topics: dict[str, list[str]] = field(default_factory=dict)
     path: list[tuple[float, float]] = field(default_factory=list)
 
@@ -204,27 +206,29 @@ class Launcher:
             listeners["recorder"] = all_topic_names()
         return listeners
 
-    def stop(self) -> float:
-        """SIGTERM every node, SIGKILL what is left after STOP_GRACE; the wall seconds it took."""
+    def stop(self) -> tuple[str, ...]:
+        """SIGTERM every node, SIGKILL what is left after STOP_GRACE; the nodes that had to be killed."""
         began = time.monotonic()
+        killed = []
         if self.recorder is not None:
             self.recorder.close()  # before the nodes go: the recording ends with the run
             self.recorder = None
         for process in self.processes.values():
             if process.poll() is None:
                 process.send_signal(signal.SIGTERM)
-        for process in self.processes.values():
+        for name, process in self.processes.items():
             try:
                 process.wait(timeout=max(0.0, began + STOP_GRACE - time.monotonic()))
             except subprocess.TimeoutExpired:
                 process.kill()
                 process.wait()
+                killed.append(name)
         self.link.close()
         if self._domain_lock is not None:
             self._domain_lock.close()
             self._domain_lock = None
         shutil.rmtree(self.folder, ignore_errors=True)
-        return time.monotonic() - began
+        return tuple(killed)
 
     # ---- the run
     def run(self, max_time: float, faults: Sequence[Fault] = ()) -> RosRun:
