@@ -281,11 +281,22 @@ def bench_ros() -> None:
     runpy.run_path(str(ROOT / "bench" / "ros.py"), run_name="bench_ros")["main"]([])
 
 
+BENCHES = {"compile": bench_compile, "memory": bench_memory, "verify": bench_verify, "sim": bench_sim,
+           "scale": bench_scale, "cold": bench_cold, "record": bench_record, "prove": bench_prove, "ros": bench_ros}
+
+
 def main(argv: list[str]) -> None:
-    chosen = argv or ["compile", "memory", "verify", "sim", "scale", "cold", "record", "prove", "ros"]
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="bench/run.py", description=__doc__.split("\n")[0])
+    parser.add_argument("bench", nargs="*", metavar="BENCH",
+                        help=f"which to run, any of: {', '.join(BENCHES)} (all by default)")
+    chosen = parser.parse_args(argv).bench or list(BENCHES)
+    unknown = [name for name in chosen if name not in BENCHES]
+    if unknown:
+        parser.error(f"no bench named {', '.join(unknown)}; choose from {', '.join(BENCHES)}")
     for name in chosen:
-        {"compile": bench_compile, "memory": bench_memory, "verify": bench_verify, "sim": bench_sim, "scale": bench_scale,
-         "cold": bench_cold, "record": bench_record, "prove": bench_prove, "ros": bench_ros}[name]()
+        BENCHES[name]()
 
 
 if __name__ == "__main__":
