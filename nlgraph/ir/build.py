@@ -518,6 +518,12 @@ def _verbs_for_bare_directions(items: list) -> list:
         if isinstance(item, Bare):
             kind = type(last)
             direction = item.direction
+            if item.bound is None and direction != "around" and _extent(last):
+                # "move forward 10 inches and back": as far back, or on and on? nlgraph does not guess
+                what, amount = _extent(last)
+                raise CompileError([fail("E203", f"missing information: `{direction}` has no {what}, but the "
+                                         f"motion before it has one ({amount}): is it the same?", item.span,
+                                         f"say it, e.g. `{direction} {amount}`")])
             if kind is ir.Turn and direction in ("left", "right", "around"):
                 item = builder._turn(Word(direction), item.bound, item.span)
             elif kind is ir.Move and direction in ("forward", "backward"):
@@ -537,6 +543,18 @@ def _verbs_for_bare_directions(items: list) -> list:
             last = inner
         out.append(item)
     return out
+
+
+def _extent(motion) -> tuple[str, str] | None:
+    """What bounds a motion the user measured, and how much ("distance", "10 inches"); None for a
+    default turn or a motion that goes on."""
+    if isinstance(motion, (ir.Move, ir.Turn, ir.Veer)) and motion.seconds is not None:
+        return "duration", f"for {motion.seconds:g} seconds"
+    if isinstance(motion, ir.Move) and motion.inches is not None:
+        return "distance", f"{motion.inches:g} inches"
+    if isinstance(motion, ir.Turn) and motion.degrees is not None and motion.direction != "around":
+        return "angle", f"{motion.degrees:g} degrees"
+    return None
 
 
 def _pace_target(items: list, span: Span) -> int | None:
