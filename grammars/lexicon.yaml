@@ -35,7 +35,7 @@ terms:
   - {category: Actions, name: Veer Action, token: VEER, values: [veer, steer, bear, drift], inflect: verb}
   - {category: Actions, name: Wait Action, token: WAIT, values: [wait, pause, sit, stay], inflect: verb}
   - {category: Actions, name: Get Action, token: GET, values: [get, measure, read, obtain, record, sense, take, check, remember, note, take a reading of, take a measurement of, make a measurement of], inflect: verb}
-  - {category: Actions, name: Set Action, token: SET, values: [set, change, assign, store, make, save], inflect: verb}
+  - {category: Actions, name: Set Action, token: SET, values: [set, change, assign, store, make, save, put], inflect: verb}
   - {category: Actions, name: Follow Action, token: FOLLOW, values: [follow, track, hug, trace, solve, navigate], inflect: verb}
 
   # ---- Units
@@ -121,7 +121,7 @@ terms:
 
   # ---- Connectives
   - {category: Connectives, name: Comma, token: COMMA, values: [",", ";", ":"]}
-  - {category: Connectives, name: As, token: AS, values: [as]}  # "store the left distance as the measurement value"
+  - {category: Connectives, name: As, token: AS, values: [as, in]}  # "store the left distance as (in) the measurement value"
   - {category: Connectives, name: And, token: AND, values: [and, then, and then, after that, and after that, next, and next, afterwards, and afterwards]}
   - {category: Connectives, name: Or, token: OR, values: [or]}
   - {category: Connectives, name: For, token: FOR, values: [for, during]}
