@@ -114,6 +114,9 @@ terms:
   - {category: Refused, name: Seen before, token: REFUSED, value: "the camera's test is what it sees now, not what it saw before (nlgraph keeps no memory of it): write `if the camera sees the ball`, or store the moment yourself in a loop", values: [has seen, have seen, had seen, saw, has spotted, has detected, has found]}
   - {category: Refused, name: Again, token: REFUSED, value: "write the action out again, or say how many times: `turn left twice`, `repeat 3 times, move forward 1 foot, turn left`", values: [again]}
 
+  # ---- What was just measured: resolved like `it` (nlgraph/grammar/keyterms.py), an error where it cannot be
+  - {category: Pronouns, name: What was measured, token: MEASURED, values: [that reading, this reading, the reading, that value, this value]}  # not `that measurement`: the measurement value
+
   # ---- Speeds (percent of top speed) for one motion
   - {category: Speeds, name: Slow, token: PACE, value: "25", values: [slowly, slow, at low speed, at a slow speed, gently, carefully]}
   - {category: Speeds, name: Half, token: PACE, value: "50", values: [at half speed, half speed, at medium speed, at normal speed]}

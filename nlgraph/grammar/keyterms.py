@@ -195,6 +195,10 @@ def _it_measured(terms: list[KeyTerm], following: list[str], measured_before: st
     return (("VAR", measured),) if stored or compared else ()
 
 
+_MEASURED_HELP = ("this stands for what was measured just before, and here nothing was, or it could be "
+                  "read another way: name the reading, e.g. `the left distance`")
+
+
 def _is_unit(meaning) -> bool:
     return meaning is not None and len(meaning) == 1 and meaning[0][0] in ("SECONDS", "INCHES", "DEGREES")
 
@@ -285,6 +289,9 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             meaning = lexicon.phrases[phrase]
             if not meaning and word == "it" and n == 1:
                 meaning = _it_measured(terms, [w for w, _, _ in words[i + 1:]], measured_before)
+            elif meaning and meaning[0][0] == "MEASURED":  # "save that reading as …": `it`, or an error
+                meaning = _it_measured(terms, [w for w, _, _ in words[i + n:]], measured_before) or \
+                    ((REFUSED, _MEASURED_HELP),)
             refusal = _meaningful_filler(words, i, terms) if not meaning and n == 1 else None
             if refusal is not None:
                 meaning = ((REFUSED, refusal),)
@@ -311,4 +318,32 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
-    return _if_not(terms)
+    return _or_more(_if_not(terms))
+
+
+_AMOUNT_ENDS = frozenset({"NUMBER", "SECONDS", "INCHES", "DEGREES", "PERCENT"})
+_RELATIONS = frozenset({"GREATER", "LESS", "EQUAL", "ATLEAST", "ATMOST", "THAN"})
+
+
+def _or_more(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"30 inches or more" is at least 30 inches, "2 seconds or less" at most 2 seconds: after an
+    amount with no comparison word of its own, `or` + `more`/`less` (not `… than …`: "or more
+    than the right distance" is a second comparison) is one term, ORMORE, read after the amount."""
+    out: list[KeyTerm] = []
+    k = 0
+    while k < len(terms):
+        term = terms[k]
+        if term.type == "OR" and k + 1 < len(terms) and terms[k + 1].type in ("GREATER", "LESS") \
+                and (k + 2 == len(terms) or terms[k + 2].type != "THAN") and out and out[-1].type in _AMOUNT_ENDS:
+            number = next((j for j in range(len(out) - 1, -1, -1) if out[j].type == "NUMBER"), None)
+            if number is not None and (number == 0 or out[number - 1].type not in _RELATIONS):
+                more = terms[k + 1]
+                span = Span(term.span.start, more.span.end, term.span.line, term.span.column,
+                            more.span.end_line, more.span.end_column)
+                value = "greater_equal" if more.type == "GREATER" else "less_equal"
+                out.append(KeyTerm("ORMORE", value, span, f"{term.text} {more.text}"))
+                k += 2
+                continue
+        out.append(term)
+        k += 1
+    return out

@@ -45,7 +45,7 @@ DESCRIBE = {
     "WHEN": "`when`", "IF": "`if`", "OTHERWISE": "`otherwise`", "ALSO": "`also`", "CAN": "`can`",
     "EXISTS": "`there is`", "IS": "`is`", "HIT": "`hit`", "SEE": "`see`", "NOT": "`not`",
     "VAR": "a quantity such as `the left distance`", "NUMBER": "a number", "COMMA": "a comma",
-    "AND": "`and`", "FOR": "`for`", "TO": "`to`", "FROM": "`from`", "USING": "`using`", "AS": "`as`",
+    "AND": "`and`", "FOR": "`for`", "TO": "`to`", "FROM": "`from`", "USING": "`using`", "AS": "`as`", "ORMORE": "`or more`",
     "OR": "`or`", "CAND": "`and`", "UNLESS": "`unless`", "KEEP": "`keep`", "REPEAT": "`repeat`", "TIMES": "`times`",
     "COUNT": "a count such as `3 times`", "PACE": "a speed such as `slowly`", "UNKNOWN": "an unknown word",
     "PHRASE": "a phrase defined in the mission",

@@ -218,7 +218,9 @@ class _Builder(Transformer):
                       "ATMOST": "less_equal"}[kind], children)
 
     def relation_value(self, children):
-        negation, relation, value = children
+        negation, relation, value, or_more = children  # ORMORE only follows an amount with no relation
+        if or_more is not None:
+            relation = _word(or_more.value, [or_more])
         return negation is not None, relation, value, self._span(children)
 
     def _compare(self, var: ir.Var, relation_value, span: Span) -> ir.Compare:
@@ -256,6 +258,31 @@ class _Builder(Transformer):
         left, _and, right = children
         terms = (left.terms if isinstance(left, ir.AllOf) else (left,)) + (right,)
         return ir.AllOf(terms, self._span(children))
+
+    def gapped(self, children):
+        return self.relation_value(children)
+
+    def _gapped(self, left, relation_value, kind: str) -> ir.Compare:
+        """"the left distance is less than 30 or more than 50 inches": the comparison after `or`
+        (`and`) is of the quantity compared just before it."""
+        terms = left.terms if isinstance(left, (ir.AnyOf, ir.AllOf)) else (left,)
+        before, span = terms[-1], relation_value[3]
+        help = f"name it, e.g. `… {kind} the left distance is more than 50 inches`"
+        if not isinstance(before, ir.Compare):
+            raise CompileError([fail("E203", f"missing information: the comparison after `{kind}` has no quantity, "
+                                     "and the condition before it compares none", span, help)])
+        if len(terms) > 1 and terms[-2].span == before.span:  # "the left distance or the right distance is …"
+            raise CompileError([fail("E203", f"missing information: the comparison after `{kind}` has no quantity, "
+                                     "and the one before it compares two: of which?", span, help)])
+        return self._compare(before.left, relation_value, span)
+
+    def any_of_gapped(self, children):
+        left, _or, relation_value = children
+        return self.any_of([left, _or, self._gapped(left, relation_value, "or")])
+
+    def all_of_gapped(self, children):
+        left, _and, relation_value = children
+        return self.all_of([left, _and, self._gapped(left, relation_value, "and")])
 
     def distance_from(self, children):
         _car, _is, relation_value, _from, _obstacle = children
