@@ -78,7 +78,7 @@ terms:
   - {category: Macros, name: Sight Action, token: SEE, values: [see, sees, detect, detects, spot, spots, find, finds, notice, notices, seeing, detecting, seen, detected, spotted, found, noticed, sighted, visible, in view, in sight, in the picture]}
 
   # ---- Negations
-  - {category: Negations, name: Negations, token: NOT, values: [not, "no", never, haven't, don't, doesn't, does not, do not, did not, didn't, has not, hasn't, have not, no longer, not any more, not anymore]}
+  - {category: Negations, name: Negations, token: NOT, values: [not, "no", never, haven't, don't, doesn't, does not, do not, has not, hasn't, have not, no longer, not any more, not anymore]}
   - {category: Actions, name: Backing up, tokens: [MOVE, BACKWARD], values: [back up, backs up, backing up, backed up]}
   - {category: Actions, name: Reversing, tokens: [MOVE, BACKWARD], values: [reverse], inflect: verb}
   - {category: Actions, name: Left turn, tokens: [TURN, LEFT], values: [make a left turn, make a left, take a left turn, take a left, hang a left, do a left turn]}
@@ -111,7 +111,8 @@ terms:
   - {category: Refused, name: Endless, token: REFUSED, value: "nlgraph runs nothing without an end: say how many times or until when, e.g. `repeat 3 times, turn left` or `until the camera sees the ball, turn left 10 degrees`", values: [forever, for ever, always, continuously, continually, repeatedly, constantly, endlessly, every, each]}
   - {category: Refused, name: Which distance, token: REFUSED, value: "say which sensor's distance: `the forward distance` (the front sensor), `the left distance` or `the right distance` (the pan head's sensor, facing that side), `the back distance`; `the distance to the wall` is the forward distance", values: [distance]}
   - {category: Refused, name: Distances, token: REFUSED, value: "name one distance at a time (`the left distance`, `the right distance`, `the forward distance`, `the back distance`); for two, write two conditions: `if the left distance is less than 10 inches and the right distance is less than 10 inches`", values: [distances]}
-  - {category: Refused, name: Seen before, token: REFUSED, value: "the camera's test is what it sees now, not what it saw before (nlgraph keeps no memory of it): write `if the camera sees the ball`, or store the moment yourself in a loop", values: [has seen, have seen, had seen, saw, has spotted, has detected, has found]}
+  - {category: Refused, name: Seen before, token: REFUSED, value: "the camera's test is what it sees now, not what it saw before (nlgraph keeps no memory of it): write `if the camera sees the ball`, or store the moment yourself in a loop", values: [has seen, have seen, had seen, saw, has spotted, has detected, has found, has not seen, hasn't seen, have not seen, haven't seen, had not seen, hadn't seen, has never seen, have never seen, has not yet seen, has yet to see, has not spotted, hasn't spotted, has not found, hasn't found, has not detected, hasn't detected]}
+  - {category: Refused, name: Past tense, token: REFUSED, value: "nlgraph tests what is true now, not what happened before: write `does not` (`if the camera does not see the ball`)", values: [did, did not, didn't]}
   - {category: Refused, name: Again, token: REFUSED, value: "write the action out again, or say how many times: `turn left twice`, `repeat 3 times, move forward 1 foot, turn left`", values: [again]}
 
   # ---- What was just measured: resolved like `it` (nlgraph/grammar/keyterms.py), an error where it cannot be
@@ -141,6 +142,6 @@ filler: [the, a, an, should, please, must, will, shall, would, now, you, your, i
          that, this, these, those, by, of the car, of the rover, of the robot, just, very,
          first, firstly, finally, lastly, need to, needs to, want to, wants to, let, lets, "let's",
          make sure to, make sure you, start, starts, starting, begin, begins, beginning, us, me,
-         we, i, so, has, have, had, do, does, did, been, there, here, value of, direction,
+         we, i, so, has, have, had, do, does, been, there, here, value of, direction,
          instruction, program, step, okay, ok, either, both, now then, kindly, can you, could you, i want you to,
          i would like you to, in place, on the spot, the following, the following steps]

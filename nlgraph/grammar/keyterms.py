@@ -148,6 +148,11 @@ _PAIRED_HELP = ("`{word}` before a word for a sensor asks for more than one read
 _MOTION_WORDS = frozenset({"MOVE", "TURN", "VEER", "FORWARD", "BACKWARD", "LEFT", "RIGHT", "AROUND"})
 _PLACE_HELP = ("after a motion, `{word}` names a place nlgraph cannot find: say how far or until when, e.g. "
                "`move forward 2 feet` or `move forward until the forward distance is less than 20 inches`")
+_SUBJECT_WORDS = frozenset({"the", "a", "car", "rover", "robot", "vehicle", "camera", "you", "it", "we", "i"})
+_CLAUSE_ENDS = frozenset({",", ";", ":", ".", "!", "and", "then", "if", "when", "while", "until", "unless", "before",
+                          "after", "once"})
+_FIRST_HELP = ("`first` after an action asks to run it before what is written ahead of it; nlgraph runs actions "
+               "in the order they are written: write that action first")
 _QUESTION_HELP = ("a question is not an instruction, and nlgraph does not guess the command behind it: to act "
                   "on an answer, test it (`if the car can turn left, turn left`); to give an order, end with a "
                   "full stop")
@@ -163,6 +168,10 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
         return _NOUN_HELP.format(before=words[i - 1][0], word=word)
     if word in ("here", "there") and terms and terms[-1].type in _MOTION_WORDS:
         return _PLACE_HELP.format(word=word)  # "go there": to a place, not on and on
+    if word in ("do", "does") and not terms and i + 1 < len(words) and words[i + 1][0] in _SUBJECT_WORDS:
+        return _QUESTION_HELP  # "does the car turn left": a question, even without its mark
+    if word in ("first", "firstly") and terms and (i + 1 == len(words) or words[i + 1][0] in _CLAUSE_ENDS):
+        return _FIRST_HELP  # "move forward, measuring the left distance first": before, not after
     pair = _PAIRED.get(word)
     if pair is not None and not (i + 1 < len(words) and words[i + 1][0] == "the"
                                  and any(w == pair for w, _, _ in words[i + 2:])):
