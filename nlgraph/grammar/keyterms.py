@@ -148,6 +148,10 @@ _PAIRED_HELP = ("`{word}` before a word for a sensor asks for more than one read
 _MOTION_WORDS = frozenset({"MOVE", "TURN", "VEER", "FORWARD", "BACKWARD", "LEFT", "RIGHT", "AROUND"})
 _PLACE_HELP = ("after a motion, `{word}` names a place nlgraph cannot find: say how far or until when, e.g. "
                "`move forward 2 feet` or `move forward until the forward distance is less than 20 inches`")
+_BLOCK_HEADS = frozenset({"IF", "WHILE", "UNTIL", "WHEN", "UNLESS", "REPEAT", "OTHERWISE"})
+_DONE_IN_BLOCK_HELP = ("inside a conditional or a loop, `when that is done` could mean after the whole block or after "
+                       "its last action: end the sentence before it, e.g. `while the left distance is less than 50 "
+                       "inches, follow the left wall. When that is done, stop.`")
 _SUBJECT_WORDS = frozenset({"the", "a", "car", "rover", "robot", "vehicle", "camera", "you", "it", "we", "i"})
 _CLAUSE_ENDS = frozenset({",", ";", ":", ".", "!", "and", "then", "if", "when", "while", "until", "unless", "before",
                           "after", "once"})
@@ -306,6 +310,9 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 meaning = ((REFUSED, refusal),)
             if phrase == ("if", "not") and i + n < len(words) and words[i + n][0] != ",":
                 meaning = (("UNLESS", "if not"),)  # "if not C, A" is "unless C, A"; see _if_not
+            if len(meaning) == 1 and meaning[0][0] == "AND" and {"done", "finished"} & set(phrase) and \
+                    any(t.type in _BLOCK_HEADS for t in terms):
+                meaning = ((REFUSED, _DONE_IN_BLOCK_HELP),)  # after the loop, or after its last action?
             if meaning == (("AROUND", "around"),) and _roughly(words, i + n):
                 meaning = ((REFUSED, _ABOUT_A_NUMBER),)  # "turn about 45 degrees": roughly, not a half turn
             span = span_of(words[i][1], words[i + n - 1][2])
