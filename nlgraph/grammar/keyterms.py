@@ -202,7 +202,8 @@ def _it_measured(terms: list[KeyTerm], following: list[str], measured_before: st
     if measured is None:
         return ()
     last = terms[-1].type
-    stored = last == "SET" or last == "TO" and len(terms) >= 3 and terms[-2].type == "VAR" and terms[-3].type == "SET"
+    stored = last == "SET" or last == "TO" and len(terms) >= 3 and terms[-2].type == "VAR" and terms[-3].type == "SET" \
+        or last == "GET" and following[:1] in (["as"], ["in"])  # "… and remember it as the measurement value"
     compared = last in ("IF", "WHILE", "UNTIL", "WHEN", "UNLESS") and following[:1] in (["is"], ["isn't"], ["stays"]) \
         and not {"able", "unable", "from", "away"} & set(following)  # the car: "if it is able to turn left"
     return (("VAR", measured),) if stored or compared else ()
@@ -300,11 +301,13 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             if n > 1 and (i + n > len(words) or tuple(w for w, _, _ in words[i + 1:i + n]) != phrase[1:]):
                 continue
             meaning = lexicon.phrases[phrase]
-            if not meaning and word == "it" and n == 1:
-                meaning = _it_measured(terms, [w for w, _, _ in words[i + 1:]], measured_before)
-            elif meaning and meaning[0][0] == "MEASURED":  # "save that reading as …": `it`, or an error
+            pronoun = not meaning and word == "it" and n == 1
+            if pronoun or meaning and meaning[0][0] == "MEASURED":  # "save that reading as …"
                 meaning = _it_measured(terms, [w for w, _, _ in words[i + n:]], measured_before) or \
-                    ((REFUSED, _MEASURED_HELP),)
+                    (() if pronoun else ((REFUSED, _MEASURED_HELP),))
+                if meaning and terms[-1].type == "GET":
+                    # "remember it as …": what was just measured is stored, not measured again
+                    terms[-1] = KeyTerm("SET", "set", terms[-1].span, terms[-1].text)
             refusal = _meaningful_filler(words, i, terms) if not meaning and n == 1 else None
             if refusal is not None:
                 meaning = ((REFUSED, refusal),)

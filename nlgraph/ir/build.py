@@ -400,6 +400,12 @@ class _Builder(Transformer):
                                      term.span, f"set it instead: `set the {term.text} to the left distance`")])
         return ir.Get(ir.Var(token.value, term.span), span=self._span(children))
 
+    def get_as(self, children):
+        """"record the left distance as the measurement value": measure it, then store it."""
+        *_, get_word, var, _as, token = children
+        get = self.get([get_word, var])
+        return [get, self.set([None, None, token, None, None, get.var])]
+
     def set_equal(self, children):
         """"set the measurement value equal to the left distance"."""
         *_, set_word, token, car, _equal, to, value = children  # [the car should] set …
