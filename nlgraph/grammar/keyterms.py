@@ -148,6 +148,9 @@ _PAIRED_HELP = ("`{word}` before a word for a sensor asks for more than one read
 _MOTION_WORDS = frozenset({"MOVE", "TURN", "VEER", "FORWARD", "BACKWARD", "LEFT", "RIGHT", "AROUND"})
 _PLACE_HELP = ("after a motion, `{word}` names a place nlgraph cannot find: say how far or until when, e.g. "
                "`move forward 2 feet` or `move forward until the forward distance is less than 20 inches`")
+_DIRECTIONS = frozenset({"LEFT", "RIGHT", "FORWARD", "BACKWARD", "UP", "DOWN", "CENTER"})
+_DIRECTION_HELP = ("`direction` is filler only after the direction it names (`turn in the left direction`); here it "
+                   "asks for a way nlgraph would guess: say it, e.g. `turn around` or `move backward`")
 _BLOCK_HEADS = frozenset({"IF", "WHILE", "UNTIL", "WHEN", "UNLESS", "REPEAT", "OTHERWISE"})
 _DONE_IN_BLOCK_HELP = ("inside a conditional or a loop, `when that is done` could mean after the whole block or after "
                        "its last action: end the sentence before it, e.g. `while the left distance is less than 50 "
@@ -172,6 +175,10 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
         return _NOUN_HELP.format(before=words[i - 1][0], word=word)
     if word in ("here", "there") and terms and terms[-1].type in _MOTION_WORDS:
         return _PLACE_HELP.format(word=word)  # "go there": to a place, not on and on
+    # not after a verb that is its own direction ("reverse": MOVE BACKWARD from one word)
+    if word == "direction" and not (terms and terms[-1].type in _DIRECTIONS
+                                    and not (len(terms) > 1 and terms[-2].span == terms[-1].span)):
+        return _DIRECTION_HELP  # "reverse direction": back up, or turn around?
     if word in ("do", "does") and not terms and i + 1 < len(words) and words[i + 1][0] in _SUBJECT_WORDS:
         return _QUESTION_HELP  # "does the car turn left": a question, even without its mark
     if word in ("first", "firstly") and terms and (i + 1 == len(words) or words[i + 1][0] in _CLAUSE_ENDS):
