@@ -695,3 +695,17 @@ def test_the_ray_index_changes_no_reading(monkeypatch):
     everything = [cone(k) for k in range(200)]
     assert all(np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1]) for a, b in zip(indexed, everything,
                                                                                             strict=True))
+
+
+@pytest.mark.parametrize(("name", "askew"), [("table_6_5_maze1_path1", 15.0), ("table_6_6_maze1_path2", 15.0),
+                                             ("table_6_7_maze1_path3", -15.0), ("table_6_7_maze1_path3", 15.0)])
+def test_a_rover_set_out_askew_straightens_along_the_wall(name, askew):
+    """Maze 1 with the rover's start turned 15° off the corridor. Straight moves hold the start's
+    heading and a veer bends only 8° off it, so before the creep (nlgraph/sim/nodes.py) the
+    follower could never undo the misalignment: tables 6.5 and 6.6 timed out, table 6.7 hit a wall."""
+    import dataclasses
+
+    world = load_world("maze1")
+    world = dataclasses.replace(world, start=dataclasses.replace(world.start, heading=world.start.heading + askew))
+    s = simulate(mission(name).instructions, world, seed=0, record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s

@@ -11,6 +11,14 @@ import numpy as np
 from nlgraph.sim.camera import track_ball
 
 VEER_DEGREES = 8.0
+# A veer held on and on means the straight line itself is off (the rover set out askew): after
+# VEER_PATIENCE inches of one veer, the heading straight moves hold creeps the veer's way, so no
+# misalignment is beyond correction. Veers that alternate about a wall's setpoint never creep. In
+# inches, not seconds, so a slow rover is as patient: 84 in at 8° is 11.7 in sideways, more than
+# any return to a setpoint needs in the corridors the thesis's missions were written for (36 in
+# and up: bench/success.py, where a shorter patience cost table 6.5 in 36-in corridors).
+VEER_CREEP = 0.25  # degrees per inch travelled
+VEER_PATIENCE = 84.0  # inches
 HEADING_GAIN = 3.0  # rad/s of turn per radian of heading error
 MAX_HOLD_RATE = 1.5
 PAN_ANGLES = {"left": 90.0, "right": -90.0, "center": 0.0}
@@ -68,6 +76,7 @@ class Movement:
         self.turned = 0.0
         self.last_heading = None
         self.travelled = 0.0
+        self.veer_held = 0.0  # inches driven in the current veer without a break
         self.position = (0.0, 0.0)  # dead reckoning from the wheels and the IMU, from where it started
         self.odometer = 0.0  # inches the wheels have counted, all motions together
         port.subscribe("movement", self.on_movement)
@@ -102,6 +111,8 @@ class Movement:
                 self.reference = heading  # a timed or open-ended turn ends wherever it got to
             self.mode = "stopping"
         elif direction in ("forward", "backward", "veer_left", "veer_right"):
+            if direction != self.mode:
+                self.veer_held = 0.0
             self.mode = "backward" if direction == "backward" else direction
             self.goal = message.get("distance")
         elif direction in ("left", "right", "around"):
@@ -134,6 +145,9 @@ class Movement:
         speed, rate = 0.0, 0.0
         if self.mode in ("forward", "backward", "veer_left", "veer_right"):
             offset = {"veer_left": VEER_DEGREES, "veer_right": -VEER_DEGREES}.get(self.mode, 0.0)
+            self.veer_held = self.veer_held + counted if offset else 0.0
+            if self.veer_held > VEER_PATIENCE:
+                self.reference = wrap(self.reference + math.copysign(VEER_CREEP * counted, offset))
             error = math.radians(wrap(self.reference + offset - heading))
             rate = max(-MAX_HOLD_RATE, min(MAX_HOLD_RATE, HEADING_GAIN * error))
             speed = -top if self.mode == "backward" else top
