@@ -267,13 +267,13 @@ class _Builder(Transformer):
         (`and`) is of the quantity compared just before it."""
         terms = left.terms if isinstance(left, (ir.AnyOf, ir.AllOf)) else (left,)
         before, span = terms[-1], relation_value[3]
-        help = f"name it, e.g. `… {kind} the left distance is more than 50 inches`"
+        hint = f"name it, e.g. `… {kind} the left distance is more than 50 inches`"
         if not isinstance(before, ir.Compare):
             raise CompileError([fail("E203", f"missing information: the comparison after `{kind}` has no quantity, "
-                                     "and the condition before it compares none", span, help)])
+                                     "and the condition before it compares none", span, hint)])
         if len(terms) > 1 and terms[-2].span == before.span:  # "the left distance or the right distance is …"
             raise CompileError([fail("E203", f"missing information: the comparison after `{kind}` has no quantity, "
-                                     "and the one before it compares two: of which?", span, help)])
+                                     "and the one before it compares two: of which?", span, hint)])
         return self._compare(before.left, relation_value, span)
 
     def any_of_gapped(self, children):
@@ -551,9 +551,10 @@ def _verbs_for_bare_directions(items: list) -> list:
         if isinstance(item, Bare):
             kind = type(last)
             direction = item.direction
-            if item.bound is None and direction != "around" and _extent(last):
+            extent = _extent(last) if item.bound is None and direction != "around" else None
+            if extent is not None:
                 # "move forward 10 inches and back": as far back, or on and on? nlgraph does not guess
-                what, amount = _extent(last)
+                what, amount = extent
                 raise CompileError([fail("E203", f"missing information: `{direction}` has no {what}, but the "
                                          f"motion before it has one ({amount}): is it the same?", item.span,
                                          f"say it, e.g. `{direction} {amount}`")])

@@ -145,9 +145,10 @@ class Movement:
         speed, rate = 0.0, 0.0
         if self.mode in ("forward", "backward", "veer_left", "veer_right"):
             offset = {"veer_left": VEER_DEGREES, "veer_right": -VEER_DEGREES}.get(self.mode, 0.0)
-            self.veer_held = self.veer_held + counted if offset else 0.0
-            if self.veer_held > VEER_PATIENCE:
-                self.reference = wrap(self.reference + math.copysign(VEER_CREEP * counted, offset))
+            if offset:  # (a new motion command of another kind restarts veer_held: on_movement)
+                self.veer_held += counted
+                if self.veer_held > VEER_PATIENCE:
+                    self.reference = wrap(self.reference + math.copysign(VEER_CREEP * counted, offset))
             error = math.radians(wrap(self.reference + offset - heading))
             rate = max(-MAX_HOLD_RATE, min(MAX_HOLD_RATE, HEADING_GAIN * error))
             speed = -top if self.mode == "backward" else top
