@@ -551,7 +551,9 @@ def _verbs_for_bare_directions(items: list) -> list:
         if isinstance(item, Bare):
             kind = type(last)
             direction = item.direction
-            extent = _extent(last) if item.bound is None and direction != "around" else None
+            fits = direction in {ir.Turn: ("left", "right"), ir.Move: ("forward", "backward"),
+                                 ir.Veer: ("left", "right")}.get(kind, ())
+            extent = _extent(last) if item.bound is None and fits else None
             if extent is not None:
                 # "move forward 10 inches and back": as far back, or on and on? nlgraph does not guess
                 what, amount = extent
