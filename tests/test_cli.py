@@ -208,3 +208,18 @@ def test_a_missing_middleware_says_what_to_install_before_starting_anything(monk
     assert "pip install 'nlgraph[ros2]'" in err and "starting" not in err
     assert main(["node", "timer", "--ros1"]) == 2
     assert "python3-rospy" in capsys.readouterr().err
+
+
+def test_a_bug_of_ours_is_one_paragraph_and_exit_70_not_a_traceback(tmp_path, capsys, monkeypatch):
+    import nlgraph.cli.common as common
+
+    def broken(*_args, **_kwargs):
+        raise IndexError("list index out of range")
+
+    monkeypatch.setattr(common, "compile_mission", broken)
+    monkeypatch.delenv("NLGRAPH_DEBUG", raising=False)
+    (tmp_path / "m.txt").write_text("move forward\n")
+    assert main(["check", str(tmp_path / "m.txt")]) == 70
+    err = capsys.readouterr().err
+    assert "internal error: IndexError: list index out of range" in err and "a bug in nlgraph" in err
+    assert "Traceback" not in err

@@ -127,3 +127,16 @@ def test_deep_nesting_and_huge_sentences_do_not_raise():
     nested = ", ".join(["if the forward distance is less than 30 inches"] * 40) + ", stop"
     assert compile_mission(nested).ok
     assert compile_mission("turn left.\n" * 5000).ok
+
+
+def test_every_lexicon_phrase_in_every_place_never_raises():
+    """Each phrase of the lexicon (and each filler word) alone, first, last and after a
+    measurement: a phrase whose handling looks back at the words before it ("that reading",
+    `it`) met a sentence with none before it and raised."""
+    from nlgraph.grammar.lexicon import load_lexicon
+
+    lexicon = load_lexicon()
+    for phrase in sorted(" ".join(words) for words in lexicon.phrases):
+        for text in (phrase, f"{phrase} move forward", f"move forward {phrase}",
+                     f"get the left distance and {phrase} the measurement value", f"Get the left distance. {phrase}"):
+            compile_mission(text)

@@ -15,6 +15,7 @@ from nlgraph.diagnostics import CompileError, Diagnostic, Source, fail, has_erro
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
 
 EXIT_OK, EXIT_ERRORS, EXIT_USAGE = 0, 1, 2
+EXIT_INTERNAL = 70  # a bug in nlgraph, not in the input (sysexits EX_SOFTWARE)
 MAX_INPUT_BYTES = 4 * 1024 * 1024  # docs/limits.md: a mission of 4 MiB compiles in about 20 s
 
 

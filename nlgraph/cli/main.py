@@ -2,17 +2,18 @@
 
 Side effects (files, terminal, exit codes) live in the commands; every stage they call is pure.
 Exit codes: 0 success (warnings allowed), 1 errors in the input, 2 usage or I/O problems
-(run: 3 when the mission did not complete).
+(run: 3 when the mission did not complete), 70 a bug in nlgraph itself.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from nlgraph import __version__
 from nlgraph.cli import check, compile, explain, graph, node, prove, replay, run, worlds
-from nlgraph.cli.common import EXIT_USAGE, UsageError
+from nlgraph.cli.common import EXIT_INTERNAL, EXIT_USAGE, UsageError
 
 COMMANDS = (check, compile, explain, graph, prove, run, replay, node, worlds)
 
@@ -42,3 +43,10 @@ def main(argv: list[str] | None = None) -> int:
         return 130
     except BrokenPipeError:
         return 0
+    except Exception as error:  # a bug of ours: say so in one paragraph, not a traceback
+        if os.environ.get("NLGRAPH_DEBUG"):
+            raise
+        print(f"nlgraph: internal error: {type(error).__name__}: {error}\n"
+              "  this is a bug in nlgraph, not in your input: please report it with the input that caused it "
+              "(NLGRAPH_DEBUG=1 shows the traceback)", file=sys.stderr)
+        return EXIT_INTERNAL

@@ -312,7 +312,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             if pronoun or meaning and meaning[0][0] == "MEASURED":  # "save that reading as …"
                 meaning = _it_measured(terms, [w for w, _, _ in words[i + n:]], measured_before) or \
                     (() if pronoun else ((REFUSED, _MEASURED_HELP),))
-                if meaning and terms[-1].type == "GET":
+                if meaning and meaning[0][0] == "VAR" and terms[-1].type == "GET":
                     # "remember it as …": what was just measured is stored, not measured again
                     terms[-1] = KeyTerm("SET", "set", terms[-1].span, terms[-1].text)
             refusal = _meaningful_filler(words, i, terms) if not meaning and n == 1 else None
