@@ -71,6 +71,7 @@ terms:
 
   # ---- Macros
   - {category: Macros, name: Avoid Action, token: AVOID, values: [avoid, evade, dodge, steer clear of, go around, stay away from, keep away from, keep clear of], inflect: verb}
+  - {category: Macros, name: Avoid Action, token: AVOID, values: [avoid hitting, avoids hitting, avoid crashing into, avoids crashing into, avoid bumping into, avoids bumping into, avoid colliding with, avoids colliding with, avoid running into, avoids running into]}
   - {category: Macros, name: Capability Action, token: CAN, values: [can, able, able to, is able to, could, may, possible to, is possible to, it is possible to, has room to, has enough room to, has space to, has enough space to, there is room to, there is enough room to, there is space to, there is enough space to]}
   - {category: Macros, name: Existence Action, token: EXISTS, values: [exists, exist, there is, there are, there's]}
   - {category: Macros, name: Existence Action (copula), token: IS, values: [is, are, be, being, becomes, stays, remains, remain]}
@@ -81,8 +82,8 @@ terms:
   - {category: Negations, name: Negations, token: NOT, values: [not, "no", never, haven't, don't, doesn't, does not, do not, has not, hasn't, have not, no longer, not any more, not anymore]}
   - {category: Actions, name: Backing up, tokens: [MOVE, BACKWARD], values: [back up, backs up, backing up, backed up]}
   - {category: Actions, name: Reversing, tokens: [MOVE, BACKWARD], values: [reverse], inflect: verb}
-  - {category: Actions, name: Left turn, tokens: [TURN, LEFT], values: [make a left turn, make a left, take a left turn, take a left, hang a left, do a left turn]}
-  - {category: Actions, name: Right turn, tokens: [TURN, RIGHT], values: [make a right turn, make a right, take a right turn, take a right, hang a right, do a right turn]}
+  - {category: Actions, name: Left turn, tokens: [TURN, LEFT], values: [make a left turn, make a left, take a left turn, take a left, hang a left, do a left turn, a left turn]}
+  - {category: Actions, name: Right turn, tokens: [TURN, RIGHT], values: [make a right turn, make a right, take a right turn, take a right, hang a right, do a right turn, a right turn]}
   - {category: Actions, name: U-turn, tokens: [TURN, AROUND], values: [u-turn, u turn, uturn, make a u-turn, do a u-turn, make a u turn, do a u turn, turn back, turn round]}
   - {category: Negations, name: Nothing, tokens: [NOT, OBSTACLE], values: [nothing, no obstacle, no obstacles]}
   - {category: Negations, name: Negated Copula, tokens: [IS, NOT], values: ["isn't", "aren't", is not, are not, "is no", "are no"]}
@@ -126,7 +127,7 @@ terms:
   # ---- Connectives
   - {category: Connectives, name: Comma, token: COMMA, values: [",", ";", ":"]}
   - {category: Connectives, name: As, token: AS, values: [as, in]}  # "store the left distance as (in) the measurement value"
-  - {category: Connectives, name: And, token: AND, values: [and, then, and then, after that, and after that, next, and next, afterwards, and afterwards, after this, when that is done, once that is done, when this is done, once this is done, when that's done, once that's done, when done, once done, when finished, once finished, when that is finished, once that is finished]}
+  - {category: Connectives, name: And, token: AND, values: [and, then, and then, after that, and after that, next, and next, afterwards, and afterwards, after this, followed by, when that is done, once that is done, when this is done, once this is done, when that's done, once that's done, when done, once done, when finished, once finished, when that is finished, once that is finished]}
   - {category: Connectives, name: Or, token: OR, values: [or]}
   - {category: Connectives, name: For, token: FOR, values: [for, during]}
   - {category: Connectives, name: To, token: TO, values: [to, toward, towards, into]}
@@ -140,7 +141,7 @@ terms:
 # filler.
 filler: [the, a, an, should, please, must, will, shall, would, now, you, your, its, it, itself,
          that, this, these, those, by, of the car, of the rover, of the robot, just, very,
-         first, firstly, finally, lastly, need to, needs to, want to, wants to, let, lets, "let's",
+         first, firstly, finally, lastly, need to, needs to, want to, wants to, let, lets, "let's", make sure, make sure that,
          make sure to, make sure you, start, starts, starting, begin, begins, beginning, us, me,
          we, i, so, has, have, had, do, does, been, there, here, value of, direction,
          instruction, program, step, okay, ok, either, both, now then, kindly, can you, could you, i want you to,

@@ -155,7 +155,7 @@ _BLOCK_HEADS = frozenset({"IF", "WHILE", "UNTIL", "WHEN", "UNLESS", "REPEAT", "O
 _DONE_IN_BLOCK_HELP = ("inside a conditional or a loop, `when that is done` could mean after the whole block or after "
                        "its last action: end the sentence before it, e.g. `while the left distance is less than 50 "
                        "inches, follow the left wall. When that is done, stop.`")
-_SUBJECT_WORDS = frozenset({"the", "a", "car", "rover", "robot", "vehicle", "camera", "you", "it", "we", "i"})
+_SUBJECT_WORDS = frozenset({"the", "car", "rover", "robot", "vehicle", "camera", "you", "it", "we", "i"})
 _CLAUSE_ENDS = frozenset({",", ";", ":", ".", "!", "and", "then", "if", "when", "while", "until", "unless", "before",
                           "after", "once"})
 _FIRST_HELP = ("`first` after an action asks to run it before what is written ahead of it; nlgraph runs actions "
