@@ -344,7 +344,32 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
-    return _or_more(_if_not(terms))
+    return _or_more(_if_you_can(_if_not(terms)))
+
+
+_TURN_SIDES = frozenset({"LEFT", "RIGHT"})
+
+
+def _if_you_can(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"turn left if you can" is "turn left if the car can turn left": `if … can` with nothing
+    after `can`, right after a turn to a side, tests that turn (the thesis's table 4.2). Anywhere
+    else a bare `can` stays as written, an error the parser locates."""
+    out: list[KeyTerm] = []
+    for k, term in enumerate(terms):
+        out.append(term)
+        gapped = term.type == "CAN" and k >= 1 and terms[k - 1].type in ("IF", "CAR") and \
+            (k + 1 == len(terms) or terms[k + 1].type in ("COMMA", "OTHERWISE", "AND"))
+        head = k - 1 if terms[k - 1].type == "IF" else k - 2
+        if not gapped or head < 2:
+            continue
+        side = terms[head - 1]
+        verb = head - 2
+        while verb > 0 and terms[verb].type == "CAR":  # "turn the car left if you can"
+            verb -= 1
+        if terms[head].type == "IF" and side.type in _TURN_SIDES and terms[verb].type == "TURN":
+            out += [KeyTerm("TURN", terms[verb].value, term.span, term.text),
+                    KeyTerm(side.type, side.value, term.span, term.text)]
+    return out
 
 
 _AMOUNT_ENDS = frozenset({"NUMBER", "SECONDS", "INCHES", "DEGREES", "PERCENT"})
