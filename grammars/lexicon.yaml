@@ -73,6 +73,8 @@ terms:
   - {category: Macros, name: Avoid Action, token: AVOID, values: [avoid, evade, dodge, steer clear of, go around, stay away from, keep away from, keep clear of], inflect: verb}
   - {category: Macros, name: Avoid Action, token: AVOID, values: [avoid hitting, avoids hitting, avoid crashing into, avoids crashing into, avoid bumping into, avoids bumping into, avoid colliding with, avoids colliding with, avoid running into, avoids running into]}
   - {category: Macros, name: Capability Action, token: CAN, values: [can, able, able to, is able to, could, may, possible to, is possible to, it is possible to, has room to, has enough room to, has space to, has enough space to, there is room to, there is enough room to, there is space to, there is enough space to]}
+  # with nothing after them, only in "turn left if there is room" (the turn is tested: nlgraph/grammar/keyterms.py)
+  - {category: Macros, name: Capability Action, token: CAN, values: [there is room, there is enough room, there is space, there is enough space, possible, it is possible, are able to, are able]}
   - {category: Macros, name: Existence Action, token: EXISTS, values: [exists, exist, there is, there are, there's]}
   - {category: Macros, name: Existence Action (copula), token: IS, values: [is, are, be, being, becomes, stays, remains, remain]}
   - {category: Macros, name: Collision Action, token: HIT, values: [hit, hits, bump, bumps, crash into, crashes into, collide with, collides with, run into, runs into, touch, touches, about to hit, is about to hit, going to hit, is going to hit]}

@@ -350,6 +350,17 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
 _TURN_SIDES = frozenset({"LEFT", "RIGHT"})
 
 
+def _turn_to_a_side(terms: list[KeyTerm]) -> tuple[KeyTerm, KeyTerm] | None:
+    """A turn to a side at the start of `terms` (read either way: "turn [the car] left", or
+    backwards from before an `if`): its TURN and side terms."""
+    rest = [t for t in terms[:4] if t.type != "CAR"]
+    kinds = [t.type for t in rest[:2]]
+    if len(kinds) == 2 and "TURN" in kinds and (set(kinds) - {"TURN"}) <= _TURN_SIDES and kinds[0] != kinds[1]:
+        turn, side = (rest[0], rest[1]) if kinds[0] == "TURN" else (rest[1], rest[0])
+        return turn, side
+    return None
+
+
 def _if_you_can(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"turn left if you can" is "turn left if the car can turn left": `if … can` with nothing
     after `can`, right after a turn to a side, tests that turn (the thesis's table 4.2). Anywhere
@@ -360,15 +371,12 @@ def _if_you_can(terms: list[KeyTerm]) -> list[KeyTerm]:
         gapped = term.type == "CAN" and k >= 1 and terms[k - 1].type in ("IF", "CAR") and \
             (k + 1 == len(terms) or terms[k + 1].type in ("COMMA", "OTHERWISE", "AND"))
         head = k - 1 if terms[k - 1].type == "IF" else k - 2
-        if not gapped or head < 2:
+        if not gapped or head < 0 or terms[head].type != "IF":
             continue
-        side = terms[head - 1]
-        verb = head - 2
-        while verb > 0 and terms[verb].type == "CAR":  # "turn the car left if you can"
-            verb -= 1
-        if terms[head].type == "IF" and side.type in _TURN_SIDES and terms[verb].type == "TURN":
-            out += [KeyTerm("TURN", terms[verb].value, term.span, term.text),
-                    KeyTerm(side.type, side.value, term.span, term.text)]
+        turn = _turn_to_a_side(terms[head - 1::-1] if head else []) or \
+            _turn_to_a_side(terms[k + 2:] if k + 1 < len(terms) and terms[k + 1].type == "COMMA" else [])
+        if turn is not None:  # "turn the car left if you can", "if possible, turn left"
+            out += [KeyTerm(t.type, t.value, term.span, term.text) for t in turn]
     return out
 
 
