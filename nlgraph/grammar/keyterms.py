@@ -347,36 +347,32 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
     return _or_more(_if_you_can(_if_not(terms)))
 
 
-_TURN_SIDES = frozenset({"LEFT", "RIGHT"})
+_A_TURN_TO_A_SIDE = ({"TURN", "LEFT"}, {"TURN", "RIGHT"})
 
 
-def _turn_to_a_side(terms: list[KeyTerm]) -> tuple[KeyTerm, KeyTerm] | None:
-    """A turn to a side at the start of `terms` (read either way: "turn [the car] left", or
-    backwards from before an `if`): its TURN and side terms."""
-    rest = [t for t in terms[:4] if t.type != "CAR"]
-    kinds = [t.type for t in rest[:2]]
-    if len(kinds) == 2 and "TURN" in kinds and (set(kinds) - {"TURN"}) <= _TURN_SIDES and kinds[0] != kinds[1]:
-        turn, side = (rest[0], rest[1]) if kinds[0] == "TURN" else (rest[1], rest[0])
-        return turn, side
-    return None
+def _turn_to_a_side(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """The TURN and side terms of a turn to a side at the start of `terms`, the car aside (read
+    either way: "turn [the car] left", or backwards from before an `if`); [] if none is there."""
+    first = [t for t in terms[:4] if t.type != "CAR"][:2]
+    return sorted(first, key=lambda t: t.type != "TURN") if {t.type for t in first} in _A_TURN_TO_A_SIDE else []
 
 
 def _if_you_can(terms: list[KeyTerm]) -> list[KeyTerm]:
-    """"turn left if you can" is "turn left if the car can turn left": `if … can` with nothing
-    after `can`, right after a turn to a side, tests that turn (the thesis's table 4.2). Anywhere
+    """"turn left if you can" is "turn left if the car can turn left", and "if possible, turn left"
+    "if the car can turn left, turn left": `if … can` with nothing after `can` tests the turn to a
+    side written just before the `if` or just after the comma (the thesis's table 4.2). Anywhere
     else a bare `can` stays as written, an error the parser locates."""
     out: list[KeyTerm] = []
     for k, term in enumerate(terms):
         out.append(term)
         gapped = term.type == "CAN" and k >= 1 and terms[k - 1].type in ("IF", "CAR") and \
             (k + 1 == len(terms) or terms[k + 1].type in ("COMMA", "OTHERWISE", "AND"))
-        head = k - 1 if terms[k - 1].type == "IF" else k - 2
+        head = k - 1 if gapped and terms[k - 1].type == "IF" else k - 2
         if not gapped or head < 0 or terms[head].type != "IF":
             continue
-        turn = _turn_to_a_side(terms[head - 1::-1] if head else []) or \
-            _turn_to_a_side(terms[k + 2:] if k + 1 < len(terms) and terms[k + 1].type == "COMMA" else [])
-        if turn is not None:  # "turn the car left if you can", "if possible, turn left"
-            out += [KeyTerm(t.type, t.value, term.span, term.text) for t in turn]
+        before = terms[head - 1::-1] if head else []
+        after = terms[k + 2:] if k + 1 < len(terms) and terms[k + 1].type == "COMMA" else []
+        out += [KeyTerm(t.type, t.value, term.span, term.text) for t in _turn_to_a_side(before) or _turn_to_a_side(after)]
     return out
 
 

@@ -259,9 +259,6 @@ class _Builder(Transformer):
         terms = (left.terms if isinstance(left, ir.AllOf) else (left,)) + (right,)
         return ir.AllOf(terms, self._span(children))
 
-    def gapped(self, children):
-        return self.relation_value(children)
-
     def _gapped(self, left, relation_value, kind: str) -> ir.Compare:
         """"the left distance is less than 30 or more than 50 inches": the comparison after `or`
         (`and`) is of the quantity compared just before it."""
@@ -542,6 +539,10 @@ def _implied_comparisons(items) -> list[Diagnostic]:
 MOTIONS = (ir.Move, ir.Turn, ir.Veer)
 
 
+BARE_DIRECTIONS = {ir.Turn: ("left", "right", "around"), ir.Move: ("forward", "backward"),
+                   ir.Pan: ("left", "right", "up", "down"), ir.Veer: ("left", "right")}  # what each verb can repeat
+
+
 def _verbs_for_bare_directions(items: list) -> list:
     """"turn left, then right": a direction with no verb takes the verb of the action before it."""
     builder = _Builder()
@@ -551,29 +552,28 @@ def _verbs_for_bare_directions(items: list) -> list:
         if isinstance(item, Bare):
             kind = type(last)
             direction = item.direction
-            fits = direction in {ir.Turn: ("left", "right"), ir.Move: ("forward", "backward"),
-                                 ir.Veer: ("left", "right")}.get(kind, ())
-            extent = _extent(last) if item.bound is None and fits else None
+            fits = direction in BARE_DIRECTIONS.get(kind, ()) and (item.bound is None or kind in (ir.Turn, ir.Move))
+            if not fits:
+                verb = {ir.Turn: "turn", ir.Move: "move", ir.Pan: "pan", ir.Veer: "veer"}.get(kind, "")
+                why = f"the motion before it (`{verb} {last.direction}`) cannot go {direction}" if last is not None \
+                    else f"no motion before it goes {direction}"
+                raise CompileError([fail("E203", f"missing information: `{direction}` has no verb, and {why}", item.span,
+                                         f"say the verb, e.g. `turn {direction}` or `move {direction}`")])
+            extent = _extent(last) if item.bound is None and direction != "around" else None
             if extent is not None:
                 # "move forward 10 inches and back": as far back, or on and on? nlgraph does not guess
                 what, amount = extent
                 raise CompileError([fail("E203", f"missing information: `{direction}` has no {what}, but the "
                                          f"motion before it has one ({amount}): is it the same?", item.span,
                                          f"say it, e.g. `{direction} {amount}`")])
-            if kind is ir.Turn and direction in ("left", "right", "around"):
+            if kind is ir.Turn:
                 item = builder._turn(Word(direction), item.bound, item.span)
-            elif kind is ir.Move and direction in ("forward", "backward"):
+            elif kind is ir.Move:
                 item = builder._move(direction, item.bound, item.span)
-            elif kind is ir.Pan and direction in ("left", "right", "up", "down") and item.bound is None:
+            elif kind is ir.Pan:
                 item = ir.Pan(direction, span=item.span)
-            elif kind is ir.Veer and direction in ("left", "right") and item.bound is None:
-                item = ir.Veer(direction, span=item.span)
             else:
-                verb = {ir.Turn: "turn", ir.Move: "move", ir.Pan: "pan", ir.Veer: "veer"}.get(kind, "")
-                why = f"the motion before it (`{verb} {last.direction}`) cannot go {direction}" if last is not None \
-                    else f"no motion before it goes {direction}"
-                raise CompileError([fail("E203", f"missing information: `{direction}` has no verb, and {why}", item.span,
-                                         f"say the verb, e.g. `turn {direction}` or `move {direction}`")])
+                item = ir.Veer(direction, span=item.span)
         inner = _inner(item)
         if isinstance(inner, (ir.Move, ir.Turn, ir.Veer, ir.Pan)):
             last = inner
