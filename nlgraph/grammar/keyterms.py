@@ -362,6 +362,8 @@ def _if_you_can(terms: list[KeyTerm]) -> list[KeyTerm]:
     "if the car can turn left, turn left": `if … can` with nothing after `can` tests the turn to a
     side written just before the `if` or just after the comma (the thesis's table 4.2). Anywhere
     else a bare `can` stays as written, an error the parser locates."""
+    if not any(t.type == "CAN" for t in terms):
+        return terms
     out: list[KeyTerm] = []
     for k, term in enumerate(terms):
         out.append(term)
@@ -384,6 +386,8 @@ def _or_more(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"30 inches or more" is at least 30 inches, "2 seconds or less" at most 2 seconds: after an
     amount with no comparison word of its own, `or` + `more`/`less` (not `… than …`: "or more
     than the right distance" is a second comparison) is one term, ORMORE, read after the amount."""
+    if not any(t.type == "OR" for t in terms):
+        return terms
     out: list[KeyTerm] = []
     k = 0
     while k < len(terms):
