@@ -163,6 +163,15 @@ _FIRST_HELP = ("`first` after an action asks to run it before what is written ah
 _QUESTION_HELP = ("a question is not an instruction, and nlgraph does not guess the command behind it: to act "
                   "on an answer, test it (`if the car can turn left, turn left`); to give an order, end with a "
                   "full stop")
+_BY_HELP = ("after a motion, `by` asks for an amount, and none follows it here: say how far, e.g. `turn left by 30 degrees` or "
+            "`move forward by 10 inches`")
+_AMOUNT_PRONOUN_HELP = ("after a motion, `{word}` would be an amount nlgraph cannot find (a measured distance is not "
+                        "an amount to drive): say how far, e.g. `move forward 10 inches`, or until when, e.g. "
+                        "`move forward until the forward distance is less than 20 inches`")
+_PERFECT_HELP = ("`{word} {done}` tells what has happened; nlgraph gives orders and tests what is true now: write "
+                 "the order (`turn left`), or the condition as it is now (`if the forward distance is less than "
+                 "20 inches`)")
+_DIRECTION_TYPES = frozenset({"FORWARD", "BACKWARD", "LEFT", "RIGHT", "AROUND"})
 _NOUN_HELP = ("after `{before}`, `{word}` names something nlgraph has no key term for, so it is not skipped as filler: "
               "say it another way, or add it to a lexicon file (docs/lexicon.md)")
 
@@ -183,6 +192,15 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
         return _QUESTION_HELP  # "does the car turn left": a question, even without its mark
     if word in ("first", "firstly") and terms and (i + 1 == len(words) or words[i + 1][0] in _CLAUSE_ENDS):
         return _FIRST_HELP  # "move forward, measuring the left distance first": before, not after
+    following = words[i + 1][0] if i + 1 < len(words) else None
+    if word == "by" and terms and terms[-1].type in _MOTION_WORDS and \
+            not (following in ("a", "an", "itself") or following is not None and _read_number(words, i + 1) is not None):
+        return _BY_HELP  # "move forward by it": an amount nobody wrote, not on and on
+    if word in ("it", "that", "this") and terms and terms[-1].type in _DIRECTION_TYPES and \
+            (following is None or following in _CLAUSE_ENDS):
+        return _AMOUNT_PRONOUN_HELP.format(word=word)  # "measure the left distance, move forward that"
+    if word in ("has", "have", "had") and following is not None and following.endswith("ed"):
+        return _PERFECT_HELP.format(word=word, done=following)  # "the car has turned left": no order
     pair = _PAIRED.get(word)
     if pair is not None and not (i + 1 < len(words) and words[i + 1][0] == "the"
                                  and any(w == pair for w, _, _ in words[i + 2:])):
