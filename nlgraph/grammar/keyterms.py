@@ -160,6 +160,7 @@ _CLAUSE_ENDS = frozenset({",", ";", ":", ".", "!", "and", "then", "if", "when", 
                           "after", "once"})
 _FIRST_HELP = ("`first` after an action asks to run it before what is written ahead of it; nlgraph runs actions "
                "in the order they are written: write that action first")
+_FIRST_THEN = frozenset({",", "and", "then"})  # "move forward first, then turn left": the first clause, in order
 _QUESTION_HELP = ("a question is not an instruction, and nlgraph does not guess the command behind it: to act "
                   "on an answer, test it (`if the car can turn left, turn left`); to give an order, end with a "
                   "full stop")
@@ -180,6 +181,7 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
     """Why the filler word at words[i] carries meaning here and must not be skipped, or None.
     A correctly spelt word is refused, never read as a misspelling of a key term."""
     word = words[i][0]
+    following = words[i + 1][0] if i + 1 < len(words) else None
     if i > 0 and words[i - 1][0] in _DETERMINERS and word not in _DETERMINERS:
         return _NOUN_HELP.format(before=words[i - 1][0], word=word)
     if word in ("here", "there") and terms and terms[-1].type in _MOTION_WORDS:
@@ -188,22 +190,21 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
     if word == "direction" and not (terms and terms[-1].type in _DIRECTIONS
                                     and not (len(terms) > 1 and terms[-2].span == terms[-1].span)):
         return _DIRECTION_HELP  # "reverse direction": back up, or turn around?
-    if word in ("do", "does") and not terms and i + 1 < len(words) and words[i + 1][0] in _SUBJECT_WORDS:
+    if word in ("do", "does") and not terms and following in _SUBJECT_WORDS:
         return _QUESTION_HELP  # "does the car turn left": a question, even without its mark
-    if word in ("first", "firstly") and terms and (i + 1 == len(words) or words[i + 1][0] in _CLAUSE_ENDS):
+    if word in ("first", "firstly") and terms and (following is None or following in _CLAUSE_ENDS) and \
+            not (following in _FIRST_THEN and not any(t.type in ("COMMA", "AND") for t in terms)):
         return _FIRST_HELP  # "move forward, measuring the left distance first": before, not after
-    following = words[i + 1][0] if i + 1 < len(words) else None
     if word == "by" and terms and terms[-1].type in _MOTION_WORDS and \
             not (following in ("a", "an", "itself") or following is not None and _read_number(words, i + 1) is not None):
         return _BY_HELP  # "move forward by it": an amount nobody wrote, not on and on
     if word in ("it", "that", "this") and terms and terms[-1].type in _DIRECTION_TYPES and \
             (following is None or following in _CLAUSE_ENDS):
         return _AMOUNT_PRONOUN_HELP.format(word=word)  # "measure the left distance, move forward that"
-    if word in ("has", "have", "had") and following is not None and following.endswith("ed"):
+    if word in ("has", "have", "had") and following is not None and (following.endswith("ed") or following == "been"):
         return _PERFECT_HELP.format(word=word, done=following)  # "the car has turned left": no order
     pair = _PAIRED.get(word)
-    if pair is not None and not (i + 1 < len(words) and words[i + 1][0] == "the"
-                                 and any(w == pair for w, _, _ in words[i + 2:])):
+    if pair is not None and not (following == "the" and any(w == pair for w, _, _ in words[i + 2:])):
         return _PAIRED_HELP.format(word=word, pair=pair)
     return None
 
