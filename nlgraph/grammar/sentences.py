@@ -27,6 +27,7 @@ class Sentence:
 _LINE = re.compile(r"[^\n]*\n?")
 _NUMBER_STOP = re.compile(r"(?<=\d)\.(?=\s+[A-Za-z])")  # "set the speed to 25. move forward"
 _INNER_STOP = re.compile(r"[.!?]")  # a full stop (or ! ?) before a chunk's last character
+_EMPHASIS = re.compile(r"[.!]+")  # "stop!!": Punkt cuts the second `!` off as a sentence of its own
 # "1. move forward", "2) turn left", "- stop", "* stop": a list marker is not part of the step
 _LIST_MARKER = re.compile(r"(?:\d{1,3}[.)]|[-*•])\s+")
 
@@ -133,7 +134,7 @@ def sentences(source: Source) -> list[Sentence]:
             for x, y in zip(cuts, cuts[1:], strict=False):
                 piece = chunk[x:y].rstrip()
                 lead = len(piece) - len(piece.lstrip())
-                if piece.strip():
+                if piece.strip() and not (result and _EMPHASIS.fullmatch(piece.strip())):
                     result.append(Sentence(piece.strip(), source.span(start + x + lead, start + x + len(piece)), par,
                                            indent))
     return result
