@@ -363,9 +363,50 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
-    return _or_more(_if_you_can(_if_not(terms)))
+    return _or_more(_if_you_can(_degree_turn(_if_not(terms))))
 
 
+_SIDES = frozenset({"LEFT", "RIGHT"})
+_ANGLE_AFTER = frozenset({"LEFT", "RIGHT", "AROUND", "TO", "NUMBER"})  # "turn 180 degrees to the left"
+
+
+def _degree_turn(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """A turn named with its angle before it: "make a 90 degree turn to the left", "take a 45-degree
+    left turn" are "turn left 90 degrees", and "make a left turn of 90 degrees" too; "turn 180
+    degrees" with no side is a half turn, "turn around 180 degrees" (either way ends facing back)."""
+    if not any(t.type == "DEGREES" for t in terms):
+        return terms
+    out = list(terms)
+    k = 0
+    while k + 2 < len(out):
+        first, second, third = out[k], out[k + 1], out[k + 2]
+        kinds = [t.type for t in out[k + 2:k + 5]]
+        if first.type == "NUMBER" and second.type == "DEGREES" and ("TURN" in kinds[:2]):
+            if kinds[:3] in (["TURN", "TO", "LEFT"], ["TURN", "TO", "RIGHT"]):
+                moved, used = [out[k + 2], out[k + 4]], 3  # "a 90 degree turn to the left"
+            elif kinds[:2] in (["TURN", "LEFT"], ["TURN", "RIGHT"]):
+                moved, used = [out[k + 2], out[k + 3]], 2  # "a 90 degree turn left"
+            elif kinds[:2] in (["LEFT", "TURN"], ["RIGHT", "TURN"]):
+                moved, used = [out[k + 3], out[k + 2]], 2  # "a 90-degree left turn"
+            else:
+                moved, used = ([out[k + 2]], 1) if kinds[0] == "TURN" else ([], 0)  # "a 90 degree turn": which way?
+            if moved:
+                verb = k and out[k - 1].type in ("SET", "GET") and out[k - 1].text.lower() in _TURN_VERBS
+                start = k - 1 if verb else k
+                out[start:k + 2 + used] = moved + [first, second]
+                k = start
+                continue
+        if first.type == "TURN" and second.type == "NUMBER" and second.value == repr(180.0) and third.type == "DEGREES" \
+                and (k + 3 == len(out) or out[k + 3].type not in _ANGLE_AFTER):
+            out.insert(k + 1, KeyTerm("AROUND", "around", second.span, second.text))  # "turn 180 degrees"
+        elif first.type == "TURN" and second.type in _SIDES and third.type == "FROM" and third.text.lower() == "of" \
+                and out[k + 3:k + 4] and out[k + 3].type == "NUMBER":
+            del out[k + 2]  # "make a left turn of 90 degrees"
+        k += 1
+    return out
+
+
+_TURN_VERBS = frozenset({"make", "makes", "making", "take", "takes", "taking"})
 _A_TURN_TO_A_SIDE = ({"TURN", "LEFT"}, {"TURN", "RIGHT"})
 
 
