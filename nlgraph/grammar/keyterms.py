@@ -363,7 +363,53 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
-    return _or_more(_if_you_can(_degree_turn(_if_not(terms))))
+    return _or_more(_if_you_can(_degree_turn(_avoid_after_a_drive(_not_hit(_if_not(terms))))))
+
+
+_ORDER_STARTS = frozenset({"COMMA", "AND", "OTHERWISE"})
+
+
+def _not_hit(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """An order not to hit something is `avoid` (thesis table 4.1): "make sure the car does not hit
+    the wall", "never bump into obstacles", "…, do not crash into the wall". After a condition
+    word it stays a test: "if the car does not hit the wall", "until the car hits the wall"."""
+    if not any(t.type == "HIT" for t in terms):
+        return terms
+    out: list[KeyTerm] = []
+    for term in terms:
+        before = [t for t in out[:-1] if t.type != "CAR"]
+        if term.type == "HIT" and out and out[-1].type == "NOT" and (not before or before[-1].type in _ORDER_STARTS):
+            negation = out.pop()
+            span = Span(negation.span.start, term.span.end, negation.span.line, negation.span.column,
+                        term.span.end_line, term.span.end_column)
+            out.append(KeyTerm("AVOID", "avoid", span, f"{negation.text} {term.text}"))
+        else:
+            out.append(term)
+    return out
+
+
+_AVOID_WHILE_DRIVING_HELP = (
+    "`avoid` is one action (look left and right, turn toward the side with more room, thesis table 4.1), so after a "
+    "drive with no end it would run at once and turn the rover as soon as it starts; to drive until something is "
+    "near and then avoid it, write e.g. `move forward until the forward distance is less than 20 inches, then avoid "
+    "the wall`")
+_BOUNDS = frozenset({"NUMBER", "COUNT", "UNTIL", "WHILE", "IF", "WHEN", "UNLESS"})
+
+
+def _avoid_after_a_drive(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"move forward and avoid the wall", "…, avoiding the wall", "… and never hit the wall" mean
+    avoiding it while driving on, which no instruction does: `avoid` runs once. After a drive
+    with no end in the same sentence it is refused; after a bounded one it follows it ("move
+    forward 2 feet and avoid the wall")."""
+    if not any(t.type == "AVOID" for t in terms):
+        return terms
+    out: list[KeyTerm] = []
+    for term in terms:
+        drive = next((j for j in range(len(out) - 1, -1, -1) if out[j].type in ("MOVE", "VEER")), None)
+        if term.type == "AVOID" and drive is not None and not any(t.type in _BOUNDS for t in out[drive:]):
+            term = KeyTerm(REFUSED, _AVOID_WHILE_DRIVING_HELP, term.span, term.text)
+        out.append(term)
+    return out
 
 
 _SIDES = frozenset({"LEFT", "RIGHT"})
