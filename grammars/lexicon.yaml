@@ -84,8 +84,8 @@ terms:
   - {category: Negations, name: Negations, token: NOT, values: [not, "no", never, haven't, don't, doesn't, does not, do not, has not, hasn't, have not, no longer, not any more, not anymore]}
   - {category: Actions, name: Backing up, tokens: [MOVE, BACKWARD], values: [back up, backs up, backing up, backed up]}
   - {category: Actions, name: Reversing, tokens: [MOVE, BACKWARD], values: [reverse], inflect: verb}
-  - {category: Actions, name: Left turn, tokens: [TURN, LEFT], values: [make a left turn, make a left, take a left turn, take a left, hang a left, do a left turn, a left turn]}
-  - {category: Actions, name: Right turn, tokens: [TURN, RIGHT], values: [make a right turn, make a right, take a right turn, take a right, hang a right, do a right turn, a right turn]}
+  - {category: Actions, name: Left turn, tokens: [TURN, LEFT], values: [make a left turn, make a left, take a left turn, take a left, hang a left, do a left turn, a left turn, make another left turn, make another left, take another left turn, take another left, do another left turn, another left turn]}
+  - {category: Actions, name: Right turn, tokens: [TURN, RIGHT], values: [make a right turn, make a right, take a right turn, take a right, hang a right, do a right turn, a right turn, make another right turn, make another right, take another right turn, take another right, do another right turn, another right turn]}
   - {category: Actions, name: U-turn, tokens: [TURN, AROUND], values: [u-turn, u turn, uturn, make a u-turn, do a u-turn, make a u turn, do a u turn, turn back, turn round]}
   - {category: Negations, name: Nothing, tokens: [NOT, OBSTACLE], values: [nothing, no obstacle, no obstacles]}
   - {category: Negations, name: Negated Copula, tokens: [IS, NOT], values: ["isn't", "aren't", is not, are not, "is no", "are no"]}

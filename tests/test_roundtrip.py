@@ -48,6 +48,18 @@ actions = st.one_of(
     st.builds(lambda sp: ir.MacroAction("follow_maze", (), sp), st.one_of(st.none(), st.just(ir.Var("measurement_value")))),
 )
 
+def _sayable(sequence: tuple) -> bool:
+    """Whether actions written in one sentence read back: `avoid` right after a drive with no end is
+    refused there ("move forward, avoid the wall" would turn at once: docs/language.md)."""
+    return not any(isinstance(a, (ir.Move, ir.Veer)) and a.seconds is None and getattr(a, "inches", None) is None
+                   and isinstance(b, ir.MacroAction) and b.name == "avoid"
+                   for a, b in zip(sequence, sequence[1:], strict=False))
+
+
+def action_lists(least: int, most: int):
+    return st.lists(actions, min_size=least, max_size=most).map(tuple).filter(_sayable)
+
+
 simple_conditions = st.one_of(
     st.builds(lambda v, op, n: ir.Compare(ir.Var(v), op, ir.Number(n, "in")), distances,
               st.sampled_from(list(ir.NEGATED)), amounts),
@@ -92,19 +104,19 @@ def _if(body):
 
 def bodies(depth):
     """Actions, optionally ending with one nested conditional (nesting is tail-only in English)."""
-    flat = st.lists(actions, min_size=1, max_size=3).map(tuple)
+    flat = action_lists(1, 3)
     if depth == 0:
         return flat
     inner = bodies(depth - 1)
     nested = st.one_of(st.builds(lambda c, b: ir.Loop(c, b), conditions, inner), _last_only(inner))
-    return st.one_of(flat, st.builds(lambda a, n: tuple(a) + (n,), st.lists(actions, max_size=2), nested))
+    return st.one_of(flat, st.builds(lambda a, n: tuple(a) + (n,), action_lists(0, 2), nested))
 
 
 def _last_only(inner):
     """A choice whose branches are plain actions except the last, which may nest further: written
     in one sentence, an inner `otherwise` would belong to the innermost `if`, so only the last
     branch can hold a nested conditional."""
-    flat = st.lists(actions, min_size=1, max_size=2).map(tuple)
+    flat = action_lists(1, 2)
 
     def make(conds, flats, last, has_else):
         branches = [ir.Branch(c, b) for c, b in zip(conds[:-1], flats, strict=False)]  # flats has one more
@@ -120,9 +132,9 @@ def _last_only(inner):
 
 statements = st.one_of(
     actions,
-    st.builds(lambda n, b: ir.Repeat(n, b), st.integers(2, 5), st.lists(actions, min_size=1, max_size=3).map(tuple)),
-    st.builds(lambda n, b: ir.Timed(n, b), amounts, st.lists(actions, min_size=1, max_size=3).map(tuple)),
-    _if(st.lists(actions, min_size=1, max_size=3).map(tuple)),
+    st.builds(lambda n, b: ir.Repeat(n, b), st.integers(2, 5), action_lists(1, 3)),
+    st.builds(lambda n, b: ir.Timed(n, b), amounts, action_lists(1, 3)),
+    _if(action_lists(1, 3)),
     st.builds(lambda c, b: ir.Loop(c, b), conditions, bodies(2)),
     _last_only(bodies(1)),
     st.builds(ir.WaitWhile, conditions.filter(lambda c: not any(isinstance(t, ir.MacroCondition) for t in ir.leaves(c))

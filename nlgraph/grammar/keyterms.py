@@ -43,6 +43,11 @@ class KeyTerm:
     text: str
 
 
+_DIGIT_WORDS = {name: str(digit) for name, digit in
+                (("zero", 0), ("oh", 0), ("one", 1), ("two", 2), ("three", 3), ("four", 4), ("five", 5), ("six", 6),
+                 ("seven", 7), ("eight", 8), ("nine", 9))}
+
+
 def _number_word(word: str) -> float | None:
     parts = word.split("-")
     if len(parts) == 2 and parts[0] in _TENS and parts[1] in _UNITS:
@@ -68,7 +73,11 @@ def _read_number(words, i) -> tuple[float, int] | None:
                 value = float(word.replace(",", ""))
         except ValueError:  # a digit-like symbol such as "²"
             return None
-        return _and_a_half(words, value, i + 1)
+        j = i + 1
+        if "/" not in word and value == int(value) and j < len(words) and re.fullmatch(r"\d+/[1-9]\d*", words[j][0]):
+            top, bottom = words[j][0].split("/")  # "1 1/2 feet"
+            value, j = value + int(top) / int(bottom), j + 1
+        return _and_a_half(words, value, j)
     if word not in _UNITS and word not in _TENS and "-" not in word:
         return None
     value = _number_word(word)
@@ -98,6 +107,13 @@ def _read_number(words, i) -> tuple[float, int] | None:
     if j + 1 < len(words) and words[j][0] == "point" and re.fullmatch(r"\d+", words[j + 1][0]):
         value += float("0." + words[j + 1][0])
         j += 2
+    elif j + 1 < len(words) and words[j][0] == "point" and _DIGIT_WORDS.get(words[j + 1][0]) is not None:
+        digits = ""  # "ten point five", "two point two five"
+        j += 1
+        while j < len(words) and _DIGIT_WORDS.get(words[j][0]) is not None:
+            digits += _DIGIT_WORDS[words[j][0]]
+            j += 1
+        value += float("0." + digits)
     return _and_a_half(words, float(value), j)
 
 
@@ -151,7 +167,8 @@ _PLACE_HELP = ("after a motion, `{word}` names a place nlgraph cannot find: say 
 _DIRECTIONS = frozenset({"LEFT", "RIGHT", "FORWARD", "BACKWARD", "UP", "DOWN", "CENTER"})
 _DIRECTION_HELP = ("`direction` is filler only after the direction it names (`turn in the left direction`); here it "
                    "asks for a way nlgraph would guess: say it, e.g. `turn around` or `move backward`")
-_BLOCK_HEADS = frozenset({"IF", "WHILE", "UNTIL", "WHEN", "UNLESS", "REPEAT", "OTHERWISE"})
+_CONDITION_WORDS = frozenset({"IF", "WHILE", "UNTIL", "WHEN", "UNLESS"})
+_BLOCK_HEADS = _CONDITION_WORDS | {"REPEAT", "OTHERWISE"}
 _DONE_IN_BLOCK_HELP = ("inside a conditional or a loop, `when that is done` could mean after the whole block or after "
                        "its last action: end the sentence before it, e.g. `while the left distance is less than 50 "
                        "inches, follow the left wall. When that is done, stop.`")
@@ -230,7 +247,7 @@ def _it_measured(terms: list[KeyTerm], following: list[str], measured_before: st
     last = terms[-1].type
     stored = last == "SET" or last == "TO" and len(terms) >= 3 and terms[-2].type == "VAR" and terms[-3].type == "SET" \
         or last == "GET" and following[:1] in (["as"], ["in"])  # "… and remember it as the measurement value"
-    compared = last in ("IF", "WHILE", "UNTIL", "WHEN", "UNLESS") and following[:1] in (["is"], ["isn't"], ["stays"]) \
+    compared = last in _CONDITION_WORDS and following[:1] in (["is"], ["isn't"], ["stays"]) \
         and not {"able", "unable", "from", "away"} & set(following)  # the car: "if it is able to turn left"
     return (("VAR", measured),) if stored or compared else ()
 
@@ -284,6 +301,12 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
     i = 0
     while i < len(words):
         first = words[i][0]
+        if first == "half" and i + 2 < len(words) and words[i + 1][0] in ("a", "an") and \
+                _is_unit(lexicon.phrases.get((words[i + 2][0],))):
+            span = span_of(words[i][1], words[i + 1][2])  # "half a second", "half an inch"
+            terms.append(KeyTerm("NUMBER", repr(0.5), span, source.text[span.start:span.end]))
+            i += 2
+            continue
         number = _read_number(words, i) if first[0].isdigit() or first[0] in "-." or first in _NUMBER_WORDS else None
         if number is not None:
             value, j = number
@@ -294,7 +317,11 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         word, start, end = words[i]
         if word in ("a", "an") and i + 1 < len(words) and _is_unit(lexicon.phrases.get((words[i + 1][0],))):
             span = span_of(start, end)  # "wait a second", "move forward a foot": one of the unit
-            terms.append(KeyTerm("NUMBER", repr(1.0), span, source.text[span.start:span.end]))
+            value = 1.0
+            if [w for w, _, _ in words[i + 2:i + 5]] == ["and", "a", "half"]:
+                value = 1.5  # "a foot and a half": the half follows the unit
+                words = words[:i + 2] + words[i + 5:]
+            terms.append(KeyTerm("NUMBER", repr(value), span, source.text[span.start:span.end]))
             i += 1
             continue
         if terms and terms[-1].type == "NUMBER" and lexicon.phrases.get((word,)) == (("TIMES", "times"),):
@@ -378,7 +405,8 @@ def _not_hit(terms: list[KeyTerm]) -> list[KeyTerm]:
     out: list[KeyTerm] = []
     for term in terms:
         before = [t for t in out[:-1] if t.type != "CAR"]
-        if term.type == "HIT" and out and out[-1].type == "NOT" and (not before or before[-1].type in _ORDER_STARTS):
+        if term.type == "HIT" and out and out[-1].type == "NOT" and (not before or before[-1].type in _ORDER_STARTS) \
+                and not _in_a_condition(out):
             negation = out.pop()
             span = Span(negation.span.start, term.span.end, negation.span.line, negation.span.column,
                         term.span.end_line, term.span.end_column)
@@ -398,18 +426,30 @@ _BOUNDS = frozenset({"NUMBER", "COUNT", "UNTIL", "WHILE", "IF", "WHEN", "UNLESS"
 
 def _avoid_after_a_drive(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"move forward and avoid the wall", "…, avoiding the wall", "… and never hit the wall" mean
-    avoiding it while driving on, which no instruction does: `avoid` runs once. After a drive
+    avoiding it while driving on, which no instruction does: `avoid` runs once. Right after a drive
     with no end in the same sentence it is refused; after a bounded one it follows it ("move
     forward 2 feet and avoid the wall")."""
     if not any(t.type == "AVOID" for t in terms):
         return terms
     out: list[KeyTerm] = []
     for term in terms:
-        drive = next((j for j in range(len(out) - 1, -1, -1) if out[j].type in ("MOVE", "VEER")), None)
-        if term.type == "AVOID" and drive is not None and not any(t.type in _BOUNDS for t in out[drive:]):
+        last = next((j for j in range(len(out) - 1, -1, -1) if out[j].type in ACTION_STARTS), None)
+        if term.type == "AVOID" and last is not None and out[last].type in ("MOVE", "VEER") and \
+                not any(t.type in _BOUNDS for t in out[last:]):
             term = KeyTerm(REFUSED, _AVOID_WHILE_DRIVING_HELP, term.span, term.text)
         out.append(term)
     return out
+
+
+def _in_a_condition(terms: list[KeyTerm]) -> bool:
+    """Whether the next term continues a condition ("while the camera does not see the ball and the car
+    does not hit the wall"): a condition word comes after the last comma."""
+    for term in reversed(terms):
+        if term.type in ("COMMA", "OTHERWISE"):
+            return False
+        if term.type in _CONDITION_WORDS:
+            return True
+    return False
 
 
 _SIDES = frozenset({"LEFT", "RIGHT"})
