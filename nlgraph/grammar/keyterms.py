@@ -74,7 +74,7 @@ def _read_number(words, i) -> tuple[float, int] | None:
         except ValueError:  # a digit-like symbol such as "²"
             return None
         j = i + 1
-        if "/" not in word and value == int(value) and j < len(words) and re.fullmatch(r"\d+/[1-9]\d*", words[j][0]):
+        if "/" not in word and value.is_integer() and j < len(words) and re.fullmatch(r"\d+/[1-9]\d*", words[j][0]):
             top, bottom = words[j][0].split("/")  # "1 1/2 feet"
             value, j = value + int(top) / int(bottom), j + 1
         return _and_a_half(words, value, j)
@@ -140,6 +140,33 @@ def _roughly(words, j: int) -> bool:
     return value != 180 and (after >= len(words) or words[after][0] not in ("times", "time"))
 
 
+_STEPS = frozenset({"steps", "increments"})
+
+
+def _steps_at_a_time(words: list) -> list:
+    """"in 5-degree steps", "in steps of 5 degrees", "in 5 degree increments" are "5 degrees at a
+    time" (each word keeps its place in the text, for the spans)."""
+    out = list(words)
+    for k in range(len(out) - 3):
+        if out[k][0] != "in":
+            continue
+        rest = [w for w, _, _ in out[k + 1:k + 6]]
+        if rest[:1] in (["steps"], ["increments"]) and rest[1:2] == ["of"] and len(rest) >= 4:
+            number, unit, end = out[k + 3], out[k + 4], k + 5  # "in steps of 5 degrees"
+            steps = out[k + 1]
+        else:
+            dash = 1 if rest[1:2] == ["-"] else 0  # "5-degree": the tokenizer splits the dash off
+            if len(rest) < 3 + dash or rest[2 + dash] not in _STEPS:
+                continue
+            number, unit, steps, end = out[k + 1], out[k + 2 + dash], out[k + 3 + dash], k + 4 + dash
+        at, a, time = ("at", *out[k][1:]), ("a", *steps[1:]), ("time", *steps[1:])
+        return out[:k] + [number, unit, at, a, time] + out[end:]
+    return out
+
+
+_REPEATED_UNTIL = frozenset({"until", "till", "while"})
+_AT_A_TIME_HELP = ("`at a time` asks for the step again and again: say until when, e.g. `turn right 5 degrees at a time "
+                   "until the camera sees the orange ball`, or how many times, e.g. `turn right 5 degrees 3 times`")
 _ONCE_ENDS = frozenset({",", ";", "and", "then"})  # after these `once` is a count; before a condition, `when`
 
 
@@ -297,6 +324,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         words = [(replaced.get(start, word), start, end) for word, start, end in words]
     if words and words[-1][0] in {".", "!"}:
         words = words[:-1]
+    if "steps" in sentence.text or "increments" in sentence.text:
+        words = _steps_at_a_time(words)
     terms: list[KeyTerm] = []
     i = 0
     while i < len(words):
@@ -332,6 +361,15 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             terms.append(KeyTerm("COUNT", counted.value, span, source.text[span.start:span.end]))
             i += 1
             continue
+        if word == "at" and [w for w, _, _ in words[i + 1:i + 3]] == ["a", "time"] and terms and \
+                terms[-1].type in ("DEGREES", "INCHES", "SECONDS"):
+            if _REPEATED_UNTIL & {w for w, _, _ in words}:  # "turn right 5 degrees at a time until …": each pass
+                i += 3
+                continue
+            span = span_of(start, words[i + 2][2])
+            terms.append(KeyTerm(REFUSED, _AT_A_TIME_HELP, span, source.text[span.start:span.end]))
+            i += 3
+            continue
         if word == "away" and terms and terms[-1].type == "INCHES":  # "20 inches away": how far, not where
             i += 1
             continue
@@ -354,7 +392,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             if n > 1 and (i + n > len(words) or tuple(w for w, _, _ in words[i + 1:i + n]) != phrase[1:]):
                 continue
             meaning = lexicon.phrases[phrase]
-            pronoun = not meaning and word == "it" and n == 1
+            pronoun = not meaning and word in ("it", "that", "this") and n == 1
             if pronoun or meaning and meaning[0][0] == "MEASURED":  # "save that reading as …"
                 meaning = _it_measured(terms, [w for w, _, _ in words[i + n:]], measured_before) or \
                     (() if pronoun else ((REFUSED, _MEASURED_HELP),))
@@ -390,7 +428,28 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
-    return _or_more(_if_you_can(_degree_turn(_avoid_after_a_drive(_not_hit(_if_not(terms))))))
+    return _or_more(_if_you_can(_degree_turn(_avoid_after_a_drive(_not_hit(_turning_is_possible(
+        _repeat_until(_if_not(terms))))))))
+
+
+def _repeat_until(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"repeat until C: A" and "repeat while C, A" are the loop "until C, A" / "while C, A": the
+    condition says how often, so the `repeat` adds nothing."""
+    return [t for k, t in enumerate(terms)
+            if not (t.type == "REPEAT" and k + 1 < len(terms) and terms[k + 1].type in ("UNTIL", "WHILE"))]
+
+
+def _turning_is_possible(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"if turning left is possible, turn left" is "if the car can turn left, turn left": the turn
+    a gapped `can` ("possible", "there is room") tests, written before it as its subject."""
+    out = list(terms)
+    for k in range(len(out) - 3):
+        kinds = [t.type for t in out[k:k + 5]]
+        at = 4 if kinds[3:4] == ["IS"] else 3
+        if kinds[:2] == ["IF", "TURN"] and kinds[2] in _SIDES and kinds[at:at + 1] == ["CAN"] and \
+                (k + at + 1 == len(out) or out[k + at + 1].type in ("COMMA", "OTHERWISE", "AND", *ACTION_STARTS)):
+            out[k + 1:k + at + 1] = [out[k + at], out[k + 1], out[k + 2]]
+    return out
 
 
 _ORDER_STARTS = frozenset({"COMMA", "AND", "OTHERWISE"})
