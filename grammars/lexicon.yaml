@@ -77,7 +77,7 @@ terms:
   - {category: Macros, name: Capability Action, token: CAN, values: [there is room, there is enough room, there is space, there is enough space, possible, it is possible, are able to, are able]}
   - {category: Macros, name: Existence Action, token: EXISTS, values: [exists, exist, there is, there are, there's]}
   - {category: Macros, name: Existence Action (copula), token: IS, values: [is, are, be, being, becomes, stays, remains, remain]}
-  - {category: Macros, name: Collision Action, token: HIT, values: [hit, hits, bump, bumps, crash into, crashes into, collide with, collides with, run into, runs into, touch, touches, about to hit, is about to hit, going to hit, is going to hit]}
+  - {category: Macros, name: Collision Action, token: HIT, values: [hit, hits, bump into, bumps into, bump, bumps, crash into, crashes into, collide with, collides with, run into, runs into, touch, touches, about to hit, is about to hit, going to hit, is going to hit]}
   - {category: Macros, name: Sight Action, token: SEE, values: [see, sees, detect, detects, spot, spots, find, finds, notice, notices, seeing, detecting, seen, detected, spotted, found, noticed, sighted, visible, in view, in sight, in the picture, comes into view, come into view, comes into sight, come into sight, appears, appear, shows up, show up]}
 
   # ---- Negations
