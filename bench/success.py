@@ -4,9 +4,10 @@ Every thesis mission in its world and in variants nobody shaped for it (corridor
 and wider, wall ends jittered), over N seeds; and table 6.7's follow-the-maze mission in generated
 perfect mazes (5 x 5 cells) of three corridor widths (36, 48 and 60 in), as written, as the bare
 `while the camera can not see the orange ball, follow the maze`, and as `follow the left wall` and
-`follow the right wall` until the camera sees the ball; table 6.3 also on the thesis's car, whose turns
-are arcs (section 5.2). A run succeeds when it does what its text
-asks for (the thesis's own measure) with no collision. Prints the table and writes it to
+`follow the right wall` until the camera sees the ball. A mission runs on the rover it was written
+for, as `nlgraph run` drives it (table 6.3's `# turning-radius: 10`: the thesis's car, whose turns
+are arcs, section 5.2), and such a mission again on the default rover, turning in place. A run
+succeeds when it does what its text asks for (the thesis's own measure) with no collision. Prints the table and writes it to
 bench/results/success_matrix.md. Target: >= 98 % success and 0 collisions everywhere.
 """
 
@@ -44,9 +45,7 @@ MISSIONS = {
     "table_6_8_maze2_path1": ("maze2", {"outcome": "completed", "ball_seen_at_end": True}),
     "table_6_9_maze2_path2": ("maze2", {"outcome": "completed", "goal_reached": True}),
 }
-# missions run again on the thesis's car, whose turns are arcs (section 5.2: the simulated car was set
-# up to turn with the real Ackermann car's radius): table 6.3's 40-unit thresholds assume them
-ON_THE_THESIS_CAR = {"table_6_3_complex2": 10.0}
+IN_PLACE = "turning in place (--turning-radius 0)"  # the row for a mission written for arcs, on the default rover
 VARIANTS = [("as shipped", 1.0, 0.0), ("corridors x0.75", 0.75, 0.0), ("corridors x1.25", 1.25, 0.0),
             ("walls jittered 2 in", 1.0, 2.0)]
 MAZE_WIDTHS = (36.0, 48.0, 60.0)  # the narrowest, the thesis's and the widest the issue names
@@ -60,11 +59,21 @@ WRITTEN = {
 }
 
 
-def _instructions(name: str) -> list[dict]:
+def _compiled(name: str):
     text = WRITTEN.get(name) or (ROOT / "corpus" / f"{name}.txt").read_text(encoding="utf-8")
     compiled = compile_mission(text, name)
     assert compiled.ok, name
-    return compiled.instructions
+    return compiled
+
+
+def _instructions(name: str) -> list[dict]:
+    return _compiled(name).instructions
+
+
+def _written_for(name: str) -> float:
+    """The turning radius of the rover the mission was written for (its `# turning-radius:` line),
+    as `nlgraph run` drives it; 0 turns in place."""
+    return _compiled(name).program.turning_radius or 0.0
 
 
 def _world(spec: tuple):
@@ -91,12 +100,12 @@ def jobs(seeds: int, mazes: int) -> list[tuple]:
         for label, scale, jitter in VARIANTS:
             if world == "open" and label != "as shipped":
                 continue  # an open room has no corridors to vary
+            radius = _written_for(mission)
             for seed in range(seeds):
-                out.append((mission, label, mission, ("variant", world, scale, jitter, seed), seed, wanted, 0.0))
-                if mission in ON_THE_THESIS_CAR:
-                    radius = ON_THE_THESIS_CAR[mission]
-                    out.append((f"{mission} on the thesis's car ({radius:g}-in turning radius)", label, mission,
-                                ("variant", world, scale, jitter, seed), seed, wanted, radius))
+                out.append((mission, label, mission, ("variant", world, scale, jitter, seed), seed, wanted, radius))
+                if radius:  # and on the default rover, whose turns pivot in place
+                    out.append((f"{mission} {IN_PLACE}", label, mission, ("variant", world, scale, jitter, seed),
+                                seed, wanted, 0.0))
         if world == "maze1":  # the ball where nobody placed it for the camera: the end of the last leg
             for seed in range(seeds):
                 out.append((mission, "ball at the leg's end", mission, ("variant", "maze1_end", 1.0, 0.0, seed), seed,
@@ -132,11 +141,11 @@ def table(results: list[tuple]) -> str:
     total = len(results)
     good = sum(r[2] for r in results)
     hits = sum(r[3] for r in results)
-    default_rover = [r for r in results if "thesis's car" not in r[0]]
+    as_written = [r for r in results if IN_PLACE not in r[0]]
     lines.append("")
     lines.append(f"**{good}/{total} runs succeed ({100 * good / total:.1f} %), {hits} with a collision** "
-                 "(target: >= 98 % and 0); on the default rover alone (turns in place), "
-                 f"{sum(r[2] for r in default_rover)}/{len(default_rover)}.")
+                 "(target: >= 98 % and 0); each mission on the rover it was written for (its `# turning-radius:` "
+                 f"line, as `nlgraph run` drives it) alone, {sum(r[2] for r in as_written)}/{len(as_written)}.")
     return "\n".join(lines) + "\n"
 
 

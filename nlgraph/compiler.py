@@ -7,6 +7,7 @@ diagnostics of the others.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 from nlgraph.context import CompileContext, context_for
@@ -16,7 +17,7 @@ from nlgraph.grammar.correct import correct
 from nlgraph.grammar.keyterms import UNKNOWN, keyterms, measured_last
 from nlgraph.grammar.parse import accepted_after
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
-from nlgraph.grammar.sentences import Sentence, sentences, trailing_comments, world_directive
+from nlgraph.grammar.sentences import Sentence, header_directive, sentences, trailing_comments, world_directive
 from nlgraph.instruction import Instruction
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.blocks import ParsedSentence, blocks
@@ -24,6 +25,7 @@ from nlgraph.ir.build import build
 from nlgraph.ir.expand import expand
 from nlgraph.ir.lower import lower
 from nlgraph.ir.phrases import split_definitions, with_phrases
+from nlgraph.vocabulary import MAX_TURNING_RADIUS
 
 MAX_SENTENCE_TERMS = 400
 
@@ -130,6 +132,27 @@ def _macro_front_end(context: CompileContext):
     return compile_template
 
 
+def _turning_radius(source: Source, diagnostics: list) -> float | None:
+    """The mission's `# turning-radius: N` line (inches; 0 turns in place): the rover it was written
+    for, which `nlgraph run` drives unless --turning-radius says otherwise."""
+    found = header_directive(source.text, "turning-radius")
+    if found is None:
+        return None
+    value, start = found
+    number = value.removesuffix("inches").removesuffix("in").strip()
+    try:
+        radius = float(number)
+    except ValueError:
+        radius = math.nan
+    if not (math.isfinite(radius) and 0 <= radius <= MAX_TURNING_RADIUS):
+        diagnostics.append(fail("E004", f"`# turning-radius: {value}` is not a number of inches from 0 to "
+                                        f"{MAX_TURNING_RADIUS:g}", source.span(start, start + len(value)),
+                                "write e.g. `# turning-radius: 10` (the thesis's car) or `# turning-radius: 0` "
+                                "(turns in place, the default)"))
+        return None
+    return radius
+
+
 @paused_gc
 def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = None) -> Compiled:
     """Compile a mission; the result holds instructions (empty when there are errors) and diagnostics."""
@@ -137,6 +160,7 @@ def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = 
     source = Source(name, text)
     statements, diagnostics, sentence_spans = front_end(source, context)
     diagnostics.extend(_instruction_comments(source, context.lexicon))  # the user's text only, not macro templates
+    turning_radius = _turning_radius(source, diagnostics)
     diagnostics.sort(key=lambda d: (d.span.start, d.severity != "error"))
     if not any(not isinstance(s, ir.Define) for s in statements) and not has_errors(diagnostics):
         diagnostics.append(fail("E200", "the mission has no instructions", source.span(0, 0),
@@ -147,5 +171,5 @@ def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = 
         expanded = expand(statements, _macro_front_end(context))
     except CompileError as error:
         return Compiled(source, None, [], diagnostics + error.diagnostics)
-    program = ir.Program(tuple(expanded), source.span(0, len(text)), world_directive(text))
+    program = ir.Program(tuple(expanded), source.span(0, len(text)), world_directive(text), turning_radius)
     return Compiled(source, program, lower(program, source), diagnostics, tuple(statements), tuple(sentence_spans))

@@ -7,6 +7,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 SENSOR_RANGE = (1.0, 160.0)  # inches, the ultrasonic sensors (DESIGN.md §3)
+MAX_TURNING_RADIUS = 1000.0  # inches: `--turning-radius`, a mission's `# turning-radius:` line
 TIMER_PREFIX = "timer_"  # timer_N: the timer started by instruction N has run out (our extension)
 
 

@@ -127,10 +127,11 @@ def test_world1_turns_until_the_camera_sees_the_ball():
         assert abs(((s["final_pose"]["heading_deg"] - ball_bearing) + 180) % 360 - 180) <= 35
 
 
-def test_obstacle_mission_as_written_needs_the_safety_stop():
-    """Table 6.3 with turns in place: after `turn right` the box's side reads about 42 in, over the
-    mission's own 40-unit threshold, so its loop never runs and the rover turns back toward the box;
-    the safety stop prevents the contact (docs/corpus.md). An honest failure, not a collision."""
+def test_obstacle_mission_turning_in_place_needs_the_safety_stop():
+    """Table 6.3 on the default rover, turning in place: after `turn right` the box's side reads about
+    42 in, over the mission's own 40-unit threshold, so its loop never runs and the rover turns back
+    toward the box; the safety stop prevents the contact (docs/corpus.md). An honest failure, not a
+    collision."""
     for seed in range(3):
         s = run("table_6_3_complex2", seed, record_trace=False).summary
         assert (s["outcome"], s["collisions"], s["goal_reached"]) == ("safety_stop", 0, False), s
@@ -138,9 +139,12 @@ def test_obstacle_mission_as_written_needs_the_safety_stop():
 
 def test_obstacle_mission_goes_round_the_box_on_the_thesis_car():
     """On the thesis's car (section 5.2), whose turns are arcs, `turn right` carries the rover toward
-    the box's side, the 40-unit loops run, and it ends north of the box: the thesis's mission."""
+    the box's side, the 40-unit loops run, and it ends north of the box: the thesis's mission, which
+    says so with its `# turning-radius: 10` line."""
+    radius = mission("table_6_3_complex2").program.turning_radius
+    assert radius == 10.0
     for seed in range(3):
-        s = run("table_6_3_complex2", seed, record_trace=False, spec=RoverSpec(turning_radius=10.0)).summary
+        s = run("table_6_3_complex2", seed, record_trace=False, spec=RoverSpec(turning_radius=radius)).summary
         assert (s["outcome"], s["collisions"], s["safety_stops"], s["goal_reached"]) == ("completed", 0, 0, True), s
 
 
@@ -154,6 +158,29 @@ def test_a_car_turn_drives_an_arc_of_its_radius():
     assert math.dist((pivot["x_in"], pivot["y_in"]), (120.0, 100.0)) < 0.5
     assert abs(arc["x_in"] - 110.0) < 2.0 and abs(arc["y_in"] - 110.0) < 2.0, arc
     assert abs(arc["heading_deg"] - 180.0) < 3.0
+
+
+def test_a_mission_runs_on_the_rover_it_was_written_for(capsys):
+    """`nlgraph run` drives table 6.3 with arcs, as its `# turning-radius: 10` line says, and says so;
+    --turning-radius 0 overrides it (turns in place: the honest safety stop)."""
+    path = str(ROOT / "corpus" / "table_6_3_complex2.txt")
+    assert main(["run", path, "--format", "json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert (summary["outcome"], summary["goal_reached"], summary["turning_radius_in"]) == ("completed", True, 10.0)
+    assert main(["run", path]) == 0
+    assert "turns     arcs of 10 in radius" in capsys.readouterr().out
+    assert main(["run", path, "--turning-radius", "0", "--format", "json"]) != 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["outcome"] == "safety_stop" and "turning_radius_in" not in summary
+    assert main(["run", path, "--ros2"]) == 2
+    assert "add --turning-radius 0" in capsys.readouterr().err
+
+
+def test_a_bad_turning_radius_line_is_a_located_error():
+    result = compile_mission("# world: open\n# turning-radius: wide\nturn left\n")
+    (error,) = result.diagnostics
+    assert (error.code, error.span.line, error.span.column) == ("E004", 2, 19)
+    assert "`# turning-radius: 10`" in error.help
 
 
 def test_the_turning_radius_option(tmp_path, capsys):

@@ -71,9 +71,10 @@ def run_batch(instructions: Sequence[InstructionLike], worlds: list, seeds: list
             "failed_seeds": [seed for _, seed, s, _ in mine if s["outcome"] != "completed"],
         })
     failed = any(row["failed_seeds"] for row in rows)
+    radius = spec.turning_radius if spec is not None else 0.0
     if as_json:
-        print(json.dumps({"runs": len(results), "wall_time_s": round(wall, 3), "jobs": jobs, "worlds": rows,
-                          "all_completed": not failed}, indent=2))
+        out = {"runs": len(results), "wall_time_s": round(wall, 3), "jobs": jobs, "worlds": rows, "all_completed": not failed}
+        print(json.dumps({**out, "turning_radius_in": radius} if radius else out, indent=2))
     else:
         print(f"{'world':24s} {'runs':>5s}  {'outcomes':34s} {'collided':>8s} {'goal':>5s} {'ball':>5s} {'closest in':>10s}")
         for row in rows:
@@ -83,6 +84,9 @@ def run_batch(instructions: Sequence[InstructionLike], worlds: list, seeds: list
             if row["failed_seeds"]:
                 shown = ", ".join(map(str, row["failed_seeds"][:12])) + (" …" if len(row["failed_seeds"]) > 12 else "")
                 print(f"{'':24s} not completed: seeds {shown}")
+        if radius:
+            print(f"turns: arcs of {radius:g} in radius, as the thesis's car turned (the mission's `# turning-radius:` "
+                  "line or --turning-radius)")
         total = sum(r["sim_time_s"] for r in rows)
         print(f"{len(results)} runs, {total:.0f} s simulated in {wall:.1f} s on {jobs} process"
               f"{'es' * (jobs != 1)}")

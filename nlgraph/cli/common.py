@@ -61,6 +61,11 @@ class Mission:
         """The world its `# world:` comment names, if any."""
         return self.compiled.program.world if self.compiled.program else None
 
+    @property
+    def turning_radius(self) -> float | None:
+        """The turning radius its `# turning-radius:` line names (the rover it was written for), if any."""
+        return self.compiled.program.turning_radius if self.compiled.program else None
+
 
 def read_capped(path: str, limit: int) -> bytes:
     """At most limit + 1 bytes of a file or stdin: enough to know it is too big, never more

@@ -18,12 +18,12 @@ from nlgraph.data import data_path
 from nlgraph.diagnostics import CompileError, render
 from nlgraph.instruction import InstructionLike
 from nlgraph.kinds import Outcome
+from nlgraph.vocabulary import MAX_TURNING_RADIUS
 
 DEFAULT_MISSION = "table_6_7_maze1_path3.txt"  # thesis table 6.7: maze 1, path 3
 EXIT_NOT_COMPLETED = 3
 MAX_SEED = 2**32 - 1
 MAX_SIM_TIME = 24 * 3600.0
-MAX_TURNING_RADIUS = 1000.0  # inches
 
 
 def _progress(stream):
@@ -87,17 +87,18 @@ def _batch(args, mission: Mission, path: str) -> int:
             return 1
         worlds.append(world)
     return run_batch(mission.instructions, worlds, seeds, args.max_time, args.jobs, args.format == "json",
-                     sys.stderr if args.format == "text" else None, rover_of(args))
+                     sys.stderr if args.format == "text" else None, rover_of(args, mission.turning_radius))
 
 
-def rover_of(args):
-    """The rover the run drives: the default one, or with arcs for turns (--turning-radius)."""
+def rover_of(args, written_for: float | None = None):
+    """The rover the run drives: with arcs for turns of --turning-radius if given, else of the
+    mission's `# turning-radius:` line (the rover it was written for), else turning in place."""
     from nlgraph.sim.physics import RoverSpec
 
     radius = args.turning_radius
-    if not (math.isfinite(radius) and 0 <= radius <= MAX_TURNING_RADIUS):
+    if radius is not None and not (math.isfinite(radius) and 0 <= radius <= MAX_TURNING_RADIUS):
         raise UsageError(f"--turning-radius must be a number of inches from 0 (turn in place) to {MAX_TURNING_RADIUS:g}")
-    return RoverSpec(turning_radius=radius)
+    return RoverSpec(turning_radius=radius if radius is not None else written_for or 0.0)
 
 
 def check_seed_and_max_time(args) -> None:
@@ -164,10 +165,15 @@ def run(args) -> int:
         return 1
     instructions = mission.instructions
     if args.ros2 or args.ros1:
+        if mission.turning_radius and args.turning_radius is None:
+            raise UsageError(f"{name}: this mission is written for turns as arcs (`# turning-radius: "
+                             f"{mission.turning_radius:g}`), which the ROS runs do not drive (their robot pivots in "
+                             "place); add --turning-radius 0 to run it so")
         return _finish(args, _on_ros(args, instructions, world), instructions, world, name, title, None)
     observer = recordings.observer_for(args, mission.compiled.source.text, sys.stderr)
     started = time.perf_counter()
-    outcome = simulate(instructions, world, seed=args.seed, max_time=args.max_time, spec=rover_of(args),
+    rover = rover_of(args, mission.turning_radius)
+    outcome = simulate(instructions, world, seed=args.seed, max_time=args.max_time, spec=rover,
                        record_trace=args.trace is not None,
                        progress=_progress(sys.stderr) if args.format == "text" and not args.live else None,
                        observer=observer)
@@ -175,6 +181,8 @@ def run(args) -> int:
     recordings.write_files(args, observer)
     summary = dict(outcome.summary)
     summary["wall_time_s"] = round(wall, 4)
+    if rover.turning_radius:
+        summary["turning_radius_in"] = rover.turning_radius
     if args.trace:
         write_output("".join(json.dumps(_with_text(r, instructions)) + "\n" for r in outcome.trace), args.trace)
     outcome.summary = summary
@@ -246,6 +254,9 @@ def _print_summary(summary: dict, instructions: Sequence[InstructionLike], world
         inst = summary["collision_inst"]
         text = (instructions[inst].get("source") or {}).get("text", "") if 0 <= inst < len(instructions) else ""
         print(f"collision during instruction {inst}: {text!r}")
+    if summary.get("turning_radius_in"):
+        print(f"turns     arcs of {summary['turning_radius_in']:g} in radius, as the thesis's car turned (the mission's "
+              "`# turning-radius:` line or --turning-radius; 0 pivots in place)")
     print(f"rover     ended at ({pose['x_in']:.1f}, {pose['y_in']:.1f}) in, heading {pose['heading_deg']:.1f}°, "
           f"after {summary['path_length_in']:.1f} in; closest approach {summary['min_clearance_in']:.1f} in")
     print(f"contacts  {summary['collisions']} collisions, {summary['safety_stops']} safety stops")
@@ -270,9 +281,9 @@ def register(sub) -> None:
     run_parser.add_argument("--seeds", metavar="RANGE", help="many runs: seeds such as 0-99 or 1,4,9 (a table of outcomes)")
     run_parser.add_argument("--worlds", nargs="+", metavar="NAME|PATH", help="many runs: these worlds (each with every seed)")
     run_parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel processes for many runs")
-    run_parser.add_argument("--turning-radius", type=float, default=0.0, metavar="IN",
-                            help="turns drive an arc of this radius, as the thesis's car did (section 5.2; "
-                            "default 0: they pivot in place)")
+    run_parser.add_argument("--turning-radius", type=float, metavar="IN",
+                            help="turns drive an arc of this radius, as the thesis's car did (section 5.2); 0 "
+                            "pivots in place (the default, unless the mission's `# turning-radius:` line says)")
     recordings.add_options(run_parser)
     middleware = run_parser.add_mutually_exclusive_group()
     middleware.add_argument("--ros2", action="store_true", help="run the thesis's nodes on ROS 2, each its own process, "

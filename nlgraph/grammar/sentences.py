@@ -38,18 +38,25 @@ def _punkt() -> PunktSentenceTokenizer:
     return PunktSentenceTokenizer()
 
 
+def header_directive(text: str, key: str) -> tuple[str, int] | None:
+    """The value of a `# KEY: VALUE` comment among a mission file's first comment lines, and where
+    the value starts in the text; None when there is none."""
+    offset = 0
+    for line in text.splitlines(keepends=True):
+        stripped = line.strip()
+        if stripped and not stripped.startswith("#"):
+            return None
+        match = re.match(rf"\s*#\s*{re.escape(key)}\s*:\s*(\S.*?)\s*$", line)
+        if match:
+            return match.group(1), offset + match.start(1)
+        offset += len(line)
+    return None
+
+
 def world_directive(text: str) -> str | None:
     """The `# world: NAME` comment of a mission file, if it has one."""
-    for line in text.splitlines():
-        stripped = line.strip()
-        if not stripped:
-            continue
-        if not stripped.startswith("#"):
-            return None
-        match = re.match(r"#\s*world\s*:\s*(\S+)", stripped)
-        if match:
-            return match.group(1)
-    return None
+    found = header_directive(text, "world")
+    return found[0].split()[0] if found else None
 
 
 def _lines(text: str):

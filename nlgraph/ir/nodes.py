@@ -284,3 +284,5 @@ class Program:
     statements: tuple[Statement, ...]
     span: Span = NO_SPAN
     world: str | None = field(default=None)
+    # the `# turning-radius:` line: turns as arcs of this radius (inches), the rover it was written for
+    turning_radius: float | None = field(default=None)
