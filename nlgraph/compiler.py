@@ -14,7 +14,8 @@ from nlgraph.context import CompileContext, context_for
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, has_errors, warn
 from nlgraph.gcpause import paused_gc
 from nlgraph.grammar.correct import correct
-from nlgraph.grammar.keyterms import UNKNOWN, keyterms, measured_last
+from nlgraph.grammar.keyterms import keyterms, measured_last
+from nlgraph.grammar.terms import UNKNOWN
 from nlgraph.grammar.parse import accepted_after
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
 from nlgraph.grammar.sentences import Sentence, header_directive, sentences, trailing_comments, world_directive

@@ -11,7 +11,8 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from nlgraph.diagnostics import Diagnostic, Source, fail, warn
-from nlgraph.grammar.keyterms import REFUSED, UNKNOWN, KeyTerm, keyterms
+from nlgraph.grammar.keyterms import keyterms
+from nlgraph.grammar.terms import REFUSED, UNKNOWN, KeyTerm
 from nlgraph.grammar.lexicon import Lexicon, is_common_word
 from nlgraph.grammar.parse import accepted_after, describe_expected
 from nlgraph.grammar.sentences import Sentence

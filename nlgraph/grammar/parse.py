@@ -19,7 +19,7 @@ from lark.lexer import Lexer
 
 from nlgraph.data import read_data
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, warn
-from nlgraph.grammar.keyterms import KeyTerm
+from nlgraph.grammar.terms import KeyTerm
 
 if int(lark.__version__.split(".")[0]) < 1:  # lark-parser 0.x (the ROS 2 wheels' dependency) wrote over lark
     raise ImportError(f"nlgraph needs lark 1.2 or newer, but lark-parser {lark.__version__} has been installed over it "

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from lark import Token, Transformer
 
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, warn
-from nlgraph.grammar.keyterms import KeyTerm
+from nlgraph.grammar.terms import KeyTerm
 from nlgraph.grammar.parse import TermToken, parse, take_paces
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.explain import condition as condition_text

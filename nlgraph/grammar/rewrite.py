@@ -1,0 +1,211 @@
+"""Key terms → key terms: readings of a whole sentence's terms that no single word decides (thesis
+§4.2.1: the key terms are the program). Each rewrite names the English it reads; none drops a term
+that carries meaning, and one that cannot be read safely becomes a REFUSED term, an error with help.
+"""
+
+from __future__ import annotations
+
+from nlgraph.diagnostics import Span
+from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTerm
+
+
+def rewrite(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """The sentence's terms with every reading below applied, in this order."""
+    for reading in (_if_not, _repeat_until, _turning_is_possible, _not_hit, _avoid_after_a_drive, _degree_turn,
+                    _if_you_can, _or_more):
+        terms = reading(terms)
+    return terms
+
+
+def _if_not(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """`if not` before a condition is `unless` ("if not the camera sees the ball, …"); before an
+    action, or a comma, it is `otherwise` ("… if not, turn right", "if not turn right")."""
+    for k, term in enumerate(terms):
+        if term.type != "UNLESS" or term.value != "if not":
+            continue
+        following = [t.type for t in terms[k + 1:k + 3]]
+        if not following or following[0] in ACTION_STARTS or following[:1] == ["CAR"] and following[1:] and \
+                following[1] in ACTION_STARTS:
+            terms[k] = KeyTerm("OTHERWISE", "otherwise", term.span, term.text)
+    return terms
+
+
+def _repeat_until(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"repeat until C: A" and "repeat while C, A" are the loop "until C, A" / "while C, A": the
+    condition says how often, so the `repeat` adds nothing."""
+    return [t for k, t in enumerate(terms)
+            if not (t.type == "REPEAT" and k + 1 < len(terms) and terms[k + 1].type in ("UNTIL", "WHILE"))]
+
+
+def _turning_is_possible(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"if turning left is possible, turn left" is "if the car can turn left, turn left": the turn
+    a gapped `can` ("possible", "there is room") tests, written before it as its subject."""
+    out = list(terms)
+    for k in range(len(out) - 3):
+        kinds = [t.type for t in out[k:k + 5]]
+        at = 4 if kinds[3:4] == ["IS"] else 3
+        if kinds[:2] == ["IF", "TURN"] and kinds[2] in _SIDES and kinds[at:at + 1] == ["CAN"] and \
+                (k + at + 1 == len(out) or out[k + at + 1].type in ("COMMA", "OTHERWISE", "AND", *ACTION_STARTS)):
+            out[k + 1:k + at + 1] = [out[k + at], out[k + 1], out[k + 2]]
+    return out
+
+
+_ORDER_STARTS = frozenset({"COMMA", "AND", "OTHERWISE"})
+
+
+def _not_hit(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """An order not to hit something is `avoid` (thesis table 4.1): "make sure the car does not hit
+    the wall", "never bump into obstacles", "…, do not crash into the wall". After a condition
+    word it stays a test: "if the car does not hit the wall", "until the car hits the wall"."""
+    if not any(t.type == "HIT" for t in terms):
+        return terms
+    out: list[KeyTerm] = []
+    for term in terms:
+        before = next((t.type for t in reversed(out[:-1]) if t.type != "CAR"), None)
+        if term.type == "HIT" and out and out[-1].type == "NOT" and (before is None or before in _ORDER_STARTS) \
+                and not _in_a_condition(out):
+            negation = out.pop()
+            span = Span(negation.span.start, term.span.end, negation.span.line, negation.span.column,
+                        term.span.end_line, term.span.end_column)
+            out.append(KeyTerm("AVOID", "avoid", span, f"{negation.text} {term.text}"))
+        else:
+            out.append(term)
+    return out
+
+
+_AVOID_WHILE_DRIVING_HELP = (
+    "`avoid` is one action (look left and right, turn toward the side with more room, thesis table 4.1), so after a "
+    "drive with no end it would run at once and turn the rover as soon as it starts; to drive until something is "
+    "near and then avoid it, write e.g. `move forward until the forward distance is less than 20 inches, then avoid "
+    "the wall`")
+_BOUNDS = frozenset({"NUMBER", "COUNT", "UNTIL", "WHILE", "IF", "WHEN", "UNLESS"})
+
+
+def _avoid_after_a_drive(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"move forward and avoid the wall", "…, avoiding the wall", "… and never hit the wall" mean
+    avoiding it while driving on, which no instruction does: `avoid` runs once. Right after a drive
+    with no end in the same sentence it is refused; after a bounded one it follows it ("move
+    forward 2 feet and avoid the wall")."""
+    if not any(t.type == "AVOID" for t in terms):
+        return terms
+    out: list[KeyTerm] = []
+    for term in terms:
+        if term.type == "AVOID":
+            last = next((j for j in range(len(out) - 1, -1, -1) if out[j].type in ACTION_STARTS), None)
+            if last is not None and out[last].type in ("MOVE", "VEER") and not any(t.type in _BOUNDS for t in out[last:]):
+                term = KeyTerm(REFUSED, _AVOID_WHILE_DRIVING_HELP, term.span, term.text)
+        out.append(term)
+    return out
+
+
+def _in_a_condition(terms: list[KeyTerm]) -> bool:
+    """Whether the next term continues a condition ("while the camera does not see the ball and the car
+    does not hit the wall"): a condition word comes after the last comma."""
+    for term in reversed(terms):
+        if term.type in ("COMMA", "OTHERWISE"):
+            return False
+        if term.type in CONDITION_WORDS:
+            return True
+    return False
+
+
+_SIDES = frozenset({"LEFT", "RIGHT"})
+_ANGLE_AFTER = frozenset({"LEFT", "RIGHT", "AROUND", "TO", "NUMBER"})  # "turn 180 degrees to the left"
+
+
+def _degree_turn(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """A turn named with its angle before it: "make a 90 degree turn to the left", "take a 45-degree
+    left turn" are "turn left 90 degrees", and "make a left turn of 90 degrees" too; "turn 180
+    degrees" with no side is a half turn, "turn around 180 degrees" (either way ends facing back)."""
+    if not any(t.type == "DEGREES" for t in terms):
+        return terms
+    out = list(terms)
+    k = 0
+    while k + 2 < len(out):
+        first, second, third = out[k], out[k + 1], out[k + 2]
+        kinds = [t.type for t in out[k + 2:k + 5]]
+        if first.type == "NUMBER" and second.type == "DEGREES" and ("TURN" in kinds[:2]):
+            if kinds[:3] in (["TURN", "TO", "LEFT"], ["TURN", "TO", "RIGHT"]):
+                moved, used = [out[k + 2], out[k + 4]], 3  # "a 90 degree turn to the left"
+            elif kinds[:2] in (["TURN", "LEFT"], ["TURN", "RIGHT"]):
+                moved, used = [out[k + 2], out[k + 3]], 2  # "a 90 degree turn left"
+            elif kinds[:2] in (["LEFT", "TURN"], ["RIGHT", "TURN"]):
+                moved, used = [out[k + 3], out[k + 2]], 2  # "a 90-degree left turn"
+            else:
+                moved, used = ([out[k + 2]], 1) if kinds[0] == "TURN" else ([], 0)  # "a 90 degree turn": which way?
+            if moved:
+                made = k > 0 and out[k - 1].type in ("SET", "GET") and out[k - 1].text.lower() in _TURN_VERBS
+                start = k - 1 if made else k  # "make a 90 degree turn": the verb is the turn's
+                out[start:k + 2 + used] = moved + [first, second]
+                k = start
+                continue
+        if first.type == "TURN" and second.type == "NUMBER" and second.value == repr(180.0) and third.type == "DEGREES" \
+                and (k + 3 == len(out) or out[k + 3].type not in _ANGLE_AFTER):
+            out.insert(k + 1, KeyTerm("AROUND", "around", second.span, second.text))  # "turn 180 degrees"
+        elif first.type == "TURN" and second.type in _SIDES and third.type == "FROM" and third.text.lower() == "of" \
+                and out[k + 3:k + 4] and out[k + 3].type == "NUMBER":
+            del out[k + 2]  # "make a left turn of 90 degrees"
+        k += 1
+    return out
+
+
+_TURN_VERBS = frozenset({"make", "makes", "making", "take", "takes", "taking"})
+_A_TURN_TO_A_SIDE = ({"TURN", "LEFT"}, {"TURN", "RIGHT"})
+
+
+def _turn_to_a_side(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """The TURN and side terms of a turn to a side at the start of `terms`, the car aside (read
+    either way: "turn [the car] left", or backwards from before an `if`); [] if none is there."""
+    first = [t for t in terms[:4] if t.type != "CAR"][:2]
+    return sorted(first, key=lambda t: t.type != "TURN") if {t.type for t in first} in _A_TURN_TO_A_SIDE else []
+
+
+def _if_you_can(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"turn left if you can" is "turn left if the car can turn left", and "if possible, turn left"
+    "if the car can turn left, turn left": `if … can` with nothing after `can` tests the turn to a
+    side written just before the `if` or just after the comma (the thesis's table 4.2). Anywhere
+    else a bare `can` stays as written, an error the parser locates."""
+    if not any(t.type == "CAN" for t in terms):
+        return terms
+    out: list[KeyTerm] = []
+    for k, term in enumerate(terms):
+        out.append(term)
+        gapped = term.type == "CAN" and k >= 1 and terms[k - 1].type in ("IF", "CAR") and \
+            (k + 1 == len(terms) or terms[k + 1].type in ("COMMA", "OTHERWISE", "AND"))
+        head = k - 1 if gapped and terms[k - 1].type == "IF" else k - 2
+        if not gapped or head < 0 or terms[head].type != "IF":
+            continue
+        before = terms[head - 1::-1] if head else []
+        after = terms[k + 2:] if k + 1 < len(terms) and terms[k + 1].type == "COMMA" else []
+        out += [KeyTerm(t.type, t.value, term.span, term.text) for t in _turn_to_a_side(before) or _turn_to_a_side(after)]
+    return out
+
+
+_AMOUNT_ENDS = frozenset({"NUMBER", "SECONDS", "INCHES", "DEGREES", "PERCENT"})
+_RELATIONS = frozenset({"GREATER", "LESS", "EQUAL", "ATLEAST", "ATMOST", "THAN"})
+
+
+def _or_more(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"30 inches or more" is at least 30 inches, "2 seconds or less" at most 2 seconds: after an
+    amount with no comparison word of its own, `or` + `more`/`less` (not `… than …`: "or more
+    than the right distance" is a second comparison) is one term, ORMORE, read after the amount."""
+    if not any(t.type == "OR" for t in terms):
+        return terms
+    out: list[KeyTerm] = []
+    k = 0
+    while k < len(terms):
+        term = terms[k]
+        if term.type == "OR" and k + 1 < len(terms) and terms[k + 1].type in ("GREATER", "LESS") \
+                and (k + 2 == len(terms) or terms[k + 2].type != "THAN") and out and out[-1].type in _AMOUNT_ENDS:
+            number = next((j for j in range(len(out) - 1, -1, -1) if out[j].type == "NUMBER"), None)
+            if number is not None and (number == 0 or out[number - 1].type not in _RELATIONS):
+                more = terms[k + 1]
+                span = Span(term.span.start, more.span.end, term.span.line, term.span.column,
+                            more.span.end_line, more.span.end_column)
+                value = "greater_equal" if more.type == "GREATER" else "less_equal"
+                out.append(KeyTerm("ORMORE", value, span, f"{term.text} {more.text}"))
+                k += 2
+                continue
+        out.append(term)
+        k += 1
+    return out

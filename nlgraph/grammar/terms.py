@@ -1,0 +1,22 @@
+"""The key-term token: what the scanner (nlgraph/grammar/keyterms.py) makes of a sentence's words
+and the rewrites (nlgraph/grammar/rewrite.py) and the parser read."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from nlgraph.diagnostics import Span
+
+UNKNOWN = "UNKNOWN"
+REFUSED = "REFUSED"  # a lexicon word that is always an error, with the entry's value as help
+ACTION_STARTS = frozenset({"MOVE", "TURN", "STOP", "PAN", "GET", "SET", "FOLLOW", "AVOID", "VEER", "WAIT", "KEEP",
+                           "REPEAT", "PHRASE", "CENTER"})
+CONDITION_WORDS = frozenset({"IF", "WHILE", "UNTIL", "WHEN", "UNLESS"})
+
+
+@dataclass(frozen=True, slots=True)
+class KeyTerm:
+    type: str
+    value: str
+    span: Span
+    text: str
