@@ -11,8 +11,8 @@ from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTe
 
 def rewrite(terms: list[KeyTerm]) -> list[KeyTerm]:
     """The sentence's terms with every reading below applied, in this order."""
-    for reading in (_if_not, _repeat_until, _turning_is_possible, _not_hit, _avoid_after_a_drive, _degree_turn,
-                    _if_you_can, _or_more):
+    for reading in (_if_not, _repeat_until, _reads, _turning_is_possible, _not_hit, _avoid_after_a_drive,
+                    _degree_turn, _if_you_can, _or_more):
         terms = reading(terms)
     return terms
 
@@ -35,6 +35,21 @@ def _repeat_until(terms: list[KeyTerm]) -> list[KeyTerm]:
     condition says how often, so the `repeat` adds nothing."""
     return [t for k, t in enumerate(terms)
             if not (t.type == "REPEAT" and k + 1 < len(terms) and terms[k + 1].type in ("UNTIL", "WHILE"))]
+
+
+_READS = frozenset({"reads", "read", "measures"})
+_COMPARISONS = frozenset({"GREATER", "LESS", "EQUAL", "ATLEAST", "ATMOST", "NOT", "NUMBER"})
+
+
+def _reads(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"if the front sensor reads less than 10 inches" is "… is less than 10 inches": a measuring
+    verb between a reading and its comparison is the comparison's `is`, not a new measurement."""
+    out = list(terms)
+    for k in range(1, len(out) - 1):
+        if out[k].type == "GET" and out[k].text.lower() in _READS and out[k - 1].type == "VAR" and \
+                out[k + 1].type in _COMPARISONS:
+            out[k] = KeyTerm("IS", "is", out[k].span, out[k].text)
+    return out
 
 
 def _turning_is_possible(terms: list[KeyTerm]) -> list[KeyTerm]:
