@@ -21,8 +21,8 @@ terms:
   - {category: Directions, name: Forward Directions, token: FORWARD, value: forward, values: [onward, onwards, ahead, forward, forwards, straight, straight ahead, front, in front, in front of, in front of it, in front of the car, in front of the rover]}
   - {category: Directions, name: Backward Directions, token: BACKWARD, value: backward, values: [backward, backwards, back, in reverse, rearward, behind, behind it, behind the car, behind the rover]}
   - {category: Directions, name: Reverse Directions, token: AROUND, value: around, values: [around, about]}
-  - {category: Directions, name: Left Directions, token: LEFT, value: left, values: [left, leftward, leftwards, left side, left-hand, left hand, on the left, on the left side, to its left, counterclockwise, counter-clockwise, anticlockwise, anti-clockwise]}
-  - {category: Directions, name: Right Directions, token: RIGHT, value: right, values: [right, rightward, rightwards, right side, right-hand, right hand, on the right, on the right side, to its right, clockwise]}
+  - {category: Directions, name: Left Directions, token: LEFT, value: left, values: [left, leftward, leftwards, left side, left-hand, left hand, on the left, on the left side, to its left, on your left, on its left, to your left, on the left-hand side, on the left hand side, counterclockwise, counter-clockwise, anticlockwise, anti-clockwise]}
+  - {category: Directions, name: Right Directions, token: RIGHT, value: right, values: [right, rightward, rightwards, right side, right-hand, right hand, on the right, on the right side, to its right, on your right, on its right, to your right, on the right-hand side, on the right hand side, clockwise]}
   - {category: Directions, name: Pan Directions, token: UP, value: up, values: [up, upward, upwards]}
   - {category: Directions, name: Pan Directions, token: DOWN, value: down, values: [down, downward, downwards]}
   - {category: Directions, name: Pan Directions, token: CENTER, value: center, values: [center, centre, middle, back to the center, back to center, back to the centre, back to the middle]}
