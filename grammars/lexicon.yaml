@@ -59,6 +59,9 @@ terms:
   - {category: Magnitudes, name: At Least, token: ATLEAST, value: greater_equal, values: [at least, no less than, not less than, greater than or equal to, greater than or equal, more than or equal to, greater or equal to, equal to or greater than, equal to or more than, greater than or equals]}
   - {category: Magnitudes, name: At Most, token: ATMOST, value: less_equal, values: [at most, no more than, not more than, within, less than or equal to, less than or equal, equal to or less than, less or equal to, smaller than or equal to, less than or equals]}
   - {category: Magnitudes, name: Than, token: THAN, values: [than, as]}
+  # a reading that moves past a number: "if the left distance exceeds 30 inches", "… drops below 20 inches"
+  - {category: Magnitudes, name: Rising past, tokens: [IS, GREATER, THAN], values: [exceeds, exceed, goes above, go above, goes over, go over, gets above, get above, rises above, rise above, climbs above, climb above]}
+  - {category: Magnitudes, name: Falling past, tokens: [IS, LESS, THAN], values: [drops below, drop below, drops under, drop under, falls below, fall below, falls under, fall under, goes below, go below, goes under, go under, gets below, get below, gets under, get under, dips below, dip below]}
 
   # ---- Conditionals
   - {category: Conditionals, name: Inverted Conditionals, token: UNTIL, value: until, values: [until, till, til, up until]}

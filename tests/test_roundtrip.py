@@ -149,7 +149,7 @@ NAMES = ["patrol", "zigzag", "sweep the room", "square dance"]
 def programs_with_phrases(draw):
     """Phrases defined first, then used (as actions, repeated, or in a branch)."""
     names = draw(st.lists(st.sampled_from(NAMES), min_size=1, max_size=2, unique=True))
-    defines = [ir.Define(n, tuple(draw(st.lists(actions, min_size=1, max_size=3)))) for n in names]
+    defines = [ir.Define(n, draw(action_lists(1, 3))) for n in names]
     uses = st.sampled_from(names).map(ir.UsePhrase)
     rest = draw(st.lists(st.one_of(actions, uses, st.builds(lambda u, n: ir.Repeat(n, (u,)), uses, st.integers(2, 4))),
                          min_size=1, max_size=4))
@@ -160,7 +160,7 @@ def programs_with_phrases(draw):
 def nested(draw, depth=3):
     """Bodies of any length at any depth: only indented blocks can write these."""
     if depth == 0:
-        return tuple(draw(st.lists(actions, min_size=1, max_size=2)))
+        return draw(action_lists(1, 2))
     items = []
     for _ in range(draw(st.integers(1, 3))):
         kind = draw(st.sampled_from(["action", "if", "loop", "repeat", "timed"]))

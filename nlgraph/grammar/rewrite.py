@@ -11,7 +11,7 @@ from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTe
 
 def rewrite(terms: list[KeyTerm]) -> list[KeyTerm]:
     """The sentence's terms with every reading below applied, in this order."""
-    for reading in (_if_not, _repeat_until, _reads, _turning_is_possible, _not_hit, _avoid_after_a_drive,
+    for reading in (_if_not, _repeat_until, _comparison_verbs, _turning_is_possible, _not_hit, _avoid_after_a_drive,
                     _degree_turn, _if_you_can, _or_more):
         terms = reading(terms)
     return terms
@@ -41,14 +41,18 @@ _READS = frozenset({"reads", "read", "measures"})
 _COMPARISONS = frozenset({"GREATER", "LESS", "EQUAL", "ATLEAST", "ATMOST", "NOT", "NUMBER"})
 
 
-def _reads(terms: list[KeyTerm]) -> list[KeyTerm]:
+def _comparison_verbs(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"if the front sensor reads less than 10 inches" is "… is less than 10 inches": a measuring
-    verb between a reading and its comparison is the comparison's `is`, not a new measurement."""
+    verb between a reading and its comparison is the comparison's `is`, not a new measurement. And
+    "does not exceed 30 inches" is "is not greater than 30 inches" (`exceeds` is `is greater than`
+    in one word, so its `is` comes after the negation)."""
     out = list(terms)
     for k in range(1, len(out) - 1):
         if out[k].type == "GET" and out[k].text.lower() in _READS and out[k - 1].type == "VAR" and \
                 out[k + 1].type in _COMPARISONS:
             out[k] = KeyTerm("IS", "is", out[k].span, out[k].text)
+        elif out[k - 1].type == "NOT" and out[k].type == "IS" and out[k + 1].span == out[k].span:
+            out[k - 1], out[k] = out[k], out[k - 1]
     return out
 
 
