@@ -27,6 +27,13 @@ def _fits_up_to_next_unknown(terms: list[KeyTerm]) -> bool:
     return accepted is not None and (unknown is not None or "$END" in accepted)
 
 
+def _prefixed(word: str, key_term: str) -> bool:
+    """Whether `word` is `key_term` (or its start) with two or more letters before it."""
+    stem = key_term[:-1] if key_term.endswith("e") else key_term
+    at = word.find(stem)
+    return at >= 2 and word[:at].isalpha()
+
+
 def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[KeyTerm],
             suggestions: Callable[[str], tuple[tuple[int, str], ...]],
             measured_before: str | None = None) -> tuple[list[KeyTerm], list[Diagnostic]]:
@@ -72,13 +79,22 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[Ke
                 fitting.append((distance, word, meaning))
         best = [f for f in fitting if f[0] == fitting[0][0]] if fitting else []
         english = bool(best) and is_common_word(term.text)
-        if best and len({meaning for _, _, meaning in best}) == 1 and not english:
+        # "decelerate" is not a misspelt "accelerate", nor "unfollow" of "follow": a word that is a
+        # key term with letters put before it is another word (often its opposite), not a typo
+        derived = next((w for _, w, _ in best if _prefixed(term.text.lower(), w)), None)
+        if best and len({meaning for _, _, meaning in best}) == 1 and not english and derived is None:
             word = best[0][1]
             replaced[offset] = word
             diagnostics.append(warn("W101", f"unknown word `{term.text}`, read as `{word}`", term.span,
                                     f"did you mean `{word}`? Correct the spelling to silence this warning"))
             continue
         failed = True
+        if derived is not None and not english:
+            diagnostics.append(fail("E208", f"unknown word `{term.text}`: not a key term, and not read as `{derived}`, "
+                                    "which it only contains", term.span,
+                                    f"if you meant `{derived}`, write that; otherwise reword the sentence with key "
+                                    "terms (docs/lexicon.md)"))
+            continue
         if english:
             options = " or ".join(f"`{w}`" for _, w, _ in best[:MAX_SHOWN])
             diagnostics.append(fail("E208", f"unknown word `{term.text}`: an English word, but not a key term, so "
