@@ -217,7 +217,7 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
     A correctly spelt word is refused, never read as a misspelling of a key term."""
     word = words[i][0]
     following = words[i + 1][0] if i + 1 < len(words) else None
-    if i > 0 and words[i - 1][0] in _DETERMINERS and word not in _DETERMINERS:
+    if i > 0 and words[i - 1][0] in _DETERMINERS and word not in _DETERMINERS and not word.endswith(("'s", "’s")):
         return _NOUN_HELP.format(before=words[i - 1][0], word=word)
     if word in ("here", "there") and terms and terms[-1].type in _MOTION_WORDS:
         return _PLACE_HELP.format(word=word)  # "go there": to a place, not on and on
