@@ -19,7 +19,19 @@ def rewrite(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 def _if_not(terms: list[KeyTerm]) -> list[KeyTerm]:
     """`if not` before a condition is `unless` ("if not the camera sees the ball, …"); before an
-    action, or a comma, it is `otherwise` ("… if not, turn right", "if not turn right")."""
+    action, or a comma, it is `otherwise` ("… if not, turn right", "if not turn right"), and so is
+    a negation with nothing to negate: "If you do not, turn left", "if it can't, turn right"."""
+    for k, term in enumerate(terms):
+        if term.type != "IF":
+            continue
+        rest = [t for t in terms[k + 1:k + 5] if t.type != "CAR"]
+        elided = [t.type for t in rest[:2]] in (["NOT", "COMMA"], ["CAN", "NOT"]) and \
+            (rest[1].type == "COMMA" or len(rest) > 2 and rest[2].type == "COMMA")
+        if elided:
+            last = next(j for j in range(k + 1, len(terms)) if terms[j].type == "COMMA")
+            end = terms[last - 1].span
+            span = Span(term.span.start, end.end, term.span.line, term.span.column, end.end_line, end.end_column)
+            return terms[:k] + [KeyTerm("OTHERWISE", "otherwise", span, term.text)] + _if_not(terms[last:])
     for k, term in enumerate(terms):
         if term.type != "UNLESS" or term.value != "if not":
             continue
