@@ -17,6 +17,9 @@ def rewrite(terms: list[KeyTerm]) -> list[KeyTerm]:
     return terms
 
 
+_ELIDED = frozenset({"NOT", "IS", "CAN"})
+
+
 def _if_not(terms: list[KeyTerm]) -> list[KeyTerm]:
     """`if not` before a condition is `unless` ("if not the camera sees the ball, …"); before an
     action, or a comma, it is `otherwise` ("… if not, turn right", "if not turn right"), and so is
@@ -24,11 +27,11 @@ def _if_not(terms: list[KeyTerm]) -> list[KeyTerm]:
     for k, term in enumerate(terms):
         if term.type != "IF":
             continue
-        rest = [t for t in terms[k + 1:k + 5] if t.type != "CAR"]
-        elided = [t.type for t in rest[:2]] in (["NOT", "COMMA"], ["CAN", "NOT"]) and \
-            (rest[1].type == "COMMA" or len(rest) > 2 and rest[2].type == "COMMA")
-        if elided:
-            last = next(j for j in range(k + 1, len(terms)) if terms[j].type == "COMMA")
+        last = next((j for j in range(k + 1, len(terms)) if terms[j].type == "COMMA"), None)
+        if last is None:
+            continue
+        negated = [t.type for t in terms[k + 1:last] if t.type != "CAR"]
+        if "NOT" in negated and set(negated) <= _ELIDED:  # "if you don't,", "if it isn't,", "if it can't,"
             end = terms[last - 1].span
             span = Span(term.span.start, end.end, term.span.line, term.span.column, end.end_line, end.end_column)
             return terms[:k] + [KeyTerm("OTHERWISE", "otherwise", span, term.text)] + _if_not(terms[last:])

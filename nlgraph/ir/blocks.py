@@ -99,7 +99,8 @@ class _Assembler:
 
     def _finish(self, frame: _Frame):
         for head, body in frame.branches:
-            if not body:
+            # an action refused inside the branch has been reported already: not "no action" as well
+            if not body and not any(error.span.start > head.span.start for error in self.errors):
                 self.errors.append(fail(
                     "E203", f"missing information: `{_describe(head)}` has no action to run", head.span,
                     "put the actions after a comma in the same sentence, e.g. `if …, turn the car left`, or "
