@@ -11,8 +11,8 @@ from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTe
 
 def rewrite(terms: list[KeyTerm]) -> list[KeyTerm]:
     """The sentence's terms with every reading below applied, in this order."""
-    for reading in (_if_not, _repeat_until, _comparison_verbs, _turning_is_possible, _not_hit, _avoid_after_a_drive,
-                    _degree_turn, _if_you_can, _or_more):
+    for reading in (_if_not, _repeat_until, _comparison_verbs, _the_distance_looked_at, _turning_is_possible, _not_hit,
+                    _avoid_after_a_drive, _degree_turn, _if_you_can, _or_more):
         terms = reading(terms)
     return terms
 
@@ -68,6 +68,25 @@ def _comparison_verbs(terms: list[KeyTerm]) -> list[KeyTerm]:
             out[k] = KeyTerm("IS", "is", out[k].span, out[k].text)
         elif out[k - 1].type == "NOT" and out[k].type == "IS" and out[k + 1].span == out[k].span:
             out[k - 1], out[k] = out[k], out[k - 1]
+    return out
+
+
+def _the_distance_looked_at(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"look to the right and measure the distance" measures the right distance: the pan head's
+    sensor reads the way the sentence has just turned it. Anywhere else a bare `distance` stays
+    refused (which sensor's?)."""
+    out = list(terms)
+    for k in range(1, len(out)):
+        if out[k].type != REFUSED or out[k].text.lower() != "distance" or out[k - 1].type != "GET":
+            continue
+        pans = [j for j in range(k) if out[j].type == "PAN" or out[j].type == "TURN" and out[j + 1:j + 2]
+                and out[j + 1].type == "CAMERA"]
+        if not pans:
+            continue
+        between = [t for t in out[pans[-1] + 1:k - 1] if t.type not in ("CAMERA", "TO", "CAR")]
+        # the pan right before the measurement, and nothing else: "look left and right and measure …" is refused
+        if len(between) >= 1 and between[0].type in _SIDES and all(t.type in ("AND", "COMMA") for t in between[1:]):
+            out[k] = KeyTerm("VAR", f"{between[0].type.lower()}_distance", out[k].span, out[k].text)
     return out
 
 
