@@ -133,12 +133,12 @@ def _macro_front_end(context: CompileContext):
     return compile_template
 
 
-def _turning_radius(source: Source, diagnostics: list) -> float | None:
+def _turning_radius(source: Source) -> tuple[float | None, list[Diagnostic]]:
     """The mission's `# turning-radius: N` line (inches; 0 turns in place): the rover it was written
-    for, which `nlgraph run` drives unless --turning-radius says otherwise."""
+    for, which `nlgraph run` drives unless --turning-radius says otherwise; E004 if it is no such number."""
     found = header_directive(source.text, "turning-radius")
     if found is None:
-        return None
+        return None, []
     value, start = found
     number = value.removesuffix("inches").removesuffix("in").strip()
     try:
@@ -146,12 +146,11 @@ def _turning_radius(source: Source, diagnostics: list) -> float | None:
     except ValueError:
         radius = math.nan
     if not (math.isfinite(radius) and 0 <= radius <= MAX_TURNING_RADIUS):
-        diagnostics.append(fail("E004", f"`# turning-radius: {value}` is not a number of inches from 0 to "
-                                        f"{MAX_TURNING_RADIUS:g}", source.span(start, start + len(value)),
-                                "write e.g. `# turning-radius: 10` (the thesis's car) or `# turning-radius: 0` "
-                                "(turns in place, the default)"))
-        return None
-    return radius
+        return None, [fail("E004", f"`# turning-radius: {value}` is not a number of inches from 0 to "
+                                   f"{MAX_TURNING_RADIUS:g}", source.span(start, start + len(value)),
+                           "write e.g. `# turning-radius: 10` (the thesis's car) or `# turning-radius: 0` "
+                           "(turns in place, the default)")]
+    return radius, []
 
 
 @paused_gc
@@ -161,7 +160,8 @@ def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = 
     source = Source(name, text)
     statements, diagnostics, sentence_spans = front_end(source, context)
     diagnostics.extend(_instruction_comments(source, context.lexicon))  # the user's text only, not macro templates
-    turning_radius = _turning_radius(source, diagnostics)
+    turning_radius, refused = _turning_radius(source)
+    diagnostics.extend(refused)
     diagnostics.sort(key=lambda d: (d.span.start, d.severity != "error"))
     if not any(not isinstance(s, ir.Define) for s in statements) and not has_errors(diagnostics):
         diagnostics.append(fail("E200", "the mission has no instructions", source.span(0, 0),
