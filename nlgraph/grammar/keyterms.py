@@ -363,7 +363,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             continue
         matched = False
         for n, phrase in lexicon.by_first_word.get(word, ()):
-            if n > 1 and (i + n > len(words) or tuple(w for w, _, _ in words[i + 1:i + n]) != phrase[1:]):
+            if n > 1 and (i + n > len(words) or any(words[i + m][0] != phrase[m] for m in range(1, n))):
                 continue
             meaning = lexicon.phrases[phrase]
             pronoun = not meaning and word in ("it", "that", "this") and n == 1

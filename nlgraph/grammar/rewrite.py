@@ -10,10 +10,13 @@ from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTe
 
 
 def rewrite(terms: list[KeyTerm]) -> list[KeyTerm]:
-    """The sentence's terms with every reading below applied, in this order."""
-    for reading in (_if_not, _repeat_until, _comparison_verbs, _the_distance_looked_at, _turning_is_possible, _not_hit,
-                    _avoid_after_a_drive, _degree_turn, _if_you_can, _or_more):
-        terms = reading(terms)
+    """The sentence's terms with every reading below applied, in this order; a reading runs only
+    when the sentence has a term it starts from (most sentences need none of them)."""
+    kinds = {t.type for t in terms}
+    for reading, needs in _READINGS:
+        if kinds & needs:
+            terms = reading(terms)
+            kinds = {t.type for t in terms}
     return terms
 
 
@@ -110,8 +113,6 @@ def _not_hit(terms: list[KeyTerm]) -> list[KeyTerm]:
     """An order not to hit something is `avoid` (thesis table 4.1): "make sure the car does not hit
     the wall", "never bump into obstacles", "…, do not crash into the wall". After a condition
     word it stays a test: "if the car does not hit the wall", "until the car hits the wall"."""
-    if not any(t.type == "HIT" for t in terms):
-        return terms
     out: list[KeyTerm] = []
     for term in terms:
         before = next((t.type for t in reversed(out[:-1]) if t.type != "CAR"), None)
@@ -139,8 +140,6 @@ def _avoid_after_a_drive(terms: list[KeyTerm]) -> list[KeyTerm]:
     avoiding it while driving on, which no instruction does: `avoid` runs once. Right after a drive
     with no end in the same sentence it is refused; after a bounded one it follows it ("move
     forward 2 feet and avoid the wall")."""
-    if not any(t.type == "AVOID" for t in terms):
-        return terms
     out: list[KeyTerm] = []
     for term in terms:
         if term.type == "AVOID":
@@ -170,8 +169,6 @@ def _degree_turn(terms: list[KeyTerm]) -> list[KeyTerm]:
     """A turn named with its angle before it: "make a 90 degree turn to the left", "take a 45-degree
     left turn" are "turn left 90 degrees", and "make a left turn of 90 degrees" too; "turn 180
     degrees" with no side is a half turn, "turn around 180 degrees" (either way ends facing back)."""
-    if not any(t.type == "DEGREES" for t in terms):
-        return terms
     out = list(terms)
     k = 0
     while k + 2 < len(out):
@@ -218,8 +215,6 @@ def _if_you_can(terms: list[KeyTerm]) -> list[KeyTerm]:
     "if the car can turn left, turn left": `if … can` with nothing after `can` tests the turn to a
     side written just before the `if` or just after the comma (the thesis's table 4.2). Anywhere
     else a bare `can` stays as written, an error the parser locates."""
-    if not any(t.type == "CAN" for t in terms):
-        return terms
     out: list[KeyTerm] = []
     for k, term in enumerate(terms):
         out.append(term)
@@ -242,8 +237,6 @@ def _or_more(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"30 inches or more" is at least 30 inches, "2 seconds or less" at most 2 seconds: after an
     amount with no comparison word of its own, `or` + `more`/`less` (not `… than …`: "or more
     than the right distance" is a second comparison) is one term, ORMORE, read after the amount."""
-    if not any(t.type == "OR" for t in terms):
-        return terms
     out: list[KeyTerm] = []
     k = 0
     while k < len(terms):
@@ -262,3 +255,9 @@ def _or_more(terms: list[KeyTerm]) -> list[KeyTerm]:
         out.append(term)
         k += 1
     return out
+
+
+# each reading and the terms it starts from, in the order they apply
+_READINGS = ((_if_not, {"IF", "UNLESS"}), (_repeat_until, {"REPEAT"}), (_comparison_verbs, {"GET", "NOT"}),
+             (_the_distance_looked_at, {REFUSED}), (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}),
+             (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}), (_or_more, {"OR"}))
