@@ -140,3 +140,12 @@ def test_every_lexicon_phrase_in_every_place_never_raises():
         for text in (phrase, f"{phrase} move forward", f"move forward {phrase}",
                      f"get the left distance and {phrase} the measurement value", f"Get the left distance. {phrase}"):
             compile_mission(text)
+
+
+def test_a_missing_comma_names_the_action_before_it_not_its_condition():
+    """E201 quotes the action the comma belongs after: `get the left distance`, not the loop's
+    condition and the action together."""
+    compiled = compile_mission("while the left distance is less than 40 units get the left distance move the car forward")
+    (error,) = [d for d in compiled.diagnostics if d.severity == "error"]
+    assert error.code == "E201"
+    assert "between `get the left distance` and `move`" in error.message, error.message

@@ -281,8 +281,11 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
     if token.type in ACTION_STARTS and ({"COMMA", "AND"} & expected):
         here = terms.index(term)
         action_start = here - 1
-        while action_start > 0 and terms[action_start - 1].type not in ACTION_BOUNDARIES:
+        while action_start > 0 and terms[action_start - 1].type not in ACTION_BOUNDARIES \
+                and terms[action_start].type not in ACTION_STARTS:  # back to the action's verb, not its condition
             action_start -= 1
+        if action_start > 0 and terms[action_start - 1].type == "CAR":
+            action_start -= 1  # "the car should turn left"
         previous = source.text[terms[action_start].span.start:terms[here - 1].span.end]
         following = source.text[term.span.start:sentence_span.end].rstrip(" .!?\n")
         return fail("E201", f"actions are not separated: put a comma between `{previous}` and `{term.text}`",
