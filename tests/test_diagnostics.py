@@ -149,3 +149,10 @@ def test_a_missing_comma_names_the_action_before_it_not_its_condition():
     (error,) = [d for d in compiled.diagnostics if d.severity == "error"]
     assert error.code == "E201"
     assert "between `get the left distance` and `move`" in error.message, error.message
+
+
+@pytest.mark.parametrize("text,unit", [("turn left 90", "`degrees`"), ("move forward 10", "`inches`"),
+                                       ("wait 5", "a unit: `seconds`")])
+def test_a_number_without_its_unit_names_the_units_its_verb_takes(text, unit):
+    (error,) = [d for d in compile_mission(text).diagnostics if d.severity == "error"]
+    assert error.code == "E203" and unit in error.message and "percent" not in error.message, error.message

@@ -237,6 +237,14 @@ _GROUPS = (("an action (`move`, `turn`, `stop`, `follow`, …)", ACTION_STARTS |
            ("a condition word (`if`, `while`, `until`, `when`, …)", {"IF", "WHILE", "UNTIL", "WHEN", "UNLESS"}))
 
 
+# what a number after each verb can be counted in, for the missing-unit error
+_UNITS_OF = {"TURN": "a unit: `degrees` (or `seconds`, for a timed turn)",
+             "MOVE": "a unit: `inches` (or `feet`, `cm`, …) or `seconds`",
+             "VEER": "a unit: `seconds` or `inches`", "WAIT": "a unit: `seconds`", "STOP": "a unit: `seconds`",
+             "SET": "a unit: `inches` for a distance, `percent` for the speed"}
+_UNIT_TOKENS = frozenset({"DEGREES", "INCHES", "SECONDS", "PERCENT"})
+
+
 def describe_expected(expected) -> str:
     """What the grammar could take, in words: big families by name, the rest one by one."""
     wanted = {t for t in expected if not t.startswith("__") and t != "UNKNOWN"}
@@ -266,6 +274,9 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
         span = source.span(last.span.start, last.span.end)
         wanted = {t for t in expected if t != "$END"}
         what = describe_expected(wanted) if wanted else "more words"
+        verb = next((t.type for t in reversed(terms) if t.type in _UNITS_OF), None)
+        if last.type == "NUMBER" and verb is not None and _UNIT_TOKENS & wanted:
+            what = _UNITS_OF[verb]  # "turn left 90": degrees or seconds, not inches or percent
         return fail("E203", f"missing information: after `{last.text}` the sentence needs {what}",
                     span, help_text or f"complete the sentence at column {source.position(end)[1]}")
     assert isinstance(token, TermToken), "the parser reads only key-term tokens"
