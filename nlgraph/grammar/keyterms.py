@@ -16,7 +16,7 @@ from nlgraph.grammar.terms import CONDITION_WORDS, REFUSED, UNKNOWN, KeyTerm
 from nlgraph.grammar.words import words_of
 
 # punctuation that carries no meaning (a comma or semicolon is a key term)
-QUIET = frozenset({".", "!", "?", "'", '"', "(", ")", "-", "–", "—", "`"})
+QUIET = frozenset({".", "!", "?", "'", '"', "(", ")", "-", "–", "—", "`", "“", "”", "„", "‘", "’", "«", "»", "…"})
 # unit marks that only mean a unit right after a number: "12 in", 12", 5'
 _AFTER_NUMBER = {"in": (("INCHES", "in"),), '"': (("INCHES", "in"),), "″": (("INCHES", "in"),),
                  "'": (("INCHES", "in*12"),), "′": (("INCHES", "in*12"),)}
