@@ -244,6 +244,22 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
     return None
 
 
+def _side_looked_at(terms: list[KeyTerm]) -> str | None:
+    """The side a bare `distance` measured right after a pan names: "look to the right and measure
+    the distance" is the right distance, since the pan head's sensor reads the way the sentence has
+    just turned it. None anywhere else ("look left and right and measure the distance": which?)."""
+    if not terms or terms[-1].type != "GET":
+        return None
+    pans = [j for j in range(len(terms)) if terms[j].type == "PAN" or terms[j].type == "TURN" and terms[j + 1:j + 2]
+            and terms[j + 1].type == "CAMERA"]
+    if not pans:
+        return None
+    between = [t for t in terms[pans[-1] + 1:-1] if t.type not in ("CAMERA", "TO", "CAR")]
+    if between and between[0].type in ("LEFT", "RIGHT") and all(t.type in ("AND", "COMMA") for t in between[1:]):
+        return between[0].type.lower()
+    return None
+
+
 def measured_last(terms: list[KeyTerm]) -> str | None:
     """The variable the last `get …` among these terms measured."""
     return next((terms[k + 1].value for k in range(len(terms) - 2, -1, -1)
@@ -385,6 +401,9 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 meaning = ((REFUSED, _ABOUT_A_NUMBER),)  # "turn about 45 degrees": roughly, not a half turn
             span = span_of(words[i][1], words[i + n - 1][2])
             text = source.text[span.start:span.end]
+            if meaning and meaning[0][0] == REFUSED and phrase == ("distance",):
+                side = _side_looked_at(terms)  # "look to the right and measure the distance"
+                meaning = (("VAR", f"{side}_distance"),) if side else meaning
             found = [KeyTerm(t, v, span, text) for t, v in meaning]
             if meaning and meaning[0][0] == "AND" and word != "and" and terms and terms[-1].type == "CAR":
                 terms[-1:-1] = found  # "the car should then turn left" is "then the car should turn left"

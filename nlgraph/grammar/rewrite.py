@@ -74,25 +74,6 @@ def _comparison_verbs(terms: list[KeyTerm]) -> list[KeyTerm]:
     return out
 
 
-def _the_distance_looked_at(terms: list[KeyTerm]) -> list[KeyTerm]:
-    """"look to the right and measure the distance" measures the right distance: the pan head's
-    sensor reads the way the sentence has just turned it. Anywhere else a bare `distance` stays
-    refused (which sensor's?)."""
-    out = list(terms)
-    for k in range(1, len(out)):
-        if out[k].type != REFUSED or out[k].text.lower() != "distance" or out[k - 1].type != "GET":
-            continue
-        pans = [j for j in range(k) if out[j].type == "PAN" or out[j].type == "TURN" and out[j + 1:j + 2]
-                and out[j + 1].type == "CAMERA"]
-        if not pans:
-            continue
-        between = [t for t in out[pans[-1] + 1:k - 1] if t.type not in ("CAMERA", "TO", "CAR")]
-        # the pan right before the measurement, and nothing else: "look left and right and measure …" is refused
-        if len(between) >= 1 and between[0].type in _SIDES and all(t.type in ("AND", "COMMA") for t in between[1:]):
-            out[k] = KeyTerm("VAR", f"{between[0].type.lower()}_distance", out[k].span, out[k].text)
-    return out
-
-
 def _turning_is_possible(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"if turning left is possible, turn left" is "if the car can turn left, turn left": the turn
     a gapped `can` ("possible", "there is room") tests, written before it as its subject."""
@@ -259,5 +240,5 @@ def _or_more(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 # each reading and the terms it starts from, in the order they apply
 _READINGS = ((_if_not, {"IF", "UNLESS"}), (_repeat_until, {"REPEAT"}), (_comparison_verbs, {"GET", "NOT"}),
-             (_the_distance_looked_at, {REFUSED}), (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}),
+             (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}),
              (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}), (_or_more, {"OR"}))
