@@ -736,3 +736,13 @@ def test_a_rover_set_out_askew_straightens_along_the_wall(name, askew):
     world = dataclasses.replace(world, start=dataclasses.replace(world.start, heading=world.start.heading + askew))
     s = simulate(mission(name).instructions, world, seed=0, record_trace=False).summary
     assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
+
+
+def test_turn_left_when_you_can_takes_the_first_opening():
+    """`move forward and turn left when you can` drives up maze 1's first leg, waits until the car
+    can turn left (the can_turn test of table 4.2), and turns into the second leg, heading west."""
+    instructions = compile_mission("move forward and turn left when you can. move forward for 2 seconds. stop.").instructions
+    s = simulate(instructions, load_world("maze1"), record_trace=False).summary
+    pose = s["final_pose"]
+    assert (s["outcome"], s["collisions"], s["safety_stops"]) == ("completed", 0, 0), s
+    assert abs(pose["heading_deg"] - 180.0) < 10.0 and pose["x_in"] < 10.0 and pose["y_in"] > 110.0, pose

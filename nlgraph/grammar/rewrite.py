@@ -194,15 +194,16 @@ def _turn_to_a_side(terms: list[KeyTerm]) -> list[KeyTerm]:
 def _if_you_can(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"turn left if you can" is "turn left if the car can turn left", and "if possible, turn left"
     "if the car can turn left, turn left": `if … can` with nothing after `can` tests the turn to a
-    side written just before the `if` or just after the comma (the thesis's table 4.2). Anywhere
-    else a bare `can` stays as written, an error the parser locates."""
+    side written just before the `if` or just after the comma (the thesis's table 4.2); "turn left
+    when you can", "… as soon as possible" wait for it ("when the car can turn left, turn left").
+    Anywhere else a bare `can` stays as written, an error the parser locates."""
     out: list[KeyTerm] = []
     for k, term in enumerate(terms):
         out.append(term)
-        gapped = term.type == "CAN" and k >= 1 and terms[k - 1].type in ("IF", "CAR") and \
+        gapped = term.type == "CAN" and k >= 1 and terms[k - 1].type in ("IF", "WHEN", "CAR") and \
             (k + 1 == len(terms) or terms[k + 1].type in ("COMMA", "OTHERWISE", "AND"))
-        head = k - 1 if gapped and terms[k - 1].type == "IF" else k - 2
-        if not gapped or head < 0 or terms[head].type != "IF":
+        head = k - 1 if gapped and terms[k - 1].type in ("IF", "WHEN") else k - 2
+        if not gapped or head < 0 or terms[head].type not in ("IF", "WHEN"):
             continue
         before = terms[head - 1::-1] if head else []
         after = terms[k + 2:] if k + 1 < len(terms) and terms[k + 1].type == "COMMA" else []
