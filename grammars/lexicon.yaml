@@ -89,6 +89,9 @@ terms:
   - {category: Actions, name: Reversing, tokens: [MOVE, BACKWARD], values: [reverse], inflect: verb}
   - {category: Actions, name: Left turn, tokens: [TURN, LEFT], values: [make a left turn, make a left, take a left turn, take a left, hang a left, do a left turn, a left turn, make another left turn, make another left, take another left turn, take another left, do another left turn, another left turn]}
   - {category: Actions, name: Right turn, tokens: [TURN, RIGHT], values: [make a right turn, make a right, take a right turn, take a right, hang a right, do a right turn, a right turn, make another right turn, make another right, take another right turn, take another right, do another right turn, another right turn]}
+  # "take the first left": drive on until the car can turn left (the can_turn test, table 4.2), then turn
+  - {category: Actions, name: First left, tokens: [MOVE, FORWARD, AND, TURN, LEFT, WHEN, CAN], values: [take the first left, take the next left, take the first left turn, take the next left turn, turn left at the first opening, turn left at the next opening, make the first left, make the next left]}
+  - {category: Actions, name: First right, tokens: [MOVE, FORWARD, AND, TURN, RIGHT, WHEN, CAN], values: [take the first right, take the next right, take the first right turn, take the next right turn, turn right at the first opening, turn right at the next opening, make the first right, make the next right]}
   - {category: Actions, name: U-turn, tokens: [TURN, AROUND], values: [u-turn, u turn, uturn, make a u-turn, do a u-turn, make a u turn, do a u turn, turn back, turn round]}
   - {category: Negations, name: Nothing, tokens: [NOT, OBSTACLE], values: [nothing, no obstacle, no obstacles]}
   - {category: Negations, name: Negated Copula, tokens: [IS, NOT], values: ["isn't", "aren't", is not, are not, "is no", "are no"]}
