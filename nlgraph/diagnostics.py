@@ -23,6 +23,10 @@ class Span:
     end_line: int = 1
     end_column: int = 1
 
+    def to(self, other: Span) -> Span:
+        """The span from this one's start to `other`'s end."""
+        return Span(self.start, other.end, self.line, self.column, other.end_line, other.end_column)
+
     def to_json(self, text: str | None = None) -> dict:
         data: dict[str, int | str] = {
             "line": self.line,

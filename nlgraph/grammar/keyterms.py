@@ -346,8 +346,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         if terms and terms[-1].type == "NUMBER" and lexicon.phrases.get((word,)) == (("TIMES", "times"),):
             counted = terms.pop()  # "3 times" is one count
             last = span_of(start, end)
-            span = Span(counted.span.start, last.end, counted.span.line, counted.span.column,
-                        last.end_line, last.end_column)
+            span = counted.span.to(last)
             terms.append(KeyTerm("COUNT", counted.value, span, source.text[span.start:span.end]))
             i += 1
             continue

@@ -122,7 +122,7 @@ def take_paces(terms: list[KeyTerm]) -> tuple[list[KeyTerm], list[tuple[float, S
                 end += 1
             last = terms[end - 1].span
             value = float(terms[i + 1].value)
-            span = Span(term.span.start, last.end, term.span.line, term.span.column, last.end_line, last.end_column)
+            span = term.span.to(last)
             if not 0 < value <= 100:
                 raise CompileError([fail("E302", f"a speed must be between 1 and 100 percent, not {value:g}",
                                          span, "write e.g. `move forward at 30 percent`")])

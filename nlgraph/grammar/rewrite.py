@@ -5,7 +5,6 @@ that carries meaning, and one that cannot be read safely becomes a REFUSED term,
 
 from __future__ import annotations
 
-from nlgraph.diagnostics import Span
 from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTerm
 
 
@@ -35,8 +34,7 @@ def _if_not(terms: list[KeyTerm]) -> list[KeyTerm]:
             continue
         negated = [t.type for t in terms[k + 1:last] if t.type != "CAR"]
         if "NOT" in negated and set(negated) <= _ELIDED:  # "if you don't,", "if it isn't,", "if it can't,"
-            end = terms[last - 1].span
-            span = Span(term.span.start, end.end, term.span.line, term.span.column, end.end_line, end.end_column)
+            span = term.span.to(terms[last - 1].span)
             return terms[:k] + [KeyTerm("OTHERWISE", "otherwise", span, term.text)] + _if_not(terms[last:])
     for k, term in enumerate(terms):
         if term.type != "UNLESS" or term.value != "if not":
@@ -100,9 +98,7 @@ def _not_hit(terms: list[KeyTerm]) -> list[KeyTerm]:
         if term.type == "HIT" and out and out[-1].type == "NOT" and (before is None or before in _ORDER_STARTS) \
                 and not _in_a_condition(out):
             negation = out.pop()
-            span = Span(negation.span.start, term.span.end, negation.span.line, negation.span.column,
-                        term.span.end_line, term.span.end_column)
-            out.append(KeyTerm("AVOID", "avoid", span, f"{negation.text} {term.text}"))
+            out.append(KeyTerm("AVOID", "avoid", negation.span.to(term.span), f"{negation.text} {term.text}"))
         else:
             out.append(term)
     return out
@@ -228,10 +224,8 @@ def _or_more(terms: list[KeyTerm]) -> list[KeyTerm]:
             number = next((j for j in range(len(out) - 1, -1, -1) if out[j].type == "NUMBER"), None)
             if number is not None and (number == 0 or out[number - 1].type not in _RELATIONS):
                 more = terms[k + 1]
-                span = Span(term.span.start, more.span.end, term.span.line, term.span.column,
-                            more.span.end_line, more.span.end_column)
                 value = "greater_equal" if more.type == "GREATER" else "less_equal"
-                out.append(KeyTerm("ORMORE", value, span, f"{term.text} {more.text}"))
+                out.append(KeyTerm("ORMORE", value, term.span.to(more.span), f"{term.text} {more.text}"))
                 k += 2
                 continue
         out.append(term)

@@ -47,10 +47,6 @@ class _Frame:
         return self.branches[-1][0].kind == "else"
 
 
-def _merge(a: Span, b: Span) -> Span:
-    return Span(a.start, b.end, a.line, a.column, b.end_line, b.end_column)
-
-
 class _Assembler:
     def __init__(self):
         self.root: list = []
@@ -110,7 +106,7 @@ class _Assembler:
         last = frame.branches[-1][1][-1]
         first = frame.branches[0][1][0]  # before the head in "turn left if C"
         start = first.span if first.span.start < frame.head.span.start else frame.head.span
-        span = _merge(start, getattr(last, "span", frame.head.span))
+        span = start.to(getattr(last, "span", frame.head.span))
         if frame.is_if:
             branches = [ir.Branch(h.condition, tuple(b), h.span) for h, b in frame.branches]
             alternative = branches[-1]
@@ -197,7 +193,7 @@ class _Assembler:
                 continue  # the condition that follows makes the wait
             if isinstance(before, WaitOn) and isinstance(item, Head):  # "wait until C": a wait, and nothing else
                 test = item.test if item.kind == "while" else ir.negate(item.test)
-                self.body().append(ir.WaitWhile(test, span=_merge(before.span, item.span)))
+                self.body().append(ir.WaitWhile(test, span=before.span.to(item.span)))
                 continue
             if not isinstance(item, Head):
                 self.body().append(item)
@@ -224,7 +220,7 @@ class _Assembler:
                 self.body().pop()
                 action = last.action if isinstance(last, Keep) else last
                 condition = ir.negate(item.test) if item.kind == "until" else item.test
-                self.body().append(ir.Loop(condition, (action,), span=_merge(last.span, item.span)))
+                self.body().append(ir.Loop(condition, (action,), span=last.span.to(item.span)))
             elif item.kind == "when" or (after_action and last is not None and item.kind in ("until", "while")):
                 # "A until C" / "A when C" (no comma): a wait attached to A; what follows a
                 # comma goes on at the same level. "A, while C, B" nests B in a loop instead.

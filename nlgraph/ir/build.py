@@ -118,7 +118,7 @@ class _Builder(Transformer):
     def _span(children) -> Span:
         first, last = _edge(children, False), _edge(children, True)
         assert first is not None and last is not None, "every rule covers at least one key term"
-        return Span(first.start, last.end, first.line, first.column, last.end_line, last.end_column)
+        return first.to(last)
 
     @staticmethod
     def _term(token) -> KeyTerm:

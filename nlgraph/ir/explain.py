@@ -193,7 +193,7 @@ def explain(statements, instructions: Sequence[InstructionLike], text: str, sent
 def _join(a: Span, b: Span) -> Span:
     if b.end <= a.end:
         return a
-    return Span(a.start, b.end, a.line, a.column, b.end_line, b.end_column)
+    return a.to(b)
 
 
 def _widen(span: Span, sentences) -> Span:

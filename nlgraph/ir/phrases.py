@@ -56,7 +56,7 @@ def split_definitions(sentences: list[Sentence], source: Source, lexicon: Lexico
                 body.append(sentences[k])
                 k += 1
         end = body[-1].span if body else sentence.span
-        span = Span(sentence.span.start, end.end, sentence.span.line, sentence.span.column, end.end_line, end.end_column)
+        span = sentence.span.to(end)
         name = " ".join(w for w, _, _ in words_of(head.group(1)))
         problem = _name_problem(name, lexicon, definitions)
         if problem:
