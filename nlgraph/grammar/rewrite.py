@@ -26,16 +26,16 @@ def _if_not(terms: list[KeyTerm]) -> list[KeyTerm]:
     """`if not` before a condition is `unless` ("if not the camera sees the ball, …"); before an
     action, or a comma, it is `otherwise` ("… if not, turn right", "if not turn right"), and so is
     a negation with nothing to negate: "If you do not, turn left", "if it can't, turn right"."""
-    for k, term in enumerate(terms):
-        if term.type != "IF":
+    terms = list(terms)
+    for k in range(len(terms) - 1, -1, -1):  # from the end, so a replacement leaves the indices before it alone
+        if terms[k].type != "IF":
             continue
         last = next((j for j in range(k + 1, len(terms)) if terms[j].type == "COMMA"), None)
         if last is None:
             continue
         negated = [t.type for t in terms[k + 1:last] if t.type != "CAR"]
         if "NOT" in negated and set(negated) <= _ELIDED:  # "if you don't,", "if it isn't,", "if it can't,"
-            span = term.span.to(terms[last - 1].span)
-            return terms[:k] + [KeyTerm("OTHERWISE", "otherwise", span, term.text)] + _if_not(terms[last:])
+            terms[k:last] = [KeyTerm("OTHERWISE", "otherwise", terms[k].span.to(terms[last - 1].span), terms[k].text)]
     for k, term in enumerate(terms):
         if term.type != "UNLESS" or term.value != "if not":
             continue
