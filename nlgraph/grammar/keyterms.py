@@ -35,9 +35,8 @@ _NUMBER_WORDS = frozenset(_UNITS) | frozenset(_TENS) | frozenset(f"{t}-{u}" for 
 
 
 
-_DIGIT_WORDS = {name: str(digit) for name, digit in
-                (("zero", 0), ("oh", 0), ("one", 1), ("two", 2), ("three", 3), ("four", 4), ("five", 5), ("six", 6),
-                 ("seven", 7), ("eight", 8), ("nine", 9))}
+# the words of one digit, for decimals in words ("ten point five", "two point oh five")
+_DIGIT_WORDS = {name: str(value) for name, value in _UNITS.items() if value in range(10)} | {"oh": "0"}
 
 
 def _number_word(word: str) -> float | None:
@@ -180,7 +179,8 @@ _DETERMINERS = frozenset({"the", "a", "an", "its", "your", "this", "these", "tho
 _PAIRED = {"either": "or", "both": "and"}
 _PAIRED_HELP = ("`{word}` before a word for a sensor asks for more than one reading: write each condition out, "
                 "e.g. `if the left distance is less than 10 inches {pair} the right distance is less than 10 inches`")
-_MOTION_WORDS = frozenset({"MOVE", "TURN", "VEER", "FORWARD", "BACKWARD", "LEFT", "RIGHT", "AROUND"})
+_DIRECTION_TYPES = frozenset({"FORWARD", "BACKWARD", "LEFT", "RIGHT", "AROUND"})  # where a motion goes
+_MOTION_WORDS = _DIRECTION_TYPES | {"MOVE", "TURN", "VEER"}
 _PLACE_HELP = ("after a motion, `{word}` names a place nlgraph cannot find: say how far or until when, e.g. "
                "`move forward 2 feet` or `move forward until the forward distance is less than 20 inches`")
 _DIRECTIONS = frozenset({"LEFT", "RIGHT", "FORWARD", "BACKWARD", "UP", "DOWN", "CENTER"})
@@ -207,7 +207,6 @@ _AMOUNT_PRONOUN_HELP = ("after a motion, `{word}` would be an amount nlgraph can
 _PERFECT_HELP = ("`{word} {done}` tells what has happened; nlgraph gives orders and tests what is true now: write "
                  "the order (`turn left`), or the condition as it is now (`if the forward distance is less than "
                  "20 inches`)")
-_DIRECTION_TYPES = frozenset({"FORWARD", "BACKWARD", "LEFT", "RIGHT", "AROUND"})
 _NOUN_HELP = ("after `{before}`, `{word}` names something nlgraph has no key term for, so it is not skipped as filler: "
               "say it another way, or add it to a lexicon file (docs/lexicon.md)")
 
