@@ -746,3 +746,8 @@ def test_turn_left_when_you_can_takes_the_first_opening():
     pose = s["final_pose"]
     assert (s["outcome"], s["collisions"], s["safety_stops"]) == ("completed", 0, 0), s
     assert abs(pose["heading_deg"] - 180.0) < 10.0 and pose["x_in"] < 10.0 and pose["y_in"] > 110.0, pose
+
+
+def test_a_turning_radius_line_with_no_number_is_an_error_not_ignored():
+    (error,) = compile_mission("# turning-radius:\nturn left\n").diagnostics
+    assert (error.code, error.span.line) == ("E004", 1)

@@ -46,7 +46,7 @@ def header_directive(text: str, key: str) -> tuple[str, int] | None:
         stripped = line.strip()
         if stripped and not stripped.startswith("#"):
             return None
-        match = re.match(rf"\s*#\s*{re.escape(key)}\s*:\s*(\S.*?)\s*$", line)
+        match = re.match(rf"\s*#\s*{re.escape(key)}\s*:[ \t]*(.*?)\s*$", line)
         if match:
             return match.group(1), offset + match.start(1)
         offset += len(line)
@@ -56,7 +56,7 @@ def header_directive(text: str, key: str) -> tuple[str, int] | None:
 def world_directive(text: str) -> str | None:
     """The `# world: NAME` comment of a mission file, if it has one."""
     found = header_directive(text, "world")
-    return found[0].split()[0] if found else None
+    return found[0].split()[0] if found and found[0] else None
 
 
 def _lines(text: str):
