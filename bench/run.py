@@ -132,10 +132,11 @@ def bench_sim() -> None:
                  "table_6_8_maze2_path1", "table_6_9_maze2_path2"):
         compiled = compile_mission((ROOT / "corpus" / f"{name}.txt").read_text(encoding="utf-8"))
         world = load_world(compiled.program.world)
-        result = simulate(compiled.instructions, world, seed=0, record_trace=False)
+        rover = RoverSpec(turning_radius=compiled.program.turning_radius or 0.0)  # as `nlgraph run` drives it
+        result = simulate(compiled.instructions, world, seed=0, spec=rover, record_trace=False)
         sim_time = result.summary["sim_time_s"]
-        full = timed(3, lambda: simulate(compiled.instructions, world, seed=0, record_trace=False))
-        every_frame = timed(3, lambda: simulate(compiled.instructions, world, seed=0, record_trace=False,
+        full = timed(3, lambda: simulate(compiled.instructions, world, seed=0, spec=rover, record_trace=False))
+        every_frame = timed(3, lambda: simulate(compiled.instructions, world, seed=0, spec=rover, record_trace=False,
                                                 cull_camera=False))
         steps = int(sim_time / DT)
 

@@ -31,9 +31,12 @@ def mission(name):
     return result
 
 
-def run(name, seed=0, **kw):
+def run(name, seed=0, world=None, **kw):
+    """The mission in its world (or `world`) on the rover it was written for (its `# turning-radius:`
+    line), as `nlgraph run` drives it, unless `spec` says otherwise."""
     compiled = mission(name)
-    return simulate(compiled.instructions, load_world(compiled.program.world), seed=seed, **kw)
+    kw.setdefault("spec", RoverSpec(turning_radius=compiled.program.turning_radius or 0.0))
+    return simulate(compiled.instructions, world or load_world(compiled.program.world), seed=seed, **kw)
 
 
 # ---- the thesis's missions
@@ -43,12 +46,11 @@ MAZES = ["table_6_5_maze1_path1", "table_6_6_maze1_path2", "table_6_7_maze1_path
 
 # What each mission's text asks for: the follow-the-maze missions, to go on until the camera sees
 # the ball; the hand-written paths, to follow the walls into the ball's leg (tables 6.5 and 6.9 with
-# the sections the thesis's trees and counts show but its tables leave out, docs/corpus.md). With turns
-# in place, path 2 sometimes stops at the mouth of the last leg (its own thresholds: docs/corpus.md),
-# (17 of 20 seeds measured), so it must succeed in at least 16 of 20; nothing may ever touch a wall.
+# the sections the thesis's trees and counts show but its tables leave out, docs/corpus.md), tables
+# 6.5 and 6.6 on the thesis's car they were written for; nothing may ever touch a wall.
 @pytest.mark.parametrize("name,wanted,at_least", [
     ("table_6_5_maze1_path1", {"goal_reached": True}, 20),
-    ("table_6_6_maze1_path2", {"goal_reached": True}, 16),
+    ("table_6_6_maze1_path2", {"goal_reached": True}, 20),
     ("table_6_7_maze1_path3", {"ball_seen_at_end": True, "goal_reached": True}, 20),
     ("table_6_8_maze2_path1", {"ball_seen_at_end": True}, 20),
     ("table_6_9_maze2_path2", {"goal_reached": True}, 20)])
@@ -133,7 +135,7 @@ def test_obstacle_mission_turning_in_place_needs_the_safety_stop():
     toward the box; the safety stop prevents the contact (docs/corpus.md). An honest failure, not a
     collision."""
     for seed in range(3):
-        s = run("table_6_3_complex2", seed, record_trace=False).summary
+        s = run("table_6_3_complex2", seed, record_trace=False, spec=RoverSpec()).summary
         assert (s["outcome"], s["collisions"], s["goal_reached"]) == ("safety_stop", 0, False), s
 
 
@@ -144,7 +146,7 @@ def test_obstacle_mission_goes_round_the_box_on_the_thesis_car():
     radius = mission("table_6_3_complex2").program.turning_radius
     assert radius == 10.0
     for seed in range(3):
-        s = run("table_6_3_complex2", seed, record_trace=False, spec=RoverSpec(turning_radius=radius)).summary
+        s = run("table_6_3_complex2", seed, record_trace=False).summary
         assert (s["outcome"], s["collisions"], s["safety_stops"], s["goal_reached"]) == ("completed", 0, 0, True), s
 
 
@@ -659,6 +661,19 @@ def test_follow_the_maze_in_maze1_with_other_corridors(scale):
     world = to_world(variant(load_world("maze1"), scale, 2.0, seed=5))
     s = simulate(mission("table_6_7_maze1_path3").instructions, world, seed=5, record_trace=False).summary
     assert (s["outcome"], s["collisions"], s["ball_seen_at_end"], s["goal_reached"]) == ("completed", 0, True, True), s
+
+
+@pytest.mark.parametrize("name", ["table_6_5_maze1_path1", "table_6_6_maze1_path2"])
+def test_the_hand_written_paths_fit_corridors_a_quarter_narrower_on_their_car(name):
+    """Maze 1 with 36-in corridors: the 30-in stop at the first leg's end leaves the rover near the
+    cross corridor's edge; the car's arc carries it into the corridor (its `# turning-radius: 10`),
+    where a pivot left table 6.6 beside a wall end no sensor faced (6 collisions in 20 seeds)."""
+    from nlgraph.sim.generate import to_world, variant
+
+    world = to_world(variant(load_world("maze1"), 0.75, 0.0, seed=0))
+    for seed in (1, 2):
+        s = run(name, seed, world, record_trace=False).summary
+        assert (s["outcome"], s["collisions"], s["goal_reached"]) == ("completed", 0, True), (seed, s)
 
 
 def test_generated_mazes_are_perfect_and_seeded():
