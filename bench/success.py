@@ -97,19 +97,17 @@ def run_one(job: tuple) -> tuple:
 def jobs(seeds: int, mazes: int) -> list[tuple]:
     out = []
     for mission, (world, wanted) in MISSIONS.items():
-        for label, scale, jitter in VARIANTS:
-            if world == "open" and label != "as shipped":
-                continue  # an open room has no corridors to vary
-            radius = _written_for(mission)
-            for seed in range(seeds):
-                out.append((mission, label, mission, ("variant", world, scale, jitter, seed), seed, wanted, radius))
-                if radius:  # and on the default rover, whose turns pivot in place
-                    out.append((f"{mission} {IN_PLACE}", label, mission, ("variant", world, scale, jitter, seed),
-                                seed, wanted, 0.0))
+        radius = _written_for(mission)
+        columns = [(label, (world, scale, jitter)) for label, scale, jitter in VARIANTS
+                   if world != "open" or label == "as shipped"]  # an open room has no corridors to vary
         if world == "maze1":  # the ball where nobody placed it for the camera: the end of the last leg
+            columns.append(("ball at the leg's end", ("maze1_end", 1.0, 0.0)))
+        for label, (base, scale, jitter) in columns:
             for seed in range(seeds):
-                out.append((mission, "ball at the leg's end", mission, ("variant", "maze1_end", 1.0, 0.0, seed), seed,
-                            wanted, 0.0))
+                out.append((mission, label, mission, ("variant", base, scale, jitter, seed), seed, wanted, radius))
+                if radius:  # and on the default rover, whose turns pivot in place
+                    out.append((f"{mission} {IN_PLACE}", label, mission, ("variant", base, scale, jitter, seed),
+                                seed, wanted, 0.0))
     for mission in (MAZE_MISSION, *WRITTEN):
         for width in MAZE_WIDTHS:
             for k in range(mazes):
