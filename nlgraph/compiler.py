@@ -18,7 +18,8 @@ from nlgraph.grammar.keyterms import keyterms, measured_last
 from nlgraph.grammar.terms import UNKNOWN
 from nlgraph.grammar.parse import accepted_after
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
-from nlgraph.grammar.sentences import Sentence, header_directive, sentences, trailing_comments, world_directive
+from nlgraph.grammar.sentences import (Sentence, header_directive, list_numbering, sentences, trailing_comments,
+                                       world_directive)
 from nlgraph.instruction import Instruction
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.blocks import ParsedSentence, blocks
@@ -162,6 +163,7 @@ def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = 
     diagnostics.extend(_instruction_comments(source, context.lexicon))  # the user's text only, not macro templates
     turning_radius, refused = _turning_radius(source)
     diagnostics.extend(refused)
+    diagnostics.extend(list_numbering(source))
     diagnostics.sort(key=lambda d: (d.span.start, d.severity != "error"))
     if not any(not isinstance(s, ir.Define) for s in statements) and not has_errors(diagnostics):
         diagnostics.append(fail("E200", "the mission has no instructions", source.span(0, 0),

@@ -8,7 +8,7 @@ from functools import lru_cache
 
 from nltk.tokenize.punkt import PunktSentenceTokenizer
 
-from nlgraph.diagnostics import Source, Span
+from nlgraph.diagnostics import Diagnostic, Source, Span, fail
 
 
 @dataclass(frozen=True, slots=True)
@@ -28,8 +28,8 @@ _LINE = re.compile(r"[^\n]*\n?")
 _NUMBER_STOP = re.compile(r"(?<=\d)\.(?=\s+[A-Za-z])")  # "set the speed to 25. move forward"
 _INNER_STOP = re.compile(r"[.!?]")  # a full stop (or ! ?) before a chunk's last character
 _EMPHASIS = re.compile(r"[.!]+")  # "stop!!": Punkt cuts the second `!` off as a sentence of its own
-# "1. move forward", "2) turn left", "- stop", "* stop": a list marker is not part of the step
-_LIST_MARKER = re.compile(r"(?:\d{1,3}[.)]|[-*•])\s+")
+# "1. move forward", "2) turn left", "Step 3: stop", "- stop", "* stop": a list marker is not part of the step
+_LIST_MARKER = re.compile(r"(?:(?i:step)\s+(\d{1,3})\s*[.):]|(\d{1,3})[.)]|[-*•])\s+")
 
 
 @lru_cache(maxsize=1)
@@ -80,6 +80,32 @@ def trailing_comments(source: Source) -> list[Sentence]:
         end = line_start + len(raw.rstrip())
         if end > start:
             found.append(Sentence(source.text[start:end], source.span(start, end), 0, 0))
+    return found
+
+
+def list_numbering(source: Source) -> list[Diagnostic]:
+    """E218 where a numbered step comes after a step with a higher number (`2. turn left` then
+    `1. move forward`): the steps run in the order written, which is not the order the numbers give.
+    The same number again (Markdown's `1.` `1.` `1.`) or a number skipped keeps the written order."""
+    found = []
+    previous: tuple[int, str] | None = None  # the last step's number and its text
+    for line_start, raw, comment in _lines(source.text):
+        stripped = (raw[:comment] if comment >= 0 else raw).strip()
+        if not stripped:
+            continue  # a blank or comment line does not end a list
+        marker = _LIST_MARKER.match(stripped)
+        digits = marker and (marker.group(1) or marker.group(2))
+        if not digits:
+            previous = None
+            continue
+        number = int(digits)
+        at = line_start + raw.index(digits, len(raw) - len(raw.lstrip()))
+        if previous is not None and number < previous[0]:
+            found.append(fail("E218", f"step {number} comes after step {previous[0]}: nlgraph runs the steps in the "
+                                      "order they are written, not in the order of their numbers",
+                              source.span(at, at + len(digits)),
+                              f"renumber the steps, or move this one before step {previous[0]} (`{previous[1]}`)"))
+        previous = (number, stripped[marker.end():].strip())
     return found
 
 
