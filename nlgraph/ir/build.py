@@ -662,7 +662,31 @@ def build(terms: list[KeyTerm], source: Source, sentence: Span) -> tuple[list[It
         first = items[0]
         items[0] = dataclasses.replace(first, span=source.span(sentence.start, first.span.end))
     return items, also, warnings + _implied_comparisons(items) + _counts_after_several(items, source) + \
-        _and_within_or(items)
+        _and_within_or(items) + _semicolons_in_bodies(items, source)
+
+
+def _semicolons_in_bodies(items, source: Source) -> list[Diagnostic]:
+    """E219 for a semicolon between two actions after `if C,` `while C,` (any head): the body runs to
+    the sentence's end (thesis §4.2.1), but a semicolon reads as the end of a clause, so the action
+    after it may be meant to run after the loop or the choice. Either reading would be a guess."""
+    found = []
+    head, acted, pending = None, False, None
+    for item in items:
+        if isinstance(item, Head):
+            head, acted, pending = item, False, None
+        elif isinstance(item, Sep):
+            if head is not None and acted and ";" in source.text[item.span.start:item.span.end]:
+                pending = item
+        else:
+            if pending is not None:
+                found.append(fail("E219", f"a semicolon inside `{source.text[head.span.start:head.span.end]}`: does "
+                                          f"`{source.text[item.span.start:item.span.end]}` belong to it?", pending.span,
+                                  "keep it in with a comma (`…, A, B`: the body runs to the sentence's end), or end "
+                                  "the sentence with a full stop to run it afterwards (`…, A. B`)"))
+                head = None
+            pending = None
+            acted = True
+    return found
 
 
 def _and_within_or(items) -> list[Diagnostic]:
