@@ -107,6 +107,9 @@ terms:
 
   # ---- Repetition (the thesis's future work: "for loop" with counts and timing)
   - {category: Repetition, name: Keep, token: KEEP, value: keep, values: [keep, continue, carry on], inflect: verb}
+  # `do so` stands for an action: the one a `can` condition just tested ("if the car can turn left, do so"),
+  # never skipped; anywhere else it is an error (nlgraph/grammar/rewrite.py)
+  - {category: Repetition, name: Do so, token: DO_SO, values: [do so, do it, do that]}
   - {category: Repetition, name: Repeat, token: REPEAT, value: repeat, values: [repeat, do this, do the following, do these steps], inflect: verb}
   - {category: Repetition, name: Times, token: TIMES, value: times, values: [times, time]}
   # `N times` is read as one COUNT term; these say it in one word

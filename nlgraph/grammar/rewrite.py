@@ -233,7 +233,42 @@ def _or_more(terms: list[KeyTerm]) -> list[KeyTerm]:
     return out
 
 
+_DO_SO_HELP = ("`do so` stands for an action, and here no `can` condition just before it names one: write the "
+               "action (`turn left`; to do it again, `turn left twice`); `do so` is read only right after the condition "
+               "it repeats, as in `if the car can turn left, do so`")
+
+
+def _do_so(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"If the car can turn left, do so" (`do it`, `do that`) is "…, turn left": the action the `can`
+    condition right before it tested. Anywhere else `do so` is REFUSED: dropped, it would leave the
+    condition with another action or none ("if you can turn left, do so and move forward")."""
+    out: list[KeyTerm] = []
+    for term in terms:
+        if term.type != "DO_SO":
+            out.append(term)
+            continue
+        action = _tested_action(out)
+        out += [KeyTerm(t.type, t.value, term.span, term.text) for t in action] if action else \
+            [KeyTerm(REFUSED, _DO_SO_HELP, term.span, term.text)]
+    return out
+
+
+def _tested_action(before: list[KeyTerm]) -> list[KeyTerm]:
+    """The action of an `if|when [the car] can ACTION,` that `before` ends with, or []."""
+    if not before or before[-1].type != "COMMA":
+        return []
+    head = next((j for j in range(len(before) - 2, -1, -1) if before[j].type in CONDITION_WORDS), None)
+    if head is None or before[head].type not in ("IF", "WHEN"):
+        return []
+    tested = [t for t in before[head + 1:-1] if t.type != "CAR"]
+    if len(tested) < 2 or tested[0].type != "CAN" or tested[1].type not in ACTION_STARTS or \
+            any(t.type in ("NOT", "COMMA", "AND", "OR", "CAN") for t in tested[1:]):
+        return []
+    return tested[1:]
+
+
 # each reading and the terms it starts from, in the order they apply
 _READINGS = ((_if_not, {"IF", "UNLESS"}), (_repeat_until, {"REPEAT"}), (_comparison_verbs, {"GET", "NOT"}),
              (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}),
-             (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}), (_or_more, {"OR"}))
+             (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}), (_do_so, {"DO_SO"}),
+             (_or_more, {"OR"}))
