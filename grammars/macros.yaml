@@ -1,7 +1,8 @@
 # Macros (thesis §4.2.2): complex instructions written as simpler English, compiled by the same
 # grammar. `{name}` fills in an argument: `direction`/`side` (left or right), `other_side` (the
 # opposite side), `setpoint` (the distance to hold: a number of inches or a quantity such as
-# `the measurement value`). A macro has a `body` (statements), or a `condition` with an optional
+# `the measurement value`), `unheld` (the macro's `measured_setpoint` text when the setpoint is a
+# quantity, empty when it is a number). A macro has a `body` (statements), or a `condition` with an optional
 # `prelude` (the measurements the condition needs, run before it is tested). A `navigate` body, if
 # given, is the step used when the macro alone is repeated until the camera sees the ball (it finds
 # its own way); a loop that tests a distance, or runs for a time, uses `body`. `cases` chooses a
@@ -76,11 +77,16 @@ macros:
       36 to 60 inches; turning at the opening's near edge clips its corner), turn left, and go on
       until the new corridor's left wall is beside the rover (under 34 inches: the gap between the
       thresholds keeps a wall's edge from reading as an opening). The way ahead clear (over 20
-      inches): hold the left wall at the setpoint. Blocked ahead: stop and look ahead and then to
+      inches): hold the left wall at the setpoint (a measured one over 44 inches read an opening, so
+      then 20 inches). Blocked ahead: stop and look ahead and then to
       the right for the ball (passing a ball in the middle of a wide dead end, the rover sees it
       only there); if it is not there, take an opening on the right (over 44 inches), else turn
       around. Every forward move is guarded by the front sensor.
     defaults: {setpoint: the measurement value, side: left}
+    # A measured setpoint over 44 inches read an opening, not a wall (the rover looked up a corridor
+    # as it measured): no corridor of 36 to 60 inches lets the rover hold it, so it holds 20 inches,
+    # the default, instead. Filled in as {unheld} when the setpoint is a quantity; a number is held as written.
+    measured_setpoint: &unheld " or {setpoint} is greater than 44 inches and the {side} distance is greater than 20 inches"
     body: &hand_on_the_wall |
       pan the camera {side}
       get the {side} distance
@@ -94,7 +100,7 @@ macros:
           while the {side} distance is greater than 34 inches and the forward distance is greater than 20 inches, get the {side} distance, move forward.
           stop
       otherwise if the forward distance is greater than 20 inches:
-          if the {side} distance is greater than {setpoint}, veer {side}.
+          if the {side} distance is greater than {setpoint}{unheld}, veer {side}.
           otherwise, veer {other_side}.
       otherwise:
           stop
@@ -119,6 +125,7 @@ macros:
       the maze` above, with this side's hand (the left hand is the maze's own rule). On its own it
       repeats until the wall ahead is within 30 inches.
     defaults: {setpoint: the measurement value}
+    measured_setpoint: *unheld  # for the `navigate` step, the maze's own
     body: |
       pan the camera {side}
       get the {side} distance

@@ -676,6 +676,20 @@ def test_the_hand_written_paths_fit_corridors_a_quarter_narrower_on_their_car(na
         assert (s["outcome"], s["collisions"], s["goal_reached"]) == ("completed", 0, True), (seed, s)
 
 
+def test_a_setpoint_measured_up_an_open_corridor_is_not_held():
+    """Table 6.7 in a generated maze with the rover set down facing the start cell's wall, its only
+    opening on the left: `get the left distance` then reads up the open corridor (over 100 in), a
+    setpoint no corridor lets it hold. Held as written, the rover veered into the far wall (9 of 9
+    runs of 36-60-in mazes: collisions); over 44 in it is an opening's reading, and the step holds
+    the default 20 in instead."""
+    from nlgraph.sim.generate import maze, to_world
+
+    data = maze(5, 5, 48.0, 0)
+    data["start"]["heading"] = (data["start"]["heading"] + 270.0) % 360.0
+    s = simulate(mission("table_6_7_maze1_path3").instructions, to_world(data), seed=0, record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
+
+
 def test_generated_mazes_are_perfect_and_seeded():
     from nlgraph.sim.generate import maze
 

@@ -37,6 +37,7 @@ class Macro:
     argument: str | None = None
     cases: tuple[tuple[str, Macro], ...] = ()
     description: str = ""
+    measured_setpoint: str = ""  # filled in as {unheld} when the setpoint is a quantity, not a number
 
 
 def _macro(name: str, data: dict) -> Macro:
@@ -44,7 +45,8 @@ def _macro(name: str, data: dict) -> Macro:
     return Macro(name, data.get("body"), data.get("navigate"), data.get("prelude"), data.get("condition"),
                  data.get("standalone"),
                  tuple((str(k), str(v)) for k, v in (data.get("defaults") or {}).items()),
-                 data.get("argument"), cases, str(data.get("description", "")).strip())
+                 data.get("argument"), cases, str(data.get("description", "")).strip(),
+                 str(data.get("measured_setpoint", "")))
 
 
 @lru_cache(maxsize=1)
@@ -128,6 +130,8 @@ def _args(macro: Macro, node_args, setpoint: ir.Value | None) -> dict[str, str]:
         args["other_side"] = OTHER_SIDE[args["side"]]
     if setpoint is not None:
         args["setpoint"] = english(setpoint)
+    measured = setpoint is None or isinstance(setpoint, ir.Var)  # the default setpoint is the measurement value
+    args["unheld"] = macro.measured_setpoint.format(**args) if measured and "setpoint" in args else ""
     return args
 
 
