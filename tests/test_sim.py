@@ -679,8 +679,8 @@ def test_the_hand_written_paths_fit_corridors_a_quarter_narrower_on_their_car(na
 def test_a_setpoint_measured_up_an_open_corridor_is_not_held():
     """Table 6.7 in a generated maze with the rover set down facing the start cell's wall, its only
     opening on the left: `get the left distance` then reads up the open corridor (over 100 in), a
-    setpoint no corridor lets it hold. Held as written, the rover veered into the far wall (9 of 9
-    runs of 36-60-in mazes: collisions); over 44 in it is an opening's reading, and the step holds
+    setpoint no corridor lets it hold. Held as written, the rover veered toward the far wall (9 of 9
+    runs of 36-60-in mazes failed, 6 with a collision); over 44 in it is an opening's reading, and the step holds
     the default 20 in instead."""
     from nlgraph.sim.generate import maze, to_world
 
