@@ -9,6 +9,7 @@ not block still lets the world move.
 from __future__ import annotations
 
 import math
+import operator
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -37,12 +38,14 @@ class Event:
     detail: dict
 
 
+_OPERATORS = {"less": operator.lt, "greater": operator.gt, "equal": lambda a, b: abs(a - b) < 0.5,
+              "not_equal": lambda a, b: abs(a - b) >= 0.5, "less_equal": operator.le, "greater_equal": operator.ge}
+
+
 def compare(left, op: str, right) -> bool:
     if isinstance(left, bool) or isinstance(right, bool):
         return (bool(left) == bool(right)) == (op == "equal") if op in ("equal", "not_equal") else False
-    return {"less": left < right, "greater": left > right, "equal": abs(left - right) < 0.5,
-            "not_equal": abs(left - right) >= 0.5, "less_equal": left <= right,
-            "greater_equal": left >= right}[op]
+    return _OPERATORS[op](left, right)
 
 
 def _default(name: str) -> float | bool:
