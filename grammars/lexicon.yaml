@@ -107,6 +107,9 @@ terms:
 
   # ---- Repetition (the thesis's future work: "for loop" with counts and timing)
   - {category: Repetition, name: Keep, token: KEEP, value: keep, values: [keep, continue, carry on], inflect: verb}
+  # a turn begun has no end of its own: `start turning left` turns on, as `keep turning left` does, not the
+  # default 90° (`start` elsewhere is filler: `start moving forward`, `start by turning left`)
+  - {category: Repetition, name: Start turning, tokens: [KEEP, TURN], values: [start turning, starts turning, begin turning, begins turning, start to turn, starts to turn, begin to turn, begins to turn, start rotating, begin rotating, start to rotate, begin to rotate, start spinning, begin spinning, start to spin, begin to spin]}
   # `do so` stands for an action: the one a `can` condition just tested ("if the car can turn left, do so"),
   # never skipped; anywhere else it is an error (nlgraph/grammar/rewrite.py)
   - {category: Repetition, name: Do so, token: DO_SO, values: [do so, do it, do that]}

@@ -267,8 +267,26 @@ def _tested_action(before: list[KeyTerm]) -> list[KeyTerm]:
     return tested[1:]
 
 
+def _turn_and_stop_when(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"turn left and stop when the camera sees the ball" is "turn left until …": the stop when C
+    says the turn goes on until C, not the default 90° and then a wait for C with the rover at rest
+    (which waits for ever when C did not come true in those 90°). Only a turn to a side with no
+    angle of its own, and only `and stop when` ("turn left 30 degrees and stop when …", "…, then stop
+    when …" keep their order)."""
+    out = list(terms)
+    for k in range(len(out) - 3, 0, -1):
+        if [t.type for t in out[k:k + 3]] != ["AND", "STOP", "WHEN"] or out[k].text.lower() != "and":
+            continue
+        j = k - 1 if out[k - 1].type == "PACE" else k
+        if j >= 2 and out[j - 1].type in ("LEFT", "RIGHT") and out[j - 2].type == "TURN" and \
+                not (j >= 3 and out[j - 3].type == "KEEP"):
+            out[k:k + 3] = [KeyTerm("UNTIL", "until", out[k].span.to(out[k + 2].span),
+                                    f"{out[k].text} {out[k + 1].text} {out[k + 2].text}")]
+    return out
+
+
 # each reading and the terms it starts from, in the order they apply
 _READINGS = ((_if_not, {"IF", "UNLESS"}), (_repeat_until, {"REPEAT"}), (_comparison_verbs, {"GET", "NOT"}),
              (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}),
              (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}), (_do_so, {"DO_SO"}),
-             (_or_more, {"OR"}))
+             (_turn_and_stop_when, {"STOP"}), (_or_more, {"OR"}))

@@ -176,7 +176,8 @@ class _Assembler:
                     in_loop = isinstance(head_before, Head) and head_before.kind in ("while", "until")
                     if not in_loop and (_steps(item.action) or not isinstance(item.action, MOTIONS)):
                         self.errors.append(fail(
-                            "E203", "missing information: `keep …` needs to know when to stop", item.span,
+                            "E203", "missing information: an action that goes on (`keep …`, `start turning …`) needs to know "
+                            "when to stop", item.span,
                             "add a condition right after it, e.g. `keep turning right 5 degrees until the "
                             "camera sees the ball`"))
                         continue
