@@ -218,6 +218,14 @@ class _Assembler:
                 actions_here = []
             elif item.kind in ("until", "while") and last is not None and _repeats(last):
                 # "keep turning right 5 degrees until C", "turn right 5 degrees until C": again and again
+                if _measured_drive(last):
+                    self.errors.append(fail(
+                        "E224", f"a drive with a length or a time of its own, then `{_describe(item)}`: that far, or "
+                        "until the condition holds? (repeated until it holds, the drive would go past its length)",
+                        last.span.to(item.span),
+                        "to stop when the condition holds, drop the length (`move forward until the forward distance "
+                        "is less than 20 inches`); to drive in steps, say so: `keep moving forward 6 inches until …`"))
+                    return
                 self.body().pop()
                 action = last.action if isinstance(last, Keep) else last
                 condition = ir.negate(item.test) if item.kind == "until" else item.test
@@ -306,6 +314,13 @@ def _bounded(action) -> bool:
     if isinstance(action, ir.Veer):
         return action.seconds is not None
     return isinstance(action, ir.Wait)
+
+
+def _measured_drive(item) -> bool:
+    """A drive given its own length or time, not asked to go on ("move forward 2 feet" before an
+    `until`: 2 feet, or until? `keep moving forward 6 inches until C` says steps)."""
+    return isinstance(item, ir.Move) and (item.inches is not None or item.seconds is not None) or \
+        isinstance(item, ir.Veer) and item.seconds is not None
 
 
 def _repeats(item) -> bool:
