@@ -267,21 +267,32 @@ def _tested_action(before: list[KeyTerm]) -> list[KeyTerm]:
     return tested[1:]
 
 
+_STOP_WHEN_HELP = ("the motion before `and stop when` ends by itself (its length, angle or time), so the stop "
+                   "would wait, the rover at rest, for the condition: say which you mean, e.g. `move forward until "
+                   "the forward distance is less than 20 inches` (stop at the condition), or `move forward 2 feet. "
+                   "wait until …` (both)")
+
+
 def _turn_and_stop_when(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"turn left and stop when the camera sees the ball" is "turn left until …": the stop when C
     says the turn goes on until C, not the default 90° and then a wait for C with the rover at rest
-    (which waits for ever when C did not come true in those 90°). Only a turn to a side with no
-    angle of its own, and only `and stop when` ("turn left 30 degrees and stop when …", "…, then stop
-    when …" keep their order)."""
+    (which waits for ever when C did not come true in those 90°). After a motion with an amount of
+    its own ("move forward 2 feet and stop when C", "turn left 30 degrees and …") the stop would
+    only wait: REFUSED. `…, then stop when C` keeps its order."""
     out = list(terms)
     for k in range(len(out) - 3, 0, -1):
         if [t.type for t in out[k:k + 3]] != ["AND", "STOP", "WHEN"] or out[k].text.lower() != "and":
             continue
-        j = k - 1 if out[k - 1].type == "PACE" else k
-        if j >= 2 and out[j - 1].type in ("LEFT", "RIGHT") and out[j - 2].type == "TURN" and \
-                not (j >= 3 and out[j - 3].type == "KEEP"):
-            out[k:k + 3] = [KeyTerm("UNTIL", "until", out[k].span.to(out[k + 2].span),
-                                    f"{out[k].text} {out[k + 1].text} {out[k + 2].text}")]
+        verb = next((j for j in range(k - 1, -1, -1) if out[j].type in ACTION_STARTS), None)
+        if verb is None or out[verb].type not in ("MOVE", "TURN", "VEER") or (verb and out[verb - 1].type == "KEEP"):
+            continue
+        span, text = out[k].span.to(out[k + 2].span), f"{out[k].text} {out[k + 1].text} {out[k + 2].text}"
+        between = [t.type for t in out[verb + 1:k]]
+        if {"NUMBER", "FOR", "AROUND"} & set(between):
+            out[k:k + 3] = [KeyTerm(REFUSED, _STOP_WHEN_HELP, span, text)]
+        elif out[verb].type == "TURN" and set(between) <= {"LEFT", "RIGHT", "PACE", "CAR"} and \
+                {"LEFT", "RIGHT"} & set(between):
+            out[k:k + 3] = [KeyTerm("UNTIL", "until", span, text)]
     return out
 
 
