@@ -267,37 +267,78 @@ def _tested_action(before: list[KeyTerm]) -> list[KeyTerm]:
     return tested[1:]
 
 
-_STOP_WHEN_HELP = ("the motion before `and stop when` ends by itself (its length, angle or time), so the stop "
+_STOP_WHEN_HELP = ("the motion before this `stop when` ends by itself (its length, angle or time), so the stop "
                    "would wait, the rover at rest, for the condition: say which you mean, e.g. `move forward until "
                    "the forward distance is less than 20 inches` (stop at the condition), or `move forward 2 feet. "
                    "wait until …` (both)")
 
 
+def _says_stop_when(terms: list[KeyTerm], k: int) -> bool:
+    """Whether the three terms from k say "stop when" right after a motion: `and stop when|once …`,
+    or the participle `, stopping if|when …` (a guard on the motion: "move forward, stopping if the
+    forward distance is less than 10 inches"). `…, then stop when C` keeps its order."""
+    types = [t.type for t in terms[k:k + 3]]
+    if types == ["AND", "STOP", "WHEN"]:
+        return terms[k].text.lower() == "and"
+    return types in (["COMMA", "STOP", "IF"], ["COMMA", "STOP", "WHEN"]) and terms[k + 1].text.lower() == "stopping"
+
+
 def _turn_and_stop_when(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"turn left and stop when the camera sees the ball" is "turn left until …": the stop when C
     says the turn goes on until C, not the default 90° and then a wait for C with the rover at rest
-    (which waits for ever when C did not come true in those 90°). After a motion with an amount of
-    its own ("move forward 2 feet and stop when C", "turn left 30 degrees and …") the stop would
-    only wait: REFUSED. `…, then stop when C` keeps its order."""
+    (which waits for ever when C did not come true in those 90°); so is `move forward, stopping if
+    C`, not a drive and one test. After a motion with an amount of its own ("move forward 2 feet and
+    stop when C", "turn left 30 degrees and …") the stop would only wait: REFUSED."""
     out = list(terms)
     for k in range(len(out) - 3, 0, -1):
-        if [t.type for t in out[k:k + 3]] != ["AND", "STOP", "WHEN"] or out[k].text.lower() != "and":
+        if not _says_stop_when(out, k):
             continue
         verb = next((j for j in range(k - 1, -1, -1) if out[j].type in ACTION_STARTS), None)
         if verb is None or out[verb].type not in ("MOVE", "TURN", "VEER") or (verb and out[verb - 1].type == "KEEP"):
             continue
-        span, text = out[k].span.to(out[k + 2].span), f"{out[k].text} {out[k + 1].text} {out[k + 2].text}"
         between = [t.type for t in out[verb + 1:k]]
         if {"NUMBER", "FOR", "AROUND"} & set(between):
-            out[k:k + 3] = [KeyTerm(REFUSED, _STOP_WHEN_HELP, span, text)]
+            start = k + 1 if out[k].type == "COMMA" else k  # the comma stays a comma
+            out[start:k + 3] = [KeyTerm(REFUSED, _STOP_WHEN_HELP, out[start].span.to(out[k + 2].span),
+                                        " ".join(t.text for t in out[start:k + 3]))]
         elif out[verb].type == "TURN" and set(between) <= {"LEFT", "RIGHT", "PACE", "CAR"} and \
-                {"LEFT", "RIGHT"} & set(between):
-            out[k:k + 3] = [KeyTerm("UNTIL", "until", span, text)]
+                {"LEFT", "RIGHT"} & set(between) or out[verb].type in ("MOVE", "VEER") and out[k].type == "COMMA":
+            out[k:k + 3] = [KeyTerm("UNTIL", "until", out[k].span.to(out[k + 2].span),
+                                    " ".join(t.text for t in out[k:k + 3]))]
     return out
 
 
+def _scale(unit: KeyTerm) -> float:
+    _, _, scale = unit.value.partition("*")
+    return float(scale) if scale else 1.0
+
+
+def _compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"2 feet 6 inches" is 30 inches and "1 minute and 30 seconds" 90 seconds: an amount in a unit,
+    then (after an optional `and`) one in a smaller unit of the same kind is their sum, in the
+    smaller unit. Not two amounts of one unit ("turn left 90 degrees and 30 degrees")."""
+    out: list[KeyTerm] = []
+    k = 0
+    while k < len(terms):
+        gap = 1 if k + 2 < len(terms) and terms[k + 2].type == "AND" else 0
+        first, unit, second = terms[k], terms[k + 1:k + 2], terms[k + 2 + gap:k + 4 + gap]
+        if first.type == "NUMBER" and unit and unit[0].type in _UNIT_TYPES and len(second) == 2 and \
+                second[0].type == "NUMBER" and second[1].type == unit[0].type and _scale(second[1]) < _scale(unit[0]):
+            total = float(first.value) * _scale(unit[0]) / _scale(second[1]) + float(second[0].value)
+            text = " ".join(t.text for t in terms[k:k + 3 + gap])
+            out += [KeyTerm("NUMBER", repr(total), first.span.to(second[0].span), text), second[1]]
+            k += 4 + gap
+            continue
+        out.append(first)
+        k += 1
+    return out
+
+
+_UNIT_TYPES = frozenset({"INCHES", "SECONDS", "DEGREES"})
+
+
 # each reading and the terms it starts from, in the order they apply
-_READINGS = ((_if_not, {"IF", "UNLESS"}), (_repeat_until, {"REPEAT"}), (_comparison_verbs, {"GET", "NOT"}),
-             (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}),
-             (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}), (_do_so, {"DO_SO"}),
-             (_turn_and_stop_when, {"STOP"}), (_or_more, {"OR"}))
+_READINGS = ((_compound_amounts, {"NUMBER"}), (_if_not, {"IF", "UNLESS"}), (_repeat_until, {"REPEAT"}),
+             (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}),
+             (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}),
+             (_do_so, {"DO_SO"}), (_turn_and_stop_when, {"STOP"}), (_or_more, {"OR"}))
