@@ -308,6 +308,9 @@ def _turn_and_stop_when(terms: list[KeyTerm]) -> list[KeyTerm]:
     return out
 
 
+_UNIT_TYPES = frozenset({"INCHES", "SECONDS", "DEGREES"})
+
+
 def _scale(unit: KeyTerm) -> float:
     _, _, scale = unit.value.partition("*")
     return float(scale) if scale else 1.0
@@ -332,9 +335,6 @@ def _compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
         out.append(first)
         k += 1
     return out
-
-
-_UNIT_TYPES = frozenset({"INCHES", "SECONDS", "DEGREES"})
 
 
 # each reading and the terms it starts from, in the order they apply
