@@ -94,8 +94,8 @@ def list_numbering(source: Source) -> list[Diagnostic]:
         if not stripped:
             continue  # a blank or comment line does not end a list
         marker = _LIST_MARKER.match(stripped)
-        digits = marker and (marker.group(1) or marker.group(2))
-        if not digits:
+        digits = (marker.group(1) or marker.group(2)) if marker else None
+        if marker is None or digits is None:
             previous = None
             continue
         number = int(digits)

@@ -678,7 +678,7 @@ def _semicolons_in_bodies(items, source: Source) -> list[Diagnostic]:
             if head is not None and acted and ";" in source.text[item.span.start:item.span.end]:
                 pending = item
         else:
-            if pending is not None:
+            if pending is not None and head is not None:
                 found.append(fail("E219", f"a semicolon inside `{source.text[head.span.start:head.span.end]}`: does "
                                           f"`{source.text[item.span.start:item.span.end]}` belong to it?", pending.span,
                                   "keep it in with a comma (`…, A, B`: the body runs to the sentence's end), or end "
