@@ -283,7 +283,7 @@ def _says_stop_when(terms: list[KeyTerm], k: int) -> bool:
     return types in (["COMMA", "STOP", "IF"], ["COMMA", "STOP", "WHEN"]) and terms[k + 1].text.lower() == "stopping"
 
 
-def _turn_and_stop_when(terms: list[KeyTerm]) -> list[KeyTerm]:
+def _stop_when_after_a_motion(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"turn left and stop when the camera sees the ball" is "turn left until …": the stop when C
     says the turn goes on until C, not the default 90° and then a wait for C with the rover at rest
     (which waits for ever when C did not come true in those 90°); so is `move forward, stopping if
@@ -341,4 +341,4 @@ def _compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
 _READINGS = ((_compound_amounts, {"NUMBER"}), (_if_not, {"IF", "UNLESS"}), (_repeat_until, {"REPEAT"}),
              (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}),
              (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}),
-             (_do_so, {"DO_SO"}), (_turn_and_stop_when, {"STOP"}), (_or_more, {"OR"}))
+             (_do_so, {"DO_SO"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}))
