@@ -70,12 +70,15 @@ class Ros2Recorder:
         self._clock = clock
         self._sequence = 0
         self.messages = 0
+        self._heard: dict[int, threading.Event] = {}  # channel -> set once a message of it is written
+        self._channels: dict[str, int] = {}
         schemas: dict[str, int] = {}
         for topic in sorted(all_topic_names()):
             kind, depth = message_type(topic)
             if kind not in schemas:  # one schema per type, its .msg files read once
                 schemas[kind] = writer.register_schema(kind, "ros2msg", ros2_definition(kind).encode())
             channel = writer.register_channel(topic, "cdr", schemas[kind])
+            self._channels[topic], self._heard[channel] = channel, threading.Event()
             link.node.create_subscription(message_class(kind), topic,
                                           lambda data, channel=channel: self._write(channel, data), depth, raw=True)
             link.subscribed.add(topic)  # so the start waits for the nodes' publishers to reach the recorder
@@ -88,6 +91,13 @@ class Ros2Recorder:
             self._writer.add_message(channel, log_time=stamp, data=data, publish_time=stamp, sequence=self._sequence)
             self._sequence += 1
             self.messages += 1
+        self._heard[channel].set()
+
+    def wait_for(self, topic: str, seconds: float) -> bool:
+        """Wait (up to `seconds` of wall time) until a message on `topic` is written: the launcher
+        hears the broker's last status on a subscription of its own, and the executor may not yet
+        have handed the same message to this one when the run ends."""
+        return self._heard[self._channels[topic]].wait(seconds)
 
     def close(self) -> None:
         with self._lock:

@@ -42,6 +42,7 @@ START_TIMEOUT = 60.0  # wall seconds for every node to start, hear the others an
 # wall seconds a node has to exit after SIGTERM before it is killed: well above a ROS 2 node's own
 # bounded close (executor 1 s + spin thread 2 s), so only a hung node is killed, even on a loaded machine
 STOP_GRACE = 10.0
+STATUS_GRACE = 2.0  # wall seconds for the recorder to write the last status the launcher heard
 
 
 class LaunchError(RuntimeError):
@@ -274,6 +275,11 @@ class Launcher:
             lag = began + (robot.now - started_at) / self.rate - time.monotonic()
             if lag > 0:
                 time.sleep(lag)
+        if final is not None and self.recorder is not None and self.transport == "ros2":
+            from nlgraph.ros.bag import Ros2Recorder
+
+            assert isinstance(self.recorder, Ros2Recorder)
+            self.recorder.wait_for("/status", STATUS_GRACE)  # the recording holds how the run ended
         topics = self.link.topics()
         summary = self.summary(final, robot.now, time.monotonic() - began)
         return RosRun(summary, stopped_after, drive_after_restart, self.stop(), topics, robot.path)
