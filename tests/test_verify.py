@@ -157,8 +157,16 @@ def test_always_false():
 
 
 def test_ends_moving():
-    assert "V207" in codes(program("move forward"))
+    assert "V207" in codes(program("move forward. wait 2 seconds"))
     assert "V207" not in codes(program("move forward for 2 seconds"))
+
+
+def test_a_motion_the_program_ends_at_once_says_the_rover_does_not_make_it():
+    # the thesis's RUN example ("The car should move forward") stays a program; the warning says what it does
+    found = verify_instructions(program("the car should move forward"))
+    assert [(d.code, d.severity) for d in found] == [("V207", "warning")]
+    assert "the program ends right after it: the message broker then stops the rover at once, so it does not " \
+           "move forward" in found[0].message
 
 
 @pytest.mark.parametrize("text", ["move forward. turn left. stop", "move forward then back. stop",
@@ -167,9 +175,17 @@ def test_ends_moving():
                                   "while the forward distance is greater than 20 inches, move forward, turn left 10 "
                                   "degrees. stop"])
 def test_motion_replaced_at_once(text):
-    # the rover would not move at all: it must not pass silently
-    found = [d for d in verify_instructions(program(text)) if d.code == "V208"]
-    assert found and "replaces it at once: the rover does not move forward" in found[0].message
+    # the rover would not move at all, on every path: an error, the program does not run
+    found = [d for d in verify_instructions(program(text)) if d.code == "V211"]
+    assert found and found[0].severity == "error"
+    assert "replaces it at once: the rover does not move forward" in found[0].message
+
+
+def test_motion_replaced_at_once_on_some_paths_is_a_warning():
+    text = "move forward. if the left distance is greater than 30 inches, wait 2 seconds. turn left"
+    found = [(d.code, d.severity, d.message) for d in verify_instructions(program(text)) if d.code in ("V208", "V211")]
+    assert found == [("V208", "warning", "`move forward` has no end, and `turn left 90°` (line 1) replaces it at once "
+                      "on some paths: the rover does not move forward there")]
 
 
 def test_waiting_for_a_distance_to_equal_a_number_can_miss_it():
@@ -179,7 +195,7 @@ def test_waiting_for_a_distance_to_equal_a_number_can_miss_it():
 
 def test_motion_replaced_inside_the_sentence_of_a_loop_says_where_the_body_ends():
     found = [d for d in verify_instructions(program("while the forward distance is greater than 20 inches, move "
-                                                    "forward, then stop")) if d.code == "V208"]
+                                                    "forward, then stop")) if d.code == "V211"]
     assert found and "runs to the end of its sentence" in found[0].notes[0]
 
 

@@ -112,6 +112,43 @@ def _always(op: str, c: float) -> bool | None:
 
 
 @dataclass(frozen=True, slots=True)
+class AtOnce:
+    """What a motion without an end meets before any time passes, over every path from it."""
+
+    replacing: int | None  # the first other motion some path reaches
+    ends: bool  # some path reaches the program's end
+    lasts: bool  # some path reaches something that takes time, or the same motion again
+
+
+def _at_once(graph: ProgramGraph, start: int) -> AtOnce:
+    """Follow every path from the motion at `start` through GETs, SETs and tests, up to what takes
+    time (a RUN that waits, a `loop_wait`, a loop, whose next pass is the next tick)."""
+    instructions = graph.instructions
+    direction = instructions[start]["movement"].get("direction")
+    replacing, ends, lasts = None, False, False
+    seen = {start}
+    queue = deque(target for target, _ in graph.succ[start])
+    while queue and not (lasts and replacing is not None):  # then V208 is all there is to say
+        node = queue.popleft()
+        if node < 0:
+            ends = True
+            continue
+        if node in seen:
+            continue
+        seen.add(node)
+        ins = instructions[node]
+        kind = ins["inst_type"]
+        movement = ins.get("movement") if kind == "run" else None
+        if isinstance(movement, dict) and movement.get("direction") != direction:
+            replacing = node if replacing is None else replacing
+        elif isinstance(movement, dict) or kind in ("loop", "loop_wait") or (kind == "run" and awaited(ins["parameters"])):
+            lasts = True
+        else:
+            queue.extend(target for target, _ in graph.succ[node])
+    return AtOnce(replacing, ends, lasts)
+
+
+@dataclass(frozen=True, slots=True)
 class Flow:
     """The graph with its data-flow facts at the entry of every instruction."""
 
@@ -121,13 +158,15 @@ class Flow:
     pan: list[frozenset]
     motion: list[frozenset]
     reached: list[tuple[int, InstructionLike]]  # what some path reaches (the structural rules report the rest)
+    unended: list[tuple[int, AtOnce]]  # each reached motion without an end, and what it meets at once
 
     @classmethod
     def of(cls, graph: ProgramGraph) -> Flow:
         effects = [_effects(ins) for ins in graph.instructions]
         defined, pan, motion = _flow(graph.instructions, graph.succ, effects)
         reached = [(i, ins) for i, ins in enumerate(graph.instructions) if defined[i] is not None]
-        return cls(graph, effects, defined, pan, motion, reached)
+        unended = [(i, _at_once(graph, i)) for i, _ in reached if effects[i][2] is MOVING]
+        return cls(graph, effects, defined, pan, motion, reached, unended)
 
     def tests(self) -> Iterator[tuple[int, dict]]:
         """(instruction, comparison) for every comparison a reached test makes."""
@@ -258,62 +297,83 @@ def waits_can_end(flow: Flow) -> Findings:
                               "is 30 inches from the wall, stop`")
 
 
+def _said(ins: InstructionLike) -> str:
+    return describe_instruction({**ins, "movement": {k: v for k, v in ins["movement"].items() if k != "speed"}})
+
+
 @rule("V207", W, "the program can end with the rover still moving")
 def ends_stopped(flow: Flow) -> Findings:
+    for index, at_once in flow.unended:
+        if at_once.ends and at_once.replacing is None and not at_once.lasts:
+            what = _said(flow.graph.instructions[index])
+            yield index, warn("V207", f"`{what}` has no end, and the program ends right after it: the message broker "
+                              f"then stops the rover at once, so it does not {what}", flow.graph.span(index),
+                              _fix(what))
+            return  # one report is enough
+    if any(not at_once.lasts for _, at_once in flow.unended):
+        return  # V211 says it: the rover never made that motion
     for index in flow.graph.ends:
         if flow.defined[index] is not None and "moving" in (flow.effects[index][2] or flow.motion[index]):
             yield index, warn("V207", "the program can end with the rover still moving (the message broker "
                               "then stops it)", flow.graph.span(index), "end the mission with `stop`")
-            return  # one report is enough
+            return
 
 
-def _replacing_motion(flow: Flow, start: int) -> int | None:
-    """The first other motion some path reaches from the motion at `start` before any time passes:
-    through GETs, SETs and tests, up to a RUN that waits, a `loop_wait` or a loop (whose next pass
-    is the next tick)."""
-    instructions = flow.graph.instructions
-    direction = instructions[start]["movement"].get("direction")
-    seen = {start}
-    queue = deque(target for target, _ in flow.graph.succ[start])
-    while queue:
-        node = queue.popleft()
-        if node < 0 or node in seen:
+def _fix(what: str) -> str:
+    far = "" if what.startswith("veer") else f"`{what} 10 inches`, "
+    return (f"say how far, how long or until when, e.g. {far}`{what} for 2 seconds` or "
+            f"`{what} until the forward distance is less than 20 inches`")
+
+
+def _macro(ins: InstructionLike) -> str | None:
+    """The user's words of the macro this instruction came from (`follow the left wall`), if any."""
+    source = ins.get("source")
+    return source.get("text") if isinstance(source, dict) and source.get("macro") else None
+
+
+def _replaced(flow: Flow, index: int, replacing: int, code: str, severity: Severity, every_path: bool) -> Diagnostic:
+    ins = flow.graph.instructions[index]
+    what, macro = _said(ins), _macro(ins)
+    then = describe_instruction(flow.graph.instructions[replacing])
+    line = flow.graph.span(replacing).line
+    how = "at once" if every_path else "at once on some paths"
+    there = "" if every_path else " there"
+    if macro:  # the user wrote the macro's words, not its veer: say it in theirs
+        return Diagnostic(code, severity, f"`{macro}` steers by `{what}`, which has no end, and `{then}` (line {line}) "
+                          f"replaces it {how}: the rover does not {macro}{there}", flow.graph.span(index),
+                          f"make `{macro}` the last action of the loop's body, so that it goes on until the loop's "
+                          "next pass")
+    notes: tuple[str, ...] = ()
+    if flow.graph.tier(replacing) == flow.graph.tier(index) > 0 and line == flow.graph.span(index).line:
+        notes = (f"a loop's or an `if`'s body runs to the end of its sentence (thesis §4.2.1), so `{then}` "
+                 f"is part of it; to {then} after it, start a new sentence: `…, {what}. {then}`",)
+    return Diagnostic(code, severity, f"`{what}` has no end, and `{then}` (line {line}) replaces it {how}: the rover "
+                      f"does not {what}{there}", flow.graph.span(index), _fix(what), notes)
+
+
+def _lost(flow: Flow, every_path: bool) -> Iterator[tuple[int, int]]:
+    """(motion, the motion replacing it) where a motion is replaced at once on every path (or on
+    some paths only), once per use of a macro (its veers left and right are one sentence's)."""
+    reported = set()
+    for index, at_once in flow.unended:
+        if at_once.replacing is None or at_once.lasts == every_path:
             continue
-        seen.add(node)
-        ins = instructions[node]
-        kind = ins["inst_type"]
-        movement = ins.get("movement") if kind == "run" else None
-        if isinstance(movement, dict):
-            if movement.get("direction") != direction:
-                return node
-            continue
-        if kind in ("loop", "loop_wait") or (kind == "run" and awaited(ins["parameters"])):
-            continue
-        queue.extend(target for target, _ in flow.graph.succ[node])
-    return None
+        key = flow.graph.span(index) if _macro(flow.graph.instructions[index]) else index
+        if key not in reported:
+            reported.add(key)
+            yield index, at_once.replacing
 
 
-@rule("V208", W, "a motion without an end that the next motion replaces before any time passes")
+@rule("V211", E, "a motion without an end that, on every path, the next motion (or the program's end) replaces before any time passes")
+def motions_happen(flow: Flow) -> Findings:
+    for index, replacing in _lost(flow, every_path=True):
+        yield index, _replaced(flow, index, replacing, "V211", E, every_path=True)
+
+
+@rule("V208", W, "a motion without an end that the next motion replaces before any time passes, on some paths")
 def motions_last(flow: Flow) -> Findings:
-    for index, ins in flow.reached:
-        if flow.effects[index][2] is not MOVING:
-            continue
-        replacing = _replacing_motion(flow, index)
-        if replacing is not None:
-            movement = {k: v for k, v in ins["movement"].items() if k != "speed"}
-            what = describe_instruction({**ins, "movement": movement})
-            then = describe_instruction(flow.graph.instructions[replacing])
-            line = flow.graph.span(replacing).line
-            far = "" if what.startswith("veer") else f"`{what} 10 inches`, "
-            notes: tuple[str, ...] = ()
-            if flow.graph.tier(replacing) > 0 and flow.graph.span(replacing).line == flow.graph.span(index).line:
-                notes = (f"a loop's or an `if`'s body runs to the end of its sentence (thesis §4.2.1), so `{then}` "
-                         f"is part of it; to {then} after it, start a new sentence: `…, {what}. {then}`",)
-            yield index, Diagnostic(
-                "V208", WARNING, f"`{what}` has no end, and `{then}` (line {line}) replaces it at once: the rover does "
-                f"not {what}", flow.graph.span(index),
-                f"say how far, how long or until when, e.g. {far}`{what} for 2 seconds` or "
-                f"`{what} until the forward distance is less than 20 inches`", notes)
+    for index, replacing in _lost(flow, every_path=False):
+        yield index, _replaced(flow, index, replacing, "V208", W, every_path=False)
 
 
 @rule("V209", W, "a wait for a sensed distance to equal a number, which the rover can pass between two pings")
@@ -334,7 +394,8 @@ def waits_for_equal(flow: Flow) -> Findings:
 
 
 SEMANTIC_RULES = (measured_before_read, pan_faces_the_side_read, units_match, tests_can_differ,
-                  loop_conditions_change, loops_can_end, waits_can_end, ends_stopped, motions_last, waits_for_equal)
+                  loop_conditions_change, loops_can_end, waits_can_end, ends_stopped, motions_happen, motions_last,
+                  waits_for_equal)
 
 
 def check_semantics(graph: ProgramGraph) -> list[Diagnostic]:
