@@ -29,6 +29,7 @@ ACTION_STARTS = {"MOVE", "TURN", "PAN", "STOP", "GET", "SET", "AVOID", "FOLLOW",
 # Words that may be dropped to reach the closest sentence form: they never change what a
 # sentence means (a dropped NOT, number or direction would).
 DROPPABLE = {"IS", "TO", "FOR"}  # never THAN: "is than 30 inches" lost its comparison word
+DESTINATIONS = {"toward", "towards", "into"}  # a TO that names where to go: "drive toward it" is not "drive"
 MAX_DROPS = 2
 # where an action begins: after a separator or a conditional's words
 ACTION_BOUNDARIES = {"COMMA", "AND", "IF", "WHILE", "UNTIL", "WHEN", "OTHERWISE", "ALSO"}
@@ -340,6 +341,12 @@ def parse(terms: list[KeyTerm], sentence_span: Span, source: Source, transformer
                     "wall) or how far, so nlgraph does not guess", token.term.span,
                     "for how far, leave it out (`turn left 45 degrees`); for where to, say until when: `move "
                     "forward until the forward distance is less than 10 inches`")]) from None
+            if token is not None and token.type == "TO" and token.term.text.lower() in DESTINATIONS:
+                raise CompileError([fail(
+                    "E202", f"`{token.term.text}` names where to go, and nlgraph does not find a place by itself",
+                    token.term.span, "to drive toward the ball, turn until the camera sees it, then drive: `turn "
+                    "right 5 degrees until the camera sees the ball. move forward until the forward distance is "
+                    "less than 10 inches`")]) from None
             if (token is None or token.type == "$END" or token.type not in DROPPABLE
                     or len(dropped) >= MAX_DROPS or diagnostic.code == "E201" or len(kept) <= 1):
                 raise CompileError([first_error]) from None
