@@ -272,17 +272,32 @@ def _it_measured(terms: list[KeyTerm], following: list[str], measured_before: st
     of a sentence, what the sentences before it in the paragraph measured last: "Measure the left
     distance. If it is greater than 30 inches, turn left."). Anywhere else `it` is filler: "it
     should turn left", "if it can turn left", "if it is more than 30 inches from the wall" (the car)."""
+    last = terms[-1].type if terms else None
+    if last == "GET" and following[:1] not in (["as"], ["in"]):
+        return _it_tested(terms)
     measured = measured_last(terms)
     if measured is None and len(terms) == 1:
         measured = measured_before
     if measured is None:
         return ()
-    last = terms[-1].type
     stored = last == "SET" or last == "TO" and len(terms) >= 3 and terms[-2].type == "VAR" and terms[-3].type == "SET" \
         or last == "GET" and following[:1] in (["as"], ["in"])  # "… and remember it as the measurement value"
     compared = last in CONDITION_WORDS and following[:1] in (["is"], ["isn't"], ["stays"]) \
         and not {"able", "unable", "from", "away"} & set(following)  # the car: "if it is able to turn left"
     return (("VAR", measured),) if stored or compared else ()
+
+
+def _it_tested(terms: list[KeyTerm]) -> tuple:
+    """`measure it` in a sentence whose condition names one quantity: that quantity ("while the
+    left distance is less than 40 inches, measure it and move forward"). With none or two quantities
+    it is an error, never a guess."""
+    start = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in CONDITION_WORDS), None)
+    named = {t.value for t in terms[start:] if t.type == "VAR"} if start is not None else set()
+    if len(named) == 1:
+        return (("VAR", named.pop()),)
+    return ((REFUSED, "`it` here stands for what to measure, and the sentence names "
+             + ("two quantities it could be" if named else "none it could be") + ": name the reading, e.g. "
+             "`measure the left distance`"),)
 
 
 _MEASURED_HELP = ("this stands for what was measured just before, and here nothing was, or it could be "
@@ -384,7 +399,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             if pronoun or meaning and meaning[0][0] == "MEASURED":  # "save that reading as …"
                 meaning = _it_measured(terms, [w for w, _, _ in words[i + n:]], measured_before) or \
                     (() if pronoun else ((REFUSED, _MEASURED_HELP),))
-                if meaning and meaning[0][0] == "VAR" and terms[-1].type == "GET":
+                if meaning and meaning[0][0] == "VAR" and terms[-1].type == "GET" and words[i + n:i + n + 1] \
+                        and words[i + n][0] in ("as", "in"):
                     # "remember it as …": what was just measured is stored, not measured again
                     terms[-1] = KeyTerm("SET", "set", terms[-1].span, terms[-1].text)
             refusal = _meaningful_filler(words, i, terms) if not meaning and n == 1 else None
