@@ -59,6 +59,8 @@ terms:
   - {category: Magnitudes, name: At Least, token: ATLEAST, value: greater_equal, values: [at least, no less than, not less than, greater than or equal to, greater than or equal, more than or equal to, greater or equal to, equal to or greater than, equal to or more than, greater than or equals]}
   - {category: Magnitudes, name: At Most, token: ATMOST, value: less_equal, values: [at most, no more than, not more than, within, less than or equal to, less than or equal, equal to or less than, less or equal to, smaller than or equal to, less than or equals]}
   - {category: Magnitudes, name: Than, token: THAN, values: [than, as]}
+  # "between 10 and 20 inches": at least the one and at most the other (nlgraph/grammar/rewrite.py)
+  - {category: Magnitudes, name: Between, token: BETWEEN, values: [between]}
   # a reading that moves past a number: "if the left distance exceeds 30 inches", "… drops below 20 inches"
   - {category: Magnitudes, name: Rising past, tokens: [IS, GREATER, THAN], values: [exceeds, exceed, goes above, go above, goes over, go over, gets above, get above, rises above, rise above, climbs above, climb above]}
   - {category: Magnitudes, name: Falling past, tokens: [IS, LESS, THAN], values: [drops below, drop below, drops under, drop under, falls below, fall below, falls under, fall under, goes below, go below, goes under, go under, gets below, get below, gets under, get under, dips below, dip below]}
@@ -107,6 +109,9 @@ terms:
 
   # ---- Repetition (the thesis's future work: "for loop" with counts and timing)
   - {category: Repetition, name: Keep, token: KEEP, value: keep, values: [keep, continue, carry on], inflect: verb}
+  # "turn right 5 degrees repeatedly until C" is "keep turning right 5 degrees until C"; with no
+  # condition after it, an error (how many times?) (nlgraph/grammar/rewrite.py)
+  - {category: Repetition, name: Repeatedly, token: REPEATEDLY, values: [repeatedly, over and over, over and over again, again and again, time and again]}
   # a turn begun has no end of its own: `start turning left` turns on, as `keep turning left` does, not the
   # default 90° (`start` elsewhere is filler: `start moving forward`, `start by turning left`)
   - {category: Repetition, name: Start turning, tokens: [KEEP, TURN], values: [start turning, starts turning, begin turning, begins turning, start to turn, starts to turn, begin to turn, begins to turn, start rotating, begin rotating, start to rotate, begin to rotate, start spinning, begin spinning, start to spin, begin to spin]}
@@ -123,7 +128,7 @@ terms:
   # Words that ask for a repetition or a reading nlgraph does not guess: always an error (E208),
   # whose help is the entry's value. A user's lexicon can refuse words the same way.
   - {category: Refused, name: Every time, token: REFUSED, value: "`when …` acts once, the first time its condition holds; to act every time it holds, test it inside a loop: `while the camera does not see the ball, if the forward distance is less than 20 inches, turn left`", values: [whenever, every time, each time]}
-  - {category: Refused, name: Endless, token: REFUSED, value: "nlgraph runs nothing without an end: say how many times or until when, e.g. `repeat 3 times, turn left` or `until the camera sees the ball, turn left 10 degrees`", values: [forever, for ever, always, continuously, continually, repeatedly, constantly, endlessly, every, each]}
+  - {category: Refused, name: Endless, token: REFUSED, value: "nlgraph runs nothing without an end: say how many times or until when, e.g. `repeat 3 times, turn left` or `until the camera sees the ball, turn left 10 degrees`", values: [forever, for ever, always, continuously, continually, constantly, endlessly, every, each]}
   - {category: Refused, name: Which sensor, token: REFUSED, value: "the rover has three ultrasonic sensors: say which: `the front sensor` (the forward distance), `the back sensor` (the back distance), or the pan head's, facing a side: `the left distance`, `the right distance`", values: [sensor, sonar, ultrasonic sensor, distance sensor, range sensor]}
   - {category: Refused, name: Which distance, token: REFUSED, value: "say which sensor's distance: `the forward distance` (the front sensor), `the left distance` or `the right distance` (the pan head's sensor, facing that side), `the back distance`; `the distance to the wall` is the forward distance", values: [distance]}
   - {category: Refused, name: Distances, token: REFUSED, value: "name one distance at a time (`the left distance`, `the right distance`, `the forward distance`, `the back distance`); for two, write two conditions: `if the left distance is less than 10 inches and the right distance is less than 10 inches`", values: [distances]}

@@ -53,6 +53,50 @@ def _repeat_until(terms: list[KeyTerm]) -> list[KeyTerm]:
             if not (t.type == "REPEAT" and k + 1 < len(terms) and terms[k + 1].type in ("UNTIL", "WHILE"))]
 
 
+def _count_first(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"Four times, move forward 1 foot and turn left" is "repeat 4 times: …": a count that opens
+    the sentence, before a comma, is a repeat's head, and its body runs to the sentence's end."""
+    if len(terms) > 2 and terms[0].type == "COUNT" and terms[1].type == "COMMA":
+        return [KeyTerm("REPEAT", "repeat", terms[0].span, terms[0].text), *terms]
+    return terms
+
+
+_REPEATEDLY_HELP = ("nlgraph runs nothing without an end: say until when or how many times, e.g. `turn right 5 "
+                    "degrees repeatedly until the camera sees the ball` or `turn right 5 degrees 3 times`")
+
+
+_REPEATEDLY_WHICH_HELP = ("after two actions, `repeatedly` could repeat the last or both: give the repeated action a "
+                          "sentence of its own (`turn left. move forward 1 inch repeatedly until …`), or say it with "
+                          "a loop: `until the forward distance is less than 10 inches, turn left, move forward 1 inch`")
+
+
+def _repeatedly(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"turn right 5 degrees repeatedly until C" (`over and over`, `again and again`) is "keep
+    turning right 5 degrees until C": the action the sentence has just begun, kept up until the
+    condition; "repeatedly turn right 5 degrees until C" too. Without a condition right after the
+    action it is REFUSED (how many times?), and after another action too (the last, or both?)."""
+    out = list(terms)
+    for k in range(len(out) - 1, -1, -1):
+        if out[k].type != "REPEATEDLY":
+            continue
+        if k == 0 and any(t.type in ("UNTIL", "WHILE") for t in out):  # "repeatedly turn …, until C"
+            out[k] = KeyTerm("KEEP", "keep", out[k].span, out[k].text)
+            continue
+        start = next((j for j in range(k - 1, -1, -1) if out[j].type in ACTION_STARTS), None)
+        if start is None or k + 1 >= len(out) or out[k + 1].type not in ("UNTIL", "WHILE") or \
+                any(t.type in ("COMMA", "AND", "KEEP") for t in out[start:k]):
+            out[k] = KeyTerm(REFUSED, _REPEATEDLY_HELP, out[k].span, out[k].text)
+            continue
+        if any(t.type in ACTION_STARTS for t in out[:start]):  # "turn left and move forward repeatedly until …"
+            out[k] = KeyTerm(REFUSED, _REPEATEDLY_WHICH_HELP, out[k].span, out[k].text)
+            continue
+        if start and out[start - 1].type == "CAR":
+            start -= 1
+        keep = KeyTerm("KEEP", "keep", out[k].span, out[k].text)
+        out[start:k + 1] = [keep, *out[start:k]]
+    return out
+
+
 _READS = frozenset({"reads", "read", "measures"})
 _COMPARISONS = frozenset({"GREATER", "LESS", "EQUAL", "ATLEAST", "ATMOST", "NOT", "NUMBER"})
 
@@ -316,6 +360,57 @@ def _scale(unit: KeyTerm) -> float:
     return float(scale) if scale else 1.0
 
 
+_BETWEEN_HELP = ("`between` needs two amounts joined by `and`, e.g. `if the forward distance is between 10 and 20 "
+                 "inches` (or write both comparisons: `is at least 10 and at most 20 inches`)")
+
+
+def _amount(terms: list[KeyTerm], k: int) -> list[KeyTerm]:
+    """The number at `k` and its unit, if one follows: [] when no number is there."""
+    if k >= len(terms) or terms[k].type != "NUMBER":
+        return []
+    return terms[k:k + 2] if k + 1 < len(terms) and terms[k + 1].type in _UNIT_TYPES else terms[k:k + 1]
+
+
+def _size(amount: list[KeyTerm]) -> float:
+    return float(amount[0].value) * (_scale(amount[1]) if len(amount) == 2 else 1.0)
+
+
+def _between(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"is between 10 and 20 inches" is "is at least 10 and at most 20 inches" (the ends count: a
+    sonar reads to a tenth of an inch, so it makes no difference a rover shows); "is not between 10
+    and 20 inches" is "is less than 10 or more than 20 inches". The smaller amount comes first
+    whichever way round they are written; an amount without a unit takes the other's."""
+    out: list[KeyTerm] = []
+    k = 0
+    while k < len(terms):
+        term = terms[k]
+        if term.type != "BETWEEN":
+            out.append(term)
+            k += 1
+            continue
+        low = _amount(terms, k + 1)
+        joined = k + 1 + len(low)
+        high = _amount(terms, joined + 1) if low and joined < len(terms) and terms[joined].type == "AND" else []
+        if not high:
+            out.append(KeyTerm(REFUSED, _BETWEEN_HELP, term.span, term.text))
+            k += 1
+            continue
+        units = [a[1] for a in (low, high) if len(a) == 2]
+        if units:  # "between 10 and 20 inches": the 10 is inches too
+            low, high = (a if len(a) == 2 else [a[0], units[0]] for a in (low, high))
+        if _size(low) > _size(high):
+            low, high = high, low
+        negated = bool(out) and out[-1].type == "NOT"
+        if negated:
+            out.pop()
+        first, second = (("LESS", "less"), ("GREATER", "greater")) if negated else \
+            (("ATLEAST", "greater_equal"), ("ATMOST", "less_equal"))
+        joiner = KeyTerm("OR", "or", terms[joined].span, terms[joined].text) if negated else terms[joined]
+        out += [KeyTerm(*first, term.span, term.text), *low, joiner, KeyTerm(*second, term.span, term.text), *high]
+        k = joined + 1 + len(high)
+    return out
+
+
 def _compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"2 feet 6 inches" is 30 inches and "1 minute and 30 seconds" 90 seconds: an amount in a unit,
     then (after an optional `and`) one in a smaller unit of the same kind is their sum, in the
@@ -323,7 +418,9 @@ def _compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
     out: list[KeyTerm] = []
     k = 0
     while k < len(terms):
-        gap = 1 if k + 2 < len(terms) and terms[k + 2].type == "AND" else 0
+        # not "between 2 feet and 18 inches": two amounts
+        gap = 1 if k + 2 < len(terms) and terms[k + 2].type == "AND" and not (k and terms[k - 1].type == "BETWEEN") \
+            else 0
         first, unit, second = terms[k], terms[k + 1:k + 2], terms[k + 2 + gap:k + 4 + gap]
         if first.type == "NUMBER" and unit and unit[0].type in _UNIT_TYPES and len(second) == 2 and \
                 second[0].type == "NUMBER" and second[1].type == unit[0].type and _scale(second[1]) < _scale(unit[0]):
@@ -339,6 +436,7 @@ def _compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 # each reading and the terms it starts from, in the order they apply
 _READINGS = ((_compound_amounts, {"NUMBER"}), (_if_not, {"IF", "UNLESS"}), (_repeat_until, {"REPEAT"}),
+             (_count_first, {"COUNT"}), (_between, {"BETWEEN"}), (_repeatedly, {"REPEATEDLY"}),
              (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}),
              (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}),
              (_do_so, {"DO_SO"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}))

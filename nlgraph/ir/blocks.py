@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 from nlgraph.diagnostics import Diagnostic, Span, fail
 from nlgraph.ir import nodes as ir
-from nlgraph.ir.build import Head, Item, Keep, Sep, WaitOn
+from nlgraph.ir.build import Head, Item, Keep, Sep, WaitOn, uncountable
 
 MOTIONS = (ir.Move, ir.Turn, ir.Veer)
 MAX_NESTING = 64  # docs/limits.md: deeper nesting is refused before any stage recurses into it
@@ -115,7 +115,10 @@ class _Assembler:
                 branches[-1:] = alternative.body[0].branches
             return ir.If(tuple(branches), span=span)
         if frame.head.kind == "repeat":
-            return ir.Repeat(frame.head.count or 1, tuple(frame.branches[0][1]), span=span)
+            body = frame.branches[0][1]
+            if all(ir.goes_on(statement) for statement in body):  # "twice, move forward"
+                self.errors.append(uncountable(span))
+            return ir.Repeat(frame.head.count or 1, tuple(body), span=span)
         if frame.head.kind == "for":
             return ir.Timed(frame.head.seconds or 0.0, tuple(frame.branches[0][1]), span=span)
         condition = frame.head.test

@@ -178,6 +178,8 @@ class _Builder(Transformer):
                                      self._span(children),
                                      "give the wait a time (`wait 2 seconds twice`), or repeat a whole action: "
                                      "`repeat 2 times, move forward 1 foot`")])
+        if ir.goes_on(action):
+            raise CompileError([uncountable(self._span(children))])
         return ir.Repeat(_count(count), (action,), self._span(children))
 
     def bare_action(self, children):
@@ -500,6 +502,12 @@ def _not_what_it_measures(setpoint, side: str, followed: str) -> None:
                                  setpoint.span, f"store it first and follow with the stored value: `set the "
                                  f"measurement value to the {side} distance`, then `follow {followed} using the "
                                  "measurement value`; or give a number: `using 20 inches`")])
+
+
+def uncountable(span: Span) -> Diagnostic:
+    return fail("E203", "missing information: a motion with no end cannot be counted — it goes on until the next "
+                "motion, so repeating it changes nothing", span, "give it a length or a time: `move forward 1 foot twice`, "
+                "`veer left for 2 seconds twice`")
 
 
 def _count(token) -> int:

@@ -132,6 +132,11 @@ class Veer:
     seconds: float | None = None  # "veer left for 3 seconds"; None: until the next motion
 
 
+def goes_on(statement) -> bool:
+    """A motion with no end of its own (`move forward`, `veer left`): it lasts until the next one."""
+    return isinstance(statement, (Move, Veer)) and statement.seconds is None and getattr(statement, "inches", None) is None
+
+
 @dataclass(frozen=True, slots=True)
 class Pan:
     direction: str  # left | right | up | down | center
