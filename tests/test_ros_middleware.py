@@ -89,6 +89,20 @@ def test_a_maze_mission_reaches_its_goal_on_ros(transport):
         assert summary["collisions"] == 0
 
 
+def test_the_clock_waits_for_a_starved_node(transport):
+    # a node stopped for 0.4 wall seconds (as a loaded machine starves one) just before a timed move
+    # ends: the robot's clock waits for it, so the move still ends on time; run on, it went 2.9 in too far
+    if transport == "ros1":
+        pytest.skip("the clock's hold is the launcher's, the same for both transports: ROS 2 shows it")
+    instructions = compile_mission("move forward for 3 seconds. stop").instructions
+    in_process = simulate(instructions, load_world("open"), seed=0, max_time=20).summary
+    ros = run_on_ros(instructions, load_world("open"), seed=0, max_time=20, rate=RATE, transport=transport,
+                     faults=[Fault(2.8, "pause", "message_broker")]).summary
+    assert ros["outcome"] == in_process["outcome"] == Outcome.COMPLETED
+    assert ros["clock_held_s"] > 0.2
+    assert abs(ros["path_length_in"] - in_process["path_length_in"]) < 1.0
+
+
 def _shared_memory() -> set[str]:
     folder = Path("/dev/shm")
     return {p.name for p in folder.glob("fastdds_*")} if folder.is_dir() else set()

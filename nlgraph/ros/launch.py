@@ -21,6 +21,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import uuid
 import xmlrpc.client
@@ -43,6 +44,15 @@ START_TIMEOUT = 60.0  # wall seconds for every node to start, hear the others an
 # bounded close (executor 1 s + spin thread 2 s), so only a hung node is killed, even on a loaded machine
 STOP_GRACE = 10.0
 STATUS_GRACE = 2.0  # wall seconds for the recorder to write the last status the launcher heard
+# The robot's clock waits for the nodes: it does not run more than NODE_LEAD robot seconds ahead of
+# what a node's latest heartbeat says it has done (a beat every 0.1 s, so at most ~0.3 s of lag in
+# all), for at most HOLD_LIMIT wall seconds per control tick, and never for a node silent for
+# NODE_SILENT wall seconds (dead: the watchdog's business). On a loaded machine robot time then
+# slows down instead of running on while a starved node reacts late (a collision in CI).
+NODE_LEAD = 0.2
+HOLD_LIMIT = 0.5
+NODE_SILENT = 0.5
+PAUSE = 0.4  # wall seconds a `pause` fault stops a node for: under NODE_SILENT, so the clock waits for it
 
 
 class LaunchError(RuntimeError):
@@ -51,7 +61,8 @@ class LaunchError(RuntimeError):
 
 @dataclass(frozen=True, slots=True)
 class Fault:
-    """At `time` seconds of the run: `kill` a node, or `restart` it (kill, then start it again)."""
+    """At `time` seconds of the run: `kill` a node, `restart` it (kill, then start it again), or
+    `pause` it for PAUSE wall seconds (SIGSTOP, then SIGCONT: a node starved on a loaded machine)."""
 
     time: float
     action: str
@@ -127,6 +138,7 @@ class Launcher:
         self.beats: dict[str, dict] = {}
         self.ball_seen = False
         self.ball_seen_now = False
+        self.held = 0.0  # wall seconds the robot's clock waited for the nodes
         self.link.subscribe_json("heartbeat", lambda beat: self.events.put(("heartbeat", beat)))
         self.link.subscribe_json("status", lambda status: self.events.put(("status", status)))
         self.link.subscribe_json("sensors", self._on_sensors)
@@ -160,6 +172,19 @@ class Launcher:
         process.kill()
         process.wait()
 
+    def pause(self, name: str) -> None:
+        """Stop the node's process for PAUSE wall seconds (a timer thread lets it go on)."""
+        process = self.processes[name]
+        process.send_signal(signal.SIGSTOP)
+
+        def go_on() -> None:
+            if process.poll() is None:
+                process.send_signal(signal.SIGCONT)
+
+        resume = threading.Timer(PAUSE, go_on)
+        resume.daemon = True
+        resume.start()
+
     def _tail(self, name: str) -> str:
         lines = (self.folder / f"{name}.log").read_text(errors="replace").strip().splitlines()
         return "\n".join("    " + line for line in lines[-8:]) or "    (nothing printed)"
@@ -172,7 +197,7 @@ class Launcher:
             except queue.Empty:
                 return statuses
             if kind == "heartbeat" and message.get("run") == self.run_id:
-                self.beats[message["node"]] = {**message, "heard_at": self.robot.now}
+                self.beats[message["node"]] = {**message, "heard_at": self.robot.now, "heard_wall": time.monotonic()}
             elif kind == "status" and "outcome" in message:
                 statuses.append(message)
 
@@ -232,6 +257,21 @@ class Launcher:
         return tuple(killed)
 
     # ---- the run
+    def _lagging(self) -> list[str]:
+        """The live nodes whose latest heartbeat is more than NODE_LEAD behind the robot's clock."""
+        wall, now = time.monotonic(), self.robot.now
+        return [name for name, beat in self.beats.items() if name in NODES and wall - beat["heard_wall"] < NODE_SILENT
+                and 0 < beat.get("t", 0) < now - NODE_LEAD]  # t 0: not started on the clock yet (a restart)
+
+    def _hold_for_nodes(self, statuses: list[dict]) -> None:
+        """Wait (up to HOLD_LIMIT wall seconds) until no live node lags the robot's clock; what the
+        wait drains is kept in `statuses`."""
+        began = time.monotonic()
+        while self._lagging() and time.monotonic() < began + HOLD_LIMIT:
+            time.sleep(0.002)
+            statuses += self._drain()
+        self.held += time.monotonic() - began
+
     def run(self, max_time: float, faults: Sequence[Fault] = ()) -> RosRun:
         robot = self.robot
         pending = sorted(faults, key=lambda f: f.time)
@@ -242,7 +282,7 @@ class Launcher:
         restarted_at: float | None = None
         drive_after_restart = 0
         began = time.monotonic()
-        started_at = robot.now
+        paced_from, started_at = began, robot.now
         while robot.now < max_time:
             robot.step()
             if robot.physics.contacts:
@@ -251,6 +291,9 @@ class Launcher:
                 continue  # the rest at the control rate
             while pending and robot.now >= pending[0].time:
                 fault = pending.pop(0)
+                if fault.action == "pause":
+                    self.pause(fault.node)
+                    continue
                 first_fault = robot.now if first_fault is None else first_fault
                 self.kill(fault.node)
                 if fault.action == "restart":
@@ -261,7 +304,9 @@ class Launcher:
                 restarted_at = robot.last_drive_command
             if first_fault is not None and stopped_after is None and robot.at_rest:
                 stopped_after = robot.now - first_fault
-            for status in self._drain():
+            statuses = self._drain()
+            self._hold_for_nodes(statuses)
+            for status in statuses:
                 final = final or status
                 settle_until = min(settle_until, robot.now + SETTLE_TIME)
             broker = self.beats.get("message_broker")
@@ -271,10 +316,13 @@ class Launcher:
                 settle_until = robot.now + SETTLE_TIME
             if final is not None and (robot.at_rest or robot.now >= settle_until):
                 break
-            # keep to the asked rate of robot time per wall second (a slower machine just runs slower)
-            lag = began + (robot.now - started_at) / self.rate - time.monotonic()
+            # keep to the asked rate of robot time per wall second; behind it (a slow machine, a hold
+            # for the nodes) the robot goes on from here, never in a burst to catch up
+            lag = paced_from + (robot.now - started_at) / self.rate - time.monotonic()
             if lag > 0:
                 time.sleep(lag)
+            elif lag < -CONTROL_PERIOD:
+                paced_from -= lag
         if final is not None and self.recorder is not None and self.transport == "ros2":
             from nlgraph.ros.bag import Ros2Recorder
 
@@ -297,7 +345,8 @@ class Launcher:
                             final["executed"] if final else broker.get("executed", 0), robot.physics.contacts,
                             robot.min_clearance, final["safety_stops"] if final else 0, self.ball_seen,
                             self.ball_seen_now, robot.physics.pose, robot.length)
-        summary.update(transport=self.transport, rate=self.rate, wall_time_s=round(wall, 3))
+        summary.update(transport=self.transport, rate=self.rate, wall_time_s=round(wall, 3),
+                       clock_held_s=round(self.held, 3))
         if self.domain is not None:
             summary["ros_domain_id"] = self.domain
         if final is not None and outcome == Outcome.SAFETY_STOP:

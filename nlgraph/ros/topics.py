@@ -83,7 +83,7 @@ def message_type(topic: str) -> tuple[str, int]:
     """A topic's ROS message type and queue depth."""
     if topic in HARDWARE_TOPICS:
         kind = HARDWARE_TOPICS[topic][0]
-        return kind, {"/clock": 100, "/camera/image_raw": 2, "/camera/image_raw/compressed": 2}.get(topic, 10)
+        return kind, {"/clock": 100, "/camera/image_raw": 10, "/camera/image_raw/compressed": 2}.get(topic, 10)
     return "std_msgs/msg/String", LOGICAL_QOS_DEPTH
 
 
