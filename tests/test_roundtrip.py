@@ -130,9 +130,14 @@ def _last_only(inner):
         make, st.lists(conditions, min_size=k, max_size=k), st.lists(flat, min_size=k, max_size=k), inner, st.booleans()))
 
 
+def countable(body) -> bool:
+    """A body a count can repeat: not only motions with no end (`move forward twice` is E203)."""
+    return not all(ir.goes_on(statement) for statement in body)
+
+
 statements = st.one_of(
     actions,
-    st.builds(lambda n, b: ir.Repeat(n, b), st.integers(2, 5), action_lists(1, 3)),
+    st.builds(lambda n, b: ir.Repeat(n, b), st.integers(2, 5), action_lists(1, 3).filter(countable)),
     st.builds(lambda n, b: ir.Timed(n, b), amounts, action_lists(1, 3)),
     _if(action_lists(1, 3)),
     st.builds(lambda c, b: ir.Loop(c, b), conditions, bodies(2)),
@@ -176,7 +181,7 @@ def nested(draw, depth=3):
         elif kind == "loop":
             items.append(ir.Loop(draw(conditions), draw(nested(depth - 1))))
         elif kind == "repeat":
-            items.append(ir.Repeat(draw(st.integers(2, 4)), draw(nested(depth - 1))))
+            items.append(ir.Repeat(draw(st.integers(2, 4)), draw(nested(depth - 1).filter(countable))))
         else:
             items.append(ir.Timed(draw(amounts), draw(nested(depth - 1))))
     return tuple(items)
