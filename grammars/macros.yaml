@@ -78,10 +78,12 @@ macros:
       until the new corridor's left wall is beside the rover (under 34 inches: the gap between the
       thresholds keeps a wall's edge from reading as an opening). The way ahead clear (over 20
       inches): hold the left wall at the setpoint (a measured one over 44 inches read an opening, so
-      then 20 inches). Blocked ahead: stop and look ahead and then to
-      the right for the ball (passing a ball in the middle of a wide dead end, the rover sees it
-      only there); if it is not there, take an opening on the right (over 44 inches), else turn
-      around. Every forward move is guarded by the front sensor.
+      then 20 inches). Blocked ahead: stop and look ahead for the ball (passing a ball in the middle
+      of a wide dead end, the rover sees it only there), then to the left again: at rest the sonar
+      reads an opening that, sweeping past its edge in motion, read under 44 inches until the wall
+      ahead was close (in a 34-in corridor, at the last cell; the rover turned around and circled
+      for ever); take it as above, else look right and take an opening there (over 44 inches), else
+      turn around. Every forward move is guarded by the front sensor.
     defaults: {setpoint: the measurement value, side: left}
     # A measured setpoint over 44 inches read an opening, not a wall (the rover looked up a corridor
     # as it measured): no corridor of 36 to 60 inches lets the rover hold it, so it holds 20 inches,
@@ -106,11 +108,20 @@ macros:
           stop
           pan the camera center
           if the camera can not see the orange ball:
-              pan the camera {other_side}
-              get the {other_side} distance
+              pan the camera {side}
+              get the {side} distance
               if the camera sees the orange ball, stop.
-              otherwise if the {other_side} distance is greater than 44 inches, turn the car {other_side}.
-              otherwise, turn the car around.
+              otherwise if the {side} distance is greater than 44 inches:
+                  turn the car {side}
+                  get the {side} distance
+                  while the {side} distance is greater than 34 inches and the forward distance is greater than 20 inches, get the {side} distance, move forward.
+                  stop
+              otherwise:
+                  pan the camera {other_side}
+                  get the {other_side} distance
+                  if the camera sees the orange ball, stop.
+                  otherwise if the {other_side} distance is greater than 44 inches, turn the car {other_side}.
+                  otherwise, turn the car around.
     standalone: until the camera sees the orange ball, follow the maze using {setpoint}
 
   follow_wall:
