@@ -79,8 +79,12 @@ def _repeatedly(terms: list[KeyTerm]) -> list[KeyTerm]:
     for k in range(len(out) - 1, -1, -1):
         if out[k].type != "REPEATEDLY":
             continue
-        if k == 0 and any(t.type in ("UNTIL", "WHILE") for t in out):  # "repeatedly turn …, until C"
-            out[k] = KeyTerm("KEEP", "keep", out[k].span, out[k].text)
+        if k == 0:  # "repeatedly turn right 5 degrees until C"
+            end = next((j for j, t in enumerate(out) if t.type in ("UNTIL", "WHILE")), None)
+            several = end is not None and sum(t.type in ACTION_STARTS for t in out[1:end]) > 1
+            meaning = (REFUSED, _REPEATEDLY_HELP) if end is None else (REFUSED, _REPEATEDLY_WHICH_HELP) if several \
+                else ("KEEP", "keep")
+            out[k] = KeyTerm(*meaning, out[k].span, out[k].text)
             continue
         start = next((j for j in range(k - 1, -1, -1) if out[j].type in ACTION_STARTS), None)
         if start is None or k + 1 >= len(out) or out[k + 1].type not in ("UNTIL", "WHILE") or \
@@ -376,8 +380,8 @@ def _size(amount: list[KeyTerm]) -> float:
 
 
 def _between(terms: list[KeyTerm]) -> list[KeyTerm]:
-    """"is between 10 and 20 inches" is "is at least 10 and at most 20 inches" (the ends count: a
-    sonar reads to a tenth of an inch, so it makes no difference a rover shows); "is not between 10
+    """"is between 10 and 20 inches" is "is at least 10 and at most 20 inches" (the ends count; which
+    way they go never shows on a rover whose sonar reads to a fraction of an inch); "is not between 10
     and 20 inches" is "is less than 10 or more than 20 inches". The smaller amount comes first
     whichever way round they are written; an amount without a unit takes the other's."""
     out: list[KeyTerm] = []
