@@ -22,7 +22,7 @@ from nlgraph.sim.world import builtin_worlds, load_world, parse_world
 
 from conftest import ROOT
 
-SEEDS = range(20)
+SEEDS = range(10)  # the success matrix (bench/success.py) runs 20 seeds in every world variant
 
 
 def mission(name):
@@ -48,19 +48,17 @@ MAZES = ["table_6_5_maze1_path1", "table_6_6_maze1_path2", "table_6_7_maze1_path
 # the ball; the hand-written paths, to follow the walls into the ball's leg (tables 6.5 and 6.9 with
 # the sections the thesis's trees and counts show but its tables leave out, docs/corpus.md), tables
 # 6.5 and 6.6 on the thesis's car they were written for; nothing may ever touch a wall.
-@pytest.mark.parametrize("name,wanted,at_least", [
-    ("table_6_5_maze1_path1", {"goal_reached": True}, 20),
-    ("table_6_6_maze1_path2", {"goal_reached": True}, 20),
-    ("table_6_7_maze1_path3", {"ball_seen_at_end": True, "goal_reached": True}, 20),
-    ("table_6_8_maze2_path1", {"ball_seen_at_end": True}, 20),
-    ("table_6_9_maze2_path2", {"goal_reached": True}, 20)])
-def test_maze_missions_do_what_their_text_asks_without_collisions(name, wanted, at_least):
-    successes = 0
+@pytest.mark.parametrize("name,wanted", [
+    ("table_6_5_maze1_path1", {"goal_reached": True}),
+    ("table_6_6_maze1_path2", {"goal_reached": True}),
+    ("table_6_7_maze1_path3", {"ball_seen_at_end": True, "goal_reached": True}),
+    ("table_6_8_maze2_path1", {"ball_seen_at_end": True}),
+    ("table_6_9_maze2_path2", {"goal_reached": True})])
+def test_maze_missions_do_what_their_text_asks_without_collisions(name, wanted):
     for seed in SEEDS:
         s = run(name, seed, record_trace=False).summary
         assert (s["outcome"], s["collisions"], s["safety_stops"]) == ("completed", 0, 0), (seed, s)
-        successes += all(s[key] == value for key, value in wanted.items())
-    assert successes >= at_least, f"{successes} of {len(SEEDS)} seeds"
+        assert all(s[key] == value for key, value in wanted.items()), (seed, s)
 
 
 def test_maze2_path1_takes_the_longer_route():
