@@ -284,13 +284,20 @@ class _Builder(Transformer):
         return self.all_of([left, _and, self._gapped(left, relation_value, "and")])
 
     def distance_from(self, children):
-        _car, _is, relation_value, _from, _obstacle = children
-        return self._compare(ir.Var("forward_distance", self._span(children)), relation_value, self._span(children))
+        _car, _is, relation_value, _from, wall = children
+        return self._compare(ir.Var(_DISTANCE_TO[wall], self._span(children)), relation_value, self._span(children))
 
     def distance_from_you(self, children):
         """"until you are 10 inches from the wall": `you` is the rover."""
-        _is, relation_value, _from, _obstacle = children
-        return self._compare(ir.Var("forward_distance", self._span(children)), relation_value, self._span(children))
+        _is, relation_value, _from, wall = children
+        return self._compare(ir.Var(_DISTANCE_TO[wall], self._span(children)), relation_value, self._span(children))
+
+    def wall_ahead(self, children):
+        return "forward"  # "from the wall": the one the rover drives at (thesis table 6.3)
+
+    def wall_at(self, children):
+        """"the left wall", "the wall behind it": the direction the wall is in."""
+        return next(c for c in children if isinstance(c, str) and not isinstance(c, Token))
 
     def obstacle_distance(self, children):
         """"the wall is closer than 20 inches": how far the wall ahead is."""
@@ -302,9 +309,12 @@ class _Builder(Transformer):
         """"the wall in front is more than 30 inches away", "the wall on the left is under 20 inches"."""
         _obstacle, direction, _is, negation, relation, value = children
         span = self._span(children)
-        name = {"forward": "forward_distance", "backward": "back_distance", "left": "left_distance",
-                "right": "right_distance"}[direction]
-        return self._compare(ir.Var(name, span), (negation is not None, relation, value, span), span)
+        return self._compare(ir.Var(_DISTANCE_TO[direction], span), (negation is not None, relation, value, span), span)
+
+    def side_obstacle_distance_first(self, children):
+        """"the left wall is closer than 10 inches", "the front wall is more than 30 inches away"."""
+        direction, obstacle, *rest = children
+        return self.side_obstacle_distance([obstacle, direction, *rest])
 
     def ability(self, children):
         _car, _can, negation, _turn, direction = children
@@ -484,6 +494,8 @@ class _Builder(Transformer):
 
 
 MAX_REPEAT = 100
+_DISTANCE_TO = {"forward": "forward_distance", "backward": "back_distance", "left": "left_distance",
+                "right": "right_distance"}  # the wall in that direction: the reading that measures it
 
 
 def _positive(seconds: float, number) -> float:
