@@ -154,7 +154,7 @@ terms:
   - {category: Connectives, name: For, token: FOR, values: [for, during]}
   - {category: Connectives, name: To, token: TO, values: [to, toward, towards, into]}
   - {category: Connectives, name: From, token: FROM, values: [from, away from, of]}
-  - {category: Connectives, name: Using, token: USING, values: [using, with, at, keeping]}
+  - {category: Connectives, name: Using, token: USING, values: [using, with, at, keeping, at a distance of, keeping a distance of, with a distance of]}
 
 # Filler: words that carry no meaning for the rover, skipped without a warning. Only words whose
 # absence could never change what a sentence does belong here; any other word that is not a key
