@@ -462,12 +462,14 @@ class _Builder(Transformer):
             raise CompileError([fail("E203", "missing information: which wall should the car follow?", span,
                                      "say `follow the left wall` or `follow the right wall`")])
         _not_what_it_measures(setpoint, side, f"the {side} wall")
+        _no_length(bound, f"follow the {side} wall")
         return self._timed(ir.MacroAction("follow_wall", (("side", side),), setpoint, span=span), bound, span)
 
     def follow_maze(self, children):
         _car, _follow, _maze, _using, setpoint, bound = children
         span = self._span(children)
         _not_what_it_measures(setpoint, "left", "the maze")  # the maze is followed with the left hand
+        _no_length(bound, "follow the maze")
         return self._timed(ir.MacroAction("follow_maze", (), setpoint, span=span), bound, span)
 
     def veer(self, children):
@@ -514,6 +516,17 @@ def _not_what_it_measures(setpoint, side: str, followed: str) -> None:
                                  setpoint.span, f"store it first and follow with the stored value: `set the "
                                  f"measurement value to the {side} distance`, then `follow {followed} using the "
                                  "measurement value`; or give a number: `using 20 inches`")])
+
+
+def _no_length(bound: ir.Number | None, followed: str) -> None:
+    """"follow the left wall 20 inches away": a length after a follow is not how long it lasts
+    (a time) and may be the distance to hold, so say which, never guess."""
+    if bound is not None and bound.unit == "in":
+        shown = f"{bound.value:g} inches"
+        raise CompileError([fail("E204", f"a length after `{followed}`: a follow lasts a time, not a length",
+                                 bound.span, f"to hold the wall {shown} away, write `{followed} at {shown}`; "
+                                 f"for how long, `{followed} for 20 seconds`; for how far, a condition: "
+                                 f"`{followed} until the forward distance is less than 30 inches`")])
 
 
 def uncountable(span: Span) -> Diagnostic:
