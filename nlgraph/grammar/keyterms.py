@@ -12,7 +12,7 @@ from nlgraph.diagnostics import Source, Span
 from nlgraph.grammar.lexicon import Lexicon
 from nlgraph.grammar.rewrite import rewrite
 from nlgraph.grammar.sentences import Sentence
-from nlgraph.grammar.terms import CONDITION_WORDS, REFUSED, UNKNOWN, KeyTerm
+from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, UNKNOWN, KeyTerm
 from nlgraph.grammar.words import words_of
 
 # punctuation that carries no meaning (a comma or semicolon is a key term)
@@ -367,6 +367,11 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         if word == "at" and [w for w, _, _ in words[i + 1:i + 3]] == ["a", "time"] and terms and \
                 terms[-1].type in ("DEGREES", "INCHES", "SECONDS"):
             if _REPEATED_UNTIL & {w for w, _, _ in words}:  # "turn right 5 degrees at a time until …": each pass
+                drive = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in ACTION_STARTS), None)
+                if drive is not None and terms[drive].type == "MOVE":  # a drive kept up, as `keep moving` says
+                    drive -= 1 if drive and terms[drive - 1].type == "CAR" else 0
+                    span = span_of(start, words[i + 2][2])
+                    terms.insert(drive, KeyTerm("KEEP", "keep", span, source.text[span.start:span.end]))
                 i += 3
                 continue
             span = span_of(start, words[i + 2][2])
