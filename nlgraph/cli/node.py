@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import json
 import sys
-import time
 
 from nlgraph.cli.common import UsageError, check_file, lexicon_option, print_diagnostics
 from nlgraph.cli.run import EXIT_NOT_COMPLETED, MAX_SIM_TIME, check_seed_and_max_time, load_world_or_problem
@@ -42,7 +41,7 @@ def _instructions(args) -> list:
 def _sim(args) -> int:
     """The sim robot alone: publishes the robot's topics and /clock at --rate, obeys /cmd_vel."""
     from nlgraph.ros.launch import ros_environment
-    from nlgraph.ros.simnode import SimRobot
+    from nlgraph.ros.simnode import Pace, SimRobot
 
     world, problem = load_world_or_problem(args.world)
     if world is None:
@@ -52,13 +51,11 @@ def _sim(args) -> int:
     link = _open(args, "sim")
     robot = SimRobot(world, link, args.seed)
     print(f"sim robot in {world.name} at {args.rate:g}x real time; Ctrl-C stops it", file=sys.stderr)
-    began = time.monotonic()
+    pace = Pace(args.rate)
     try:
         while robot.now < args.max_time:
             robot.step()
-            lag = began + robot.now / args.rate - time.monotonic()
-            if lag > 0:
-                time.sleep(lag)
+            pace.wait(robot.now)
     finally:
         link.close()
     return 0

@@ -273,6 +273,8 @@ class Launcher:
         self.held += time.monotonic() - began
 
     def run(self, max_time: float, faults: Sequence[Fault] = ()) -> RosRun:
+        from nlgraph.ros.simnode import Pace
+
         robot = self.robot
         pending = sorted(faults, key=lambda f: f.time)
         final: dict | None = None
@@ -282,7 +284,7 @@ class Launcher:
         restarted_at: float | None = None
         drive_after_restart = 0
         began = time.monotonic()
-        paced_from, started_at = began, robot.now
+        pace = Pace(self.rate, robot.now)
         while robot.now < max_time:
             robot.step()
             if robot.physics.contacts:
@@ -316,13 +318,7 @@ class Launcher:
                 settle_until = robot.now + SETTLE_TIME
             if final is not None and (robot.at_rest or robot.now >= settle_until):
                 break
-            # keep to the asked rate of robot time per wall second; behind it (a slow machine, a hold
-            # for the nodes) the robot goes on from here, never in a burst to catch up
-            lag = paced_from + (robot.now - started_at) / self.rate - time.monotonic()
-            if lag > 0:
-                time.sleep(lag)
-            elif lag < -CONTROL_PERIOD:
-                paced_from -= lag
+            pace.wait(robot.now)
         if final is not None and self.recorder is not None and self.transport == "ros2":
             from nlgraph.ros.bag import Ros2Recorder
 

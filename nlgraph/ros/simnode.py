@@ -9,6 +9,7 @@ nodes now run beside it, not inside its step.
 from __future__ import annotations
 
 import math
+import time
 
 import cv2
 
@@ -19,6 +20,24 @@ from nlgraph.sim.rays import RayCaster
 from nlgraph.sim.world import World
 
 COMMAND_TIMEOUT = 0.25  # seconds without /cmd_vel before the motors stop (as a rover's driver does)
+BEHIND = CONTROL_EVERY * DT  # robot seconds behind the wall clock a robot may fall before it stops catching up
+
+
+class Pace:
+    """Robot time at `rate` robot seconds per wall second. Behind the wall clock (a slow or loaded
+    machine, a hold for the nodes) it goes on from where it is, never in a burst to catch up: a
+    burst runs the robot on while the nodes, starved too, react late (watchdog stops in CI)."""
+
+    def __init__(self, rate: float, robot_time: float = 0.0):
+        self.rate = rate
+        self.origin = time.monotonic() - robot_time / rate
+
+    def wait(self, robot_time: float) -> None:
+        lag = self.origin + robot_time / self.rate - time.monotonic()
+        if lag > 0:
+            time.sleep(lag)
+        elif lag < -BEHIND:
+            self.origin -= lag
 
 
 class SimRobot:
