@@ -14,7 +14,7 @@ from nlgraph.context import CompileContext, context_for
 from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, has_errors, warn
 from nlgraph.gcpause import paused_gc
 from nlgraph.grammar.correct import correct
-from nlgraph.grammar.keyterms import keyterms, measured_last
+from nlgraph.grammar.keyterms import NOTHING_BEFORE, keyterms
 from nlgraph.grammar.terms import UNKNOWN
 from nlgraph.grammar.parse import accepted_after
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
@@ -51,18 +51,18 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
     """Each sentence on its own (one bad sentence does not hide the others' diagnostics)."""
     lexicon = context.lexicon
     parsed: list[ParsedSentence] = []
-    measured, paragraph = None, None  # what `it` at a sentence's start may name ("… If it is …")
+    before, paragraph = NOTHING_BEFORE, None  # what `it` or `again` may refer to ("… If it is …")
     for sentence in group:
         if sentence.paragraph != paragraph:
-            measured, paragraph = None, sentence.paragraph
-        terms = keyterms(sentence, source, lexicon, measured_before=measured)
+            before, paragraph = NOTHING_BEFORE, sentence.paragraph
+        terms = keyterms(sentence, source, lexicon, before=before)
         if len(terms) > MAX_SENTENCE_TERMS:  # before any work that grows with the sentence
             diagnostics.append(fail("E207", f"sentence too long ({len(terms)} words; the limit is "
                                     f"{MAX_SENTENCE_TERMS})", sentence.span,
                                     "split it into several sentences with full stops"))
             continue
-        terms, notes = correct(sentence, source, lexicon, terms, context.suggestions, measured)
-        measured = measured_last(terms) or measured
+        terms, notes = correct(sentence, source, lexicon, terms, context.suggestions, before)
+        before = before.after(terms)
         diagnostics.extend(notes)
         if has_errors(notes):
             continue

@@ -30,6 +30,7 @@ CASES = {
     "follow_which_wall": "follow the wall",
     "empty": "",
     "comments_only": "# nothing here\n",
+    "again_after_an_angle": "turn left 45 degrees. move forward 1 foot. turn left again.",
     "several_errors": "turn left\notherwise, stop\nmove forward for -1 seconds\nset the speed to 101\n",
 }
 

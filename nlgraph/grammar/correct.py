@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from nlgraph.diagnostics import Diagnostic, Source, fail, warn
-from nlgraph.grammar.keyterms import keyterms
+from nlgraph.grammar.keyterms import NOTHING_BEFORE, Before, keyterms
 from nlgraph.grammar.terms import REFUSED, UNKNOWN, KeyTerm
 from nlgraph.grammar.lexicon import Lexicon, is_common_word
 from nlgraph.grammar.parse import accepted_after, describe_expected
@@ -36,11 +36,11 @@ def _prefixed(word: str, key_term: str) -> bool:
 
 def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[KeyTerm],
             suggestions: Callable[[str], tuple[tuple[int, str], ...]],
-            measured_before: str | None = None) -> tuple[list[KeyTerm], list[Diagnostic]]:
+            before: Before = NOTHING_BEFORE) -> tuple[list[KeyTerm], list[Diagnostic]]:
     """The sentence's terms with every UNKNOWN settled, plus W101 warnings or E208 errors;
     `suggestions(word)` gives the lexicon words a misspelling may have meant (a cached
     close_words). A common English word is never corrected: the user wrote a word, and most
-    likely meant it. `measured_before` is what `it` may name (keyterms)."""
+    likely meant it. `before` is what `it` and `again` may refer to (keyterms)."""
     if not any(t.type in (UNKNOWN, REFUSED) for t in terms):
         return terms, []
     diagnostics: list[Diagnostic] = []
@@ -53,7 +53,7 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[Ke
             diagnostics.append(fail("E208", f"{rest} more unknown word{'s' * (rest != 1)} in this sentence",
                                     term.span, "fix the words above first; each must be a key term or filler"))
             break
-        current = keyterms(sentence, source, lexicon, replaced, measured_before) if replaced and not failed else terms
+        current = keyterms(sentence, source, lexicon, replaced, before) if replaced and not failed else terms
         if current is not terms:  # a word corrected before may have made this one part of a phrase
             now = next((t for t in current if t.span.start == term.span.start), None)
             if now is None or now.type not in (UNKNOWN, REFUSED):
@@ -73,7 +73,7 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[Ke
         accepted = accepted_after(current[:position])
         fitting: list[tuple[int, str, tuple]] = []
         for distance, word in suggestions(term.value):
-            trial = keyterms(sentence, source, lexicon, {**replaced, offset: word}, measured_before)
+            trial = keyterms(sentence, source, lexicon, {**replaced, offset: word}, before)
             meaning = tuple((t.type, t.value) for t in trial if t.span.start == term.span.start)
             if accepted is not None and meaning and meaning[0][0] in accepted and _fits_up_to_next_unknown(trial):
                 fitting.append((distance, word, meaning))
@@ -114,4 +114,4 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[Ke
                                 "does not guess what it means", term.span, help_text))
     if failed:
         return terms, diagnostics
-    return keyterms(sentence, source, lexicon, replaced, measured_before), diagnostics
+    return keyterms(sentence, source, lexicon, replaced, before), diagnostics

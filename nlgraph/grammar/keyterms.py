@@ -8,6 +8,7 @@ No word is ever dropped here.
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
 from nlgraph.diagnostics import Source, Span
 from nlgraph.grammar.lexicon import Lexicon
 from nlgraph.grammar.rewrite import rewrite
@@ -171,6 +172,66 @@ def _again_adds_nothing(terms: list[KeyTerm], words, i: int) -> bool:
     return following != ["and", "again"]
 
 
+_AMOUNT_AFTER = frozenset({"for", "until", "till", "while", "at", "by", "to"})
+_MOTIONS = frozenset({"MOVE", "TURN"})
+_AMOUNTS = frozenset({"NUMBER", "AROUND", "UNTIL", "WHILE", "FOR", "KEEP"})
+_CLAUSE_ENDS = frozenset({"COMMA", "AND"})
+
+
+def _motion_key(terms: list[KeyTerm], verb: int) -> str:
+    direction = next((t.type for t in terms[verb + 1:verb + 4] if t.type in ("LEFT", "RIGHT", "FORWARD", "BACKWARD")), "")
+    return f"{terms[verb].type} {direction}"
+
+
+def _bare_motions(terms: list[KeyTerm], bare: frozenset[str]) -> frozenset[str]:
+    """The motions (`turn left`, `move forward`) whose last mention, here or before, said no
+    amount of its own: `turn left again` repeats such a one exactly."""
+    found = set(bare)
+    for verb, term in enumerate(terms):
+        if term.type in _MOTIONS:
+            clause = []
+            for later in terms[verb + 1:]:
+                if later.type in _CLAUSE_ENDS or later.type in _MOTIONS:
+                    break
+                clause.append(later.type)
+            (found.discard if _AMOUNTS & set(clause) else found.add)(_motion_key(terms, verb))
+    return frozenset(found)
+
+
+@dataclass(frozen=True, slots=True)
+class Before:
+    """What the sentences before one in its paragraph said that a word in it may refer to: the
+    variable measured last (`it`) and the motions last said without an amount (`again`)."""
+    measured: str | None = None
+    bare_motions: frozenset[str] = frozenset()
+
+    def after(self, terms: list[KeyTerm]) -> Before:
+        return Before(measured_last(terms) or self.measured, _bare_motions(terms, self.bare_motions))
+
+
+NOTHING_BEFORE = Before()  # a paragraph's first sentence (frozen, so one is enough)
+
+
+def _again_without_amount(terms: list[KeyTerm], words, i: int, bare_before: frozenset[str]) -> str | None:
+    """`move forward again` or `turn left again` with no amount of its own asks for the motion
+    as it was the time before (`Move forward 10 inches. Turn left. Move forward again.`), which
+    nlgraph does not look back for: a bare motion would drive on with no end or turn the default
+    90°, a different program. It is read when the motion said before had no amount either
+    ("turn left. move forward 1 foot, then turn left again"), or this one says its own."""
+    verb = next((j for j in range(len(terms) - 1, -1, -1) if terms[j].type in ACTION_STARTS), None)
+    if verb is None or terms[verb].type not in _MOTIONS or _AMOUNTS & {t.type for t in terms[verb:]} or any(t.type == "KEEP" for t in terms):
+        return None
+    if i + 1 < len(words) and (words[i + 1][0] in _AMOUNT_AFTER or _read_number(words, i + 1) is not None):
+        return None
+    if _motion_key(terms, verb) in _bare_motions(terms[:verb], bare_before):
+        return None
+    said = " ".join(t.text for t in terms[verb:]).lower()
+    amount = "what angle, e.g. `{} 45 degrees again`" if terms[verb].type == "TURN" else \
+        "how far or how long, e.g. `{} 10 inches again` or `{} for 2 seconds again`"
+    return (f"`again` after `{said}` asks for it as it was the time before, and nlgraph does not look back "
+            f"for it: say {amount.format(said, said)}")
+
+
 # After one of these a filler word is a noun the sentence is about ("go back to the start", "take
 # the first left"), so it is not skipped: dropping it would leave a different sentence.
 _DETERMINERS = frozenset({"the", "a", "an", "its", "your", "this", "these", "those"})
@@ -309,11 +370,11 @@ def _is_unit(meaning) -> bool:
 
 
 def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
-             replaced: dict[int, str] | None = None, measured_before: str | None = None) -> list[KeyTerm]:
+             replaced: dict[int, str] | None = None, before: Before = NOTHING_BEFORE) -> list[KeyTerm]:
     """The key terms of one sentence; words that are neither key terms nor filler come out as
     UNKNOWN terms. `replaced` reads the word at a given offset (within the sentence) as another
     word: the correction stage uses it to try what a misspelt word may have meant.
-    `measured_before` is what the sentences before it measured last (what `it` may name)."""
+    `before` is what the sentences before it said that `it` and `again` may refer to."""
     base = sentence.span.start
     if "\n" in sentence.text:
         def span_of(start: int, end: int) -> Span:
@@ -381,7 +442,10 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         if word == "away" and terms and terms[-1].type == "INCHES":  # "20 inches away": how far, not where
             i += 1
             continue
-        if word == "again" and _again_adds_nothing(terms, words, i):  # "turn left again": one more turn
+        if word == "again" and _again_adds_nothing(terms, words, i):  # "turn left 90 degrees again": one more turn
+            refusal = _again_without_amount(terms, words, i, before.bare_motions)
+            if refusal:
+                terms.append(KeyTerm(REFUSED, refusal, span_of(start, end), word))
             i += 1
             continue
         if word == "another" and terms and i + 1 < len(words) and _read_number(words, i + 1) is not None:
@@ -402,7 +466,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             meaning = lexicon.phrases[phrase]
             pronoun = not meaning and word in ("it", "that", "this") and n == 1
             if pronoun or meaning and meaning[0][0] == "MEASURED":  # "save that reading as …"
-                meaning = _it_measured(terms, [w for w, _, _ in words[i + n:]], measured_before) or \
+                meaning = _it_measured(terms, [w for w, _, _ in words[i + n:]], before.measured) or \
                     (() if pronoun else ((REFUSED, _MEASURED_HELP),))
                 if meaning and meaning[0][0] == "VAR" and terms[-1].type == "GET" and words[i + n:i + n + 1] \
                         and words[i + n][0] in ("as", "in"):
