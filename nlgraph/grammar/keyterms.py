@@ -206,7 +206,22 @@ class Before:
     bare_motions: frozenset[str] = frozenset()
 
     def after(self, terms: list[KeyTerm]) -> Before:
-        return Before(measured_last(terms) or self.measured, _bare_motions(terms, self.bare_motions))
+        return Before(_named_last(terms) or self.measured, _bare_motions(terms, self.bare_motions))
+
+
+def _named_last(terms: list[KeyTerm]) -> str | None:
+    """What a sentence named last that `If it is …` in the next may mean: what it measured last, or
+    the one quantity its last condition tests when that comes after ("If the forward distance is
+    less than 10 inches, turn left. If it is more than 30 inches, turn right.")."""
+    get = next((k for k in range(len(terms) - 2, -1, -1) if terms[k].type == "GET" and terms[k + 1].type == "VAR"), -1)
+    condition = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in CONDITION_WORDS), -1)
+    if condition > get:
+        clause = [t for t in terms[condition:] if t.type != "COMMA"]
+        end = next((k for k, t in enumerate(clause) if t.type in ACTION_STARTS), len(clause))
+        named = {t.value for t in clause[:end] if t.type == "VAR"}
+        if len(named) == 1:
+            return named.pop()
+    return terms[get + 1].value if get >= 0 else None
 
 
 NOTHING_BEFORE = Before()  # a paragraph's first sentence (frozen, so one is enough)
@@ -339,13 +354,20 @@ def _it_measured(terms: list[KeyTerm], following: list[str], measured_before: st
     measured = measured_last(terms)
     if measured is None and len(terms) == 1:
         measured = measured_before
+    # "If it isn't, turn right" is `otherwise`, whatever `it` is
+    compared = last in CONDITION_WORDS and following[:1] in (["is"], ["isn't"], ["stays"]) \
+        and following[1 + (following[1:2] == ["not"]):][:1] not in ([","], [";"], []) \
+        and not {"able", "unable", "from", "away"} & set(following)  # the car: "if it is able to turn left"
     if measured is None:
-        return ()
+        return ((REFUSED, _IT_COMPARED_HELP),) if compared else ()
     stored = last == "SET" or last == "TO" and len(terms) >= 3 and terms[-2].type == "VAR" and terms[-3].type == "SET" \
         or last == "GET" and following[:1] in (["as"], ["in"])  # "… and remember it as the measurement value"
-    compared = last in CONDITION_WORDS and following[:1] in (["is"], ["isn't"], ["stays"]) \
-        and not {"able", "unable", "from", "away"} & set(following)  # the car: "if it is able to turn left"
     return (("VAR", measured),) if stored or compared else ()
+
+
+_IT_COMPARED_HELP = ("`it` here stands for a quantity, and nothing just before names one it can only be (a reading "
+                     "measured, or the one quantity a condition tested): name it, e.g. "
+                     "`if the forward distance is more than 30 inches`")
 
 
 def _it_tested(terms: list[KeyTerm]) -> tuple:
