@@ -65,6 +65,14 @@ terms:
   - {category: Magnitudes, name: Rising past, tokens: [IS, GREATER, THAN], values: [exceeds, exceed, goes above, go above, goes over, go over, gets above, get above, rises above, rise above, climbs above, climb above]}
   - {category: Magnitudes, name: Falling past, tokens: [IS, LESS, THAN], values: [drops below, drop below, drops under, drop under, falls below, fall below, falls under, fall under, goes below, go below, goes under, go under, gets below, get below, gets under, get under, dips below, dip below]}
 
+  # the signs a programmer writes: "if the front distance < 10 inches", "… >= 30 inches"
+  - {category: Magnitudes, name: Less-than sign, tokens: [LESS, THAN], values: ["<"]}
+  - {category: Magnitudes, name: Greater-than sign, tokens: [GREATER, THAN], values: [">"]}
+  - {category: Magnitudes, name: At-most sign, token: ATMOST, value: less_equal, values: ["<=", "=<", "≤"]}
+  - {category: Magnitudes, name: At-least sign, token: ATLEAST, value: greater_equal, values: [">=", "=>", "≥"]}
+  - {category: Magnitudes, name: Equals sign, token: EQUAL, value: equal, values: ["=", "=="]}
+  - {category: Magnitudes, name: Not-equal sign, tokens: [NOT, EQUAL], values: ["!=", "≠", "<>"]}
+
   # ---- Conditionals
   - {category: Conditionals, name: Inverted Conditionals, token: UNTIL, value: until, values: [until, till, til, up until]}
   - {category: Conditionals, name: Normal Conditionals, token: WHILE, value: while, values: [while, as long as, whilst, for as long as]}
