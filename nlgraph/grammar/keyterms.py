@@ -162,6 +162,22 @@ _AT_A_TIME_HELP = ("`at a time` asks for the step again and again: say until whe
 _ONCE_ENDS = frozenset({",", ";", "and", "then"})  # after these `once` is a count; before a condition, `when`
 
 
+# a pronoun and its verb in one word: apart, `it` can name what was measured ("If it's more than 30
+# inches") and `are` is a copula as when written out
+_CONTRACTIONS = {"it's": ("it", "is"), "that's": ("that", "is"), "you're": ("you", "are"), "we're": ("we", "are")}
+
+
+def _uncontracted(words: list) -> list:
+    out = []
+    for word, start, end in words:
+        if word in _CONTRACTIONS:
+            first, second = _CONTRACTIONS[word]
+            out += [(first, start, start + len(first)), (second, start + len(first), end)]
+        else:
+            out.append((word, start, end))
+    return out
+
+
 def _again_adds_nothing(terms: list[KeyTerm], words, i: int) -> bool:
     """`again` right after an action says only that it happened before ("then turn left again").
     After a comma or `and` ("…, and again", "do that again") or as "again and again" it asks for
@@ -411,6 +427,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         words = [(replaced.get(start, word), start, end) for word, start, end in words]
     if words and words[-1][0] in {".", "!"}:
         words = words[:-1]
+    if "'" in sentence.text or "’" in sentence.text:
+        words = _uncontracted(words)
     if "steps" in sentence.text or "increments" in sentence.text:
         words = _steps_at_a_time(words)
     terms: list[KeyTerm] = []
