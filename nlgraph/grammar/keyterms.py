@@ -217,12 +217,16 @@ def _bare_motions(terms: list[KeyTerm], bare: frozenset[str]) -> frozenset[str]:
 @dataclass(frozen=True, slots=True)
 class Before:
     """What the sentences before one in its paragraph said that a word in it may refer to: the
-    variable measured last (`it`) and the motions last said without an amount (`again`)."""
+    variable measured last (`it`), the motions last said without an amount (`again`) and the side
+    it ended by panning to (`the distance`)."""
     measured: str | None = None
     bare_motions: frozenset[str] = frozenset()
+    panned: str | None = None  # the side the sentence before ended by panning to
 
     def after(self, terms: list[KeyTerm]) -> Before:
-        return Before(_named_last(terms) or self.measured, _bare_motions(terms, self.bare_motions))
+        conditional = any(t.type in CONDITION_WORDS or t.type in ("OTHERWISE", "REPEAT") for t in terms)
+        return Before(_named_last(terms) or self.measured, _bare_motions(terms, self.bare_motions),
+                      None if conditional else _side_panned_last(terms))
 
 
 def _named_last(terms: list[KeyTerm]) -> str | None:
@@ -335,20 +339,40 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
     return None
 
 
-def _side_looked_at(terms: list[KeyTerm]) -> str | None:
+def _side_looked_at(terms: list[KeyTerm], panned_before: str | None = None) -> str | None:
     """The side a bare `distance` measured right after a pan names: "look to the right and measure
     the distance" is the right distance, since the pan head's sensor reads the way the sentence has
-    just turned it. None anywhere else ("look left and right and measure the distance": which?)."""
+    just turned it; so is "Look to the right. Measure the distance." (`panned_before`: the sentence
+    before ended with that pan). None anywhere else ("look left and right and measure the
+    distance": which?)."""
     if not terms or terms[-1].type != "GET":
         return None
+    if len(terms) == 1:
+        return panned_before
+    return _side_panned_last(terms[:-1])
+
+
+def _side_panned_last(terms: list[KeyTerm]) -> str | None:
+    """The side the last action of these terms pans the camera to, if it is a pan to one side."""
     pans = [j for j in range(len(terms)) if terms[j].type == "PAN" or terms[j].type == "TURN" and terms[j + 1:j + 2]
             and terms[j + 1].type == "CAMERA"]
     if not pans:
         return None
-    between = [t for t in terms[pans[-1] + 1:-1] if t.type not in ("CAMERA", "TO", "CAR")]
+    between = [t for t in terms[pans[-1] + 1:] if t.type not in ("CAMERA", "TO", "CAR")]
     if between and between[0].type in ("LEFT", "RIGHT") and all(t.type in ("AND", "COMMA") for t in between[1:]):
         return between[0].type.lower()
     return None
+
+
+_WHICH_WALL_HELP = ("after this pan, `the distance to the wall` could be the wall the pan head's sensor faces or the "
+                    "wall ahead: write `the left distance`, `the right distance` or `the forward distance`")
+_WALL_PLACES = frozenset({"ahead", "in", "on", "behind", "at", "to", "of", "before"})
+
+
+def _to_a_wall(phrase: tuple[str, ...], meaning: tuple) -> bool:
+    """`the distance to the wall` (or from it, or to the obstacle): the forward distance, except
+    right after a pan, where it is the wall the pan head's sensor has just been turned to."""
+    return phrase[:1] == ("distance",) and phrase[1:2] in (("to",), ("from",)) and meaning == (("VAR", "forward_distance"),)
 
 
 def measured_last(terms: list[KeyTerm]) -> str | None:
@@ -524,9 +548,14 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 meaning = ((REFUSED, _ABOUT_A_NUMBER),)  # "turn about 45 degrees": roughly, not a half turn
             span = span_of(words[i][1], words[i + n - 1][2])
             text = source.text[span.start:span.end]
-            if meaning and meaning[0][0] == REFUSED and phrase == ("distance",):
-                side = _side_looked_at(terms)  # "look to the right and measure the distance"
-                meaning = (("VAR", f"{side}_distance"),) if side else meaning
+            if meaning and meaning[0][0] == REFUSED and phrase == ("distance",) or \
+                    _to_a_wall(phrase, meaning) and (i + n == len(words) or words[i + n][0] not in _WALL_PLACES):
+                side = _side_looked_at(terms, before.panned)  # "look right and measure the distance (to the wall)"
+                if side:
+                    meaning = (("VAR", f"{side}_distance"),)
+                elif phrase != ("distance",) and terms[-1:] and terms[-1].type == "GET" and \
+                        any(t.type == "PAN" for t in terms):  # "look left and right and measure the distance to the wall"
+                    meaning = ((REFUSED, _WHICH_WALL_HELP),)
             found = [KeyTerm(t, v, span, text) for t, v in meaning]
             if meaning and meaning[0][0] == "AND" and word != "and" and terms and terms[-1].type == "CAR":
                 terms[-1:-1] = found  # "the car should then turn left" is "then the car should turn left"
