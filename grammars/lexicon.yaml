@@ -36,6 +36,8 @@ terms:
   - {category: Actions, name: Wait Action, token: WAIT, values: [wait, pause, sit, stay], inflect: verb}
   - {category: Actions, name: Get Action, token: GET, values: [get, measure, read, obtain, record, sense, take, check, remember, note, take a reading of, take a measurement of, make a measurement of], inflect: verb}
   - {category: Actions, name: Set Action, token: SET, values: [set, change, assign, store, make, save, put], inflect: verb}
+  # "use it as the measurement value" (only `use`: "using" is how a follow takes its setpoint)
+  - {category: Actions, name: Set Action (use as), token: SET, values: [use, uses]}
   - {category: Actions, name: Follow Action, token: FOLLOW, values: [follow, track, hug, trace, solve, navigate], inflect: verb}
 
   # ---- Units
