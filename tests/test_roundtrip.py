@@ -48,12 +48,22 @@ actions = st.one_of(
     st.builds(lambda sp: ir.MacroAction("follow_maze", (), sp), st.one_of(st.none(), st.just(ir.Var("measurement_value")))),
 )
 
+def _leading(statement):
+    """The action a statement's English starts with or may start with: a choice or loop can be
+    written with its condition after its first action ("avoid the wall if the car can turn left")."""
+    if isinstance(statement, ir.If):
+        return _leading(statement.branches[0].body[0])
+    if isinstance(statement, ir.Loop):
+        return _leading(statement.body[0])
+    return statement
+
+
 def _sayable(sequence: tuple) -> bool:
     """Whether actions written in one sentence read back: `avoid` right after a drive with no end is
     refused there ("move forward, avoid the wall" would turn at once: docs/language.md)."""
     return not any(isinstance(a, (ir.Move, ir.Veer)) and a.seconds is None and getattr(a, "inches", None) is None
                    and isinstance(b, ir.MacroAction) and b.name == "avoid"
-                   for a, b in zip(sequence, sequence[1:], strict=False))
+                   for a, b in zip(sequence, map(_leading, sequence[1:]), strict=False))
 
 
 def action_lists(least: int, most: int):
@@ -109,7 +119,7 @@ def bodies(depth):
         return flat
     inner = bodies(depth - 1)
     nested = st.one_of(st.builds(lambda c, b: ir.Loop(c, b), conditions, inner), _last_only(inner))
-    return st.one_of(flat, st.builds(lambda a, n: tuple(a) + (n,), action_lists(0, 2), nested))
+    return st.one_of(flat, st.builds(lambda a, n: tuple(a) + (n,), action_lists(0, 2), nested).filter(_sayable))
 
 
 def _last_only(inner):
