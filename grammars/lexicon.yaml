@@ -118,7 +118,7 @@ terms:
   - {category: Quantities, name: Speed, token: VAR, value: speed, values: [speed, speed of the car, velocity, car speed, movement speed]}
 
   # ---- Repetition (the thesis's future work: "for loop" with counts and timing)
-  - {category: Repetition, name: Keep, token: KEEP, value: keep, values: [keep, continue, carry on], inflect: verb}
+  - {category: Repetition, name: Keep, token: KEEP, value: keep, values: [keep, continue, carry on, keep on, go on], inflect: verb}
   # "turn right 5 degrees repeatedly until C" is "keep turning right 5 degrees until C"; with no
   # condition after it, an error (how many times?) (nlgraph/grammar/rewrite.py)
   - {category: Repetition, name: Repeatedly, token: REPEATEDLY, values: [repeatedly, over and over, over and over again, again and again, time and again]}

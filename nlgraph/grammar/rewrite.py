@@ -79,6 +79,9 @@ def _repeatedly(terms: list[KeyTerm]) -> list[KeyTerm]:
     for k in range(len(out) - 1, -1, -1):
         if out[k].type != "REPEATEDLY":
             continue
+        if 0 < k < len(out) - 2 and out[k - 1].type == out[k + 1].type == "COMMA" and out[k + 2].type in ("UNTIL", "WHILE"):
+            del out[k + 1], out[k - 1]  # "turn right 5 degrees, again and again, until C": an aside
+            k -= 1
         if k == 0:  # "repeatedly turn right 5 degrees until C"
             end = next((j for j, t in enumerate(out) if t.type in ("UNTIL", "WHILE")), None)
             several = end is not None and sum(t.type in ACTION_STARTS for t in out[1:end]) > 1
@@ -91,11 +94,14 @@ def _repeatedly(terms: list[KeyTerm]) -> list[KeyTerm]:
                 any(t.type in ("COMMA", "AND", "KEEP") for t in out[start:k]):
             out[k] = KeyTerm(REFUSED, _REPEATEDLY_HELP, out[k].span, out[k].text)
             continue
-        if any(t.type in ACTION_STARTS for t in out[:start]):  # "turn left and move forward repeatedly until …"
-            out[k] = KeyTerm(REFUSED, _REPEATEDLY_WHICH_HELP, out[k].span, out[k].text)
-            continue
         if start and out[start - 1].type == "CAR":
             start -= 1
+        # "turn left and move forward repeatedly until …": the last, or both? After `then` the last
+        # alone ("turn left, and then turn right 5 degrees repeatedly until …")
+        sequenced = start and out[start - 1].type == "AND" and out[start - 1].text.lower() != "and"
+        if not sequenced and any(t.type in ACTION_STARTS for t in out[:start]):
+            out[k] = KeyTerm(REFUSED, _REPEATEDLY_WHICH_HELP, out[k].span, out[k].text)
+            continue
         keep = KeyTerm("KEEP", "keep", out[k].span, out[k].text)
         out[start:k + 1] = [keep, *out[start:k]]
     return out
@@ -157,7 +163,7 @@ _AVOID_WHILE_DRIVING_HELP = (
     "drive with no end it would run at once and turn the rover as soon as it starts; to drive until something is "
     "near and then avoid it, write e.g. `move forward until the forward distance is less than 20 inches, then avoid "
     "the wall`")
-_BOUNDS = frozenset({"NUMBER", "COUNT", "UNTIL", "WHILE", "IF", "WHEN", "UNLESS"})
+_BOUNDS = frozenset({"NUMBER", "COUNT", "UNTIL", "WHILE", "IF", "WHEN", "UNLESS", "OTHERWISE"})  # "otherwise": another path
 
 
 def _avoid_after_a_drive(terms: list[KeyTerm]) -> list[KeyTerm]:
