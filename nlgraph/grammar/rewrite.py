@@ -231,6 +231,20 @@ def _degree_turn(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 
 _TURN_VERBS = frozenset({"make", "makes", "making", "take", "takes", "taking"})
+
+
+def _counted_turns(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"make two left turns", "take 3 right turns" are "turn left twice", "turn right 3 times"."""
+    out = list(terms)
+    for k in range(len(out) - 4, -1, -1):
+        verb, number, side, turns = out[k:k + 4]
+        if verb.type in ("SET", "GET") and verb.text.lower() in _TURN_VERBS and number.type == "NUMBER" \
+                and float(number.value).is_integer() and float(number.value) >= 2 and side.type in _SIDES \
+                and turns.type == "TURN" and turns.text.lower() == "turns":
+            out[k:k + 4] = [KeyTerm("TURN", "turn", verb.span, verb.text),
+                            KeyTerm(side.type, side.value, side.span.to(turns.span), f"{side.text} {turns.text}"),
+                            KeyTerm("COUNT", number.value, number.span, number.text)]
+    return out
 _A_TURN_TO_A_SIDE = ({"TURN", "LEFT"}, {"TURN", "RIGHT"})
 
 
@@ -445,7 +459,7 @@ def _compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 
 # each reading and the terms it starts from, in the order they apply
-_READINGS = ((_compound_amounts, {"NUMBER"}), (_if_not, {"IF", "UNLESS"}), (_repeat_until, {"REPEAT"}),
+_READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_not, {"IF", "UNLESS"}), (_repeat_until, {"REPEAT"}),
              (_count_first, {"COUNT"}), (_between, {"BETWEEN"}), (_repeatedly, {"REPEATEDLY"}),
              (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}),
              (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}),

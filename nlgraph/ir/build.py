@@ -743,8 +743,8 @@ def _counts_after_several(items, source: Source) -> list[Diagnostic]:
     for item in items:
         if isinstance(item, Head):
             before = []
-        elif isinstance(item, ir.Repeat) and before:
-            action = item.body[0].span
+        elif isinstance(item, ir.Repeat) and before and item.span.end > item.body[0].span.end:
+            action = item.body[0].span  # (a count inside the action's words, "make two left turns", is its own)
             actions = source.text[before[0].span.start:action.end]
             found.append(warn("W106", f"the count repeats only `{source.text[action.start:action.end]}`, not the "
                               "actions before it in this sentence", item.span,
