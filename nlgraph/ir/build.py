@@ -301,15 +301,15 @@ class _Builder(Transformer):
 
     def obstacle_distance(self, children):
         """"the wall is closer than 20 inches": how far the wall ahead is."""
-        _obstacle, _is, negation, relation, value = children
+        _obstacle, _is, relation_value = children
         span = self._span(children)
-        return self._compare(ir.Var("forward_distance", span), (negation is not None, relation, value, span), span)
+        return self._compare(ir.Var("forward_distance", span), relation_value, span)
 
     def side_obstacle_distance(self, children):
         """"the wall in front is more than 30 inches away", "the wall on the left is under 20 inches"."""
-        _obstacle, direction, _is, negation, relation, value = children
+        _obstacle, direction, _is, relation_value = children
         span = self._span(children)
-        return self._compare(ir.Var(_DISTANCE_TO[direction], span), (negation is not None, relation, value, span), span)
+        return self._compare(ir.Var(_DISTANCE_TO[direction], span), relation_value, span)
 
     def side_obstacle_distance_first(self, children):
         """"the left wall is closer than 10 inches", "the front wall is more than 30 inches away"."""
