@@ -39,9 +39,14 @@ def _instructions(args) -> list:
 
 
 def _sim(args) -> int:
-    """The sim robot alone: publishes the robot's topics and /clock at --rate, obeys /cmd_vel."""
+    """The sim robot alone: publishes the robot's topics and /clock at --rate, obeys /cmd_vel, and
+    its clock waits for a node whose heartbeat lags (as under `nlgraph run --ros2`)."""
+    import queue
+
+    from nlgraph.kinds import NODES
     from nlgraph.ros.launch import ros_environment
-    from nlgraph.ros.simnode import Pace, SimRobot
+    from nlgraph.ros.simnode import Heartbeats, Pace, SimRobot
+    from nlgraph.sim.loop import CONTROL_EVERY
 
     world, problem = load_world_or_problem(args.world)
     if world is None:
@@ -52,9 +57,20 @@ def _sim(args) -> int:
     robot = SimRobot(world, link, args.seed)
     print(f"sim robot in {world.name} at {args.rate:g}x real time; Ctrl-C stops it", file=sys.stderr)
     pace = Pace(args.rate)
+    beats: queue.SimpleQueue = queue.SimpleQueue()  # (the link's thread puts, this loop takes)
+    heartbeats = Heartbeats(NODES)  # the nodes' own run: whichever beats on this domain
+
+    def drain() -> None:
+        while not beats.empty():
+            heartbeats.heard(beats.get_nowait(), robot.now)
+
+    link.subscribe_json("heartbeat", beats.put)
     try:
         while robot.now < args.max_time:
             robot.step()
+            if robot.step_count % CONTROL_EVERY == 0:  # as the launcher's robot: wait for a lagging node
+                drain()
+                heartbeats.hold(robot.now, drain)
             pace.wait(robot.now)
     finally:
         link.close()

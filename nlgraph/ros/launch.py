@@ -44,15 +44,7 @@ START_TIMEOUT = 60.0  # wall seconds for every node to start, hear the others an
 # bounded close (executor 1 s + spin thread 2 s), so only a hung node is killed, even on a loaded machine
 STOP_GRACE = 10.0
 STATUS_GRACE = 2.0  # wall seconds for the recorder to write the last status the launcher heard
-# The robot's clock waits for the nodes: it does not run more than NODE_LEAD robot seconds ahead of
-# what a node's latest heartbeat says it has done (a beat every 0.1 s, so at most ~0.3 s of lag in
-# all), for at most HOLD_LIMIT wall seconds per control tick, and never for a node silent for
-# NODE_SILENT wall seconds (dead: the watchdog's business). On a loaded machine robot time then
-# slows down instead of running on while a starved node reacts late (a collision in CI).
-NODE_LEAD = 0.2
-HOLD_LIMIT = 0.5
-NODE_SILENT = 0.5
-PAUSE = 0.4  # wall seconds a `pause` fault stops a node for: under NODE_SILENT, so the clock waits for it
+PAUSE = 0.4  # wall seconds a `pause` fault stops a node for: under NODE_SILENT (simnode.py), so the clock waits for it
 
 
 class LaunchError(RuntimeError):
@@ -116,7 +108,7 @@ class Launcher:
     def __init__(self, instructions: Sequence[InstructionLike], world: World, seed: int = 0,
                  transport: str = "ros2", rate: float = 1.0, record: str | None = None):
         from nlgraph.ros import open_link
-        from nlgraph.ros.simnode import SimRobot
+        from nlgraph.ros.simnode import Heartbeats, SimRobot
 
         ros_environment()
         # ROS 2 runs are kept apart by their domain, ROS 1 runs by their own master (ros1_master)
@@ -135,10 +127,10 @@ class Launcher:
         self.link = open_link(transport, "sim", self.domain)
         self.robot = SimRobot(world, self.link, seed)
         self.events: queue.SimpleQueue = queue.SimpleQueue()
-        self.beats: dict[str, dict] = {}
+        self.heartbeats = Heartbeats(NODES, self.run_id)
+        self.beats = self.heartbeats.latest  # node -> its latest heartbeat of this run
         self.ball_seen = False
         self.ball_seen_now = False
-        self.held = 0.0  # wall seconds the robot's clock waited for the nodes
         self.link.subscribe_json("heartbeat", lambda beat: self.events.put(("heartbeat", beat)))
         self.link.subscribe_json("status", lambda status: self.events.put(("status", status)))
         self.link.subscribe_json("sensors", self._on_sensors)
@@ -196,8 +188,8 @@ class Launcher:
                 kind, message = self.events.get_nowait()
             except queue.Empty:
                 return statuses
-            if kind == "heartbeat" and message.get("run") == self.run_id:
-                self.beats[message["node"]] = {**message, "heard_at": self.robot.now, "heard_wall": time.monotonic()}
+            if kind == "heartbeat":
+                self.heartbeats.heard(message, self.robot.now)
             elif kind == "status" and "outcome" in message:
                 statuses.append(message)
 
@@ -257,21 +249,6 @@ class Launcher:
         return tuple(killed)
 
     # ---- the run
-    def _lagging(self) -> list[str]:
-        """The live nodes whose latest heartbeat is more than NODE_LEAD behind the robot's clock."""
-        wall, now = time.monotonic(), self.robot.now
-        return [name for name, beat in self.beats.items() if name in NODES and wall - beat["heard_wall"] < NODE_SILENT
-                and 0 < beat.get("t", 0) < now - NODE_LEAD]  # t 0: not started on the clock yet (a restart)
-
-    def _hold_for_nodes(self, statuses: list[dict]) -> None:
-        """Wait (up to HOLD_LIMIT wall seconds) until no live node lags the robot's clock; what the
-        wait drains is kept in `statuses`."""
-        began = time.monotonic()
-        while self._lagging() and time.monotonic() < began + HOLD_LIMIT:
-            time.sleep(0.002)
-            statuses += self._drain()
-        self.held += time.monotonic() - began
-
     def run(self, max_time: float, faults: Sequence[Fault] = ()) -> RosRun:
         from nlgraph.ros.simnode import Pace
 
@@ -307,7 +284,7 @@ class Launcher:
             if first_fault is not None and stopped_after is None and robot.at_rest:
                 stopped_after = robot.now - first_fault
             statuses = self._drain()
-            self._hold_for_nodes(statuses)
+            self.heartbeats.hold(robot.now, lambda: statuses.extend(self._drain()))
             for status in statuses:
                 final = final or status
                 settle_until = min(settle_until, robot.now + SETTLE_TIME)
@@ -342,7 +319,7 @@ class Launcher:
                             robot.min_clearance, final["safety_stops"] if final else 0, self.ball_seen,
                             self.ball_seen_now, robot.physics.pose, robot.length)
         summary.update(transport=self.transport, rate=self.rate, wall_time_s=round(wall, 3),
-                       clock_held_s=round(self.held, 3))
+                       clock_held_s=round(self.heartbeats.held, 3))
         if self.domain is not None:
             summary["ros_domain_id"] = self.domain
         if final is not None and outcome == Outcome.SAFETY_STOP:

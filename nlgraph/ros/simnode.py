@@ -40,6 +40,46 @@ class Pace:
             self.origin -= lag
 
 
+# The robot's clock waits for the nodes: it does not run more than NODE_LEAD robot seconds ahead of
+# what a node's latest heartbeat says it has done (a beat every 0.1 s, so at most ~0.3 s of lag in
+# all), for at most HOLD_LIMIT wall seconds per control tick, and never for a node silent for
+# NODE_SILENT wall seconds (dead: the watchdog's business). On a loaded machine robot time then
+# slows down instead of running on while a starved node reacts late (a collision in CI).
+NODE_LEAD = 0.2
+HOLD_LIMIT = 0.5
+NODE_SILENT = 0.5
+
+
+class Heartbeats:
+    """The nodes' latest heartbeats as the robot hears them, and the clock's hold for a node that
+    lags: shared by the launcher's robot and `nlgraph node sim`. `run` keeps only one run's beats."""
+
+    def __init__(self, names: frozenset[str] | tuple[str, ...], run: str | None = None):
+        self.names = frozenset(names)
+        self.run = run
+        self.latest: dict[str, dict] = {}
+        self.held = 0.0  # wall seconds the robot's clock waited for the nodes
+
+    def heard(self, beat: dict, robot_time: float) -> None:
+        if (self.run is None or beat.get("run") == self.run) and isinstance(beat.get("node"), str):
+            self.latest[beat["node"]] = {**beat, "heard_at": robot_time, "heard_wall": time.monotonic()}
+
+    def lagging(self, robot_time: float) -> list[str]:
+        """The live nodes whose latest heartbeat is more than NODE_LEAD behind the robot's clock."""
+        wall = time.monotonic()
+        return [name for name, beat in self.latest.items() if name in self.names
+                and wall - beat["heard_wall"] < NODE_SILENT
+                and 0 < beat.get("t", 0) < robot_time - NODE_LEAD]  # t 0: not started on the clock yet (a restart)
+
+    def hold(self, robot_time: float, drain) -> None:
+        """Wait (up to HOLD_LIMIT wall seconds) until no live node lags; `drain()` reads what has come in."""
+        began = time.monotonic()
+        while self.lagging(robot_time) and time.monotonic() < began + HOLD_LIMIT:
+            time.sleep(0.002)
+            drain()
+        self.held += time.monotonic() - began
+
+
 class SimRobot:
     def __init__(self, world: World, link, seed: int = 0, spec: RoverSpec | None = None):
         self.world = world
