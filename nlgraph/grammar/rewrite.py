@@ -166,6 +166,22 @@ _AVOID_WHILE_DRIVING_HELP = (
 _BOUNDS = frozenset({"NUMBER", "COUNT", "UNTIL", "WHILE", "IF", "WHEN", "UNLESS", "OTHERWISE"})  # "otherwise": another path
 
 
+_PROHIBITION_HELP = ("nlgraph runs what the rover is to do, not what it is not to do (never is a promise no "
+                     "instruction keeps): say what it should do instead, e.g. `if the forward distance is at least 10 "
+                     "inches, move forward 1 foot`, or `avoid the wall`")
+
+
+def _prohibition(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"Don't move forward", "never turn left", "…, and do not stop" forbid an action: refused with
+    a help that says how to say what to do instead (it was "`Don't` does not fit here")."""
+    out = list(terms)
+    for k, term in enumerate(out[:-1]):
+        starts = k == 0 or out[k - 1].type in ("COMMA", "AND")
+        if term.type == "NOT" and starts and out[k + 1].type in ACTION_STARTS:
+            out[k] = KeyTerm(REFUSED, _PROHIBITION_HELP, term.span, term.text)
+    return out
+
+
 def _avoid_after_a_drive(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"move forward and avoid the wall", "…, avoiding the wall", "… and never hit the wall" mean
     avoiding it while driving on, which no instruction does: `avoid` runs once. Right after a drive
@@ -461,6 +477,6 @@ def _compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
 # each reading and the terms it starts from, in the order they apply
 _READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_not, {"IF", "UNLESS"}), (_repeat_until, {"REPEAT"}),
              (_count_first, {"COUNT"}), (_between, {"BETWEEN"}), (_repeatedly, {"REPEATEDLY"}),
-             (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}),
+             (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}), (_prohibition, {"NOT"}),
              (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}),
              (_do_so, {"DO_SO"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}))
