@@ -59,6 +59,13 @@ def world_directive(text: str) -> str | None:
     return found[0].split()[0] if found and found[0] else None
 
 
+def unmarked(text: str) -> str:
+    """The text with the list marker that starts each of its lines ("- ", "2. ") taken out, as a
+    sentence's own text leaves it out (how `explain` shows a block written as a list)."""
+    return "\n".join(_LIST_MARKER.sub("", line.lstrip(), count=1) if _LIST_MARKER.match(line.lstrip()) else line
+                     for line in text.split("\n"))
+
+
 def _lines(text: str):
     """(where the line starts, the line without its newline, where its `#` is or -1), line by line."""
     for match in _LINE.finditer(text):
@@ -115,7 +122,8 @@ def sentences(source: Source) -> list[Sentence]:
     A line break ends a sentence unless the line ends with a comma (the thesis's tables write one
     instruction per line without full stops, and table 6.4 continues a sentence after a comma).
     Blank lines end paragraphs; a line ending in a colon opens a block of the lines indented under
-    it (each sentence knows its line's indentation); `#` starts a comment that runs to the end of its line, so a
+    it (each sentence knows its line's indentation; a bullet counts as indented one column, so
+    bullets right under such a line are its block too); `#` starts a comment that runs to the end of its line, so a
     `#` line is skipped whole. A list marker at the start of a line ("1.", "2)", "-", "*") is not
     part of the step. Within a line group, Punkt finds the full stops that end sentences, so
     "2.5 seconds" stays whole.
@@ -145,7 +153,10 @@ def sentences(source: Source) -> list[Sentence]:
         if group_start is None:
             group_start = content_start
             leading = raw[: len(raw) - len(raw.lstrip())]
-            group_indent = len(leading.expandtabs(4))
+            # a bullet ("- turn right") sits one column in from its line: bullets right under a
+            # line that ends with a colon are its block, as indented lines are
+            bullet = marker is not None and not (marker.group(1) or marker.group(2))
+            group_indent = len(leading.expandtabs(4)) + bullet
         group_end = content_end
         if not stripped.endswith(","):
             groups.append((group_start, group_end, paragraph, group_indent))

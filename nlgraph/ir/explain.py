@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 from nlgraph.instruction import InstructionLike
 from nlgraph.diagnostics import Span
+from nlgraph.grammar.sentences import unmarked
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.expand import measures, navigates, remeasured, standalone
 
@@ -185,7 +186,7 @@ def explain(statements, instructions: Sequence[InstructionLike], text: str, sent
         owned = tuple(i for i, ins in enumerate(instructions)
                       if isinstance(ins.get("source"), dict)
                       and first <= _position(ins["source"], True) and _position(ins["source"], False) <= last)
-        steps.append(Step(span.line, span.column, " ".join(text[span.start:span.end].split()),
+        steps.append(Step(span.line, span.column, " ".join(unmarked(text[span.start:span.end]).split()),
                           tuple(line for s in members for line in reading(s, 0, phrases)), owned))
     return steps
 
