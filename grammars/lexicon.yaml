@@ -128,7 +128,7 @@ terms:
   # `do so` stands for an action: the one a `can` condition just tested ("if the car can turn left, do so"),
   # never skipped; anywhere else it is an error (nlgraph/grammar/rewrite.py)
   - {category: Repetition, name: Do so, token: DO_SO, values: [do so, do it, do that]}
-  - {category: Repetition, name: Repeat, token: REPEAT, value: repeat, values: [repeat, do this, do the following, do these steps], inflect: verb}
+  - {category: Repetition, name: Repeat, token: REPEAT, value: repeat, values: [repeat, do this, do the following, do these steps, keep doing this, keep doing the following, keep doing these steps, keep repeating, keep on doing the following, continue doing the following, continue to do the following], inflect: verb}
   - {category: Repetition, name: Times, token: TIMES, value: times, values: [times, time]}
   # `N times` is read as one COUNT term; these say it in one word
   - {category: Repetition, name: Twice, token: COUNT, value: "2.0", values: [twice, two times over]}

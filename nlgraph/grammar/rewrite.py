@@ -70,6 +70,16 @@ _REPEATEDLY_WHICH_HELP = ("after two actions, `repeatedly` could repeat the last
                           "a loop: `until the forward distance is less than 10 inches, turn left, move forward 1 inch`")
 
 
+def _condition_then_repeat(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"Until C, do the following:" and "While C, repeat:" head a block as "until C:" does; so does
+    "If C, do the following:" (an `if` does it once: "If C, repeat:" is left to the grammar)."""
+    if len(terms) > 3 and terms[0].type in CONDITION_WORDS and terms[-1].text == ":" \
+            and terms[-2].type == "REPEAT" and terms[-3].type == "COMMA" \
+            and (terms[0].type in ("WHILE", "UNTIL") or terms[-2].text.lower().startswith("do ")):
+        return terms[:-3] + terms[-1:]
+    return terms
+
+
 def _repeatedly(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"turn right 5 degrees repeatedly until C" (`over and over`, `again and again`) is "keep
     turning right 5 degrees until C": the action the sentence has just begun, kept up until the
@@ -475,7 +485,7 @@ def _compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 
 # each reading and the terms it starts from, in the order they apply
-_READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_not, {"IF", "UNLESS"}), (_repeat_until, {"REPEAT"}),
+_READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_not, {"IF", "UNLESS"}), (_repeat_until, {"REPEAT"}), (_condition_then_repeat, {"REPEAT"}),
              (_count_first, {"COUNT"}), (_between, {"BETWEEN"}), (_repeatedly, {"REPEATEDLY"}),
              (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}), (_prohibition, {"NOT"}),
              (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}),
