@@ -85,7 +85,7 @@ terms:
   - {category: Conditionals, name: Continuation, token: ALSO, value: also, values: [also, additionally, in addition, and also, as well]}
 
   # ---- Macros
-  - {category: Macros, name: Avoid Action, token: AVOID, values: [avoid, evade, dodge, steer clear of, go around, stay away from, keep away from, keep clear of], inflect: verb}
+  - {category: Macros, name: Avoid Action, token: AVOID, values: [avoid, evade, dodge, steer clear of, stay away from, keep away from, keep clear of], inflect: verb}
   - {category: Macros, name: Avoid Action, token: AVOID, values: [avoid hitting, avoids hitting, avoid crashing into, avoids crashing into, avoid bumping into, avoids bumping into, avoid colliding with, avoids colliding with, avoid running into, avoids running into]}
   - {category: Macros, name: Capability Action, token: CAN, values: [can, able, able to, is able to, could, may, possible to, is possible to, it is possible to, has room to, has enough room to, has space to, has enough space to, there is room to, there is enough room to, there is space to, there is enough space to]}
   # with nothing after them, only in "turn left if there is room" (the turn is tested: nlgraph/grammar/keyterms.py)
@@ -146,6 +146,7 @@ terms:
   - {category: Refused, name: Past tense, token: REFUSED, value: "nlgraph tests what is true now, not what happened before: write `does not` (`if the camera does not see the ball`)", values: [did, did not, didn't]}
   - {category: Refused, name: Now and then, token: REFUSED, value: "nlgraph does not guess how often: say how many times or when, e.g. `repeat 3 times, move forward 1 foot, stop` or `if the forward distance is less than 20 inches, turn left`", values: [now and then, now and again, every so often, from time to time, occasionally, sometimes, at times, periodically]}
   - {category: Refused, name: Around and around, token: REFUSED, value: "say how many turns: `turn around twice` (two half turns) or `turn left 360 degrees`", values: [around and around, round and round, around and round]}
+  - {category: Refused, name: Around an obstacle, token: REFUSED, value: "nlgraph plans no path around an obstacle: `avoid the wall` turns toward the side with more room (thesis table 4.1) and stops there; to pass it, say the steps, e.g. `avoid the wall, move forward 2 feet, turn right`", values: [go around, goes around, drive around, drives around, move around, moves around, get around, gets around, navigate around, steer around, get past, go past, drive past, move past]}
   - {category: Refused, name: Again, token: REFUSED, value: "write the action out again, or say how many times: `turn left twice`, `repeat 3 times, move forward 1 foot, turn left`", values: [again]}
 
   # ---- What was just measured: resolved like `it` (nlgraph/grammar/keyterms.py), an error where it cannot be
