@@ -254,7 +254,8 @@ def _again_without_amount(terms: list[KeyTerm], words, i: int, bare_before: froz
     90°, a different program. It is read when the motion said before had no amount either
     ("turn left. move forward 1 foot, then turn left again"), or this one says its own."""
     verb = next((j for j in range(len(terms) - 1, -1, -1) if terms[j].type in ACTION_STARTS), None)
-    if verb is None or terms[verb].type not in _MOTIONS or _AMOUNTS & {t.type for t in terms[verb:]} or any(t.type == "KEEP" for t in terms):
+    if verb is None or terms[verb].type not in _MOTIONS or _AMOUNTS & {t.type for t in terms[verb:]} \
+            or any(t.type == "KEEP" for t in terms):  # "keep moving forward again": no end, as said
         return None
     if i + 1 < len(words) and (words[i + 1][0] in _AMOUNT_AFTER or _read_number(words, i + 1) is not None):
         return None

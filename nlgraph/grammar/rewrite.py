@@ -168,14 +168,6 @@ def _not_hit(terms: list[KeyTerm]) -> list[KeyTerm]:
     return out
 
 
-_AVOID_WHILE_DRIVING_HELP = (
-    "`avoid` is one action (look left and right, turn toward the side with more room, thesis table 4.1), so after a "
-    "drive with no end it would run at once and turn the rover as soon as it starts; to drive until something is "
-    "near and then avoid it, write e.g. `move forward until the forward distance is less than 20 inches, then avoid "
-    "the wall`")
-_BOUNDS = frozenset({"NUMBER", "COUNT", "UNTIL", "WHILE", "IF", "WHEN", "UNLESS", "OTHERWISE"})  # "otherwise": another path
-
-
 _PROHIBITION_HELP = ("nlgraph runs what the rover is to do, not what it is not to do (never is a promise no "
                      "instruction keeps): say what it should do instead, e.g. `if the forward distance is at least 10 "
                      "inches, move forward 1 foot`, or `avoid the wall`")
@@ -190,6 +182,14 @@ def _prohibition(terms: list[KeyTerm]) -> list[KeyTerm]:
         if term.type == "NOT" and starts and out[k + 1].type in ACTION_STARTS:
             out[k] = KeyTerm(REFUSED, _PROHIBITION_HELP, term.span, term.text)
     return out
+
+
+_AVOID_WHILE_DRIVING_HELP = (
+    "`avoid` is one action (look left and right, turn toward the side with more room, thesis table 4.1), so after a "
+    "drive with no end it would run at once and turn the rover as soon as it starts; to drive until something is "
+    "near and then avoid it, write e.g. `move forward until the forward distance is less than 20 inches, then avoid "
+    "the wall`")
+_BOUNDS = frozenset({"NUMBER", "COUNT", "UNTIL", "WHILE", "IF", "WHEN", "UNLESS", "OTHERWISE"})  # "otherwise": another path
 
 
 def _avoid_after_a_drive(terms: list[KeyTerm]) -> list[KeyTerm]:
@@ -271,6 +271,8 @@ def _counted_turns(terms: list[KeyTerm]) -> list[KeyTerm]:
                             KeyTerm(side.type, side.value, side.span.to(turns.span), f"{side.text} {turns.text}"),
                             KeyTerm("COUNT", number.value, number.span, number.text)]
     return out
+
+
 _A_TURN_TO_A_SIDE = ({"TURN", "LEFT"}, {"TURN", "RIGHT"})
 
 
@@ -485,8 +487,9 @@ def _compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 
 # each reading and the terms it starts from, in the order they apply
-_READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_not, {"IF", "UNLESS"}), (_repeat_until, {"REPEAT"}), (_condition_then_repeat, {"REPEAT"}),
-             (_count_first, {"COUNT"}), (_between, {"BETWEEN"}), (_repeatedly, {"REPEATEDLY"}),
-             (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}), (_prohibition, {"NOT"}),
+_READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_not, {"IF", "UNLESS"}),
+             (_repeat_until, {"REPEAT"}), (_condition_then_repeat, {"REPEAT"}), (_count_first, {"COUNT"}),
+             (_between, {"BETWEEN"}), (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}),
+             (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}), (_prohibition, {"NOT"}),
              (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}),
              (_do_so, {"DO_SO"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}))
