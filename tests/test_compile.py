@@ -477,3 +477,22 @@ def test_a_users_lexicon_can_refuse_a_word(tmp_path):
         result = compile_mission(text, lexicon=lexicon)
         assert not result.ok and result.diagnostics[0].code == "E208", result.diagnostics
         assert help_text in result.diagnostics[0].help
+
+
+MOTIONS_WITH_AMOUNTS = ["move forward 10 inches", "move backward for 2 seconds", "turn left 45 degrees",
+                        "turn right 30 degrees", "turn around", "move forward 2 feet"]
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.sampled_from(MOTIONS_WITH_AMOUNTS), st.sampled_from(["move forward", "turn left", "turn right", "move backward"]))
+def test_again_repeats_only_what_it_can_see(motion, bare):
+    """`again` after a motion with its own amount adds nothing; after a bare motion whose last
+    mention in the paragraph had an amount it is an error (it turned 90° or drove with no end, not
+    the motion as before), and after one whose last mention was bare too it reads as said."""
+    assert _graph(f"{motion} again") == _graph(motion)
+    with_amount = compile_mission(f"{bare} 20 degrees. stop. {bare} again." if bare.startswith("turn")
+                                  else f"{bare} 20 inches. stop. {bare} again.")
+    assert not with_amount.ok and with_amount.diagnostics[0].code == "E208"
+    assert "again" in with_amount.diagnostics[0].help
+    if bare.startswith("turn"):  # (a bare move has no end, so `… stop` would replace it at once: V211)
+        assert _graph(f"{bare}. move forward 1 foot. {bare} again") == _graph(f"{bare}. move forward 1 foot. {bare}")
