@@ -315,8 +315,8 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
     following = words[i + 1][0] if i + 1 < len(words) else None
     if i > 0 and words[i - 1][0] in _DETERMINERS and word not in _DETERMINERS and not word.endswith(("'s", "’s")):
         return _NOUN_HELP.format(before=words[i - 1][0], word=word)
-    if word in ("here", "there") and terms and terms[-1].type in _MOTION_WORDS:
-        return _PLACE_HELP.format(word=word)  # "go there": to a place, not on and on
+    if word in ("here", "there") and terms and (terms[-1].type in _MOTION_WORDS or words[i - 1][0] in ("to", "from")):
+        return _PLACE_HELP.format(word=word)  # "go there", "go back to here": to a place, not on and on
     # not after a verb that is its own direction ("reverse": MOVE BACKWARD from one word)
     if word == "direction" and not (terms and terms[-1].type in _DIRECTIONS
                                     and not (len(terms) > 1 and terms[-2].span == terms[-1].span)):
