@@ -317,6 +317,9 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
         return _NOUN_HELP.format(before=words[i - 1][0], word=word)
     if word in ("here", "there") and terms and (terms[-1].type in _MOTION_WORDS or words[i - 1][0] in ("to", "from")):
         return _PLACE_HELP.format(word=word)  # "go there", "go back to here": to a place, not on and on
+    if word in ("it", "that", "this") and len(terms) > 1 and terms[-1].type == "TO" and terms[-2].type in _MOTION_WORDS \
+            and words[i - 1][0] == "to":  # ("toward it": the parser's E202 says how to find it)
+        return _PLACE_HELP.format(word=f"{words[i - 1][0]} {word}")  # "move forward to it": where, not on and on
     # not after a verb that is its own direction ("reverse": MOVE BACKWARD from one word)
     if word == "direction" and not (terms and terms[-1].type in _DIRECTIONS
                                     and not (len(terms) > 1 and terms[-2].span == terms[-1].span)):
