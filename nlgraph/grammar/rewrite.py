@@ -80,6 +80,24 @@ def _condition_then_repeat(terms: list[KeyTerm]) -> list[KeyTerm]:
     return terms
 
 
+_SUBJECTS = frozenset({"CAMERA", "BALL", "VAR", "CAR", "OBSTACLE"})
+_VERBS_AFTER_TO = frozenset({"SEE", "IS", "HIT", "CAN"})
+
+
+def _wait_for_to(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"wait for the camera to see the ball", "wait for the front distance to be less than 10
+    inches" are `wait until` the condition the infinitive states."""
+    out = list(terms)
+    for k in range(len(out) - 3):
+        if out[k].type == "WAIT" and out[k + 1].type == "FOR" and out[k + 2].type in _SUBJECTS:
+            to = next((j for j in range(k + 3, min(k + 6, len(out) - 1)) if out[j].type == "TO"), None)
+            if to is not None and out[to + 1].type in _VERBS_AFTER_TO:
+                until = KeyTerm("UNTIL", "until", out[k + 1].span, out[k + 1].text)
+                out = out[:k + 1] + [until] + out[k + 2:to] + out[to + 1:]
+                break
+    return out
+
+
 def _repeatedly(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"turn right 5 degrees repeatedly until C" (`over and over`, `again and again`) is "keep
     turning right 5 degrees until C": the action the sentence has just begun, kept up until the
@@ -488,7 +506,7 @@ def _compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 # each reading and the terms it starts from, in the order they apply
 _READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_not, {"IF", "UNLESS"}),
-             (_repeat_until, {"REPEAT"}), (_condition_then_repeat, {"REPEAT"}), (_count_first, {"COUNT"}),
+             (_repeat_until, {"REPEAT"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}), (_count_first, {"COUNT"}),
              (_between, {"BETWEEN"}), (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}),
              (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}), (_prohibition, {"NOT"}),
              (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}),
