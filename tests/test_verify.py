@@ -146,6 +146,8 @@ def test_wait_with_nothing_moving():
 def test_get_while_pan_faces_elsewhere():
     assert "V204" in codes(program("pan the camera right\nget the left distance\nstop"))
     assert "V204" not in codes(program("pan the camera left\nget the left distance\nstop"))
+    # a wait measures first and again as it waits: two reads of one sentence, one warning
+    assert codes(program("move forward until the left distance is more than 30 inches")).count("V204") == 1
 
 
 def test_wrong_unit():

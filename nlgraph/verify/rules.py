@@ -31,9 +31,11 @@ def rule(code: str, severity: Severity, summary: str) -> Callable[[Callable[[Any
 
 def run_rules(rules: Iterable[Rule], subject: Any, by_instruction: bool) -> list[Diagnostic]:
     """Every rule's findings: in rule order, or (`by_instruction`) sorted by instruction, each
-    instruction's findings in rule order, so one sentence's problems are read together."""
+    instruction's findings in rule order, so one sentence's problems are read together. A finding
+    the same in every word as one before it (two instructions of one sentence, as a wait that
+    measures first and again as it waits) is shown once."""
     found = [(index, position, diagnostic) for position, each in enumerate(rules)
              for index, diagnostic in each.check(subject)]
     if by_instruction:
         found.sort(key=lambda item: (item[0], item[1]))
-    return [diagnostic for _, _, diagnostic in found]
+    return list(dict.fromkeys(diagnostic for _, _, diagnostic in found))
