@@ -529,7 +529,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             continue
         matched = False
         for n, phrase in lexicon.by_first_word.get(word, ()):
-            if n > 1 and (i + n > len(words) or any(words[i + m][0] != phrase[m] for m in range(1, n))):
+            if n > 1 and (i + n > len(words) or words[i + 1][0] != phrase[1]  # (the second word rules most out)
+                          or any(words[i + m][0] != phrase[m] for m in range(2, n))):
                 continue
             meaning = lexicon.phrases[phrase]
             pronoun = not meaning and word in ("it", "that", "this") and n == 1

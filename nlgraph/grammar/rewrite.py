@@ -279,6 +279,8 @@ _TURN_VERBS = frozenset({"make", "makes", "making", "take", "takes", "taking"})
 
 def _counted_turns(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"make two left turns", "take 3 right turns" are "turn left twice", "turn right 3 times"."""
+    if not any(t.type == "TURN" and t.text.lower() == "turns" for t in terms):
+        return terms
     out = list(terms)
     for k in range(len(out) - 4, -1, -1):
         verb, number, side, turns = out[k:k + 4]
