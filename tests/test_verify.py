@@ -323,3 +323,13 @@ def test_reachability_and_components_match_networkx(spec):
     for index, component in enumerate(graph.components):
         components.setdefault(component, set()).add(index)
     assert sorted(map(sorted, components.values())) == sorted(map(sorted, nx.strongly_connected_components(reference)))
+
+
+def test_a_wait_in_a_loop_says_the_loop_is_not_tested_meanwhile():
+    """`while the front distance is more than 10 inches, move forward and when you see the ball
+    stop` waits for the ball inside the loop: the rover drives on past 10 in (V212 says so); a wait
+    outside a loop, or inside a macro's steps, is quiet."""
+    assert "V212" in codes(program("while the front distance is more than 10 inches, move forward and when you see "
+                                   "the ball stop"))
+    assert "V212" not in codes(program("move forward until the forward distance is less than 10 inches"))
+    assert "V212" not in codes(program("while the camera can not see the orange ball, follow the maze"))

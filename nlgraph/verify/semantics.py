@@ -280,6 +280,21 @@ def loops_can_end(flow: Flow) -> Findings:
                               "before it (`move forward. while the forward distance is greater than 20 inches, …`)")
 
 
+@rule("V212", W, "a wait in a loop's body, during which the loop's own condition is not tested")
+def waits_in_loops(flow: Flow) -> Findings:
+    instructions = flow.graph.instructions
+    for index, ins in flow.reached:
+        if ins["inst_type"] != "loop" or "macro" in (ins.get("source") or {}):
+            continue
+        for inner in flow.graph.body(index):
+            wait = instructions[inner]
+            if wait["inst_type"] == "loop_wait" and "macro" not in (wait.get("source") or {}):
+                yield inner, warn("V212", "this wait is inside a loop: while it waits, the loop's own condition is "
+                                  "not tested, so the loop cannot end until the wait does", flow.graph.span(inner),
+                                  "to stop at whichever comes first, test both in one condition, e.g. `move forward "
+                                  "until the forward distance is less than 10 inches or the camera sees the ball`")
+
+
 @rule("V203", W, "a loop_wait that nothing can end")
 def waits_can_end(flow: Flow) -> Findings:
     for index, ins in flow.reached:
@@ -394,8 +409,8 @@ def waits_for_equal(flow: Flow) -> Findings:
 
 
 SEMANTIC_RULES = (measured_before_read, pan_faces_the_side_read, units_match, tests_can_differ,
-                  loop_conditions_change, loops_can_end, waits_can_end, ends_stopped, motions_happen, motions_last,
-                  waits_for_equal)
+                  loop_conditions_change, loops_can_end, waits_in_loops, waits_can_end, ends_stopped, motions_happen,
+                  motions_last, waits_for_equal)
 
 
 def check_semantics(graph: ProgramGraph) -> list[Diagnostic]:
