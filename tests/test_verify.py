@@ -333,3 +333,12 @@ def test_a_wait_in_a_loop_says_the_loop_is_not_tested_meanwhile():
                                    "the ball stop"))
     assert "V212" not in codes(program("move forward until the forward distance is less than 10 inches"))
     assert "V212" not in codes(program("while the camera can not see the orange ball, follow the maze"))
+
+
+def test_a_source_that_is_not_an_object_does_not_break_the_wait_in_a_loop_rule():
+    """An array edited by hand may give `source` any JSON value (the fuzzing campaign found a
+    loop whose source was a number): the rules read it as no source, never raise."""
+    instructions = program("while the front distance is more than 10 inches, move forward and when you see the ball stop")
+    for odd in (3.5, True, "text", None, [1]):
+        edited = [{**ins, "source": odd} for ins in instructions]
+        assert "V212" in codes(edited)

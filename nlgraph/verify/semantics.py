@@ -280,15 +280,20 @@ def loops_can_end(flow: Flow) -> Findings:
                               "before it (`move forward. while the forward distance is greater than 20 inches, …`)")
 
 
+def _from_a_macro(ins: InstructionLike) -> bool:
+    source = ins.get("source")
+    return isinstance(source, dict) and "macro" in source
+
+
 @rule("V212", W, "a wait in a loop's body, during which the loop's own condition is not tested")
 def waits_in_loops(flow: Flow) -> Findings:
     instructions = flow.graph.instructions
     for index, ins in flow.reached:
-        if ins["inst_type"] != "loop" or "macro" in (ins.get("source") or {}):
+        if ins["inst_type"] != "loop" or _from_a_macro(ins):
             continue
         for inner in flow.graph.body(index):
             wait = instructions[inner]
-            if wait["inst_type"] == "loop_wait" and "macro" not in (wait.get("source") or {}):
+            if wait["inst_type"] == "loop_wait" and not _from_a_macro(wait):
                 yield inner, warn("V212", "this wait is inside a loop: while it waits, the loop's own condition is "
                                   "not tested, so the loop cannot end until the wait does", flow.graph.span(inner),
                                   "to stop at whichever comes first, test both in one condition, e.g. `move forward "
