@@ -183,3 +183,15 @@ def test_without_z3_prove_says_what_to_install_and_one_property_still_works(monk
     assert main(["check", "--prove", str(mission)]) == 0
     captured = capsys.readouterr()
     assert "--prove skipped" in captured.err and "nlgraph[prove]" in captured.err
+
+
+def test_a_source_that_is_not_an_object_is_read_as_none():
+    """An instruction array edited by hand may give `source` any JSON value: the branch search and
+    the Promela model read it as no source (the search raised AttributeError on a number)."""
+    from nlgraph.verify.promela import to_promela
+
+    compiled = compile_mission("if the camera sees the ball, if the camera does not see the ball, stop").instructions
+    for odd in (3.5, True, "text", [1]):
+        edited = [{**ins, "source": odd} for ins in compiled]
+        assert [(e.test, e.edge) for e in branches(edited).never] == [(1, "true")]
+        assert "I0:" in to_promela(edited)

@@ -372,7 +372,8 @@ class _Search:
         cond = z3.simplify(self.condition(ins["parameters"], state))
         self.reached.add(pc)
         text = describe(ins["parameters"], _show)
-        line = (ins.get("source") or {}).get("line")
+        source = ins.get("source")
+        line = source.get("line") if isinstance(source, dict) else None
         where = f"I{pc} (line {line})" if line else f"I{pc}"
         for edge, expr, target in (("true", cond, ins["inst_next"]),
                                    ("false", z3.simplify(z3.Not(cond)), ins["inst_fail_next"])):

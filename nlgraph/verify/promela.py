@@ -411,7 +411,8 @@ class _Writer:
     def instruction(self, index: int, ins: InstructionLike) -> None:
         kind = ins["inst_type"]
         params = ins["parameters"]
-        text = str((ins.get("source") or {}).get("text", "")).replace("*/", "* /")
+        source = ins.get("source")
+        text = str(source.get("text", "") if isinstance(source, dict) else "").replace("*/", "* /")
         self.emit(f"I{index}: /* {kind}: {text} */")
         self.emit(f'  pc = {index}; printf("@inst {index}\\n");')
         if kind == "get":
