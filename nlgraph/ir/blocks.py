@@ -99,6 +99,7 @@ class _Assembler:
             if not body and not any(error.span.start > head.span.start for error in self.errors):
                 self.errors.append(fail(
                     "E203", f"missing information: `{_describe(head)}` has no action to run", head.span,
+                    _REPEAT_WHAT if head.kind == "repeat" else
                     "put the actions after a comma in the same sentence, e.g. `if …, turn the car left`, or "
                     "on lines indented under a line that ends with a colon"))
         if any(not body for _, body in frame.branches):
@@ -333,6 +334,13 @@ def _repeats(item) -> bool:
     wait for C)."""
     action = item.action if isinstance(item, Keep) else item
     return _bounded(action) or isinstance(action, ir.MacroAction)
+
+
+# "Move forward 2 feet and turn left. Repeat this 3 times.": 3 times in all, or 3 more? nlgraph
+# does not look back for what `repeat` repeats
+_REPEAT_WHAT = ("`repeat` repeats the actions written with it, not the sentences before it (would that be 3 times in "
+                "all, or 3 more?): write them in the same sentence, e.g. `repeat 3 times: move forward 2 feet, turn "
+                "left`, or on lines indented under `repeat 3 times:`")
 
 
 def _describe(head: Head) -> str:
