@@ -98,6 +98,26 @@ def _wait_for_to(terms: list[KeyTerm]) -> list[KeyTerm]:
     return out
 
 
+_COUNT_AFTER_A_COMMA_HELP = ("a count set off by a comma could repeat the last action or all of them: to repeat them "
+                             "all, put the count first (`repeat {n}, {actions}`); for the last alone, write the count "
+                             "right after it, without the comma")
+
+
+def _count_after_a_comma(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"Move forward 1 foot, 3 times." counts its one action, as without the comma; "Turn left 90
+    degrees and move forward 1 foot, 4 times." could count the last or both: refused, with how to
+    say either. (A sentence with a condition is left to the grammar.)"""
+    if len(terms) < 3 or terms[-1].type != "COUNT" or terms[-2].type != "COMMA" \
+            or any(t.type in CONDITION_WORDS for t in terms):
+        return terms
+    actions = sum(t.type in ACTION_STARTS for t in terms[:-2])
+    if actions == 1:
+        return terms[:-2] + terms[-1:]
+    said = " ".join(t.text for t in terms[:-2])
+    help_text = _COUNT_AFTER_A_COMMA_HELP.format(n=terms[-1].text, actions=said[:1].lower() + said[1:])
+    return terms[:-1] + [KeyTerm(REFUSED, help_text, terms[-1].span, terms[-1].text)]
+
+
 def _repeatedly(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"turn right 5 degrees repeatedly until C" (`over and over`, `again and again`) is "keep
     turning right 5 degrees until C": the action the sentence has just begun, kept up until the
@@ -508,7 +528,7 @@ def _compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 # each reading and the terms it starts from, in the order they apply
 _READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_not, {"IF", "UNLESS"}),
-             (_repeat_until, {"REPEAT"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}), (_count_first, {"COUNT"}),
+             (_repeat_until, {"REPEAT"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}), (_count_first, {"COUNT"}), (_count_after_a_comma, {"COUNT"}),
              (_between, {"BETWEEN"}), (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}),
              (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}), (_prohibition, {"NOT"}),
              (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}),
