@@ -50,6 +50,13 @@ def stops_by_itself(movement: Mapping[str, Any]) -> bool:
     return any(k in movement for k in ("angle", "distance", "then_stop"))
 
 
+def source_of(ins: InstructionLike) -> Mapping[str, Any]:
+    """Where the instruction came from (line, column, text, macro), or {} when it says nothing
+    usable: an array edited by hand may give `source` any JSON value."""
+    source = ins.get("source")
+    return source if isinstance(source, dict) else {}
+
+
 def starts_timer(ins: InstructionLike) -> bool:
     """A RUN that starts a timer without waiting for it (`for 5 seconds, …`): `timer_N` runs on."""
     params = ins["parameters"]

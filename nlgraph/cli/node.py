@@ -8,6 +8,7 @@ import sys
 
 from nlgraph.cli.common import UsageError, check_file, lexicon_option, print_diagnostics
 from nlgraph.cli.run import EXIT_NOT_COMPLETED, MAX_SIM_TIME, check_seed_and_max_time, load_world_or_problem
+from nlgraph.instruction import source_of
 from nlgraph.kinds import NODES, Outcome
 
 NODE_NAMES = (*NODES, "sim")
@@ -43,7 +44,6 @@ def _sim(args) -> int:
     its clock waits for a node whose heartbeat lags (as under `nlgraph run --ros2`)."""
     import queue
 
-    from nlgraph.kinds import NODES
     from nlgraph.ros.launch import ros_environment
     from nlgraph.ros.simnode import Heartbeats, Pace, SimRobot
     from nlgraph.sim.loop import CONTROL_EVERY
@@ -129,7 +129,7 @@ def run(args) -> int:
 def _report(event, instructions) -> None:
     """The broker's progress, a line per instruction started and per stop."""
     if event.kind == "start" and 0 <= event.inst < len(instructions):
-        text = (instructions[event.inst].get("source") or {}).get("text", "")
+        text = source_of(instructions[event.inst]).get("text", "")
         print(f"{event.time:8.2f} s  instruction {event.inst:3d}  {text}", flush=True)
     elif event.kind in ("safety_stop", "finished") and event.detail:
         print(f"{event.time:8.2f} s  {event.kind}: {event.detail}", flush=True)

@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING
 
 from nlgraph.cli.common import EXIT_USAGE, Mission, UsageError, compile_or_report, lexicon_option, write_output
 from nlgraph.diagnostics import Diagnostic, NO_SPAN, Span, fail, render, warn
+from nlgraph.instruction import source_of
 from nlgraph.verify.cfg import instruction_span
 from nlgraph.verify.promela import ENVIRONMENTS, LTL_WORDS, PROPERTIES, PROPOSITIONS, to_promela
 
@@ -60,7 +61,7 @@ def _span(mission: Mission, index: int | None) -> Span:
 
 
 def _sentence(mission: Mission, index: int) -> str:
-    return str((mission.instructions[index].get("source") or {}).get("text", ""))
+    return str(source_of(mission.instructions[index]).get("text", ""))
 
 
 def _table(mission: Mission, result) -> tuple[str, ...]:

@@ -16,7 +16,7 @@ from nlgraph.cli import recordings
 from nlgraph.cli.common import Mission, UsageError, check_file, lexicon_option, print_diagnostics, write_output
 from nlgraph.data import data_path
 from nlgraph.diagnostics import CompileError, render
-from nlgraph.instruction import InstructionLike
+from nlgraph.instruction import InstructionLike, source_of
 from nlgraph.kinds import Outcome
 from nlgraph.vocabulary import MAX_TURNING_RADIUS
 
@@ -231,7 +231,7 @@ def _finish(args, outcome, instructions, world, name: str, title: str, observer)
 def _with_text(record: dict, instructions: Sequence[InstructionLike]) -> dict:
     inst = record.get("inst")
     if isinstance(inst, int) and 0 <= inst < len(instructions) and record["event"] != "instruction_end":
-        source = instructions[inst].get("source") or {}
+        source = source_of(instructions[inst])
         return {**record, "line": source.get("line"), "text": source.get("text")}
     return record
 
@@ -247,12 +247,12 @@ def _print_summary(summary: dict, instructions: Sequence[InstructionLike], world
         print(f"watchdog  stopped the rover at {watchdog['t']:.2f} s: lost {watchdog['lost']} (docs/ros.md)")
     stop = summary.get("safety_stop")
     if stop:
-        text = (instructions[stop["inst"]].get("source") or {}).get("text", "") if 0 <= stop["inst"] < len(instructions) else ""
+        text = source_of(instructions[stop["inst"]]).get("text", "") if 0 <= stop["inst"] < len(instructions) else ""
         print(f"safety    stopped {stop['distance_in']:.1f} in from an obstacle ({stop['sensor']} sensor) during "
               f"instruction {stop['inst']}: {text!r}")
     if "collision_inst" in summary:
         inst = summary["collision_inst"]
-        text = (instructions[inst].get("source") or {}).get("text", "") if 0 <= inst < len(instructions) else ""
+        text = source_of(instructions[inst]).get("text", "") if 0 <= inst < len(instructions) else ""
         print(f"collision during instruction {inst}: {text!r}")
     if summary.get("turning_radius_in"):
         print(f"turns     arcs of {summary['turning_radius_in']:g} in radius, as the thesis's car turned (the mission's "

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any
 import cv2
 import numpy as np
 
-from nlgraph.instruction import InstructionLike
+from nlgraph.instruction import InstructionLike, source_of
 from nlgraph.sim.camera import ball_box
 from nlgraph.sim.world import World
 
@@ -59,7 +59,7 @@ class Timeline:
 
 
 def sentence_of(instruction: InstructionLike) -> tuple[str, int]:
-    source = instruction.get("source") or {}
+    source = source_of(instruction)
     return str(source.get("text", "")), int(source.get("line", 0))
 
 

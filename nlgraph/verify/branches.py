@@ -30,7 +30,7 @@ from dataclasses import dataclass, field, replace
 import z3
 
 from nlgraph.conditions import comparisons, compound_kind, describe
-from nlgraph.instruction import InstructionLike, awaited, starts_timer, stops_by_itself
+from nlgraph.instruction import InstructionLike, awaited, source_of, starts_timer, stops_by_itself
 from nlgraph.verify.promela import DRIVE_PER_TICK, SENSOR_MAX, SENSOR_MIN, TESTS
 from nlgraph.vocabulary import TIMER_PREFIX
 
@@ -372,8 +372,7 @@ class _Search:
         cond = z3.simplify(self.condition(ins["parameters"], state))
         self.reached.add(pc)
         text = describe(ins["parameters"], _show)
-        source = ins.get("source")
-        line = source.get("line") if isinstance(source, dict) else None
+        line = source_of(ins).get("line")
         where = f"I{pc} (line {line})" if line else f"I{pc}"
         for edge, expr, target in (("true", cond, ins["inst_next"]),
                                    ("false", z3.simplify(z3.Not(cond)), ins["inst_fail_next"])):

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 from functools import cached_property
 from typing import TYPE_CHECKING
 
-from nlgraph.instruction import InstructionLike
+from nlgraph.instruction import InstructionLike, source_of
 from nlgraph.diagnostics import NO_SPAN, Diagnostic, Source, Span, fail
 from nlgraph.kinds import InstType
 
@@ -131,8 +131,8 @@ def build_cfg(instructions: Sequence[InstructionLike]) -> nx.MultiDiGraph:
 
 
 def instruction_span(instruction: InstructionLike, fallback: Span) -> Span:
-    source = instruction.get("source") if isinstance(instruction, dict) else None
-    if isinstance(source, dict) and isinstance(source.get("line"), int) and isinstance(source.get("column"), int):
+    source = source_of(instruction) if isinstance(instruction, dict) else {}
+    if isinstance(source.get("line"), int) and isinstance(source.get("column"), int):
         line, column = source["line"], source["column"]
         end_line, end_column = source.get("end_line"), source.get("end_column")
         return Span(0, 0, line, column, end_line if isinstance(end_line, int) else line,

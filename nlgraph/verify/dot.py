@@ -5,7 +5,7 @@ edges drawn bold; the instructions a macro made are grouped in a cluster named a
 from __future__ import annotations
 
 from collections.abc import Sequence
-from nlgraph.instruction import InstructionLike
+from nlgraph.instruction import InstructionLike, source_of
 from nlgraph.conditions import describe
 from nlgraph.verify.cfg import CONDITIONAL, edges
 
@@ -54,11 +54,6 @@ def describe_instruction(ins: InstructionLike) -> str:
     return " ".join(words)
 
 
-def _source(instruction: InstructionLike) -> dict:
-    source = instruction.get("source")
-    return source if isinstance(source, dict) else {}
-
-
 def to_dot(instructions: Sequence[InstructionLike], title: str = "mission") -> str:
     lines = [f"digraph {_quote(title)} {{",
              '  graph [rankdir=TB, fontname="Helvetica", labelloc=t, label=' + _quote(title) + "];",
@@ -67,7 +62,7 @@ def to_dot(instructions: Sequence[InstructionLike], title: str = "mission") -> s
              '  END [shape=doublecircle, label="END", fillcolor="#dddddd"];']
     clusters: list[tuple[str, list[int]]] = []
     for index, ins in enumerate(instructions):
-        source = _source(ins)
+        source = source_of(ins)
         macro = source.get("macro")
         key = f"{macro}@{source.get('line')}:{source.get('column')}" if macro else None
         if key and clusters and clusters[-1][0] == key:
@@ -77,7 +72,7 @@ def to_dot(instructions: Sequence[InstructionLike], title: str = "mission") -> s
     in_cluster = {i for _, members in clusters for i in members}
 
     def node_line(index: int, ins: InstructionLike) -> str:
-        source = _source(ins)
+        source = source_of(ins)
         text = _short(describe_instruction(ins) if source.get("macro") or not source.get("text") else source["text"])
         label = f"{index} {ins.get('inst_type')}\n{text}"
         shape = SHAPES.get(str(ins.get("inst_type")), "box")

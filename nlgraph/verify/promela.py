@@ -43,7 +43,7 @@ from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 from nlgraph.conditions import comparisons, compound_kind
-from nlgraph.instruction import InstructionLike, awaited, starts_timer, stops_by_itself
+from nlgraph.instruction import InstructionLike, awaited, source_of, starts_timer, stops_by_itself
 from nlgraph.vocabulary import TIMER_PREFIX
 
 ENVIRONMENTS = ("static", "free")
@@ -411,8 +411,7 @@ class _Writer:
     def instruction(self, index: int, ins: InstructionLike) -> None:
         kind = ins["inst_type"]
         params = ins["parameters"]
-        source = ins.get("source")
-        text = str(source.get("text", "") if isinstance(source, dict) else "").replace("*/", "* /")
+        text = str(source_of(ins).get("text", "")).replace("*/", "* /")
         self.emit(f"I{index}: /* {kind}: {text} */")
         self.emit(f'  pc = {index}; printf("@inst {index}\\n");')
         if kind == "get":

@@ -8,7 +8,7 @@ from collections import deque
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
-from nlgraph.instruction import InstructionLike, awaited, stops_by_itself
+from nlgraph.instruction import InstructionLike, awaited, source_of, stops_by_itself
 from nlgraph.conditions import comparisons
 from nlgraph.diagnostics import WARNING, Diagnostic, fail, warn
 from nlgraph.kinds import Severity
@@ -281,8 +281,7 @@ def loops_can_end(flow: Flow) -> Findings:
 
 
 def _from_a_macro(ins: InstructionLike) -> bool:
-    source = ins.get("source")
-    return isinstance(source, dict) and "macro" in source
+    return "macro" in source_of(ins)
 
 
 @rule("V212", W, "a wait in a loop's body, during which the loop's own condition is not tested")
@@ -347,8 +346,8 @@ def _fix(what: str) -> str:
 
 def _macro(ins: InstructionLike) -> str | None:
     """The user's words of the macro this instruction came from (`follow the left wall`), if any."""
-    source = ins.get("source")
-    return source.get("text") if isinstance(source, dict) and source.get("macro") else None
+    source = source_of(ins)
+    return source.get("text") if source.get("macro") else None
 
 
 def _replaced(flow: Flow, index: int, replacing: int, code: str, severity: Severity, every_path: bool) -> Diagnostic:
