@@ -128,7 +128,6 @@ class Launcher:
         self.robot = SimRobot(world, self.link, seed)
         self.events: queue.SimpleQueue = queue.SimpleQueue()
         self.heartbeats = Heartbeats(NODES, self.run_id)
-        self.beats = self.heartbeats.latest  # node -> its latest heartbeat of this run
         self.ball_seen = False
         self.ball_seen_now = False
         self.link.subscribe_json("heartbeat", lambda beat: self.events.put(("heartbeat", beat)))
@@ -207,9 +206,9 @@ class Launcher:
             for name, process in self.processes.items():
                 if process.poll() is not None:
                     raise LaunchError(f"the {name} node exited at start-up (code {process.returncode}):\n{self._tail(name)}")
-            ready = [n for n in nodes if self.beats.get(n, {}).get("ready")
-                     and set(self.beats[n]["heard"]) >= others - {n}]
-            beats = [self.beats[n] for n in ready]
+            ready = [n for n in nodes if self.heartbeats.latest.get(n, {}).get("ready")
+                     and set(self.heartbeats.latest[n]["heard"]) >= others - {n}]
+            beats = [self.heartbeats.latest[n] for n in ready]
             if len(ready) == len(nodes) and not unmatched(beats, self._listeners()):
                 return
             if time.monotonic() > deadline:
@@ -288,7 +287,7 @@ class Launcher:
             for status in statuses:
                 final = final or status
                 settle_until = min(settle_until, robot.now + SETTLE_TIME)
-            broker = self.beats.get("message_broker")
+            broker = self.heartbeats.latest.get("message_broker")
             if final is None and broker is not None and robot.now - broker["heard_at"] > 2 * WATCHDOG + SERVICE_TIMEOUT:
                 final = {"outcome": str(Outcome.WATCHDOG_STOP), "inst": broker.get("pc", -1), "t": robot.now,
                          "detail": {"lost": "message_broker"}, "executed": broker.get("executed", 0), "safety_stops": 0}
@@ -313,7 +312,7 @@ class Launcher:
             outcome = Outcome.TIMEOUT
         else:
             outcome = Outcome(final["outcome"])
-        broker = self.beats.get("message_broker", {})
+        broker = self.heartbeats.latest.get("message_broker", {})
         summary = summarize(outcome, world, self.seed, sim_time,
                             final["executed"] if final else broker.get("executed", 0), robot.physics.contacts,
                             robot.min_clearance, final["safety_stops"] if final else 0, self.ball_seen,
