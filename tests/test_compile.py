@@ -496,3 +496,17 @@ def test_again_repeats_only_what_it_can_see(motion, bare):
     assert "again" in with_amount.diagnostics[0].help
     if bare.startswith("turn"):  # (a bare move has no end, so `… stop` would replace it at once: V211)
         assert _graph(f"{bare}. move forward 1 foot. {bare} again") == _graph(f"{bare}. move forward 1 foot. {bare}")
+
+
+@pytest.mark.parametrize("token", ["NUMBER", "COUNT", "PACE"])
+def test_a_users_lexicon_term_read_as_a_number_must_give_one(tmp_path, token):
+    """A NUMBER, COUNT or PACE entry whose value is no number is a located lexicon error (E001),
+    not an internal error when a sentence uses it."""
+    words = tmp_path / "words.yaml"
+    words.write_text(f'terms:\n  - {{token: {token}, value: "zz", values: [zork]}}\n', encoding="utf-8")
+    from nlgraph.diagnostics import CompileError
+
+    with pytest.raises(CompileError) as raised:
+        load_lexicon((str(words),))
+    problem = raised.value.diagnostics[0]
+    assert (problem.code, problem.span.line) == ("E001", 2) and f"`{token}` term needs a number" in problem.message

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
@@ -125,6 +126,22 @@ def _inflect(phrase: str, kind: str | None) -> set[str]:
     return {phrase, " ".join(words[:-1] + [plural])}
 
 
+# the tokens whose value the compiler reads as a number, and an entry that gives one
+_NUMERIC_TOKENS = {"NUMBER": "write e.g. `- {token: NUMBER, value: 12, values: [dozen]}`",
+                   "COUNT": "write e.g. `- {token: COUNT, value: 4, values: [four times over]}`",
+                   "PACE": "write the percent of top speed, e.g. `- {token: PACE, value: 40, values: [briskly]}`"}
+
+
+def _is_number(value) -> bool:
+    """A value a NUMBER term can carry: the compiler reads it with float()."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+        return False
+    try:
+        return math.isfinite(float(value))
+    except ValueError:
+        return False
+
+
 def _split_phrase(phrase: str) -> tuple[str, ...]:
     return tuple(w for w, _, _ in words_of(phrase.lower()))
 
@@ -174,6 +191,10 @@ def _add_data(phrases: dict, data, path: str, token_types: frozenset[str] | None
             if known is not None and token not in known:
                 raise _entry_error(path, line, f"unknown token `{token}`",
                                    "use one of: " + ", ".join(sorted(known)))
+        numeric = next((t for t in tokens if t in _NUMERIC_TOKENS), None)
+        if numeric is not None and not _is_number(entry.get("value")):
+            raise _entry_error(path, line, f"a `{numeric}` term needs a number as its `value`, not "
+                               f"{entry.get('value')!r}", _NUMERIC_TOKENS[numeric])
         scale = entry.get("scale", 1)
         if isinstance(scale, bool) or not isinstance(scale, (int, float)) or not 0 < scale < 1e6:
             raise _entry_error(path, line, f"`scale` must be a positive number, not {scale!r}",
