@@ -341,7 +341,9 @@ def parse(terms: list[KeyTerm], sentence_span: Span, source: Source, transformer
                     "wall) or how far, so nlgraph does not guess", token.term.span,
                     "for how far, leave it out (`turn left 45 degrees`); for where to, say until when: `move "
                     "forward until the forward distance is less than 10 inches`")]) from None
-            if token is not None and token.type == "TO" and token.term.text.lower() in DESTINATIONS:
+            # "drive toward it", or a `to` that ends the sentence ("go to"): where to, not "drive"
+            if token is not None and token.type == "TO" and (token.term.text.lower() in DESTINATIONS
+                                                             or token.term is kept[-1]):
                 raise CompileError([fail(
                     "E202", f"`{token.term.text}` names where to go, and nlgraph does not find a place by itself",
                     token.term.span, "to drive toward the ball, turn until the camera sees it, then drive: `turn "
