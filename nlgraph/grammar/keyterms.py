@@ -356,16 +356,31 @@ def _side_looked_at(terms: list[KeyTerm], panned_before: str | None = None) -> s
     return _side_panned_last(terms[:-1])
 
 
+def _pans(terms: list[KeyTerm]) -> list[int]:
+    """Where these terms pan the camera ("pan the camera …", "turn the camera …", "look …")."""
+    return [j for j in range(len(terms)) if terms[j].type == "PAN" or terms[j].type == "TURN" and terms[j + 1:j + 2]
+            and terms[j + 1].type == "CAMERA"]
+
+
+def _after_pan(terms: list[KeyTerm], pan: int) -> list[KeyTerm]:
+    return [t for t in terms[pan + 1:] if t.type not in ("CAMERA", "TO", "CAR")]
+
+
 def _side_panned_last(terms: list[KeyTerm]) -> str | None:
     """The side the last action of these terms pans the camera to, if it is a pan to one side."""
-    pans = [j for j in range(len(terms)) if terms[j].type == "PAN" or terms[j].type == "TURN" and terms[j + 1:j + 2]
-            and terms[j + 1].type == "CAMERA"]
+    pans = _pans(terms)
     if not pans:
         return None
-    between = [t for t in terms[pans[-1] + 1:] if t.type not in ("CAMERA", "TO", "CAR")]
+    between = _after_pan(terms, pans[-1])
     if between and between[0].type in ("LEFT", "RIGHT") and all(t.type in ("AND", "COMMA") for t in between[1:]):
         return between[0].type.lower()
     return None
+
+
+def _panned_to_a_side(terms: list[KeyTerm]) -> bool:
+    """Whether these terms pan the camera left or right somewhere (up, down and center leave the
+    pan head's sensor facing ahead)."""
+    return any(_after_pan(terms, j)[:1] and _after_pan(terms, j)[0].type in ("LEFT", "RIGHT") for j in _pans(terms))
 
 
 _WHICH_WALL_HELP = ("after this pan, `the distance to the wall` could be the wall the pan head's sensor faces or the "
@@ -559,7 +574,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 if side:
                     meaning = (("VAR", f"{side}_distance"),)
                 elif phrase != ("distance",) and terms[-1:] and terms[-1].type == "GET" and \
-                        any(t.type == "PAN" for t in terms):  # "look left and right and measure the distance to the wall"
+                        _panned_to_a_side(terms):  # "look left and right and measure the distance to the wall"
                     meaning = ((REFUSED, _WHICH_WALL_HELP),)
             found = [KeyTerm(t, v, span, text) for t, v in meaning]
             if meaning and meaning[0][0] == "AND" and word != "and" and terms and terms[-1].type == "CAR":
