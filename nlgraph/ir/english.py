@@ -40,8 +40,10 @@ class Writer:
                 self.words.setdefault((token, None), []).append(" ".join(phrase))
                 self.words.setdefault((token, value), []).append(" ".join(phrase))
 
-    def word(self, token: str, value: str | None = None, plain: str | None = None) -> str:
+    def word(self, token: str, value: str | None = None, plain: str | None = None, context_free: bool = False) -> str:
         options = self.words.get((token, value)) or self.words[(token, None)]
+        if context_free:  # "get the distance to the wall" is the side a pan just faced, in a sentence with one
+            options = [o for o in options if not o.startswith(("distance to ", "distance from "))] or options
         if plain is not None:
             options = [plain] + [o for o in options if o != plain]
         return self.choose(options)
@@ -136,7 +138,8 @@ class Writer:
         if isinstance(a, ir.Wait):
             return f"{self.word('WAIT', None, 'wait')} for {self.number(a.seconds)} {self.unit('s')}"
         if isinstance(a, ir.Get):
-            return f"{self.word('GET', None, 'get')} the {self.word('VAR', a.var.name, a.var.name.replace('_', ' '))}"
+            name = self.word('VAR', a.var.name, a.var.name.replace('_', ' '), context_free=True)
+            return f"{self.word('GET', None, 'get')} the {name}"
         if isinstance(a, ir.SetVar):
             return f"{self.word('SET', None, 'set')} the {self.word('VAR', a.var.name, a.var.name.replace('_', ' '))} to {self.value(a.value)}"
         if isinstance(a, ir.MacroAction):
