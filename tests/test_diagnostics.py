@@ -33,6 +33,7 @@ CASES = {
     "again_after_an_angle": "turn left 45 degrees. move forward 1 foot. turn left again.",
     "prohibition": "don't move forward if the front distance is less than 10 inches",
     "repeat_this": "move forward 2 feet and turn left. repeat this 3 times.",
+    "sideways": "move the car to the left for 2 seconds",
     "several_errors": "turn left\notherwise, stop\nmove forward for -1 seconds\nset the speed to 101\n",
 }
 

@@ -290,6 +290,14 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
         return fail("E203", f"missing information: `{before.text}` must be followed by another condition",
                     before.span, f"finish the condition, e.g. `{before.text} the camera sees the ball`, or remove "
                     f"`{before.text}`")
+    sideways = terms[here + 1] if token.type == "TO" and here + 1 < len(terms) else term
+    verb = next((t for t in reversed(terms[:here]) if t.type != "CAR"), None)
+    if verb is not None and verb.type == "MOVE" and sideways.type in ("LEFT", "RIGHT"):
+        side = sideways.type.lower()  # "go left 2 feet", "move the car to the left": no sideways drive
+        return fail("E202", f"`{source.text[verb.span.start:sideways.span.end]}`: the rover drives only forward and "
+                    "backward", term.span,
+                    f"turn first, then drive: `turn {side}, then move forward 2 feet` (or `veer {side}` to drift "
+                    "that way while driving)")
     if token.type in ACTION_STARTS and ({"COMMA", "AND"} & expected):
         here = terms.index(term)
         action_start = here - 1
