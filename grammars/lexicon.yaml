@@ -106,6 +106,7 @@ terms:
   - {category: Actions, name: First right, tokens: [MOVE, FORWARD, AND, TURN, RIGHT, WHEN, CAN], values: [take the first right, take the next right, take the first right turn, take the next right turn, turn right at the first opening, turn right at the next opening, make the first right, make the next right]}
   - {category: Actions, name: U-turn, tokens: [TURN, AROUND], values: [u-turn, u turn, uturn, make a u-turn, do a u-turn, make a u turn, do a u turn, turn back, turn round]}
   - {category: Negations, name: Nothing, tokens: [NOT, OBSTACLE], values: [nothing, no obstacle, no obstacles]}
+  - {category: Negations, name: Negated Existence, tokens: [EXISTS, NOT], values: ["there isn't", "there aren't"]}
   - {category: Negations, name: Negated Copula, tokens: [IS, NOT], values: ["isn't", "aren't", is not, are not, "is no", "are no"]}
   - {category: Negations, name: Negated Capability, tokens: [CAN, NOT], values: [cannot, "can't", can not, "couldn't", could not, unable to, not able to, is unable to, is not able to, has no room to, has no space to, has not enough room to, there is no room to, there is no space to, there is not enough room to, "there isn't room to", "there isn't enough room to", does not have room to, does not have enough room to, "doesn't have room to", "doesn't have enough room to"]}
 
@@ -174,7 +175,7 @@ terms:
 # filler.
 filler: [the, a, an, should, please, must, will, shall, would, now, you, your, its, it, itself,
          that, this, these, those, by, of the car, of the rover, of the robot, "car's", "rover's", "robot's", "vehicle's", just, very,
-         first, firstly, finally, lastly, need to, needs to, want to, wants to, let, lets, "let's", make sure, make sure that,
+         first, firstly, finally, lastly, need to, needs to, has to, have to, want to, wants to, let, lets, "let's", make sure, make sure that,
          make sure to, make sure you, start, starts, starting, begin, begins, beginning, us, me,
          we, i, so, has, have, had, do, does, been, there, here, value of, direction,
          instruction, program, step, okay, ok, either, both, now then, kindly, can you, could you, i want you to,
