@@ -29,7 +29,7 @@ terms:
 
   # ---- Actions
   - {category: Actions, name: Turning Actions, token: TURN, values: [turn, pivot, transition, rotate, spin, swing], inflect: verb}
-  - {category: Actions, name: Pan Action, token: PAN, values: [pan, point, aim, look, tilt], inflect: verb}
+  - {category: Actions, name: Pan Action, token: PAN, values: [pan, point, aim, look, tilt, face the camera], inflect: verb}
   - {category: Actions, name: Movement Actions, token: MOVE, values: [move, go, drive, proceed, accelerate, head, travel, roll, advance, went], inflect: verb}
   - {category: Actions, name: Stopping Actions, token: STOP, values: [stop, halt, brake, come to a stop, come to a halt, stop moving, stop driving, stop going, stop turning, stop rotating, stop moving forward, stop going forward, stop driving forward, stop moving backward, stop going backward], inflect: verb}
   - {category: Actions, name: Veer Action, token: VEER, values: [veer, steer, bear, drift], inflect: verb}
@@ -93,7 +93,7 @@ terms:
   - {category: Macros, name: Existence Action, token: EXISTS, values: [exists, exist, there is, there are, there's]}
   - {category: Macros, name: Existence Action (copula), token: IS, values: [is, are, be, being, becomes, stays, remains, remain]}
   - {category: Macros, name: Collision Action, token: HIT, values: [hit, hits, bump into, bumps into, bump, bumps, crash into, crashes into, collide with, collides with, run into, runs into, touch, touches, about to hit, is about to hit, going to hit, is going to hit]}
-  - {category: Macros, name: Sight Action, token: SEE, values: [see, sees, detect, detects, spot, spots, find, finds, notice, notices, seeing, detecting, seen, detected, spotted, found, noticed, sighted, visible, in view, in sight, in the picture, comes into view, come into view, comes into sight, come into sight, appears, appear, shows up, show up]}
+  - {category: Macros, name: Sight Action, token: SEE, values: [see, sees, detect, detects, spot, spots, find, finds, notice, notices, seeing, detecting, seen, detected, spotted, found, noticed, sighted, seen by the camera, detected by the camera, spotted by the camera, visible to the camera, in view of the camera, visible, in view, in sight, in the picture, comes into view, come into view, comes into sight, come into sight, appears, appear, shows up, show up]}
 
   # ---- Negations
   - {category: Negations, name: Negations, token: NOT, values: [not, "no", never, haven't, don't, doesn't, does not, do not, has not, hasn't, have not, no longer, not any more, not anymore]}
@@ -164,7 +164,7 @@ terms:
   - {category: Connectives, name: And, token: AND, values: [and, then, and then, after that, and after that, next, and next, afterwards, and afterwards, after this, followed by, when that is done, once that is done, when this is done, once this is done, when that's done, once that's done, when done, once done, when finished, once finished, when that is finished, once that is finished]}
   - {category: Connectives, name: Or, token: OR, values: [or]}
   - {category: Connectives, name: For, token: FOR, values: [for, during]}
-  - {category: Connectives, name: To, token: TO, values: [to, toward, towards, into]}
+  - {category: Connectives, name: To, token: TO, values: [to, toward, towards, into, to face]}
   - {category: Connectives, name: From, token: FROM, values: [from, away from, of]}
   - {category: Connectives, name: Using, token: USING, values: [using, with, at, keeping, at a distance of, keeping a distance of, with a distance of]}
 

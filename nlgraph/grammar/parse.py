@@ -29,7 +29,7 @@ ACTION_STARTS = {"MOVE", "TURN", "PAN", "STOP", "GET", "SET", "AVOID", "FOLLOW",
 # Words that may be dropped to reach the closest sentence form: they never change what a
 # sentence means (a dropped NOT, number or direction would).
 DROPPABLE = {"IS", "TO", "FOR"}  # never THAN: "is than 30 inches" lost its comparison word
-DESTINATIONS = {"toward", "towards", "into"}  # a TO that names where to go: "drive toward it" is not "drive"
+DESTINATIONS = {"toward", "towards", "into", "to face"}  # a TO that names where to go: "drive toward it" is not "drive"
 MAX_DROPS = 2
 # where an action begins: after a separator or a conditional's words
 ACTION_BOUNDARIES = {"COMMA", "AND", "IF", "WHILE", "UNTIL", "WHEN", "OTHERWISE", "ALSO"}
