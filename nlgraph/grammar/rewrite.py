@@ -46,9 +46,25 @@ def _if_not(terms: list[KeyTerm]) -> list[KeyTerm]:
     return terms
 
 
+_REPEAT_THEN_HELP = ("what follows the condition could be repeated too, or come after the repeat: end the sentence "
+                     "after the condition and write what follows in the next one (`repeat turning left and moving "
+                     "forward 1 foot until the camera sees the ball. Stop.`)")
+
+
 def _repeat_until(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"repeat until C: A" and "repeat while C, A" are the loop "until C, A" / "while C, A": the
-    condition says how often, so the `repeat` adds nothing."""
+    condition says how often, so the `repeat` adds nothing. "Repeat turning right 5 degrees until
+    C" says it after the action, as "repeatedly turn right 5 degrees until C" does (no count); with
+    several actions ("repeat moving forward 1 inch and getting the left distance until C") it
+    repeats them all: "until C, A and B", when nothing follows the condition."""
+    end = next((k for k, t in enumerate(terms) if t.type in ("UNTIL", "WHILE")), None)
+    if len(terms) > 2 and terms[0].type == "REPEAT" and terms[1].type in ACTION_STARTS and end is not None \
+            and not any(t.type == "COUNT" for t in terms):
+        if sum(t.type in ACTION_STARTS for t in terms[1:end]) > 1:
+            if any(t.type == "COMMA" for t in terms[end:]):  # "…, then stop": in the loop, or after it?
+                return [KeyTerm(REFUSED, _REPEAT_THEN_HELP, terms[0].span, terms[0].text), *terms[1:]]
+            return [*terms[end:], KeyTerm("COMMA", ",", terms[end].span, ","), *terms[1:end]]
+        return [KeyTerm("REPEATEDLY", terms[0].text, terms[0].span, terms[0].text), *terms[1:]]
     return [t for k, t in enumerate(terms)
             if not (t.type == "REPEAT" and k + 1 < len(terms) and terms[k + 1].type in ("UNTIL", "WHILE"))]
 

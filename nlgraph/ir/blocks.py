@@ -234,6 +234,15 @@ class _Assembler:
                 action = last.action if isinstance(last, Keep) else last
                 condition = ir.negate(item.test) if item.kind == "until" else item.test
                 self.body().append(ir.Loop(condition, (action,), span=last.span.to(item.span)))
+            elif item.kind in ("until", "while") and after_action and isinstance(last, ir.Repeat):
+                # "move forward 1 foot 3 times until C": 3 times, then a wait for C, is not what it says
+                self.errors.append(fail(
+                    "E224", f"a count, then `{_describe(item)}`: {last.count} times, or until the condition holds?",
+                    last.span.to(item.span),
+                    "say one end: the count alone (`move forward 1 foot 3 times`) or the condition (`keep moving "
+                    "forward 1 foot until …`); to stop a counted repeat early, test the condition in it: `repeat 3 "
+                    "times: if the camera does not see the ball, move forward 1 foot`"))
+                return
             elif item.kind == "when" or (after_action and last is not None and item.kind in ("until", "while")):
                 # "A until C" / "A when C" (no comma): a wait attached to A; what follows a
                 # comma goes on at the same level. "A, while C, B" nests B in a loop instead.
