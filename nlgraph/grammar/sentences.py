@@ -28,8 +28,14 @@ _LINE = re.compile(r"[^\n]*\n?")
 _NUMBER_STOP = re.compile(r"(?<=\d)\.(?=\s+[A-Za-z])")  # "set the speed to 25. move forward"
 _INNER_STOP = re.compile(r"[.!?]")  # a full stop (or ! ?) before a chunk's last character
 _EMPHASIS = re.compile(r"[.!]+")  # "stop!!": Punkt cuts the second `!` off as a sentence of its own
-# "1. move forward", "2) turn left", "Step 3: stop", "- stop", "* stop": a list marker is not part of the step
-_LIST_MARKER = re.compile(r"(?:(?i:step)\s+(\d{1,3})\s*[.):]|(\d{1,3})[.)]|[-*•])\s+")
+# "1. move forward", "2) turn left", "(3) stop", "Step 3: stop", "a. stop", "(b) stop", "- stop", "* stop":
+# a list marker is not part of the step
+_LIST_MARKER = re.compile(r"(?:(?i:step)\s+(\d{1,3})\s*[.):]|(\d{1,3})[.)]|\((\d{1,3})\)|\(?[A-Za-z][.)]|[-*•])\s+")
+
+
+def _step_number(marker: re.Match) -> str | None:
+    """The digits of a numbered step's marker; None for a bullet or a letter."""
+    return marker.group(1) or marker.group(2) or marker.group(3)
 
 
 @lru_cache(maxsize=1)
@@ -101,7 +107,7 @@ def list_numbering(source: Source) -> list[Diagnostic]:
         if not stripped:
             continue  # a blank or comment line does not end a list
         marker = _LIST_MARKER.match(stripped)
-        digits = (marker.group(1) or marker.group(2)) if marker else None
+        digits = _step_number(marker) if marker else None
         if marker is None or digits is None:
             previous = None
             continue
@@ -155,7 +161,7 @@ def sentences(source: Source) -> list[Sentence]:
             leading = raw[: len(raw) - len(raw.lstrip())]
             # a bullet ("- turn right") sits one column in from its line: bullets right under a
             # line that ends with a colon are its block, as indented lines are
-            bullet = marker is not None and not (marker.group(1) or marker.group(2))
+            bullet = marker is not None and marker.group().startswith(("-", "*", "•"))
             group_indent = len(leading.expandtabs(4)) + bullet
         group_end = content_end
         if not stripped.endswith(","):
