@@ -435,6 +435,23 @@ def _says_stop_when(terms: list[KeyTerm], k: int) -> bool:
     return types in (["COMMA", "STOP", "IF"], ["COMMA", "STOP", "WHEN"]) and terms[k + 1].text.lower() == "stopping"
 
 
+def _stop_at_a_distance(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"Move forward and stop 10 inches from the wall" ("… in front of the wall") is "… and stop
+    when you are 10 inches from the wall": the distance says when to stop, not how far to go."""
+    out = list(terms)
+    for k in range(len(out) - 4, -1, -1):
+        types = [t.type for t in out[k:k + 6]]
+        if types[:3] != ["STOP", "NUMBER", "INCHES"] or types[3] not in ("FROM", "FORWARD"):
+            continue
+        wall = 4 + (types[4:5] in (["LEFT"], ["RIGHT"], ["FORWARD"], ["BACKWARD"]))
+        if types[wall:wall + 1] != ["OBSTACLE"]:
+            continue
+        if types[3] == "FORWARD":  # "10 inches in front of the wall": from the wall ahead
+            out[k + 3] = KeyTerm("FROM", "from", out[k + 3].span, out[k + 3].text)
+        out[k + 1:k + 1] = [KeyTerm("WHEN", "when", out[k].span, ""), KeyTerm("IS", "is", out[k].span, "")]
+    return out
+
+
 def _stop_when_after_a_motion(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"turn left and stop when the camera sees the ball" is "turn left until …": the stop when C
     says the turn goes on until C, not the default 90° and then a wait for C with the rover at rest
@@ -452,7 +469,7 @@ def _stop_when_after_a_motion(terms: list[KeyTerm]) -> list[KeyTerm]:
         if {"NUMBER", "FOR", "AROUND"} & set(between):
             start = k + 1 if out[k].type == "COMMA" else k  # the comma stays a comma
             out[start:k + 3] = [KeyTerm(REFUSED, _STOP_WHEN_HELP, out[start].span.to(out[k + 2].span),
-                                        " ".join(t.text for t in out[start:k + 3]))]
+                                        " ".join(t.text for t in out[start:k + 3] if t.text))]
         elif out[verb].type == "TURN" and set(between) <= {"LEFT", "RIGHT", "PACE", "CAR"} and \
                 {"LEFT", "RIGHT"} & set(between) or out[verb].type in ("MOVE", "VEER") and out[k].type == "COMMA":
             out[k:k + 3] = [KeyTerm("UNTIL", "until", out[k].span.to(out[k + 2].span),
@@ -548,4 +565,4 @@ _READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_n
              (_between, {"BETWEEN"}), (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}),
              (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}), (_prohibition, {"NOT"}),
              (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}),
-             (_do_so, {"DO_SO"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}))
+             (_do_so, {"DO_SO"}), (_stop_at_a_distance, {"STOP"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}))
