@@ -27,7 +27,8 @@ class Sentence:
 _LINE = re.compile(r"[^\n]*\n?")
 _NUMBER_STOP = re.compile(r"(?<=\d)\.(?=\s+[A-Za-z])")  # "set the speed to 25. move forward"
 _INNER_STOP = re.compile(r"[.!?]")  # a full stop (or ! ?) before a chunk's last character
-_EMPHASIS = re.compile(r"[.!]+")  # "stop!!": Punkt cuts the second `!` off as a sentence of its own
+# "stop!!", "**Stop.**", "\"Stop.\"": Punkt cuts what follows the full stop off as a sentence of its own
+_EMPHASIS = re.compile(r"[.!*_\"'”’)]+")
 # "1. move forward", "2) turn left", "(3) stop", "Step 3: stop", "a. stop", "(b) stop", "- stop", "* stop":
 # a list marker is not part of the step
 _LIST_MARKER = re.compile(r"(?:(?i:step)\s+(\d{1,3})\s*[.):]|(\d{1,3})[.)]|\((\d{1,3})\)|\(?[A-Za-z][.)]|[-*•])\s+")
