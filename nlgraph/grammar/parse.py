@@ -298,6 +298,11 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
                     "backward", term.span,
                     f"turn first, then drive: `turn {side}, then move forward 2 feet` (or `veer {side}` to drift "
                     "that way while driving)")
+    action_verb = next((t for t in reversed(terms[:here]) if t.type in ACTION_STARTS), None)
+    if token.type in ("NUMBER", "FOR") and action_verb is not None and action_verb.type == "PAN":
+        return fail("E202", f"`{term.text}`: the pan head takes no angle or time", term.span,
+                    "it turns to face left, right or center (the thesis's pan and tilt module), and stays: `pan the "
+                    "camera left`")
     if token.type in ACTION_STARTS and ({"COMMA", "AND"} & expected):
         here = terms.index(term)
         action_start = here - 1
