@@ -111,10 +111,10 @@ terms:
   - {category: Negations, name: Negated Capability, tokens: [CAN, NOT], values: [cannot, "can't", can not, "couldn't", could not, unable to, not able to, is unable to, is not able to, has no room to, has no space to, has not enough room to, there is no room to, there is no space to, there is not enough room to, "there isn't room to", "there isn't enough room to", does not have room to, does not have enough room to, "doesn't have room to", "doesn't have enough room to"]}
 
   # ---- Quantities (variables of the message broker and sensors)
-  - {category: Quantities, name: Left distance, token: VAR, value: left_distance, values: [left distance, distance on the left, distance to the left, left side distance, distance to the left wall, left wall distance]}
-  - {category: Quantities, name: Right distance, token: VAR, value: right_distance, values: [right distance, distance on the right, distance to the right, right side distance, distance to the right wall, right wall distance]}
-  - {category: Quantities, name: Forward distance, token: VAR, value: forward_distance, values: [forward distance, front distance, distance ahead, distance in front, distance to the wall, distance from the wall, distance to the obstacle, distance from the obstacle, distance to the barrier, front sensor, forward sensor, front sonar, forward sonar, front ultrasonic sensor, front ultrasonic]}
-  - {category: Quantities, name: Back distance, token: VAR, value: back_distance, values: [back distance, rear distance, backward distance, distance behind, back sensor, rear sensor, back sonar, rear sonar, back ultrasonic sensor, rear ultrasonic sensor]}
+  - {category: Quantities, name: Left distance, token: VAR, value: left_distance, values: [left distance, distance on the left, distance to the left, left side distance, distance to the left wall, left wall distance, how far the left wall is, how far away the left wall is, how far the wall on the left is]}
+  - {category: Quantities, name: Right distance, token: VAR, value: right_distance, values: [right distance, distance on the right, distance to the right, right side distance, distance to the right wall, right wall distance, how far the right wall is, how far away the right wall is, how far the wall on the right is]}
+  - {category: Quantities, name: Forward distance, token: VAR, value: forward_distance, values: [forward distance, front distance, distance ahead, distance in front, distance to the wall, distance from the wall, distance to the obstacle, distance from the obstacle, distance to the barrier, front sensor, forward sensor, front sonar, forward sonar, front ultrasonic sensor, front ultrasonic, how far the wall ahead is, how far away the wall ahead is, how far the front wall is, how far the wall in front is]}
+  - {category: Quantities, name: Back distance, token: VAR, value: back_distance, values: [back distance, rear distance, backward distance, distance behind, back sensor, rear sensor, back sonar, rear sonar, back ultrasonic sensor, rear ultrasonic sensor, how far the wall behind is, how far the back wall is]}
   - {category: Quantities, name: Measurement value, token: VAR, value: measurement_value, values: [measurement value, measurement distance, measured value, measured distance, measurement, reference distance, reference value]}
   - {category: Quantities, name: Speed, token: VAR, value: speed, values: [speed, speed of the car, velocity, car speed, movement speed]}
 
@@ -151,7 +151,7 @@ terms:
   - {category: Refused, name: Again, token: REFUSED, value: "write the action out again, or say how many times: `turn left twice`, `repeat 3 times, move forward 1 foot, turn left`", values: [again]}
 
   # ---- What was just measured: resolved like `it` (nlgraph/grammar/keyterms.py), an error where it cannot be
-  - {category: Pronouns, name: What was measured, token: MEASURED, values: [that reading, this reading, the reading, that value, this value]}  # not `that measurement`: the measurement value
+  - {category: Pronouns, name: What was measured, token: MEASURED, values: [that reading, this reading, the reading, that value, this value, that distance, this distance]}  # not `that measurement`: the measurement value
 
   # ---- Speeds (percent of top speed) for one motion
   - {category: Speeds, name: Slow, token: PACE, value: "25", values: [slowly, slow, at low speed, at a slow speed, gently, carefully]}

@@ -218,15 +218,17 @@ def _bare_motions(terms: list[KeyTerm], bare: frozenset[str]) -> frozenset[str]:
 class Before:
     """What the sentences before one in its paragraph said that a word in it may refer to: the
     variable measured last (`it`), the motions last said without an amount (`again`) and the side
-    it ended by panning to (`the distance`)."""
+    it ended by panning to (`the distance`), and whether the ball was named (`see it`)."""
     measured: str | None = None
     bare_motions: frozenset[str] = frozenset()
     panned: str | None = None  # the side the sentence before ended by panning to
+    ball: bool = False
 
     def after(self, terms: list[KeyTerm]) -> Before:
         conditional = any(t.type in CONDITION_WORDS or t.type in ("OTHERWISE", "REPEAT") for t in terms)
         return Before(_named_last(terms) or self.measured, _bare_motions(terms, self.bare_motions),
-                      None if conditional else _side_panned_last(terms))
+                      None if conditional else _side_panned_last(terms),
+                      self.ball or any(t.type == "BALL" for t in terms))
 
 
 def _named_last(terms: list[KeyTerm]) -> str | None:
@@ -442,6 +444,9 @@ def _it_tested(terms: list[KeyTerm]) -> tuple:
              "`measure the left distance`"),)
 
 
+_HELD_HELP = ("a distance to hold is a number or a stored value, not a reading taken again as the rover moves: "
+              "store the reading (`set the measurement value to the left distance`), then hold it: `follow the left "
+              "wall using the measurement value`")
 _MEASURED_HELP = ("this stands for what was measured just before, and here nothing was, or it could be "
                   "read another way: name the reading, e.g. `the left distance`")
 
@@ -549,9 +554,11 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 continue
             meaning = lexicon.phrases[phrase]
             pronoun = not meaning and word in ("it", "that", "this") and n == 1
-            if pronoun or meaning and meaning[0][0] == "MEASURED":  # "save that reading as …"
+            if pronoun and terms and terms[-1].type == "SEE" and (before.ball or any(t.type == "BALL" for t in terms)):
+                meaning = (("BALL", "ball"),)  # "… until the ball is in sight. Stop when you see it."
+            elif pronoun or meaning and meaning[0][0] == "MEASURED":  # "save that reading as …"
                 meaning = _it_measured(terms, [w for w, _, _ in words[i + n:]], before.measured) or \
-                    (() if pronoun else ((REFUSED, _MEASURED_HELP),))
+                    (() if pronoun else ((REFUSED, _HELD_HELP if terms and terms[-1].type == "USING" else _MEASURED_HELP),))
                 if meaning and meaning[0][0] == "VAR" and terms[-1].type == "GET" and words[i + n:i + n + 1] \
                         and words[i + n][0] in ("as", "in"):
                     # "remember it as …": what was just measured is stored, not measured again

@@ -299,7 +299,8 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
                     f"turn first, then drive: `turn {side}, then move forward 2 feet` (or `veer {side}` to drift "
                     "that way while driving)")
     action_verb = next((t for t in reversed(terms[:here]) if t.type in ACTION_STARTS), None)
-    if token.type in ("NUMBER", "FOR") and action_verb is not None and action_verb.type == "PAN":
+    timed = token.type == "FOR" and here + 1 < len(terms) and terms[here + 1].type == "NUMBER"
+    if (token.type == "NUMBER" or timed) and action_verb is not None and action_verb.type == "PAN":
         return fail("E202", f"`{term.text}`: the pan head takes no angle or time", term.span,
                     "it turns to face left, right or center (the thesis's pan and tilt module), and stays: `pan the "
                     "camera left`")
