@@ -39,6 +39,10 @@ terms:
   # "use it as the measurement value" (only `use`: "using" is how a follow takes its setpoint)
   - {category: Actions, name: Set Action (use as), token: SET, values: [use, uses]}
   - {category: Actions, name: Follow Action, token: FOLLOW, values: [follow, track, hug, trace, solve, navigate], inflect: verb}
+  # the maze's rule by its name, and going through the maze (the maze step, left hand: thesis tables 6.7, 6.8)
+  - {category: Actions, name: Left-hand rule, tokens: [FOLLOW, MAZE], values: [follow the left-hand rule, follow the left hand rule, use the left-hand rule, use the left hand rule, explore the maze, go through the maze, get through the maze, make your way through the maze, find your way through the maze, work your way through the maze]}
+  - {category: Actions, name: Right-hand rule, tokens: [FOLLOW, RIGHT, OBSTACLE], values: [follow the right-hand rule, follow the right hand rule, use the right-hand rule, use the right hand rule, keep your right hand on the wall]}
+  - {category: Actions, name: Left hand on the wall, tokens: [FOLLOW, LEFT, OBSTACLE], values: [keep your left hand on the wall]}
 
   # ---- Units
   # `scale` converts to the internal unit (seconds, inches, degrees); what the user wrote stays in `source`
