@@ -290,20 +290,9 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
         return fail("E203", f"missing information: `{before.text}` must be followed by another condition",
                     before.span, f"finish the condition, e.g. `{before.text} the camera sees the ball`, or remove "
                     f"`{before.text}`")
-    sideways = terms[here + 1] if token.type == "TO" and here + 1 < len(terms) else term
-    verb = next((t for t in reversed(terms[:here]) if t.type != "CAR"), None)
-    if verb is not None and verb.type == "MOVE" and sideways.type in ("LEFT", "RIGHT"):
-        side = sideways.type.lower()  # "go left 2 feet", "move the car to the left": no sideways drive
-        return fail("E202", f"`{source.text[verb.span.start:sideways.span.end]}`: the rover drives only forward and "
-                    "backward", term.span,
-                    f"turn first, then drive: `turn {side}, then move forward 2 feet` (or `veer {side}` to drift "
-                    "that way while driving)")
-    action_verb = next((t for t in reversed(terms[:here]) if t.type in ACTION_STARTS), None)
-    timed = token.type == "FOR" and here + 1 < len(terms) and terms[here + 1].type == "NUMBER"
-    if (token.type == "NUMBER" or timed) and action_verb is not None and action_verb.type == "PAN":
-        return fail("E202", f"`{term.text}`: the pan head takes no angle or time", term.span,
-                    "it turns to face left, right or center (the thesis's pan and tilt module), and stays: `pan the "
-                    "camera left`")
+    refused = _what_the_rover_cannot_do(term, token.type, terms, here, source)
+    if refused is not None:
+        return refused
     if token.type in ACTION_STARTS and ({"COMMA", "AND"} & expected):
         here = terms.index(term)
         action_start = here - 1
@@ -318,6 +307,27 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
                     term.span, f"write `{previous}, {following}`; each action in a list needs a comma")
     return fail("E202", f"`{term.text}` does not fit here: expected {describe_expected(expected)}",
                 term.span, help_text or "see docs/language.md for the sentence forms nlgraph knows")
+
+
+def _what_the_rover_cannot_do(term: KeyTerm, token_type: str, terms: list[KeyTerm], here: int,
+                              source: Source) -> Diagnostic | None:
+    """E202 for a motion the rover has no way to make, saying what it can do instead: a sideways
+    drive ("go left 2 feet", "move the car to the right") or a pan by an angle or for a time."""
+    sideways = terms[here + 1] if token_type == "TO" and here + 1 < len(terms) else term
+    mover = next((t for t in reversed(terms[:here]) if t.type != "CAR"), None)
+    if mover is not None and mover.type == "MOVE" and sideways.type in ("LEFT", "RIGHT"):
+        side = sideways.type.lower()
+        return fail("E202", f"`{source.text[mover.span.start:sideways.span.end]}`: the rover drives only forward and "
+                    "backward", term.span,
+                    f"turn first, then drive: `turn {side}, then move forward 2 feet` (or `veer {side}` to drift "
+                    "that way while driving)")
+    action_verb = next((t for t in reversed(terms[:here]) if t.type in ACTION_STARTS), None)
+    timed = token_type == "FOR" and here + 1 < len(terms) and terms[here + 1].type == "NUMBER"
+    if (token_type == "NUMBER" or timed) and action_verb is not None and action_verb.type == "PAN":
+        return fail("E202", f"`{term.text}`: the pan head takes no angle or time", term.span,
+                    "it turns to face left, right or center (the thesis's pan and tilt module), and stays: `pan the "
+                    "camera left`")
+    return None
 
 
 def _to_a_number(kept: list[KeyTerm], token) -> bool:
