@@ -129,8 +129,8 @@ def sentences(source: Source) -> list[Sentence]:
     A line break ends a sentence unless the line ends with a comma (the thesis's tables write one
     instruction per line without full stops, and table 6.4 continues a sentence after a comma).
     Blank lines end paragraphs; a line ending in a colon opens a block of the lines indented under
-    it (each sentence knows its line's indentation; a bullet counts as indented one column, so
-    bullets right under such a line are its block too); `#` starts a comment that runs to the end of its line, so a
+    it (each sentence knows its line's indentation; a list item counts as indented one column, so
+    items right under such a line are its block too); `#` starts a comment that runs to the end of its line, so a
     `#` line is skipped whole. A list marker at the start of a line ("1.", "2)", "-", "*") is not
     part of the step. Within a line group, Punkt finds the full stops that end sentences, so
     "2.5 seconds" stays whole.
@@ -160,10 +160,9 @@ def sentences(source: Source) -> list[Sentence]:
         if group_start is None:
             group_start = content_start
             leading = raw[: len(raw) - len(raw.lstrip())]
-            # a bullet ("- turn right") sits one column in from its line: bullets right under a
-            # line that ends with a colon are its block, as indented lines are
-            bullet = marker is not None and marker.group().startswith(("-", "*", "•"))
-            group_indent = len(leading.expandtabs(4)) + bullet
+            # a list item ("- turn right", "2. turn right") sits one column in from its line: items
+            # right under a line that ends with a colon are its block, as indented lines are
+            group_indent = len(leading.expandtabs(4)) + (marker is not None)
         group_end = content_end
         if not stripped.endswith(","):
             groups.append((group_start, group_end, paragraph, group_indent))
