@@ -153,3 +153,12 @@ def test_a_long_line_is_quoted_as_a_window(tmp_path, capsys):
     mission.write_text("move forward " + "zorbly " * 20_000 + "\n")
     code, out, _ = _run(capsys, ["check", str(mission)])
     assert code == 1 and len(out) < 20_000 and "…" in out
+
+
+@pytest.mark.parametrize("ending", ["\r\n", "\r"])
+def test_windows_and_classic_mac_line_ends_end_lines(tmp_path, capsys, ending):
+    # a lone \r was no line break: two lines read as one sentence, E201 at a `\x0d` column
+    path = tmp_path / "m.txt"
+    path.write_bytes(("\ufeffmove forward for 2 seconds" + ending + "turn purple" + ending).encode())
+    code, out, _ = _run(capsys, ["check", str(path)])
+    assert code == 1 and f"{path}:2:6: error[E208]: unknown word `purple`" in out

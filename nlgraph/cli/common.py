@@ -92,7 +92,8 @@ def read_text(path: str) -> tuple[str, str | None, Diagnostic | None]:
         return name, None, fail("E002", "this is a binary file, not a mission text",
                                 help="give a plain-text file with one English instruction per line")
     try:
-        return name, data.decode("utf-8-sig"), None
+        # a line ends at \r\n (Windows) or a lone \r (classic Mac) as at \n: read as \n, so lines and columns hold
+        return name, data.decode("utf-8-sig").replace("\r\n", "\n").replace("\r", "\n"), None
     except UnicodeDecodeError as exc:
         source = Source(name, data[: exc.start].decode("utf-8", "replace"))
         span = source.span(len(source.text), len(source.text) + 1)
