@@ -15,7 +15,7 @@ from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, ha
 from nlgraph.gcpause import paused_gc
 from nlgraph.grammar.correct import correct
 from nlgraph.grammar.keyterms import NOTHING_BEFORE, keyterms
-from nlgraph.grammar.terms import UNKNOWN
+from nlgraph.grammar.terms import CONDITION_WORDS, UNKNOWN
 from nlgraph.grammar.parse import accepted_after
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
 from nlgraph.grammar.sentences import (Sentence, header_directive, list_numbering, sentences, trailing_comments,
@@ -52,6 +52,7 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
     lexicon = context.lexicon
     parsed: list[ParsedSentence] = []
     before, paragraph = NOTHING_BEFORE, None  # what `it` or `again` may refer to ("… If it is …")
+    inline_head: Sentence | None = None  # "Repeat until C: A." with more said after it on its line
     for sentence in group:
         if sentence.paragraph != paragraph:
             before, paragraph = NOTHING_BEFORE, sentence.paragraph
@@ -62,6 +63,10 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
                                     "split it into several sentences with full stops"))
             continue
         terms, notes = correct(sentence, source, lexicon, terms, context.suggestions, before)
+        if inline_head is not None and sentence.span.line == inline_head.span.end_line and terms \
+                and terms[0].type not in ("OTHERWISE", "AND", "ALSO"):
+            diagnostics.append(_after_an_inline_body(inline_head, sentence))  # the sentence is still read
+        inline_head = sentence if _opens_an_inline_body(terms) else None
         before = before.after(terms)
         diagnostics.extend(notes)
         if has_errors(notes):
@@ -75,6 +80,23 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
         parsed.append(ParsedSentence(tuple(items), also, sentence.paragraph, sentence.span, sentence.indent,
                                      sentence.opens_block))
     return parsed
+
+
+def _opens_an_inline_body(terms) -> bool:
+    """A loop's or condition's head, a colon, and its body on the same line ("Repeat until the
+    camera sees the ball: turn right 5 degrees.")."""
+    return len(terms) > 2 and terms[0].type in CONDITION_WORDS | {"REPEAT", "KEEP"} \
+        and any(t.type == "COMMA" and t.text == ":" for t in terms[1:-1])
+
+
+def _after_an_inline_body(head: Sentence, sentence: Sentence) -> Diagnostic:
+    """E225: a sentence after a block whose body follows its colon on the same line. The body ends
+    with its sentence (thesis §4.2.1), so this one would run after the block — which the colon,
+    and the line, say it may not."""
+    return fail("E225", f"`{sentence.text}` follows a block's body on its line: part of the block, or after it?",
+                sentence.span, "a body written after the colon ends with its sentence; to put more in the block, "
+                "write its sentences on lines indented under the head (or join them with commas); to run this after "
+                f"it, start it with `then` or put it on a line of its own (the block: `{head.text}`)")
 
 
 def _instruction_comments(source: Source, lexicon: Lexicon) -> list[Diagnostic]:
