@@ -28,6 +28,15 @@ class Definition:
     span: Span  # the whole definition
 
 
+def _heads_or_uses(sentence: Sentence, name: str) -> bool:
+    """Whether a sentence is surely not more of phrase `name`'s body: it defines another phrase, or
+    uses this one (a phrase cannot run itself)."""
+    words = [w for w, _, _ in words_of(sentence.text)]
+    named = [w for w, _, _ in words_of(name)]
+    return _HEAD.match(sentence.text) is not None or \
+        any(words[k:k + len(named)] == named for k in range(len(words) - len(named) + 1))
+
+
 def split_definitions(sentences: list[Sentence], source: Source, lexicon: Lexicon
                       ) -> tuple[list[Definition], list[Sentence], list[Diagnostic]]:
     """The mission's phrase definitions, the sentences that are not part of one, and the errors
@@ -50,6 +59,15 @@ def split_definitions(sentences: list[Sentence], source: Source, lexicon: Lexico
         if remainder.strip():
             offset = start + head.end()
             body.append(Sentence(remainder, source.span(offset, sentence.span.end), sentence.paragraph, sentence.indent))
+            after = sentences[k + 1] if k + 1 < len(sentences) else None
+            if after is not None and after.span.line == sentence.span.end_line and not _heads_or_uses(after, head.group(1)):
+                # "To patrol: move forward 2 feet. Turn around.": in the phrase, or run now?
+                errors.append(fail("E225", f"`{after.text}` follows a phrase's body on its line: part of the phrase, "
+                                   "or run where it stands?", after.span,
+                                   "a body written after the colon ends with its sentence; to put more in the phrase, "
+                                   "join its actions with commas (`To patrol: move forward 2 feet, turn around.`) or "
+                                   "write them on lines indented under `To …:`; to run this now, put it on a line of "
+                                   "its own"))
         k += 1
         if not remainder.strip():
             while k < len(sentences) and sentences[k].indent > sentence.indent:
