@@ -330,6 +330,15 @@ def _what_the_rover_cannot_do(term: KeyTerm, token_type: str, terms: list[KeyTer
     return None
 
 
+def _wall_after(kept: list[KeyTerm], token) -> KeyTerm | None:
+    """The wall a `to` goes to ("move forward to the wall", "… to the left wall"), if it names one."""
+    here = kept.index(token.term)
+    following = kept[here + 1:here + 3]
+    if following[:1] and following[0].type in ("LEFT", "RIGHT", "FORWARD", "BACKWARD"):
+        following = following[1:]
+    return following[0] if following[:1] and following[0].type == "OBSTACLE" else None
+
+
 def _to_a_number(kept: list[KeyTerm], token) -> bool:
     """`to` before a number says where to, not how far: "turn left to 45 degrees" may mean a
     heading, "move forward to 10 inches" a distance from the wall; dropping it would guess."""
@@ -365,6 +374,12 @@ def parse(terms: list[KeyTerm], sentence_span: Span, source: Source, transformer
                     "wall) or how far, so nlgraph does not guess", token.term.span,
                     "for how far, leave it out (`turn left 45 degrees`); for where to, say until when: `move "
                     "forward until the forward distance is less than 10 inches`")]) from None
+            wall = _wall_after(kept, token) if token is not None and token.type == "TO" else None
+            if token is not None and wall is not None:
+                raise CompileError([fail(
+                    "E202", f"`{source.text[token.term.span.start:wall.span.end]}` names where to go, and nlgraph "
+                    "drives by readings, not to places", token.term.span, "say when to stop instead: `move forward until the forward "
+                    "distance is less than 10 inches` (or `… and stop 10 inches from the wall`)")]) from None
             # "drive toward it", or a `to` that ends the sentence ("go to"): where to, not "drive"
             if token is not None and token.type == "TO" and (token.term.text.lower() in DESTINATIONS
                                                              or token.term is kept[-1]):
