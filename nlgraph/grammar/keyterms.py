@@ -596,10 +596,26 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         if word == "?":  # "did the car turn left?" is no order to turn left
             span = span_of(start, end)
             terms.append(KeyTerm(REFUSED, _QUESTION_HELP, span, word))
+        elif word == "but" and _in_a_comparison(terms) and i + 1 < len(words) and words[i + 1][0] in _COMPARES:
+            # "more than 30 inches but less than 50 inches": both hold; elsewhere `but` may reorder
+            # ("move forward 2 feet, but first turn left") and stays unknown
+            terms.append(KeyTerm("CAND", "and", span_of(start, end), source.text[base + start:base + end]))
         elif word not in QUIET:
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
     return rewrite(terms)
+
+
+_COMPARES = frozenset({"less", "more", "greater", "fewer", "under", "over", "above", "below", "at", "not", "no",
+                       "smaller", "larger", "bigger", "closer", "farther", "further", "equal"})
+
+
+def _in_a_comparison(terms: list[KeyTerm]) -> bool:
+    """Whether the sentence so far ends inside a condition's comparison (`if the left distance is
+    more than 30 inches`), no action begun after it."""
+    start = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in CONDITION_WORDS), None)
+    return start is not None and terms[-1].type in ("INCHES", "NUMBER", "SECONDS", "DEGREES", "PERCENT") and \
+        not any(t.type in ACTION_STARTS for t in terms[start + 1:])
 
 
