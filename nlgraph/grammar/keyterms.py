@@ -604,7 +604,18 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
-    return rewrite(terms)
+    return rewrite(_measured_where_looked(terms, before.panned))
+
+
+def _measured_where_looked(terms: list[KeyTerm], panned_before: str | None) -> list[KeyTerm]:
+    """"Look left and measure.", "Look right. Measure.": a bare `measure` right after a pan to a
+    side measures that side's distance, as `measure the distance` there does."""
+    for k in range(len(terms) - 1, -1, -1):
+        if terms[k].type == "GET" and (k + 1 == len(terms) or terms[k + 1].type in ("COMMA", "AND")):
+            side = _side_looked_at(terms[:k + 1], panned_before)
+            if side:
+                terms[k + 1:k + 1] = [KeyTerm("VAR", f"{side}_distance", terms[k].span, "")]
+    return terms
 
 
 _COMPARES = frozenset({"less", "more", "greater", "fewer", "under", "over", "above", "below", "at", "not", "no",
