@@ -61,12 +61,26 @@ def _repeat_until(terms: list[KeyTerm]) -> list[KeyTerm]:
     if len(terms) > 2 and terms[0].type == "REPEAT" and terms[1].type in ACTION_STARTS and end is not None \
             and not any(t.type == "COUNT" for t in terms):
         if sum(t.type in ACTION_STARTS for t in terms[1:end]) > 1:
-            if any(t.type == "COMMA" for t in terms[end:]):  # "…, then stop": in the loop, or after it?
+            if _goes_on_after(terms, end):  # "…, then stop", "… and stop": in the loop, or after it?
                 return [KeyTerm(REFUSED, _REPEAT_THEN_HELP, terms[0].span, terms[0].text), *terms[1:]]
             return [*terms[end:], KeyTerm("COMMA", ",", terms[end].span, ","), *terms[1:end]]
         return [KeyTerm("REPEATEDLY", terms[0].text, terms[0].span, terms[0].text), *terms[1:]]
     return [t for k, t in enumerate(terms)
             if not (t.type == "REPEAT" and k + 1 < len(terms) and terms[k + 1].type in ("UNTIL", "WHILE"))]
+
+
+def _goes_on_after(terms: list[KeyTerm], start: int) -> bool:
+    """Whether the sentence says more after the condition that starts at `start`: a comma, or an
+    `and`/`then` followed by an action ("until C and stop"); `and` between conditions is not."""
+    for k in range(start, len(terms)):
+        if terms[k].type == "COMMA":
+            return True
+        if terms[k].type == "AND":
+            following = [t.type for t in terms[k + 1:k + 3]]
+            if following[:1] and following[0] in ACTION_STARTS or following[:2] and following[0] == "CAR" \
+                    and following[1:2] and following[1] in ACTION_STARTS:
+                return True
+    return False
 
 
 def _count_first(terms: list[KeyTerm]) -> list[KeyTerm]:
