@@ -114,6 +114,8 @@ terms:
   - {category: Actions, name: U-turn, tokens: [TURN, AROUND], values: [u-turn, u turn, uturn, make a u-turn, do a u-turn, make a u turn, do a u turn, turn back, turn round]}
   - {category: Negations, name: Nothing, tokens: [NOT, OBSTACLE], values: [nothing, no obstacle, no obstacles]}
   - {category: Negations, name: Negated Existence, tokens: [EXISTS, NOT], values: ["there isn't", "there aren't"]}
+  # an opening is where no wall stands within the `exists` macro's reach: "until there is an opening on the left"
+  - {category: Negations, name: Opening, tokens: [EXISTS, NOT, OBSTACLE], values: [there is an opening, "there's an opening", there is a gap, "there's a gap", there is an open space]}
   - {category: Negations, name: Negated Copula, tokens: [IS, NOT], values: ["isn't", "aren't", is not, are not, "is no", "are no"]}
   - {category: Negations, name: Negated Capability, tokens: [CAN, NOT], values: [cannot, "can't", can not, "couldn't", could not, unable to, not able to, is unable to, is not able to, has no room to, has no space to, has not enough room to, there is no room to, there is no space to, there is not enough room to, "there isn't room to", "there isn't enough room to", does not have room to, does not have enough room to, "doesn't have room to", "doesn't have enough room to"]}
 
