@@ -18,6 +18,7 @@ from nlgraph.grammar.keyterms import NOTHING_BEFORE, keyterms
 from nlgraph.grammar.terms import CONDITION_WORDS, UNKNOWN
 from nlgraph.grammar.parse import accepted_after
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
+from nlgraph.grammar.words import words_of
 from nlgraph.grammar.sentences import (Sentence, header_directive, list_numbering, sentences, trailing_comments,
                                        world_directive)
 from nlgraph.instruction import Instruction
@@ -156,6 +157,26 @@ def _macro_front_end(context: CompileContext):
     return compile_template
 
 
+_IN_PLACE = (("in", "place"), ("on", "the", "spot"))
+
+
+def _pivots(source: Source) -> tuple[Span, ...]:
+    """Where the mission says a turn is `in place` or `on the spot` (filler to the grammar: every
+    turn pivots, unless the rover turns in arcs, which must then be refused)."""
+    found: list[Span] = []
+    lowered = source.text.lower()
+    if "place" not in lowered and "spot" not in lowered:
+        return ()  # (most missions: no second pass over the sentences)
+    for sentence in sentences(source):
+        words = words_of(sentence.text)
+        for k in range(len(words)):
+            for phrase in _IN_PLACE:
+                if tuple(w for w, _, _ in words[k:k + len(phrase)]) == phrase:
+                    base = sentence.span.start
+                    found.append(source.span(base + words[k][1], base + words[k + len(phrase) - 1][2]))
+    return tuple(found)
+
+
 def _turning_radius(source: Source) -> tuple[float | None, list[Diagnostic]]:
     """The mission's `# turning-radius: N` line (inches; 0 turns in place): the rover it was written
     for, which `nlgraph run` drives unless --turning-radius says otherwise; E004 if it is no such number."""
@@ -185,6 +206,12 @@ def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = 
     diagnostics.extend(_instruction_comments(source, context.lexicon))  # the user's text only, not macro templates
     turning_radius, refused = _turning_radius(source)
     diagnostics.extend(refused)
+    pivots = _pivots(source)
+    if turning_radius and pivots:
+        diagnostics.append(fail("E226", f"`{source.text[pivots[0].start:pivots[0].end]}` asks for a turn in place, and "
+                                f"this mission is written for a car that turns in arcs (`# turning-radius: "
+                                f"{turning_radius:g}`)", pivots[0], "leave out the `# turning-radius:` line (the rover "
+                                "then pivots on every turn), or the words"))
     diagnostics.extend(list_numbering(source))
     diagnostics.sort(key=lambda d: (d.span.start, d.severity != "error"))
     if not any(not isinstance(s, ir.Define) for s in statements) and not has_errors(diagnostics):
@@ -196,5 +223,5 @@ def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = 
         expanded = expand(statements, _macro_front_end(context))
     except CompileError as error:
         return Compiled(source, None, [], diagnostics + error.diagnostics)
-    program = ir.Program(tuple(expanded), source.span(0, len(text)), world_directive(text), turning_radius)
+    program = ir.Program(tuple(expanded), source.span(0, len(text)), world_directive(text), turning_radius, pivots)
     return Compiled(source, program, lower(program, source), diagnostics, tuple(statements), tuple(sentence_spans))

@@ -176,6 +176,18 @@ def test_a_mission_runs_on_the_rover_it_was_written_for(capsys):
     assert "add --turning-radius 0" in capsys.readouterr().err
 
 
+def test_a_turn_in_place_is_never_driven_as_an_arc(tmp_path, capsys):
+    # `in place` is filler to the grammar (every turn pivots), so on an arc car it was dropped
+    result = compile_mission("# turning-radius: 10\nturn left in place\n")
+    (error,) = result.diagnostics
+    assert (error.code, error.span.line, error.span.column) == ("E226", 2, 11)
+    path = tmp_path / "m.txt"
+    path.write_text("turn left on the spot\n")
+    assert main(["run", str(path), "--turning-radius", "10"]) == 2
+    assert "says a turn is `in place`" in capsys.readouterr().err
+    assert main(["run", str(path), "--world", "open", "--format", "json"]) == 0
+
+
 def test_a_bad_turning_radius_line_is_a_located_error():
     result = compile_mission("# world: open\n# turning-radius: wide\nturn left\n")
     (error,) = result.diagnostics

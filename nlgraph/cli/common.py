@@ -66,6 +66,11 @@ class Mission:
         """The turning radius its `# turning-radius:` line names (the rover it was written for), if any."""
         return self.compiled.program.turning_radius if self.compiled.program else None
 
+    @property
+    def pivots(self) -> tuple:
+        """Where it says a turn is `in place` (spans)."""
+        return self.compiled.program.pivots if self.compiled.program else ()
+
 
 def read_capped(path: str, limit: int) -> bytes:
     """At most limit + 1 bytes of a file or stdin: enough to know it is too big, never more

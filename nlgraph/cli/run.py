@@ -87,10 +87,10 @@ def _batch(args, mission: Mission, path: str) -> int:
             return 1
         worlds.append(world)
     return run_batch(mission.instructions, worlds, seeds, args.max_time, args.jobs, args.format == "json",
-                     sys.stderr if args.format == "text" else None, rover_of(args, mission.turning_radius))
+                     sys.stderr if args.format == "text" else None, rover_of(args, mission.turning_radius, mission.pivots))
 
 
-def rover_of(args, written_for: float | None = None):
+def rover_of(args, written_for: float | None = None, pivots=()):
     """The rover the run drives: with arcs for turns of --turning-radius if given, else of the
     mission's `# turning-radius:` line (the rover it was written for), else turning in place."""
     from nlgraph.sim.physics import RoverSpec
@@ -98,6 +98,9 @@ def rover_of(args, written_for: float | None = None):
     radius = args.turning_radius
     if radius is not None and not (math.isfinite(radius) and 0 <= radius <= MAX_TURNING_RADIUS):
         raise UsageError(f"--turning-radius must be a number of inches from 0 (turn in place) to {MAX_TURNING_RADIUS:g}")
+    if radius and pivots:
+        raise UsageError(f"line {pivots[0].line} says a turn is `in place`, and --turning-radius {radius:g} turns in "
+                         "arcs: leave --turning-radius out (the rover pivots), or the words")
     return RoverSpec(turning_radius=radius if radius is not None else written_for or 0.0)
 
 
@@ -172,7 +175,7 @@ def run(args) -> int:
         return _finish(args, _on_ros(args, instructions, world), instructions, world, name, title, None)
     observer = recordings.observer_for(args, mission.compiled.source.text, sys.stderr)
     started = time.perf_counter()
-    rover = rover_of(args, mission.turning_radius)
+    rover = rover_of(args, mission.turning_radius, mission.pivots)
     outcome = simulate(instructions, world, seed=args.seed, max_time=args.max_time, spec=rover,
                        record_trace=args.trace is not None,
                        progress=_progress(sys.stderr) if args.format == "text" and not args.live else None,

@@ -291,3 +291,5 @@ class Program:
     world: str | None = field(default=None)
     # the `# turning-radius:` line: turns as arcs of this radius (inches), the rover it was written for
     turning_radius: float | None = field(default=None)
+    # where the text says `in place` / `on the spot`: a turn that must pivot, which no arc car makes
+    pivots: tuple[Span, ...] = field(default=())
