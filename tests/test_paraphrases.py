@@ -3,9 +3,11 @@
 by compile or by the verifier (what `check` calls an error)."""
 
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from nlgraph.cli.explain import explained_text
 from nlgraph.compiler import compile_mission
+from nlgraph.grammar.words import words_of
 from nlgraph.verify import verify_instructions
 
 from paraphrases import FOLDER, GOLDEN, cases, golden_sections
@@ -61,3 +63,29 @@ def test_a_thesis_mission_in_other_words_is_the_same_graph(path):
 
     original = (ROOT / "corpus" / f"{path.name.split('.')[0]}.txt").read_text(encoding="utf-8")
     assert graph(path.read_text(encoding="utf-8")) == graph(original)
+
+
+# words that change what a sentence does wherever they stand: one of them put into an accepted
+# sentence must give another program or an error, never the same program with the word dropped
+MEANINGFUL = ["not", "never", "no", "don't", "twice", "3 times", "unless", "until", "if", "or", "behind", "backward",
+              "left", "right", "slowly", "half", "except", "without", "before", "after"]
+ONE_LINERS = [text for _, text in ACCEPTED if "\n" not in text.strip() and len(text) < 120]
+
+
+def _program(text):
+    compiled = compile_mission(text)
+    return [{k: v for k, v in ins.items() if k != "source"} for ins in compiled.instructions] if compiled.ok else None
+
+
+@settings(max_examples=2000, deadline=None)
+@given(st.sampled_from(ONE_LINERS), st.sampled_from(MEANINGFUL), st.integers(0, 60))
+def test_a_meaningful_word_is_never_dropped(text, word, where):
+    spots = [start for _, start, _ in words_of(text)] + [len(text.rstrip(". \n"))]
+    at = spots[where % len(spots)]
+    before, after = [w for w, _, _ in words_of(text[:at])], [w for w, _, _ in words_of(text[at:])]
+    said = {part for w, _, _ in words_of(text) for part in w.split("-")}
+    if word in said or (word, after[:1]) == ("or", ["else"]) or before[-2:-1] == ["stop"]:
+        return  # said again ("follow the right-hand wall right"), `or else`, what a stop stops ("stop moving backward")
+    mutated = text[:at].rstrip() + " " + word + " " + text[at:].lstrip()
+    program = _program(mutated)
+    assert program is None or program != _program(text), mutated

@@ -34,7 +34,8 @@ def _if_not(terms: list[KeyTerm]) -> list[KeyTerm]:
         if last is None:
             continue
         negated = [t.type for t in terms[k + 1:last] if t.type != "CAR"]
-        if "NOT" in negated and set(negated) <= _ELIDED:  # "if you don't,", "if it isn't,", "if it can't,"
+        # "if you don't,", "if it isn't,", "if it can't," (one negation: "if it isn't not," says it is)
+        if negated.count("NOT") == 1 and set(negated) <= _ELIDED:
             terms[k:last] = [KeyTerm("OTHERWISE", "otherwise", terms[k].span.to(terms[last - 1].span), terms[k].text)]
     for k, term in enumerate(terms):
         if term.type != "UNLESS" or term.value != "if not":
