@@ -40,9 +40,7 @@ def _if_not(terms: list[KeyTerm]) -> list[KeyTerm]:
     for k, term in enumerate(terms):
         if term.type != "UNLESS" or term.value != "if not":
             continue
-        following = [t.type for t in terms[k + 1:k + 3]]
-        if not following or following[0] in ACTION_STARTS or following[:1] == ["CAR"] and following[1:] and \
-                following[1] in ACTION_STARTS:
+        if k + 1 == len(terms) or _action_at(terms, k + 1):
             terms[k] = KeyTerm("OTHERWISE", "otherwise", term.span, term.text)
     return terms
 
@@ -73,15 +71,14 @@ def _repeat_until(terms: list[KeyTerm]) -> list[KeyTerm]:
 def _goes_on_after(terms: list[KeyTerm], start: int) -> bool:
     """Whether the sentence says more after the condition that starts at `start`: a comma, or an
     `and`/`then` followed by an action ("until C and stop"); `and` between conditions is not."""
-    for k in range(start, len(terms)):
-        if terms[k].type == "COMMA":
-            return True
-        if terms[k].type == "AND":
-            following = [t.type for t in terms[k + 1:k + 3]]
-            if following[:1] and following[0] in ACTION_STARTS or following[:2] and following[0] == "CAR" \
-                    and following[1:2] and following[1] in ACTION_STARTS:
-                return True
-    return False
+    return any(t.type == "COMMA" or t.type == "AND" and _action_at(terms, k + 1)
+               for k, t in enumerate(terms[start:], start))
+
+
+def _action_at(terms: list[KeyTerm], k: int) -> bool:
+    """Whether an action starts at terms[k] ("turn left", "the car turns left")."""
+    verb = k + 1 if terms[k:k + 1] and terms[k].type == "CAR" else k
+    return verb < len(terms) and terms[verb].type in ACTION_STARTS
 
 
 def _count_first(terms: list[KeyTerm]) -> list[KeyTerm]:
@@ -576,8 +573,9 @@ def _compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 # each reading and the terms it starts from, in the order they apply
 _READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_not, {"IF", "UNLESS"}),
-             (_repeat_until, {"REPEAT"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}), (_count_first, {"COUNT"}), (_count_after_a_comma, {"COUNT"}),
-             (_between, {"BETWEEN"}), (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}),
-             (_turning_is_possible, {"CAN"}), (_not_hit, {"HIT"}), (_prohibition, {"NOT"}),
-             (_avoid_after_a_drive, {"AVOID"}), (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}),
-             (_do_so, {"DO_SO"}), (_stop_at_a_distance, {"STOP"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}))
+             (_repeat_until, {"REPEAT"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
+             (_count_first, {"COUNT"}), (_count_after_a_comma, {"COUNT"}), (_between, {"BETWEEN"}),
+             (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}),
+             (_not_hit, {"HIT"}), (_prohibition, {"NOT"}), (_avoid_after_a_drive, {"AVOID"}),
+             (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}), (_do_so, {"DO_SO"}),
+             (_stop_at_a_distance, {"STOP"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}))
