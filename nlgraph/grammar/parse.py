@@ -330,22 +330,30 @@ def _what_the_rover_cannot_do(term: KeyTerm, token_type: str, terms: list[KeyTer
     return None
 
 
-def _wall_after(kept: list[KeyTerm], token) -> KeyTerm | None:
-    """The wall a `to` goes to ("move forward to the wall", "… to the left wall"), if it names one."""
-    here = kept.index(token.term)
+def _where_to(kept: list[KeyTerm], token, source: Source) -> Diagnostic | None:
+    """E202 for a `to` that says where to go, which dropping it as a closest match would turn into
+    a drive with no end: before a number ("turn left to 45 degrees": a heading? "move forward to 10
+    inches": a distance from the wall?), before a wall ("move forward to the wall"), a destination
+    word ("drive toward it") or at the sentence's end ("go to")."""
+    term = token.term
+    here = kept.index(term)
     following = kept[here + 1:here + 3]
+    if following[:1] and following[0].type == "NUMBER":
+        return fail("E202", f"`{term.text}` before a number may say where to (a heading, a distance from the wall) "
+                    "or how far, so nlgraph does not guess", term.span,
+                    "for how far, leave it out (`turn left 45 degrees`); for where to, say until when: `move forward "
+                    "until the forward distance is less than 10 inches`")
     if following[:1] and following[0].type in ("LEFT", "RIGHT", "FORWARD", "BACKWARD"):
         following = following[1:]
-    return following[0] if following[:1] and following[0].type == "OBSTACLE" else None
-
-
-def _to_a_number(kept: list[KeyTerm], token) -> bool:
-    """`to` before a number says where to, not how far: "turn left to 45 degrees" may mean a
-    heading, "move forward to 10 inches" a distance from the wall; dropping it would guess."""
-    if token.type != "TO":
-        return False
-    here = kept.index(token.term)
-    return here + 1 < len(kept) and kept[here + 1].type == "NUMBER"
+    if following[:1] and following[0].type == "OBSTACLE":
+        return fail("E202", f"`{source.text[term.span.start:following[0].span.end]}` names where to go, and nlgraph "
+                    "drives by readings, not to places", term.span, "say when to stop instead: `move forward until "
+                    "the forward distance is less than 10 inches` (or `… and stop 10 inches from the wall`)")
+    if term.text.lower() in DESTINATIONS or term is kept[-1]:
+        return fail("E202", f"`{term.text}` names where to go, and nlgraph does not find a place by itself", term.span,
+                    "to drive toward the ball, turn until the camera sees it, then drive: `turn right 5 degrees until "
+                    "the camera sees the ball. move forward until the forward distance is less than 10 inches`")
+    return None
 
 
 def parse(terms: list[KeyTerm], sentence_span: Span, source: Source, transformer_class=None):
@@ -368,26 +376,9 @@ def parse(terms: list[KeyTerm], sentence_span: Span, source: Source, transformer
             if first_error is None:
                 first_error = diagnostic
             token = getattr(error, "token", None)
-            if token is not None and token.type != "$END" and _to_a_number(kept, token):
-                raise CompileError([fail(
-                    "E202", f"`{token.term.text}` before a number may say where to (a heading, a distance from the "
-                    "wall) or how far, so nlgraph does not guess", token.term.span,
-                    "for how far, leave it out (`turn left 45 degrees`); for where to, say until when: `move "
-                    "forward until the forward distance is less than 10 inches`")]) from None
-            wall = _wall_after(kept, token) if token is not None and token.type == "TO" else None
-            if token is not None and wall is not None:
-                raise CompileError([fail(
-                    "E202", f"`{source.text[token.term.span.start:wall.span.end]}` names where to go, and nlgraph "
-                    "drives by readings, not to places", token.term.span, "say when to stop instead: `move forward until the forward "
-                    "distance is less than 10 inches` (or `… and stop 10 inches from the wall`)")]) from None
-            # "drive toward it", or a `to` that ends the sentence ("go to"): where to, not "drive"
-            if token is not None and token.type == "TO" and (token.term.text.lower() in DESTINATIONS
-                                                             or token.term is kept[-1]):
-                raise CompileError([fail(
-                    "E202", f"`{token.term.text}` names where to go, and nlgraph does not find a place by itself",
-                    token.term.span, "to drive toward the ball, turn until the camera sees it, then drive: `turn "
-                    "right 5 degrees until the camera sees the ball. move forward until the forward distance is "
-                    "less than 10 inches`")]) from None
+            where_to = _where_to(kept, token, source) if token is not None and token.type == "TO" else None
+            if where_to is not None:  # a `to` that says where to go is never dropped as a closest match
+                raise CompileError([where_to]) from None
             if (token is None or token.type == "$END" or token.type not in DROPPABLE
                     or len(dropped) >= MAX_DROPS or diagnostic.code == "E201" or len(kept) <= 1):
                 raise CompileError([first_error]) from None
