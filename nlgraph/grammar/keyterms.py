@@ -236,14 +236,19 @@ def _named_last(terms: list[KeyTerm]) -> str | None:
     the one quantity its last condition tests when that comes after ("If the forward distance is
     less than 10 inches, turn left. If it is more than 30 inches, turn right.")."""
     get = next((k for k in range(len(terms) - 2, -1, -1) if terms[k].type == "GET" and terms[k + 1].type == "VAR"), -1)
-    condition = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in CONDITION_WORDS), -1)
-    if condition > get:
+    condition = _last_condition(terms)
+    if condition is not None and condition > get:
         clause = [t for t in terms[condition:] if t.type != "COMMA"]
         end = next((k for k, t in enumerate(clause) if t.type in ACTION_STARTS), len(clause))
         named = {t.value for t in clause[:end] if t.type == "VAR"}
         if len(named) == 1:
             return named.pop()
     return terms[get + 1].value if get >= 0 else None
+
+
+def _last_condition(terms: list[KeyTerm]) -> int | None:
+    """Where the last condition word (`if`, `while`, …) of these terms stands."""
+    return next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in CONDITION_WORDS), None)
 
 
 NOTHING_BEFORE = Before()  # a paragraph's first sentence (frozen, so one is enough)
@@ -382,7 +387,7 @@ def _side_panned_last(terms: list[KeyTerm]) -> str | None:
 def _panned_to_a_side(terms: list[KeyTerm]) -> bool:
     """Whether these terms pan the camera left or right somewhere (up, down and center leave the
     pan head's sensor facing ahead)."""
-    return any(_after_pan(terms, j)[:1] and _after_pan(terms, j)[0].type in ("LEFT", "RIGHT") for j in _pans(terms))
+    return any([t.type for t in _after_pan(terms, j)[:1]] in (["LEFT"], ["RIGHT"]) for j in _pans(terms))
 
 
 _WHICH_WALL_HELP = ("after this pan, `the distance to the wall` could be the wall the pan head's sensor faces or the "
@@ -435,7 +440,7 @@ def _it_tested(terms: list[KeyTerm]) -> tuple:
     """`measure it` in a sentence whose condition names one quantity: that quantity ("while the
     left distance is less than 40 inches, measure it and move forward"). With none or two quantities
     it is an error, never a guess."""
-    start = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in CONDITION_WORDS), None)
+    start = _last_condition(terms)
     named = {t.value for t in terms[start:] if t.type == "VAR"} if start is not None else set()
     if len(named) == 1:
         return (("VAR", named.pop()),)
@@ -614,7 +619,7 @@ def _measured_where_looked(terms: list[KeyTerm], panned_before: str | None) -> l
         if terms[k].type == "GET" and (k + 1 == len(terms) or terms[k + 1].type in ("COMMA", "AND")):
             side = _side_looked_at(terms[:k + 1], panned_before)
             if side:
-                terms[k + 1:k + 1] = [KeyTerm("VAR", f"{side}_distance", terms[k].span, "")]
+                terms[k + 1:k + 1] = [KeyTerm("VAR", f"{side}_distance", terms[k].span, terms[k].text)]
     return terms
 
 
@@ -625,7 +630,7 @@ _COMPARES = frozenset({"less", "more", "greater", "fewer", "under", "over", "abo
 def _in_a_comparison(terms: list[KeyTerm]) -> bool:
     """Whether the sentence so far ends inside a condition's comparison (`if the left distance is
     more than 30 inches`), no action begun after it."""
-    start = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in CONDITION_WORDS), None)
+    start = _last_condition(terms)
     return start is not None and terms[-1].type in ("INCHES", "NUMBER", "SECONDS", "DEGREES", "PERCENT") and \
         not any(t.type in ACTION_STARTS for t in terms[start + 1:])
 
