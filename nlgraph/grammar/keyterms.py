@@ -604,7 +604,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         elif word == "but" and _in_a_comparison(terms) and i + 1 < len(words) and words[i + 1][0] in _COMPARES:
             # "more than 30 inches but less than 50 inches": both hold; elsewhere `but` may reorder
             # ("move forward 2 feet, but first turn left") and stays unknown
-            terms.append(KeyTerm("CAND", "and", span_of(start, end), source.text[base + start:base + end]))
+            span = span_of(start, end)
+            terms.append(KeyTerm("CAND", "and", span, source.text[span.start:span.end]))
         elif word not in QUIET:
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
