@@ -510,3 +510,27 @@ def test_a_users_lexicon_term_read_as_a_number_must_give_one(tmp_path, token):
         load_lexicon((str(words),))
     problem = raised.value.diagnostics[0]
     assert (problem.code, problem.span.line) == ("E001", 2) and f"`{token}` term needs a number" in problem.message
+
+
+# (unit word, its size in the kind's base unit, the kind's field in the instruction)
+_UNITS_OF_A_KIND = {"distance": [("feet", 12.0), ("inches", 1.0), ("cm", 0.393700787), ("yards", 36.0)],
+                    "time": [("minutes", 60.0), ("seconds", 1.0), ("ms", 0.001)]}
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.sampled_from(sorted(_UNITS_OF_A_KIND)), st.integers(0, 3), st.integers(0, 3), st.integers(1, 40),
+       st.integers(1, 40), st.sampled_from(["", "and ", "("]))
+def test_two_amounts_of_a_kind_are_a_sum_only_as_a_compound_amount(kind, first, second, a, b, joiner):
+    """`2 feet 6 inches` is 30 in; `2 feet 24 inches`, `2 feet (24 inches)`, `2 feet (6 inches)` are
+    errors: a slip, a restatement or an aside, never silently added."""
+    units = _UNITS_OF_A_KIND[kind]
+    (big, big_size), (small, small_size) = units[first % len(units)], units[second % len(units)]
+    action = "move forward" if kind == "distance" else "wait"
+    text = f"{action} {a} {big} {joiner}{b} {small}{')' if joiner == '(' else ''}."
+    compiled = compile_mission(text)
+    compound = joiner != "(" and small_size < big_size and b * small_size < big_size
+    assert compiled.ok == compound, text
+    if compound:
+        said = compiled.instructions[0]
+        amount = said["movement"]["distance"] if kind == "distance" else said["timer"]["time"]
+        assert abs(amount - (a * big_size + b * small_size)) < 1e-4 * a * big_size, (text, amount)

@@ -11,7 +11,7 @@ import re
 from dataclasses import dataclass
 from nlgraph.diagnostics import Source, Span
 from nlgraph.grammar.lexicon import Lexicon
-from nlgraph.grammar.rewrite import rewrite
+from nlgraph.grammar.rewrite import NOT_A_COMPOUND_HELP, rewrite
 from nlgraph.grammar.sentences import Sentence
 from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, UNKNOWN, KeyTerm
 from nlgraph.grammar.words import words_of
@@ -49,6 +49,16 @@ def _number_word(word: str) -> float | None:
     if word in _TENS:
         return _TENS[word]
     return None
+
+
+def _amount_of_a_kind(words, i: int, unit: str, lexicon: Lexicon) -> bool:
+    """A number at words[i] and a unit of the kind `unit` (INCHES, SECONDS, DEGREES) after it."""
+    number = _read_number(words, i) if i < len(words) else None
+    if number is None or number[1] >= len(words):
+        return False
+    after = words[number[1]][0]
+    meaning = _AFTER_NUMBER.get(after) or lexicon.phrases.get((after,), ())
+    return bool(meaning) and meaning[0][0] == unit
 
 
 def _read_number(words, i) -> tuple[float, int] | None:
@@ -597,6 +607,12 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             matched = True
             break
         if matched:
+            continue
+        if word == "(" and terms and terms[-1].type in ("INCHES", "SECONDS", "DEGREES") and \
+                _amount_of_a_kind(words, i + 1, terms[-1].type, lexicon):
+            # "2 feet (6 inches)": a bracket is no key term, so the two would be read as one amount
+            terms.append(KeyTerm(REFUSED, NOT_A_COMPOUND_HELP, span_of(start, end), word))
+            i += 1
             continue
         if word == "?":  # "did the car turn left?" is no order to turn left
             span = span_of(start, end)

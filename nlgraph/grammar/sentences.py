@@ -34,6 +34,13 @@ _EMPHASIS = re.compile(r"[.!*_\"'”’)]+")
 _LIST_MARKER = re.compile(r"(?:(?i:step)\s+(\d{1,3})\s*[.):]|(\d{1,3})[.)]|\((\d{1,3})\)|\(?[A-Za-z][.)]|[-*•])\s+")
 
 
+# "---", "***", "* * *": a Markdown rule between sections, no sentence
+_RULE = re.compile(r"\s*([-*_=])(?:\s*\1){2,}\s*")
+# what starts a comment in other languages: nlgraph would read the comment as instructions
+_FOREIGN_COMMENT = re.compile(r"//|/\*|<!--|(?:^|(?<=\s))--+(?=\s|$)")
+_FOREIGN_LINE_COMMENT = re.compile(r"\s*([;%])")
+
+
 def _step_number(marker: re.Match) -> str | None:
     """The digits of a numbered step's marker; None for a bullet or a letter."""
     return marker.group(1) or marker.group(2) or marker.group(3)
@@ -97,6 +104,28 @@ def trailing_comments(source: Source) -> list[Sentence]:
     return found
 
 
+def foreign_comments(source: Source) -> list[Diagnostic]:
+    """E227 for a comment written as another language writes one (`// turn left`, `-- turn left`,
+    `/* … */`, `<!-- … -->`, a line starting with `;` or `%`): nlgraph would run what it says, or stop
+    at a mark that is no word. A dash between words is written `—` or with a comma; a rule
+    (`---`) is fine."""
+    found = []
+    for line_start, raw, comment in _lines(source.text):
+        line = raw[:comment] if comment >= 0 else raw
+        if _RULE.fullmatch(line):
+            continue
+        match = _FOREIGN_COMMENT.search(line) or _FOREIGN_LINE_COMMENT.match(line)
+        if match is None:
+            continue
+        mark = match.group(1) if match.lastindex else match.group()
+        at = line_start + (match.start(1) if match.lastindex else match.start())
+        found.append(fail("E227", f"`{mark}` starts a comment in other languages, and nlgraph does not skip it: "
+                          "what follows would be read as instructions", source.span(at, at + len(mark)),
+                          "write a comment after `#` (`# then turn left`); to run the words, take out "
+                          f"`{mark}`{' (a dash between words is `—` or a comma)' if mark.startswith('--') else ''}"))
+    return found
+
+
 def list_numbering(source: Source) -> list[Diagnostic]:
     """E218 where a numbered step comes after a step with a higher number (`2. turn left` then
     `1. move forward`): the steps run in the order written, which is not the order the numbers give.
@@ -144,12 +173,12 @@ def sentences(source: Source) -> list[Sentence]:
     for line_start, raw, comment in _lines(text):
         if comment >= 0:
             raw = raw[:comment]
-        stripped = raw.strip()
+        stripped = "" if _RULE.fullmatch(raw) else raw.strip()
         if not stripped:
             if group_start is not None:
                 groups.append((group_start, group_end, paragraph, group_indent))
                 group_start = None
-            if comment < 0:  # a blank line, not a comment line
+            if comment < 0:  # a blank line or a rule, not a comment line
                 paragraph += 1
             continue
         content_start = line_start + (len(raw) - len(raw.lstrip()))
