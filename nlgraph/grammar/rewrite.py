@@ -584,6 +584,20 @@ def _compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
     return out
 
 
+def _assignment(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """`measurement value = left distance` (`:=` too), as a program writes it, is `set the
+    measurement value to the left distance`: an `=` right after the quantity a sentence starts with
+    compares nothing, as a comparison needs `if`, `while` or `until` before it. (`==` stays a
+    comparison, so such a sentence is an error; setting a measured quantity is E205.)"""
+    sign = 2 if len(terms) > 3 and terms[1].type == "COMMA" and terms[1].text == ":" and \
+        terms[1].span.end == terms[2].span.start else 1
+    if len(terms) <= sign + 1 or terms[0].type != "VAR" or terms[sign].type != "EQUAL" or terms[sign].text != "=" \
+            or terms[sign + 1].type not in ("VAR", "NUMBER"):
+        return terms
+    said = terms[1].span.to(terms[sign].span)
+    return [KeyTerm("SET", "set", said, "="), terms[0], KeyTerm("TO", "to", said, "="), *terms[sign + 1:]]
+
+
 # each reading and the terms it starts from, in the order they apply
 _READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_not, {"IF", "UNLESS"}),
              (_repeat_until, {"REPEAT"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
@@ -591,4 +605,5 @@ _READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_n
              (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}),
              (_not_hit, {"HIT"}), (_prohibition, {"NOT"}), (_avoid_after_a_drive, {"AVOID"}),
              (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}), (_do_so, {"DO_SO"}),
-             (_stop_at_a_distance, {"STOP"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}))
+             (_stop_at_a_distance, {"STOP"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}),
+             (_assignment, {"EQUAL"}))
