@@ -72,9 +72,12 @@ macros:
       left/right wall` repeated until the camera sees the ball uses it with its own side). Seeing
       the ball on the left, stop (the camera keeps facing it). An opening on the left (over 44
       inches: in corridors of 36 to 60 inches the rover holds the left wall at under 32, and an
-      opening reads at least its width): move up to its middle (16 inches on when the way is clear,
-      else up to 14 inches from the wall ahead: in a corner that is the middle of any corridor from
-      36 to 60 inches; turning at the opening's near edge clips its corner), turn left, and go on
+      opening reads at least its width): move up to its middle (12 inches on when the way is clear:
+      the reading passes 44 inches only some 8 inches past the near edge, as the cone's trailing
+      ray leaves the opening's side wall, so the turn comes about 20 inches in, short of the far
+      corner of an opening down to 30 inches (with 16, a jittered 36-in maze 2 met it); else up to
+      14 inches from the wall ahead: in a corner that is the middle of any corridor from 36 to 60
+      inches; turning at the opening's near edge clips its corner), turn left, and go on
       until the new corridor's left wall is beside the rover (under 34 inches: the gap between the
       thresholds keeps a wall's edge from reading as an opening). The way ahead clear (over 20
       inches): hold the left wall at the setpoint (a measured one over 44 inches read an opening, so
@@ -95,7 +98,7 @@ macros:
       if the camera sees the orange ball:
           stop
       otherwise if the {side} distance is greater than 44 inches:
-          if the forward distance is greater than 30 inches, move forward 16 inches.
+          if the forward distance is greater than 30 inches, move forward 12 inches.
           otherwise, move forward until the forward distance is less than 14 inches.
           turn the car {side}
           get the {side} distance
