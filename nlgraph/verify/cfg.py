@@ -42,12 +42,15 @@ def edges(instruction: InstructionLike) -> list[tuple[object, str]]:
 def successor_lists(instructions: Sequence[InstructionLike]) -> Edges:
     """Adjacency by position (END = -1), for the checks, which must be fast on large graphs."""
     n = len(instructions)
-    result = []
+    result: Edges = []
     for instruction in instructions:
-        nxt, fail = instruction.get("inst_next"), instruction.get("inst_fail_next")
-        pairs = ((nxt, "true"), (fail, "false")) if inst_type(instruction) in CONDITIONAL else ((nxt, "next"),)
-        result.append([(t, kind) for t, kind in pairs
-                       if type(t) is int and -1 <= t < n])
+        nxt, conditional = instruction.get("inst_next"), inst_type(instruction) in CONDITIONAL
+        out = [(nxt, "true" if conditional else "next")] if type(nxt) is int and -1 <= nxt < n else []
+        if conditional:
+            fail = instruction.get("inst_fail_next")
+            if type(fail) is int and -1 <= fail < n:
+                out.append((fail, "false"))
+        result.append(out)
     return result
 
 
@@ -97,8 +100,22 @@ class ProgramGraph:
     def kind(self, index: int) -> str:
         return self.instructions[index]["inst_type"]
 
+    @cached_property
+    def kinds(self) -> list[str]:
+        """Every instruction's `inst_type`, for the rules that read them all (fields checked first)."""
+        return [ins["inst_type"] for ins in self.instructions]
+
+    @cached_property
+    def _bodies(self) -> dict[tuple[int, int], list[int]]:
+        return {}
+
     def body(self, header: int, start: int | None = None) -> list[int]:
-        return loop_body(header, self.instructions, self.succ, start)
+        """`loop_body`, found once per header and start: four rules read each loop's."""
+        key = (header, self.instructions[header]["inst_next"] if start is None else start)
+        found = self._bodies.get(key)
+        if found is None:
+            found = self._bodies[key] = loop_body(header, self.instructions, self.succ, key[1])
+        return found
 
 
 def closure(starts, adjacency: Edges) -> set[int]:

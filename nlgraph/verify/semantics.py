@@ -159,6 +159,8 @@ class Flow:
     motion: list[frozenset]
     reached: list[tuple[int, InstructionLike]]  # what some path reaches (the structural rules report the rest)
     unended: list[tuple[int, AtOnce]]  # each reached motion without an end, and what it meets at once
+    by_kind: dict[str, list[tuple[int, InstructionLike]]]  # `reached` by inst_type: most rules read one or two kinds
+    tests: list[tuple[int, dict]]  # (instruction, comparison) for every comparison a reached test makes
 
     @classmethod
     def of(cls, graph: ProgramGraph) -> Flow:
@@ -166,14 +168,18 @@ class Flow:
         defined, pan, motion = _flow(graph.instructions, graph.succ, effects)
         reached = [(i, ins) for i, ins in enumerate(graph.instructions) if defined[i] is not None]
         unended = [(i, _at_once(graph, i)) for i, _ in reached if effects[i][2] is MOVING]
-        return cls(graph, effects, defined, pan, motion, reached, unended)
+        by_kind: dict[str, list[tuple[int, InstructionLike]]] = {}
+        for index, ins in reached:
+            by_kind.setdefault(ins["inst_type"], []).append((index, ins))
+        tests = [(index, comparison) for index, ins in reached if ins["inst_type"] in TESTS
+                 for comparison in comparisons(ins["parameters"])]
+        return cls(graph, effects, defined, pan, motion, reached, unended, by_kind, tests)
 
-    def tests(self) -> Iterator[tuple[int, dict]]:
-        """(instruction, comparison) for every comparison a reached test makes."""
-        for index, ins in self.reached:
-            if ins["inst_type"] in TESTS:
-                for comparison in comparisons(ins["parameters"]):
-                    yield index, comparison
+    def reached_of(self, *kinds: str) -> list[tuple[int, InstructionLike]]:
+        """The reached instructions of these kinds, in order."""
+        if len(kinds) == 1:
+            return self.by_kind.get(kinds[0], [])
+        return sorted(item for kind in kinds for item in self.by_kind.get(kind, []))
 
 
 W, E = Severity.WARNING, Severity.ERROR
@@ -181,7 +187,7 @@ W, E = Severity.WARNING, Severity.ERROR
 
 @rule("V201", W, "a stored value is read before anything stores it, on some path")
 def measured_before_read(flow: Flow) -> Findings:
-    for index, ins in flow.reached:
+    for index, ins in flow.reached_of(*TESTS, "set"):  # the kinds that read a value
         stored = flow.defined[index] or frozenset()  # reached: never None
         for name in _vars(ins):
             if not is_live(name) and name not in stored and not has_default(name):
@@ -192,8 +198,8 @@ def measured_before_read(flow: Flow) -> Findings:
 
 @rule("V204", W, "a GET of the left/right distance while the pan head faces elsewhere on every path")
 def pan_faces_the_side_read(flow: Flow) -> Findings:
-    for index, ins in flow.reached:
-        if ins["inst_type"] == "get" and ins["parameters"]["get_param"] in ("left_distance", "right_distance"):
+    for index, ins in flow.reached_of("get"):
+        if ins["parameters"]["get_param"] in ("left_distance", "right_distance"):
             side = ins["parameters"]["get_param"].split("_")[0]
             if side not in flow.pan[index]:
                 faces = " or ".join(sorted(flow.pan[index]))
@@ -222,7 +228,7 @@ def _unit_problem(comparison: dict) -> tuple[str, str] | None:
 
 @rule("V205", E, "a comparison in the wrong unit, or of true/false with an ordering")
 def units_match(flow: Flow) -> Findings:
-    for index, comparison in flow.tests():
+    for index, comparison in flow.tests:
         problem = _unit_problem(comparison)
         if problem:
             yield index, fail("V205", problem[0], flow.graph.span(index), problem[1])
@@ -230,7 +236,7 @@ def units_match(flow: Flow) -> Findings:
 
 @rule("V206", W, "a test that is always true or always false for the ultrasonic sensors' range")
 def tests_can_differ(flow: Flow) -> Findings:
-    for index, comparison in flow.tests():
+    for index, comparison in flow.tests:
         second = comparison["param_2"]
         if comparison["param_1"] in SENSED_DISTANCES and isinstance(second, (int, float)) \
                 and not isinstance(second, bool) and _unit_problem(comparison) is None:
@@ -245,9 +251,7 @@ def tests_can_differ(flow: Flow) -> Findings:
 @rule("V202", W, "a loop's condition reads only stored values that nothing in its body measures")
 def loop_conditions_change(flow: Flow) -> Findings:
     instructions = flow.graph.instructions
-    for index, ins in flow.reached:
-        if ins["inst_type"] != "loop":
-            continue
+    for index, ins in flow.reached_of("loop"):
         stored = [v for v in _vars(ins) if not is_live(v)]
         if stored and len(stored) == len(_vars(ins)):
             body = flow.graph.body(index)
@@ -265,9 +269,9 @@ def loop_conditions_change(flow: Flow) -> Findings:
 @rule("V210", W, "a loop whose condition reads what only motion changes, with the rover stopped and nothing moving in it")
 def loops_can_end(flow: Flow) -> Findings:
     instructions = flow.graph.instructions
-    for index, ins in flow.reached:
+    for index, ins in flow.reached_of("loop"):
         names = set(_vars(ins))
-        if ins["inst_type"] != "loop" or not names or not names <= {"forward_distance", "back_distance", "ball_seen"} \
+        if not names or not names <= {"forward_distance", "back_distance", "ball_seen"} \
                 or flow.motion[index] != STOPPED:
             continue
         body = [instructions[b] for b in flow.graph.body(index) if instructions[b]["inst_type"] == "run"]
@@ -287,8 +291,8 @@ def _from_a_macro(ins: InstructionLike) -> bool:
 @rule("V212", W, "a wait in a loop's body, during which the loop's own condition is not tested")
 def waits_in_loops(flow: Flow) -> Findings:
     instructions = flow.graph.instructions
-    for index, ins in flow.reached:
-        if ins["inst_type"] != "loop" or _from_a_macro(ins):
+    for index, ins in flow.reached_of("loop"):
+        if _from_a_macro(ins):
             continue
         for inner in flow.graph.body(index):
             wait = instructions[inner]
@@ -301,9 +305,7 @@ def waits_in_loops(flow: Flow) -> Findings:
 
 @rule("V203", W, "a loop_wait that nothing can end")
 def waits_can_end(flow: Flow) -> Findings:
-    for index, ins in flow.reached:
-        if ins["inst_type"] != "loop_wait":
-            continue
+    for index, ins in flow.reached_of("loop_wait"):
         names = _vars(ins)
         if all(not is_live(v) for v in names):
             yield index, warn("V203", f"this wait can never end: {_words(names[0])} is a stored value and "
@@ -397,9 +399,7 @@ def motions_last(flow: Flow) -> Findings:
 
 @rule("V209", W, "a wait for a sensed distance to equal a number, which the rover can pass between two pings")
 def waits_for_equal(flow: Flow) -> Findings:
-    for index, ins in flow.reached:
-        if ins["inst_type"] != "loop_wait":
-            continue
+    for index, ins in flow.reached_of("loop_wait"):
         for comparison in comparisons(ins["parameters"]):
             if comparison["equality"] == "not_equal" and comparison["param_1"] in SENSED_DISTANCES \
                     and isinstance(comparison["param_2"], (int, float)) and not isinstance(comparison["param_2"], bool):

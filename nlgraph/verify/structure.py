@@ -3,8 +3,6 @@ tiers, check chains, loops. Every finding points at the sentence that made the i
 
 from __future__ import annotations
 
-from numbers import Number
-
 from nlgraph.instruction import InstructionLike
 from nlgraph.conditions import shape_problems
 from nlgraph.diagnostics import Diagnostic, NO_SPAN, fail
@@ -14,6 +12,7 @@ from nlgraph.verify.cfg import BASIC, CONDITIONAL, TYPES, ProgramGraph, closure
 from nlgraph.verify.rules import Findings, run_rules, rule
 
 EQUALITIES = {"less", "greater", "equal", "not_equal", "less_equal", "greater_equal"}
+VALUE = (int, float, str)  # a number or a name as JSON gives them (true/false are ints); numbers.Number is 10x slower
 HEADERS = {"check", "check_alt"}
 MAX_FIELD_REPORTS = 20
 MAX_TIER = 64  # the compiler's nesting limit too; it keeps every check below linear in the array
@@ -34,7 +33,7 @@ def _comparison(inst_type: str, params: dict) -> list[str]:
         problems.append(f"a {inst_type} instruction needs `parameters.param_1` (a variable name)")
     elif not _known(params["param_1"]):
         problems.append(_unknown(params["param_1"]))
-    if "param_2" not in params or not isinstance(params["param_2"], (Number, str)):
+    if "param_2" not in params or not isinstance(params["param_2"], VALUE):
         problems.append(f"a {inst_type} instruction needs `parameters.param_2` (a number or a name)")
     elif isinstance(params["param_2"], str) and not _known(params["param_2"]):
         problems.append(_unknown(params["param_2"]))
@@ -64,7 +63,7 @@ def _fields(index: int, ins: InstructionLike, n: int) -> list[str]:
         for key in ("node", "get_param") if inst_type == "get" else ("node", "set_param"):
             if not isinstance(params.get(key), str):
                 problems.append(f"a {inst_type} instruction needs `parameters.{key}` (a name)")
-        if inst_type == "set" and not isinstance(params.get("value"), (Number, str)):
+        if inst_type == "set" and not isinstance(params.get("value"), VALUE):
             problems.append("a set instruction needs `parameters.value` (a number or a variable name)")
         elif inst_type == "set" and isinstance(params["value"], str) and not _known(params["value"]):
             problems.append(_unknown(params["value"]))
@@ -74,9 +73,10 @@ def _fields(index: int, ins: InstructionLike, n: int) -> list[str]:
     if inst_type in CONDITIONAL:
         problems.extend(shape_problems(params, lambda comparison: _comparison(inst_type, comparison)))
     if inst_type == "run":
-        tracked = {k: v for k, v in params.items() if k != "count"}
         active = 0
-        for node, entry in tracked.items():
+        for node, entry in params.items():
+            if node == "count":
+                continue
             if not isinstance(entry, dict) or entry.get("status") not in ("active", "inactive"):
                 problems.append(f"`parameters.{node}` must be {{\"status\": \"active\"|\"inactive\", \"achieved\": false}}")
                 continue
@@ -151,9 +151,9 @@ def starts_at_tier_zero(graph: ProgramGraph) -> Findings:
 
 @rule("V107", ERROR, "a body is entered one tier deeper, and only by a check's, loop's or check_fin's edge")
 def tiers_nest(graph: ProgramGraph) -> Findings:
-    tiers = [ins["tier"] for ins in graph.instructions]
+    tiers, kinds = [ins["tier"] for ins in graph.instructions], graph.kinds
     for index, out in enumerate(graph.succ):
-        kind_type, tier = graph.kind(index), tiers[index]
+        kind_type, tier = kinds[index], tiers[index]
         for target, kind in out:
             if target < 0 or (kind_type == "loop_wait" and kind == "true"):
                 continue
@@ -170,8 +170,8 @@ def tiers_nest(graph: ProgramGraph) -> Findings:
 
 @rule("V108", ERROR, "a check_alt/check_fin is reached only by the failed test of a check or check_alt of its tier")
 def alternatives_follow_checks(graph: ProgramGraph) -> Findings:
-    for index in range(len(graph.instructions)):
-        if graph.kind(index) not in ("check_alt", "check_fin"):
+    for index, kind_type in enumerate(graph.kinds):
+        if kind_type not in ("check_alt", "check_fin"):
             continue
         feeders = graph.preds[index]
         good = [s for s, kind in feeders if kind == "false" and graph.kind(s) in HEADERS and graph.tier(s) == graph.tier(index)]
@@ -183,10 +183,11 @@ def alternatives_follow_checks(graph: ProgramGraph) -> Findings:
 
 @rule("V110", ERROR, "only the end of a loop's body jumps backwards, and only to its loop instruction")
 def back_edges_reach_loops(graph: ProgramGraph) -> Findings:
-    for index in range(len(graph.instructions)):
-        for target, _ in graph.succ[index]:
-            if 0 <= target <= index and graph.kind(target) != "loop" and not (
-                    target == index and graph.kind(index) == "loop_wait"):
+    kinds = graph.kinds
+    for index, out in enumerate(graph.succ):
+        for target, _ in out:
+            if 0 <= target <= index and kinds[target] != "loop" and not (
+                    target == index and kinds[index] == "loop_wait"):
                 yield index, fail("V110", f"instruction {index} jumps back to instruction {target}, which is "
                                   f"not a loop", graph.span(index), "only the end of a loop's body may jump back, "
                                   "and only to its loop instruction")
