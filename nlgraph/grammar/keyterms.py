@@ -11,7 +11,7 @@ import re
 from dataclasses import dataclass
 from nlgraph.diagnostics import Source, Span
 from nlgraph.grammar.lexicon import Lexicon
-from nlgraph.grammar.rewrite import NOT_A_COMPOUND_HELP, rewrite
+from nlgraph.grammar.rewrite import NOT_A_COMPOUND_HELP, UNIT_TYPES, rewrite
 from nlgraph.grammar.sentences import Sentence
 from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, UNKNOWN, KeyTerm
 from nlgraph.grammar.words import words_of
@@ -608,7 +608,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             break
         if matched:
             continue
-        if word == "(" and terms and terms[-1].type in ("INCHES", "SECONDS", "DEGREES") and \
+        if word == "(" and terms and terms[-1].type in UNIT_TYPES and \
                 _amount_of_a_kind(words, i + 1, terms[-1].type, lexicon):
             # "2 feet (6 inches)": a bracket is no key term, so the two would be read as one amount
             terms.append(KeyTerm(REFUSED, NOT_A_COMPOUND_HELP, span_of(start, end), word))

@@ -489,7 +489,7 @@ def _stop_when_after_a_motion(terms: list[KeyTerm]) -> list[KeyTerm]:
     return out
 
 
-_UNIT_TYPES = frozenset({"INCHES", "SECONDS", "DEGREES"})
+UNIT_TYPES = frozenset({"INCHES", "SECONDS", "DEGREES"})
 
 
 def _scale(unit: KeyTerm) -> float:
@@ -505,7 +505,7 @@ def _amount(terms: list[KeyTerm], k: int) -> list[KeyTerm]:
     """The number at `k` and its unit, if one follows: [] when no number is there."""
     if k >= len(terms) or terms[k].type != "NUMBER":
         return []
-    return terms[k:k + 2] if k + 1 < len(terms) and terms[k + 1].type in _UNIT_TYPES else terms[k:k + 1]
+    return terms[k:k + 2] if k + 1 < len(terms) and terms[k + 1].type in UNIT_TYPES else terms[k:k + 1]
 
 
 def _size(amount: list[KeyTerm]) -> float:
@@ -566,7 +566,7 @@ def _compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
         gap = 1 if k + 2 < len(terms) and terms[k + 2].type == "AND" and not (k and terms[k - 1].type == "BETWEEN") \
             else 0
         first, unit, second = terms[k], terms[k + 1:k + 2], terms[k + 2 + gap:k + 4 + gap]
-        if first.type == "NUMBER" and unit and unit[0].type in _UNIT_TYPES and len(second) == 2 and \
+        if first.type == "NUMBER" and unit and unit[0].type in UNIT_TYPES and len(second) == 2 and \
                 second[0].type == "NUMBER" and second[1].type == unit[0].type:
             if _scale(second[1]) >= _scale(unit[0]) or _size(second) >= _scale(unit[0]):
                 out += [first, unit[0], *terms[k + 2:k + 2 + gap],
