@@ -34,8 +34,9 @@ _EMPHASIS = re.compile(r"[.!*_\"'”’)]+")
 _LIST_MARKER = re.compile(r"(?:(?i:step)\s+(\d{1,3})\s*[.):]|(\d{1,3})[.)]|\((\d{1,3})\)|\(?[A-Za-z][.)]|[-*•])\s+")
 
 
-# "---", "***", "* * *": a Markdown rule between sections, no sentence
-_RULE = re.compile(r"\s*([-*_=])(?:\s*\1){2,}\s*")
+# "---", "***", "* * *": a Markdown rule between sections; "```", "```text", "~~~": a code fence
+# around a mission pasted from a chat. Neither is a sentence.
+_RULE = re.compile(r"\s*(?:([-*_=])(?:\s*\1){2,}|(?:```|~~~)[\w+-]*)\s*")
 # what starts a comment in other languages: nlgraph would read the comment as instructions
 _FOREIGN_COMMENT = re.compile(r"//|/\*|<!--|(?:^|(?<=\s))--+(?=\s|$)")
 _FOREIGN_LINE_COMMENT = re.compile(r"\s*([;%])")
@@ -58,7 +59,7 @@ def header_directive(text: str, key: str) -> tuple[str, int] | None:
     offset = 0
     for line in text.splitlines(keepends=True):
         stripped = line.strip()
-        if stripped and not stripped.startswith("#"):
+        if stripped and not stripped.startswith("#") and not _RULE.fullmatch(line):
             return None
         match = re.match(rf"\s*#\s*{re.escape(key)}\s*:[ \t]*(.*?)\s*$", line)
         if match:
