@@ -29,9 +29,10 @@ _NUMBER_STOP = re.compile(r"(?<=\d)\.(?=\s+[A-Za-z])")  # "set the speed to 25. 
 _INNER_STOP = re.compile(r"[.!?]")  # a full stop (or ! ?) before a chunk's last character
 # "stop!!", "**Stop.**", "\"Stop.\"": Punkt cuts what follows the full stop off as a sentence of its own
 _EMPHASIS = re.compile(r"[.!*_\"'”’)]+")
-# "1. move forward", "2) turn left", "(3) stop", "Step 3: stop", "a. stop", "(b) stop", "- stop", "* stop":
-# a list marker is not part of the step
-_LIST_MARKER = re.compile(r"(?:(?i:step)\s+(\d{1,3})\s*[.):]|(\d{1,3})[.)]|\((\d{1,3})\)|\(?[A-Za-z][.)]|[-*•])\s+")
+# "1. move forward", "2) turn left", "(3) stop", "Step 3: stop", "a. stop", "(b) stop", "- stop", "* stop",
+# and in bold as a chat writes them ("**Step 3:** stop", "**2.** turn left"): a list marker is not part of the step
+_LIST_MARKER = re.compile(r"(?:(?:\*\*|__)?(?i:step)\s+(\d{1,3})\s*[.):](?:\*\*|__)?|(?:\*\*|__)?(\d{1,3})[.)](?:\*\*|__)?"
+                          r"|\((\d{1,3})\)|\(?[A-Za-z][.)]|[-*•])\s+")
 
 
 # "---", "***", "* * *": a Markdown rule between sections; "```", "```text", "~~~": a code fence
