@@ -37,7 +37,7 @@ _LIST_MARKER = re.compile(r"(?:(?:\*\*|__)?(?i:step)\s+(\d{1,3})\s*[.):](?:\*\*|
 
 # "---", "***", "* * *": a Markdown rule between sections; "```", "```text", "~~~": a code fence
 # around a mission pasted from a chat. Neither is a sentence.
-_RULE = re.compile(r"\s*(?:([-*_=])(?:\s*\1){2,}|(?:```|~~~)[\w+-]*)\s*")
+_RULE_OR_FENCE = re.compile(r"\s*(?:([-*_=])(?:\s*\1){2,}|(?:```|~~~)[\w+-]*)\s*")
 # what starts a comment in other languages: nlgraph would read the comment as instructions
 _FOREIGN_COMMENT = re.compile(r"//|/\*|<!--|(?:^|(?<=\s))--+(?=\s|$)")
 _FOREIGN_LINE_COMMENT = re.compile(r"\s*([;%])")
@@ -60,7 +60,7 @@ def header_directive(text: str, key: str) -> tuple[str, int] | None:
     offset = 0
     for line in text.splitlines(keepends=True):
         stripped = line.strip()
-        if stripped and not stripped.startswith("#") and not _RULE.fullmatch(line):
+        if stripped and not stripped.startswith("#") and not _RULE_OR_FENCE.fullmatch(line):
             return None
         match = re.match(rf"\s*#\s*{re.escape(key)}\s*:[ \t]*(.*?)\s*$", line)
         if match:
@@ -114,7 +114,7 @@ def foreign_comments(source: Source) -> list[Diagnostic]:
     found = []
     for line_start, raw, comment in _lines(source.text):
         line = raw[:comment] if comment >= 0 else raw
-        if _RULE.fullmatch(line):
+        if _RULE_OR_FENCE.fullmatch(line):
             continue
         match = _FOREIGN_COMMENT.search(line) or _FOREIGN_LINE_COMMENT.match(line)
         if match is None:
@@ -175,7 +175,7 @@ def sentences(source: Source) -> list[Sentence]:
     for line_start, raw, comment in _lines(text):
         if comment >= 0:
             raw = raw[:comment]
-        stripped = "" if _RULE.fullmatch(raw) else raw.strip()
+        stripped = "" if _RULE_OR_FENCE.fullmatch(raw) else raw.strip()
         if not stripped:
             if group_start is not None:
                 groups.append((group_start, group_end, paragraph, group_indent))
