@@ -68,7 +68,8 @@ def test_a_thesis_mission_in_other_words_is_the_same_graph(path):
 # words that change what a sentence does wherever they stand: one of them put into an accepted
 # sentence must give another program or an error, never the same program with the word dropped
 MEANINGFUL = ["not", "never", "no", "don't", "twice", "3 times", "unless", "until", "if", "or", "behind", "backward",
-              "left", "right", "slowly", "half", "except", "without", "before", "after"]
+              "left", "right", "slowly", "half", "except", "without", "before", "after",
+              "--"]  # a comment in SQL's or Lua's marks: E227, never a dash dropped as punctuation
 ONE_LINERS = [text for _, text in ACCEPTED if "\n" not in text.strip() and len(text) < 120]
 
 
