@@ -160,20 +160,20 @@ def _macro_front_end(context: CompileContext):
 _IN_PLACE = (("in", "place"), ("on", "the", "spot"))
 
 
-def _pivots(source: Source) -> tuple[Span, ...]:
-    """Where the mission says a turn is `in place` or `on the spot` (filler to the grammar: every
-    turn pivots, unless the rover turns in arcs, which must then be refused)."""
+def _pivots(source: Source, sentence_spans: list[Span]) -> tuple[Span, ...]:
+    """Where the mission's sentences (the front end's spans) say a turn is `in place` or `on the
+    spot` (filler to the grammar: every turn pivots, unless the rover turns in arcs, which must then
+    be refused); a comment saying so is not read."""
     found: list[Span] = []
     lowered = source.text.lower()
     if "place" not in lowered and "spot" not in lowered:
-        return ()  # (most missions: no second pass over the sentences)
-    for sentence in sentences(source):
-        words = words_of(sentence.text)
+        return ()  # (most missions: no pass over the sentences' words)
+    for span in sentence_spans:
+        words = words_of(source.text[span.start:span.end])
         for k in range(len(words)):
             for phrase in _IN_PLACE:
                 if tuple(w for w, _, _ in words[k:k + len(phrase)]) == phrase:
-                    base = sentence.span.start
-                    found.append(source.span(base + words[k][1], base + words[k + len(phrase) - 1][2]))
+                    found.append(source.span(span.start + words[k][1], span.start + words[k + len(phrase) - 1][2]))
     return tuple(found)
 
 
@@ -206,7 +206,7 @@ def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = 
     diagnostics.extend(_instruction_comments(source, context.lexicon))  # the user's text only, not macro templates
     turning_radius, refused = _turning_radius(source)
     diagnostics.extend(refused)
-    pivots = _pivots(source)
+    pivots = _pivots(source, sentence_spans)
     if turning_radius and pivots:
         diagnostics.append(fail("E226", f"`{source.text[pivots[0].start:pivots[0].end]}` asks for a turn in place, and "
                                 f"this mission is written for a car that turns in arcs (`# turning-radius: "
