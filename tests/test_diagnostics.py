@@ -20,6 +20,7 @@ CASES = {
     "closest_match": "turn the car the wall left",
     "extra_word": "move forward quickly for 2 seconds please zorbly",
     "otherwise_without_if": "otherwise, stop",
+    "otherwise_after_when": "when the car can turn left, turn the car left. otherwise, move forward for 2 seconds",
     "otherwise_if_after_otherwise": "if the forward distance is less than 20 inches, stop\notherwise, turn left\n"
                                     "otherwise if the forward distance is less than 40 inches, turn right",
     "negative_time": "move forward for -2 seconds",

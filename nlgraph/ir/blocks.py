@@ -56,6 +56,7 @@ class _Assembler:
         self.indented: list[tuple[int, int]] = []
         self.body_indents: list[int | None] = []  # per open colon block: its first body line's indentation
         self.too_deep = False
+        self.waited_last = False  # the last condition opened was a `when` (a wait, which has no `otherwise`)
 
     def floor(self) -> int:
         """Frames at or below this depth belong to an indented block that is still open: only a
@@ -137,6 +138,7 @@ class _Assembler:
         depth = self.innermost_if()
         if depth is None:
             self.errors.append(fail("E210", f"`{_describe(head)}` has no `if` before it", head.span,
+                                    _WHEN_IS_A_WAIT if self.waited_last else
                                     "start the choice with `if …`, e.g. `if the car can turn left, turn the car left`"))
             return
         self.close(depth + 1)
@@ -218,6 +220,7 @@ class _Assembler:
                 # "turn left if C": C guards the action right before it (no comma between)
                 self.body().pop()
                 self.stack.append(_Frame(item, [(item, [last])]))
+                self.waited_last = False
                 trailing_if = len(self.stack)
                 actions_here = []
             elif item.kind in ("until", "while") and last is not None and _repeats(last):
@@ -263,6 +266,7 @@ class _Assembler:
                     self.too_deep = True
                     return
                 self.stack.append(_Frame(item, [(item, [])]))
+                self.waited_last = False
                 actions_here = []
         if sentence.opens_block:
             self.open_block(sentence, items)
@@ -281,6 +285,7 @@ class _Assembler:
 
     def wait(self, head: Head, actions_here: list, trailing: bool) -> None:
         """`when C, A` waits for C, then does A; `A until C` does A, waits for C, then stops."""
+        self.waited_last = head.kind == "when"
         body = self.body()
         waiting = ir.WaitWhile(ir.negate(head.test) if head.kind in ("when", "until") else head.test,
                                span=head.span)
@@ -350,6 +355,12 @@ def _repeats(item) -> bool:
 _REPEAT_WHAT = ("`repeat` repeats the actions written with it, not the sentences before it (would that be 3 times in "
                 "all, or 3 more?): write them in the same sentence, e.g. `repeat 3 times: move forward 2 feet, turn "
                 "left`, or on lines indented under `repeat 3 times:`")
+
+
+# "When the car can turn left, turn left. Otherwise, …": `when` waits for its condition, however
+# long, so nothing is left for an `otherwise`; the writer meant a choice made now
+_WHEN_IS_A_WAIT = ("`when C, …` waits until C holds, so it has no `otherwise`; to choose now, write `if`: `if the car "
+                   "can turn left, turn the car left. otherwise, …`")
 
 
 def _describe(head: Head) -> str:
