@@ -9,6 +9,7 @@ paragraph, ends every open block (the thesis's "end" delimiter).
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 from nlgraph.diagnostics import Diagnostic, Span, fail
@@ -380,4 +381,28 @@ def blocks(sentences: list[ParsedSentence]) -> tuple[list[ir.Statement], list[Di
         paragraph = sentence.paragraph
         assembler.sentence(sentence)
     assembler.close()
-    return assembler.root, assembler.errors
+    return assembler.root, assembler.errors + list(_walls_unsaid(assembler.root))
+
+
+def _walls_unsaid(statements) -> Iterator[Diagnostic]:
+    """E208 for a loop that follows a side wall until `there is no wall` (or `an opening`) without
+    saying where: read as the way ahead, as everywhere else, it would not be the wall followed."""
+    for statement in statements:
+        if isinstance(statement, ir.Loop):
+            sides = [dict(a.args).get("side") for a in statement.body
+                     if isinstance(a, ir.MacroAction) and a.name == "follow_wall"]
+            unsaid = [c for c in ir.leaves(statement.condition) if isinstance(c, ir.MacroCondition) and c.implied]
+            if sides and unsaid:
+                yield fail("E208", f"which wall? a wall or an opening with no side named is the one ahead, and the "
+                           f"rover follows the {sides[0]} wall", unsaid[0].span,
+                           f"say where: `there is no wall on the {sides[0]}` (`an opening on the {sides[0]}`), or "
+                           "`… ahead`")
+        for body in _bodies(statement):
+            yield from _walls_unsaid(body)
+
+
+def _bodies(statement) -> Iterator[tuple[ir.Statement, ...]]:
+    if isinstance(statement, ir.If):
+        yield from (branch.body for branch in statement.branches)
+    elif isinstance(statement, (ir.Loop, ir.Repeat, ir.Define, ir.Timed)):
+        yield statement.body

@@ -329,8 +329,9 @@ class _Builder(Transformer):
 
     def existence(self, children):
         negated = any(isinstance(c, Token) and c.type == "NOT" for c in children)
-        direction = next((c for c in children if isinstance(c, str) and not isinstance(c, Token)), "forward")
-        return ir.MacroCondition("exists", (("direction", direction),), negated, self._span(children))
+        said = next((c for c in children if isinstance(c, str) and not isinstance(c, Token)), None)
+        return ir.MacroCondition("exists", (("direction", said or "forward"),), negated, self._span(children),
+                                 implied=said is None)
 
     def direction(self, children):
         # by token type: a phrase standing for several tokens ("back up") has one value for all

@@ -57,6 +57,7 @@ class MacroCondition:
     args: tuple[tuple[str, str], ...]
     negated: bool
     span: Span = NO_SPAN
+    implied: bool = False  # the direction was not said ("there is a wall": the way ahead)
 
 
 @dataclass(frozen=True, slots=True)
@@ -96,7 +97,7 @@ def negate(condition: Condition) -> Condition:
         return Compare(condition.left, NEGATED[condition.op], condition.right, condition.span, condition.implied)
     if isinstance(condition, BallSeen):
         return BallSeen(not condition.seen, condition.span)
-    return MacroCondition(condition.name, condition.args, not condition.negated, condition.span)
+    return MacroCondition(condition.name, condition.args, not condition.negated, condition.span, condition.implied)
 
 
 # ---- actions (basic instructions)
