@@ -154,11 +154,42 @@ def list_numbering(source: Source) -> list[Diagnostic]:
     return found
 
 
+# A line ending so goes on in the next: a comma (thesis table 6.4), or a word that leaves its clause
+# unfinished ("…, get the left distance and\nmove the car forward": as two sentences the loop's
+# body would end before the move)
+_CONTINUES = re.compile(r"(?:,|\b(?:and|or|but|then|if|unless|while|until|when|the|a|an|than|for|at|by|from|"
+                        r"with))$", re.IGNORECASE)
+
+
+# A lower-case line of prose that starts so finishes the sentence of the line before it: "Move
+# forward\nfor 2 seconds, then turn left." (one line each, the thesis's way, "for 2 seconds, turn
+# left" would be a sentence of its own, and the move would have no end)
+_GOES_ON_WITH = re.compile(r"(?:and|or|but|then|for|until|when|after|as|once|unless|stopping|followed)\b")
+
+
+def _content(raw: str) -> str:
+    return "" if _RULE_OR_FENCE.fullmatch(raw) else raw.strip()
+
+
+def _goes_on(group: str, line: str, following: str) -> bool:
+    """Whether the sentence on this line goes on in the next line (`following`, "" when that is
+    blank, a comment or the end): after a comma or a word that leaves it unfinished; before a line
+    that starts with a comma; and in prose — a sentence that starts with a capital, a line with no
+    mark to end it, the next line in lower case with a word that finishes it, and a full stop after."""
+    if _CONTINUES.search(line) or following.startswith((",", ";")):
+        return True
+    first = next((c for c in group if c.isalpha()), "")
+    return (first.isupper() and not line.endswith((".", "!", "?", ":", ";")) and bool(_GOES_ON_WITH.match(following))
+            and _INNER_STOP.search(following) is not None)
+
+
 def sentences(source: Source) -> list[Sentence]:
     """Split a mission into sentences.
 
     A line break ends a sentence unless the line ends with a comma (the thesis's tables write one
-    instruction per line without full stops, and table 6.4 continues a sentence after a comma).
+    instruction per line without full stops, and table 6.4 continues a sentence after a comma), or
+    ends with a word no sentence ends with (`and`, `then`, `if`, `the`, …), or prose wrapped at its
+    width goes on in the next line (`_goes_on`).
     Blank lines end paragraphs; a line ending in a colon opens a block of the lines indented under
     it (each sentence knows its line's indentation; a list item counts as indented one column, so
     items right under such a line are its block too); `#` starts a comment that runs to the end of its line, so a
@@ -172,10 +203,11 @@ def sentences(source: Source) -> list[Sentence]:
     group_start: int | None = None
     group_end = 0
     group_indent = 0
-    for line_start, raw, comment in _lines(text):
+    lines = list(_lines(text))
+    for k, (line_start, raw, comment) in enumerate(lines):
         if comment >= 0:
             raw = raw[:comment]
-        stripped = "" if _RULE_OR_FENCE.fullmatch(raw) else raw.strip()
+        stripped = _content(raw)
         if not stripped:
             if group_start is not None:
                 groups.append((group_start, group_end, paragraph, group_indent))
@@ -195,7 +227,9 @@ def sentences(source: Source) -> list[Sentence]:
             # right under a line that ends with a colon are its block, as indented lines are
             group_indent = len(leading.expandtabs(4)) + (marker is not None)
         group_end = content_end
-        if not stripped.endswith(","):
+        following = _content(lines[k + 1][1][:lines[k + 1][2]] if lines[k + 1][2] >= 0 else lines[k + 1][1]) \
+            if k + 1 < len(lines) else ""
+        if not _goes_on(text[group_start:group_end], stripped, following):
             groups.append((group_start, group_end, paragraph, group_indent))
             group_start = None
     if group_start is not None:
