@@ -61,6 +61,15 @@ def _amount_of_a_kind(words, i: int, unit: str, lexicon: Lexicon) -> bool:
     return bool(meaning) and meaning[0][0] == unit
 
 
+def _closes_a_quote(text: str, at: int) -> bool:
+    """Whether the mark at text[at] (`"` or `'`) ends a quotation opened on its line with the same
+    mark (`"move forward 2"`, `"Turn left. Move forward 24."`): then it is no inch or foot mark, and
+    the number before it has no unit. The marks that count are the quotes: those not right after a
+    digit (`2' 6"` are units)."""
+    line_start = text.rfind("\n", 0, at) + 1
+    return sum(1 for k in range(line_start, at) if text[k] == text[at] and not text[k - 1:k].isdigit()) % 2 == 1
+
+
 def _read_number(words, i) -> tuple[float, int] | None:
     """A number written as digits or words ("thirty five", "one hundred and twenty") at words[i]."""
     word = words[i][0]
@@ -492,7 +501,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         words = words[:-1]
     if "'" in sentence.text or "’" in sentence.text:
         words = _uncontracted(words)
-    if "steps" in sentence.text or "increments" in sentence.text:
+    lowered = sentence.text.lower()
+    if "steps" in lowered or "increments" in lowered:
         words = _steps_at_a_time(words)
     terms: list[KeyTerm] = []
     i = 0
@@ -557,7 +567,9 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         if word == "once" and terms and (i + 1 == len(words) or words[i + 1][0] in _ONCE_ENDS):
             i += 1  # "turn left once": one time, as without it
             continue
-        if word in _AFTER_NUMBER and terms and terms[-1].type == "NUMBER":
+        if word in _AFTER_NUMBER and terms and terms[-1].type == "NUMBER" and (
+                not _closes_a_quote(source.text, base + words[i][1])
+                or len(terms) > 1 and terms[-2].value == "in*12"):  # the inches of `"… 2' 6""`
             span = span_of(start, end)
             terms.extend(KeyTerm(t, v, span, word) for t, v in _AFTER_NUMBER[word])
             i += 1
