@@ -203,10 +203,8 @@ def sentences(source: Source) -> list[Sentence]:
     group_start: int | None = None
     group_end = 0
     group_indent = 0
-    lines = list(_lines(text))
+    lines = [(start, raw[:comment] if comment >= 0 else raw, comment) for start, raw, comment in _lines(text)]
     for k, (line_start, raw, comment) in enumerate(lines):
-        if comment >= 0:
-            raw = raw[:comment]
         stripped = _content(raw)
         if not stripped:
             if group_start is not None:
@@ -227,8 +225,7 @@ def sentences(source: Source) -> list[Sentence]:
             # right under a line that ends with a colon are its block, as indented lines are
             group_indent = len(leading.expandtabs(4)) + (marker is not None)
         group_end = content_end
-        following = _content(lines[k + 1][1][:lines[k + 1][2]] if lines[k + 1][2] >= 0 else lines[k + 1][1]) \
-            if k + 1 < len(lines) else ""
+        following = _content(lines[k + 1][1]) if k + 1 < len(lines) else ""
         if not _goes_on(text[group_start:group_end], stripped, following):
             groups.append((group_start, group_end, paragraph, group_indent))
             group_start = None
