@@ -92,25 +92,24 @@ def test_a_meaningful_word_is_never_dropped(text, word, where):
     assert program is None or program != _program(text), mutated
 
 
-# Words no sentence ends with, and the lower-case words a wrapped line of prose goes on with
+# Words no sentence ends with
 UNFINISHED = {"and", "or", "but", "then", "if", "unless", "while", "until", "when", "the", "a", "an", "than", "for",
               "at", "by", "from", "with"}
-GOES_ON = {"and", "or", "but", "then", "for", "until", "when", "after", "as", "once", "unless", "stopping", "followed"}
 
 
 @settings(max_examples=500, deadline=None)
 @given(st.sampled_from(ONE_LINERS), st.booleans(), st.integers(1, 60))
 def test_a_sentence_wrapped_onto_the_next_line_is_the_same_program(text, as_prose, where):
-    """A line break where the sentence cannot end (after `and`, `the`, …), or in prose before a
-    lower-case `for`, `until`, `and`, … that finishes it, is no sentence end: split there, `… get
-    the left distance and` / `move the car forward` put the move after the loop."""
+    """A line break where the sentence cannot end (after `and`, `the`, …), or in prose (a capital,
+    a full stop) before a word in lower case, is no sentence end: split there, `… get the left
+    distance and` / `move the car forward` put the move after the loop."""
     text = text.strip()
-    if as_prose:  # as prose writes it: a capital, a full stop
+    if as_prose:
         text = text[0].upper() + text[1:].rstrip(".") + "."
     words = words_of(text)
     word, at, _ = words[1 + where % (len(words) - 1)] if len(words) > 1 else ("", 0, 0)
     before = text[:at].rstrip()
     if not (before.split()[-1:] and before.split()[-1].lower() in UNFINISHED
-            or as_prose and word in GOES_ON and not before.endswith((".", "!", "?", ":", ";"))):
+            or as_prose and word[:1].islower() and not before.endswith((".", "!", "?", ":", ";"))):
         return
     assert _program(before + "\n" + text[at:]) == _program(text), before + "\n" + text[at:]

@@ -161,12 +161,6 @@ _CONTINUES = re.compile(r"(?:,|\b(?:and|or|but|then|if|unless|while|until|when|t
                         r"with))$", re.IGNORECASE)
 
 
-# A lower-case line of prose that starts so finishes the sentence of the line before it: "Move
-# forward\nfor 2 seconds, then turn left." (one line each, the thesis's way, "for 2 seconds, turn
-# left" would be a sentence of its own, and the move would have no end)
-_GOES_ON_WITH = re.compile(r"(?:and|or|but|then|for|until|when|after|as|once|unless|stopping|followed)\b")
-
-
 def _content(raw: str) -> str:
     return "" if _RULE_OR_FENCE.fullmatch(raw) else raw.strip()
 
@@ -174,13 +168,15 @@ def _content(raw: str) -> str:
 def _goes_on(group: str, line: str, following: str) -> bool:
     """Whether the sentence on this line goes on in the next line (`following`, "" when that is
     blank, a comment or the end): after a comma or a word that leaves it unfinished; before a line
-    that starts with a comma; and in prose — a sentence that starts with a capital, a line with no
-    mark to end it, the next line in lower case with a word that finishes it, and a full stop after."""
+    that starts with a comma; and in prose wrapped at its width — a sentence that starts with a
+    capital, no mark at the line's end, and the next line in lower case (no list item) with a full
+    stop in it: "Move forward\nfor 2 seconds, then turn left." is one sentence, where the thesis's
+    way, a line each in lower case and no full stops, "for 2 seconds, turn left" is one of its own."""
     if _CONTINUES.search(line) or following.startswith((",", ";")):
         return True
     first = next((c for c in group if c.isalpha()), "")
-    return (first.isupper() and not line.endswith((".", "!", "?", ":", ";")) and bool(_GOES_ON_WITH.match(following))
-            and _INNER_STOP.search(following) is not None)
+    return (first.isupper() and not line.endswith((".", "!", "?", ":", ";")) and following[:1].islower()
+            and not _LIST_MARKER.match(following) and _INNER_STOP.search(following) is not None)
 
 
 def sentences(source: Source) -> list[Sentence]:
