@@ -120,18 +120,26 @@ class AtOnce:
     lasts: bool  # some path reaches something that takes time, or the same motion again
 
 
-def _at_once(graph: ProgramGraph, start: int) -> AtOnce:
+def _at_once(graph: ProgramGraph, start: int, around: int | None = None) -> AtOnce:
     """Follow every path from the motion at `start` through GETs, SETs and tests, up to what takes
-    time (a RUN that waits, a `loop_wait`, a loop, whose next pass is the next tick)."""
+    time (a RUN that waits, a `loop_wait`, a loop, whose test may hold for a while). Back at the
+    head of a loop the motion is in, the next pass follows at once: if every path through it
+    replaces the motion ("while C, turn left 90 degrees and move forward"), so does the loop; if
+    one lets it go on, the passes that replace it come only once a test has turned, which takes
+    time ("while C, if the front distance is less than 20 inches, turn left, otherwise move
+    forward"). `around`: the head of the pass being followed (its own next pass lets the motion on)."""
     instructions = graph.instructions
     direction = instructions[start]["movement"].get("direction")
     replacing, ends, lasts = None, False, False
     seen = {start}
-    queue = deque(target for target, _ in graph.succ[start])
+    queue = deque(target for target, _ in graph.succ[start]) if around is None else deque([graph.succ[around][0][0]])
     while queue and not (lasts and replacing is not None):  # then V208 is all there is to say
         node = queue.popleft()
         if node < 0:
             ends = True
+            continue
+        if node == start or node == around:
+            lasts = True  # the same motion again, or a pass that left it on
             continue
         if node in seen:
             continue
@@ -141,6 +149,12 @@ def _at_once(graph: ProgramGraph, start: int) -> AtOnce:
         movement = ins.get("movement") if kind == "run" else None
         if isinstance(movement, dict) and movement.get("direction") != direction:
             replacing = node if replacing is None else replacing
+        elif kind == "loop" and around is None and node < start and start in graph.body(node):
+            next_pass = _at_once(graph, start, around=node)
+            lasts = lasts or next_pass.lasts
+            if not next_pass.lasts:
+                replacing = next_pass.replacing if replacing is None else replacing
+                ends = ends or next_pass.ends
         elif isinstance(movement, dict) or kind in ("loop", "loop_wait") or (kind == "run" and awaited(ins["parameters"])):
             lasts = True
         else:
@@ -359,17 +373,21 @@ def _replaced(flow: Flow, index: int, replacing: int, code: str, severity: Sever
     line = flow.graph.span(replacing).line
     how = "at once" if every_path else "at once on some paths"
     there = "" if every_path else " there"
+    next_pass = replacing < index  # reached back round the loop
+    replaces = f"on the loop's next pass `{then}` (line {line}) replaces it {how}" if next_pass \
+        else f"`{then}` (line {line}) replaces it {how}"
     if macro:  # the user wrote the macro's words, not its veer: say it in theirs
-        return Diagnostic(code, severity, f"`{macro}` steers by `{what}`, which has no end, and `{then}` (line {line}) "
-                          f"replaces it {how}: the rover does not {macro}{there}", flow.graph.span(index),
+        return Diagnostic(code, severity, f"`{macro}` steers by `{what}`, which has no end, and {replaces}: the rover "
+                          f"does not {macro}{there}", flow.graph.span(index),
+                          f"let `{macro}` be the loop's only motion (take `{then}` out of the loop)" if next_pass else
                           f"make `{macro}` the last action of the loop's body, so that it goes on until the loop's "
                           "next pass")
     notes: tuple[str, ...] = ()
-    if flow.graph.tier(replacing) == flow.graph.tier(index) > 0 and line == flow.graph.span(index).line:
+    if not next_pass and flow.graph.tier(replacing) == flow.graph.tier(index) > 0 and line == flow.graph.span(index).line:
         notes = (f"a loop's or an `if`'s body runs to the end of its sentence (thesis §4.2.1), so `{then}` "
                  f"is part of it; to {then} after it, start a new sentence: `…, {what}. {then}`",)
-    return Diagnostic(code, severity, f"`{what}` has no end, and `{then}` (line {line}) replaces it {how}: the rover "
-                      f"does not {what}{there}", flow.graph.span(index), _fix(what), notes)
+    return Diagnostic(code, severity, f"`{what}` has no end, and {replaces}: the rover does not {what}{there}",
+                      flow.graph.span(index), _fix(what), notes)
 
 
 def _lost(flow: Flow, every_path: bool) -> Iterator[tuple[int, int]]:
