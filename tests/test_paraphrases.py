@@ -107,9 +107,9 @@ def test_a_sentence_wrapped_onto_the_next_line_is_the_same_program(text, as_pros
     if as_prose:
         text = text[0].upper() + text[1:].rstrip(".") + "."
     words = words_of(text)
-    word, at, _ = words[1 + where % (len(words) - 1)] if len(words) > 1 else ("", 0, 0)
+    at = words[1 + where % (len(words) - 1)][1] if len(words) > 1 else 0
     before = text[:at].rstrip()
     if not (before.split()[-1:] and before.split()[-1].lower() in UNFINISHED
-            or as_prose and word[:1].islower() and not before.endswith((".", "!", "?", ":", ";"))):
+            or as_prose and text[at:at + 1].islower() and not before.endswith((".", "!", "?", ":", ";"))):
         return
     assert _program(before + "\n" + text[at:]) == _program(text), before + "\n" + text[at:]
