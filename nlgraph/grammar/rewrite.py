@@ -54,16 +54,18 @@ def _repeat_until(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"repeat until C: A" and "repeat while C, A" are the loop "until C, A" / "while C, A": the
     condition says how often, so the `repeat` adds nothing. "Repeat turning right 5 degrees until
     C" says it after the action, as "repeatedly turn right 5 degrees until C" does (no count); with
-    several actions ("repeat moving forward 1 inch and getting the left distance until C") it
-    repeats them all: "until C, A and B", when nothing follows the condition."""
+    several actions ("repeat moving forward 1 inch and getting the left distance until C", and so
+    with `keep`: "keep measuring the left distance and moving forward while C") it repeats them all:
+    "until C, A and B", when nothing follows the condition."""
     end = next((k for k, t in enumerate(terms) if t.type in ("UNTIL", "WHILE")), None)
-    if len(terms) > 2 and terms[0].type == "REPEAT" and terms[1].type in ACTION_STARTS and end is not None \
-            and not any(t.type == "COUNT" for t in terms):
+    if len(terms) > 2 and terms[0].type in ("REPEAT", "KEEP") and terms[1].type in ACTION_STARTS \
+            and end is not None and not any(t.type == "COUNT" for t in terms):
         if sum(t.type in ACTION_STARTS for t in terms[1:end]) > 1:
             if _goes_on_after(terms, end):  # "…, then stop", "… and stop": in the loop, or after it?
                 return [KeyTerm(REFUSED, _REPEAT_THEN_HELP, terms[0].span, terms[0].text), *terms[1:]]
             return [*terms[end:], KeyTerm("COMMA", ",", terms[end].span, ","), *terms[1:end]]
-        return [KeyTerm("REPEATEDLY", terms[0].text, terms[0].span, terms[0].text), *terms[1:]]
+        if terms[0].type == "REPEAT":  # ("keep moving forward until C" is the motion and a wait: blocks.py)
+            return [KeyTerm("REPEATEDLY", terms[0].text, terms[0].span, terms[0].text), *terms[1:]]
     return [t for k, t in enumerate(terms)
             if not (t.type == "REPEAT" and k + 1 < len(terms) and terms[k + 1].type in ("UNTIL", "WHILE"))]
 
@@ -600,7 +602,7 @@ def _assignment(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 # each reading and the terms it starts from, in the order they apply
 _READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_not, {"IF", "UNLESS"}),
-             (_repeat_until, {"REPEAT"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
+             (_repeat_until, {"REPEAT", "KEEP"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
              (_count_first, {"COUNT"}), (_count_after_a_comma, {"COUNT"}), (_between, {"BETWEEN"}),
              (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}),
              (_not_hit, {"HIT"}), (_prohibition, {"NOT"}), (_avoid_after_a_drive, {"AVOID"}),
