@@ -297,6 +297,23 @@ def test_a_turn_in_place_stops_only_when_its_corners_would_meet_what_an_end_sens
             assert abs(s["final_pose"]["heading_deg"] - 180.0) < 3.0, s  # the turn ran to its end
 
 
+@pytest.mark.parametrize("clearance, stops", [(8.5, False), (6.1, True)])
+def test_a_turn_in_place_beside_a_wall_stops_when_the_pan_sensor_hears_it_within_the_corners_sweep(clearance, stops):
+    """The same sweep to the side: the rover's centre `clearance` in from the face of a wall on its
+    left, the pan head turned to it. At 6.1 in the corners would meet the wall, and only the pan
+    sensor hears it (the end sensors look past it), so it stops the turn; at 8.5 in the turn runs."""
+    world = parse_world(ROOM_WITH_THE_ROVER_BACKED_UP.replace("{{x: 120, y: {y}, heading: 90}}",
+                                                              f"{{x: {0.5 + clearance}, y: 120, heading: 90}}"), "w.yaml")
+    for seed in range(3):
+        s = simulate(compile_mission("pan the camera left. turn right 90 degrees.").instructions, world, seed=seed,
+                     record_trace=False).summary
+        assert s["collisions"] == 0, s
+        if stops:
+            assert (s["outcome"], s["safety_stop"]["sensor"]) == ("safety_stop", "pan"), s
+        else:
+            assert (s["outcome"], s["safety_stops"]) == ("completed", 0), s
+
+
 def test_a_large_world_gives_a_run_more_time():
     """A maze of 7 x 6 cells is searched wall by wall: 300 s was too short to reach its far dead end.
     The default time grows with the walls; the thesis's worlds keep about 300 s."""

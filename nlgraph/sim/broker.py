@@ -27,6 +27,10 @@ SENSOR_LATENCY = 0.1  # seconds between two pings plus the time to react
 # sensor hears farther than that is never met: no braking margin, only three times the sensor's
 # noise (0.3 in), so a single ping does not stop a turn that has room.
 PIVOT_CLEARANCE = 1.3 + 3 * 0.3
+# Its corners sweep 6.3 in from its centre to either side as well. The pan sensor, turned to a side,
+# hears that side's wall from 2 in ahead of the centre, about as far as from the centre: nearer
+# than this (and the noise), a turn in place would meet that wall.
+PIVOT_SIDE_CLEARANCE = 6.3 + 3 * 0.3
 GUARDED_WHEN = {"forward_distance": "forward", "back_distance": "backward"}  # the sensor that faces the motion
 
 
@@ -72,6 +76,7 @@ class MessageBroker:
         self.safety_stops = 0
         self.expired: set[int] = set()  # instructions whose timer has run out (the live values timer_N)
         self.echoes = {"forward_distance": EchoMemory(), "back_distance": EchoMemory()}
+        self.pan_to_a_side = False  # the last pan instruction turned the pan head left or right
         port.subscribe("sensors", self.on_sensors)
 
     # ---- inputs
@@ -104,6 +109,11 @@ class MessageBroker:
                 memory.clear()
         if direction == "turning":
             guards = (("forward_distance", PIVOT_CLEARANCE), ("back_distance", PIVOT_CLEARANCE))
+            if self.pan_to_a_side:
+                side = float(self.port.call("get_ultrasonic_data", {"param": "pan"}))
+                if side < PIVOT_SIDE_CLEARANCE:
+                    self._safety_stop("pan", side)
+                    return
         elif direction in ("forward", "backward"):
             speed = abs(motion["speed"])
             stopping = SAFETY_MARGIN + speed * SENSOR_LATENCY + speed * speed / (2 * self.deceleration)
@@ -136,8 +146,8 @@ class MessageBroker:
 
     def _safety_stop(self, guard: str, distance: float, remembered: bool = False) -> None:
         self.safety_stops += 1
-        detail: dict[str, object] = {"sensor": "front" if guard == "forward_distance" else "back",
-                                     "distance_in": round(float(distance), 2)}
+        sensor = {"forward_distance": "front", "back_distance": "back"}.get(guard, guard)
+        detail: dict[str, object] = {"sensor": sensor, "distance_in": round(float(distance), 2)}
         if remembered:
             detail["remembered"] = True  # heard earlier, out of the cone now
         self._finish(Outcome.SAFETY_STOP, detail)
@@ -220,6 +230,9 @@ class MessageBroker:
                     self.variables[params["set_param"]] = value
                 target = ins["inst_next"]
             elif kind == "run":
+                pan = ins.get("pan")
+                if isinstance(pan, dict) and "direction" in pan:
+                    self.pan_to_a_side = pan["direction"] in ("left", "right")
                 self.port.publish("instruction", ins)
                 active = {k: False for k in awaited(params)}
                 if active:
