@@ -534,3 +534,19 @@ def test_two_amounts_of_a_kind_are_a_sum_only_as_a_compound_amount(kind, first, 
         said = compiled.instructions[0]
         amount = said["movement"]["distance"] if kind == "distance" else said["timer"]["time"]
         assert abs(amount - (a * big_size + b * small_size)) < 1e-4 * a * big_size, (text, amount)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(0, 3), st.integers(1, 40), st.integers(1, 40), st.booleans(), st.booleans())
+def test_a_unit_said_once_is_both_comparisons_of_a_quantity(unit, a, b, first, joined_by_or):
+    """`more than 30 and less than 50 cm` compares with 30 cm and 50 cm, whichever amount carries
+    the unit (read alone, the bare one was inches)."""
+    word, size = _UNITS_OF_A_KIND["distance"][unit]
+    amounts = (f"{a} {word}", f"{b}") if first else (f"{a}", f"{b} {word}")
+    joiner = "or" if joined_by_or else "and"
+    compiled = compile_mission(f"if the left distance is more than {amounts[0]} {joiner} less than {amounts[1]}, stop")
+    assert compiled.ok, [d.message for d in compiled.diagnostics]
+    test = next(ins["parameters"] for ins in compiled.instructions if ins["inst_type"] == "check")
+    values = sorted(c["param_2"] for c in test["any" if joined_by_or else "all"])
+    assert values == pytest.approx(sorted((a * size, b * size)), rel=1e-6)
+    assert "W108" not in [d.code for d in compiled.diagnostics]

@@ -5,6 +5,8 @@ that carries meaning, and one that cannot be read safely becomes a REFUSED term,
 
 from __future__ import annotations
 
+from itertools import pairwise
+
 from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTerm
 
 
@@ -550,6 +552,28 @@ def _between(terms: list[KeyTerm]) -> list[KeyTerm]:
     return out
 
 
+_COMPARING = frozenset({"GREATER", "LESS", "EQUAL", "ATLEAST", "ATMOST", "THAN", "NOT", "IS", "ORMORE"})
+
+
+def _shared_unit(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"more than 30 and less than 50 cm": two comparisons of one quantity, joined by `and` or
+    `or`, the unit said once: the 30 is cm too, as in `between 30 and 50 cm` (and "less than 30
+    cm or more than 50": the 50 is). Read alone, the 30 would be 30 inches: a condition nobody wrote."""
+    out = list(terms)
+    numbers = [k for k, t in enumerate(out) if t.type == "NUMBER"]
+    for a, b in reversed(list(pairwise(numbers))):  # from the end: an insertion moves what follows
+        first, second = _amount(out, a), _amount(out, b)
+        gap = [t.type for t in out[a + len(first):b]]
+        if len(first) == len(second) or sum(t in ("AND", "OR") for t in gap) != 1 \
+                or not all(t in _COMPARING or t in ("AND", "OR") for t in gap):
+            continue
+        if len(first) == 2:
+            out.insert(b + 1, first[1])
+        else:
+            out.insert(a + 1, second[1])
+    return out
+
+
 NOT_A_COMPOUND_HELP = ("two amounts of one kind side by side: an amount in two units goes from the larger unit "
                         "down, the second part less than one of the first unit (`2 feet 6 inches`, `1 minute 30 "
                         "seconds`); if one restates the other (`2 feet (24 inches)`), write only one of them")
@@ -608,4 +632,5 @@ _READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_n
              (_not_hit, {"HIT"}), (_prohibition, {"NOT"}), (_avoid_after_a_drive, {"AVOID"}),
              (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}), (_do_so, {"DO_SO"}),
              (_stop_at_a_distance, {"STOP"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}),
+             (_shared_unit, {"AND", "OR"}),
              (_assignment, {"EQUAL"}))

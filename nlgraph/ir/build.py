@@ -695,8 +695,18 @@ def build(terms: list[KeyTerm], source: Source, sentence: Span) -> tuple[list[It
     if items and not also:
         first = items[0]
         items[0] = dataclasses.replace(first, span=source.span(sentence.start, first.span.end))
-    return items, also, warnings + _implied_comparisons(items) + _counts_after_several(items, source) + \
-        _and_within_or(items) + _semicolons_in_bodies(items, source)
+    return items, also, warnings + _implied_comparisons(items) + _unitless_distances(items) + \
+        _counts_after_several(items, source) + _and_within_or(items) + _semicolons_in_bodies(items, source)
+
+
+def _unitless_distances(items) -> list[Diagnostic]:
+    """W108 for a number with no unit compared with (or stored as) a distance: it is read in the
+    rover's inches (the thesis's `units`), which a reader may not take from `less than 30`."""
+    pairs = [(c.left, c.right) for item in items for c in ir.leaves(getattr(item, "condition", None))
+             if isinstance(c, ir.Compare)] + [(item.var, item.value) for item in items if isinstance(item, ir.SetVar)]
+    return [warn("W108", f"no unit: `{value.value:g}` is read as {value.value:g} inches, the unit the rover measures "
+                 "in", value.span, f"say the unit, e.g. `{value.value:g} inches` (or `feet`, `cm`, …)")
+            for var, value in pairs if var.name in DISTANCES and isinstance(value, ir.Number) and value.unit is None]
 
 
 def _semicolons_in_bodies(items, source: Source) -> list[Diagnostic]:
