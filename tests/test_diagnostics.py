@@ -20,6 +20,7 @@ CASES = {
     "closest_match": "turn the car the wall left",
     "extra_word": "move forward quickly for 2 seconds please zorbly",
     "otherwise_without_if": "otherwise, stop",
+    "then_in_a_loop": "until the camera sees the ball, turn right 5 degrees, then move forward 1 foot",
     "otherwise_after_when": "when the car can turn left, turn the car left. otherwise, move forward for 2 seconds",
     "otherwise_if_after_otherwise": "if the forward distance is less than 20 inches, stop\notherwise, turn left\n"
                                     "otherwise if the forward distance is less than 40 inches, turn right",

@@ -12,7 +12,7 @@ import dataclasses
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 
-from nlgraph.diagnostics import Diagnostic, Span, fail
+from nlgraph.diagnostics import Diagnostic, Span, fail, warn
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.build import Head, Item, Keep, Sep, WaitOn, uncountable
 
@@ -153,6 +153,7 @@ class _Assembler:
 
     def sentence(self, sentence: ParsedSentence) -> None:
         items = _keep_unless(list(sentence.items))
+        self.errors.extend(_then_in_a_loop(items))
         first = items[0] if items else None
         continues = sentence.also or (isinstance(first, Head) and first.kind in ("else", "elif"))
         if not continues:
@@ -297,6 +298,23 @@ class _Assembler:
         body.append(waiting)
         if trailing and any(isinstance(a, MOTIONS) for a in actions_here):
             body.append(ir.Stop(span=head.span))
+
+
+def _then_in_a_loop(items: list) -> list[Diagnostic]:
+    """W109 for "while C, A, then B" with B a motion that ends by itself or a wait: a loop's body
+    runs to the end of its sentence (thesis §4.2.1), so B is done on every pass, where the `then`
+    may have meant once, after the loop ("until the camera sees the ball, turn right 5 degrees,
+    then move forward 1 foot")."""
+    said = [item for item in items if not isinstance(item, Sep) or item.then]
+    if not (said and isinstance(said[0], Head) and said[0].kind in ("while", "until")):
+        return []
+    for before, then, after in zip(said, said[1:], said[2:], strict=False):
+        if isinstance(then, Sep) and not isinstance(before, (Sep, Head)) and _bounded(after):
+            return [warn("W109", f"`{_describe(said[0])}` repeats everything up to the sentence's end, so what follows "
+                         "this `then` is done on every pass, not once after the loop", then.span,
+                         "to do it once the loop has ended, start a new sentence before it (`…. Then …`); to keep "
+                         "it in the loop, write `and` or a comma")]
+    return []
 
 
 def _keep_unless(items: list) -> list:

@@ -56,6 +56,7 @@ class Sep:
     """A separator (comma, `and`, `then`) between two items of a sentence."""
 
     span: Span
+    then: bool = False  # says an order (`then`, `after that`, `next`, …), not only `and` or a comma
 
 
 @dataclass(frozen=True, slots=True)
@@ -135,7 +136,8 @@ class _Builder(Transformer):
     head_part = bare_run = seq_action
 
     def sep(self, children):
-        return Sep(self._span(children))
+        return Sep(self._span(children), any(isinstance(c, Token) and c.type == "AND" and self._term(c).text.lower()
+                                             != "and" for c in children))
 
     def cond_head(self, children):
         kw, condition = children
