@@ -552,7 +552,7 @@ def _between(terms: list[KeyTerm]) -> list[KeyTerm]:
     return out
 
 
-_COMPARING = frozenset({"GREATER", "LESS", "EQUAL", "ATLEAST", "ATMOST", "THAN", "NOT", "IS", "ORMORE"})
+_COMPARING = _RELATIONS | {"NOT", "IS", "ORMORE"}  # what may stand between two amounts of one comparison
 
 
 def _shared_unit(terms: list[KeyTerm]) -> list[KeyTerm]:

@@ -415,12 +415,5 @@ def _walls_unsaid(statements) -> Iterator[Diagnostic]:
                            f"rover follows the {sides[0]} wall", unsaid[0].span,
                            f"say where: `there is no wall on the {sides[0]}` (`an opening on the {sides[0]}`), or "
                            "`… ahead`")
-        for body in _bodies(statement):
+        for body in ir.bodies(statement):
             yield from _walls_unsaid(body)
-
-
-def _bodies(statement) -> Iterator[tuple[ir.Statement, ...]]:
-    if isinstance(statement, ir.If):
-        yield from (branch.body for branch in statement.branches)
-    elif isinstance(statement, (ir.Loop, ir.Repeat, ir.Define, ir.Timed)):
-        yield statement.body

@@ -116,9 +116,7 @@ def measures(statements, name: str) -> bool:
     for s in statements:
         if isinstance(s, ir.Get) and s.var.name == name:
             return True
-        inner = [b.body for b in s.branches] if isinstance(s, ir.If) else []
-        inner += [getattr(s, field, ()) for field in ("body", "prelude")]
-        if any(measures(part, name) for part in inner):
+        if any(measures(part, name) for part in ir.bodies(s)):
             return True
     return False
 

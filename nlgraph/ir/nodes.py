@@ -285,6 +285,12 @@ class MacroUse:
 Statement = Action | If | Loop | WaitWhile | Repeat | Define | Timed | MacroUse
 
 
+def bodies(statement: Statement) -> tuple[tuple[Statement, ...], ...]:
+    """The statement lists nested in a statement: an `if`'s branches, a block's body, a prelude."""
+    branches = tuple(b.body for b in statement.branches) if isinstance(statement, If) else ()
+    return branches + tuple(getattr(statement, name, ()) for name in ("body", "prelude"))
+
+
 @dataclass(frozen=True, slots=True)
 class Program:
     statements: tuple[Statement, ...]
