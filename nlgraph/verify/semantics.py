@@ -132,7 +132,8 @@ def _at_once(graph: ProgramGraph, start: int, around: int | None = None) -> AtOn
     direction = instructions[start]["movement"].get("direction")
     replacing, ends, lasts = None, False, False
     seen = {start}
-    queue = deque(target for target, _ in graph.succ[start]) if around is None else deque([graph.succ[around][0][0]])
+    queue = deque(target for target, kind in graph.succ[start if around is None else around]
+                  if around is None or kind == "true")  # (from a loop's head: into its body)
     while queue and not (lasts and replacing is not None):  # then V208 is all there is to say
         node = queue.popleft()
         if node < 0:
