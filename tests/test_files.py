@@ -129,6 +129,7 @@ def test_bad_generation_flags(capsys, argv, words):
     (["--seeds", "x-y"], "--seeds takes ranges"),
     (["--seeds", "0-2", "--trace", "t.jsonl"], "--trace and --plot record one run"),
     (["--seeds", "0-2", "--jobs", "0"], "--jobs"),
+    (["--jobs", "0"], "--jobs must be from 1 to 64"),  # one run: the option is not ignored in silence
 ])
 def test_bad_batch_flags(tmp_path, capsys, argv, words):
     mission = tmp_path / "m.txt"

@@ -75,8 +75,6 @@ def _batch(args, mission: Mission, path: str) -> int:
 
     if args.trace or args.plot:
         raise UsageError("--trace and --plot record one run; leave them out with --seeds/--worlds")
-    if not 1 <= args.jobs <= 64:
-        raise UsageError("--jobs must be from 1 to 64")
     seeds = parse_seeds(args.seeds) if args.seeds is not None else [args.seed]
     names = args.worlds or [_world_name(args, mission.world, path)]
     worlds = []
@@ -113,6 +111,8 @@ def check_seed_and_max_time(args) -> None:
 
 def _check_arguments(args) -> None:
     check_seed_and_max_time(args)
+    if not 1 <= args.jobs <= 64:  # also for one run: a wrong option is never ignored in silence
+        raise UsageError("--jobs must be from 1 to 64")
     rover_of(args)
     if args.plot and Path(args.plot).suffix.lower() != ".png":
         raise UsageError(f"{args.plot}: the plot is a PNG picture; give a name ending in .png")
