@@ -138,6 +138,22 @@ def test_bad_batch_flags(tmp_path, capsys, argv, words):
     assert words in capsys.readouterr().err
 
 
+@pytest.mark.parametrize("argv,words", [
+    (["--fps", "20"], "--fps needs --video OUT.mp4 or --gif OUT.gif"),
+    (["--speed", "4"], "--speed needs --video"),
+    (["--rate", "2"], "--rate needs --live, --ros2 or --ros1"),
+    (["--port", "9000"], "--port needs --live"),
+    (["--seed", "3", "--seeds", "0-1"], "--seed is one run's seed"),
+    (["--world", "open", "--worlds", "open"], "--world names one run's world"),
+])
+def test_an_option_the_run_does_not_use_is_a_usage_error(tmp_path, capsys, argv, words):
+    """Never ignored in silence: the user meant something by it."""
+    mission = tmp_path / "m.txt"
+    mission.write_text("stop\n")
+    assert main(["run", str(mission), *argv]) == 2
+    assert words in capsys.readouterr().err
+
+
 def test_a_mission_may_name_a_world_file_beside_it(tmp_path, capsys):
     (tmp_path / "hall.yaml").write_text("name: hall\nwalls:\n  - [0, 0, 0, 500]\n  - [48, 0, 48, 500]\n"
                                         "start: {x: 24, y: 10, heading: 90}\n")

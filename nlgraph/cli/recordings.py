@@ -15,14 +15,15 @@ if TYPE_CHECKING:  # the simulator's recording side loads only when a run record
 
 MAX_FPS = 60.0
 MAX_SPEED = 100.0
+FPS, SPEED, RATE, PORT = 10.0, 1.0, 1.0, 8765  # the defaults: None in the parsed options means not given
 
 
 def add_video_options(parser) -> None:
     parser.add_argument("--video", metavar="OUT.mp4", help="write a video of the run (H.264 MP4, plays in browsers)")
     parser.add_argument("--gif", metavar="OUT.gif", help="write the video as an animated GIF")
-    parser.add_argument("--fps", type=float, default=10.0, help="video frames per second of video (default 10)")
-    parser.add_argument("--speed", type=float, default=1.0,
-                        help="sim seconds per video second (default 1: a 40 s run is a 40 s video)")
+    parser.add_argument("--fps", type=float, help=f"video frames per second of video (default {FPS:g})")
+    parser.add_argument("--speed", type=float,
+                        help=f"sim seconds per video second (default {SPEED:g}: a 40 s run is a 40 s video)")
 
 
 def add_options(parser) -> None:
@@ -31,8 +32,20 @@ def add_options(parser) -> None:
     add_video_options(parser)
     parser.add_argument("--live", action="store_true", help="serve the run to Foxglove on ws://127.0.0.1:PORT while "
                         "it runs, in real time")
-    parser.add_argument("--rate", type=float, default=1.0, help="with --live: sim seconds per wall second (default 1)")
-    parser.add_argument("--port", type=int, default=8765, help="with --live: the WebSocket port (default 8765)")
+    parser.add_argument("--rate", type=float, help=f"with --live: sim seconds per wall second (default {RATE:g})")
+    parser.add_argument("--port", type=int, help=f"with --live: the WebSocket port (default {PORT})")
+
+
+def given_or(value, default):
+    return default if value is None else value
+
+
+def refuse_unused(options: dict[str, object], needs: str) -> None:
+    """A usage error for options given where nothing uses them: a run never ignores one in silence."""
+    given = [name for name, value in options.items() if value is not None]
+    if given:
+        raise UsageError(f"{' and '.join(given)} {'need' if len(given) > 1 else 'needs'} {needs}, which this run "
+                         f"does not have: add it, or leave {' and '.join(given)} out")
 
 
 def writable(out: str, suffixes: tuple[str, ...], what: str) -> None:
@@ -48,9 +61,11 @@ def check_video_options(args) -> None:
         writable(args.video, (".mp4",), "the video is an MP4 file")
     if args.gif:
         writable(args.gif, (".gif",), "--gif writes a GIF file")
-    if not 0 < args.fps <= MAX_FPS:
+    if not (args.video or args.gif):
+        refuse_unused({"--fps": args.fps, "--speed": args.speed}, "--video OUT.mp4 or --gif OUT.gif")
+    if not 0 < given_or(args.fps, FPS) <= MAX_FPS:
         raise UsageError(f"--fps must be greater than 0 and at most {MAX_FPS:g}")
-    if not 0 < args.speed <= MAX_SPEED:
+    if not 0 < given_or(args.speed, SPEED) <= MAX_SPEED:
         raise UsageError(f"--speed must be greater than 0 and at most {MAX_SPEED:g}")
 
 
@@ -59,9 +74,12 @@ def check_options(args) -> None:
     if args.record:
         writable(args.record, (".mcap",), "a recording is an MCAP file")
     check_video_options(args)
-    if not 0 < args.rate <= MAX_SPEED:
+    if not args.live:  # (the ROS runs, which --rate paces too, are checked elsewhere)
+        refuse_unused({"--rate": args.rate}, "--live, --ros2 or --ros1")
+        refuse_unused({"--port": args.port}, "--live")
+    if not 0 < given_or(args.rate, RATE) <= MAX_SPEED:
         raise UsageError(f"--rate must be greater than 0 and at most {MAX_SPEED:g}")
-    if not 1 <= args.port <= 65535:
+    if not 1 <= given_or(args.port, PORT) <= 65535:
         raise UsageError("--port must be from 1 to 65535")
     if (args.record or args.video or args.gif or args.live) and (args.seeds is not None or args.worlds):
         raise UsageError("--record, --video, --gif and --live show one run; leave them out with --seeds/--worlds")
@@ -94,7 +112,7 @@ def observer_for(args, mission: str, stream) -> Recorder | None:
     from nlgraph.sim.recording import Recorder
 
     if args.live:
-        view = LiveView(mission, args.rate, args.port)
+        view = LiveView(mission, given_or(args.rate, RATE), given_or(args.port, PORT))
         print(f"live: open Foxglove and connect to ws://127.0.0.1:{view.server.port}", file=stream)
         return view
     return Recorder(mission)
@@ -117,7 +135,8 @@ def write_videos(args, timeline: Timeline) -> None:
 
     for out in (args.video, args.gif):
         if out:
-            _write_whole(out, lambda path: write_video(timeline, path, args.fps, args.speed))
+            _write_whole(out, lambda path: write_video(timeline, path, given_or(args.fps, FPS),
+                                                                  given_or(args.speed, SPEED)))
 
 
 def _temporary(out: str) -> str:

@@ -110,6 +110,11 @@ def check_seed_and_max_time(args) -> None:
 
 
 def _check_arguments(args) -> None:
+    if args.seed is not None and args.seeds is not None:
+        raise UsageError("--seed is one run's seed: with --seeds, give every seed there (--seeds 3 for one)")
+    if args.world and args.worlds:
+        raise UsageError("--world names one run's world: with --worlds, name every world there")
+    args.seed = recordings.given_or(args.seed, 0)
     check_seed_and_max_time(args)
     if not 1 <= args.jobs <= 64:  # also for one run: a wrong option is never ignored in silence
         raise UsageError("--jobs must be from 1 to 64")
@@ -134,7 +139,9 @@ def _check_ros_arguments(args) -> None:
     if clashing:
         raise UsageError(f"--ros2/--ros1 run one mission on real middleware; leave out {', '.join(clashing)} "
                          "(record the in-process run for those)")
-    if not 0.1 <= args.rate <= 4:
+    if args.port is not None:
+        raise UsageError("--port is the --live view's, which a ROS run does not serve: leave --port out")
+    if not 0.1 <= recordings.given_or(args.rate, recordings.RATE) <= 4:
         raise UsageError("--rate with --ros2/--ros1 must be from 0.1 to 4 (the watchdog's bounds are in robot time)")
     if args.record:
         if args.ros1:
@@ -201,11 +208,12 @@ def _on_ros(args, instructions, world):
     transport = "ros1" if args.ros1 else "ros2"
     shown = TRANSPORTS[transport]
     require(transport)
+    rate = recordings.given_or(args.rate, recordings.RATE)
     if args.format == "text":
-        print(f"starting the seven nodes on {shown} (each its own process) and the sim robot, at {args.rate:g}x "
+        print(f"starting the seven nodes on {shown} (each its own process) and the sim robot, at {rate:g}x "
               "real time …", file=sys.stderr)
     try:
-        ros = run_on_ros(instructions, world, seed=args.seed, max_time=args.max_time, rate=args.rate,
+        ros = run_on_ros(instructions, world, seed=args.seed, max_time=args.max_time, rate=rate,
                          transport=transport, record=str(Path(args.record).resolve()) if args.record else None)
     except LaunchError as error:
         raise UsageError(f"{shown}: {error}") from None
@@ -275,7 +283,7 @@ def register(sub) -> None:
     run_parser.add_argument("file", nargs="?", metavar="FILE", help="mission file (- for stdin); none runs a thesis mission")
     run_parser.add_argument("--world", metavar="NAME|PATH", help="built-in world name or world file (default: the "
                             "mission's `# world:` line, else open)")
-    run_parser.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
+    run_parser.add_argument("--seed", type=int, help="noise seed (default 0)")
     run_parser.add_argument("--max-time", type=float, default=None, metavar="S",
                             help="simulated seconds before timeout (default 300, more in a large world: a quarter "
                                  "second per inch of wall)")
