@@ -794,6 +794,72 @@ def test_a_rover_set_out_askew_straightens_along_the_wall(name, askew):
     assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
 
 
+
+# set down askew, the follow turns its held heading to the walls it runs along (nlgraph/sim/align.py);
+# before, each of these hit a wall or stopped short of one (36 in) or timed out at a wall (48 in)
+@pytest.mark.parametrize(("text", "width", "maze_seed", "askew"), [
+    ("table_6_7_maze1_path3", 36.0, 1, -15.0), ("table_6_7_maze1_path3", 36.0, 1, 8.0),
+    ("while the camera can not see the orange ball, follow the maze", 36.0, 0, 15.0),
+    ("while the camera can not see the orange ball, follow the maze", 48.0, 1, 15.0)])
+def test_a_rover_set_down_askew_in_a_generated_maze_follows_it_to_the_ball(text, width, maze_seed, askew):
+    from nlgraph.sim.generate import maze, to_world
+
+    data = maze(5, 5, width, maze_seed)
+    data["start"]["heading"] = (data["start"]["heading"] + askew) % 360.0
+    instructions = mission(text).instructions if text.startswith("table") else compile_mission(text).instructions
+    s = simulate(instructions, to_world(data), seed=0, record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
+
+
+def test_table_6_9_set_down_askew_in_maze2_reaches_the_goal():
+    """Its own `move forward` loops hold the start's heading: set down 5° off it, the rover drifted
+    into a wall short of the goal (a safety stop). Its follow steps' veers now measure the walls."""
+    import dataclasses
+
+    world = load_world("maze2")
+    world = dataclasses.replace(world, start=dataclasses.replace(world.start, heading=world.start.heading - 5.0))
+    s = simulate(mission("table_6_9_maze2_path2").instructions, world, seed=0, record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["goal_reached"]) == ("completed", 0, True), s
+
+def _pings_along(alignment, wall_heading, side=1, veering=True, start=20.0, travel=40.0, jump_at=None):
+    """Pings of the pan sensor turned to `side` while the rover drives on along heading 0 beside a
+    wall that runs `wall_heading` degrees off it; what the alignment says at the end."""
+    said = []
+    for inch in range(int(travel) + 1):
+        distance = start + side * inch * math.sin(math.radians(wall_heading))
+        if jump_at is not None and inch >= jump_at:
+            distance += 10.0  # an opening: the wall heard is another one
+        said.append(alignment.hear(side, distance, float(inch), 0.0, 0.0, veering))
+    return [s for s in said if s is not None]
+
+
+@pytest.mark.parametrize("side", [1, -1])
+@pytest.mark.parametrize("wall_heading", [-15.0, -6.0, 10.0])
+def test_the_pan_sensor_measures_the_wall_a_follow_runs_along(side, wall_heading):
+    from nlgraph.sim.align import WallAlignment
+
+    (measured,) = _pings_along(WallAlignment(), wall_heading, side)
+    assert abs(measured - wall_heading) < 0.5, measured
+
+
+def test_a_wall_is_not_measured_across_an_opening_or_on_a_plain_move_forward():
+    from nlgraph.sim.align import WallAlignment
+
+    assert _pings_along(WallAlignment(), 10.0, veering=False) == []  # `move forward` keeps its heading
+    assert _pings_along(WallAlignment(), 10.0, jump_at=20) == []  # 20 in either side of the jump: too short
+    assert _pings_along(WallAlignment(), 45.0) == []  # no wall a follow runs along
+
+
+def test_the_held_heading_turns_to_the_mean_of_the_walls_measured():
+    from nlgraph.sim.align import NOISE, HeadingTrim
+
+    trim = HeadingTrim()
+    assert trim.correction(-15.0) == -15.0  # set down 15° askew: turned at the first wall
+    assert trim.correction(0.5) == 0.0  # the next wall, measured from the turned heading, agrees
+    assert trim.correction(NOISE) == 0.0  # one wall a little off the others moves the mean by less
+    trim.restart()  # a timed turn ended wherever it got to: a new heading, measured afresh
+    assert trim.correction(NOISE / 2) == 0.0 and trim.correction(8.0) != 0.0
+
 def test_turn_left_when_you_can_takes_the_first_opening():
     """`move forward and turn left when you can` drives up maze 1's first leg, waits until the car
     can turn left (the can_turn test of table 4.2), and turns into the second leg, heading west."""

@@ -14,6 +14,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from nlgraph.instruction import InstructionLike, awaited
+from nlgraph.sim.align import WALL_OFFSET, WallAlignment
 from nlgraph.sim.echoes import SEEN_THROUGH, SENSOR_OFFSET, EchoMemory
 from nlgraph.conditions import evaluate
 from nlgraph.kinds import Outcome
@@ -76,7 +77,8 @@ class MessageBroker:
         self.safety_stops = 0
         self.expired: set[int] = set()  # instructions whose timer has run out (the live values timer_N)
         self.echoes = {"forward_distance": EchoMemory(), "back_distance": EchoMemory()}
-        self.pan_to_a_side = False  # the last pan instruction turned the pan head left or right
+        self.pan_side = 0  # +1 or -1: the last pan instruction turned the pan head left or right
+        self.alignment = WallAlignment()
         port.subscribe("sensors", self.on_sensors)
 
     # ---- inputs
@@ -85,7 +87,10 @@ class MessageBroker:
         if sensor == "ultrasonic":
             self.live["forward_distance"] = message["front"]
             self.live["back_distance"] = message["back"]
-            self._safety()
+            if self.outcome is None:
+                motion = self.port.call("get_movement_data", {})
+                self._safety(motion)
+                self._align(motion)
         elif sensor == "ball":
             self.live["ball_seen"] = bool(message["seen"])
         elif sensor in ("timer", "movement", "pan"):
@@ -94,14 +99,11 @@ class MessageBroker:
             if self.pending is not None and message.get("inst_count") == self.pc and sensor in self.pending:
                 self.pending[sensor] = True
 
-    def _safety(self) -> None:
+    def _safety(self, motion: dict) -> None:
         """Stop before a collision. Driving forward (veers too), the front sensor guards; reversing,
         the back one; the distance needed grows with speed (reaction plus braking distance), and
         it holds for what that sensor heard earlier and its cone has lost (`_remembered_ahead`). A
         turn in place sweeps the rover's corners past its ends, so both ends must have room."""
-        if self.outcome is not None:
-            return
-        motion = self.port.call("get_movement_data", {})
         direction = motion["direction"]
         guards: tuple[tuple[str, float], ...]
         for sensor, memory in self.echoes.items():  # a memory lasts one drive in one direction (below)
@@ -109,7 +111,7 @@ class MessageBroker:
                 memory.clear()
         if direction == "turning":
             guards = (("forward_distance", PIVOT_CLEARANCE), ("back_distance", PIVOT_CLEARANCE))
-            if self.pan_to_a_side:
+            if self.pan_side:
                 side = float(self.port.call("get_ultrasonic_data", {"param": "pan"}))
                 if side < PIVOT_SIDE_CLEARANCE:
                     self._safety_stop("pan", side)
@@ -129,6 +131,21 @@ class MessageBroker:
             if self.live[guard] < needed:
                 self._safety_stop(guard, self.live[guard])
                 return
+
+    def _align(self, motion: dict) -> None:
+        """While a follow drives on with the pan head turned to a side, tell the movement node how
+        far the wall it hears there runs off the heading straight moves hold (nlgraph/sim/align.py)."""
+        driving = motion.get("mode") in ("forward", "veer_left", "veer_right")
+        if self.outcome is not None or not driving or not self.pan_side or motion.get("held_heading") is None:
+            self.alignment.reset()
+            return
+        if self.pending is not None and "pan" in self.pending:
+            return  # the head may still be on its way (a follow's pass asks it to its side each time)
+        side = float(self.port.call("get_ultrasonic_data", {"param": "pan"}))
+        wall_off = self.alignment.hear(self.pan_side, side, motion["odometer"], motion["pose"][2],
+                                       motion["held_heading"], motion["mode"] != "forward")
+        if wall_off is not None:
+            self.port.call("set_movement_data", {"set_param": WALL_OFFSET, "value": wall_off})
 
     def _remembered_ahead(self, guard: str, motion: dict) -> float | None:
         """How far ahead a thing lies that the guarding sensor heard earlier and that is in the rover's
@@ -232,7 +249,10 @@ class MessageBroker:
             elif kind == "run":
                 pan = ins.get("pan")
                 if isinstance(pan, dict) and "direction" in pan:
-                    self.pan_to_a_side = pan["direction"] in ("left", "right")
+                    side = {"left": 1, "right": -1}.get(pan["direction"], 0)
+                    if side != self.pan_side:  # (a follow turns the head to its side on every pass)
+                        self.alignment.reset()
+                    self.pan_side = side
                 self.port.publish("instruction", ins)
                 active = {k: False for k in awaited(params)}
                 if active:

@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 
+from nlgraph.sim.align import WALL_OFFSET, HeadingTrim
 from nlgraph.sim.camera import track_ball
 
 VEER_DEGREES = 8.0
@@ -69,6 +70,7 @@ class Movement:
         self.speed_setting = 50.0
         self.motion_speed: float | None = None  # a speed given with the current motion only ("slowly")
         self.reference = None  # heading (degrees) the straight moves hold
+        self.trim = HeadingTrim()  # what the walls a follow ran along turned that heading by
         self.mode = "idle"
         self.inst = -1
         self.sign = 1.0
@@ -87,11 +89,14 @@ class Movement:
         moving = {"forward": "forward", "veer_left": "forward", "veer_right": "forward", "backward": "backward",
                   "pivot": "forward" if self.spec.turning_radius > 0 else "turning"}.get(self.mode)
         return {"direction": moving, "speed": self.drive.forward_velocity(), "speed_setting": self.speed_setting,
-                "pose": [*self.position, self.drive.imu()["heading"]], "odometer": self.odometer}
+                "pose": [*self.position, self.drive.imu()["heading"]], "odometer": self.odometer,
+                "mode": self.mode, "held_heading": self.reference}
 
     def set_data(self, request: dict) -> dict:
         if request.get("set_param") == "speed":
             self.speed_setting = float(request["value"])
+        elif request.get("set_param") == WALL_OFFSET and self.reference is not None:  # nlgraph/sim/align.py
+            self.reference = wrap(self.reference + self.trim.correction(float(request["value"])))
         return {"ok": True}
 
     def on_movement(self, message: dict) -> None:
@@ -109,6 +114,7 @@ class Movement:
         if direction == "stop":
             if self.mode == "pivot":
                 self.reference = heading  # a timed or open-ended turn ends wherever it got to
+                self.trim.restart()
             self.mode = "stopping"
         elif direction in ("forward", "backward", "veer_left", "veer_right"):
             if direction != self.mode:
@@ -148,7 +154,9 @@ class Movement:
             if offset:  # (a new motion command of another kind restarts veer_held: on_movement)
                 self.veer_held += counted
                 if self.veer_held > VEER_PATIENCE:
-                    self.reference = wrap(self.reference + math.copysign(VEER_CREEP * counted, offset))
+                    creep = math.copysign(VEER_CREEP * counted, offset)
+                    self.reference = wrap(self.reference + creep)
+                    self.trim.moved(creep)
             error = math.radians(wrap(self.reference + offset - heading))
             rate = max(-MAX_HOLD_RATE, min(MAX_HOLD_RATE, HEADING_GAIN * error))
             speed = -top if self.mode == "backward" else top
