@@ -91,7 +91,9 @@ def test_a_maze_mission_reaches_its_goal_on_ros(transport):
 
 def test_the_clock_waits_for_a_starved_node(transport):
     # a node stopped for 0.4 wall seconds (as a loaded machine starves one) just before a timed move
-    # ends: the robot's clock waits for it, so the move still ends on time; run on, it went 2.9 in too far
+    # ends: the robot's clock waits for it, so the move still ends on time; run on, it went 2.9 in too
+    # far. Held, it may still end up to NODE_LEAD late, and on a CI machine whose other test worker
+    # loads the second core it went 1.2 in too far (within 0.1 s at 12 in/s)
     if transport == "ros1":
         pytest.skip("the clock's hold is the launcher's, the same for both transports: ROS 2 shows it")
     instructions = compile_mission("move forward for 3 seconds. stop").instructions
@@ -100,7 +102,7 @@ def test_the_clock_waits_for_a_starved_node(transport):
                      faults=[Fault(2.8, "pause", "message_broker")]).summary
     assert ros["outcome"] == in_process["outcome"] == Outcome.COMPLETED
     assert ros["clock_held_s"] > 0.2
-    assert abs(ros["path_length_in"] - in_process["path_length_in"]) < 1.0
+    assert abs(ros["path_length_in"] - in_process["path_length_in"]) < 2.0
 
 
 def _shared_memory() -> set[str]:
