@@ -1,8 +1,9 @@
 """The success matrix, one command: `python bench/success.py [--seeds N] [--mazes N] [--jobs N]`.
 
 Every thesis mission in its world and in variants nobody shaped for it (corridors 25 % narrower
-and wider, wall ends jittered), over N seeds; and table 6.7's follow-the-maze mission in generated
-perfect mazes (5 x 5 cells) of three corridor widths (36, 48 and 60 in), as written, as the bare
+and wider, wall ends jittered; in the mazes the rover also set down 5-15° askew), over N seeds; and
+table 6.7's follow-the-maze mission in generated perfect mazes (5 x 5 cells) of three corridor
+widths (36, 48 and 60 in) and 48-in ones set down askew, as written, as the bare
 `while the camera can not see the orange ball, follow the maze`, and as `follow the left wall` and
 `follow the right wall` until the camera sees the ball. A mission runs on the rover it was written
 for, as `nlgraph run` drives it (table 6.3's `# turning-radius: 10`: the thesis's car, whose turns
@@ -14,6 +15,7 @@ bench/results/success_matrix.md. Target: >= 98 % success and 0 collisions everyw
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 import sys
 import time
@@ -48,6 +50,13 @@ MISSIONS = {
 IN_PLACE = "turning in place (--turning-radius 0)"  # the row for a mission written for arcs, on the default rover
 VARIANTS = [("as shipped", 1.0, 0.0), ("corridors x0.75", 0.75, 0.0), ("corridors x1.25", 1.25, 0.0),
             ("walls jittered 2 in", 1.0, 2.0)]
+ASKEW = "set down askew (5-15°)"  # the column of the maze worlds with the rover's start turned
+
+
+def askew(seed: int) -> float:
+    """Degrees the start is turned by in the askew column: 5, 10 or 15, either way, by seed."""
+    return (5.0 + 5.0 * (seed % 3)) * (1.0 if seed % 2 == 0 else -1.0)
+
 MAZE_WIDTHS = (36.0, 48.0, 60.0)  # the narrowest, the thesis's and the widest the issue names
 MAZE_MISSION = "table_6_7_maze1_path3"
 # missions written here rather than taken from the thesis: no pan, no measurement first, so each
@@ -77,12 +86,14 @@ def _written_for(name: str) -> float:
 
 
 def _world(spec: tuple):
-    kind = spec[0]
+    kind, turn = spec[0], spec[-1]
     if kind == "variant":
-        _, base, scale, jitter, seed = spec
-        return load_world(base) if (scale, jitter) == (1.0, 0.0) else to_world(variant(load_world(base), scale, jitter, seed))
-    _, width, seed = spec
-    return to_world(maze(5, 5, width, seed))
+        _, base, scale, jitter, seed, _ = spec
+        world = load_world(base) if (scale, jitter) == (1.0, 0.0) else to_world(variant(load_world(base), scale, jitter, seed))
+    else:
+        _, width, seed, _ = spec
+        world = to_world(maze(5, 5, width, seed))
+    return dataclasses.replace(world, start=dataclasses.replace(world.start, heading=world.start.heading + turn))
 
 
 def run_one(job: tuple) -> tuple:
@@ -104,15 +115,23 @@ def jobs(seeds: int, mazes: int) -> list[tuple]:
             columns.append(("ball at the leg's end", ("maze1_end", 1.0, 0.0)))
         for label, (base, scale, jitter) in columns:
             for seed in range(seeds):
-                out.append((mission, label, mission, ("variant", base, scale, jitter, seed), seed, wanted, radius))
+                out.append((mission, label, mission, ("variant", base, scale, jitter, seed, 0.0), seed, wanted, radius))
                 if radius:  # and on the default rover, whose turns pivot in place
-                    out.append((f"{mission} {IN_PLACE}", label, mission, ("variant", base, scale, jitter, seed),
+                    out.append((f"{mission} {IN_PLACE}", label, mission, ("variant", base, scale, jitter, seed, 0.0),
                                 seed, wanted, 0.0))
+        for seed in range(seeds if world in ("maze1", "maze2") else 0):
+            out.append((mission, ASKEW, mission, ("variant", world, 1.0, 0.0, seed, askew(seed)), seed, wanted, radius))
+            if radius:
+                out.append((f"{mission} {IN_PLACE}", ASKEW, mission, ("variant", world, 1.0, 0.0, seed, askew(seed)),
+                            seed, wanted, 0.0))
     for mission in (MAZE_MISSION, *WRITTEN):
         for width in MAZE_WIDTHS:
             for k in range(mazes):
                 out.append((f"{mission} in generated 5x5 mazes", f"corridors {width:g} in", mission,
-                            ("maze", width, 1000 + k), k, MISSIONS[MAZE_MISSION][1], 0.0))
+                            ("maze", width, 1000 + k, 0.0), k, MISSIONS[MAZE_MISSION][1], 0.0))
+        for k in range(mazes):  # 48-in mazes, the thesis's corridors
+            out.append((f"{mission} in generated 5x5 mazes", ASKEW, mission, ("maze", 48.0, 2000 + k, askew(k)), k,
+                        MISSIONS[MAZE_MISSION][1], 0.0))
     return out
 
 
