@@ -19,8 +19,8 @@ from nlgraph.grammar.terms import CONDITION_WORDS, UNKNOWN
 from nlgraph.grammar.parse import accepted_after
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
 from nlgraph.grammar.words import words_of
-from nlgraph.grammar.sentences import (Sentence, foreign_comments, header_directive, list_numbering, sentences,
-                                       trailing_comments, world_directive)
+from nlgraph.grammar.sentences import (Sentence, foreign_comments, header_directive, header_look_alikes,
+                                       list_numbering, sentences, trailing_comments, world_directive)
 from nlgraph.instruction import Instruction
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.blocks import ParsedSentence, blocks
@@ -213,6 +213,7 @@ def compile_mission(text: str, name: str = "<input>", lexicon: Lexicon | None = 
                                 f"{turning_radius:g}`)", pivots[0], "leave out the `# turning-radius:` line (the rover "
                                 "then pivots on every turn), or the words"))
     diagnostics.extend(list_numbering(source))
+    diagnostics.extend(header_look_alikes(source))
     foreign = foreign_comments(source)
     # what the foreign comment says is no instruction to report on: E227 says why it is read at all
     diagnostics = [d for d in diagnostics if not any(f.span.line == d.span.line and d.span.start >= f.span.start

@@ -270,6 +270,30 @@ def test_world_directive():
     assert compile_mission("# world: maze2\nturn left\n").program.world == "maze2"
 
 
+@pytest.mark.parametrize("header", ["# World: maze2\n# Turning-Radius: 10", "#WORLD:maze2\n# turning radius: 10",
+                                    "# world: maze2\n# turning_radius: 10 in"])
+def test_a_header_line_is_read_in_any_case_and_spelling_of_its_key(header):
+    program = compile_mission(header + "\nturn left\n").program
+    assert (program.world, program.turning_radius) == ("maze2", 10.0)
+
+
+@pytest.mark.parametrize(("text", "line", "fix"), [
+    ("# world maze2\nturn left\n", 1, "write `# world: maze2`"),
+    ("# turning-radius = 10\nturn left\n", 1, "write `# turning-radius: 10`"),
+    ("turn left\n# world: maze2\nturn right\n", 2, "move the line to the top"),
+])
+def test_a_header_line_that_would_be_skipped_as_a_comment_is_an_error(text, line, fix):
+    """The mission would run in the open room, or on a rover that pivots, with nothing said."""
+    (error,) = compile_mission(text, "m.txt").diagnostics
+    assert (error.code, error.severity, error.span.line) == ("E005", "error", line) and fix in error.help
+
+
+def test_a_header_comment_that_names_a_setting_of_the_run_says_how_to_give_it():
+    result = compile_mission("# seed: 3\n# Thesis table 6.1: basic\n# world 2 is harder\nturn left\n")
+    (warning,) = result.diagnostics  # prose with a colon, or a word after `world`, is no header line
+    assert result.ok and warning.code == "W110" and "--seed 3" in warning.help
+
+
 def test_until_without_a_comma_belongs_to_the_action_before_it():
     out = compiled("drive forward until the distance to the wall is less than 20 inches, then turn left")
     assert [(i["inst_type"], i["tier"]) for i in out] == [("run", 0), ("loop_wait", 0), ("run", 0), ("run", 0)]

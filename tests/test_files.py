@@ -10,6 +10,8 @@ from nlgraph.diagnostics import CompileError
 from nlgraph.grammar.lexicon import load_lexicon
 from nlgraph.sim.world import parse_world
 
+from conftest import ROOT
+
 
 @pytest.mark.parametrize("text,words", [
     ("terms: [\n", "not valid YAML"),
@@ -161,3 +163,16 @@ def test_a_mission_may_name_a_world_file_beside_it(tmp_path, capsys):
     mission.write_text("# world: hall.yaml\nmove forward for 1 second\n")
     assert main(["run", str(mission), "--format", "json"]) == 0
     assert json.loads(capsys.readouterr().out)["world"] == "hall"
+
+
+def test_a_world_line_that_names_no_world_is_an_error_at_the_line(tmp_path, capsys):
+    """`# world: Maze2` passed check, and run stopped at an error placed in no file (`Maze2:1:1`); now
+    both say it at the line. A world file beside the mission is found."""
+    (tmp_path / "m.txt").write_text("# a mission\n# world: Maze2\nturn left\n")
+    assert main(["check", str(tmp_path / "m.txt")]) == 1
+    out = capsys.readouterr().out
+    assert "m.txt:2:10: error[E011]: no world named `Maze2` (world names keep their case: `maze2`)" in out
+    assert main(["run", str(tmp_path / "m.txt"), "--world", "maze2"]) == 0  # the world given stands in for the line
+    (tmp_path / "mine.yaml").write_text((ROOT / "nlgraph" / "sim" / "worlds" / "open.yaml").read_text())
+    (tmp_path / "m.txt").write_text("# world: mine.yaml\nturn left\n")
+    assert main(["run", str(tmp_path / "m.txt")]) == 0

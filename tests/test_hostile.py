@@ -85,8 +85,10 @@ def test_hostile_world_files(tmp_path, capsys, world, words):
 
 def test_a_mission_cannot_name_a_world_outside_its_folder(tmp_path, capsys):
     (tmp_path / "m.txt").write_text("# world: /etc/passwd\nstop\n")
-    code, _, err = _run(capsys, ["run", str(tmp_path / "m.txt")])
-    assert code == 2 and "mission's own folder" in err and "root:" not in err
+    for command in ("run", "check"):  # an error in the mission, at its line (E011), before anything runs
+        code, out, err = _run(capsys, [command, str(tmp_path / "m.txt")])  # (check reports on stdout)
+        said = out + err
+        assert code == 1 and "m.txt:1:10: error[E011]" in said and "mission's own folder" in said and "root:" not in said
 
 
 def test_a_lexicon_that_is_not_one_is_not_quoted(tmp_path, capsys):

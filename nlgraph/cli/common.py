@@ -145,7 +145,48 @@ def check_file(path: str, args) -> FileResult:
     except CompileError as error:  # a broken user lexicon file
         return FileResult(name, None, None, error.diagnostics)
     instructions = compiled.instructions if compiled.ok else None
-    return FileResult(name, compiled.source, compiled, verified(instructions, compiled.source, list(compiled.diagnostics)))
+    diagnostics = verified(instructions, compiled.source, list(compiled.diagnostics))
+    if compiled.program and compiled.program.world and not getattr(args, "world", None) \
+            and not getattr(args, "worlds", None):  # (a world given to the run stands in for the line)
+        diagnostics += _world_line_problems(compiled.program.world, path, compiled.source)
+    return FileResult(name, compiled.source, compiled, diagnostics)
+
+
+def world_of_line(directive: str, mission_path: str) -> str:
+    """The world a mission's `# world:` line names: a built-in world, or a file in the mission's own
+    folder (no `..`, no absolute path, so a mission file cannot make nlgraph open files elsewhere).
+    Raises ValueError saying why there is none."""
+    from nlgraph.sim.world import builtin_worlds
+
+    if directive in builtin_worlds():
+        return directive
+    relative = Path(directive)
+    if mission_path == "-":
+        raise ValueError(f"`# world: {directive}`: a mission read from standard input can name only a built-in world")
+    if relative.is_absolute() or ".." in relative.parts:
+        raise ValueError(f"`# world: {directive}` must be a built-in world or a file in the mission's own folder")
+    path = Path(mission_path).parent / relative
+    if not path.is_file():
+        known = [name for name in builtin_worlds() if name.lower() == directive.lower()]
+        raise ValueError(f"no world named `{directive}`" + (f" (world names keep their case: `{known[0]}`)" if known else
+                                                             f": no built-in world, and no file {path}"))
+    return str(path)
+
+
+def _world_line_problems(directive: str, mission_path: str, source: Source) -> list[Diagnostic]:
+    """E011 at the mission's `# world:` line when it names no world a run could load."""
+    from nlgraph.grammar.sentences import header_directive
+    from nlgraph.sim.world import builtin_worlds
+
+    try:
+        world_of_line(directive, mission_path)
+    except ValueError as problem:
+        found = header_directive(source.text, "world")
+        start = found[1] if found else 0
+        return [fail("E011", str(problem), source.span(start, start + len(directive)),
+                     f"name a built-in world ({', '.join(builtin_worlds())}), a world file beside the mission, "
+                     "or give the world to the run: `nlgraph run mission.txt --world PATH`")]
+    return []
 
 
 def compile_or_report(args, path: str | None = None) -> Mission | None:

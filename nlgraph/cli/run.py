@@ -10,10 +10,11 @@ import shutil
 import sys
 import time
 from collections.abc import Sequence
-from pathlib import Path, PurePath
+from pathlib import Path
 
 from nlgraph.cli import recordings
-from nlgraph.cli.common import Mission, UsageError, check_file, lexicon_option, print_diagnostics, write_output
+from nlgraph.cli.common import (Mission, UsageError, check_file, lexicon_option, print_diagnostics, world_of_line,
+                                write_output)
 from nlgraph.data import data_path
 from nlgraph.diagnostics import CompileError, render
 from nlgraph.instruction import InstructionLike, source_of
@@ -41,22 +42,11 @@ def _progress(stream):
 
 
 def _world_name(args, directive: str | None, mission_path: str) -> str:
-    """The world to run in: --world as given (any path), else the mission's `# world:` line, which
-    may name a built-in world or a file in the mission's own folder (no `..`, no absolute path),
-    so a mission file cannot make nlgraph open files elsewhere."""
-    from nlgraph.sim.world import builtin_worlds
-
+    """The world to run in: --world as given (any path), else the mission's `# world:` line
+    (check_file has reported a line that names no world), else the open room."""
     if args.world:
         return args.world
-    if directive is None:
-        return "open"
-    if directive in builtin_worlds():
-        return directive
-    relative = PurePath(directive)
-    if relative.is_absolute() or ".." in relative.parts or mission_path == "-":
-        raise UsageError(f"the mission's `# world: {directive}` must be a built-in world or a file in the "
-                         "mission's own folder; give other worlds with --world PATH")
-    return str(Path(mission_path).parent / relative)
+    return world_of_line(directive, mission_path) if directive else "open"
 
 
 def load_world_or_problem(name: str):

@@ -8,7 +8,7 @@ from functools import lru_cache
 
 from nltk.tokenize.punkt import PunktSentenceTokenizer
 
-from nlgraph.diagnostics import Diagnostic, Source, Span, fail
+from nlgraph.diagnostics import Diagnostic, Source, Span, fail, warn
 
 
 @dataclass(frozen=True, slots=True)
@@ -54,19 +54,67 @@ def _punkt() -> PunktSentenceTokenizer:
     return PunktSentenceTokenizer()
 
 
-def header_directive(text: str, key: str) -> tuple[str, int] | None:
-    """The value of a `# KEY: VALUE` comment among a mission file's first comment lines, and where
-    the value starts in the text; None when there is none."""
+# The lines a mission's header may hold, by key (as spelt, with a case or a separator of its own:
+# `# World: maze2`, `# turning radius: 10`), and the comments that look like one but would be
+# skipped as comments: without the colon (`# world maze2`), or naming a setting that is the run's.
+_DIRECTIVES = {"world": r"world", "turning-radius": r"turning[-_ ]?radius"}
+_DIRECTIVE = re.compile(rf"\s*#\s*({'|'.join(_DIRECTIVES.values())})(?:\s*(:)|\s*=\s*(\S.*?)\s*$|\s+(\S+)\s*$)", re.I)
+_RUN_SETTINGS = {"seed": "`nlgraph run mission.txt --seed {}`", "seeds": "`nlgraph run mission.txt --seeds {}`",
+                 "max-time": "`nlgraph run mission.txt --max-time {}`", "speed": "a sentence: `set the speed to {}`",
+                 "radius": "the line `# turning-radius: {}`",
+                 "rover": "the line `# turning-radius: N` (turns as arcs of N in) or none (turns in place)"}
+_SETTING = re.compile(r"\s*#\s*(seeds?|max[-_ ]?time|speed|radius|rover)\s*[:=]\s*(\S.*?)\s*$", re.I)
+
+
+def _header_lines(text: str):
+    """(where the line starts, the line) for a mission file's first lines: comments, blank lines,
+    rules and fences, up to its first instruction."""
     offset = 0
     for line in text.splitlines(keepends=True):
         stripped = line.strip()
         if stripped and not stripped.startswith("#") and not _RULE_OR_FENCE.fullmatch(line):
-            return None
-        match = re.match(rf"\s*#\s*{re.escape(key)}\s*:[ \t]*(.*?)\s*$", line)
+            return
+        yield offset, line
+        offset += len(line)
+
+
+def header_directive(text: str, key: str) -> tuple[str, int] | None:
+    """The value of a `# KEY: VALUE` comment among a mission file's first comment lines, and where
+    the value starts in the text; None when there is none."""
+    for offset, line in _header_lines(text):
+        match = re.match(rf"\s*#\s*{_DIRECTIVES[key]}\s*:[ \t]*(.*?)\s*$", line, re.I)
         if match:
             return match.group(1), offset + match.start(1)
-        offset += len(line)
     return None
+
+
+def header_look_alikes(source: Source) -> list[Diagnostic]:
+    """E005 for a comment that reads as a `# world:` or `# turning-radius:` line but would be skipped
+    as a comment (without its colon, or after the first instruction), and W110 for a header comment
+    that names a setting of the run (`# seed: 3`): the mission would run in another world, on
+    another rover or seed, unsaid."""
+    found = []
+    header = {offset for offset, _ in _header_lines(source.text)}
+    for offset, raw, _comment in _lines(source.text):
+        directive, setting = _DIRECTIVE.match(raw), _SETTING.match(raw)
+        if directive and (offset not in header or not directive.group(2)):
+            key = "world" if directive.group(1).lower() == "world" else "turning-radius"
+            span = source.span(offset + directive.start(1), offset + len(raw.rstrip()))
+            if offset not in header:
+                found.append(fail("E005", f"`# {key}:` is read only among the mission's first lines, before its first "
+                                  "instruction; here it is only a comment, and the run would not use it", span,
+                                  "move the line to the top of the file, or reword the comment"))
+            else:
+                found.append(fail("E005", f"`{raw.strip()}` reads as the mission's `# {key}:` line, but without its "
+                                  "colon it is only a comment, and the run would not use it", span,
+                                  f"write `# {key}: {directive.group(3) or directive.group(4)}`, or reword the comment"))
+        elif setting and offset in header:
+            key = re.sub(r"[-_ ]", "-", setting.group(1).lower())
+            span = source.span(offset + setting.start(1), offset + len(raw.rstrip()))
+            found.append(warn("W110", f"`# {setting.group(1)}:` is no line a mission's header sets: it is only a "
+                              "comment, and the run does not use it", span,
+                              f"give it as {_RUN_SETTINGS[key].format(setting.group(2))}"))
+    return found
 
 
 def world_directive(text: str) -> str | None:
