@@ -67,6 +67,14 @@ def test_a_comment_after_an_instruction_that_reads_as_one_is_shown():
     assert len(compiled.instructions) == 3
 
 
+def test_a_comment_on_a_line_the_sentence_goes_on_from_is_no_part_of_it():
+    """The line ends in a comma, so the sentence goes on in the next line: its comment was read as
+    words of the sentence (E208 at `#`, `first` and `leg`)."""
+    compiled = compile_mission("move forward for 2 seconds, # the first leg\nturn left\n")
+    assert compiled.ok and [i["inst_type"] for i in compiled.instructions] == ["run", "run"]
+    assert compiled.instructions[1]["movement"]["direction"] == "left"
+
+
 def test_a_count_after_several_actions_says_it_repeats_the_last_one_only():
     """"turn left and move forward 5 inches twice" turns once and moves twice: W106 says so, and
     how to repeat both; a count on a sentence's only action, on its first, or on the only action of

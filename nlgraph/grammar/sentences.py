@@ -25,6 +25,7 @@ class Sentence:
 
 
 _LINE = re.compile(r"[^\n]*\n?")
+_COMMENT = re.compile(r"#[^\n]*")
 _NUMBER_STOP = re.compile(r"(?<=\d)\.(?=\s+[A-Za-z])")  # "set the speed to 25. move forward"
 _INNER_STOP = re.compile(r"[.!?]")  # a full stop (or ! ?) before a chunk's last character
 # "stop!!", "**Stop.**", "\"Stop.\"": Punkt cuts what follows the full stop off as a sentence of its own
@@ -241,7 +242,8 @@ def sentences(source: Source) -> list[Sentence]:
     part of the step. Within a line group, Punkt finds the full stops that end sentences, so
     "2.5 seconds" stays whole.
     """
-    text = source.text
+    # a comment blanked out where it stands, so one on a line the sentence goes on from is no part of it
+    text = _COMMENT.sub(lambda comment: " " * len(comment.group()), source.text)
     groups: list[tuple[int, int, int, int]] = []  # (start, end, paragraph, indent)
     paragraph = 0
     group_start: int | None = None
