@@ -289,6 +289,7 @@ def test_a_header_line_is_read_in_any_case_and_spelling_of_its_key(header):
     ("# world maze2\nturn left\n", 1, "write `# world: maze2`"),
     ("# turning-radius = 10\nturn left\n", 1, "write `# turning-radius: 10`"),
     ("turn left\n# world: maze2\nturn right\n", 2, "move the line to the top"),
+    ("# world: maze1\n# world: maze2\nturn left\n", 2, "keep one of the two lines"),
 ])
 def test_a_header_line_that_would_be_skipped_as_a_comment_is_an_error(text, line, fix):
     """The mission would run in the open room, or on a rover that pivots, with nothing said."""

@@ -46,7 +46,10 @@ def _world_name(args, directive: str | None, mission_path: str) -> str:
     (check_file has reported a line that names no world), else the open room."""
     if args.world:
         return args.world
-    return world_of_line(directive, mission_path) if directive else "open"
+    try:
+        return world_of_line(directive, mission_path) if directive else "open"
+    except ValueError as problem:  # (the file went away since)
+        raise UsageError(f"{mission_path}: {problem}") from None
 
 
 def load_world_or_problem(name: str):

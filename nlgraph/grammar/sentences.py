@@ -70,13 +70,11 @@ _SETTING = re.compile(r"\s*#\s*(seeds?|max[-_ ]?time|speed|radius|rover)\s*[:=]\
 def _header_lines(text: str):
     """(where the line starts, the line) for a mission file's first lines: comments, blank lines,
     rules and fences, up to its first instruction."""
-    offset = 0
-    for line in text.splitlines(keepends=True):
+    for offset, line, _comment in _lines(text):
         stripped = line.strip()
         if stripped and not stripped.startswith("#") and not _RULE_OR_FENCE.fullmatch(line):
             return
         yield offset, line
-        offset += len(line)
 
 
 def header_directive(text: str, key: str) -> tuple[str, int] | None:
@@ -91,17 +89,23 @@ def header_directive(text: str, key: str) -> tuple[str, int] | None:
 
 def header_look_alikes(source: Source) -> list[Diagnostic]:
     """E005 for a comment that reads as a `# world:` or `# turning-radius:` line but would be skipped
-    as a comment (without its colon, or after the first instruction), and W110 for a header comment
+    as a comment (without its colon, after the first instruction, or a second one), and W110 for a header comment
     that names a setting of the run (`# seed: 3`): the mission would run in another world, on
     another rover or seed, unsaid."""
     found = []
     header = {offset for offset, _ in _header_lines(source.text)}
+    read: set[str] = set()  # the keys whose line header_directive reads
     for offset, raw, _comment in _lines(source.text):
         directive, setting = _DIRECTIVE.match(raw), _SETTING.match(raw)
-        if directive and (offset not in header or not directive.group(2)):
+        if directive:
             key = "world" if directive.group(1).lower() == "world" else "turning-radius"
             span = source.span(offset + directive.start(1), offset + len(raw.rstrip()))
-            if offset not in header:
+            if directive.group(2) and offset in header and key not in read:
+                read.add(key)
+            elif directive.group(2) and key in read:
+                found.append(fail("E005", f"a second `# {key}:` line: the first one is read, and this one would be "
+                                  "skipped as a comment", span, "keep one of the two lines"))
+            elif offset not in header:
                 found.append(fail("E005", f"`# {key}:` is read only among the mission's first lines, before its first "
                                   "instruction; here it is only a comment, and the run would not use it", span,
                                   "move the line to the top of the file, or reword the comment"))
