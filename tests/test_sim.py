@@ -522,6 +522,12 @@ def test_builtin_worlds():
     ("name: w\nwalls: 5\nstart: {x: 0, y: 0}\n", 2, "`walls` must be a list"),
     ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nball: {x: 1, y: 2, color: [1, 2]}\n", 4, "unknown ball colour"),
     ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nwall_thickness: thick\n", 4, "`wall_thickness` must be a finite number"),
+    # a key the file does not know was dropped: the world had no ball, the rover faced north
+    ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nbal: {x: 1, y: 2}\n", 4, "unknown key 'bal' in a world file: "
+     "did you mean `ball`?"),
+    ("walls:\n  - [0, 0, 10, 0]\nstart:\n  x: 0\n  y: 0\n  headng: 45\n", 6, "'headng' in the start: did you mean `heading`?"),
+    ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nboxes:\n  - {x: 1, y: 2, width: 3, hieght: 4}\n", 5,
+     "'hieght' in a box"),
 ])
 def test_world_errors_name_the_file_and_line(text, line, words):
     with pytest.raises(CompileError) as error:

@@ -6,6 +6,7 @@ Errors name the file and the line of the offending entry.
 
 from __future__ import annotations
 
+import difflib
 import math
 from dataclasses import dataclass
 from importlib import resources
@@ -129,6 +130,18 @@ def _line(item: dict, default: int, key: str | None = None) -> int:
     return value if isinstance(value, int) else default
 
 
+def _only_known(item: dict, known: tuple[str, ...], what: str, path: str, line: int) -> None:
+    """A key the world file does not know is an error, never dropped: `bal:` for `ball:` would leave
+    the world without its ball, `headng:` the rover facing north."""
+    for key in item:
+        if key in (LINE, KEY_LINES) or key in known:
+            continue
+        close = difflib.get_close_matches(str(key), known, n=1)
+        raise _problem(path, _line(item, line, key), f"unknown key {_shown(key)} in {what}"
+                       + (f": did you mean `{close[0]}`?" if close else ""),
+                       f"{what} has " + ", ".join(f"`{k}`" for k in known))
+
+
 def _number(data: dict, key: str, path: str, line: int, positive: bool = False) -> float:
     value = data.get(key)
     line = _line(data, line, key)
@@ -150,6 +163,8 @@ def parse_world(text: str, path: str) -> World:
     if not isinstance(data, dict):
         raise _problem(path, 1, "a world file is a mapping with `walls`, `start`, …", "see docs/sim.md, section Worlds")
     top = _line(data, 1)
+    _only_known(data, ("name", "description", "walls", "boxes", "ball", "start", "goal", "wall_thickness"),
+                "a world file", path, top)
     for key in ("walls", "boxes"):
         if not isinstance(data.get(key) or [], list):
             raise _problem(path, _line(data, top, key), f"`{key}` must be a list", f"write `{key}:` and one `- …` line per item")
@@ -171,6 +186,7 @@ def parse_world(text: str, path: str) -> World:
         if not isinstance(item, dict):
             raise _problem(path, item_line(data["boxes"], k, top), "each box is `{x, y, width, height}`", "write e.g. `- {x: 90, y: 100, width: 60, height: 40}`")
         line = _line(item, top)
+        _only_known(item, ("x", "y", "width", "height"), "a box", path, line)
         boxes.append(Box(_number(item, "x", path, line), _number(item, "y", path, line),
                          _number(item, "width", path, line, True), _number(item, "height", path, line, True)))
     ball = None
@@ -179,6 +195,7 @@ def parse_world(text: str, path: str) -> World:
         if not isinstance(item, dict):
             raise _problem(path, top, "`ball` is `{x, y, radius, color}`", "write e.g. `ball: {x: 0, y: 60, radius: 4}`")
         line = _line(item, top)
+        _only_known(item, ("x", "y", "radius", "color"), "the ball", path, line)
         color = item.get("color", "orange")
         if not isinstance(color, str) or color not in COLORS:
             raise _problem(path, line, f"unknown ball colour {_shown(color)}", "use one of: " + ", ".join(COLORS))
@@ -189,6 +206,7 @@ def parse_world(text: str, path: str) -> World:
         raise _problem(path, top, "the world needs a `start: {x, y, heading}` for the rover",
                        "write e.g. `start: {x: 24, y: 20, heading: 90}`")
     line = _line(start, top)
+    _only_known(start, ("x", "y", "heading"), "the start", path, line)
     pose = Pose(_number(start, "x", path, line), _number(start, "y", path, line),
                 _number(start, "heading", path, line) if "heading" in start else 90.0)
     goal = None
@@ -197,6 +215,7 @@ def parse_world(text: str, path: str) -> World:
         line = _line(item, top) if isinstance(item, dict) else top
         if not isinstance(item, dict):
             raise _problem(path, line, "`goal` is `{x_min, y_min, x_max, y_max}`", "write the goal region's corners")
+        _only_known(item, ("x_min", "y_min", "x_max", "y_max"), "the goal", path, line)
         goal = Region(*(_number(item, k, path, line) for k in ("x_min", "y_min", "x_max", "y_max")))
         if goal.x_min >= goal.x_max or goal.y_min >= goal.y_max:
             raise _problem(path, line, "the goal region is empty (min ≥ max)", "swap the corners")
