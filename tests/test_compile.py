@@ -545,6 +545,28 @@ def test_a_users_lexicon_term_read_as_a_number_must_give_one(tmp_path, token):
     assert (problem.code, problem.span.line) == ("E001", 2) and f"`{token}` term needs a number" in problem.message
 
 
+@pytest.mark.parametrize(("entry", "words"), [("{token: MOVE, values: [scoot], inflcet: verb}", "no key 'inflcet'"),
+                                              ("{token: MOVE, values: [scoot], inflect: verbs}", "not 'verbs'")])
+def test_a_users_lexicon_term_with_a_key_it_does_not_know_is_an_error(tmp_path, entry, words):
+    """Dropped, the key left out `scooting`: the mission then failed on a word the file seemed to add."""
+    from nlgraph.diagnostics import CompileError
+
+    (tmp_path / "words.yaml").write_text(f"terms:\n  - {entry}\n", encoding="utf-8")
+    with pytest.raises(CompileError) as raised:
+        load_lexicon((str(tmp_path / "words.yaml"),))
+    problem = raised.value.diagnostics[0]
+    assert (problem.code, problem.span.line) == ("E001", 2) and words in problem.message
+
+
+def test_every_key_of_the_macro_file_is_one_it_reads(monkeypatch):
+    import nlgraph.ir.expand as expand
+    from nlgraph.diagnostics import CompileError
+
+    assert expand.load_macros()  # the shipped file: its every key is read (or is the thesis's, for readers)
+    with pytest.raises(CompileError, match="no key `bdoy`"):
+        expand._macro("avoid", {"bdoy": "stop", "description": "x"})
+
+
 # (unit word, its size in the kind's base unit, the kind's field in the instruction)
 _UNITS_OF_A_KIND = {"distance": [("feet", 12.0), ("inches", 1.0), ("cm", 0.393700787), ("yards", 36.0)],
                     "time": [("minutes", 60.0), ("seconds", 1.0), ("ms", 0.001)]}

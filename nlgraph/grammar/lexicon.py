@@ -126,6 +126,7 @@ def _inflect(phrase: str, kind: str | None) -> set[str]:
     return {phrase, " ".join(words[:-1] + [plural])}
 
 
+_ENTRY_KEYS = ("token", "tokens", "value", "values", "inflect", "scale", "category", "name")
 # the tokens whose value the compiler reads as a number, and an entry that gives one
 _NUMERIC_TOKENS = {"NUMBER": "write e.g. `- {token: NUMBER, value: 12, values: [dozen]}`",
                    "COUNT": "write e.g. `- {token: COUNT, value: 4, values: [four times over]}`",
@@ -180,6 +181,13 @@ def _add_data(phrases: dict, data, path: str, token_types: frozenset[str] | None
         if not isinstance(entry, dict) or not isinstance(entry.get("values"), list):
             raise _entry_error(path, line, "each term needs `values: [phrase, ...]`",
                                "write e.g. `- {token: MOVE, values: [scoot]}`")
+        unknown = [k for k in entry if k not in _ENTRY_KEYS and not (isinstance(k, str) and k.startswith("__"))]
+        if unknown:  # never dropped: `inflcet: verb` would leave out `scooting`, with no word of why
+            raise _entry_error(path, entry.get(KEY_LINES, {}).get(unknown[0], line), f"a term has no key "
+                               f"{unknown[0]!r}", "its keys are " + ", ".join(f"`{k}`" for k in _ENTRY_KEYS))
+        if entry.get("inflect") not in (None, "verb", "noun"):
+            raise _entry_error(path, line, f"`inflect` is `verb` or `noun`, not {entry['inflect']!r}",
+                               "write `inflect: verb` (moves, moving, moved) or `inflect: noun` (plurals)")
         tokens = entry.get("tokens") or ([entry["token"]] if "token" in entry else None)
         if isinstance(tokens, str) or not all(isinstance(t, str) for t in tokens or []):
             raise _entry_error(path, line, "`tokens` must be a list of token names",

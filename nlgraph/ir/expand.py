@@ -41,6 +41,11 @@ class Macro:
 
 
 def _macro(name: str, data: dict) -> Macro:
+    keys = [k for k in Macro.__dataclass_fields__ if k != "name"] + ["thesis"]  # (where the thesis has it: for readers)
+    unknown = sorted(set(map(str, data)) - set(keys))
+    if unknown:  # a misspelt key would drop that part of the macro in silence
+        raise CompileError([fail("E223", f"the macro `{name}` in grammars/macros.yaml has no key `{unknown[0]}`",
+                                 help="its keys are " + ", ".join(f"`{k}`" for k in keys))])
     cases = tuple((str(k), _macro(name, v)) for k, v in (data.get("cases") or {}).items())
     return Macro(name, data.get("body"), data.get("navigate"), data.get("prelude"), data.get("condition"),
                  data.get("standalone"),
