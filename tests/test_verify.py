@@ -50,6 +50,14 @@ def test_fields(): assert "V101" in codes([{"tier": 0, "inst_type": "jump", "ins
                                             "inst_fail_next": -1, "parameters": {"count": 0}}])
 
 
+@pytest.mark.parametrize("node", [{"movement": {"direction": "forward", "distnce": 10}},
+                                  {"pan": {"direction": "left", "angle": 45}}, {"timer": {"inst_count": 0, "tme": 2}}])
+def test_a_key_a_node_does_not_read_is_an_error(node):
+    """Dropped, `"distnce": 10` ran as a move with no end (only V207 said anything, about its end)."""
+    (finding,) = [d for d in verify_instructions([run(0, -1, **node)]) if d.severity == "error"]
+    assert finding.code == "V101" and "has no key" in finding.message
+
+
 def test_count_must_equal_position():
     assert "V102" in codes([{**run(0, -1), "inst_count": 3}])
 

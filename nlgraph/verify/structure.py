@@ -16,6 +16,10 @@ VALUE = (int, float, str)  # a number or a name as JSON gives them (true/false a
 HEADERS = {"check", "check_alt"}
 MAX_FIELD_REPORTS = 20
 MAX_TIER = 64  # the compiler's nesting limit too; it keeps every check below linear in the array
+# what a run sends each node (docs/instructions.md): a key the node does not read would be dropped,
+# and `"distnce": 10` run as a move with no end
+NODE_KEYS = {"movement": ("direction", "distance", "angle", "speed", "then_stop"), "pan": ("direction",),
+             "timer": ("time", "inst_count")}
 
 
 def _known(name) -> bool:
@@ -87,6 +91,12 @@ def _fields(index: int, ins: InstructionLike, n: int) -> list[str]:
             problems.append(f"`parameters.count` is {params['count']} but {active} parameter(s) are active")
         if not any(isinstance(ins.get(node), dict) for node in ("movement", "pan", "timer")):
             problems.append("a run instruction must send data to a node (`movement`, `pan` or `timer`)")
+        for node, keys in NODE_KEYS.items():
+            data = ins.get(node)
+            unknown = [key for key in data if key not in keys] if isinstance(data, dict) else []
+            if unknown:
+                problems.append(f"`{node}` has no key {unknown[0]!r}; the {node} node reads "
+                                + ", ".join(f"`{k}`" for k in keys))
     if inst_type in BASIC and ins.get("inst_fail_next") != ins.get("inst_next"):
         problems.append("a basic instruction's `inst_fail_next` must copy its `inst_next`")
     if inst_type == "loop_wait" and ins.get("inst_next") != index:
