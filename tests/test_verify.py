@@ -58,6 +58,18 @@ def test_a_key_a_node_does_not_read_is_an_error(node):
     assert finding.code == "V101" and "has no key" in finding.message
 
 
+@pytest.mark.parametrize(("params", "words"), [
+    ({"count": 0, "param_1": "forward_distance", "param_2": 20, "equality": "greater", "forevr": True},
+     "`parameters` has no key 'forevr'"),  # a loop meant to run for ever would end when its test fails
+    ({"count": 0, "any": [{"param_1": "forward_distance", "param_2": 20, "equality": "greater", "unti": "in"},
+                          {"param_1": "ball_seen", "param_2": False, "equality": "equal"}]},
+     "a comparison has no key 'unti'")])
+def test_a_parameter_the_verifier_does_not_know_is_an_error(params, words):
+    loop = {"tier": 0, "inst_type": "loop", "inst_count": 0, "inst_next": 1, "inst_fail_next": -1, "parameters": params}
+    (finding,) = [d for d in verify_instructions([loop, run(1, 0, tier=1)]) if d.severity == "error"]
+    assert finding.code == "V101" and words in finding.message
+
+
 def test_count_must_equal_position():
     assert "V102" in codes([{**run(0, -1), "inst_count": 3}])
 

@@ -20,6 +20,10 @@ MAX_TIER = 64  # the compiler's nesting limit too; it keeps every check below li
 # and `"distnce": 10` run as a move with no end
 NODE_KEYS = {"movement": ("direction", "distance", "angle", "speed", "then_stop"), "pan": ("direction",),
              "timer": ("time", "inst_count")}
+COMPARISON_KEYS = ("param_1", "param_2", "equality", "unit")
+PARAMETER_KEYS: dict[str, tuple[str, ...]] = {
+    "get": ("count", "node", "get_param"), "set": ("count", "node", "set_param", "value"), "check_fin": ("count",),
+    **{str(t): ("count", *COMPARISON_KEYS, "all", "any", "forever") for t in CONDITIONAL}}
 
 
 def _known(name) -> bool:
@@ -32,7 +36,8 @@ def _unknown(name: str) -> str:
 
 
 def _comparison(inst_type: str, params: dict) -> list[str]:
-    problems = []
+    problems = [f"a comparison has no key {key!r}; it has " + ", ".join(f"`{k}`" for k in COMPARISON_KEYS)
+                for key in params if key not in COMPARISON_KEYS and "count" not in params][:1]  # (nested: `all`, `any`)
     if not isinstance(params.get("param_1"), str):
         problems.append(f"a {inst_type} instruction needs `parameters.param_1` (a variable name)")
     elif not _known(params["param_1"]):
@@ -63,6 +68,10 @@ def _fields(index: int, ins: InstructionLike, n: int) -> list[str]:
     if type(params) is not dict or type(params.get("count")) is not int:
         problems.append("`parameters` must be an object with a whole-number `count`")
         return problems
+    unknown = [key for key in params if key not in PARAMETER_KEYS[inst_type]] if inst_type != "run" else []
+    if unknown:  # (a run's are the nodes it waits on, checked below)
+        problems.append(f"`parameters` has no key {unknown[0]!r}; a {inst_type} instruction's are "
+                        + ", ".join(f"`{k}`" for k in PARAMETER_KEYS[inst_type]))
     if inst_type in ("get", "set"):
         for key in ("node", "get_param") if inst_type == "get" else ("node", "set_param"):
             if not isinstance(params.get(key), str):
