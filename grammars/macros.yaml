@@ -79,7 +79,11 @@ macros:
       14 inches from the wall ahead: in a corner that is the middle of any corridor from 36 to 60
       inches; turning at the opening's near edge clips its corner), turn left, and go on
       until the new corridor's left wall is beside the rover (under 34 inches: the gap between the
-      thresholds keeps a wall's edge from reading as an opening). The way ahead clear (over 20
+      thresholds keeps a wall's edge from reading as an opening), then 6 inches on, the camera not
+      seeing the ball (stopped where the wall is first heard, the sonar cone straddles the wall's end,
+      and at rest it read an opening there: a slow rover, whose stop carries it on less, turned into
+      the wall it had just found and circled; at speed 20 or 25, 14 of 30 runs in maze 1, maze 2 and
+      generated mazes timed out). The way ahead clear (over 20
       inches): hold the left wall at the setpoint (a measured one over 44 inches read an opening, so
       then 20 inches). Blocked ahead: stop and look ahead for the ball (passing a ball in the middle
       of a wide dead end, the rover sees it only there), then to the left again: at rest the sonar
@@ -103,7 +107,8 @@ macros:
           turn the car {side}
           get the {side} distance
           while the {side} distance is greater than 34 inches and the forward distance is greater than 20 inches, get the {side} distance, move forward.
-          stop
+          if the forward distance is greater than 26 inches and the camera can not see the orange ball, move forward 6 inches.
+          otherwise, stop.
       otherwise if the forward distance is greater than 20 inches:
           if the {side} distance is greater than {setpoint}{unheld}, veer {side}.
           otherwise, veer {other_side}.
@@ -118,7 +123,8 @@ macros:
                   turn the car {side}
                   get the {side} distance
                   while the {side} distance is greater than 34 inches and the forward distance is greater than 20 inches, get the {side} distance, move forward.
-                  stop
+                  if the forward distance is greater than 26 inches and the camera can not see the orange ball, move forward 6 inches.
+                  otherwise, stop.
               otherwise:
                   pan the camera {other_side}
                   get the {other_side} distance

@@ -635,6 +635,20 @@ def test_follow_the_maze_sees_a_ball_at_the_end_of_the_last_leg():
         assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
 
 
+@pytest.mark.parametrize(("speed", "world"), [(25, "maze1"), (20, "maze2"), (25, (48.0, 1002))])
+def test_follow_the_maze_finds_the_ball_slowly_too(speed, world):
+    """A slow rover's stop carries it on less: it stopped where the new corridor's wall was first
+    heard, the sonar cone straddling the wall's end, read an opening there at rest and turned into
+    the wall (14 of 30 runs at speed 20 or 25 timed out, circling). It now drives 6 in on."""
+    from nlgraph.sim.generate import maze, to_world
+
+    text = (f"set the speed to {speed}\npan the camera left\nget the left distance\nset the measurement value to "
+            "the left distance\nwhile the camera can not see the orange ball, follow the maze\nstop\n")
+    place = load_world(world) if isinstance(world, str) else to_world(maze(5, 5, *world))
+    s = simulate(compile_mission(text).instructions, place, seed=0, record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
+
+
 def test_follow_the_maze_alone_sets_up_what_it_needs():
     """No pan, no measurement first: the macro faces its pan head and uses the default setpoint."""
     instructions = compile_mission("while the camera can not see the orange ball, follow the maze").instructions
