@@ -5,6 +5,8 @@ values its constructors cannot build (`!!float abc`)."""
 
 from __future__ import annotations
 
+import difflib
+
 import yaml
 from yaml.composer import ComposerError
 
@@ -23,6 +25,17 @@ def item_line(items, k: int, default: int) -> int:
     """The line of the k-th item of a loaded sequence, or `default` when it is not known."""
     lines = getattr(items, "lines", None)
     return lines[k] if lines is not None and k < len(lines) else default
+
+
+def unknown_key(item: dict, known: tuple[str, ...]) -> tuple[object, str] | None:
+    """The first key of a loaded mapping that is not one of `known` (the loader's line records
+    aside), and the words an error adds for it: the known key it may be a misspelling of.
+    Data files refuse such a key rather than drop it: a misspelt key would change what the file says."""
+    for key in item:
+        if key not in known and key not in (LINE, KEY_LINES):
+            close = difflib.get_close_matches(str(key), known, n=1)
+            return key, f": did you mean `{close[0]}`?" if close else ""
+    return None
 
 
 class YAMLFileError(yaml.YAMLError):

@@ -14,7 +14,7 @@ import yaml
 from nlgraph.data import read_data
 from nlgraph.diagnostics import CompileError, Span, fail
 from nlgraph.grammar.words import words_of
-from nlgraph.yamlfile import KEY_LINES, LINE, error_line, load_trusted, load_with_lines, read_data_file
+from nlgraph.yamlfile import KEY_LINES, LINE, error_line, load_trusted, load_with_lines, read_data_file, unknown_key
 
 Meaning = tuple[tuple[str, str], ...]  # ((token type, value), ...); () = a word to skip
 
@@ -168,7 +168,7 @@ def _add_data(phrases: dict, data, path: str, token_types: frozenset[str] | None
     if not isinstance(data, dict):
         raise _entry_error(path, 1, "a lexicon file must be a mapping with `terms:` and/or `filler:`",
                            "start the file with `terms:` followed by a list of entries")
-    unknown = [k for k in data if isinstance(k, str) and k not in ("terms", "filler", "ignore") and not k.startswith("__")]
+    unknown = unknown_key(data, ("terms", "filler", "ignore"))
     if unknown:
         raise _entry_error(path, data.get(KEY_LINES, {}).get(unknown[0], 1), "a lexicon file has only `terms:` and "
                            "`filler:` at its top level", "remove the other keys, or check that this is a lexicon file")
@@ -181,10 +181,11 @@ def _add_data(phrases: dict, data, path: str, token_types: frozenset[str] | None
         if not isinstance(entry, dict) or not isinstance(entry.get("values"), list):
             raise _entry_error(path, line, "each term needs `values: [phrase, ...]`",
                                "write e.g. `- {token: MOVE, values: [scoot]}`")
-        unknown = [k for k in entry if k not in _ENTRY_KEYS and not (isinstance(k, str) and k.startswith("__"))]
-        if unknown:  # never dropped: `inflcet: verb` would leave out `scooting`, with no word of why
-            raise _entry_error(path, entry.get(KEY_LINES, {}).get(unknown[0], line), f"a term has no key "
-                               f"{unknown[0]!r}", "its keys are " + ", ".join(f"`{k}`" for k in _ENTRY_KEYS))
+        stray = unknown_key(entry, _ENTRY_KEYS)
+        if stray:  # never dropped: `inflcet: verb` would leave out `scooting`, with no word of why
+            stray_key, hint = stray
+            raise _entry_error(path, entry.get(KEY_LINES, {}).get(stray_key, line), f"a term has no key {stray_key!r}{hint}",
+                               "its keys are " + ", ".join(f"`{k}`" for k in _ENTRY_KEYS))
         if entry.get("inflect") not in (None, "verb", "noun"):
             raise _entry_error(path, line, f"`inflect` is `verb` or `noun`, not {entry['inflect']!r}",
                                "write `inflect: verb` (moves, moving, moved) or `inflect: noun` (plurals)")

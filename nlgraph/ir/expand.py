@@ -16,7 +16,7 @@ from collections.abc import Callable
 
 from nlgraph.data import read_data
 from nlgraph.diagnostics import CompileError, Span, fail
-from nlgraph.yamlfile import load_trusted
+from nlgraph.yamlfile import load_trusted, unknown_key
 from nlgraph.ir import nodes as ir
 from nlgraph.vocabulary import VARIABLES
 
@@ -41,10 +41,11 @@ class Macro:
 
 
 def _macro(name: str, data: dict) -> Macro:
-    keys = [k for k in Macro.__dataclass_fields__ if k != "name"] + ["thesis"]  # (where the thesis has it: for readers)
-    unknown = sorted(set(map(str, data)) - set(keys))
+    keys = (*(k for k in Macro.__dataclass_fields__ if k != "name"), "thesis")  # (the thesis's words, for readers)
+    unknown = unknown_key(data, keys)
     if unknown:  # a misspelt key would drop that part of the macro in silence
-        raise CompileError([fail("E223", f"the macro `{name}` in grammars/macros.yaml has no key `{unknown[0]}`",
+        raise CompileError([fail("E223", f"the macro `{name}` in grammars/macros.yaml has no key `{unknown[0]}`"
+                                 f"{unknown[1]}",
                                  help="its keys are " + ", ".join(f"`{k}`" for k in keys))])
     cases = tuple((str(k), _macro(name, v)) for k, v in (data.get("cases") or {}).items())
     return Macro(name, data.get("body"), data.get("navigate"), data.get("prelude"), data.get("condition"),

@@ -6,7 +6,6 @@ Errors name the file and the line of the offending entry.
 
 from __future__ import annotations
 
-import difflib
 import math
 from dataclasses import dataclass
 from importlib import resources
@@ -16,7 +15,8 @@ from typing import TypeGuard
 import yaml
 
 from nlgraph.diagnostics import CompileError, Span, fail
-from nlgraph.yamlfile import KEY_LINES, LINE, YAMLFileError, error_line, item_line, load_with_lines, read_data_file
+from nlgraph.yamlfile import (KEY_LINES, LINE, YAMLFileError, error_line, item_line, load_with_lines, read_data_file,
+                              unknown_key)
 
 
 @dataclass(frozen=True, slots=True)
@@ -131,14 +131,11 @@ def _line(item: dict, default: int, key: str | None = None) -> int:
 
 
 def _only_known(item: dict, known: tuple[str, ...], what: str, path: str, line: int) -> None:
-    """A key the world file does not know is an error, never dropped: `bal:` for `ball:` would leave
-    the world without its ball, `headng:` the rover facing north."""
-    for key in item:
-        if key in (LINE, KEY_LINES) or key in known:
-            continue
-        close = difflib.get_close_matches(str(key), known, n=1)
-        raise _problem(path, _line(item, line, key), f"unknown key {_shown(key)} in {what}"
-                       + (f": did you mean `{close[0]}`?" if close else ""),
+    """`bal:` for `ball:` would leave the world without its ball, `headng:` the rover facing north."""
+    found = unknown_key(item, known)
+    if found:
+        key, hint = found
+        raise _problem(path, _line(item, line, str(key)), f"unknown key {_shown(key)} in {what}{hint}",
                        f"{what} has " + ", ".join(f"`{k}`" for k in known))
 
 
