@@ -135,8 +135,10 @@ class MessageBroker:
     def _align(self, motion: dict) -> None:
         """While a follow drives on with the pan head turned to a side, tell the movement node how
         far the wall it hears there runs off the heading straight moves hold (nlgraph/sim/align.py)."""
+        # (a movement node that reports no mode or held heading, as a stand-in may not, is never aligned)
         driving = motion.get("mode") in ("forward", "veer_left", "veer_right")
-        if self.outcome is not None or not driving or not self.pan_side or motion.get("held_heading") is None:
+        stopped = self.outcome is not None  # (_safety may just have stopped the mission)
+        if stopped or not driving or not self.pan_side or motion.get("held_heading") is None:
             self.alignment.reset()
             return
         if self.pending is not None and "pan" in self.pending:

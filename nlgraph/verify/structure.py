@@ -35,9 +35,11 @@ def _unknown(name: str) -> str:
     return f"`{name}` is not a variable nlgraph knows ({', '.join(sorted(VARIABLES))}, or timer_N)"
 
 
-def _comparison(inst_type: str, params: dict) -> list[str]:
-    problems = [f"a comparison has no key {key!r}; it has " + ", ".join(f"`{k}`" for k in COMPARISON_KEYS)
-                for key in params if key not in COMPARISON_KEYS and "count" not in params][:1]  # (nested: `all`, `any`)
+def _comparison(inst_type: str, params: dict, nested: bool) -> list[str]:
+    problems = []
+    stray = [key for key in params if key not in COMPARISON_KEYS] if nested else []  # (the top level's: _fields)
+    if stray:
+        problems.append(f"a comparison has no key {stray[0]!r}; it has " + ", ".join(f"`{k}`" for k in COMPARISON_KEYS))
     if not isinstance(params.get("param_1"), str):
         problems.append(f"a {inst_type} instruction needs `parameters.param_1` (a variable name)")
     elif not _known(params["param_1"]):
@@ -84,7 +86,8 @@ def _fields(index: int, ins: InstructionLike, n: int) -> list[str]:
         if isinstance(name, str) and not _known(name):
             problems.append(_unknown(name))
     if inst_type in CONDITIONAL:
-        problems.extend(shape_problems(params, lambda comparison: _comparison(inst_type, comparison)))
+        problems.extend(shape_problems(params, lambda comparison: _comparison(inst_type, comparison,
+                                                                               nested=comparison is not params)))
     if inst_type == "run":
         active = 0
         for node, entry in params.items():
