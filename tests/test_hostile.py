@@ -91,6 +91,15 @@ def test_a_mission_cannot_name_a_world_outside_its_folder(tmp_path, capsys):
         assert code == 1 and "m.txt:1:10: error[E011]" in said and "mission's own folder" in said and "root:" not in said
 
 
+def test_a_world_line_too_long_for_a_file_name_is_an_error_at_the_line(tmp_path, capsys):
+    """Looking for the file beside the mission raised OSError (name too long): an internal error."""
+    (tmp_path / "m.txt").write_text("# world: " + "a" * 5000 + "\nstop\n")
+    for command in ("check", "run"):
+        code, out, err = _run(capsys, [command, str(tmp_path / "m.txt")])
+        said = out + err
+        assert code == 1 and "m.txt:1:10: error[E011]" in said and "internal error" not in said and len(said) < 4000
+
+
 def test_a_lexicon_that_is_not_one_is_not_quoted(tmp_path, capsys):
     secret = tmp_path / "secret.txt"
     secret.write_text("password: hunter2\n")

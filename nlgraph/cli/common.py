@@ -160,17 +160,26 @@ def world_of_line(directive: str, mission_path: str) -> str:
 
     if directive in builtin_worlds():
         return directive
-    relative = Path(directive)
+    relative, shown = Path(directive), _shown_name(directive)
     if mission_path == "-":
-        raise ValueError(f"`# world: {directive}`: a mission read from standard input can name only a built-in world")
+        raise ValueError(f"`# world: {shown}`: a mission read from standard input can name only a built-in world")
     if relative.is_absolute() or ".." in relative.parts:
-        raise ValueError(f"`# world: {directive}` must be a built-in world or a file in the mission's own folder")
+        raise ValueError(f"`# world: {shown}` must be a built-in world or a file in the mission's own folder")
     path = Path(mission_path).parent / relative
-    if not path.is_file():
+    try:
+        found = path.is_file()
+    except (OSError, ValueError) as exc:  # a name too long for the file system, a NUL in it
+        raise ValueError(f"`# world: {shown}` is no file name this system can open "
+                         f"({exc.__class__.__name__})") from None
+    if not found:
         known = [name for name in builtin_worlds() if name.lower() == directive.lower()]
-        raise ValueError(f"no world named `{directive}`" + (f" (world names keep their case: `{known[0]}`)" if known else
+        raise ValueError(f"no world named `{shown}`" + (f" (world names keep their case: `{known[0]}`)" if known else
                                                              f": no built-in world, and no file {path}"))
     return str(path)
+
+
+def _shown_name(name: str) -> str:
+    return name if len(name) <= 60 else name[:57] + "…"
 
 
 def _world_line_problems(directive: str, mission_path: str, source: Source) -> list[Diagnostic]:
