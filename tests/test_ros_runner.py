@@ -257,3 +257,42 @@ def test_the_stop_after_a_timed_move_takes_the_instructions_path():
     movement = [m for topic, m in sent if topic == "movement"]
     assert [m["direction"] for m in movement] == ["forward", "stop", "right"]  # in this order
     assert ("instruction", {"inst_count": 0, "movement": {"direction": "stop"}}) in sent
+
+
+NODE_UNTIL_SIGTERM = """
+import signal, sys
+sys.path.insert(0, sys.argv[1])
+from test_ros_runner import FakeLink
+from nlgraph.ros.runner import NodeRunner
+runner = NodeRunner("timer", FakeLink(), "r")
+signal.signal(signal.SIGUSR1, lambda *_: None)  # a signal that only interrupts the node's waits
+signal.signal(signal.SIGTERM, runner.stop)  # as `nlgraph node` does
+print("up", flush=True)
+runner.run()
+"""
+
+
+def test_a_node_leaves_on_sigterm_after_signals_interrupted_its_waits():
+    """CPython 3.11's SimpleQueue.get(timeout=…), interrupted by a signal, can go on waiting with no
+    timeout; with nothing more arriving a node then never looked at `stopping` again and had to
+    be killed at shutdown (about once in 40 ROS 1 runs on a loaded machine). Here about 1,500
+    interrupted waits come before the SIGTERM; the hang showed within the first ~1,000."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    node = subprocess.Popen([sys.executable, "-c", NODE_UNTIL_SIGTERM, str(Path(__file__).parent)],
+                            stdout=subprocess.PIPE, text=True)
+    try:
+        assert node.stdout.readline() == "up\n"
+        for _ in range(1500):
+            os.kill(node.pid, signal.SIGUSR1)
+            time.sleep(0.002)
+        node.send_signal(signal.SIGTERM)
+        assert node.wait(timeout=10) == 0
+    finally:
+        node.kill()
+        node.wait()

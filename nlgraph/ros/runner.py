@@ -37,6 +37,7 @@ SERVICE_RETRY = 0.05
 CLOCK_STALL = 2.0  # wall seconds without /clock, once it ran, before the robot counts as gone
 SERVICE_OWNER = {"get_movement_data": "movement", "set_movement_data": "movement", "get_ultrasonic_data": "ultrasonic"}
 _CLOCK = object()  # an inbox item: the robot's time moved on
+_WAKE = object()  # an inbox item: look at `stopping` now
 
 
 class ServiceUnavailable(RuntimeError):
@@ -364,6 +365,8 @@ class NodeRunner:
         """One inbox item, on the node's thread. Node messages wait until the robot's inputs are in
         (movement needs the IMU's heading before its first command)."""
         callback, argument = item
+        if callback is _WAKE:
+            return
         if callback is _CLOCK:
             self.now = max(self.now, argument)
             self.started = True
@@ -375,6 +378,14 @@ class NodeRunner:
             self._guarded(callback, argument)
             while self.deferred and self.ready:
                 self._guarded(*self.deferred.pop(0))
+
+    def stop(self, *_signal) -> None:
+        """Leave the run loop (a SIGTERM or SIGINT handler). It also puts an item in the inbox: a
+        `SimpleQueue.get(timeout=…)` that a signal interrupts can go on waiting with no timeout
+        (CPython 3.11, seen as a node that set `stopping` and never left), and a put ends that
+        wait. `put` is the one SimpleQueue call safe in a signal handler."""
+        self.stopping.set()
+        self.inbox.put((_WAKE, None))
 
     def run(self) -> None:
         parent = os.getppid()
@@ -420,8 +431,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             instructions = json.load(stream)
     link = open_link(args.transport, args.name)
     runner = NodeRunner(args.name, link, args.run_id, instructions, sim_time=not args.wall_time)
-    signal.signal(signal.SIGTERM, lambda *_: runner.stopping.set())
-    signal.signal(signal.SIGINT, lambda *_: runner.stopping.set())
+    signal.signal(signal.SIGTERM, runner.stop)
+    signal.signal(signal.SIGINT, runner.stop)
     try:
         runner.run()
     finally:
