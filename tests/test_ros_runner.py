@@ -274,9 +274,9 @@ runner.run()
 
 def test_a_node_leaves_on_sigterm_after_signals_interrupted_its_waits():
     """CPython 3.11's SimpleQueue.get(timeout=…), interrupted by a signal, can go on waiting with no
-    timeout; with nothing more arriving a node then never looked at `stopping` again and had to
-    be killed at shutdown (about once in 40 ROS 1 runs on a loaded machine). Here about 1,500
-    interrupted waits come before the SIGTERM; the hang showed within the first ~1,000."""
+    timeout: on an inbox of that kind a node with nothing more arriving never looked at `stopping`
+    again and had to be killed at shutdown (about once in 40 ROS 1 runs on a loaded machine). Here
+    1,500 interrupted waits come before the SIGTERM; on a SimpleQueue the hang came within ~1,000."""
     import os
     import signal
     import subprocess

@@ -37,7 +37,6 @@ SERVICE_RETRY = 0.05
 CLOCK_STALL = 2.0  # wall seconds without /clock, once it ran, before the robot counts as gone
 SERVICE_OWNER = {"get_movement_data": "movement", "set_movement_data": "movement", "get_ultrasonic_data": "ultrasonic"}
 _CLOCK = object()  # an inbox item: the robot's time moved on
-_WAKE = object()  # an inbox item: look at `stopping` now
 
 
 class ServiceUnavailable(RuntimeError):
@@ -51,7 +50,7 @@ class QueuedPort:
     Subscriptions and service requests are queued for the node's thread; a call waits on the
     caller's thread for its reply, which the link's thread delivers directly."""
 
-    def __init__(self, link, node: str, inbox: queue.SimpleQueue, clock: Callable[[], float]):
+    def __init__(self, link, node: str, inbox: queue.Queue, clock: Callable[[], float]):
         self.link = link
         self.clock = clock  # the robot's latest time, as the link's thread hears it
         self.node = node
@@ -108,7 +107,7 @@ class QueuedPort:
 class DriveLink:
     """The movement node's drive and IMU over the robot's topics (/imu/data, /odom, /cmd_vel)."""
 
-    def __init__(self, link, inbox: queue.SimpleQueue):
+    def __init__(self, link, inbox: queue.Queue):
         self.link = link
         self._imu: dict | None = None
         self._speed: float | None = None
@@ -174,7 +173,7 @@ class HeadLink:
 class SonarLink:
     """The three ultrasonic sensors' latest readings (sensor_msgs/Range), for the ultrasonic node."""
 
-    def __init__(self, link, inbox: queue.SimpleQueue):
+    def __init__(self, link, inbox: queue.Queue):
         self.readings: dict[str, float] = {}
         link.on_range(lambda name, inches: inbox.put((self._set, (name, inches))))
 
@@ -206,7 +205,9 @@ class NodeRunner:
         self.link = link
         self.run_id = run_id
         self.incarnation = uuid.uuid4().hex[:8]
-        self.inbox: queue.SimpleQueue = queue.SimpleQueue()
+        # not a SimpleQueue: its get(timeout=…), interrupted by a signal, can go on waiting with no
+        # timeout (CPython 3.11), and then a node with nothing more arriving never left on SIGTERM
+        self.inbox: queue.Queue = queue.Queue()
         self.sim_time = sim_time
         self._start = time.monotonic()
         self.latest_clock = 0.0  # written by the link's thread: a service call's deadline reads it
@@ -365,8 +366,6 @@ class NodeRunner:
         """One inbox item, on the node's thread. Node messages wait until the robot's inputs are in
         (movement needs the IMU's heading before its first command)."""
         callback, argument = item
-        if callback is _WAKE:
-            return
         if callback is _CLOCK:
             self.now = max(self.now, argument)
             self.started = True
@@ -380,12 +379,8 @@ class NodeRunner:
                 self._guarded(*self.deferred.pop(0))
 
     def stop(self, *_signal) -> None:
-        """Leave the run loop (a SIGTERM or SIGINT handler). It also puts an item in the inbox: a
-        `SimpleQueue.get(timeout=…)` that a signal interrupts can go on waiting with no timeout
-        (CPython 3.11, seen as a node that set `stopping` and never left), and a put ends that
-        wait. `put` is the one SimpleQueue call safe in a signal handler."""
+        """Leave the run loop within one inbox wait (a SIGTERM or SIGINT handler)."""
         self.stopping.set()
-        self.inbox.put((_WAKE, None))
 
     def run(self) -> None:
         parent = os.getppid()
