@@ -290,6 +290,8 @@ def test_a_header_line_is_read_in_any_case_and_spelling_of_its_key(header):
     ("# turning-radius = 10\nturn left\n", 1, "write `# turning-radius: 10`"),
     ("turn left\n# world: maze2\nturn right\n", 2, "move the line to the top"),
     ("# world: maze1\n# world: maze2\nturn left\n", 2, "keep one of the two lines"),
+    ("turn left  # world: maze2\n", 1, "put `# world: maze2` on a line of its own at the top"),
+    ("# world: maze1\nturn left # Turning radius 10\n", 2, "put `# turning-radius: 10` on a line of its own"),
 ])
 def test_a_header_line_that_would_be_skipped_as_a_comment_is_an_error(text, line, fix):
     """The mission would run in the open room, or on a rover that pivots, with nothing said."""
@@ -298,7 +300,7 @@ def test_a_header_line_that_would_be_skipped_as_a_comment_is_an_error(text, line
 
 
 def test_a_header_comment_that_names_a_setting_of_the_run_says_how_to_give_it():
-    result = compile_mission("# seed: 3\n# Thesis table 6.1: basic\n# world 2 is harder\nturn left\n")
+    result = compile_mission("# seed: 3\n# Thesis table 6.1: basic\n# world 2 is harder\nturn left  # the world is big\n")
     (warning,) = result.diagnostics  # prose with a colon, or a word after `world`, is no header line
     assert result.ok and warning.code == "W110" and "--seed 3" in warning.help
 

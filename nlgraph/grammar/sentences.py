@@ -95,12 +95,19 @@ def header_look_alikes(source: Source) -> list[Diagnostic]:
     found = []
     header = {offset for offset, _ in _header_lines(source.text)}
     read: set[str] = set()  # the keys whose line header_directive reads
-    for offset, raw, _comment in _lines(source.text):
-        directive, setting = _DIRECTIVE.match(raw), _SETTING.match(raw)
+    for line_start, raw, comment in _lines(source.text):
+        after_instruction = comment > 0 and bool(raw[:comment].strip())  # `turn left  # world: maze2`
+        offset, line = (line_start + comment, raw[comment:]) if after_instruction else (line_start, raw)
+        directive, setting = _DIRECTIVE.match(line), _SETTING.match(line)
         if directive:
             key = "world" if directive.group(1).lower() == "world" else "turning-radius"
-            span = source.span(offset + directive.start(1), offset + len(raw.rstrip()))
-            if directive.group(2) and offset in header and key not in read:
+            span = source.span(offset + directive.start(1), offset + len(line.rstrip()))
+            value = line[directive.end():].strip() if directive.group(2) else directive.group(3) or directive.group(4)
+            if after_instruction:
+                found.append(fail("E005", f"`# {key}:` after an instruction on its line is only a comment, and the "
+                                  "run would not use it", span,
+                                  f"put `# {key}: {value}` on a line of its own at the top of the file"))
+            elif directive.group(2) and offset in header and key not in read:
                 read.add(key)
             elif directive.group(2) and key in read:
                 found.append(fail("E005", f"a second `# {key}:` line: the first one is read, and this one would be "
@@ -112,10 +119,10 @@ def header_look_alikes(source: Source) -> list[Diagnostic]:
             else:
                 found.append(fail("E005", f"`{raw.strip()}` reads as the mission's `# {key}:` line, but without its "
                                   "colon it is only a comment, and the run would not use it", span,
-                                  f"write `# {key}: {directive.group(3) or directive.group(4)}`, or reword the comment"))
+                                  f"write `# {key}: {value}`, or reword the comment"))
         elif setting and offset in header:
             key = re.sub(r"[-_ ]", "-", setting.group(1).lower())
-            span = source.span(offset + setting.start(1), offset + len(raw.rstrip()))
+            span = source.span(offset + setting.start(1), offset + len(line.rstrip()))
             found.append(warn("W110", f"`# {setting.group(1)}:` is no line a mission's header sets: it is only a "
                               "comment, and the run does not use it", span,
                               f"give it as {_RUN_SETTINGS[key].format(setting.group(2))}"))
