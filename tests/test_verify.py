@@ -158,6 +158,21 @@ def test_a_loop_that_nothing_moves_in(mission, warned):
     assert ("V210" in codes(program(mission))) == warned
 
 
+@pytest.mark.parametrize("mission, warned_lines", [
+    ("set the speed to 0\nmove forward 2 feet\nturn left\nmove forward for 2 seconds", [2, 3, 4]),
+    ("move forward\nwhen the front distance is less than 20 inches, set the speed to 0", []),  # halts a motion
+    ("set the speed to 0\nmove forward 2 feet at 30 percent", []),  # its own speed
+    ("set the speed to 0\nset the speed to 40\nmove forward 2 feet", []),
+    ("set the speed to 0\nif the forward distance is more than 30 inches, set the speed to 40\nmove forward 2 feet", []),
+    ("set the speed to 0\nrepeat 2 times, move forward 1 foot, set the speed to 30", [2]),  # only the first pass: warned
+])
+def test_a_motion_the_speed_set_to_0_keeps_from_moving(mission, warned_lines):
+    """`set the speed to 0. move forward 2 feet` ran to the time limit with the rover standing still."""
+    found = [d for d in verify_instructions(program(mission)) if d.code == "V213"]
+    assert [d.span.line for d in found] == warned_lines
+    assert all("set the speed to 50" in d.help for d in found)
+
+
 def test_wait_with_nothing_moving():
     assert "V203" in codes(program("when the car is 30 inches from the wall, stop"))
     assert "V203" not in codes(program("move forward\nwhen the car is 30 inches from the wall, stop"))

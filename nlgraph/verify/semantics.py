@@ -15,7 +15,7 @@ from nlgraph.kinds import Severity
 from nlgraph.vocabulary import DISTANCES, SENSED_DISTANCES, SENSOR_RANGE, has_default, is_live
 from nlgraph.verify.cfg import Edges, ProgramGraph
 from nlgraph.verify.dot import describe_instruction
-from nlgraph.verify.promela import DRIVE_PER_TICK
+from nlgraph.verify.promela import DEFAULT_SPEED, DRIVE_PER_TICK
 from nlgraph.verify.rules import Findings, rule, run_rules
 
 TESTS = {"check", "check_alt", "loop", "loop_wait"}
@@ -416,6 +416,45 @@ def motions_last(flow: Flow) -> Findings:
         yield index, _replaced(flow, index, replacing, "V208", W, every_path=False)
 
 
+def _speeds(graph: ProgramGraph) -> list[frozenset]:
+    """The speed settings each instruction may start with, over every path (None: a speed read from
+    a variable); before any `set the speed to …`, the movement node's default."""
+    n = len(graph.instructions)
+    speeds: list[frozenset] = [frozenset()] * n
+    speeds[0] = frozenset({DEFAULT_SPEED})
+    queue = deque([0])
+    while queue:
+        node = queue.popleft()
+        ins = graph.instructions[node]
+        out = speeds[node]
+        if ins["inst_type"] == "set" and ins["parameters"]["set_param"] == "speed":
+            value = ins["parameters"]["value"]
+            out = frozenset({float(value) if isinstance(value, (int, float)) else None})
+        for target, _ in graph.succ[node]:
+            if target >= 0 and not out <= speeds[target]:
+                speeds[target] = speeds[target] | out
+                queue.append(target)
+    return speeds
+
+
+@rule("V213", W, "a motion that a speed of 0, set on every path before it, keeps from moving")
+def motions_have_speed(flow: Flow) -> Findings:
+    if not any(ins["parameters"]["set_param"] == "speed" and ins["parameters"]["value"] == 0
+               for _, ins in flow.reached_of("set")):
+        return  # (the flow below only for the programs that can stop the rover so)
+    speeds = _speeds(flow.graph)
+    for index, ins in flow.reached_of("run"):
+        movement = ins.get("movement")
+        if isinstance(movement, dict) and movement.get("direction") != "stop" and "speed" not in movement \
+                and speeds[index] == {0.0}:
+            ends = "it waits for ever for a distance or an angle the rover never covers" if awaited(ins["parameters"]) \
+                and ("distance" in movement or "angle" in movement) else "the rover stands still"
+            yield index, warn("V213", f"the speed is 0 on every path here, so `{_said(ins)}` does not move the "
+                              f"rover: {ends}", flow.graph.span(index),
+                              "set the speed above 0 before it, e.g. `set the speed to 50`, or give the motion its "
+                              "own, e.g. `move forward 2 feet at 30 percent`")
+
+
 @rule("V209", W, "a wait for a sensed distance to equal a number, which the rover can pass between two pings")
 def waits_for_equal(flow: Flow) -> Findings:
     for index, ins in flow.reached_of("loop_wait"):
@@ -433,7 +472,7 @@ def waits_for_equal(flow: Flow) -> Findings:
 
 SEMANTIC_RULES = (measured_before_read, pan_faces_the_side_read, units_match, tests_can_differ,
                   loop_conditions_change, loops_can_end, waits_in_loops, waits_can_end, ends_stopped, motions_happen,
-                  motions_last, waits_for_equal)
+                  motions_last, motions_have_speed, waits_for_equal)
 
 
 def check_semantics(graph: ProgramGraph) -> list[Diagnostic]:
