@@ -68,8 +68,19 @@ def _repeat_until(terms: list[KeyTerm]) -> list[KeyTerm]:
             return [*terms[end:], KeyTerm("COMMA", ",", terms[end].span, ","), *terms[1:end]]
         if terms[0].type == "REPEAT":  # ("keep moving forward until C" is the motion and a wait: blocks.py)
             return [KeyTerm("REPEATEDLY", terms[0].text, terms[0].span, terms[0].text), *terms[1:]]
-    return [t for k, t in enumerate(terms)
-            if not (t.type == "REPEAT" and k + 1 < len(terms) and terms[k + 1].type in ("UNTIL", "WHILE"))]
+    out = []
+    for k, t in enumerate(terms):
+        if t.type == "REPEAT" and k + 1 < len(terms) and terms[k + 1].type in ("UNTIL", "WHILE"):
+            if sum(before.type in ACTION_STARTS for before in terms[:k]) > 1:  # "A, B, and repeat until C"
+                out.append(KeyTerm(REFUSED, _REPEAT_WHICH_HELP.format(t.text.lower()), t.span, t.text))
+            continue  # "turn left and repeat until C": the turn, kept up until C
+        out.append(t)
+    return out
+
+
+_REPEAT_WHICH_HELP = ("after two actions, `{}` could repeat the last or all of them: say it with a loop, e.g. "
+                      "`until the camera sees the ball, move forward 1 foot, turn left`, or give the repeated action a "
+                      "sentence of its own")
 
 
 def _goes_on_after(terms: list[KeyTerm], start: int) -> bool:
