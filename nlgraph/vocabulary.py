@@ -9,6 +9,11 @@ from dataclasses import dataclass
 SENSOR_RANGE = (1.0, 160.0)  # inches, the ultrasonic sensors (DESIGN.md §3)
 MAX_TURNING_RADIUS = 1000.0  # inches: `--turning-radius`, a mission's `# turning-radius:` line
 TIMER_PREFIX = "timer_"  # timer_N: the timer started by instruction N has run out (our extension)
+TOP_SPEED = 24.0  # inches per second at speed 100 (the sim's rover, the model checker's)
+DEFAULT_SPEED = 50.0  # percent: the movement node's speed setting before any `set the speed to …`
+# the sonar pings every 60 ms (nlgraph/sim/loop.py: PING_EVERY × DT), so at top speed a new reading
+# ahead is at most this much nearer than the one before (tested against the sim's constants)
+DRIVE_PER_TICK = round(TOP_SPEED * 0.06, 3)
 
 
 @dataclass(frozen=True, slots=True)

@@ -44,6 +44,6 @@ def test_no_import_cycles():
             if target.startswith(name + "."):
                 graph.remove_edge(name, target)
     assert graph.has_edge("nlgraph.compiler", "nlgraph.ir.lower")  # the scan sees imports
-    assert graph.has_edge("nlgraph.cli.main", "nlgraph.cli.check")
+    assert graph.has_edge("nlgraph.cli.check", "nlgraph.cli.common")
     cycles = list(nx.simple_cycles(graph))
     assert cycles == [], cycles

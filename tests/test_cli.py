@@ -223,3 +223,15 @@ def test_a_bug_of_ours_is_one_paragraph_and_exit_70_not_a_traceback(tmp_path, ca
     err = capsys.readouterr().err
     assert "internal error: IndexError: list index out of range" in err and "a bug in nlgraph" in err
     assert "Traceback" not in err
+
+
+def test_check_loads_only_what_it_uses(tmp_path):
+    """`nlgraph check` starts in about the time its parser's libraries take to import: it does not
+    load networkx, the model checker's or the simulator's modules, or the other commands'."""
+    mission = tmp_path / "m.txt"
+    mission.write_text("move forward for 2 seconds\n")
+    probe = ("import sys; from nlgraph.cli import main; code = main(['check', sys.argv[1]]); "
+             "print(sorted(m for m in sys.modules if m.split('.')[0] in ('networkx', 'pymunk', 'cv2') "
+             "or m.startswith(('nlgraph.cli.', 'nlgraph.sim', 'nlgraph.verify.promela'))))")
+    out = subprocess.run([sys.executable, "-c", probe, str(mission)], capture_output=True, text=True, check=True).stdout
+    assert out.splitlines()[-1] == "['nlgraph.cli.check', 'nlgraph.cli.common', 'nlgraph.cli.main']"

@@ -8,27 +8,34 @@ Exit codes: 0 success (warnings allowed), 1 errors in the input, 2 usage or I/O 
 from __future__ import annotations
 
 import argparse
+import importlib
 import os
 import sys
 
 from nlgraph import __version__
-from nlgraph.cli import check, compile, explain, graph, node, prove, replay, run, worlds
 from nlgraph.cli.common import EXIT_INTERNAL, EXIT_USAGE, UsageError
 
-COMMANDS = (check, compile, explain, graph, prove, run, replay, node, worlds)
+COMMANDS = ("check", "compile", "explain", "graph", "prove", "run", "replay", "node", "worlds")  # nlgraph.cli.NAME
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The whole command line; with `command`, only that subcommand's options are built (and its
+    module imported): the others are names argparse will not parse, so `nlgraph check` does not
+    load what `prove`, `run` or `node` need (bench/run.py cold)."""
     parser = argparse.ArgumentParser(prog="nlgraph", description="Program a rover in plain English.")
     parser.add_argument("--version", action="version", version=f"nlgraph {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
-    for command in COMMANDS:
-        command.register(sub)
+    for name in COMMANDS:
+        if command in (None, name):
+            importlib.import_module(f"nlgraph.cli.{name}").register(sub)
+        else:
+            sub.add_parser(name)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else argv
+    parser = build_parser(argv[0] if argv and argv[0] in COMMANDS else None)
     args = parser.parse_args(argv)
     try:
         return args.func(args)

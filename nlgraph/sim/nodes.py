@@ -10,6 +10,7 @@ import numpy as np
 
 from nlgraph.sim.align import WALL_OFFSET, HeadingTrim
 from nlgraph.sim.camera import track_ball
+from nlgraph.vocabulary import DEFAULT_SPEED
 
 VEER_DEGREES = 8.0
 # A veer held on and on means the straight line itself is off (the rover set out askew): after
@@ -67,7 +68,7 @@ class Movement:
         self.port = port
         self.drive = drive  # .imu() -> dict, .command(speed, turn_rate), .forward_velocity(), .odometry(dt)
         self.spec = spec
-        self.speed_setting = 50.0
+        self.speed_setting = DEFAULT_SPEED
         self.motion_speed: float | None = None  # a speed given with the current motion only ("slowly")
         self.reference = None  # heading (degrees) the straight moves hold
         self.trim = HeadingTrim()  # what the walls a follow ran along turned that heading by

@@ -31,7 +31,8 @@ import z3
 
 from nlgraph.conditions import comparisons, compound_kind, describe
 from nlgraph.instruction import InstructionLike, awaited, source_of, starts_timer, stops_by_itself
-from nlgraph.verify.promela import DRIVE_PER_TICK, SENSOR_MAX, SENSOR_MIN, TESTS
+from nlgraph.verify.promela import SENSOR_MAX, SENSOR_MIN, TESTS
+from nlgraph.vocabulary import DRIVE_PER_TICK
 from nlgraph.vocabulary import TIMER_PREFIX
 
 UNROLL = 3  # passes of each loop per entry

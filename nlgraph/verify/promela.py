@@ -44,16 +44,12 @@ from dataclasses import dataclass
 
 from nlgraph.conditions import comparisons, compound_kind
 from nlgraph.instruction import InstructionLike, awaited, source_of, starts_timer, stops_by_itself
-from nlgraph.vocabulary import TIMER_PREFIX
+from nlgraph.vocabulary import DEFAULT_SPEED, TIMER_PREFIX, TOP_SPEED
 
 ENVIRONMENTS = ("static", "free")
 PROPERTIES = ("safety", "pan", "measured", "termination")
 SENSOR_MIN, SENSOR_MAX = 1.0, 160.0
-TOP_SPEED, DECELERATION, SAFETY_MARGIN, SENSOR_LATENCY = 24.0, 40.0, 2.0, 0.1  # as the sim's rover and broker
-# the sonar pings every 60 ms (nlgraph/sim/loop.py: PING_EVERY × DT), so at top speed a new reading
-# ahead is at most this much nearer than the one before (tested against the sim's constants)
-DRIVE_PER_TICK = round(TOP_SPEED * 0.06, 3)
-DEFAULT_SPEED = 50.0
+DECELERATION, SAFETY_MARGIN, SENSOR_LATENCY = 40.0, 2.0, 0.1  # as the sim's rover and broker
 NEAR_STEPS = 3  # 1-inch intervals above the stopping distance
 MOTIONS = {"STOPPED": 0, "FORWARD": 1, "BACKWARD": 2, "TURNING": 3, "VEER": 4}
 PANS = {"center": 0, "left": 1, "right": 2}

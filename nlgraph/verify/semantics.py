@@ -12,10 +12,10 @@ from nlgraph.instruction import InstructionLike, awaited, source_of, stops_by_it
 from nlgraph.conditions import comparisons
 from nlgraph.diagnostics import WARNING, Diagnostic, fail, warn
 from nlgraph.kinds import Severity
-from nlgraph.vocabulary import DISTANCES, SENSED_DISTANCES, SENSOR_RANGE, has_default, is_live
+from nlgraph.vocabulary import (DEFAULT_SPEED, DISTANCES, DRIVE_PER_TICK, SENSED_DISTANCES, SENSOR_RANGE, has_default,
+                                is_live)
 from nlgraph.verify.cfg import Edges, ProgramGraph
 from nlgraph.verify.dot import describe_instruction
-from nlgraph.verify.promela import DEFAULT_SPEED, DRIVE_PER_TICK
 from nlgraph.verify.rules import Findings, rule, run_rules
 
 TESTS = {"check", "check_alt", "loop", "loop_wait"}
