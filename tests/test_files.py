@@ -55,6 +55,9 @@ ROOM = "walls:\n  - [0, 0, 200, 0]\n  - [0, 0, 0, 200]\n"
     ("name: void\nstart: {x: 50, y: 50}\n", "no walls or boxes"),
     (ROOM + "start: {x: 50, y: 50}\nwall_thickness: 30\n", "at most 24"),
     (ROOM + "boxes: [{x: 40, y: 40, width: 20, height: 20}]\nstart: {x: 50, y: 50}\n", "against a box"),
+    (ROOM + "ball: {x: 2, y: 90}\nstart: {x: 50, y: 50}\n", "ball at (2, 90) (radius 4 in) is inside or against the wall"),
+    (ROOM + "boxes: [{x: 80, y: 80, width: 20, height: 20}]\nball: {x: 90, y: 90}\nstart: {x: 50, y: 50}\n",
+     "inside or against a box"),
 ])
 def test_world_file_mistakes(text, words):
     with pytest.raises(CompileError) as error:

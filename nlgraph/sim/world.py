@@ -225,6 +225,8 @@ def parse_world(text: str, path: str) -> World:
     if ball is not None and ball.radius > 100:
         raise _problem(path, _line(data, top, "ball"), "the ball's radius must be at most 100 inches", "write e.g. `radius: 4`")
     _check_start(pose, walls, boxes, thickness, path, _line(start, top))
+    if ball is not None:
+        _check_ball(ball, walls, boxes, thickness, path, _line(data["ball"], top))
     return World(str(data.get("name") or Path(path).stem), str(data.get("description", "")).strip(),
                  tuple(walls), tuple(boxes), ball, pose, goal, thickness)
 
@@ -232,20 +234,35 @@ def parse_world(text: str, path: str) -> World:
 START_CLEARANCE = 3.5  # inches: half the rover's width must fit between its centre and any wall
 
 
+def _overlapped(x: float, y: float, clearance: float, walls, boxes, thickness: float) -> str | None:
+    """The wall or box a disc of radius `clearance` at (x, y) is inside or against, if any."""
+    for w in walls:
+        dx, dy = w.x2 - w.x1, w.y2 - w.y1
+        t = max(0.0, min(1.0, ((x - w.x1) * dx + (y - w.y1) * dy) / (dx * dx + dy * dy)))
+        if math.hypot(x - (w.x1 + t * dx), y - (w.y1 + t * dy)) < thickness / 2 + clearance:
+            return f"the wall [{w.x1:g}, {w.y1:g}, {w.x2:g}, {w.y2:g}]"
+    for b in boxes:
+        if b.x - clearance < x < b.x + b.width + clearance and b.y - clearance < y < b.y + b.height + clearance:
+            return "a box"
+    return None
+
+
 def _check_start(pose: Pose, walls, boxes, thickness: float, path: str, line: int) -> None:
     """The rover must not start inside (or touching) a wall or a box. (A world need not be closed:
     one wall in open space is a world too, so the start may lie outside the walls' extent.)"""
-    for w in walls:
-        dx, dy = w.x2 - w.x1, w.y2 - w.y1
-        t = max(0.0, min(1.0, ((pose.x - w.x1) * dx + (pose.y - w.y1) * dy) / (dx * dx + dy * dy)))
-        if math.hypot(pose.x - (w.x1 + t * dx), pose.y - (w.y1 + t * dy)) < thickness / 2 + START_CLEARANCE:
-            raise _problem(path, line, f"the start ({pose.x:g}, {pose.y:g}) is inside or against the wall "
-                           f"[{w.x1:g}, {w.y1:g}, {w.x2:g}, {w.y2:g}]", "move the start away from the wall")
-    for b in boxes:
-        if b.x - START_CLEARANCE < pose.x < b.x + b.width + START_CLEARANCE and \
-                b.y - START_CLEARANCE < pose.y < b.y + b.height + START_CLEARANCE:
-            raise _problem(path, line, f"the start ({pose.x:g}, {pose.y:g}) is inside or against a box",
-                           "move the start away from the box")
+    hit = _overlapped(pose.x, pose.y, START_CLEARANCE, walls, boxes, thickness)
+    if hit:
+        raise _problem(path, line, f"the start ({pose.x:g}, {pose.y:g}) is inside or against {hit}",
+                       "move the start away from " + ("the box" if hit == "a box" else "the wall"))
+
+
+def _check_ball(ball: Ball, walls, boxes, thickness: float, path: str, line: int) -> None:
+    """The ball must lie clear of the walls and boxes: one half inside a wall would be seen by the
+    camera as half a ball, and reached where no rover can go."""
+    hit = _overlapped(ball.x, ball.y, ball.radius, walls, boxes, thickness)
+    if hit:
+        raise _problem(path, line, f"the ball at ({ball.x:g}, {ball.y:g}) (radius {ball.radius:g} in) is inside or "
+                       f"against {hit}", "move the ball into open floor, at least its radius from every wall")
 
 
 def builtin_worlds() -> list[str]:
