@@ -607,3 +607,11 @@ def test_a_unit_said_once_is_both_comparisons_of_a_quantity(unit, a, b, first, j
     values = sorted(c["param_2"] for c in test["any" if joined_by_or else "all"])
     assert values == pytest.approx(sorted((a * size, b * size)), rel=1e-6)
     assert "W108" not in [d.code for d in compiled.diagnostics]
+
+
+@pytest.mark.parametrize("text, said", [("follow the right wall slowly until the camera sees the ball", "follow the right wall"),
+                                        ("follow the maze at 30 percent", "follow the maze")])
+def test_a_speed_word_on_a_macro_says_to_set_the_speed(text, said):
+    (error,) = compile_mission(text).diagnostics
+    assert error.code == "E213" and f"cannot go with `{said}`" in error.message
+    assert f"`set the speed to 30. {said}`" in error.help

@@ -650,6 +650,12 @@ def _apply_paces(items: list, paces: list[tuple[float, Span]]) -> list:
     for speed, span in paces:
         target = _pace_target(items, span)
         motion = _motion_of(items[target]) if target is not None else None
+        macro = _inner(items[target]) if target is not None else None
+        if isinstance(macro, ir.MacroAction):  # "follow the left wall slowly": its veers and turns are its own
+            said = {"avoid": "avoid the wall", "follow_maze": "follow the maze"}.get(
+                macro.name, f"follow the {dict(macro.args).get('side', 'left')} wall")
+            raise CompileError([fail("E213", f"a speed word cannot go with `{said}`: it drives at the speed that is "
+                                     "set", span, f"set the speed before it, e.g. `set the speed to 30. {said}`")])
         if target is None or motion is None:
             raise CompileError([fail("E213", "a speed word needs a motion to apply to", span,
                                      "put it with a motion, e.g. `move forward slowly` or `turn left at 30 percent`")])
