@@ -615,3 +615,10 @@ def test_a_speed_word_on_a_macro_says_to_set_the_speed(text, said):
     (error,) = compile_mission(text).diagnostics
     assert error.code == "E213" and f"cannot go with `{said}`" in error.message
     assert f"`set the speed to 30. {said}`" in error.help
+
+
+def test_an_amount_or_a_condition_says_nlgraph_cannot_wait_on_both():
+    """`move forward for 5 seconds or until …` read as either half would be a different program."""
+    (error,) = compile_mission("move forward for 5 seconds or until the front distance is less than 20 inches").diagnostics
+    assert (error.code, error.span.column) == ("E208", 28)
+    assert "whichever comes first" in error.help and "the amount (`for 5 seconds`)" in error.help

@@ -412,6 +412,27 @@ def _or_more(terms: list[KeyTerm]) -> list[KeyTerm]:
     return out
 
 
+_WHICHEVER_HELP = ("`{amount} or {word} …` asks to stop at whichever comes first, the amount or the condition, and "
+                   "nlgraph has no instruction that waits on both yet: keep one of them, the amount (`{amount}`) or "
+                   "the condition (`{word} the forward distance is less than 20 inches`)")
+
+
+def _amount_or_condition(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"move forward for 5 seconds or until C" (2 feet, 90 degrees) is REFUSED at its `or`: read as
+    either half alone it would be a different program, and the parser's error said only that `or`
+    does not fit."""
+    out = list(terms)
+    for k in range(1, len(out) - 1):
+        if out[k].type == "OR" and out[k - 1].type in ("SECONDS", "INCHES", "DEGREES") \
+                and out[k + 1].type in ("UNTIL", "WHILE", "WHEN", "IF"):
+            start = next((j for j in range(k - 1, -1, -1) if out[j].type in ("FOR", "NUMBER")), k - 1)
+            start = start - 1 if start > 0 and out[start].type == "NUMBER" and out[start - 1].type == "FOR" else start
+            amount = " ".join(t.text for t in out[start:k]).lower()
+            out[k] = KeyTerm(REFUSED, _WHICHEVER_HELP.format(amount=amount, word=out[k + 1].text.lower()), out[k].span,
+                             out[k].text)
+    return out
+
+
 _DO_SO_HELP = ("`do so` stands for an action, and here no `can` condition just before it names one: write the "
                "action (`turn left`; to do it again, `turn left twice`); `do so` is read only right after the condition "
                "it repeats, as in `if the car can turn left, do so`")
@@ -643,5 +664,6 @@ _READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_n
              (_not_hit, {"HIT"}), (_prohibition, {"NOT"}), (_avoid_after_a_drive, {"AVOID"}),
              (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}), (_do_so, {"DO_SO"}),
              (_stop_at_a_distance, {"STOP"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}),
+             (_amount_or_condition, {"OR"}),
              (_shared_unit, {"AND", "OR"}),
              (_assignment, {"EQUAL"}))
