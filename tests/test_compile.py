@@ -622,3 +622,12 @@ def test_an_amount_or_a_condition_says_nlgraph_cannot_wait_on_both():
     (error,) = compile_mission("move forward for 5 seconds or until the front distance is less than 20 inches").diagnostics
     assert (error.code, error.span.column) == ("E208", 28)
     assert "whichever comes first" in error.help and "the amount (`for 5 seconds`)" in error.help
+
+
+def test_a_value_is_set_only_from_a_quantity_of_its_kind():
+    """A number in the wrong unit was E302 (`set the speed to 30 inches`), a variable was not: the
+    speed took the left distance's inches as a percent, the measurement value the speed's percent."""
+    (error,) = compile_mission("set the speed to the left distance").diagnostics
+    assert error.code == "E302" and "percent of top speed and the left distance a distance in inches" in error.message
+    assert compile_mission("pan the camera left\nget the left distance\n"
+                           "set the measurement value to the left distance").ok

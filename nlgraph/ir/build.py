@@ -12,7 +12,7 @@ from nlgraph.grammar.terms import KeyTerm
 from nlgraph.grammar.parse import TermToken, parse, take_paces
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.explain import condition as condition_text
-from nlgraph.vocabulary import DISTANCES, MEASURABLE, SETTABLE
+from nlgraph.vocabulary import DISTANCES, MEASURABLE, SETTABLE, VARIABLES
 
 
 
@@ -446,6 +446,14 @@ class _Builder(Transformer):
             if value.value < 0 or value.unit not in (None, "in"):
                 raise CompileError([fail("E302", f"the measurement value is a distance in inches, not {_fmt(value)}",
                                          value.span, "write e.g. `set the measurement value to 20 inches`")])
+        if isinstance(value, ir.Var) and value.name in VARIABLES \
+                and VARIABLES[value.name].unit != VARIABLES[token.value].unit:  # "set the speed to the left distance"
+            said = {"in": "a distance in inches", "percent": "a percent of top speed", None: "true or false"}
+            example = "to 50" if token.value == "speed" else "to the left distance"
+            raise CompileError([fail("E302", f"the {term.text} is {said[VARIABLES[token.value].unit]} and the "
+                                     f"{value.name.replace('_', ' ')} {said[VARIABLES[value.name].unit]}, so one "
+                                     "cannot be set to the other", value.span,
+                                     f"write e.g. `set the {term.text} {example}`")])
         return ir.SetVar(ir.Var(token.value, term.span), value, span=self._span(children))
 
     def phrase(self, children):
