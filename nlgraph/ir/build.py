@@ -11,7 +11,7 @@ from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, wa
 from nlgraph.grammar.terms import KeyTerm
 from nlgraph.grammar.parse import TermToken, parse, take_paces
 from nlgraph.ir import nodes as ir
-from nlgraph.ir.explain import condition as condition_text
+from nlgraph.ir.explain import condition as condition_text, macro_phrase
 from nlgraph.vocabulary import DISTANCES, MEASURABLE, SETTABLE, VARIABLES
 
 
@@ -657,13 +657,12 @@ def _apply_paces(items: list, paces: list[tuple[float, Span]]) -> list:
     """Give each speed phrase to its motion, for that motion only."""
     for speed, span in paces:
         target = _pace_target(items, span)
-        motion = _motion_of(items[target]) if target is not None else None
-        macro = _inner(items[target]) if target is not None else None
-        if isinstance(macro, ir.MacroAction):  # "follow the left wall slowly": its veers and turns are its own
-            said = {"avoid": "avoid the wall", "follow_maze": "follow the maze"}.get(
-                macro.name, f"follow the {dict(macro.args).get('side', 'left')} wall")
+        inner = _inner(items[target]) if target is not None else None
+        if isinstance(inner, ir.MacroAction):  # "follow the left wall slowly": its veers and turns are its own
+            said = macro_phrase(inner)
             raise CompileError([fail("E213", f"a speed word cannot go with `{said}`: it drives at the speed that is "
                                      "set", span, f"set the speed before it, e.g. `set the speed to 30. {said}`")])
+        motion = inner if isinstance(inner, MOTIONS) else None
         if target is None or motion is None:
             raise CompileError([fail("E213", "a speed word needs a motion to apply to", span,
                                      "put it with a motion, e.g. `move forward slowly` or `turn left at 30 percent`")])
@@ -679,11 +678,6 @@ def _inner(item):
     if isinstance(inner, ir.Repeat) and len(inner.body) == 1:
         inner = inner.body[0]
     return inner
-
-
-def _motion_of(item):
-    inner = _inner(item)
-    return inner if isinstance(inner, MOTIONS) else None
 
 
 def _with_motion(item, motion):

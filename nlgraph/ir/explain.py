@@ -91,12 +91,16 @@ def action(a: ir.Action) -> str:
     if isinstance(a, ir.UsePhrase):
         return f"{a.name} [the phrase defined in this mission]"
     if isinstance(a, ir.MacroAction):
-        args = dict(a.args)
-        what = {"avoid": "avoid the wall", "follow_wall": f"follow the {args.get('side')} wall",
-                "follow_maze": "follow the maze (left-hand rule)"}.get(a.name, a.name.replace("_", " "))
+        rule = " (left-hand rule)" if a.name == "follow_maze" else ""
         holding = f", holding {value(a.setpoint)}" if a.setpoint is not None else ""
-        return f"{what}{holding} [macro {a.name}]"
+        return f"{macro_phrase(a)}{rule}{holding} [macro {a.name}]"
     raise TypeError(type(a).__name__)
+
+
+def macro_phrase(a: ir.MacroAction) -> str:
+    """The words that call the macro: `avoid the wall`, `follow the left wall`, `follow the maze`."""
+    return {"avoid": "avoid the wall", "follow_wall": f"follow the {dict(a.args).get('side')} wall",
+            "follow_maze": "follow the maze"}.get(a.name, a.name.replace("_", " "))
 
 
 def reading(statement: ir.Statement, depth: int = 0, phrases: dict | None = None, looped: bool = False) -> list[str]:
