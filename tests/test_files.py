@@ -24,6 +24,7 @@ from conftest import ROOT
     ("terms:\n  - {token: INCHES, scale: -2, values: [hands]}\n", "`scale` must be a positive number"),
     ("terms:\n  - {token: NOT, values: [no]}\n", "not as text"),
     ("filler: [5]\n", "not text"),
+    ("filer: [um]\n", "not 'filer': did you mean `filler`?"),
 ])
 def test_lexicon_file_mistakes(tmp_path, text, words):
     path = tmp_path / "mine.yaml"

@@ -170,8 +170,10 @@ def _add_data(phrases: dict, data, path: str, token_types: frozenset[str] | None
                            "start the file with `terms:` followed by a list of entries")
     unknown = unknown_key(data, ("terms", "filler", "ignore"))
     if unknown:
-        raise _entry_error(path, data.get(KEY_LINES, {}).get(unknown[0], 1), "a lexicon file has only `terms:` and "
-                           "`filler:` at its top level", "remove the other keys, or check that this is a lexicon file")
+        key, hint = unknown
+        raise _entry_error(path, data.get(KEY_LINES, {}).get(key, 1), f"a lexicon file has only `terms:` and "
+                           f"`filler:` at its top level, not {key!r}{hint}",
+                           "remove the other keys, or check that this is a lexicon file")
     for key in ("terms", "filler", "ignore"):
         if not isinstance(data.get(key) or [], list):
             raise _entry_error(path, data.get(KEY_LINES, {}).get(key, 1), f"`{key}` must be a list",

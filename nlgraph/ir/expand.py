@@ -44,8 +44,8 @@ def _macro(name: str, data: dict) -> Macro:
     keys = (*(k for k in Macro.__dataclass_fields__ if k != "name"), "thesis")  # (the thesis's words, for readers)
     unknown = unknown_key(data, keys)
     if unknown:  # a misspelt key would drop that part of the macro in silence
-        raise CompileError([fail("E223", f"the macro `{name}` in grammars/macros.yaml has no key `{unknown[0]}`"
-                                 f"{unknown[1]}",
+        key, hint = unknown
+        raise CompileError([fail("E223", f"the macro `{name}` in grammars/macros.yaml has no key `{key}`{hint}",
                                  help="its keys are " + ", ".join(f"`{k}`" for k in keys))])
     cases = tuple((str(k), _macro(name, v)) for k, v in (data.get("cases") or {}).items())
     return Macro(name, data.get("body"), data.get("navigate"), data.get("prelude"), data.get("condition"),
