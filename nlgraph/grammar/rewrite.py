@@ -425,8 +425,9 @@ def _amount_or_condition(terms: list[KeyTerm]) -> list[KeyTerm]:
     for k in range(1, len(out) - 1):
         if out[k].type == "OR" and out[k - 1].type in ("SECONDS", "INCHES", "DEGREES") \
                 and out[k + 1].type in ("UNTIL", "WHILE", "WHEN", "IF"):
-            start = next((j for j in range(k - 1, -1, -1) if out[j].type in ("FOR", "NUMBER")), k - 1)
-            start = start - 1 if start > 0 and out[start].type == "NUMBER" and out[start - 1].type == "FOR" else start
+            start = k - 2 if k >= 2 and out[k - 2].type == "NUMBER" else k - 1  # [for] NUMBER UNIT
+            if start > 0 and out[start - 1].type == "FOR":
+                start -= 1
             amount = " ".join(t.text for t in out[start:k]).lower()
             out[k] = KeyTerm(REFUSED, _WHICHEVER_HELP.format(amount=amount, word=out[k + 1].text.lower()), out[k].span,
                              out[k].text)
