@@ -15,7 +15,9 @@ import sys
 from nlgraph import __version__
 from nlgraph.cli.common import EXIT_INTERNAL, EXIT_USAGE, UsageError
 
-COMMANDS = ("check", "compile", "explain", "graph", "prove", "run", "replay", "node", "worlds")  # nlgraph.cli.NAME
+# each command and the module nlgraph.cli.MODULE that registers it (prove's registers export too)
+COMMANDS = {"check": "check", "compile": "compile", "explain": "explain", "graph": "graph", "prove": "prove",
+            "export": "prove", "run": "run", "replay": "replay", "node": "node", "worlds": "worlds"}
 
 
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:
@@ -25,10 +27,11 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="nlgraph", description="Program a rover in plain English.")
     parser.add_argument("--version", action="version", version=f"nlgraph {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
-    for name in COMMANDS:
-        if command in (None, name):
-            importlib.import_module(f"nlgraph.cli.{name}").register(sub)
-        else:
+    loaded = dict.fromkeys(COMMANDS.values()) if command is None else {COMMANDS[command]: None}
+    for module in loaded:
+        importlib.import_module(f"nlgraph.cli.{module}").register(sub)
+    for name, module in COMMANDS.items():
+        if module not in loaded:
             sub.add_parser(name)
     return parser
 
