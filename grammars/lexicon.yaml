@@ -179,6 +179,9 @@ terms:
   - {category: Connectives, name: As, token: AS, values: [as, in]}  # "store the left distance as (in) the measurement value"
   - {category: Connectives, name: And, token: AND, values: [and, then, and then, after that, and after that, next, and next, afterwards, and afterwards, after this, followed by, when that is done, once that is done, when this is done, once this is done, when that's done, once that's done, when done, once done, when finished, once finished, when that is finished, once that is finished]}
   - {category: Connectives, name: Or, token: OR, values: [or]}
+  # read only right after `… for 5 seconds or until C`, which it restates; anywhere else an error
+  # (nlgraph/grammar/rewrite.py)
+  - {category: Connectives, name: Whichever comes first, token: FIRST_OF, values: [whichever comes first, whichever happens first, whichever is first, whichever comes sooner, whichever happens sooner, whichever is sooner, whichever is earlier, whichever comes earlier]}
   - {category: Connectives, name: For, token: FOR, values: [for, during]}
   - {category: Connectives, name: To, token: TO, values: [to, toward, towards, into, to face]}
   - {category: Connectives, name: From, token: FROM, values: [from, away from, of]}

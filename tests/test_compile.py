@@ -617,11 +617,32 @@ def test_a_speed_word_on_a_macro_says_to_set_the_speed(text, said):
     assert f"`set the speed to 30. {said}`" in error.help
 
 
-def test_an_amount_or_a_condition_says_nlgraph_cannot_wait_on_both():
-    """`move forward for 5 seconds or until …` read as either half would be a different program."""
-    (error,) = compile_mission("move forward for 5 seconds or until the front distance is less than 20 inches").diagnostics
-    assert (error.code, error.span.column) == ("E208", 28)
-    assert "whichever comes first" in error.help and "the amount (`for 5 seconds`)" in error.help
+def test_a_time_or_a_condition_waits_on_both_at_once():
+    """`move forward for 5 seconds or until C` is the drive going on, one wait on its timer and C
+    together, then a stop; a timed wait the same without the drive and the stop."""
+    drive, timer, wait, stop = compile_mission("move forward for 5 seconds or until the front distance is less than "
+                                               "20 inches, whichever comes first").instructions
+    assert drive["movement"] == {"direction": "forward"} and drive["parameters"]["count"] == 0
+    assert timer["timer"] == {"inst_count": 1, "time": 5.0} and timer["parameters"]["timer"]["status"] == "inactive"
+    assert wait["inst_type"] == "loop_wait" and wait["parameters"]["all"] == [
+        {"param_1": "timer_1", "param_2": False, "equality": "equal"},
+        {"param_1": "forward_distance", "param_2": 20.0, "equality": "greater_equal", "unit": "in"}]
+    assert stop["movement"] == {"direction": "stop"}
+    timer, wait = compile_mission("wait 3 seconds or until the camera sees the ball").instructions
+    assert wait["parameters"]["all"][1] == {"param_1": "ball_seen", "param_2": False, "equality": "equal"}
+
+
+@pytest.mark.parametrize("text, column, said", [
+    ("move forward 2 feet or until the front distance is less than 20 inches", 21, "not on a length or an angle"),
+    ("turn left 90 degrees or until the camera sees the ball", 22, "not on a length or an angle"),
+    ("for 5 seconds or until the camera sees the ball, move forward", 15, "needs the action it bounds written first"),
+    ("move forward for 5 seconds or if the camera sees the ball, stop", 28, "does not say when to stop"),
+    ("move forward for 5 seconds, whichever comes first", 29, "no such `or until` comes before it"),
+])
+def test_an_amount_or_a_condition_that_cannot_be_waited_on_is_refused_at_the_or(text, column, said):
+    """Read as either half alone, each would be a different program."""
+    (error,) = compile_mission(text).diagnostics
+    assert (error.code, error.span.column) == ("E208", column) and said in error.help
 
 
 def test_a_value_is_set_only_from_a_quantity_of_its_kind():

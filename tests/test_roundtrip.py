@@ -46,6 +46,8 @@ actions = st.one_of(
     st.builds(lambda side, sp: ir.MacroAction("follow_wall", (("side", side),), sp),
               st.sampled_from(["left", "right"]), st.one_of(st.none(), st.just(ir.Var("measurement_value")))),
     st.builds(lambda sp: ir.MacroAction("follow_maze", (), sp), st.one_of(st.none(), st.just(ir.Var("measurement_value")))),
+    # "wait 5 seconds or until C": a wait on the timer and C together (conditions are defined below)
+    st.deferred(lambda: st.builds(lambda c, s: ir.WaitWhile(ir.negate(c), within=s), conditions, amounts)),
 )
 
 def _leading(statement):

@@ -109,6 +109,20 @@ def test_driving_up_to_the_ball_reaches_it():
     assert not turned["ball_reached"]  # near it, but facing away
 
 
+@pytest.mark.parametrize("seconds, wall_first", [(20, True), (2, False)])
+def test_a_time_or_a_condition_ends_the_drive_at_whichever_comes_first(seconds, wall_first):
+    """`move forward for N seconds or until C`: near the wall on a long time, at the time far from it."""
+    world = _world(ROOM + "start: {x: 100, y: 40, heading: 90}\n")
+    text = f"move forward for {seconds} seconds or until the front distance is less than 30 inches\nturn left\n"
+    s = simulate(compile_mission(text).instructions, world, record_trace=False).summary
+    assert s["outcome"] == "completed" and s["safety_stops"] == 0 and s["collisions"] == 0
+    wall_ahead = 200 - s["final_pose"]["y_in"]  # the room's north wall, ahead of the rover
+    if wall_first:
+        assert 25 < wall_ahead < 40 and s["sim_time_s"] < seconds
+    else:
+        assert wall_ahead > 60 and seconds < s["sim_time_s"] < seconds + 4  # 2 s, then the 90° turn
+
+
 def test_waiting_on_a_side_distance_measures_it_as_it_goes():
     """`until the left distance is greater than 50 inches` once waited on the value stored before
     the move, for ever: the rover drove past maze 1's opening into the wall (a safety stop)."""

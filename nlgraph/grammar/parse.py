@@ -248,7 +248,8 @@ _UNIT_TOKENS = frozenset({"DEGREES", "INCHES", "SECONDS", "PERCENT"})
 
 def describe_expected(expected) -> str:
     """What the grammar could take, in words: big families by name, the rest one by one."""
-    wanted = {t for t in expected if not t.startswith("__") and t != "UNKNOWN"}
+    # (WHICHEVER is an `or` the token pass makes only where it fits: never worth suggesting)
+    wanted = {t for t in expected if not t.startswith("__") and t not in ("UNKNOWN", "WHICHEVER")}
     names = []
     for name, members in _GROUPS:
         if len(wanted & members) >= 3:

@@ -412,15 +412,22 @@ def _or_more(terms: list[KeyTerm]) -> list[KeyTerm]:
     return out
 
 
-_WHICHEVER_HELP = ("`{amount} or {word} …` asks to stop at whichever comes first, the amount or the condition, and "
-                   "nlgraph has no instruction that waits on both yet: keep one of them, the amount (`{amount}`) or "
-                   "the condition (`{word} the forward distance is less than 20 inches`)")
+# "2 feet or until C": a drive's length has no live value a wait can test with the condition
+_WHICHEVER_LENGTH_HELP = ("`{amount} or {word} …` asks to stop at whichever comes first, and nlgraph can wait on a "
+                          "time and a condition together, not on a length or an angle and a condition: give a time "
+                          "(`for 5 seconds or {word} …`), or keep one of them, the amount (`{amount}`) or the "
+                          "condition (`{word} the forward distance is less than 20 inches`)")
+_WHICHEVER_FIRST_HELP = ("`{amount} or {word} …` needs the action it bounds written first: `move forward {amount} "
+                         "or {word} the forward distance is less than 20 inches`")
+_WHICHEVER_IF_HELP = ("`{amount} or {word} …` does not say when to stop: to stop at whichever comes first, the time or "
+                      "the condition, write `or until …`")
 
 
 def _amount_or_condition(terms: list[KeyTerm]) -> list[KeyTerm]:
-    """"move forward for 5 seconds or until C" (2 feet, 90 degrees) is REFUSED at its `or`: read as
-    either half alone it would be a different program, and the parser's error said only that `or`
-    does not fit."""
+    """"move forward for 5 seconds or until C" (`wait 5 seconds or until C`): the `or` becomes
+    WHICHEVER, whose head stops the action at whichever comes first. With a length or an angle
+    (`2 feet or until C`), before no action, or with `if`/`when` after it, the `or` is REFUSED:
+    read as either half alone it would be a different program."""
     out = list(terms)
     for k in range(1, len(out) - 1):
         if out[k].type == "OR" and out[k - 1].type in ("SECONDS", "INCHES", "DEGREES") \
@@ -429,8 +436,41 @@ def _amount_or_condition(terms: list[KeyTerm]) -> list[KeyTerm]:
             if start > 0 and out[start - 1].type == "FOR":
                 start -= 1
             amount = " ".join(t.text for t in out[start:k]).lower()
-            out[k] = KeyTerm(REFUSED, _WHICHEVER_HELP.format(amount=amount, word=out[k + 1].text.lower()), out[k].span,
-                             out[k].text)
+            word = out[k + 1].text.lower()
+            after_action = start > 0 and out[start - 1].type not in ("COMMA", "AND", "ALSO")
+            if out[k + 1].type in ("WHEN", "IF"):
+                help = _WHICHEVER_IF_HELP
+            elif out[k - 1].type != "SECONDS":
+                help = _WHICHEVER_LENGTH_HELP
+            elif not after_action:
+                help = _WHICHEVER_FIRST_HELP
+            else:
+                out[k] = KeyTerm("WHICHEVER", "or", out[k].span, out[k].text)
+                continue
+            out[k] = KeyTerm(REFUSED, help.format(amount=amount, word=word), out[k].span, out[k].text)
+    return out
+
+
+_FIRST_OF_HELP = ("`{said}` restates how `… for 5 seconds or until C` ends, and belongs right after it (`move forward "
+                  "for 5 seconds or until the camera sees the ball, {said}`); here no such `or until` comes before it")
+
+
+def _whichever_first(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"…, whichever comes first" right after `A for N seconds or until C` says again what the
+    WHICHEVER `or` already says, so it is dropped (with the comma before it); anywhere else it is
+    REFUSED rather than skipped, since it would refer to nothing."""
+    out: list[KeyTerm] = []
+    for term in terms:
+        if term.type != "FIRST_OF":
+            out.append(term)
+            continue
+        comma = 1 if out and out[-1].type == "COMMA" else 0
+        condition = out[:len(out) - comma]
+        opened = next((k for k in range(len(condition) - 1, -1, -1) if condition[k].type in ("WHICHEVER", "COMMA")), None)
+        if opened is not None and condition[opened].type == "WHICHEVER":
+            del out[len(out) - comma:]
+        else:
+            out.append(KeyTerm(REFUSED, _FIRST_OF_HELP.format(said=term.text.lower()), term.span, term.text))
     return out
 
 
@@ -665,6 +705,6 @@ _READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_n
              (_not_hit, {"HIT"}), (_prohibition, {"NOT"}), (_avoid_after_a_drive, {"AVOID"}),
              (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}), (_do_so, {"DO_SO"}),
              (_stop_at_a_distance, {"STOP"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}),
-             (_amount_or_condition, {"OR"}),
+             (_amount_or_condition, {"OR"}), (_whichever_first, {"FIRST_OF"}),
              (_shared_unit, {"AND", "OR"}),
              (_assignment, {"EQUAL"}))

@@ -225,6 +225,17 @@ class _Assembler:
                 self.waited_last = False
                 trailing_if = len(self.stack)
                 actions_here = []
+            elif item.whichever:  # "move forward for 5 seconds or until C"
+                ended = _whichever(last, item)
+                if ended is None:
+                    self.errors.append(fail(
+                        "E224", f"`or {_describe(item)}` ends an action at whichever comes first, its time or the "
+                        "condition, and here no action with a time of its own comes just before it",
+                        item.span, "write it right after a drive, a turn, a follow or a wait with its time: `move "
+                        "forward for 5 seconds or until the forward distance is less than 20 inches`"))
+                    return
+                self.body()[-1:] = ended
+                actions_here[-1:] = ended
             elif item.kind in ("until", "while") and last is not None and _repeats(last):
                 # "keep turning right 5 degrees until C", "turn right 5 degrees until C": again and again
                 if _measured_drive(last):
@@ -340,6 +351,27 @@ def _continued(action):
     if isinstance(action, ir.Turn) and action.degrees is None and action.seconds is None:
         return dataclasses.replace(action, continuous=True)
     return action
+
+
+def _whichever(last, head: Head) -> list | None:
+    """`A for N seconds or until C`: A going on, for at most N seconds while C does not hold (a
+    wait on the timer and C together), then a stop when A moves the rover; None when `last` has
+    no time of its own to bound."""
+    action = last.action if isinstance(last, Keep) else last
+    waiting = ir.negate(head.test) if head.kind == "until" else head.test
+    if isinstance(action, ir.Wait):
+        return [ir.WaitWhile(waiting, span=action.span.to(head.span), within=action.seconds)]
+    if isinstance(action, ir.Stop) and action.seconds is not None:  # stay stopped that long, or until C
+        return [dataclasses.replace(action, seconds=None), ir.WaitWhile(waiting, span=head.span, within=action.seconds)]
+    if isinstance(action, MOTIONS) and action.seconds is not None:
+        going = dataclasses.replace(action, seconds=None)
+        if isinstance(going, ir.Turn):
+            going = dataclasses.replace(going, continuous=True)
+        return [going, ir.WaitWhile(waiting, span=head.span, within=action.seconds), ir.Stop(span=head.span)]
+    if isinstance(action, ir.Timed):  # "follow the maze for 30 seconds or until C": its steps, in one loop
+        return [ir.Loop(waiting, action.body, span=action.span.to(head.span), within=action.seconds),
+                ir.Stop(span=head.span)]
+    return None
 
 
 def _bounded(action) -> bool:

@@ -26,6 +26,7 @@ class Head:
     count: int | None = None  # repeat: how many times
     seconds: float | None = None  # for / after: how long
     unless: bool = False  # an `if` written `unless C` (kept as `if not C`)
+    whichever: bool = False  # `… for 5 seconds or until C`: the action's time or C, whichever comes first
 
     @property
     def test(self) -> ir.Condition:
@@ -144,6 +145,10 @@ class _Builder(Transformer):
         if kw == "unless":
             return Head("if", ir.negate(condition), self._span(children), unless=True)
         return Head(kw, condition, self._span(children))
+
+    def whichever_head(self, children):
+        _or, kw, condition = children
+        return Head(kw.type.lower(), condition, self._span(children), whichever=True)
 
     def else_head(self, children):
         return Head("else", None, self._span(children))

@@ -151,6 +151,12 @@ class Writer:
             return f"{self.word('FOLLOW', None, 'follow')} the maze{using}"
         raise TypeError(type(a).__name__)
 
+    def wait_while(self, s: ir.WaitWhile) -> str:
+        until = self.condition(ir.negate(s.condition))
+        if s.within is None:
+            return f"when {until}"
+        return f"{self.word('WAIT', None, 'wait')} {self.number(s.within)} {self.unit('s')} or until {until}"
+
     # ---- statements
     def inline(self, statements) -> str:
         """Statements as one comma-separated list (a conditional may only come last)."""
@@ -164,6 +170,8 @@ class Writer:
                 parts.append(self.repeat(s))
             elif isinstance(s, ir.Timed):
                 parts.append(f"for {self.number(s.seconds)} {self.unit('s')}, {self.inline(s.body)}")
+            elif isinstance(s, ir.WaitWhile):
+                parts.append(self.wait_while(s))
             else:
                 parts.append(self.action(s))
         return ", ".join(parts)
@@ -202,7 +210,7 @@ class Writer:
                 lines.append(f"{pad}{self.block_head(s)}:")
                 lines.extend(self.block(s.body, depth + 1))
             elif isinstance(s, ir.WaitWhile):
-                lines.append(f"{pad}when {self.condition(ir.negate(s.condition))}")
+                lines.append(pad + self.wait_while(s))
             else:
                 lines.append(pad + self.action(s))
         return lines
@@ -233,7 +241,7 @@ class Writer:
             elif isinstance(s, ir.Define):
                 out.append(f"to {s.name}: {self.inline(s.body)}.")
             elif isinstance(s, ir.WaitWhile):
-                out.append(f"when {self.condition(ir.negate(s.condition))}")
+                out.append(self.wait_while(s))
             else:
                 out.append(self.action(s))
         return out

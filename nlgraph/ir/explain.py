@@ -119,7 +119,7 @@ def reading(statement: ir.Statement, depth: int = 0, phrases: dict | None = None
             lines.extend(_sequence(branch.body, depth + 1, phrases, looped))
         return lines
     if isinstance(statement, ir.Loop):
-        return [pad + f"while {condition(statement.condition)}{_measuring(statement)}:"] + \
+        return [pad + f"while {condition(statement.condition)}{_measuring(statement)}{_within(statement)}:"] + \
             _body(statement.condition, statement.body, depth + 1, phrases)
     if isinstance(statement, ir.Timed):
         return [pad + f"for {_number(statement.seconds)} s (checked between passes), again and again:"] + \
@@ -132,11 +132,15 @@ def reading(statement: ir.Statement, depth: int = 0, phrases: dict | None = None
     if isinstance(statement, ir.WaitWhile):
         measured = _names(remeasured(statement.condition))
         return [pad + f"wait until {condition(ir.negate(statement.condition))}"
-                + (f", measuring {measured} as it waits" if measured else "")]
+                + (f", measuring {measured} as it waits" if measured else "") + _within(statement)]
     if not ir.is_action(statement):
         raise TypeError(type(statement).__name__)
     repeated = standalone(statement) if isinstance(statement, ir.MacroAction) and not looped else None
     return [pad + action(statement) + (f" — on its own it runs as: {repeated}" if repeated else "")]
+
+
+def _within(statement: ir.Loop | ir.WaitWhile) -> str:
+    return "" if statement.within is None else f", for at most {_number(statement.within)} s (whichever comes first)"
 
 
 def _names(names) -> str:

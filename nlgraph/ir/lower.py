@@ -158,7 +158,10 @@ class _Lowerer:
                 for _ in range(node.count):
                     exits = self.sequence(node.body, tier, exits)
             elif isinstance(node, ir.WaitWhile):
-                index = self._emit(tier, "loop_wait", self.condition(node.condition), node)
+                test = self.condition(node.condition)
+                if node.within is not None:
+                    exits, test = self._within(node, node.within, tier, exits, test)
+                index = self._emit(tier, "loop_wait", test, node)
                 self._patch(exits, index)
                 self.out[index]["inst_next"] = index
                 exits = [(index, "fail")]
@@ -196,23 +199,34 @@ class _Lowerer:
         """A timer started without waiting for it (an inactive run parameter), then a loop while
         that timer runs (the live value `timer_N`, N the starting instruction), then a stop when
         the body moves the rover."""
-        start = self._emit(tier, "run", {"timer": {"status": "inactive", "achieved": False}}, node,
-                           {"timer": {"inst_count": len(self.out), "time": node.seconds}})
-        self._patch(incoming, start)
-        running = {"param_1": f"{TIMER_PREFIX}{start}", "param_2": False, "equality": "equal"}  # not yet expired
-        exits = self.loop(node, tier, [(start, "both")], running)
+        exits, running = self._within(node, node.seconds, tier, incoming)
+        exits = self.loop(node, tier, exits, running)
         if _moves(node.body):
             exits = self.action(ir.Stop(span=node.span, macro=node.macro), tier, exits)
         return exits
 
+    def _within(self, node, seconds: float, tier: int, incoming: list[Exit], test: dict | None = None
+                ) -> tuple[list[Exit], dict]:
+        """A timer started without waiting for it, and the test "it has not run out" (and `test`)."""
+        start = self._emit(tier, "run", {"timer": {"status": "inactive", "achieved": False}}, node,
+                           {"timer": {"inst_count": len(self.out), "time": seconds}})
+        self._patch(incoming, start)
+        running = {"param_1": f"{TIMER_PREFIX}{start}", "param_2": False, "equality": "equal"}  # not yet expired
+        if test is not None:
+            running = {"all": [running, *test["all"]] if "all" in test else [running, test]}
+        return [(start, "both")], running
+
     def loop(self, node: ir.Loop | ir.Timed, tier: int, incoming: list[Exit], test: dict | None = None) -> list[Exit]:
         """The prelude (measurements the condition needs) runs before the loop and again at the
-        end of every pass, so the back edge always returns to the loop header itself."""
+        end of every pass, so the back edge always returns to the loop header itself. A loop
+        `within` a time starts its timer before the prelude."""
         prelude = getattr(node, "prelude", ())
-        exits = self.sequence(prelude, tier, incoming)
         if test is None:
             assert isinstance(node, ir.Loop), "a timed loop's test is the timer's"
             test = self.condition(node.condition)
+            if node.within is not None:
+                incoming, test = self._within(node, node.within, tier, incoming, test)
+        exits = self.sequence(prelude, tier, incoming)
         header = self._emit(tier, "loop", test, node)
         self._patch(exits, header)
         body_exits = self.sequence(node.body + prelude, tier + 1, [(header, "next")])

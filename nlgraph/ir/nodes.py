@@ -223,22 +223,27 @@ class If:
 
 @dataclass(frozen=True, slots=True)
 class Loop:
-    """`while condition: body` (until is stored negated). The prelude runs before every test."""
+    """`while condition: body` (until is stored negated). The prelude runs before every test.
+    With `within`, the loop also ends once that many seconds have passed since it began (a timer
+    started before it, tested with the condition: "… for 30 seconds or until C")."""
 
     condition: Condition
     body: tuple[Statement, ...]
     prelude: tuple[Statement, ...] = ()
     span: Span = NO_SPAN
     macro: str | None = None
+    within: float | None = None
 
 
 @dataclass(frozen=True, slots=True)
 class WaitWhile:
-    """loop_wait: block while `condition` holds, the previous actions still running."""
+    """loop_wait: block while `condition` holds, the previous actions still running; with
+    `within`, for at most that many seconds ("move forward for 5 seconds or until C")."""
 
     condition: Condition
     span: Span = NO_SPAN
     macro: str | None = None
+    within: float | None = None
 
 
 @dataclass(frozen=True, slots=True)

@@ -12,8 +12,8 @@ from nlgraph.instruction import InstructionLike, awaited, source_of, stops_by_it
 from nlgraph.conditions import comparisons
 from nlgraph.diagnostics import WARNING, Diagnostic, fail, warn
 from nlgraph.kinds import Severity
-from nlgraph.vocabulary import (DEFAULT_SPEED, DISTANCES, DRIVE_PER_TICK, SENSED_DISTANCES, SENSOR_RANGE, has_default,
-                                is_live)
+from nlgraph.vocabulary import (DEFAULT_SPEED, DISTANCES, DRIVE_PER_TICK, SENSED_DISTANCES, SENSOR_RANGE, TIMER_PREFIX,
+                                has_default, is_live)
 from nlgraph.verify.cfg import Edges, ProgramGraph
 from nlgraph.verify.dot import describe_instruction
 from nlgraph.verify.rules import Findings, rule, run_rules
@@ -311,11 +311,16 @@ def waits_in_loops(flow: Flow) -> Findings:
             continue
         for inner in flow.graph.body(index):
             wait = instructions[inner]
-            if wait["inst_type"] == "loop_wait" and not _from_a_macro(wait):
+            if wait["inst_type"] == "loop_wait" and not _from_a_macro(wait) and not _timed_wait(wait):
                 yield inner, warn("V212", "this wait is inside a loop: while it waits, the loop's own condition is "
                                   "not tested, so the loop cannot end until the wait does", flow.graph.span(inner),
                                   "to stop at whichever comes first, test both in one condition, e.g. `move forward "
                                   "until the forward distance is less than 10 inches or the camera sees the ball`")
+
+
+def _timed_wait(ins: InstructionLike) -> bool:
+    """A wait that a timer also ends ("… for 5 seconds or until C"): it cannot outlast its time."""
+    return any(name.startswith(TIMER_PREFIX) for name in _vars(ins))
 
 
 @rule("V203", W, "a loop_wait that nothing can end")
@@ -327,7 +332,7 @@ def waits_can_end(flow: Flow) -> Findings:
                               f"nothing measures it while waiting", flow.graph.span(index),
                               "wait on a live reading (the forward distance, the camera) or use a `while` loop "
                               "that measures the value")
-        elif "stopped" in flow.motion[index]:
+        elif "stopped" in flow.motion[index] and not _timed_wait(ins):
             yield index, warn("V203", "nothing is moving while this waits, so its condition may never come true",
                               flow.graph.span(index), "start an action before it, e.g. `move forward. when the car "
                               "is 30 inches from the wall, stop`")
