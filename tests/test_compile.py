@@ -632,6 +632,17 @@ def test_a_time_or_a_condition_waits_on_both_at_once():
     assert wait["parameters"]["all"][1] == {"param_1": "ball_seen", "param_2": False, "equality": "equal"}
 
 
+@pytest.mark.parametrize("text, fix", [
+    ("turn left for 3 seconds until the camera sees the ball", "`turn left for 3 seconds or until …`"),
+    ("drive forward for 5 seconds while the camera does not see the ball", "`move forward for 5 seconds or while …`"),
+])
+def test_a_time_then_until_asks_which_end_and_shows_the_or(text, fix):
+    """A timed turn before `until` was read as 3-second turns again and again until the ball was seen."""
+    (error,) = compile_mission(text).diagnostics
+    assert error.code == "E224" and "that long, or until the condition holds?" in error.message
+    assert f"to stop at whichever comes first, say `or`: {fix}" in error.help
+
+
 @pytest.mark.parametrize("text, column, said", [
     ("move forward 2 feet or until the front distance is less than 20 inches", 21, "not on a length or an angle"),
     ("turn left 90 degrees or until the camera sees the ball", 22, "not on a length or an angle"),

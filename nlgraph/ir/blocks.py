@@ -239,12 +239,7 @@ class _Assembler:
             elif item.kind in ("until", "while") and last is not None and _repeats(last):
                 # "keep turning right 5 degrees until C", "turn right 5 degrees until C": again and again
                 if _measured_drive(last):
-                    self.errors.append(fail(
-                        "E224", f"a drive with a length or a time of its own, then `{_describe(item)}`: that far, or "
-                        "until the condition holds? (repeated until it holds, the drive would go past its length)",
-                        last.span.to(item.span),
-                        "to stop when the condition holds, drop the length (`move forward until the forward distance "
-                        "is less than 20 inches`); to drive in steps, say so: `keep moving forward 6 inches until …`"))
+                    self.errors.append(_measured_then_until(last, item))
                     return
                 self.body().pop()
                 action = last.action if isinstance(last, Keep) else last
@@ -386,10 +381,34 @@ def _bounded(action) -> bool:
 
 
 def _measured_drive(item) -> bool:
-    """A drive given its own length or time, not asked to go on ("move forward 2 feet" before an
-    `until`: 2 feet, or until? `keep moving forward 6 inches until C` says steps)."""
+    """A drive given its own length or time, or a turn its own time, not asked to go on ("move
+    forward 2 feet" before an `until`: 2 feet, or until? `keep moving forward 6 inches until C`
+    says steps). A turn by an angle before `until` is table 6.4's step ("turn right 5 degrees
+    until you see the ball")."""
     return isinstance(item, ir.Move) and (item.inches is not None or item.seconds is not None) or \
-        isinstance(item, ir.Veer) and item.seconds is not None
+        isinstance(item, (ir.Veer, ir.Turn)) and item.seconds is not None
+
+
+def _measured_then_until(motion, head: Head) -> Diagnostic:
+    """E224 for a drive's length or time (a turn's time) before `until`/`while`: which end?"""
+    turn = isinstance(motion, ir.Turn)
+    timed = motion.seconds is not None
+    amount = "time" if timed else "length"
+    helps = [f"to stop when the condition holds, drop the {amount} (`{_verb(motion)} until …`)",
+             "to go in steps, say so: " + ("`keep turning left 10 degrees until …`" if turn else
+                                            "`keep moving forward 6 inches until …`")]
+    if timed:
+        helps.append(f"to stop at whichever comes first, say `or`: `{_verb(motion)} for {motion.seconds:g} seconds or "
+                     f"{head.kind} …`")
+    return fail("E224", f"a {'turn' if turn else 'drive'} with a {amount} of its own, then `{_describe(head)}`: "
+                f"{'that long' if timed else 'that far'}, or until the condition holds? (repeated until it holds, it "
+                "would go on past its own end)", motion.span.to(head.span), "; ".join(helps))
+
+
+def _verb(motion) -> str:
+    if isinstance(motion, ir.Turn):
+        return f"turn {motion.direction}"
+    return f"veer {motion.direction}" if isinstance(motion, ir.Veer) else f"move {motion.direction}"
 
 
 def _repeats(item) -> bool:
