@@ -3,7 +3,7 @@
 Every thesis mission in its world and in variants nobody shaped for it (corridors 25 % narrower
 and wider, wall ends jittered; in the mazes the rover also set down 5-15° askew), over N seeds; and
 table 6.7's follow-the-maze mission in generated perfect mazes (5 x 5 cells) of three corridor
-widths (36, 48 and 60 in) and 48-in ones set down askew, as written, as the bare
+widths (36, 48 and 60 in) and ones of each width set down askew, as written, as the bare
 `while the camera can not see the orange ball, follow the maze`, and as `follow the left wall` and
 `follow the right wall` until the camera sees the ball. A mission runs on the rover it was written
 for, as `nlgraph run` drives it (table 6.3's `# turning-radius: 10`: the thesis's car, whose turns
@@ -129,8 +129,9 @@ def jobs(seeds: int, mazes: int) -> list[tuple]:
             for k in range(mazes):
                 out.append((f"{mission} in generated 5x5 mazes", f"corridors {width:g} in", mission,
                             ("maze", width, 1000 + k, 0.0), k, MISSIONS[MAZE_MISSION][1], 0.0))
-        for k in range(mazes):  # 48-in mazes, the thesis's corridors
-            out.append((f"{mission} in generated 5x5 mazes", ASKEW, mission, ("maze", 48.0, 2000 + k, askew(k)), k,
+        for k in range(mazes):  # each width with each slant (askew(k) by k % 6): it matters most where narrowest
+            width = MAZE_WIDTHS[(k // 3) % len(MAZE_WIDTHS)]
+            out.append((f"{mission} in generated 5x5 mazes", ASKEW, mission, ("maze", width, 2000 + k, askew(k)), k,
                         MISSIONS[MAZE_MISSION][1], 0.0))
     return out
 

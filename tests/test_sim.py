@@ -1,6 +1,7 @@
 """The simulated rover: the thesis's missions in their worlds, determinism, sensor models against
 geometry, nodes with scripted inputs, world-file errors, and `nlgraph run`."""
 
+import dataclasses
 import json
 import math
 
@@ -493,6 +494,46 @@ def test_timer_reports_with_its_instruction():
     assert got == [{"sensor": "timer", "inst_count": 2, "achieved": True}]
 
 
+def test_a_pan_that_moved_reports_done_once_the_camera_has_seen_where_it_faces():
+    """The ball check after `pan the camera left` once tested the frame taken on the way: a
+    right-hand follower 10 in from the ball read no ball, turned round and met it."""
+    from types import SimpleNamespace
+
+    from nlgraph.sim.nodes import PAN_SETTLE, Pan
+
+    bus = Bus()
+    head = SimpleNamespace(angle=0.0, tilt=0.0)
+    pan = Pan(bus.port("pan"), head)
+    got = []
+    bus.port("test").subscribe("sensors", got.append)
+
+    def ticks_until_done(direction):
+        bus.port("test").publish("pan", {"direction": direction, "inst_count": 3})
+        bus.spin()
+        got.clear()
+        for tick in range(200):
+            pan.update(0.01)
+            bus.spin()
+            if got:
+                return tick + 1
+        raise AssertionError("the pan never reported")
+
+    moving = ticks_until_done("left")  # 90° at 180°/s, then the settle
+    assert head.angle == 90.0 and moving * 0.01 >= 0.5 + PAN_SETTLE - 0.01
+    assert got == [{"sensor": "pan", "inst_count": 3, "achieved": True}]
+    assert ticks_until_done("left") == 1  # already facing left: nothing to settle
+
+
+def test_a_right_hand_follower_sees_the_ball_it_stops_beside():
+    from nlgraph.sim.generate import maze, to_world
+
+    world = to_world(maze(5, 5, 60.0, 2017))  # the matrix's askew column, k = 17
+    world = dataclasses.replace(world, start=dataclasses.replace(world.start, heading=world.start.heading - 15.0))
+    text = "until the camera sees the orange ball, follow the right wall\nstop\n"
+    s = simulate(compile_mission(text).instructions, world, seed=17, record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
+
+
 def test_broker_loop_wait_blocks_until_the_sensor_says_so():
     instructions = compile_mission("move forward\nwhen the car is 30 inches from the wall, stop").instructions
     bus = Bus()
@@ -638,6 +679,23 @@ def test_follow_the_maze_finds_the_ball_in_generated_mazes(width, maze_seed, see
     s = simulate(mission("table_6_7_maze1_path3").instructions, world, seed=seed, record_trace=False).summary
     assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
     assert s["min_clearance_in"] > 5.0, s  # it turned in the opening's middle, not at its edge
+
+
+# 36-in mazes (maze seed 3000 + k, set down as the matrix's askew column turns seed k) where the
+# rover, its held heading not yet turned to the walls (measured over 36 in of wall, longer than a
+# cell's wall beside the start), looked into an opening at a slant, read a wall and shuttled between
+# that false dead end and the start until the timeout
+@pytest.mark.parametrize("text,k", [("while the camera can not see the orange ball, follow the maze", 4),
+                                    ("while the camera can not see the orange ball, follow the maze", 5),
+                                    ("until the camera sees the orange ball, follow the right wall", 7)])
+def test_a_rover_set_down_askew_in_narrow_corridors_finds_the_ball(text, k):
+    from nlgraph.sim.generate import maze, to_world
+
+    world = to_world(maze(5, 5, 36.0, 3000 + k))
+    turn = (5.0 + 5.0 * (k % 3)) * (1.0 if k % 2 == 0 else -1.0)  # bench/success.py's askew(k)
+    world = dataclasses.replace(world, start=dataclasses.replace(world.start, heading=world.start.heading + turn))
+    s = simulate(compile_mission(text + "\nstop").instructions, world, seed=k, record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
 
 
 def test_follow_the_maze_sees_a_ball_at_the_end_of_the_last_leg():

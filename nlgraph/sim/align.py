@@ -20,7 +20,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-SPAN = 36.0  # inches of travel the wall's angle is measured over
+SPAN = 24.0  # inches of travel the wall's angle is measured over: shorter than a 36-in maze's cell wall beside
+# the start, so a rover set down askew is turned before its first opening (docs/sim.md)
 ENDS = 5  # pings averaged at either end of the span (the sensor's noise is 0.3 in)
 JUMP = 2.0  # inches between two pings 60 ms apart: no wall bends so fast; an opening or a wall's end
 FAR = 60.0  # inches: beyond, no wall near enough to follow

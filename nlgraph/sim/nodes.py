@@ -26,6 +26,11 @@ MAX_HOLD_RATE = 1.5
 PAN_ANGLES = {"left": 90.0, "right": -90.0, "center": 0.0}
 TILT_ANGLES = {"up": 20.0, "down": -20.0}
 PAN_RATE = 180.0  # degrees per second
+# a head that moved reports done only after it has rested this long: a servo settles, and the camera's
+# next frame (10 Hz) shows what the head now faces, so `pan left, if the camera sees the ball` does not
+# test the frame taken on the way (a right-hand follower 10 in from the ball at a dead end read no
+# ball, turned round and met it)
+PAN_SETTLE = 0.12  # seconds
 STOPPED_SPEED = 0.3  # inches per second
 TURN_GAIN = 4.0  # rad/s of turn per radian still to turn, near the end of a turn
 MIN_TURN_RATE = 0.15  # rad/s: the slowest a turn goes before it ends
@@ -198,12 +203,14 @@ class Pan:
         self.port = port
         self.head = head  # .angle (degrees, 0 = ahead), .tilt
         self.target = None
+        self.settling = 0.0  # seconds still to rest before reporting done
         self.inst = -1
         port.subscribe("pan", self.on_pan)
 
     def on_pan(self, message: dict) -> None:
         direction: str = message["direction"]
         self.inst = message.get("inst_count", -1)
+        before = (self.head.angle, self.head.tilt)
         if direction in TILT_ANGLES:
             self.head.tilt = TILT_ANGLES[direction]
             self.target = self.head.angle
@@ -211,18 +218,23 @@ class Pan:
             self.target = PAN_ANGLES.get(direction, 0.0)
             if direction == "center":
                 self.head.tilt = 0.0
+        # a head already where it is asked to face has nothing to settle (a follow asks every pass)
+        self.settling = PAN_SETTLE if (self.target, self.head.tilt) != before else 0.0
 
     def update(self, dt: float) -> None:
         if self.target is None:
             return
         step = PAN_RATE * dt
         delta = self.target - self.head.angle
-        if abs(delta) <= step:
-            self.head.angle = self.target
-            self.target = None
-            self.port.publish("sensors", {"sensor": "pan", "inst_count": self.inst, "achieved": True})
-        else:
+        if abs(delta) > step:
             self.head.angle += math.copysign(step, delta)
+            return
+        self.head.angle = self.target
+        if self.settling > 1e-9:
+            self.settling -= dt
+            return
+        self.target = None
+        self.port.publish("sensors", {"sensor": "pan", "inst_count": self.inst, "achieved": True})
 
 
 class Ultrasonic:
