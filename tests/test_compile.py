@@ -632,6 +632,26 @@ def test_a_time_or_a_condition_waits_on_both_at_once():
     assert wait["parameters"]["all"][1] == {"param_1": "ball_seen", "param_2": False, "equality": "equal"}
 
 
+@pytest.mark.parametrize("text", [
+    "move forward for 5 seconds or until the camera sees the ball",
+    "pan the camera left\nmove forward for 5 seconds or until the left distance is greater than 50 inches",  # re-measured
+    "move forward for 5 seconds or until there is no wall on the left",  # a macro's condition, with its prelude
+    "follow the maze for 5 seconds or until the camera sees the ball",
+    "wait 5 seconds or until the car can turn left",
+])
+def test_the_time_of_a_time_or_a_condition_is_in_the_test_that_ends_it(text):
+    """A wait whose condition needs measuring becomes a loop that measures it: that loop once lost
+    the time, so `explain` said "for at most 5 s" and the rover waited for ever."""
+    from nlgraph.conditions import comparisons
+
+    instructions = compile_mission(text).instructions
+    (timer,) = [i for i in instructions if i.get("timer", {}).get("time") == 5.0]
+    tests = [i for i in instructions if i["inst_type"] in ("loop", "loop_wait")
+             and {"param_1": f"timer_{timer['inst_count']}", "param_2": False, "equality": "equal"}
+             in list(comparisons(i["parameters"]))]
+    assert len(tests) == 1 and tests[0]["inst_count"] > timer["inst_count"]
+
+
 @pytest.mark.parametrize("text, fix", [
     ("turn left for 3 seconds until the camera sees the ball", "`turn left for 3 seconds or until …`"),
     ("drive forward for 5 seconds while the camera does not see the ball", "`move forward for 5 seconds or while …`"),

@@ -242,3 +242,16 @@ def test_generated_programs_pass_the_structural_checks(program):
     assert result.ok, [d.message for d in result.diagnostics]
     structural = [d for d in verify_instructions(result.instructions) if d.code.startswith("V1")]
     assert structural == [], (to_english(program, LEXICON), structural)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.sampled_from([ir.MacroAction("follow_maze", ()), ir.MacroAction("follow_wall", (("side", "right"),))]),
+       conditions, amounts, st.randoms(use_true_random=False))
+def test_a_follow_bounded_by_a_time_or_a_condition_is_written_as_one(follow, condition, seconds, rng):
+    """A follow's loop `within` a time has one English form, `follow … for N seconds or until C`,
+    which reads back as that loop and the stop that ends it."""
+    loop = ir.Loop(ir.negate(condition), (follow,), within=seconds)
+    text = to_english([loop], LEXICON, choose=rng.choice)
+    statements, diagnostics, _ = front_end(Source("m.txt", text), LEXICON)
+    assert not [d for d in diagnostics if d.severity == "error"], (text, diagnostics)
+    assert strip(statements) == strip([loop, ir.Stop()]), text

@@ -157,6 +157,14 @@ class Writer:
             return f"when {until}"
         return f"{self.word('WAIT', None, 'wait')} {self.number(s.within)} {self.unit('s')} or until {until}"
 
+    def timed_follow(self, s: ir.Loop) -> str:
+        """A loop `within` a time: English has it only as `follow … for N seconds or until C`, which
+        reads back as the loop and a stop after it."""
+        if s.within is None or len(s.body) != 1 or not isinstance(s.body[0], ir.MacroAction) or s.prelude:
+            raise ValueError("a loop bounded by a time is written only as a follow's `for N seconds or until C`")
+        return (f"{self.action(s.body[0])} for {self.number(s.within)} {self.unit('s')} or until "
+                f"{self.condition(ir.negate(s.condition))}")
+
     # ---- statements
     def inline(self, statements) -> str:
         """Statements as one comma-separated list (a conditional may only come last)."""
@@ -164,6 +172,8 @@ class Writer:
         for s in statements:
             if isinstance(s, ir.If):
                 parts.append(", ".join(self.branch(b, k) for k, b in enumerate(s.branches)))
+            elif isinstance(s, ir.Loop) and s.within is not None:
+                parts.append(self.timed_follow(s))
             elif isinstance(s, ir.Loop):
                 parts.append(f"while {self.condition(s.condition)}, {self.inline(s.body)}")
             elif isinstance(s, ir.Repeat):
@@ -206,6 +216,8 @@ class Writer:
                         f"{'if' if k == 0 else 'otherwise if'} {self.condition(b.condition)}"
                     lines.append(f"{pad}{head}:")
                     lines.extend(self.block(b.body, depth + 1))
+            elif isinstance(s, ir.Loop) and s.within is not None:
+                lines.append(pad + self.timed_follow(s))
             elif isinstance(s, (ir.Loop, ir.Repeat, ir.Timed, ir.Define)):
                 lines.append(f"{pad}{self.block_head(s)}:")
                 lines.extend(self.block(s.body, depth + 1))
@@ -234,6 +246,8 @@ class Writer:
         for s in statements:
             if isinstance(s, ir.If):
                 out.extend(self.branch(b, k) for k, b in enumerate(s.branches))
+            elif isinstance(s, ir.Loop) and s.within is not None:
+                out.append(self.timed_follow(s))
             elif isinstance(s, ir.Loop):
                 out.append(f"while {self.condition(s.condition)}, {self.inline(s.body)}")
             elif isinstance(s, (ir.Repeat, ir.Timed)):

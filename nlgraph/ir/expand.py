@@ -275,7 +275,7 @@ class _Expander:
                 more += tuple(ir.Get(ir.Var(name, node.span), span=node.span) for name in remeasured(condition)
                               if not measures(more, name))  # a macro's condition measures its own
                 if more:  # a condition that must be re-measured cannot wait on itself: loop instead
-                    out.append(ir.Loop(condition, (), more, node.span, node.macro))  # body: the prelude
+                    out.append(ir.Loop(condition, (), more, node.span, node.macro, within=node.within))  # body: the prelude
                 else:
                     out.append(dataclasses.replace(node, condition=condition))
             else:
