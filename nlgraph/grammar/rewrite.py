@@ -429,26 +429,29 @@ def _amount_or_condition(terms: list[KeyTerm]) -> list[KeyTerm]:
     (`2 feet or until C`), before no action, or with `if`/`when` after it, the `or` is REFUSED:
     read as either half alone it would be a different program."""
     out = list(terms)
+    commas = []  # "for 5 seconds, or until C": the comma goes with the `or`
     for k in range(1, len(out) - 1):
-        if out[k].type == "OR" and out[k - 1].type in ("SECONDS", "INCHES", "DEGREES") \
+        unit = k - 2 if k >= 2 and out[k - 1].type == "COMMA" else k - 1
+        if out[k].type == "OR" and out[unit].type in ("SECONDS", "INCHES", "DEGREES") \
                 and out[k + 1].type in ("UNTIL", "WHILE", "WHEN", "IF"):
-            start = k - 2 if k >= 2 and out[k - 2].type == "NUMBER" else k - 1  # [for] NUMBER UNIT
+            start = unit - 1 if unit >= 1 and out[unit - 1].type == "NUMBER" else unit  # [for] NUMBER UNIT
             if start > 0 and out[start - 1].type == "FOR":
                 start -= 1
-            amount = " ".join(t.text for t in out[start:k]).lower()
+            amount = " ".join(t.text for t in out[start:unit + 1]).lower()
             word = out[k + 1].text.lower()
             after_action = start > 0 and out[start - 1].type not in ("COMMA", "AND", "ALSO")
             if out[k + 1].type in ("WHEN", "IF"):
                 help = _WHICHEVER_IF_HELP
-            elif out[k - 1].type != "SECONDS":
+            elif out[unit].type != "SECONDS":
                 help = _WHICHEVER_LENGTH_HELP
             elif not after_action:
                 help = _WHICHEVER_FIRST_HELP
             else:
                 out[k] = KeyTerm("WHICHEVER", "or", out[k].span, out[k].text)
+                commas += range(unit + 1, k)
                 continue
             out[k] = KeyTerm(REFUSED, help.format(amount=amount, word=word), out[k].span, out[k].text)
-    return out
+    return [term for k, term in enumerate(out) if k not in commas]
 
 
 _FIRST_OF_HELP = ("`{said}` restates how `… for 5 seconds or until C` ends, and belongs right after it (`move forward "
