@@ -429,7 +429,7 @@ def _amount_or_condition(terms: list[KeyTerm]) -> list[KeyTerm]:
     (`2 feet or until C`), before no action, or with `if`/`when` after it, the `or` is REFUSED:
     read as either half alone it would be a different program."""
     out = list(terms)
-    commas = []  # "for 5 seconds, or until C": the comma goes with the `or`
+    commas: list[int] = []  # "for 5 seconds, or until C": the comma goes with the `or`
     for k in range(1, len(out) - 1):
         unit = k - 2 if k >= 2 and out[k - 1].type == "COMMA" else k - 1
         if out[k].type == "OR" and out[unit].type in ("SECONDS", "INCHES", "DEGREES") \
