@@ -632,6 +632,16 @@ def test_a_time_or_a_condition_waits_on_both_at_once():
     assert wait["parameters"]["all"][1] == {"param_1": "ball_seen", "param_2": False, "equality": "equal"}
 
 
+@pytest.mark.parametrize("text", ["move forward until the camera sees the ball or for 5 seconds",
+                                  "move forward until the camera sees the ball or after 5 seconds, whichever comes first",
+                                  "move forward until the camera sees the ball or 5 seconds"])
+def test_the_time_may_come_after_the_condition(text):
+    def program(mission):
+        return [{k: v for k, v in i.items() if k != "source"} for i in compile_mission(mission).instructions]
+
+    assert program(text) == program("move forward for 5 seconds or until the camera sees the ball")
+
+
 @pytest.mark.parametrize("text", [
     "move forward for 5 seconds or until the camera sees the ball",
     "pan the camera left\nmove forward for 5 seconds or until the left distance is greater than 50 inches",  # re-measured

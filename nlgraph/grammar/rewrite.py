@@ -454,6 +454,29 @@ def _amount_or_condition(terms: list[KeyTerm]) -> list[KeyTerm]:
     return [term for k, term in enumerate(out) if k not in commas]
 
 
+def _condition_or_time(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"move forward until C or for 5 seconds" (`or after 5 seconds`, `or 5 seconds`) is "move
+    forward 5 seconds or until C": the time is moved before the `until`, and the `or` with it,
+    taking the `until`'s place so the head still starts there (the WHICHEVER that
+    `_amount_or_condition` makes of a time before `or until`)."""
+    out = list(terms)
+    for k, term in enumerate(out):
+        if term.type not in ("UNTIL", "WHILE") or k == 0 or out[k - 1].type in ("COMMA", "AND", "ALSO"):
+            continue  # a head that opens the sentence bounds no action before it
+        for j in range(k + 2, len(out) - 2):
+            if out[j].type in CONDITION_WORDS | {"COMMA", "OTHERWISE"}:
+                break
+            if out[j].type != "OR":
+                continue
+            said = out[j + 1]
+            number = j + 2 if said.type == "FOR" or (said.type == "WHEN" and said.text.lower() == "after") else j + 1
+            ends = number + 2 == len(out) or (number + 2 < len(out) and out[number + 2].type in ("COMMA", "AND", "FIRST_OF"))
+            if number + 1 < len(out) and out[number].type == "NUMBER" and out[number + 1].type == "SECONDS" and ends:
+                whichever = KeyTerm("WHICHEVER", "or", term.span, out[j].text)
+                return out[:k] + out[number:number + 2] + [whichever] + out[k:j] + out[number + 2:]
+    return out
+
+
 _FIRST_OF_HELP = ("`{said}` restates how `… for 5 seconds or until C` ends, and belongs right after it (`move forward "
                   "for 5 seconds or until the camera sees the ball, {said}`); here no such `or until` comes before it")
 
@@ -708,6 +731,6 @@ _READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_n
              (_not_hit, {"HIT"}), (_prohibition, {"NOT"}), (_avoid_after_a_drive, {"AVOID"}),
              (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}), (_do_so, {"DO_SO"}),
              (_stop_at_a_distance, {"STOP"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}),
-             (_amount_or_condition, {"OR"}), (_whichever_first, {"FIRST_OF"}),
+             (_condition_or_time, {"OR"}), (_amount_or_condition, {"OR"}), (_whichever_first, {"FIRST_OF"}),
              (_shared_unit, {"AND", "OR"}),
              (_assignment, {"EQUAL"}))
