@@ -181,6 +181,8 @@ terms:
   - {category: Connectives, name: Or, token: OR, values: [or]}
   # read only right after `… for 5 seconds or until C`, which it restates; anywhere else an error
   # (nlgraph/grammar/rewrite.py)
+  # "… or 5 seconds pass": read only right after `or N seconds` at the end of an `until` (nlgraph/grammar/rewrite.py)
+  - {category: Connectives, name: Time passes, token: ELAPSED, values: [pass, passes, have passed, has passed, elapse, elapses, have elapsed, has elapsed, go by, goes by, have gone by, has gone by]}
   - {category: Connectives, name: Whichever comes first, token: FIRST_OF, values: [whichever comes first, whichever happens first, whichever is first, whichever comes sooner, whichever happens sooner, whichever is sooner, whichever is earlier, whichever comes earlier]}
   - {category: Connectives, name: For, token: FOR, values: [for, during]}
   - {category: Connectives, name: To, token: TO, values: [to, toward, towards, into, to face]}

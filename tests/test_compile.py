@@ -634,7 +634,8 @@ def test_a_time_or_a_condition_waits_on_both_at_once():
 
 @pytest.mark.parametrize("text", ["move forward until the camera sees the ball or for 5 seconds",
                                   "move forward until the camera sees the ball or after 5 seconds, whichever comes first",
-                                  "move forward until the camera sees the ball or 5 seconds"])
+                                  "move forward until the camera sees the ball or 5 seconds",
+                                  "move forward until the camera sees the ball or 5 seconds have passed"])
 def test_the_time_may_come_after_the_condition(text):
     def program(mission):
         return [{k: v for k, v in i.items() if k != "source"} for i in compile_mission(mission).instructions]

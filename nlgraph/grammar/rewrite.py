@@ -470,11 +470,24 @@ def _condition_or_time(terms: list[KeyTerm]) -> list[KeyTerm]:
                 continue
             said = out[j + 1]
             number = j + 2 if said.type == "FOR" or (said.type == "WHEN" and said.text.lower() == "after") else j + 1
-            ends = number + 2 == len(out) or (number + 2 < len(out) and out[number + 2].type in ("COMMA", "AND", "FIRST_OF"))
-            if number + 1 < len(out) and out[number].type == "NUMBER" and out[number + 1].type == "SECONDS" and ends:
+            after = number + 2
+            if after > len(out) or out[number].type != "NUMBER" or out[number + 1].type != "SECONDS":
+                continue
+            if number == j + 1 and after < len(out) and out[after].type == "ELAPSED":  # "or 5 seconds pass"
+                after += 1
+            if after == len(out) or out[after].type in ("COMMA", "AND", "FIRST_OF"):
                 whichever = KeyTerm("WHICHEVER", "or", term.span, out[j].text)
-                return out[:k] + out[number:number + 2] + [whichever] + out[k:j] + out[number + 2:]
-    return out
+                return out[:k] + out[number:number + 2] + [whichever] + out[k:j] + out[after:]
+    return _refuse_elapsed(out)
+
+
+_ELAPSED_HELP = ("`{said}` is read only in `… until C or N seconds {said}` (stop at whichever comes first); for a "
+                 "time alone, write it with the action: `move forward for 5 seconds`, `wait 5 seconds`")
+
+
+def _refuse_elapsed(terms: list[KeyTerm]) -> list[KeyTerm]:
+    return [KeyTerm(REFUSED, _ELAPSED_HELP.format(said=t.text.lower()), t.span, t.text) if t.type == "ELAPSED" else t
+            for t in terms]
 
 
 _FIRST_OF_HELP = ("`{said}` restates how `… for 5 seconds or until C` ends, and belongs right after it (`move forward "
@@ -731,6 +744,6 @@ _READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_n
              (_not_hit, {"HIT"}), (_prohibition, {"NOT"}), (_avoid_after_a_drive, {"AVOID"}),
              (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}), (_do_so, {"DO_SO"}),
              (_stop_at_a_distance, {"STOP"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}),
-             (_condition_or_time, {"OR"}), (_amount_or_condition, {"OR"}), (_whichever_first, {"FIRST_OF"}),
+             (_condition_or_time, {"OR", "ELAPSED"}), (_amount_or_condition, {"OR"}), (_whichever_first, {"FIRST_OF"}),
              (_shared_unit, {"AND", "OR"}),
              (_assignment, {"EQUAL"}))
