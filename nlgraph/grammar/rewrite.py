@@ -423,6 +423,12 @@ _WHICHEVER_IF_HELP = ("`{amount} or {word} …` does not say when to stop: to st
                       "the condition, write `or until …`")
 
 
+def _opens_clause(term: KeyTerm) -> bool:
+    """Whether what follows `term` starts afresh, with no action of its own before it (a time
+    there bounds nothing: "when 5 seconds or until C", ", for 5 seconds or until C")."""
+    return term.type in ("COMMA", "AND", "ALSO", "OTHERWISE") or term.type in CONDITION_WORDS
+
+
 def _amount_or_condition(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"move forward for 5 seconds or until C" (`wait 5 seconds or until C`): the `or` becomes
     WHICHEVER, whose head stops the action at whichever comes first. With a length or an angle
@@ -439,7 +445,7 @@ def _amount_or_condition(terms: list[KeyTerm]) -> list[KeyTerm]:
                 start -= 1
             amount = " ".join(t.text for t in out[start:unit + 1]).lower()
             word = out[k + 1].text.lower()
-            after_action = start > 0 and out[start - 1].type not in ("COMMA", "AND", "ALSO")
+            after_action = start > 0 and not _opens_clause(out[start - 1])
             if out[k + 1].type in ("WHEN", "IF"):
                 help = _WHICHEVER_IF_HELP
             elif out[unit].type != "SECONDS":
@@ -461,8 +467,8 @@ def _condition_or_time(terms: list[KeyTerm]) -> list[KeyTerm]:
     `_amount_or_condition` makes of a time before `or until`)."""
     out = list(terms)
     for k, term in enumerate(out):
-        if term.type not in ("UNTIL", "WHILE") or k == 0 or out[k - 1].type in ("COMMA", "AND", "ALSO"):
-            continue  # a head that opens the sentence bounds no action before it
+        if term.type not in ("UNTIL", "WHILE") or k == 0 or _opens_clause(out[k - 1]):
+            continue  # a head that opens a clause bounds no action before it
         for j in range(k + 2, len(out) - 2):
             if out[j].type in CONDITION_WORDS | {"COMMA", "OTHERWISE"}:
                 break
