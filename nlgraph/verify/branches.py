@@ -32,8 +32,7 @@ import z3
 from nlgraph.conditions import comparisons, compound_kind, describe
 from nlgraph.instruction import InstructionLike, awaited, source_of, starts_timer, stops_by_itself
 from nlgraph.verify.promela import SENSOR_MAX, SENSOR_MIN, TESTS
-from nlgraph.vocabulary import DRIVE_PER_TICK
-from nlgraph.vocabulary import TIMER_PREFIX
+from nlgraph.vocabulary import DRIVE_PER_TICK, TIMER_PREFIX
 
 UNROLL = 3  # passes of each loop per entry
 MAX_STATES = 200_000  # instruction visits before the search gives up (inconclusive)

@@ -44,11 +44,11 @@ from dataclasses import dataclass
 
 from nlgraph.conditions import comparisons, compound_kind
 from nlgraph.instruction import InstructionLike, awaited, source_of, starts_timer, stops_by_itself
-from nlgraph.vocabulary import DEFAULT_SPEED, TIMER_PREFIX, TOP_SPEED
+from nlgraph.vocabulary import DEFAULT_SPEED, SENSOR_RANGE, TIMER_PREFIX, TOP_SPEED
 
 ENVIRONMENTS = ("static", "free")
 PROPERTIES = ("safety", "pan", "measured", "termination")
-SENSOR_MIN, SENSOR_MAX = 1.0, 160.0
+SENSOR_MIN, SENSOR_MAX = SENSOR_RANGE
 DECELERATION, SAFETY_MARGIN, SENSOR_LATENCY = 40.0, 2.0, 0.1  # as the sim's rover and broker
 NEAR_STEPS = 3  # 1-inch intervals above the stopping distance
 MOTIONS = {"STOPPED": 0, "FORWARD": 1, "BACKWARD": 2, "TURNING": 3, "VEER": 4}
