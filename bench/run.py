@@ -171,22 +171,31 @@ def bench_scale() -> None:
 
 def bench_cold() -> None:
     """`nlgraph check` on a one-line mission, as a new process, against the import floor of its
-    dependencies (lark, nltk, networkx) in the same run: median wall time of 7 of each."""
+    dependencies (lark, nltk, networkx) in the same run: median wall time of 9 of each."""
     import subprocess
     import tempfile
 
-    def median_wall(command: list[str]) -> float:
-        times = []
-        for _ in range(7):
-            started = time.perf_counter()
-            subprocess.run(command, check=False, capture_output=True)
-            times.append(time.perf_counter() - started)
-        return statistics.median(times)
+    # Both with their bytecode written, as `pip install` leaves them: with PYTHONDONTWRITEBYTECODE
+    # set (this machine sets it) an editable checkout compiles nlgraph's 80 modules at every start
+    # (0.1 s), while the dependencies' wheels came compiled; one unmeasured run of each writes it.
+    cache = tempfile.mkdtemp(prefix="nlgraph-pycache-")
+    env = {key: value for key, value in os.environ.items() if key != "PYTHONDONTWRITEBYTECODE"}
+    env["PYTHONPYCACHEPREFIX"] = cache
+
+    def wall(command: list[str]) -> float:
+        started = time.perf_counter()
+        subprocess.run(command, check=False, capture_output=True, env=env)
+        return time.perf_counter() - started
 
     with tempfile.NamedTemporaryFile("w", suffix=".txt", delete=False) as handle:
         handle.write("move forward for 2 seconds\n")
-    floor = median_wall([sys.executable, "-c", "import lark, nltk, networkx"])
-    check = median_wall([sys.executable, "-m", "nlgraph.cli", "check", handle.name])
+    commands = ([sys.executable, "-c", "import lark, nltk, networkx"],
+                [sys.executable, "-m", "nlgraph.cli", "check", handle.name])
+    for command in commands:
+        wall(command)
+    # taken in turns, so a machine that slows down for a while slows both alike
+    times = [[wall(command) for command in commands] for _ in range(9)]
+    floor, check = (statistics.median(column) for column in zip(*times, strict=True))
     print(f"cold:    nlgraph check {check:.3f} s, import floor {floor:.3f} s: x{check / floor:.2f} "
           f"(target <= x1.25: {verdict(check / floor <= 1.25)})")
 
