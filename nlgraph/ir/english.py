@@ -8,6 +8,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 
 from nlgraph.grammar.lexicon import Lexicon
+from nlgraph.grammar.terms import REFUSED
 from nlgraph.ir import nodes as ir
 
 Choose = Callable[[Sequence[str]], str]
@@ -34,19 +35,27 @@ class Writer:
     def __init__(self, lexicon: Lexicon, choose: Choose = _first):
         self.choose = choose
         self.words: dict[tuple[str, str | None], list[str]] = {}
+        self.refused = {phrase for phrase, meaning in lexicon.phrases.items() if meaning and meaning[0][0] == REFUSED}
         for phrase, meaning in sorted(lexicon.phrases.items()):
             if len(meaning) == 1:
                 token, value = meaning[0]
                 self.words.setdefault((token, None), []).append(" ".join(phrase))
                 self.words.setdefault((token, value), []).append(" ".join(phrase))
 
-    def word(self, token: str, value: str | None = None, plain: str | None = None, context_free: bool = False) -> str:
+    def word(self, token: str, value: str | None = None, plain: str | None = None, context_free: bool = False,
+             following: str = "") -> str:
         options = self.words.get((token, value)) or self.words[(token, None)]
+        if following:  # "spin" is a turn, but "spin around" is refused (half a turn or a whole one?)
+            options = [o for o in options if not self._refused_with(o, following)] or options
         if context_free:  # "get the distance to the wall" is the side a pan just faced, in a sentence with one
             options = [o for o in options if not o.startswith(("distance to ", "distance from "))] or options
         if plain is not None:
             options = [plain] + [o for o in options if o != plain]
         return self.choose(options)
+
+    def _refused_with(self, option: str, following: str) -> bool:
+        words = tuple(f"{option} {following}".split())
+        return any(words[:n] in self.refused for n in range(len(option.split()) + 1, len(words) + 1))
 
     def unit(self, unit: str) -> str:
         """A word for an internal unit itself (never one that scales it, such as `feet`)."""
@@ -120,7 +129,8 @@ class Writer:
             return text
         if isinstance(a, ir.Turn):
             subject = self.choose(["", "the car "])
-            text = f"{self.word('TURN', None, 'turn')} {subject}{self.word(a.direction.upper())}"
+            direction = f"{subject}{self.word(a.direction.upper())}"
+            text = f"{self.word('TURN', None, 'turn', following=direction)} {direction}"
             if a.degrees is not None and not (a.direction == "around" and a.degrees == 180):
                 text += f" {self.number(a.degrees)} {self.unit('deg')}"
             if a.seconds is not None:
