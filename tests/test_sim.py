@@ -698,6 +698,42 @@ def test_a_rover_set_down_askew_in_narrow_corridors_finds_the_ball(text, k):
     assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
 
 
+# 54-in mazes with the ball in the middle of a dead end the rover drives straight into: holding the
+# default 20 in from its left wall, the rover's path runs 7 in beside the corridor's middle, into
+# the ball's side; veering toward the wall turns the front cone 8° away from it, so the cone lost the
+# ball at 32 in, `the forward distance is greater than 20 inches` then read the end wall behind it,
+# and only the safety stop kept the rover off the ball (6 of 48 generated mazes of 54 and 58 in)
+@pytest.mark.parametrize("size,maze_seed", [((5, 7), 202), ((6, 6), 202)])
+def test_a_ball_the_front_cone_lost_still_blocks_the_way_ahead(size, maze_seed):
+    from nlgraph.sim.generate import maze, to_world
+
+    world = to_world(maze(*size, 54.0, maze_seed))
+    text = "while the camera can not see the orange ball, follow the maze\nstop\n"
+    s = simulate(compile_mission(text).instructions, world, record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["safety_stops"], s["ball_seen_at_end"]) == ("completed", 0, 0, True), s
+
+
+def test_the_broker_reads_the_way_ahead_as_the_nearest_thing_in_it():
+    """A condition on the forward distance reads a remembered echo in the rover's way when the
+    reading has lost it (by more than the noise), and the reading itself otherwise."""
+    bus = Bus()
+    port = bus.port("test")
+    motion = {"direction": "forward", "speed": 0.0, "pose": (0.0, 0.0, 0.0), "odometer": 0.0}
+    port.advertise("get_movement_data", lambda r: motion)
+    broker = MessageBroker(bus.port("message_broker"), [], 40.0)
+    port.publish("sensors", {"sensor": "ultrasonic", "front": 30.0, "back": 100.0})  # the ball, 35 in from the centre
+    bus.spin()
+    motion.update(pose=(10.0, 0.0, 8.0), odometer=10.0)  # a veer turned the cone 8° off it
+    port.publish("sensors", {"sensor": "ultrasonic", "front": 60.0, "back": 100.0})  # the wall behind it
+    bus.spin()
+    assert broker.live["forward_distance"] == 60.0
+    assert broker.value("forward_distance") == pytest.approx(19.7, abs=0.3)
+    motion.update(direction="stopped")  # what was heard before a stop is forgotten
+    port.publish("sensors", {"sensor": "ultrasonic", "front": 60.0, "back": 100.0})
+    bus.spin()
+    assert broker.value("forward_distance") == 60.0
+
+
 def test_follow_the_maze_sees_a_ball_at_the_end_of_the_last_leg():
     """Blocked at the end of the second leg, the rover looks right, up the last leg, and sees the
     ball at its far end: what the mission's text asks for."""

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from nlgraph.instruction import InstructionLike, awaited
 from nlgraph.sim.align import WALL_OFFSET, WallAlignment
-from nlgraph.sim.echoes import SEEN_THROUGH, SENSOR_OFFSET, EchoMemory
+from nlgraph.sim.echoes import LOST_MARGIN, SEEN_THROUGH, SENSOR_OFFSET, EchoMemory
 from nlgraph.conditions import evaluate
 from nlgraph.kinds import Outcome
 from nlgraph.vocabulary import BROADCAST, TIMER_PREFIX, VARIABLES
@@ -77,6 +77,8 @@ class MessageBroker:
         self.safety_stops = 0
         self.expired: set[int] = set()  # instructions whose timer has run out (the live values timer_N)
         self.echoes = {"forward_distance": EchoMemory(), "back_distance": EchoMemory()}
+        # what that memory holds in the rover's way, as far from the sensor as a reading is (None: nothing)
+        self.remembered: dict[str, float | None] = {"forward_distance": None, "back_distance": None}
         self.pan_side = 0  # +1 or -1: the last pan instruction turned the pan head left or right
         self.alignment = WallAlignment()
         port.subscribe("sensors", self.on_sensors)
@@ -109,6 +111,7 @@ class MessageBroker:
         for sensor, memory in self.echoes.items():  # a memory lasts one drive in one direction (below)
             if direction != GUARDED_WHEN[sensor]:
                 memory.clear()
+                self.remembered[sensor] = None
         if direction == "turning":
             guards = (("forward_distance", PIVOT_CLEARANCE), ("back_distance", PIVOT_CLEARANCE))
             if self.pan_side:
@@ -121,7 +124,7 @@ class MessageBroker:
             stopping = SAFETY_MARGIN + speed * SENSOR_LATENCY + speed * speed / (2 * self.deceleration)
             guard = "forward_distance" if direction == "forward" else "back_distance"
             guards = ((guard, stopping),)
-            remembered = self._remembered_ahead(guard, motion)
+            remembered = self.remembered[guard] = self._remembered_ahead(guard, motion)
             if remembered is not None and remembered < stopping and self.live[guard] > remembered + SEEN_THROUGH:
                 self._safety_stop(guard, remembered, remembered=True)
                 return
@@ -191,6 +194,12 @@ class MessageBroker:
         if isinstance(name, bool) or not isinstance(name, str):
             return name
         if name in BROADCAST:
+            remembered = self.remembered.get(name)
+            if remembered is not None and remembered < self.live[name] - LOST_MARGIN:
+                # the nearest thing in the rover's way: the cone, narrower than the rover for its first
+                # 27 in, loses a ball just off the path that it heard from afar (a veer turns it 8° off
+                # too), and `while the forward distance is greater than 20 inches` drove into it
+                return min(self.live[name], remembered)
             return self.live[name]
         if name.startswith(TIMER_PREFIX):
             return name[len(TIMER_PREFIX):].isdigit() and int(name[len(TIMER_PREFIX):]) in self.expired
