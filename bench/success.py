@@ -2,8 +2,8 @@
 
 Every thesis mission in its world and in variants nobody shaped for it (corridors 25 % narrower
 and wider, wall ends jittered; in the mazes the rover also set down 5-15° askew), over N seeds; and
-table 6.7's follow-the-maze mission in generated perfect mazes (5 x 5 cells) of three corridor
-widths (36, 48 and 60 in) and ones of each width set down askew, as written, as the bare
+table 6.7's follow-the-maze mission in generated perfect mazes (5 x 5 cells) of four corridor
+widths (36, 48, 54 and 60 in) and ones of each width set down askew, as written, as the bare
 `while the camera can not see the orange ball, follow the maze`, and as `follow the left wall` and
 `follow the right wall` until the camera sees the ball. A mission runs on the rover it was written
 for, as `nlgraph run` drives it (table 6.3's `# turning-radius: 10`: the thesis's car, whose turns
@@ -57,7 +57,9 @@ def askew(seed: int) -> float:
     """Degrees the start is turned by in the askew column: 5, 10 or 15, either way, by seed."""
     return (5.0 + 5.0 * (seed % 3)) * (1.0 if seed % 2 == 0 else -1.0)
 
-MAZE_WIDTHS = (36.0, 48.0, 60.0)  # the narrowest, the thesis's and the widest the issue names
+# the narrowest, the thesis's and the widest the issue names, and 54 in: there a rover holding 20 in
+# from its wall runs beside the middle of a dead end, where the ball is, and once drove on at it
+MAZE_WIDTHS = (36.0, 48.0, 54.0, 60.0)
 MAZE_MISSION = "table_6_7_maze1_path3"
 # missions written here rather than taken from the thesis: no pan, no measurement first, so each
 # macro sets itself up; the wall followers keep one hand on the wall (the right hand is the other rule)
