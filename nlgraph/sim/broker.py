@@ -199,7 +199,7 @@ class MessageBroker:
                 # the nearest thing in the rover's way: the cone, narrower than the rover for its first
                 # 27 in, loses a ball just off the path that it heard from afar (a veer turns it 8° off
                 # too), and `while the forward distance is greater than 20 inches` drove into it
-                return min(self.live[name], remembered)
+                return remembered
             return self.live[name]
         if name.startswith(TIMER_PREFIX):
             return name[len(TIMER_PREFIX):].isdigit() and int(name[len(TIMER_PREFIX):]) in self.expired
