@@ -141,6 +141,11 @@ _ABOUT_A_NUMBER = ("before a number this reads as \"roughly\", which nlgraph doe
                    "half turn (180°), and for an angle say which way and how far: `turn left 45 degrees`")
 
 
+_BEHIND_A_MOTION = ("after a motion, `behind` may name a place behind something (nlgraph goes to no place by itself) "
+                    "or the way back: to drive backward say `move backward` or `back up`; `behind` tells where a wall is "
+                    "(`until the wall behind is 10 inches away`)")
+
+
 def _roughly(words, j: int) -> bool:
     """A number of degrees (or none) after `around`/`about`: "turn about 45 degrees" means roughly
     45, not a half turn. A count ("turn around 3 times") and 180 itself are a half turn."""
@@ -600,6 +605,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 meaning = ((REFUSED, _DONE_IN_BLOCK_HELP),)  # after the loop, or after its last action?
             if meaning == (("AROUND", "around"),) and _roughly(words, i + n):
                 meaning = ((REFUSED, _ABOUT_A_NUMBER),)  # "turn about 45 degrees": roughly, not a half turn
+            if phrase[0] == "behind" and terms and terms[-1].type == "MOVE":
+                meaning = ((REFUSED, _BEHIND_A_MOTION),)  # "go behind the car": to a place, or backward?
             span = span_of(words[i][1], words[i + n - 1][2])
             text = source.text[span.start:span.end]
             if meaning and meaning[0][0] == REFUSED and phrase == ("distance",) or \

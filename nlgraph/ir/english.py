@@ -121,7 +121,8 @@ class Writer:
         if isinstance(a, ir.UsePhrase):
             return a.name
         if isinstance(a, ir.Move):
-            text = f"{self.word('MOVE', None, 'move')} {self.word(a.direction.upper())}"
+            way = [w for w in self.words[(a.direction.upper(), None)] if not w.startswith("behind")]  # a place, after a motion
+            text = f"{self.word('MOVE', None, 'move')} {self.choose(way)}"
             if a.seconds is not None:
                 text += f" for {self.number(a.seconds)} {self.unit('s')}"
             if a.inches is not None:
