@@ -18,7 +18,7 @@ from nlgraph.sim.align import WALL_OFFSET, WallAlignment
 from nlgraph.sim.echoes import LOST_MARGIN, SEEN_THROUGH, SENSOR_OFFSET, EchoMemory
 from nlgraph.conditions import evaluate
 from nlgraph.kinds import Outcome
-from nlgraph.vocabulary import BROADCAST, TIMER_PREFIX, VARIABLES
+from nlgraph.vocabulary import BROADCAST, SENSOR_RANGE, TIMER_PREFIX, VARIABLES
 
 MAX_PER_TICK = 500
 SAFETY_MARGIN = 2.0  # inches kept between the rover and what its sensor sees when it stops
@@ -199,7 +199,7 @@ class MessageBroker:
                 # the nearest thing in the rover's way: the cone, narrower than the rover for its first
                 # 27 in, loses a ball just off the path that it heard from afar (a veer turns it 8° off
                 # too), and `while the forward distance is greater than 20 inches` drove into it
-                return remembered
+                return max(SENSOR_RANGE[0], remembered)  # a distance reads 1-160 in, as the verifier's model has it
             return self.live[name]
         if name.startswith(TIMER_PREFIX):
             return name[len(TIMER_PREFIX):].isdigit() and int(name[len(TIMER_PREFIX):]) in self.expired
