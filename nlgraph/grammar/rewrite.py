@@ -483,7 +483,7 @@ def _condition_or_time(terms: list[KeyTerm]) -> list[KeyTerm]:
                 after += 1
             if after == len(out) or out[after].type in ("COMMA", "AND", "FIRST_OF"):
                 whichever = KeyTerm("WHICHEVER", "or", term.span, out[j].text)
-                return out[:k] + out[number:number + 2] + [whichever] + out[k:j] + out[after:]
+                return _refuse_elapsed(out[:k] + out[number:number + 2] + [whichever] + out[k:j] + out[after:])
     return _refuse_elapsed(out)
 
 
