@@ -377,3 +377,13 @@ def test_a_source_that_is_not_an_object_does_not_break_the_wait_in_a_loop_rule()
     for odd in (3.5, True, "text", None, [1]):
         edited = [{**ins, "source": odd} for ins in instructions]
         assert "V212" in codes(edited)
+
+
+def test_a_wait_a_timer_also_ends_can_end_while_nothing_moves():
+    """`wait 5 seconds or until the camera sees the ball` waits while its timer runs and the ball is
+    unseen: the timer ends it, so V203 says nothing; a timer only `or`-ed into the test ends nothing."""
+    instructions = program("wait 5 seconds or until the camera sees the ball")
+    assert "V203" not in codes(instructions)
+    edited = [{**ins, "parameters": {"count": 0, "any": ins["parameters"]["all"]}} if ins["inst_type"] == "loop_wait"
+              else ins for ins in instructions]
+    assert "V203" in codes(edited)

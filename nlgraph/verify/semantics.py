@@ -319,8 +319,11 @@ def waits_in_loops(flow: Flow) -> Findings:
 
 
 def _timed_wait(ins: InstructionLike) -> bool:
-    """A wait that a timer also ends ("… for 5 seconds or until C"): it cannot outlast its time."""
-    return any(name.startswith(TIMER_PREFIX) for name in _vars(ins))
+    """A wait that a timer also ends ("… for 5 seconds or until C": it waits while the timer runs
+    and C does not hold), so it cannot outlast its time. A timer only `or`-ed in ends nothing."""
+    params = ins["parameters"]
+    held = params["all"] if "all" in params else [params]
+    return any(isinstance(part, dict) and str(part.get("param_1", "")).startswith(TIMER_PREFIX) for part in held)
 
 
 @rule("V203", W, "a loop_wait that nothing can end")
