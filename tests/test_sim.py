@@ -728,10 +728,29 @@ def test_the_broker_reads_the_way_ahead_as_the_nearest_thing_in_it():
     bus.spin()
     assert broker.live["forward_distance"] == 60.0
     assert broker.value("forward_distance") == pytest.approx(19.7, abs=0.3)
-    motion.update(direction="stopped")  # what was heard before a stop is forgotten
+    motion.update(direction=None, speed=0.0)  # a stop turns nothing: the ball is still in the way
+    port.publish("sensors", {"sensor": "ultrasonic", "front": 60.0, "back": 100.0})
+    bus.spin()
+    assert broker.value("forward_distance") == pytest.approx(19.7, abs=0.3)
+    motion.update(direction="turning")  # what was heard before a turn is forgotten
     port.publish("sensors", {"sensor": "ultrasonic", "front": 60.0, "back": 100.0})
     bus.spin()
     assert broker.value("forward_distance") == 60.0
+
+
+def test_a_box_corner_beside_the_path_is_remembered_between_short_steps():
+    """A random walk in 6-in steps heads south past a box whose corner juts 0.3 in into the rover's
+    path: the cone, narrower than the rover, loses the corner 26 in off and then hears the box's
+    side, along the path, at 25 in, so `if the forward distance is less than 25 inches` read 25.x
+    on every step. The echo memory kept the corner while the rover drove, but forgot it at each
+    stop between steps, and the rover drove into it; kept through a stop, the test reads it."""
+    from nlgraph.sim.generate import room, to_world
+
+    text = ("until the camera sees the orange ball, if the forward distance is less than 25 inches, turn right. "
+            "otherwise, move forward 6 inches\nstop\n")
+    s = simulate(compile_mission(text).instructions, to_world(room(240.0, 240.0, 4, 3)), seed=3,
+                 record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["ball_seen_at_end"]) == ("completed", 0, True), s
 
 
 def test_follow_the_maze_sees_a_ball_at_the_end_of_the_last_leg():

@@ -108,8 +108,12 @@ class MessageBroker:
         turn in place sweeps the rover's corners past its ends, so both ends must have room."""
         direction = motion["direction"]
         guards: tuple[tuple[str, float], ...]
-        for sensor, memory in self.echoes.items():  # a memory lasts one drive in one direction (below)
-            if direction != GUARDED_WHEN[sensor]:
+        for sensor, memory in self.echoes.items():  # a memory lasts while the rover drives one way (below)
+            if direction is None:
+                # a stop between two steps the same way: what is still in the way is what a test
+                # between them reads; a ping from where the last one was adds nothing to the memory
+                self.remembered[sensor] = self._remembered_ahead(sensor, motion, hear=False) if memory.points else None
+            elif direction != GUARDED_WHEN[sensor]:
                 memory.clear()
                 self.remembered[sensor] = None
         if direction == "turning":
@@ -152,18 +156,19 @@ class MessageBroker:
         if wall_off is not None:
             self.port.call("set_movement_data", {"set_param": WALL_OFFSET, "value": wall_off})
 
-    def _remembered_ahead(self, guard: str, motion: dict) -> float | None:
+    def _remembered_ahead(self, guard: str, motion: dict, hear: bool = True) -> float | None:
         """How far ahead a thing lies that the guarding sensor heard earlier and that is in the rover's
         way, though the sensor's narrow cone no longer hears it (nlgraph/sim/echoes.py). The memory
-        lasts while the rover drives on that way: what it heard before a turn or a stop is
-        forgotten, because the arcs hold points where nothing may be that only a later ping from
-        the same way can rub out."""
+        lasts while the rover drives on that way, stops included (a stop turns nothing): what it
+        heard before a turn or a drive the other way is forgotten, because the arcs hold points
+        where nothing may be that only a later ping from the same way can rub out."""
         x, y, heading = motion["pose"]
         facing = heading if guard == "forward_distance" else heading + 180.0
         a = math.radians(facing)
         sx, sy = x + SENSOR_OFFSET * math.cos(a), y + SENSOR_OFFSET * math.sin(a)
         memory = self.echoes[guard]
-        memory.hear(sx, sy, facing, float(self.live[guard]), motion["odometer"])
+        if hear:
+            memory.hear(sx, sy, facing, float(self.live[guard]), motion["odometer"])
         return memory.ahead(sx, sy, facing)
 
     def _safety_stop(self, guard: str, distance: float, remembered: bool = False) -> None:
