@@ -173,6 +173,28 @@ def test_a_motion_the_speed_set_to_0_keeps_from_moving(mission, warned_lines):
     assert all("set the speed to 50" in d.help for d in found)
 
 
+@pytest.mark.parametrize("mission, warned_lines", [
+    ("pan the camera left\nget the left distance\nset the measurement value to the left distance", []),
+    ("pan the camera left\nget the left distance\nmove forward 2 feet\nset the measurement value to the left distance",
+     [4]),
+    ("pan the camera left\nget the left distance\nturn left\nget the left distance\n"
+     "set the measurement value to the left distance", []),  # measured afresh after the turn
+    ("pan the camera left\nget the left distance\nstop\nset the measurement value to the left distance", []),
+    ("pan the camera left\nget the left distance\nif the forward distance is less than 20 inches, turn left\n"
+     "set the measurement value to the left distance", [4]),  # on the path that turned
+    # table 6.9's: the loop measured, then drove on; the stop after it moved nothing new, the drive did
+    ("pan the camera left\nget the left distance\nwhile the left distance is greater than 30 inches, get the left "
+     "distance, move forward\nstop\nset the measurement value to the left distance", [5]),
+])
+def test_a_set_that_copies_a_reading_taken_before_the_rover_moved(mission, warned_lines):
+    """Table 6.9 in corridors 25 % narrower set its wall-following distance from the reading its
+    loop took as the wall resumed, the cone catching the wall's end at a slant 25 in off, not from
+    the 17 in the rover stopped at: it drifted 11 in off the corridor's middle and a pivot stopped."""
+    found = [d for d in verify_instructions(program(mission)) if d.code == "V214"]
+    assert [d.span.line for d in found] == warned_lines
+    assert all("`get the left distance` before this sentence" in d.help for d in found)
+
+
 def test_wait_with_nothing_moving():
     assert "V203" in codes(program("when the car is 30 inches from the wall, stop"))
     assert "V203" not in codes(program("move forward\nwhen the car is 30 inches from the wall, stop"))

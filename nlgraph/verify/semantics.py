@@ -463,6 +463,47 @@ def motions_have_speed(flow: Flow) -> Findings:
                               "own, e.g. `move forward 2 feet at 30 percent`")
 
 
+def _moved_since_measured(graph: ProgramGraph) -> list[frozenset]:
+    """The measured distances each instruction may start with that the rover has moved since, on
+    some path: a motion (not a stop) after the last GET of each makes it an earlier place's reading."""
+    stale: list[frozenset | None] = [None] * len(graph.instructions)  # None: not reached yet
+    stale[0] = frozenset()
+    queue = deque([0])
+    while queue:
+        node = queue.popleft()
+        ins = graph.instructions[node]
+        out = stale[node] or frozenset()
+        movement = ins.get("movement") if ins["inst_type"] == "run" else None
+        if ins["inst_type"] == "get":
+            out = out - {ins["parameters"]["get_param"]}
+        elif isinstance(movement, dict) and movement.get("direction") != "stop":
+            out = _HELD_READINGS
+        for target, _ in graph.succ[node]:
+            before = stale[target] if target >= 0 else None
+            if target >= 0 and (before is None or not out <= before):
+                stale[target] = out if before is None else before | out
+                queue.append(target)
+    return [facts or frozenset() for facts in stale]
+
+
+_HELD_READINGS = frozenset(name for name in SENSED_DISTANCES if not is_live(name))  # what only a GET measures
+
+
+@rule("V214", W, "a SET that copies a distance measured before the rover last moved, on some path")
+def set_copies_a_reading_of_here(flow: Flow) -> Findings:
+    sets = [(index, ins) for index, ins in flow.reached_of("set") if ins["parameters"].get("value") in _HELD_READINGS]
+    if not sets:
+        return  # (the flow below only for the programs that copy a reading)
+    stale = _moved_since_measured(flow.graph)
+    for index, ins in sets:
+        name = ins["parameters"]["value"]
+        if name in stale[index] and name in (flow.defined[index] or ()):
+            yield index, warn("V214", f"on some path here the rover has moved since {_words(name)} was last "
+                              f"measured, so this copies that earlier reading, not {_words(name)} here",
+                              flow.graph.span(index), f"measure it here first: `get {_words(name)}` before this "
+                              "sentence")
+
+
 @rule("V209", W, "a wait for a sensed distance to equal a number, which the rover can pass between two pings")
 def waits_for_equal(flow: Flow) -> Findings:
     for index, ins in flow.reached_of("loop_wait"):
@@ -480,7 +521,7 @@ def waits_for_equal(flow: Flow) -> Findings:
 
 SEMANTIC_RULES = (measured_before_read, pan_faces_the_side_read, units_match, tests_can_differ,
                   loop_conditions_change, loops_can_end, waits_in_loops, waits_can_end, ends_stopped, motions_happen,
-                  motions_last, motions_have_speed, waits_for_equal)
+                  motions_last, motions_have_speed, waits_for_equal, set_copies_a_reading_of_here)
 
 
 def check_semantics(graph: ProgramGraph) -> list[Diagnostic]:
