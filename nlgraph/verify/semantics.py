@@ -463,27 +463,23 @@ def motions_have_speed(flow: Flow) -> Findings:
                               "own, e.g. `move forward 2 feet at 30 percent`")
 
 
-def _moved_since_measured(graph: ProgramGraph) -> list[frozenset]:
-    """The measured distances each instruction may start with that the rover has moved since, on
-    some path: a motion (not a stop) after the last GET of each makes it an earlier place's reading."""
-    stale: list[frozenset | None] = [None] * len(graph.instructions)  # None: not reached yet
-    stale[0] = frozenset()
+def _moved_since_measured(flow: Flow, name: str) -> list[bool]:
+    """Whether, on some path to each instruction, the rover has moved since `name` was last
+    measured: a motion (not a stop) after the last GET of it makes it an earlier place's reading."""
+    succ, effects, instructions = flow.graph.succ, flow.effects, flow.graph.instructions
+    stale: list[bool | None] = [None] * len(effects)  # None: not reached yet
+    stale[0] = False
     queue = deque([0])
-    while queue:
+    while queue:  # (each instruction is queued at most twice: reached, then found stale)
         node = queue.popleft()
-        ins = graph.instructions[node]
-        out = stale[node] or frozenset()
-        movement = ins.get("movement") if ins["inst_type"] == "run" else None
-        if ins["inst_type"] == "get":
-            out = out - {ins["parameters"]["get_param"]}
-        elif isinstance(movement, dict) and movement.get("direction") != "stop":
-            out = _HELD_READINGS
-        for target, _ in graph.succ[node]:
-            before = stale[target] if target >= 0 else None
-            if target >= 0 and (before is None or not out <= before):
-                stale[target] = out if before is None else before | out
+        stores, _, motion = effects[node]  # (a GET or a SET stores: only a GET measures a held reading)
+        moves = motion is MOVING or (motion is STOPPED and instructions[node]["movement"].get("direction") != "stop")
+        out = (bool(stale[node]) and stores != name) or moves
+        for target, _ in succ[node]:
+            if target >= 0 and (stale[target] is None or (out and not stale[target])):
+                stale[target] = out
                 queue.append(target)
-    return [facts or frozenset() for facts in stale]
+    return [bool(fact) for fact in stale]
 
 
 _HELD_READINGS = frozenset(name for name in SENSED_DISTANCES if not is_live(name))  # what only a GET measures
@@ -494,10 +490,10 @@ def set_copies_a_reading_of_here(flow: Flow) -> Findings:
     sets = [(index, ins) for index, ins in flow.reached_of("set") if ins["parameters"].get("value") in _HELD_READINGS]
     if not sets:
         return  # (the flow below only for the programs that copy a reading)
-    stale = _moved_since_measured(flow.graph)
+    stale = {name: _moved_since_measured(flow, name) for name in {ins["parameters"]["value"] for _, ins in sets}}
     for index, ins in sets:
         name = ins["parameters"]["value"]
-        if name in stale[index] and name in (flow.defined[index] or ()):
+        if stale[name][index] and name in (flow.defined[index] or ()):
             yield index, warn("V214", f"on some path here the rover has moved since {_words(name)} was last "
                               f"measured, so this copies that earlier reading, not {_words(name)} here",
                               flow.graph.span(index), f"measure it here first: `get {_words(name)}` before this "
