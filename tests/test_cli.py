@@ -235,3 +235,12 @@ def test_check_loads_only_what_it_uses(tmp_path):
              "or m.startswith(('nlgraph.cli.', 'nlgraph.sim', 'nlgraph.verify.promela'))))")
     out = subprocess.run([sys.executable, "-c", probe, str(mission)], capture_output=True, text=True, check=True).stdout
     assert out.splitlines()[-1] == "['nlgraph.cli.check', 'nlgraph.cli.common', 'nlgraph.cli.main']"
+
+
+def test_run_names_a_world_without_a_description_alone(tmp_path, capsys):
+    world = tmp_path / "bare.yaml"
+    world.write_text("walls:\n  - [0, 0, 100, 0]\nstart: {x: 10, y: 10, heading: 0}\n", encoding="utf-8")
+    mission = tmp_path / "m.txt"
+    mission.write_text("move forward for 1 second\nstop\n", encoding="utf-8")
+    assert main(["run", str(mission), "--world", str(world)]) == 0
+    assert "\nworld     bare\n" in capsys.readouterr().out
