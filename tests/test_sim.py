@@ -329,6 +329,25 @@ def test_a_turn_in_place_beside_a_wall_stops_when_the_pan_sensor_hears_it_within
             assert (s["outcome"], s["safety_stops"]) == ("completed", 0), s
 
 
+@pytest.mark.parametrize("clearance, stops", [(6.1, True), (8.5, False)])
+def test_a_turn_in_place_stops_for_a_wall_the_pan_head_heard_before_it_looked_away(clearance, stops):
+    """A follow looks to its other side before it turns: the pan head heard the wall on the left,
+    6.1 in from the rover's centre, then turned right, and the turn met the wall no sensor faced
+    (in a 32-in generated maze). What the head heard at a side, at rest there, holds for a turn in
+    place while the rover's centre stays within 2 in of where it heard it."""
+    world = parse_world(ROOM_WITH_THE_ROVER_BACKED_UP.replace("{{x: 120, y: {y}, heading: 90}}",
+                                                              f"{{x: {0.5 + clearance}, y: 120, heading: 90}}"), "w.yaml")
+    mission = "pan the camera left. wait 1 second. pan the camera right. turn right 90 degrees."
+    for seed in range(3):
+        s = simulate(compile_mission(mission).instructions, world, seed=seed, record_trace=False).summary
+        assert s["collisions"] == 0, s
+        if stops:
+            assert (s["outcome"], s["safety_stop"]["sensor"], s["safety_stop"]["remembered"]) == \
+                ("safety_stop", "pan", True), s
+        else:
+            assert (s["outcome"], s["safety_stops"]) == ("completed", 0), s
+
+
 def test_a_large_world_gives_a_run_more_time():
     """A maze of 7 x 6 cells is searched wall by wall: 300 s was too short to reach its far dead end.
     The default time grows with the walls; the thesis's worlds keep about 300 s."""

@@ -252,7 +252,8 @@ def _print_summary(summary: dict, instructions: Sequence[InstructionLike], world
     stop = summary.get("safety_stop")
     if stop:
         text = source_of(instructions[stop["inst"]]).get("text", "") if 0 <= stop["inst"] < len(instructions) else ""
-        print(f"safety    stopped {stop['distance_in']:.1f} in from an obstacle ({stop['sensor']} sensor) during "
+        heard = ", heard earlier" if stop.get("remembered") else ""  # (out of that sensor's reach by now)
+        print(f"safety    stopped {stop['distance_in']:.1f} in from an obstacle ({stop['sensor']} sensor{heard}) during "
               f"instruction {stop['inst']}: {text!r}")
     if "collision_inst" in summary:
         inst = summary["collision_inst"]

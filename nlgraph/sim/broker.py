@@ -32,6 +32,10 @@ PIVOT_CLEARANCE = 1.3 + 3 * 0.3
 # hears that side's wall from 2 in ahead of the centre, about as far as from the centre: nearer
 # than this (and the noise), a turn in place would meet that wall.
 PIVOT_SIDE_CLEARANCE = 6.3 + 3 * 0.3
+# What the pan head heard at a side, at rest there, holds for a turn in place after it has turned
+# away (a follow looks to its other side before it turns), while the rover's centre stays this near
+# where it was heard: a turn in place brings no wall nearer the centre.
+SIDE_KEPT = 2.0
 GUARDED_WHEN = {"forward_distance": "forward", "back_distance": "backward"}  # the sensor that faces the motion
 
 
@@ -80,6 +84,7 @@ class MessageBroker:
         # what that memory holds in the rover's way, as far from the sensor as a reading is (None: nothing)
         self.remembered: dict[str, float | None] = {"forward_distance": None, "back_distance": None}
         self.pan_side = 0  # +1 or -1: the last pan instruction turned the pan head left or right
+        self.side_heard: dict[int, tuple[float, float, float]] = {}  # side -> (pan reading, x, y) it was last heard at
         self.alignment = WallAlignment()
         port.subscribe("sensors", self.on_sensors)
 
@@ -93,6 +98,7 @@ class MessageBroker:
                 motion = self.port.call("get_movement_data", {})
                 self._safety(motion)
                 self._align(motion)
+                self._hear_side(motion)
         elif sensor == "ball":
             self.live["ball_seen"] = bool(message["seen"])
         elif sensor in ("timer", "movement", "pan"):
@@ -122,6 +128,11 @@ class MessageBroker:
                 side = float(self.port.call("get_ultrasonic_data", {"param": "pan"}))
                 if side < PIVOT_SIDE_CLEARANCE:
                     self._safety_stop("pan", side)
+                    return
+            x, y, _ = motion["pose"]
+            for side_heard, (heard, hx, hy) in self.side_heard.items():
+                if side_heard != self.pan_side and heard < PIVOT_SIDE_CLEARANCE and math.hypot(x - hx, y - hy) < SIDE_KEPT:
+                    self._safety_stop("pan", heard, remembered=True)
                     return
         elif direction in ("forward", "backward"):
             speed = abs(motion["speed"])
@@ -155,6 +166,12 @@ class MessageBroker:
                                        motion["held_heading"], motion["mode"] != "forward")
         if wall_off is not None:
             self.port.call("set_movement_data", {"set_param": WALL_OFFSET, "value": wall_off})
+
+    def _hear_side(self, motion: dict) -> None:
+        """Keep what the pan head hears at the side it has come to rest at, and where (`SIDE_KEPT`)."""
+        if self.outcome is None and self.pan_side and not (self.pending and "pan" in self.pending) and "pose" in motion:
+            x, y, _ = motion["pose"]
+            self.side_heard[self.pan_side] = (float(self.port.call("get_ultrasonic_data", {"param": "pan"})), x, y)
 
     def _remembered_ahead(self, guard: str, motion: dict, hear: bool = True) -> float | None:
         """How far ahead a thing lies that the guarding sensor heard earlier and that is in the rover's
