@@ -987,6 +987,24 @@ def test_table_6_9_set_down_askew_in_maze2_reaches_the_goal():
     s = simulate(mission("table_6_9_maze2_path2").instructions, world, seed=0, record_trace=False).summary
     assert (s["outcome"], s["collisions"], s["goal_reached"]) == ("completed", 0, True), s
 
+def test_table_6_9_measured_afresh_as_v214_asks_holds_the_corridor_s_middle():
+    """In corridors 25 % narrower (seed 11) table 6.9's sets copied its loop's last reading, 25.3
+    in where the rover stood 16.6 in off the wall: it drifted 11 in toward the far wall and its last
+    pivot stopped 1 in from it. With `get the left distance` before each set, as V214's help says,
+    it reaches the goal (100/100 over the matrix's maze 2 columns, 99/100 as the thesis wrote it)."""
+    from nlgraph.sim.generate import to_world, variant
+
+    lines = (ROOT / "corpus" / "table_6_9_maze2_path2.txt").read_text(encoding="utf-8").splitlines()
+    sets = [i for i, line in enumerate(lines) if line == "set the measurement value to the left distance"][1:]
+    for i in reversed(sets):
+        lines.insert(i, "get the left distance")
+    compiled = compile_mission("\n".join(lines) + "\n")
+    assert "V214" not in [d.code for d in compiled.diagnostics]
+    world = to_world(variant(load_world("maze2"), 0.75, 0.0, seed=11))
+    s = simulate(compiled.instructions, world, seed=11, record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["goal_reached"]) == ("completed", 0, True), s
+
+
 def _pings_along(alignment, wall_heading, side=1, veering=True, start=20.0, travel=40.0, jump_at=None):
     """Pings of the pan sensor turned to `side` while the rover drives on along heading 0 beside a
     wall that runs `wall_heading` degrees off it; what the alignment says at the end."""
