@@ -348,6 +348,26 @@ def test_a_turn_in_place_stops_for_a_wall_the_pan_head_heard_before_it_looked_aw
             assert (s["outcome"], s["safety_stops"]) == ("completed", 0), s
 
 
+@pytest.mark.parametrize("beside, stops", [(4.0, True), (8.0, False)])
+def test_a_turn_in_place_stops_for_a_box_corner_the_front_cone_heard_on_the_way(beside, stops):
+    """A box's corner `beside` in to the left of the rover's path: the front cone hears it from
+    35 in off and loses it, the rover drives on past it with 0.3 in to spare, and a turn in place
+    there swung a corner into it (a random walk in a generated room). What the cone heard on the
+    drive, within the corners' sweep of the rover's centre, stops the turn; 8 in off, it runs."""
+    world = parse_world("walls:\n  - [0, 0, 200, 0]\n  - [200, 0, 200, 200]\n  - [200, 200, 0, 200]\n"
+                        f"  - [0, 200, 0, 0]\nboxes:\n  - {{x: 60, y: {50 + beside}, width: 30, height: 30}}\n"
+                        "start: {x: 20, y: 50, heading: 0}\n", "w.yaml")
+    for seed in range(3):
+        s = simulate(compile_mission("move forward 40 inches. turn left 90 degrees.").instructions, world, seed=seed,
+                     record_trace=False).summary
+        assert s["collisions"] == 0, s
+        if stops:
+            assert (s["outcome"], s["safety_stop"]["sensor"], s["safety_stop"]["remembered"]) == \
+                ("safety_stop", "front", True), s
+        else:
+            assert (s["outcome"], s["safety_stops"]) == ("completed", 0), s
+
+
 def test_a_large_world_gives_a_run_more_time():
     """A maze of 7 x 6 cells is searched wall by wall: 300 s was too short to reach its far dead end.
     The default time grows with the walls; the thesis's worlds keep about 300 s."""

@@ -114,6 +114,7 @@ class MessageBroker:
         turn in place sweeps the rover's corners past its ends, so both ends must have room."""
         direction = motion["direction"]
         guards: tuple[tuple[str, float], ...]
+        swept = self._remembered_in_the_sweep(motion) if direction == "turning" else None
         for sensor, memory in self.echoes.items():  # a memory lasts while the rover drives one way (below)
             if direction is None:
                 # a stop between two steps the same way: what is still in the way is what a test
@@ -122,6 +123,9 @@ class MessageBroker:
             elif direction != GUARDED_WHEN[sensor]:
                 memory.clear()
                 self.remembered[sensor] = None
+        if swept is not None:
+            self._safety_stop(*swept, remembered=True)
+            return
         if direction == "turning":
             guards = (("forward_distance", PIVOT_CLEARANCE), ("back_distance", PIVOT_CLEARANCE))
             if self.pan_side:
@@ -166,6 +170,17 @@ class MessageBroker:
                                        motion["held_heading"], motion["mode"] != "forward")
         if wall_off is not None:
             self.port.call("set_movement_data", {"set_param": WALL_OFFSET, "value": wall_off})
+
+    def _remembered_in_the_sweep(self, motion: dict) -> tuple[str, float] | None:
+        """(sensor, inches from the rover's centre) of a thing an end sensor heard on the drive
+        before a turn in place that lies within its corners' sweep: the rover drove past it, out of
+        the cone, and the turn swings a corner into it."""
+        x, y, _ = motion["pose"]
+        for sensor, memory in self.echoes.items():
+            near = min((math.hypot(px - x, py - y) for px, py, _ in memory.points), default=PIVOT_SIDE_CLEARANCE)
+            if near < PIVOT_SIDE_CLEARANCE:
+                return sensor, near
+        return None
 
     def _hear_side(self, motion: dict) -> None:
         """Keep what the pan head hears at the side it has come to rest at, and where (`SIDE_KEPT`)."""
