@@ -96,9 +96,11 @@ class MessageBroker:
             self.live["back_distance"] = message["back"]
             if self.outcome is None:
                 motion = self.port.call("get_movement_data", {})
-                self._safety(motion)
-                self._align(motion)
-                self._hear_side(motion)
+                # the pan sensor is asked once a ping, and only with the head turned to a side
+                side = float(self.port.call("get_ultrasonic_data", {"param": "pan"})) if self.pan_side else None
+                self._safety(motion, side)
+                self._align(motion, side)
+                self._hear_side(motion, side)
         elif sensor == "ball":
             self.live["ball_seen"] = bool(message["seen"])
         elif sensor in ("timer", "movement", "pan"):
@@ -107,7 +109,7 @@ class MessageBroker:
             if self.pending is not None and message.get("inst_count") == self.pc and sensor in self.pending:
                 self.pending[sensor] = True
 
-    def _safety(self, motion: dict) -> None:
+    def _safety(self, motion: dict, side: float | None) -> None:
         """Stop before a collision. Driving forward (veers too), the front sensor guards; reversing,
         the back one; the distance needed grows with speed (reaction plus braking distance), and
         it holds for what that sensor heard earlier and its cone has lost (`_remembered_ahead`). A
@@ -128,11 +130,9 @@ class MessageBroker:
             return
         if direction == "turning":
             guards = (("forward_distance", PIVOT_CLEARANCE), ("back_distance", PIVOT_CLEARANCE))
-            if self.pan_side:
-                side = float(self.port.call("get_ultrasonic_data", {"param": "pan"}))
-                if side < PIVOT_SIDE_CLEARANCE:
-                    self._safety_stop("pan", side)
-                    return
+            if side is not None and side < PIVOT_SIDE_CLEARANCE:
+                self._safety_stop("pan", side)
+                return
             x, y, _ = motion["pose"]
             for side_heard, (heard, hx, hy) in self.side_heard.items():
                 if side_heard != self.pan_side and heard < PIVOT_SIDE_CLEARANCE and math.hypot(x - hx, y - hy) < SIDE_KEPT:
@@ -154,18 +154,17 @@ class MessageBroker:
                 self._safety_stop(guard, self.live[guard])
                 return
 
-    def _align(self, motion: dict) -> None:
+    def _align(self, motion: dict, side: float | None) -> None:
         """While a follow drives on with the pan head turned to a side, tell the movement node how
         far the wall it hears there runs off the heading straight moves hold (nlgraph/sim/align.py)."""
         # (a movement node that reports no mode or held heading, as a stand-in may not, is never aligned)
         driving = motion.get("mode") in ("forward", "veer_left", "veer_right")
         stopped = self.outcome is not None  # (_safety may just have stopped the mission)
-        if stopped or not driving or not self.pan_side or motion.get("held_heading") is None:
+        if stopped or not driving or side is None or motion.get("held_heading") is None:
             self.alignment.reset()
             return
         if self.pending is not None and "pan" in self.pending:
             return  # the head may still be on its way (a follow's pass asks it to its side each time)
-        side = float(self.port.call("get_ultrasonic_data", {"param": "pan"}))
         wall_off = self.alignment.hear(self.pan_side, side, motion["odometer"], motion["pose"][2],
                                        motion["held_heading"], motion["mode"] != "forward")
         if wall_off is not None:
@@ -182,11 +181,11 @@ class MessageBroker:
                 return sensor, near
         return None
 
-    def _hear_side(self, motion: dict) -> None:
+    def _hear_side(self, motion: dict, side: float | None) -> None:
         """Keep what the pan head hears at the side it has come to rest at, and where (`SIDE_KEPT`)."""
-        if self.outcome is None and self.pan_side and not (self.pending and "pan" in self.pending) and "pose" in motion:
+        if self.outcome is None and side is not None and not (self.pending and "pan" in self.pending):
             x, y, _ = motion["pose"]
-            self.side_heard[self.pan_side] = (float(self.port.call("get_ultrasonic_data", {"param": "pan"})), x, y)
+            self.side_heard[self.pan_side] = (side, x, y)
 
     def _remembered_ahead(self, guard: str, motion: dict, hear: bool = True) -> float | None:
         """How far ahead a thing lies that the guarding sensor heard earlier and that is in the rover's
