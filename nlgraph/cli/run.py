@@ -243,7 +243,7 @@ def _with_text(record: dict, instructions: Sequence[InstructionLike]) -> dict:
 def _print_summary(summary: dict, instructions: Sequence[InstructionLike], world) -> None:
     pose = summary["final_pose"]
     print(f"mission   {summary['mission']}")
-    print(f"world     {world.name}" + (f": {world.description.splitlines()[0]}" if world.description.strip() else ""))
+    print(f"world     {world.name}" + (f": {world.description.splitlines()[0]}" if world.description else ""))
     print(f"outcome   {summary['outcome']} after {summary['sim_time_s']:.2f} s simulated "
           f"({summary['wall_time_s']:.2f} s wall, {summary['real_time_factor']}x real time), seed {summary['seed']}")
     watchdog = summary.get("watchdog")
