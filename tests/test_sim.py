@@ -312,21 +312,31 @@ def test_a_turn_in_place_stops_only_when_its_corners_would_meet_what_an_end_sens
             assert abs(s["final_pose"]["heading_deg"] - 180.0) < 3.0, s  # the turn ran to its end
 
 
+def _turns_or_stops(mission: str, world, seeds: int, stop: dict | None) -> None:
+    """Every seed: no contact, and a safety stop whose summary has `stop`'s keys, or (None) the
+    mission run to its end with no stop."""
+    for seed in range(seeds):
+        s = simulate(compile_mission(mission).instructions, world, seed=seed, record_trace=False).summary
+        assert s["collisions"] == 0, s
+        if stop:
+            assert s["outcome"] == "safety_stop" and {k: s["safety_stop"][k] for k in stop} == stop, s
+        else:
+            assert (s["outcome"], s["safety_stops"]) == ("completed", 0), s
+
+
+def _wall_on_the_left(clearance: float):
+    """The room of the backed-up rover, the rover's centre `clearance` in from the face of its west wall."""
+    return parse_world(ROOM_WITH_THE_ROVER_BACKED_UP.replace("{{x: 120, y: {y}, heading: 90}}",
+                                                             f"{{x: {0.5 + clearance}, y: 120, heading: 90}}"), "w.yaml")
+
+
 @pytest.mark.parametrize("clearance, stops", [(8.5, False), (6.1, True)])
 def test_a_turn_in_place_beside_a_wall_stops_when_the_pan_sensor_hears_it_within_the_corners_sweep(clearance, stops):
     """The same sweep to the side: the rover's centre `clearance` in from the face of a wall on its
     left, the pan head turned to it. At 6.1 in the corners would meet the wall, and only the pan
     sensor hears it (the end sensors look past it), so it stops the turn; at 8.5 in the turn runs."""
-    world = parse_world(ROOM_WITH_THE_ROVER_BACKED_UP.replace("{{x: 120, y: {y}, heading: 90}}",
-                                                              f"{{x: {0.5 + clearance}, y: 120, heading: 90}}"), "w.yaml")
-    for seed in range(3):
-        s = simulate(compile_mission("pan the camera left. turn right 90 degrees.").instructions, world, seed=seed,
-                     record_trace=False).summary
-        assert s["collisions"] == 0, s
-        if stops:
-            assert (s["outcome"], s["safety_stop"]["sensor"]) == ("safety_stop", "pan"), s
-        else:
-            assert (s["outcome"], s["safety_stops"]) == ("completed", 0), s
+    _turns_or_stops("pan the camera left. turn right 90 degrees.", _wall_on_the_left(clearance), 3,
+                    {"sensor": "pan"} if stops else None)
 
 
 @pytest.mark.parametrize("clearance, stops", [(6.1, True), (8.5, False)])
@@ -335,17 +345,8 @@ def test_a_turn_in_place_stops_for_a_wall_the_pan_head_heard_before_it_looked_aw
     6.1 in from the rover's centre, then turned right, and the turn met the wall no sensor faced
     (in a 32-in generated maze). What the head heard at a side, at rest there, holds for a turn in
     place while the rover's centre stays within 2 in of where it heard it."""
-    world = parse_world(ROOM_WITH_THE_ROVER_BACKED_UP.replace("{{x: 120, y: {y}, heading: 90}}",
-                                                              f"{{x: {0.5 + clearance}, y: 120, heading: 90}}"), "w.yaml")
-    mission = "pan the camera left. wait 1 second. pan the camera right. turn right 90 degrees."
-    for seed in range(3):
-        s = simulate(compile_mission(mission).instructions, world, seed=seed, record_trace=False).summary
-        assert s["collisions"] == 0, s
-        if stops:
-            assert (s["outcome"], s["safety_stop"]["sensor"], s["safety_stop"]["remembered"]) == \
-                ("safety_stop", "pan", True), s
-        else:
-            assert (s["outcome"], s["safety_stops"]) == ("completed", 0), s
+    _turns_or_stops("pan the camera left. wait 1 second. pan the camera right. turn right 90 degrees.",
+                    _wall_on_the_left(clearance), 3, {"sensor": "pan", "remembered": True} if stops else None)
 
 
 @pytest.mark.parametrize("beside, stops", [(4.0, True), (8.0, False)])
@@ -357,15 +358,8 @@ def test_a_turn_in_place_stops_for_a_box_corner_the_front_cone_heard_on_the_way(
     world = parse_world("walls:\n  - [0, 0, 200, 0]\n  - [200, 0, 200, 200]\n  - [200, 200, 0, 200]\n"
                         f"  - [0, 200, 0, 0]\nboxes:\n  - {{x: 60, y: {50 + beside}, width: 30, height: 30}}\n"
                         "start: {x: 20, y: 50, heading: 0}\n", "w.yaml")
-    for seed in range(3):
-        s = simulate(compile_mission("move forward 40 inches. turn left 90 degrees.").instructions, world, seed=seed,
-                     record_trace=False).summary
-        assert s["collisions"] == 0, s
-        if stops:
-            assert (s["outcome"], s["safety_stop"]["sensor"], s["safety_stop"]["remembered"]) == \
-                ("safety_stop", "front", True), s
-        else:
-            assert (s["outcome"], s["safety_stops"]) == ("completed", 0), s
+    _turns_or_stops("move forward 40 inches. turn left 90 degrees.", world, 3,
+                    {"sensor": "front", "remembered": True} if stops else None)
 
 
 def test_a_large_world_gives_a_run_more_time():
