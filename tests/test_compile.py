@@ -187,6 +187,27 @@ def test_when_waits_on_itself():
     assert out[1]["parameters"]["equality"] == "greater"  # waits while farther than 30 inches
 
 
+@pytest.mark.parametrize("text, waits_while, reading", [
+    # driving away from what the distance measures, the rover comes to it by getting farther
+    ("move forward and stop 10 inches from the wall behind", ("back_distance", "less", 10.0), "at least"),
+    ("move forward until the car is 10 inches from the wall behind it", ("back_distance", "less", 10.0), "at least"),
+    ("veer left until you are 12 inches from the wall behind", ("back_distance", "less", 12.0), "at least"),
+    ("move backward until you are 40 inches from the wall", ("forward_distance", "less", 40.0), "at least"),
+    # toward it, by getting nearer: the reading the thesis's "the car is 40 units from the wall" takes
+    ("move forward until you are 10 inches from the wall", ("forward_distance", "greater", 10.0), "at most"),
+    ("move backward and stop 10 inches from the wall behind", ("back_distance", "greater", 10.0), "at most"),
+])
+def test_a_bare_distance_a_drive_ends_at_is_reached_the_way_the_drive_goes(text, waits_while, reading):
+    """`… until the car is 10 inches from the wall behind it` driving forward was read `at most`:
+    the wait ended at once (the rover already that near) or never (a drive away only adds to it)."""
+    result = compile_mission(text, "m.txt")
+    wait = next(i for i in result.instructions if i["inst_type"] == "loop_wait")["parameters"]
+    assert (wait["param_1"], wait["equality"], wait["param_2"]) == waits_while
+    [w104] = [d for d in result.diagnostics if d.code == "W104"]
+    assert f"read as `{reading}`" in w104.message
+    assert ("takes the rover away from what the" in w104.message) == (reading == "at least")
+
+
 def test_trailing_until_moves_waits_and_stops():
     out = compiled("move forward until the forward distance is less than 30 inches")
     assert [i["inst_type"] for i in out] == ["run", "loop_wait", "run"]

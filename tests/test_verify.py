@@ -200,6 +200,27 @@ def test_wait_with_nothing_moving():
     assert "V203" not in codes(program("move forward\nwhen the car is 30 inches from the wall, stop"))
 
 
+@pytest.mark.parametrize("mission, warned", [
+    ("move forward until the back distance is less than 10 inches", "the back distance only grows"),
+    ("veer right until the back distance is at most 10 inches", "the back distance only grows"),
+    ("move backward until the forward distance is less than 10 inches", "the forward distance only grows"),
+    ("move forward until the forward distance is greater than 40 inches", "the forward distance only shrinks"),
+    ("move forward\nwhen the back distance is less than 10 inches, stop", "the back distance only grows"),
+    # the drive makes the wait come true: nothing to say
+    ("move forward until the forward distance is less than 10 inches", None),
+    ("move backward until the back distance is less than 10 inches", None),
+    ("move backward until the forward distance is greater than 40 inches", None),
+    # another part of the condition, a time, or a turn can end it
+    ("move forward until the back distance is less than 10 inches or the camera sees the ball", None),
+    ("move forward for 5 seconds or until the back distance is less than 10 inches", None),
+    ("turn left\nmove forward 10 inches\nwhen the back distance is less than 10 inches, stop", None),
+])
+def test_a_wait_for_an_end_sensor_the_drive_moves_the_other_way(mission, warned):
+    found = [d for d in verify_instructions(program(mission)) if d.code == "V215"]
+    assert [warned in d.message for d in found] == ([True] if warned else [])
+    assert all("ends at once, or by chance" in d.message and "drive the other way" in d.help for d in found)
+
+
 def test_get_while_pan_faces_elsewhere():
     assert "V204" in codes(program("pan the camera right\nget the left distance\nstop"))
     assert "V204" not in codes(program("pan the camera left\nget the left distance\nstop"))

@@ -564,6 +564,36 @@ def _fmt(number: ir.Number) -> str:
     return f"{number.value:g}" + (f" {number.unit}" if number.unit else "")
 
 
+# the end sensor a straight drive moves away from: its distance only grows while the rover drives on
+RECEDING = {"forward": "back_distance", "backward": "forward_distance"}
+
+
+def _receding(condition: ir.Condition, away: str) -> ir.Condition:
+    """`condition` with each implied `at most` on the distance `away` read as `at least`."""
+    if isinstance(condition, (ir.AllOf, ir.AnyOf)):
+        return dataclasses.replace(condition, terms=tuple(_receding(t, away) for t in condition.terms))
+    if isinstance(condition, ir.Compare) and condition.implied and condition.op == "less_equal" \
+            and condition.left.name == away:
+        return dataclasses.replace(condition, op="greater_equal")
+    return condition
+
+
+def _implied_by_motion(items: list) -> list:
+    """"move forward and stop 10 inches from the wall behind": driving away from it, the rover
+    comes to 10 inches by getting farther, so the bare distance reads `at least`, not `at most`
+    (which would end at once, or never). Only for the drive the condition ends, in its sentence."""
+    out, away = [], None
+    for item in items:
+        action = item.action if isinstance(item, Keep) else item
+        if isinstance(action, MOTIONS):
+            away = RECEDING.get(action.direction) if isinstance(action, ir.Move) else \
+                "back_distance" if isinstance(action, ir.Veer) else None
+        elif isinstance(item, Head) and item.kind in ("until", "when") and away and item.condition is not None:
+            item = dataclasses.replace(item, condition=_receding(item.condition, away))
+        out.append(item)
+    return out
+
+
 def _implied_comparisons(items) -> list[Diagnostic]:
     """A condition with no comparison word: W104 for the reading taken, E203 after `while`."""
     found = []
@@ -579,8 +609,13 @@ def _implied_comparisons(items) -> list[Diagnostic]:
                                   "from the wall`"))
                 continue
             shown = {"less_equal": "at most", "greater": "more than", "equal": "equal to",
-                     "not_equal": "not equal to"}.get(condition.op, condition.op)
-            found.append(warn("W104", f"no comparison word: read as `{shown}`", condition.span,
+                     "not_equal": "not equal to", "greater_equal": "at least"}.get(condition.op, condition.op)
+            why = ""
+            if condition.op == "greater_equal":  # (only _implied_by_motion reads a bare distance so)
+                drive = next(d for d, away in RECEDING.items() if away == condition.left.name)
+                why = (f": driving {drive} takes the rover away from what the {condition.left.name.replace('_', ' ')} "
+                       "measures, so it grows to the number")
+            found.append(warn("W104", f"no comparison word: read as `{shown}`{why}", condition.span,
                               "say `less than`, `greater than` or `equal to` to be explicit"))
     return found
 
@@ -705,6 +740,7 @@ def build(terms: list[KeyTerm], source: Source, sentence: Span) -> tuple[list[It
         items = _verbs_for_bare_directions(items)
     if paces:
         items = _apply_paces(items, paces)
+    items = _implied_by_motion(items)
     if items and isinstance(items[0], Sep):
         items = items[1:]
     if items and not also:

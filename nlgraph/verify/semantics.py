@@ -9,7 +9,7 @@ from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 from nlgraph.instruction import InstructionLike, awaited, source_of, stops_by_itself
-from nlgraph.conditions import comparisons
+from nlgraph.conditions import comparisons, compound_kind
 from nlgraph.diagnostics import WARNING, Diagnostic, fail, warn
 from nlgraph.kinds import Severity
 from nlgraph.vocabulary import (DEFAULT_SPEED, DISTANCES, DRIVE_PER_TICK, SENSED_DISTANCES, SENSOR_RANGE, TIMER_PREFIX,
@@ -515,9 +515,54 @@ def waits_for_equal(flow: Flow) -> Findings:
                 break
 
 
+# how a straight drive changes what each end sensor reads: nearer ahead, farther behind
+_TREND = {"forward": {"forward_distance": -1, "back_distance": 1}, "backward": {"forward_distance": 1, "back_distance": -1}}
+_DRIVES = {"forward": "forward", "veer_left": "forward", "veer_right": "forward", "backward": "backward"}
+
+
+def _drive_into(flow: Flow, index: int) -> str | None:
+    """`forward` or `backward` when every way into instruction `index` (but its own wait) is the
+    start of a straight drive with no end of its own: the rover drives on that way as it begins."""
+    drives = set()
+    for source, _ in flow.graph.preds[index]:
+        if source == index:
+            continue
+        movement = flow.graph.instructions[source].get("movement")
+        if flow.graph.instructions[source]["inst_type"] != "run" or not isinstance(movement, dict) \
+                or movement.get("direction") not in _DRIVES or stops_by_itself(movement):
+            return None
+        drives.add(_DRIVES[movement["direction"]])
+    return drives.pop() if len(drives) == 1 else None
+
+
+@rule("V215", W, "a wait, right after a drive starts, for an end sensor's distance to change the way that drive does not change it")
+def waits_the_drive_can_end(flow: Flow) -> Findings:
+    for index, ins in flow.reached_of("loop_wait"):
+        params = ins["parameters"]
+        if compound_kind(params) is not None or _timed_wait(ins):
+            continue  # (a condition with several parts can end by another)
+        name, op, bound = params.get("param_1"), params.get("equality"), params.get("param_2")
+        drive = _drive_into(flow, index) if name in _TREND["forward"] and op in ("less", "less_equal", "greater",
+                                                                                 "greater_equal") else None
+        if drive is None or not isinstance(bound, (int, float)) or isinstance(bound, bool):
+            continue
+        trend = _TREND[drive][name]
+        if (trend > 0) == op.startswith("greater"):  # it waits while the distance is past the bound the drive leaves
+            change, sensor = ("grows", "farther") if trend > 0 else ("shrinks", "nearer")
+            wanted, chance = ("fall", "something coming into") if trend > 0 else ("rise", "what it hears leaving")
+            other = "forward" if name == "back_distance" else "back"
+            yield index, warn("V215", f"driving {drive}, {_words(name)} only {change} (what it measures gets "
+                              f"{sensor}), so this wait for it to {wanted} to {bound:g} in ends at once, or by "
+                              f"chance ({chance} the sensor's cone)",
+                              flow.graph.span(index), f"wait on the {other} distance, or drive the other way: "
+                              f"`move {'backward' if drive == 'forward' else 'forward'} until {_words(name)} is "
+                              f"{'less' if trend > 0 else 'greater'} than {bound:g} inches`")
+
+
 SEMANTIC_RULES = (measured_before_read, pan_faces_the_side_read, units_match, tests_can_differ,
                   loop_conditions_change, loops_can_end, waits_in_loops, waits_can_end, ends_stopped, motions_happen,
-                  motions_last, motions_have_speed, waits_for_equal, set_copies_a_reading_of_here)
+                  motions_last, motions_have_speed, waits_for_equal, set_copies_a_reading_of_here,
+                  waits_the_drive_can_end)
 
 
 def check_semantics(graph: ProgramGraph) -> list[Diagnostic]:
