@@ -386,10 +386,14 @@ edges_of = st.integers(min_value=2, max_value=14).flatmap(lambda n: st.lists(
 
 @settings(max_examples=150, deadline=None)
 @given(edges_of)
-def test_reachability_and_components_match_networkx(spec):
+def test_reachability_and_loops_that_return_match_networkx(spec):
+    """The lists give networkx's reachability and END edges, and V109 says a loop has no back
+    edge exactly when its body's first instruction lies outside the loop's strongly connected
+    component (nothing from it leads back)."""
     import networkx as nx
     from nlgraph.verify.cfg import ProgramGraph
-    instructions = [{"tier": 0, "inst_type": "check" if conditional else "run", "inst_count": i, "inst_next": a,
+    from nlgraph.verify.structure import loops_are_closed
+    instructions = [{"tier": 0, "inst_type": "loop" if conditional else "run", "inst_count": i, "inst_next": a,
                      "inst_fail_next": b if conditional else a, "parameters": {"count": 0}}
                     for i, (a, b, conditional) in enumerate(spec)]
     graph = ProgramGraph(instructions)
@@ -397,10 +401,11 @@ def test_reachability_and_components_match_networkx(spec):
     assert graph.reachable == ({0} | nx.descendants(reference, 0)) - {END}
     assert sorted(graph.ends) == sorted(reference.predecessors(END))
     reference.remove_node(END)
-    components = {}
-    for index, component in enumerate(graph.components):
-        components.setdefault(component, set()).add(index)
-    assert sorted(map(sorted, components.values())) == sorted(map(sorted, nx.strongly_connected_components(reference)))
+    component = {node: k for k, members in enumerate(nx.strongly_connected_components(reference)) for node in members}
+    unreturned = sorted(index for index, (a, _, conditional) in enumerate(spec)
+                        if conditional and (a in (index, -1) or component[a] != component[index]))
+    found = sorted(index for index, d in loops_are_closed.check(graph) if "has no back edge" in d.message)
+    assert found == unreturned
 
 
 def test_a_wait_in_a_loop_says_the_loop_is_not_tested_meanwhile():

@@ -87,10 +87,6 @@ class ProgramGraph:
         """Instructions some path from instruction 0 reaches."""
         return closure([0], self.succ)
 
-    @cached_property
-    def components(self) -> list[int]:
-        return scc_ids(self.succ)
-
     def span(self, index: int) -> Span:
         return instruction_span(self.instructions[index], self.spans[index] if self.spans else NO_SPAN)
 
@@ -193,56 +189,6 @@ def parse_instruction_json(text: str, source: Source) -> tuple[list[dict] | None
         element.setdefault("source", {**span.to_json()})
         instructions.append(element)
     return instructions, diagnostics
-
-
-def scc_ids(succ: Edges) -> list[int]:
-    """Strongly connected component id of every instruction (iterative Tarjan; END ignored)."""
-    n = len(succ)
-    index_of = [-1] * n
-    low = [0] * n
-    on_stack = [False] * n
-    comp = [-1] * n
-    stack: list[int] = []
-    counter = 0
-    comps = 0
-    for root in range(n):
-        if index_of[root] != -1:
-            continue
-        work = [(root, 0)]
-        index_of[root] = low[root] = counter
-        counter += 1
-        stack.append(root)
-        on_stack[root] = True
-        while work:
-            node, i = work[-1]
-            out = succ[node]
-            if i < len(out):
-                work[-1] = (node, i + 1)
-                target = out[i][0]
-                if target < 0:
-                    continue
-                if index_of[target] == -1:
-                    index_of[target] = low[target] = counter
-                    counter += 1
-                    stack.append(target)
-                    on_stack[target] = True
-                    work.append((target, 0))
-                elif on_stack[target]:
-                    low[node] = min(low[node], index_of[target])
-                continue
-            work.pop()
-            if work:
-                parent = work[-1][0]
-                low[parent] = min(low[parent], low[node])
-            if low[node] == index_of[node]:
-                while True:
-                    member = stack.pop()
-                    on_stack[member] = False
-                    comp[member] = comps
-                    if member == node:
-                        break
-                comps += 1
-    return comp
 
 
 def loop_body(header: int, instructions, succ, start: int | None = None) -> list[int]:

@@ -217,17 +217,20 @@ def back_edges_reach_loops(graph: ProgramGraph) -> Findings:
 
 @rule("V109", ERROR, "every loop has a back edge and an exit, and nothing leaves its body but back to the loop")
 def loops_are_closed(graph: ProgramGraph) -> Findings:
-    component = graph.components
+    succ = graph.succ
     for index, ins in enumerate(graph.instructions):
         if ins["inst_type"] != "loop":
             continue
         body_start = ins["inst_next"]
-        if body_start in (index, -1) or component[body_start] != component[index]:
+        body = set(graph.body(index)) if body_start not in (index, -1) else set()
+        # a path back from the body: mostly its own edge; else (a body that leaks) any path at all
+        returns = any(t == index for b in body for t, _ in succ[b]) or (
+            bool(body) and index in closure([body_start], succ))
+        if not returns:
             yield index, fail("V109", f"loop {index} has no back edge: its body never returns to it", graph.span(index),
                               "end the loop's body with a jump back to the loop instruction")
         else:
-            body = set(graph.body(index))
-            leaks = [(b, t) for b in sorted(body) for t, _ in graph.succ[b] if t != index and t not in body]
+            leaks = [(b, t) for b in sorted(body) for t, _ in succ[b] if t != index and t not in body]
             if leaks:
                 b, t = leaks[0]
                 where = "END" if t < 0 else f"instruction {t}"
