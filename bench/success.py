@@ -81,10 +81,13 @@ def _instructions(name: str) -> list[dict]:
     return _compiled(name).instructions
 
 
-def _written_for(name: str) -> float:
+def _written_for(name: str, world: str) -> float:
     """The turning radius of the rover the mission was written for (its `# turning-radius:` line),
-    as `nlgraph run` drives it; 0 turns in place."""
-    return _compiled(name).program.turning_radius or 0.0
+    else of the one its world was drawn for (`rover:`), as `nlgraph run` drives it; 0 turns in place."""
+    program = _compiled(name).program
+    if program.turning_radius is not None:
+        return program.turning_radius
+    return 0.0 if program.pivots else load_world(world).turning_radius or 0.0
 
 
 def _world(spec: tuple):
@@ -110,7 +113,7 @@ def run_one(job: tuple) -> tuple:
 def jobs(seeds: int, mazes: int) -> list[tuple]:
     out = []
     for mission, (world, wanted) in MISSIONS.items():
-        radius = _written_for(mission)
+        radius = _written_for(mission, world)
         columns = [(label, (world, scale, jitter)) for label, scale, jitter in VARIANTS
                    if world != "open" or label == "as shipped"]  # an open room has no corridors to vary
         if world == "maze1":  # the ball where nobody placed it for the camera: the end of the last leg

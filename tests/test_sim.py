@@ -175,6 +175,34 @@ def test_a_car_turn_drives_an_arc_of_its_radius():
     assert abs(arc["heading_deg"] - 180.0) < 3.0
 
 
+def test_a_mission_with_no_rover_line_runs_on_the_rover_its_world_was_drawn_for(capsys, tmp_path):
+    """Table 6.3 in a user's words has no `# turning-radius:` line; the obstacle world, drawn for
+    the thesis's car, turns it in arcs (and says so), its variants too; the mission's own line, the
+    option, or a turn the mission says is in place decides first."""
+    paraphrase = str(ROOT / "corpus" / "paraphrases" / "missions" / "table_6_3_complex2.2.txt")
+    assert main(["run", paraphrase, "--world", "obstacle", "--format", "json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert (summary["outcome"], summary["goal_reached"], summary["collisions"]) == ("completed", True, 0)
+    assert (summary["turning_radius_in"], summary["turning_radius_from"]) == (10.0, "world")
+    assert main(["run", paraphrase, "--world", "obstacle"]) == 0
+    assert "the world's `rover:` line, the rover it was drawn for" in capsys.readouterr().out
+    assert main(["run", paraphrase, "--world", "obstacle", "--turning-radius", "0", "--format", "json"]) != 0
+    assert json.loads(capsys.readouterr().out)["outcome"] == "safety_stop"  # pivoting, its thresholds do not hold
+    narrow = tmp_path / "narrow.yaml"
+    assert main(["worlds", "generate", "variant", "obstacle", "--scale", "0.8", "-o", str(narrow)]) == 0
+    assert main(["run", paraphrase, "--world", str(narrow), "--format", "json"]) == 0
+    assert json.loads(capsys.readouterr().out)["turning_radius_in"] == 10.0
+    in_place = tmp_path / "in_place.txt"
+    in_place.write_text("turn left in place\n")
+    assert main(["run", str(in_place), "--world", "obstacle", "--format", "json"]) == 0
+    assert "turning_radius_in" not in json.loads(capsys.readouterr().out)
+    assert main(["run", paraphrase, "--world", "obstacle", "--ros2"]) == 2
+    assert "obstacle: this world is drawn for turns as arcs" in capsys.readouterr().err
+    assert main(["run", paraphrase, "--worlds", "obstacle", "open", "--seeds", "0", "--format", "json"]) == 3
+    rows = {row["world"]: row for row in json.loads(capsys.readouterr().out)["worlds"]}
+    assert rows["obstacle"]["turning_radius_in"] == 10.0 and "turning_radius_in" not in rows["open"]
+
+
 def test_a_mission_runs_on_the_rover_it_was_written_for(capsys):
     """`nlgraph run` drives table 6.3 with arcs, as its `# turning-radius: 10` line says, and says so;
     --turning-radius 0 overrides it (turns in place: the honest safety stop)."""
@@ -616,6 +644,9 @@ def test_builtin_worlds():
     ("walls:\n  - [0, 0, 10, 0]\nstart:\n  x: 0\n  y: 0\n  headng: 45\n", 6, "'headng' in the start: did you mean `heading`?"),
     ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nboxes:\n  - {x: 1, y: 2, width: 3, hieght: 4}\n", 5,
      "'hieght' in a box"),
+    ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nrover: {turning_radius: -3}\n", 4, "`turning_radius` must be"),
+    ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nrover:\n  turning_raduis: 10\n", 5, "in the rover: did you mean"),
+    ("walls:\n  - [0, 0, 10, 0]\nstart: {x: 0, y: 0}\nrover: car\n", 4, "`rover` is `{turning_radius: N}`"),
 ])
 def test_world_errors_name_the_file_and_line(text, line, words):
     with pytest.raises(CompileError) as error:

@@ -41,9 +41,10 @@ def _one(job: tuple) -> tuple[str, int, dict, float]:
     return world.name, seed, summary, time.perf_counter() - started
 
 
-def run_batch(instructions: Sequence[InstructionLike], worlds: list, seeds: list[int], max_time: float | None, jobs: int,
-              as_json: bool, progress_stream, spec=None) -> int:
-    work = [(instructions, world, seed, max_time, spec) for world in worlds for seed in seeds]
+def run_batch(instructions: Sequence[InstructionLike], worlds: list[tuple], seeds: list[int], max_time: float | None,
+              jobs: int, as_json: bool, progress_stream) -> int:
+    """Every seed in every (world, the rover spec it is run with) pair."""
+    work = [(instructions, world, seed, max_time, spec) for world, spec in worlds for seed in seeds]
     results = []
     started = time.perf_counter()
     with ProcessPoolExecutor(max(1, jobs)) as pool:
@@ -56,7 +57,7 @@ def run_batch(instructions: Sequence[InstructionLike], worlds: list, seeds: list
     if progress_stream is not None and progress_stream.isatty():
         progress_stream.write("\r" + " " * 40 + "\r")
     rows = []
-    for world in worlds:
+    for world, spec in worlds:
         mine = [r for r in results if r[0] == world.name]
         outcomes: dict[str, int] = {}
         for _, _, summary, _ in mine:
@@ -69,9 +70,11 @@ def run_batch(instructions: Sequence[InstructionLike], worlds: list, seeds: list
             "min_clearance_in": min(s["min_clearance_in"] for _, _, s, _ in mine),
             "sim_time_s": round(sum(s["sim_time_s"] for _, _, s, _ in mine), 2),
             "failed_seeds": [seed for _, seed, s, _ in mine if s["outcome"] != "completed"],
+            **({"turning_radius_in": spec.turning_radius} if spec.turning_radius else {}),
         })
     failed = any(row["failed_seeds"] for row in rows)
-    radius = spec.turning_radius if spec is not None else 0.0
+    radii = {row.get("turning_radius_in", 0.0) for row in rows}
+    radius = radii.pop() if len(radii) == 1 else 0.0  # one rover for every world: said once
     if as_json:
         out = {"runs": len(results), "wall_time_s": round(wall, 3), "jobs": jobs, "worlds": rows, "all_completed": not failed}
         print(json.dumps({**out, "turning_radius_in": radius} if radius else out, indent=2))
@@ -84,9 +87,10 @@ def run_batch(instructions: Sequence[InstructionLike], worlds: list, seeds: list
             if row["failed_seeds"]:
                 shown = ", ".join(map(str, row["failed_seeds"][:12])) + (" …" if len(row["failed_seeds"]) > 12 else "")
                 print(f"{'':24s} not completed: seeds {shown}")
-        if radius:
-            print(f"turns: arcs of {radius:g} in radius, as the thesis's car turned (the mission's `# turning-radius:` "
-                  "line or --turning-radius)")
+        arcs = [f"{row['world']} {row['turning_radius_in']:g} in" for row in rows if "turning_radius_in" in row]
+        if arcs:
+            print(f"turns: arcs ({', '.join(arcs)} radius), as the thesis's car turned (--turning-radius, the mission's "
+                  "`# turning-radius:` line or the world's `rover:` line; --turning-radius 0 pivots in place)")
         total = sum(r["sim_time_s"] for r in rows)
         print(f"{len(results)} runs, {total:.0f} s simulated in {wall:.1f} s on {jobs} process"
               f"{'es' * (jobs != 1)}")

@@ -77,13 +77,29 @@ def _batch(args, mission: Mission, path: str) -> int:
             print(problem, file=sys.stderr)
             return 1
         worlds.append(world)
-    return run_batch(mission.instructions, worlds, seeds, args.max_time, args.jobs, args.format == "json",
-                     sys.stderr if args.format == "text" else None, rover_of(args, mission.turning_radius, mission.pivots))
+    runs = [(world, rover_of(args, mission.turning_radius, mission.pivots, world.turning_radius)) for world in worlds]
+    return run_batch(mission.instructions, runs, seeds, args.max_time, args.jobs, args.format == "json",
+                     sys.stderr if args.format == "text" else None)
 
 
-def rover_of(args, written_for: float | None = None, pivots=()):
+TURNS_FROM = {"option": "--turning-radius", "mission": "the mission's `# turning-radius:` line",
+              "world": "the world's `rover:` line, the rover it was drawn for"}
+
+
+def turns_from(args, written_for: float | None, pivots, drawn_for: float | None) -> str | None:
+    """Which says the turns are arcs (a key of TURNS_FROM), or None when they pivot in place."""
+    if args.turning_radius is not None:
+        return "option" if args.turning_radius else None
+    if written_for is not None:
+        return "mission" if written_for else None
+    return "world" if drawn_for and not pivots else None
+
+
+def rover_of(args, written_for: float | None = None, pivots=(), drawn_for: float | None = None):
     """The rover the run drives: with arcs for turns of --turning-radius if given, else of the
-    mission's `# turning-radius:` line (the rover it was written for), else turning in place."""
+    mission's `# turning-radius:` line (the rover it was written for), else of the world's `rover:`
+    line (the rover it was drawn for) unless the mission says a turn is in place, else turning
+    in place."""
     from nlgraph.sim.physics import RoverSpec
 
     radius = args.turning_radius
@@ -92,7 +108,9 @@ def rover_of(args, written_for: float | None = None, pivots=()):
     if radius and pivots:
         raise UsageError(f"line {pivots[0].line} says a turn is `in place`, and --turning-radius {radius:g} turns in "
                          "arcs: leave --turning-radius out (the rover pivots), or the words")
-    return RoverSpec(turning_radius=radius if radius is not None else written_for or 0.0)
+    source = turns_from(args, written_for, pivots, drawn_for)
+    chosen = {"option": radius, "mission": written_for, "world": drawn_for}.get(source or "")
+    return RoverSpec(turning_radius=chosen or 0.0)
 
 
 def check_seed_and_max_time(args) -> None:
@@ -167,15 +185,17 @@ def run(args) -> int:
         print(problem, file=sys.stderr)
         return 1
     instructions = mission.instructions
+    source = turns_from(args, mission.turning_radius, mission.pivots, world.turning_radius)
     if args.ros2 or args.ros1:
-        if mission.turning_radius and args.turning_radius is None:
-            raise UsageError(f"{name}: this mission is written for turns as arcs (`# turning-radius: "
-                             f"{mission.turning_radius:g}`), which the ROS runs do not drive (their robot pivots in "
-                             "place); add --turning-radius 0 to run it so")
+        if source is not None:
+            written = mission.turning_radius if source == "mission" else world.turning_radius
+            what = f"{name}: this mission is written" if source == "mission" else f"{world.name}: this world is drawn"
+            raise UsageError(f"{what} for turns as arcs ({TURNS_FROM[source]}: {written:g} in), which the ROS runs "
+                             "do not drive (their robot pivots in place); add --turning-radius 0 to run it so")
         return _finish(args, _on_ros(args, instructions, world), instructions, world, name, title, None)
     observer = recordings.observer_for(args, mission.compiled.source.text, sys.stderr)
     started = time.perf_counter()
-    rover = rover_of(args, mission.turning_radius, mission.pivots)
+    rover = rover_of(args, mission.turning_radius, mission.pivots, world.turning_radius)
     outcome = simulate(instructions, world, seed=args.seed, max_time=args.max_time, spec=rover,
                        record_trace=args.trace is not None,
                        progress=_progress(sys.stderr) if args.format == "text" and not args.live else None,
@@ -186,6 +206,7 @@ def run(args) -> int:
     summary["wall_time_s"] = round(wall, 4)
     if rover.turning_radius:
         summary["turning_radius_in"] = rover.turning_radius
+        summary["turning_radius_from"] = source
     if args.trace:
         write_output("".join(json.dumps(_with_text(r, instructions)) + "\n" for r in outcome.trace), args.trace)
     outcome.summary = summary
@@ -260,8 +281,8 @@ def _print_summary(summary: dict, instructions: Sequence[InstructionLike], world
         text = source_of(instructions[inst]).get("text", "") if 0 <= inst < len(instructions) else ""
         print(f"collision during instruction {inst}: {text!r}")
     if summary.get("turning_radius_in"):
-        print(f"turns     arcs of {summary['turning_radius_in']:g} in radius, as the thesis's car turned (the mission's "
-              "`# turning-radius:` line or --turning-radius; 0 pivots in place)")
+        print(f"turns     arcs of {summary['turning_radius_in']:g} in radius, as the thesis's car turned "
+              f"({TURNS_FROM[summary['turning_radius_from']]}; --turning-radius 0 pivots in place)")
     print(f"rover     ended at ({pose['x_in']:.1f}, {pose['y_in']:.1f}) in, heading {pose['heading_deg']:.1f}°, "
           f"after {summary['path_length_in']:.1f} in; closest approach {summary['min_clearance_in']:.1f} in")
     print(f"contacts  {summary['collisions']} collisions, {summary['safety_stops']} safety stops")

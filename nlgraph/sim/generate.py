@@ -195,6 +195,8 @@ def variant(world: World, scale: float = 1.0, jitter: float = 0.0, seed: int = 0
         x1, y1 = point(world.goal.x_min, world.goal.y_min, False)
         x2, y2 = point(world.goal.x_max, world.goal.y_max, False)
         data["goal"] = {"x_min": min(x1, x2), "y_min": min(y1, y2), "x_max": max(x1, x2), "y_max": max(y1, y2)}
+    if world.turning_radius:  # the rover it was drawn for drives its variants too
+        data["rover"] = {"turning_radius": world.turning_radius}
     return data
 
 

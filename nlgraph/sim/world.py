@@ -15,6 +15,7 @@ from typing import TypeGuard
 import yaml
 
 from nlgraph.diagnostics import CompileError, Span, fail
+from nlgraph.vocabulary import MAX_TURNING_RADIUS
 from nlgraph.yamlfile import (KEY_LINES, LINE, YAMLFileError, error_line, item_line, load_with_lines, read_data_file,
                               unknown_key)
 
@@ -71,6 +72,9 @@ class World:
     start: Pose
     goal: Region | None
     wall_thickness: float = 1.0
+    # the rover the world was drawn for, when it turns in arcs (its `rover: {turning_radius: N}`):
+    # what `nlgraph run` drives there unless the option or the mission says otherwise
+    turning_radius: float | None = None
 
     def bounds(self) -> Region:
         xs, ys = [], []
@@ -160,7 +164,7 @@ def parse_world(text: str, path: str) -> World:
     if not isinstance(data, dict):
         raise _problem(path, 1, "a world file is a mapping with `walls`, `start`, …", "see docs/sim.md, section Worlds")
     top = _line(data, 1)
-    _only_known(data, ("name", "description", "walls", "boxes", "ball", "start", "goal", "wall_thickness"),
+    _only_known(data, ("name", "description", "walls", "boxes", "ball", "start", "goal", "wall_thickness", "rover"),
                 "a world file", path, top)
     for key in ("walls", "boxes"):
         if not isinstance(data.get(key) or [], list):
@@ -224,11 +228,30 @@ def parse_world(text: str, path: str) -> World:
                        "write e.g. `wall_thickness: 1`")
     if ball is not None and ball.radius > 100:
         raise _problem(path, _line(data, top, "ball"), "the ball's radius must be at most 100 inches", "write e.g. `radius: 4`")
+    turning_radius = _rover(data, path, top)
     _check_start(pose, walls, boxes, thickness, path, _line(start, top))
     if ball is not None:
         _check_ball(ball, walls, boxes, thickness, path, _line(data["ball"], top))
     return World(str(data.get("name") or Path(path).stem), str(data.get("description", "")).strip(),
-                 tuple(walls), tuple(boxes), ball, pose, goal, thickness)
+                 tuple(walls), tuple(boxes), ball, pose, goal, thickness, turning_radius)
+
+
+def _rover(data: dict, path: str, top: int) -> float | None:
+    """`rover: {turning_radius: 10}`: the world was drawn for a rover whose turns are arcs of that
+    radius (the thesis's car, section 5.2); 0 or no line, one that turns in place."""
+    if data.get("rover") is None:
+        return None
+    item = data["rover"]
+    line = _line(item, top) if isinstance(item, dict) else _line(data, top, "rover")
+    if not isinstance(item, dict):
+        raise _problem(path, line, "`rover` is `{turning_radius: N}`", "write e.g. `rover: {turning_radius: 10}`")
+    _only_known(item, ("turning_radius",), "the rover", path, line)
+    radius = item.get("turning_radius")
+    if not _finite(radius) or not 0 <= radius <= MAX_TURNING_RADIUS:
+        raise _problem(path, _line(item, line, "turning_radius"), f"`turning_radius` must be a number of inches from 0 "
+                       f"(turns in place) to {MAX_TURNING_RADIUS:g}, got {_shown(radius)}",
+                       "write e.g. `turning_radius: 10` (the thesis's car)")
+    return float(radius) or None
 
 
 START_CLEARANCE = 3.5  # inches: half the rover's width must fit between its centre and any wall
