@@ -303,15 +303,30 @@ def test_an_echo_is_rubbed_out_by_any_ping_that_saw_through_it():
     from nlgraph.sim.echoes import ARC_POINTS, EchoMemory
 
     memory = EchoMemory()
-    memory.hear(0.0, 0.0, 0.0, 30.0, 0.0)  # something 30 in ahead, somewhere in the cone
-    assert 29.0 < memory.ahead(0.0, 0.0, 0.0) <= 30.0
+    memory.hear(0.0, 0.0, 0.0, 34.0, 0.0)  # something 34 in ahead, somewhere in the cone
+    assert 33.0 < memory.ahead(0.0, 0.0, 0.0) <= 34.0
     memory.hear(5.0, 0.0, 0.0, 100.0, 5.0)  # nearer now, and nothing within 100 in: it was not there
     assert memory.ahead(5.0, 0.0, 0.0) is None
-    before = len(memory.points)  # the first arc's edges: out of the second cone, so still possible
+    before = len(memory.points)  # the first arc's edges (4.4 in off the path): out of the second cone, so still possible
     memory.hear(10.0, 0.0, 0.0, 20.0, 10.0)  # its whole arc lies where the ping before saw nothing
     assert len(memory.points) == before
     memory.hear(10.0, 0.0, 90.0, 20.0, 10.0)  # to the side, where no ping looked: all of its arc is kept
     assert len(memory.points) == before + ARC_POINTS
+
+
+@pytest.mark.parametrize("tilt", [-1.0, 0.0, 1.0])
+def test_the_edge_of_a_cone_that_grazed_a_wall_stays_in_the_path_whatever_the_heading_s_noise(tilt):
+    """Table 6.6 turning in place in 36-in corridors: the cone grazed the wall running on ahead at
+    its edge, 30 in off, 3.9 in beside the path; kept 0.2 in beside the rover's width, that echo
+    dropped out of the path when the heading's noise turned it by a degree, and the rover drove
+    on into the wall's end beside it. With 0.4 in it holds at any such heading."""
+    from nlgraph.sim.echoes import EchoMemory
+
+    memory = EchoMemory()
+    memory.hear(0.0, 0.0, 0.0, 30.0, 0.0)
+    memory.hear(5.0, 0.0, 0.0, 100.0, 5.0)  # the middle of the arc was not it: only its edges are left
+    remembered = memory.ahead(5.0, 0.0, tilt)
+    assert remembered is not None and 24.0 < remembered < 25.5
 
 
 ROOM_WITH_THE_ROVER_BACKED_UP = """walls:
