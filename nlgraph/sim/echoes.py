@@ -18,7 +18,8 @@ from collections import deque
 HALF_CONE = 7.5  # degrees: the HC-SR04's 15° cone (tested against the sensors' model)
 ARC_POINTS = 7  # points kept across an echo's arc
 SENSOR_OFFSET = 5.0  # inches from the rover's centre to its front and back sensors (half its length)
-SWEPT_HALF_WIDTH = 3.7 + 0.4  # the rover's outline (3.5 in and its 0.2-in shell) plus a margin
+SWEPT_HALF_WIDTH = 3.7 + 0.4  # the rover's outline (3.5 in and its 0.2-in shell) and 0.4 in: an echo at a cone's edge must not
+# drift in and out of the path with the heading's noise (1.3° at 18 in; docs/sim.md)
 SEEN_THROUGH = 1.0  # inches nearer than a reading that a remembered point must lie to be rubbed out (noise)
 KEEP_TRAVEL = 40.0  # inches of driving after which a ping or a point is forgotten (dead reckoning drifts)
 LOST_MARGIN = 3.0  # inches nearer than the reading: a remembered thing the cone has lost, not the echo it hears
