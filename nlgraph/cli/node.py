@@ -56,6 +56,9 @@ def _sim(args) -> int:
     link = _open(args, "sim")
     robot = SimRobot(world, link, args.seed)
     print(f"sim robot in {world.name} at {args.rate:g}x real time; Ctrl-C stops it", file=sys.stderr)
+    if world.turning_radius:  # (`nlgraph run` turns in arcs there; a ROS robot pivots, and says so)
+        print(f"note: {world.name} is drawn for a rover whose turns are arcs of {world.turning_radius:g} in (its "
+              "`rover:` line); this robot turns in place", file=sys.stderr)
     pace = Pace(args.rate)
     beats: queue.SimpleQueue = queue.SimpleQueue()  # (the link's thread puts, this loop takes)
     heartbeats = Heartbeats(NODES)  # the nodes' own run: whichever beats on this domain
