@@ -196,6 +196,9 @@ def test_when_waits_on_itself():
     # toward it, by getting nearer: the reading the thesis's "the car is 40 units from the wall" takes
     ("move forward until you are 10 inches from the wall", ("forward_distance", "greater", 10.0), "at most"),
     ("move backward and stop 10 inches from the wall behind", ("back_distance", "greater", 10.0), "at most"),
+    # the drive just before it is a turn, or a counted one: none of this kind takes it away
+    ("move forward 1 foot, turn left twice and stop 10 inches from the wall behind", ("back_distance", "greater", 10.0),
+     "at most"),
 ])
 def test_a_bare_distance_a_drive_ends_at_is_reached_the_way_the_drive_goes(text, waits_while, reading):
     """`… until the car is 10 inches from the wall behind it` driving forward was read `at most`:

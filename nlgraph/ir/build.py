@@ -585,7 +585,7 @@ def _implied_by_motion(items: list) -> list:
     out, away = [], None
     for item in items:
         action = item.action if isinstance(item, Keep) else item
-        if isinstance(action, MOTIONS):
+        if isinstance(action, (*MOTIONS, ir.Repeat)):  # (a count repeats a motion that ends by itself)
             away = RECEDING.get(action.direction) if isinstance(action, ir.Move) else \
                 "back_distance" if isinstance(action, ir.Veer) else None
         elif isinstance(item, Head) and item.kind in ("until", "when") and away and item.condition is not None:
