@@ -203,6 +203,28 @@ def test_a_mission_with_no_rover_line_runs_on_the_rover_its_world_was_drawn_for(
     assert rows["obstacle"]["turning_radius_in"] == 10.0 and "turning_radius_in" not in rows["open"]
 
 
+def test_a_run_held_by_a_remembered_echo_says_so_when_it_times_out(capsys, tmp_path):
+    """Table 6.6 turning in place in 36-in corridors pivots half outside the cross corridor; the
+    follow's `the forward distance is greater than 20 inches` reads a wall end heard earlier, out
+    of the cone now, while the sensor reads 30 in: the timeout said nothing of why it never moved."""
+    world = tmp_path / "narrow.yaml"
+    assert main(["worlds", "generate", "variant", "maze1", "--scale", "0.75", "--seed", "0", "-o", str(world)]) == 0
+    capsys.readouterr()
+    mission = str(ROOT / "corpus" / "table_6_6_maze1_path2.txt")
+    args = ["run", mission, "--world", str(world), "--turning-radius", "0", "--max-time", "30"]
+    assert main([*args, "--format", "json"]) != 0
+    summary = json.loads(capsys.readouterr().out)
+    echo = summary["echo_read"]
+    assert summary["outcome"] == "timeout" and summary["collisions"] == 0
+    assert echo["distance_in"] < 20.0 < echo["reading_in"] and echo["t"] > 25.0
+    assert main(args) != 0
+    held = next(line for line in capsys.readouterr().out.splitlines() if line.startswith("held "))
+    assert f"the way ahead read {echo['distance_in']:.1f} in" in held and "follow the right wall" in held
+    # a run that ends otherwise has nothing to explain
+    assert main(["run", mission, "--format", "json"]) == 0
+    assert "echo_read" not in json.loads(capsys.readouterr().out)
+
+
 def test_a_mission_runs_on_the_rover_it_was_written_for(capsys):
     """`nlgraph run` drives table 6.3 with arcs, as its `# turning-radius: 10` line says, and says so;
     --turning-radius 0 overrides it (turns in place: the honest safety stop)."""

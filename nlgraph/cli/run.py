@@ -276,6 +276,12 @@ def _print_summary(summary: dict, instructions: Sequence[InstructionLike], world
         heard = ", heard earlier" if stop.get("remembered") else ""  # (out of that sensor's reach by now)
         print(f"safety    stopped {stop['distance_in']:.1f} in from an obstacle ({stop['sensor']} sensor{heard}) during "
               f"instruction {stop['inst']}: {text!r}")
+    echo = summary.get("echo_read")
+    if echo:  # a timeout: what kept the way ahead closed, though the sensor read farther
+        text = source_of(instructions[echo["inst"]]).get("text", "") if 0 <= echo["inst"] < len(instructions) else ""
+        print(f"held      the way ahead read {echo['distance_in']:.1f} in at {echo['t']:.2f} s (the sensor: "
+              f"{echo['reading_in']:.1f} in): an echo heard earlier, in the rover's path but out of the sensor's cone "
+              f"now, during instruction {echo['inst']}: {text!r} ({echo['reads']} reads so in the run)")
     if "collision_inst" in summary:
         inst = summary["collision_inst"]
         text = source_of(instructions[inst]).get("text", "") if 0 <= inst < len(instructions) else ""

@@ -306,6 +306,8 @@ class Simulation:
             summary["safety_stop"] = {"inst": stop.inst, "t": round(stop.time, 3), **stop.detail}
         if outcome == Outcome.COLLISION:
             summary["collision_inst"] = broker.pc
+        if outcome == Outcome.TIMEOUT and broker.echo_read is not None:
+            summary["echo_read"] = broker.echo_read
         result = SimResult(summary, self.trace, self.path, self.starts)
         if self.observer is not None:
             self.observer.finish(self, result)
