@@ -217,12 +217,32 @@ def test_a_run_held_by_a_remembered_echo_says_so_when_it_times_out(capsys, tmp_p
     echo = summary["echo_read"]
     assert summary["outcome"] == "timeout" and summary["collisions"] == 0
     assert echo["distance_in"] < 20.0 < echo["reading_in"] and echo["t"] > 25.0
+    assert summary["still"]["since_s"] < 12.0 and summary["still"]["front_in"] > 20.0  # it never moved on
     assert main(args) != 0
     held = next(line for line in capsys.readouterr().out.splitlines() if line.startswith("held "))
     assert f"the way ahead read {echo['distance_in']:.1f} in" in held and "follow the right wall" in held
     # a run that ends otherwise has nothing to explain
     assert main(["run", mission, "--format", "json"]) == 0
     assert "echo_read" not in json.loads(capsys.readouterr().out)
+
+
+@pytest.mark.parametrize("text, still", [
+    ("wait until the camera sees the orange ball", True),  # nothing moves: stuck from the start
+    ("move forward for 3 seconds\nwait until the camera sees the orange ball", True),
+    ("while the camera can not see the orange ball, turn left 20 degrees", False),  # busy, not stuck
+])
+def test_a_timeout_says_where_the_rover_stood_still(text, still, tmp_path, capsys):
+    mission = tmp_path / "m.txt"
+    mission.write_text(text + "\n")
+    assert main(["run", str(mission), "--world", "open", "--max-time", "20", "--format", "json"]) != 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["outcome"] == "timeout" and ("still" in summary) == still
+    if still:
+        wait = len(compile_mission(text).instructions) - 1
+        assert summary["still"]["inst"] == wait and summary["still"]["since_s"] < 4.0
+        assert main(["run", str(mission), "--world", "open", "--max-time", "20"]) != 0
+        assert f"the rover stood still from {summary['still']['since_s']:.2f} s to the end, at instruction {wait}" \
+            in capsys.readouterr().out
 
 
 def test_a_mission_runs_on_the_rover_it_was_written_for(capsys):

@@ -276,6 +276,11 @@ def _print_summary(summary: dict, instructions: Sequence[InstructionLike], world
         heard = ", heard earlier" if stop.get("remembered") else ""  # (out of that sensor's reach by now)
         print(f"safety    stopped {stop['distance_in']:.1f} in from an obstacle ({stop['sensor']} sensor{heard}) during "
               f"instruction {stop['inst']}: {text!r}")
+    still = summary.get("still")
+    if still:  # a timeout with the rover at rest: where it got stuck
+        text = source_of(instructions[still["inst"]]).get("text", "") if 0 <= still["inst"] < len(instructions) else ""
+        print(f"still     the rover stood still from {still['since_s']:.2f} s to the end, at instruction {still['inst']}: "
+              f"{text!r} (the front sensor read {still['front_in']:.1f} in, the back {still['back_in']:.1f} in)")
     echo = summary.get("echo_read")
     if echo:  # a timeout: what kept the way ahead closed, though the sensor read farther
         text = source_of(instructions[echo["inst"]]).get("text", "") if 0 <= echo["inst"] < len(instructions) else ""

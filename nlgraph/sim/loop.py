@@ -31,6 +31,9 @@ PING_EVERY = 6  # steps: ultrasonic pings at about 16.7 Hz (a multiple of CONTRO
 FRAME_EVERY = 10  # steps: camera frames at 10 Hz
 POSE_EVERY = 10  # steps between pose records in the trace
 SETTLE_TIME = 3.0  # seconds allowed for the rover to come to rest after the program ends
+# a rover that has moved less than this (inches, degrees) since a moment has stood still since then
+STILL_IN, STILL_DEG = 0.5, 2.0
+STILL_TOLD = 10.0  # seconds of standing still at a timeout worth saying (a wait may rest the rover a little)
 BALL_REACH = 36.0  # inches from the rover's centre to the ball's centre that count as reaching it
 BALL_FACING = 30.0  # degrees: the ball must be within this of the rover's heading
 ODOMETRY_SCALE_NOISE = 0.02  # wheel encoders: σ of the run's distance scale error (2 %)
@@ -226,6 +229,8 @@ class Simulation:
         self.min_clearance = clearance(self.physics)
         self.length = 0.0
         self.settle_until: float | None = None
+        self.still_at = self.physics.pose  # where the rover last moved to, and when
+        self.moved_at = 0.0
 
     def run(self, max_time: float, progress=None) -> SimResult:
         steps = int(round(max_time / DT))
@@ -247,6 +252,9 @@ class Simulation:
         hardware, tracking, ultrasonic, broker = self.hardware, self.tracking, self.ultrasonic, self.broker
         hardware.new_tick(control_dt)
         x, y, heading = hardware.pose
+        sx, sy, sheading = self.still_at
+        if abs(x - sx) + abs(y - sy) > STILL_IN or abs((heading - sheading + 180.0) % 360.0 - 180.0) > STILL_DEG:
+            self.still_at, self.moved_at = hardware.pose, now
         self.length += math.dist(self.path[-1], (x, y))
         self.path.append((x, y))
         if step % PING_EVERY == 0:
@@ -308,6 +316,10 @@ class Simulation:
             summary["collision_inst"] = broker.pc
         if outcome == Outcome.TIMEOUT and broker.echo_read is not None:
             summary["echo_read"] = broker.echo_read
+        if outcome == Outcome.TIMEOUT and sim_time - self.moved_at >= STILL_TOLD:  # stuck, not slow: say where
+            latest = self.ultrasonic.latest
+            summary["still"] = {"since_s": round(self.moved_at, 2), "inst": broker.pc,
+                                "front_in": round(latest["front"], 2), "back_in": round(latest["back"], 2)}
         result = SimResult(summary, self.trace, self.path, self.starts)
         if self.observer is not None:
             self.observer.finish(self, result)
