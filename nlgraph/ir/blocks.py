@@ -14,7 +14,8 @@ from dataclasses import dataclass, field
 
 from nlgraph.diagnostics import Diagnostic, Span, fail, warn
 from nlgraph.ir import nodes as ir
-from nlgraph.ir.build import Head, Item, Keep, Sep, WaitOn, uncountable
+from nlgraph.ir.build import uncountable
+from nlgraph.ir.items import Head, Item, Keep, Sep, WaitOn
 
 MOTIONS = (ir.Move, ir.Turn, ir.Veer)
 MAX_NESTING = 64  # docs/limits.md: deeper nesting is refused before any stage recurses into it

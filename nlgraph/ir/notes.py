@@ -1,0 +1,109 @@
+"""What one built sentence says that a reader may not take from it: the warnings (and the one
+error, E219) that `build` adds to a sentence's items, each a function of the items alone."""
+
+from __future__ import annotations
+
+from nlgraph.diagnostics import Diagnostic, Source, fail, warn
+from nlgraph.ir import nodes as ir
+from nlgraph.ir.explain import condition as condition_text
+from nlgraph.ir.items import RECEDING, Head, Sep
+from nlgraph.vocabulary import DISTANCES
+
+
+def notes(items: list, source: Source) -> list[Diagnostic]:
+    """Every note on one sentence's items, in a fixed order."""
+    return _implied_comparisons(items) + _unitless_distances(items) + _counts_after_several(items, source) + \
+        _and_within_or(items) + _semicolons_in_bodies(items, source)
+
+
+def _implied_comparisons(items) -> list[Diagnostic]:
+    """A condition with no comparison word: W104 for the reading taken, E203 after `while`."""
+    found = []
+    for item in items:
+        for condition in ir.leaves(getattr(item, "condition", None)):
+            if not (isinstance(condition, ir.Compare) and condition.implied):
+                continue
+            if getattr(item, "kind", None) == "while" and condition.op in ("less_equal", "greater"):
+                # "while the car is 40 inches from the wall": go on while nearer, or while farther?
+                found.append(fail("E203", "missing information: how long should this go on — while the "
+                                  "distance is more than the number, or less?", condition.span,
+                                  "say `more than` or `less than`, e.g. `while the car is more than 40 inches "
+                                  "from the wall`"))
+                continue
+            shown = {"less_equal": "at most", "greater": "more than", "equal": "equal to",
+                     "not_equal": "not equal to", "greater_equal": "at least"}.get(condition.op, condition.op)
+            why = ""
+            if condition.op == "greater_equal":  # (only _implied_by_motion reads a bare distance so)
+                drive = next(d for d, away in RECEDING.items() if away == condition.left.name)
+                why = (f": driving {drive} takes the rover away from what the {condition.left.name.replace('_', ' ')} "
+                       "measures, so it grows to the number")
+            found.append(warn("W104", f"no comparison word: read as `{shown}`{why}", condition.span,
+                              "say `less than`, `greater than` or `equal to` to be explicit"))
+    return found
+
+
+def _unitless_distances(items) -> list[Diagnostic]:
+    """W108 for a number with no unit compared with (or stored as) a distance: it is read in the
+    rover's inches (the thesis's `units`), which a reader may not take from `less than 30`."""
+    pairs = [(c.left, c.right) for item in items for c in ir.leaves(getattr(item, "condition", None))
+             if isinstance(c, ir.Compare)] + [(item.var, item.value) for item in items if isinstance(item, ir.SetVar)]
+    return [warn("W108", f"no unit: `{value.value:g}` is read as {value.value:g} inches, the unit the rover measures "
+                 "in", value.span, f"say the unit, e.g. `{value.value:g} inches` (or `feet`, `cm`, …)")
+            for var, value in pairs if var.name in DISTANCES and isinstance(value, ir.Number) and value.unit is None]
+
+
+def _semicolons_in_bodies(items, source: Source) -> list[Diagnostic]:
+    """E219 for a semicolon between two actions after `if C,` `while C,` (any head): the body runs to
+    the sentence's end (thesis §4.2.1), but a semicolon reads as the end of a clause, so the action
+    after it may be meant to run after the loop or the choice. Either reading would be a guess."""
+    found = []
+    head, acted, pending = None, False, None
+    for item in items:
+        if isinstance(item, Head):
+            head, acted, pending = item, False, None
+        elif isinstance(item, Sep):
+            if head is not None and acted and ";" in source.text[item.span.start:item.span.end]:
+                pending = item
+        else:
+            if pending is not None and head is not None:
+                found.append(fail("E219", f"a semicolon inside `{source.text[head.span.start:head.span.end]}`: does "
+                                          f"`{source.text[item.span.start:item.span.end]}` belong to it?", pending.span,
+                                  "keep it in with a comma (`…, A, B`: the body runs to the sentence's end), or end "
+                                  "the sentence with a full stop to run it afterwards (`…, A. B`)"))
+                head = None
+            pending = None
+            acted = True
+    return found
+
+
+def _and_within_or(items) -> list[Diagnostic]:
+    """W107 for `and` and `or` in one condition: `and` binds tighter ("A and B or C" is "(A and B)
+    or C"), as in most languages, but a reader may mean "A and (B or C)"."""
+    found = []
+    for item in items:
+        condition = getattr(item, "condition", None)
+        if isinstance(condition, ir.AnyOf) and any(isinstance(t, ir.AllOf) for t in condition.terms):
+            found.append(warn("W107", "`and` and `or` in one condition: each `and` joins the two conditions beside "
+                              f"it first, then `or` joins the groups: {condition_text(condition)}", condition.span,
+                              "to group differently, nest the tests: `if A, if B or C, …` is A and (B or C)"))
+    return found
+
+
+def _counts_after_several(items, source: Source) -> list[Diagnostic]:
+    """W106 for a count that ends a sentence of several actions ("turn left and move forward 5
+    inches twice"): it repeats the last action only, and the user may have meant them all."""
+    found = []
+    before: list = []  # the actions since the last `if …,` / `otherwise,`: they share the count's clause
+    for item in items:
+        if isinstance(item, Head):
+            before = []
+        elif isinstance(item, ir.Repeat) and before and item.span.end > item.body[0].span.end:
+            action = item.body[0].span  # (a count inside the action's words, "make two left turns", is its own)
+            actions = source.text[before[0].span.start:action.end]
+            found.append(warn("W106", f"the count repeats only `{source.text[action.start:action.end]}`, not the "
+                              "actions before it in this sentence", item.span,
+                              f"to repeat them all, write `repeat {item.count} times, {actions}`; to repeat "
+                              "this one alone, give it a sentence of its own"))
+        elif not isinstance(item, Sep):
+            before.append(item)
+    return found
