@@ -85,9 +85,11 @@ class MessageBroker:
         self.remembered: dict[str, float | None] = {"forward_distance": None, "back_distance": None}
         self.pan_side = 0  # +1 or -1: the last pan instruction turned the pan head left or right
         self.side_heard: dict[int, tuple[float, float, float]] = {}  # side -> (pan reading, x, y) it was last heard at
-        # the last read of a distance that gave a remembered echo in place of the reading, and how many
-        # reads did: a run that waits on and on for a clear way ahead says why, though the sensor reads farther
-        self.echo_read: dict | None = None
+        # the last read of a distance that gave a remembered echo in place of the reading (instruction,
+        # time, the echo's distance, the reading), and how many reads did: a run that waits on and on
+        # for a clear way ahead says why, though the sensor reads farther
+        self.echo_read: tuple[int, float, float, float] | None = None
+        self.echo_reads = 0
         self.alignment = WallAlignment()
         port.subscribe("sensors", self.on_sensors)
 
@@ -238,9 +240,8 @@ class MessageBroker:
                 # the nearest thing in the rover's way: the cone, narrower than the rover for its first
                 # 27 in, loses a ball just off the path that it heard from afar (a veer turns it 8° off
                 # too), and `while the forward distance is greater than 20 inches` drove into it
-                reads = self.echo_read["reads"] + 1 if self.echo_read else 1
-                self.echo_read = {"inst": self.pc, "t": round(self.now, 3), "distance_in": round(remembered, 2),
-                                  "reading_in": round(float(self.live[name]), 2), "reads": reads}
+                self.echo_read = (self.pc, self.now, remembered, float(self.live[name]))
+                self.echo_reads += 1
                 return max(SENSOR_RANGE[0], remembered)  # a distance reads 1-160 in, as the verifier's model has it
             return self.live[name]
         if name.startswith(TIMER_PREFIX):

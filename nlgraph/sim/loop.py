@@ -315,7 +315,9 @@ class Simulation:
         if outcome == Outcome.COLLISION:
             summary["collision_inst"] = broker.pc
         if outcome == Outcome.TIMEOUT and broker.echo_read is not None:
-            summary["echo_read"] = broker.echo_read
+            inst, t, distance, reading = broker.echo_read
+            summary["echo_read"] = {"inst": inst, "t": round(t, 3), "distance_in": round(distance, 2),
+                                    "reading_in": round(reading, 2), "reads": broker.echo_reads}
         if outcome == Outcome.TIMEOUT and sim_time - self.moved_at >= STILL_TOLD:  # stuck, not slow: say where
             latest = self.ultrasonic.latest
             summary["still"] = {"since_s": round(self.moved_at, 2), "inst": broker.pc,
