@@ -261,6 +261,11 @@ def _with_text(record: dict, instructions: Sequence[InstructionLike]) -> dict:
     return record
 
 
+def _sentence(instructions: Sequence[InstructionLike], inst: int) -> str:
+    """The words of the sentence that made instruction `inst` (none for an index out of the array)."""
+    return source_of(instructions[inst]).get("text", "") if 0 <= inst < len(instructions) else ""
+
+
 def _print_summary(summary: dict, instructions: Sequence[InstructionLike], world) -> None:
     pose = summary["final_pose"]
     print(f"mission   {summary['mission']}")
@@ -272,24 +277,24 @@ def _print_summary(summary: dict, instructions: Sequence[InstructionLike], world
         print(f"watchdog  stopped the rover at {watchdog['t']:.2f} s: lost {watchdog['lost']} (docs/ros.md)")
     stop = summary.get("safety_stop")
     if stop:
-        text = source_of(instructions[stop["inst"]]).get("text", "") if 0 <= stop["inst"] < len(instructions) else ""
+        text = _sentence(instructions, stop["inst"])
         heard = ", heard earlier" if stop.get("remembered") else ""  # (out of that sensor's reach by now)
         print(f"safety    stopped {stop['distance_in']:.1f} in from an obstacle ({stop['sensor']} sensor{heard}) during "
               f"instruction {stop['inst']}: {text!r}")
     still = summary.get("still")
     if still:  # a timeout with the rover at rest: where it got stuck
-        text = source_of(instructions[still["inst"]]).get("text", "") if 0 <= still["inst"] < len(instructions) else ""
+        text = _sentence(instructions, still["inst"])
         print(f"still     the rover stood still from {still['since_s']:.2f} s to the end, at instruction {still['inst']}: "
               f"{text!r} (the front sensor read {still['front_in']:.1f} in, the back {still['back_in']:.1f} in)")
     echo = summary.get("echo_read")
     if echo:  # a timeout: what kept the way ahead closed, though the sensor read farther
-        text = source_of(instructions[echo["inst"]]).get("text", "") if 0 <= echo["inst"] < len(instructions) else ""
+        text = _sentence(instructions, echo["inst"])
         print(f"held      the way ahead read {echo['distance_in']:.1f} in at {echo['t']:.2f} s (the sensor: "
               f"{echo['reading_in']:.1f} in): an echo heard earlier, in the rover's path but out of the sensor's cone "
               f"now, during instruction {echo['inst']}: {text!r} ({echo['reads']} reads so in the run)")
     if "collision_inst" in summary:
         inst = summary["collision_inst"]
-        text = source_of(instructions[inst]).get("text", "") if 0 <= inst < len(instructions) else ""
+        text = _sentence(instructions, inst)
         print(f"collision during instruction {inst}: {text!r}")
     if summary.get("turning_radius_in"):
         print(f"turns     arcs of {summary['turning_radius_in']:g} in radius, as the thesis's car turned "

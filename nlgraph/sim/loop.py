@@ -19,7 +19,7 @@ from nlgraph.kinds import Outcome
 from nlgraph.sim.broker import MessageBroker
 from nlgraph.sim.bus import Bus
 from nlgraph.sim.camera import background, ball_in_view, render
-from nlgraph.sim.nodes import Arbiter, BallTracking, Movement, Pan, Timer, Ultrasonic
+from nlgraph.sim.nodes import Arbiter, BallTracking, Movement, Pan, Timer, Ultrasonic, wrap
 from nlgraph.sim.physics import RAY_FILTER, Physics, RoverSpec
 from nlgraph.sim.rays import RayCaster
 from nlgraph.sim.sensors import cone_rays, imu_reading, readings_of
@@ -253,7 +253,7 @@ class Simulation:
         hardware.new_tick(control_dt)
         x, y, heading = hardware.pose
         sx, sy, sheading = self.still_at
-        if abs(x - sx) + abs(y - sy) > STILL_IN or abs((heading - sheading + 180.0) % 360.0 - 180.0) > STILL_DEG:
+        if abs(x - sx) + abs(y - sy) > STILL_IN or abs(wrap(heading - sheading)) > STILL_DEG:
             self.still_at, self.moved_at = hardware.pose, now
         self.length += math.dist(self.path[-1], (x, y))
         self.path.append((x, y))
