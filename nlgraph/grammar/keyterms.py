@@ -54,11 +54,13 @@ def _number_word(word: str) -> float | None:
 def _amount_of_a_kind(words, i: int, unit: str, lexicon: Lexicon) -> bool:
     """A number at words[i] and a unit of the kind `unit` (INCHES, SECONDS, DEGREES) after it."""
     number = _read_number(words, i) if i < len(words) else None
-    if number is None or number[1] >= len(words):
-        return False
-    after = words[number[1]][0]
-    meaning = _AFTER_NUMBER.get(after) or lexicon.phrases.get((after,), ())
-    return bool(meaning) and meaning[0][0] == unit
+    return number is not None and number[1] < len(words) and _unit_of(words[number[1]][0], lexicon) == unit
+
+
+def _unit_of(word: str, lexicon: Lexicon) -> str | None:
+    """The kind of unit (INCHES, SECONDS, DEGREES, …) a one-word unit names, else None."""
+    meaning = _AFTER_NUMBER.get(word) or lexicon.phrases.get((word,), ())
+    return meaning[0][0] if meaning else None
 
 
 def _closes_a_quote(text: str, at: int) -> bool:
@@ -568,6 +570,10 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             continue
         if word == "another" and terms and i + 1 < len(words) and _read_number(words, i + 1) is not None:
             i += 1  # "move forward for another 2 seconds": 2 seconds more, as without it
+            continue
+        if word == "more" and terms and terms[-1].type == "NUMBER" and i + 1 < len(words) and \
+                _unit_of(words[i + 1][0], lexicon) in UNIT_TYPES:
+            i += 1  # "move forward for 2 more seconds": as `another 2 seconds`
             continue
         if word == "once" and terms and (i + 1 == len(words) or words[i + 1][0] in _ONCE_ENDS):
             i += 1  # "turn left once": one time, as without it
