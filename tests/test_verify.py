@@ -201,6 +201,19 @@ def test_wait_with_nothing_moving():
 
 
 @pytest.mark.parametrize("mission, warned", [
+    ("follow the maze. stop when you see the ball", False),  # the loop ran until it saw the ball
+    ("while the camera can not see the ball, turn right 5 degrees\nwhen the camera sees the ball, stop", False),
+    ("follow the maze. when the forward distance is less than 5 inches, stop", True),  # another condition
+    ("while the forward distance is greater than 20 inches, move forward 1 foot\n"
+     "when the camera sees the ball, stop", True),
+])
+def test_a_wait_for_what_the_loop_before_it_ran_until_holds_at_once(mission, warned):
+    """A loop's exit is where its condition stopped holding; a wait right there for that very
+    condition ends at once, so V203's "may never come true" would be false."""
+    assert ("V203" in codes(program(mission))) is warned
+
+
+@pytest.mark.parametrize("mission, warned", [
     ("move forward until the back distance is less than 10 inches", "the back distance only grows"),
     ("veer right until the back distance is at most 10 inches", "the back distance only grows"),
     ("move backward until the forward distance is less than 10 inches", "the forward distance only grows"),

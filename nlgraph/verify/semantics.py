@@ -335,10 +335,24 @@ def waits_can_end(flow: Flow) -> Findings:
                               f"nothing measures it while waiting", flow.graph.span(index),
                               "wait on a live reading (the forward distance, the camera) or use a `while` loop "
                               "that measures the value")
-        elif "stopped" in flow.motion[index] and not _timed_wait(ins):
+        elif "stopped" in flow.motion[index] and not _timed_wait(ins) and not _left_by_its_loop(flow, index, ins):
             yield index, warn("V203", "nothing is moving while this waits, so its condition may never come true",
                               flow.graph.span(index), "start an action before it, e.g. `move forward. when the car "
                               "is 30 inches from the wall, stop`")
+
+
+def _left_by_its_loop(flow: Flow, index: int, wait: InstructionLike) -> bool:
+    """Every way into the wait is the exit of a loop that ran while the wait's condition held not,
+    so it holds as the wait starts: "follow the maze. stop when you see the ball" stops at once."""
+    comes_from = [(p, kind) for p, kind in flow.graph.preds[index] if p != index and flow.defined[p] is not None]
+    instructions = flow.graph.instructions
+    return bool(comes_from) and all(
+        kind == "false" and instructions[p]["inst_type"] == "loop"
+        and _condition(instructions[p]) == _condition(wait) for p, kind in comes_from)
+
+
+def _condition(ins: InstructionLike) -> dict:
+    return {k: v for k, v in ins["parameters"].items() if k != "count"}
 
 
 def _said(ins: InstructionLike) -> str:
