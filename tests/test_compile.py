@@ -555,6 +555,8 @@ def test_again_repeats_only_what_it_can_see(motion, bare):
     assert "again" in with_amount.diagnostics[0].help
     if bare.startswith("turn"):  # (a bare move has no end, so `… stop` would replace it at once: V211)
         assert _graph(f"{bare}. move forward 1 foot. {bare} again") == _graph(f"{bare}. move forward 1 foot. {bare}")
+        # in one sentence too: the amount of the clause after it (`wait 2 seconds`) is not the turn's
+        assert _graph(f"{bare}, wait 2 seconds, then {bare} again") == _graph(f"{bare}, wait 2 seconds, then {bare}")
 
 
 @pytest.mark.parametrize("token", ["NUMBER", "COUNT", "PACE"])

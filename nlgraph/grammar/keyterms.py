@@ -217,7 +217,7 @@ def _again_adds_nothing(terms: list[KeyTerm], words, i: int) -> bool:
 _AMOUNT_AFTER = frozenset({"for", "until", "till", "while", "at", "by", "to"})
 _MOTIONS = frozenset({"MOVE", "TURN"})
 _AMOUNTS = frozenset({"NUMBER", "AROUND", "UNTIL", "WHILE", "FOR", "KEEP"})
-_CLAUSE_ENDS = frozenset({"COMMA", "AND"})
+_CLAUSE_END_TERMS = frozenset({"COMMA", "AND"})  # (the words that end one: _CLAUSE_ENDS)
 
 
 def _motion_key(terms: list[KeyTerm], verb: int) -> str:
@@ -233,7 +233,7 @@ def _bare_motions(terms: list[KeyTerm], bare: frozenset[str]) -> frozenset[str]:
         if term.type in _MOTIONS:
             clause = []
             for later in terms[verb + 1:]:
-                if later.type in _CLAUSE_ENDS or later.type in _MOTIONS:
+                if later.type in _CLAUSE_END_TERMS or later.type in _MOTIONS:
                     break
                 clause.append(later.type)
             (found.discard if _AMOUNTS & set(clause) else found.add)(_motion_key(terms, verb))
