@@ -198,7 +198,7 @@ terms:
 # filler.
 filler: [the, a, an, should, please, must, will, shall, would, now, you, your, its, it, itself,
          that, this, these, those, by, of the car, of the rover, of the robot, "car's", "rover's", "robot's", "vehicle's", just, very,
-         first, firstly, finally, lastly, need to, needs to, has to, have to, want to, wants to, let, lets, "let's", make sure, make sure that,
+         first, firstly, secondly, thirdly, finally, lastly, need to, needs to, has to, have to, want to, wants to, let, lets, "let's", make sure, make sure that,
          make sure to, make sure you, start, starts, starting, begin, begins, beginning, us, me,
          we, i, so, has, have, had, do, does, been, there, here, value of, direction,
          instruction, program, step, okay, ok, either, both, now then, kindly, can you, could you, i want you to,

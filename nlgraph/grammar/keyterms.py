@@ -325,6 +325,7 @@ _CLAUSE_ENDS = frozenset({",", ";", ":", ".", "!", "and", "then", "if", "when", 
                           "after", "once"})
 _FIRST_HELP = ("`first` after an action asks to run it before what is written ahead of it; nlgraph runs actions "
                "in the order they are written: write that action first")
+_ORDINALS = frozenset({"second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth"})
 _FIRST_THEN = frozenset({",", "and", "then"})  # "move forward first, then turn left": the first clause, in order
 _QUESTION_HELP = ("a question is not an instruction, and nlgraph does not guess the command behind it: to act "
                   "on an answer, test it (`if the car can turn left, turn left`); to give an order, end with a "
@@ -574,6 +575,9 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         if word == "more" and terms and terms[-1].type == "NUMBER" and i + 1 < len(words) and \
                 _unit_of(words[i + 1][0], lexicon) in UNIT_TYPES:
             i += 1  # "move forward for 2 more seconds": as `another 2 seconds`
+            continue
+        if word in _ORDINALS and not terms and i + 1 < len(words) and words[i + 1][0] == ",":
+            i += 1  # "Second, turn left.": the step's place in a list, as `First,` is
             continue
         if word == "once" and terms and (i + 1 == len(words) or words[i + 1][0] in _ONCE_ENDS):
             i += 1  # "turn left once": one time, as without it
