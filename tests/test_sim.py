@@ -433,6 +433,23 @@ def test_a_turn_in_place_stops_for_a_box_corner_the_front_cone_heard_on_the_way(
                     {"sensor": "front", "remembered": True} if stops else None)
 
 
+@pytest.mark.parametrize("slant, meets", [(20, 10), (30, 10), (30, 16), (45, 10)])
+def test_a_drive_stops_for_a_slanted_wall_the_turn_before_it_swept_its_cone_over(slant, meets):
+    """A wall `slant` degrees off the way the rover will drive, coming in from its right, meets the
+    line of the rover's right side `meets` in ahead. The cone, narrower than the rover that near,
+    hears it only at its edge, ever nearer than the corner is from it, and the corner ran into it
+    (random walks in rooms with slanted walls). The turn in place before the drive swept the cone
+    over the wall: kept, its echoes stop the drive."""
+    a = math.radians(slant)
+    x, y = meets, -3.7
+    wall = [round(v, 2) for v in (x - 30 * math.cos(a), y - 30 * math.sin(a), x + 60 * math.cos(a), y + 60 * math.sin(a))]
+    world = parse_world(f"walls:\n  - {wall}\nstart: {{x: 0, y: 0, heading: -30}}\n", "w.yaml")
+    s = simulate(compile_mission("turn left 30 degrees, move forward for 5 seconds").instructions, world,
+                 record_trace=False).summary
+    assert (s["outcome"], s["collisions"]) == ("safety_stop", 0), s
+    assert s["safety_stop"].get("remembered") is True, s
+
+
 def test_a_large_world_gives_a_run_more_time():
     """A maze of 7 x 6 cells is searched wall by wall: 300 s was too short to reach its far dead end.
     The default time grows with the walls; the thesis's worlds keep about 300 s."""

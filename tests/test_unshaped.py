@@ -82,9 +82,17 @@ def test_the_broker_reads_the_way_ahead_as_the_nearest_thing_in_it():
     port.publish("sensors", {"sensor": "ultrasonic", "front": 60.0, "back": 100.0})
     bus.spin()
     assert broker.value("forward_distance") == pytest.approx(19.7, abs=0.3)
-    motion.update(direction="turning")  # what was heard before a turn is forgotten
+    motion.update(direction="turning", pose=(10.0, 0.0, 14.0))  # a turn away from it keeps it
     port.publish("sensors", {"sensor": "ultrasonic", "front": 60.0, "back": 100.0})
     bus.spin()
+    motion.update(direction=None, pose=(10.0, 0.0, 8.0))
+    port.publish("sensors", {"sensor": "ultrasonic", "front": 60.0, "back": 100.0})
+    bus.spin()
+    assert broker.value("forward_distance") == pytest.approx(19.7, abs=0.3)
+    for heading in (8.0, 0.0, -8.0):  # a turn whose cone sweeps over it and hears farther rubs it out
+        motion.update(direction="turning", pose=(10.0, 0.0, heading))
+        port.publish("sensors", {"sensor": "ultrasonic", "front": 60.0, "back": 100.0})
+        bus.spin()
     assert broker.value("forward_distance") == 60.0
 
 

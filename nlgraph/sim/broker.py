@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from nlgraph.instruction import InstructionLike, awaited
 from nlgraph.sim.align import WALL_OFFSET, WallAlignment
-from nlgraph.sim.echoes import LOST_MARGIN, SEEN_THROUGH, SENSOR_OFFSET, EchoMemory
+from nlgraph.sim.echoes import LOST_MARGIN, NEAR, NEAR_IN_A_TURN, SEEN_THROUGH, SENSOR_OFFSET, EchoMemory
 from nlgraph.conditions import evaluate
 from nlgraph.kinds import Outcome
 from nlgraph.vocabulary import BROADCAST, SENSOR_RANGE, TIMER_PREFIX, VARIABLES
@@ -127,6 +127,11 @@ class MessageBroker:
                 # a stop between two steps the same way: what is still in the way is what a test
                 # between them reads; a ping from where the last one was adds nothing to the memory
                 self.remembered[sensor] = self._remembered_ahead(sensor, motion, hear=False) if memory.points else None
+            elif direction == "turning":
+                # a turn in place sweeps both cones over what lies around the rover: the pings at
+                # one heading rub out the arcs of the others where nothing stands, and what is left
+                # is there, though the drive after it may start too near to hear it in its cone
+                self.remembered[sensor] = self._remembered_ahead(sensor, motion, near=NEAR_IN_A_TURN)
             elif direction != GUARDED_WHEN[sensor]:
                 memory.clear()
                 self.remembered[sensor] = None
@@ -177,8 +182,8 @@ class MessageBroker:
 
     def _remembered_in_the_sweep(self, motion: dict) -> tuple[str, float] | None:
         """(sensor, inches from the rover's centre) of a thing an end sensor heard on the drive
-        before a turn in place that lies within its corners' sweep: the rover drove past it, out of
-        the cone, and the turn swings a corner into it."""
+        before a turn in place, or in the turn, that lies within its corners' sweep: the rover drove
+        past it, out of the cone, and the turn swings a corner into it."""
         x, y, _ = motion["pose"]
         for sensor, memory in self.echoes.items():
             near = min((math.hypot(px - x, py - y) for px, py, _ in memory.points), default=PIVOT_SIDE_CLEARANCE)
@@ -192,19 +197,20 @@ class MessageBroker:
             x, y, _ = motion["pose"]
             self.side_heard[self.pan_side] = (side, x, y)
 
-    def _remembered_ahead(self, guard: str, motion: dict, hear: bool = True) -> float | None:
+    def _remembered_ahead(self, guard: str, motion: dict, hear: bool = True, near: float = NEAR) -> float | None:
         """How far ahead a thing lies that the guarding sensor heard earlier and that is in the rover's
         way, though the sensor's narrow cone no longer hears it (nlgraph/sim/echoes.py). The memory
-        lasts while the rover drives on that way, stops included (a stop turns nothing): what it
-        heard before a turn or a drive the other way is forgotten, because the arcs hold points
-        where nothing may be that only a later ping from the same way can rub out."""
+        lasts while the rover drives on that way, stops and turns in place included (a turn sweeps
+        the cone over what is around: its pings rub out each other's arcs where nothing stands):
+        what it heard before a drive the other way is forgotten, because the arcs hold points where
+        nothing may be that only a later ping from the same way can rub out."""
         x, y, heading = motion["pose"]
         facing = heading if guard == "forward_distance" else heading + 180.0
         a = math.radians(facing)
         sx, sy = x + SENSOR_OFFSET * math.cos(a), y + SENSOR_OFFSET * math.sin(a)
         memory = self.echoes[guard]
         if hear:
-            memory.hear(sx, sy, facing, float(self.live[guard]), motion["odometer"])
+            memory.hear(sx, sy, facing, float(self.live[guard]), motion["odometer"], near)
         return memory.ahead(sx, sy, facing)
 
     def _safety_stop(self, guard: str, distance: float, remembered: bool = False) -> None:

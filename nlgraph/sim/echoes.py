@@ -24,6 +24,8 @@ SEEN_THROUGH = 1.0  # inches nearer than a reading that a remembered point must 
 KEEP_TRAVEL = 40.0  # inches of driving after which a ping or a point is forgotten (dead reckoning drifts)
 LOST_MARGIN = 3.0  # inches nearer than the reading: a remembered thing the cone has lost, not the echo it hears
 NEAR = 40.0  # inches: farther echoes are not kept (the rover reaches nothing that far before it hears it again)
+NEAR_IN_A_TURN = 20.0  # inches: nearer echoes heard turning in place are kept (docs/sim.md: farther arcs the turn's
+# last ping leaves at its cone's edges, which no ping of the drive after it covers, stopped turns to come)
 
 
 def _sees_through(ping: tuple[float, float, float, float, float], px: float, py: float) -> bool:
@@ -48,7 +50,7 @@ class EchoMemory:
         self.points.clear()
         self.pings.clear()
 
-    def hear(self, x: float, y: float, facing: float, reading: float, odometer: float) -> None:
+    def hear(self, x: float, y: float, facing: float, reading: float, odometer: float, near: float = NEAR) -> None:
         """A ping from a sensor at (x, y) facing `facing` degrees that read `reading` inches. The
         world stands still, so any ping, earlier or later, that saw through a point rubs it out."""
         a = math.radians(facing)
@@ -59,7 +61,7 @@ class EchoMemory:
         if self.points:
             self.points = [(px, py, heard) for px, py, heard in self.points
                            if odometer - heard <= KEEP_TRAVEL and not _sees_through(ping, px, py)]
-        if reading < NEAR:
+        if reading < near:
             half = math.radians(HALF_CONE)
             for k in range(ARC_POINTS):
                 b = a + half * (2 * k / (ARC_POINTS - 1) - 1)
