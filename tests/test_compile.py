@@ -720,3 +720,17 @@ def test_a_value_is_set_only_from_a_quantity_of_its_kind():
     assert error.code == "E302" and "percent of top speed and the left distance a distance in inches" in error.message
     assert compile_mission("pan the camera left\nget the left distance\n"
                            "set the measurement value to the left distance").ok
+
+
+@pytest.mark.parametrize("text, reading", [
+    ("turn left half a turn", "turn left 180°"),
+    ("turn right a quarter of a turn", "turn right 90°"),
+    ("move forward for a quarter of a second", "move forward for 0.25 s"),
+    ("if the left distance is less than 40 turn left", "if the left distance < 40"),  # no unit of 14,400°
+])
+def test_a_fraction_of_a_turn_is_that_much_of_360_degrees_and_only_after_a_fraction(text, reading):
+    from nlgraph.cli.explain import explained_text
+
+    result = compile_mission(text)
+    assert result.ok, result.diagnostics
+    assert reading in explained_text("m", result)

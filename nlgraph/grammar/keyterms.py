@@ -25,7 +25,7 @@ _AFTER_NUMBER = {"in": (("INCHES", "in"),), '"': (("INCHES", "in"),), "″": (("
 _UNITS = {"zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
           "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
           "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18,
-          "nineteen": 19, "half": 0.5}
+          "nineteen": 19, "half": 0.5, "quarter": 0.25}
 _TENS = {"twenty": 20, "thirty": 30, "forty": 40, "fourty": 40, "fifty": 50, "sixty": 60,
          "seventy": 70, "eighty": 80, "ninety": 90}
 
@@ -325,6 +325,8 @@ _CLAUSE_ENDS = frozenset({",", ";", ":", ".", "!", "and", "then", "if", "when", 
                           "after", "once"})
 _FIRST_HELP = ("`first` after an action asks to run it before what is written ahead of it; nlgraph runs actions "
                "in the order they are written: write that action first")
+_FRACTIONS = {"half": 0.5, "quarter": 0.25}  # of one unit: "half a second", "a quarter of a turn"
+_WHOLE_TURNS = frozenset({"turn", "turns", "revolution", "revolutions", "rotation", "rotations"})  # after half, quarter
 _ORDINALS = frozenset({"second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth"})
 _FIRST_THEN = frozenset({",", "and", "then"})  # "move forward first, then turn left": the first clause, in order
 _QUESTION_HELP = ("a question is not an instruction, and nlgraph does not guess the command behind it: to act "
@@ -516,12 +518,14 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
     i = 0
     while i < len(words):
         first = words[i][0]
-        if first == "half" and i + 2 < len(words) and words[i + 1][0] in ("a", "an") and \
-                _is_unit(lexicon.phrases.get((words[i + 2][0],))):
-            span = span_of(words[i][1], words[i + 1][2])  # "half a second", "half an inch"
-            terms.append(KeyTerm("NUMBER", repr(0.5), span, source.text[span.start:span.end]))
-            i += 2
-            continue
+        if first in _FRACTIONS:
+            k = i + 2 if i + 1 < len(words) and words[i + 1][0] == "of" else i + 1
+            if k + 1 < len(words) and words[k][0] in ("a", "an") and (
+                    _is_unit(lexicon.phrases.get((words[k + 1][0],))) or words[k + 1][0] in _WHOLE_TURNS):
+                span = span_of(words[i][1], words[k][2])  # "half a second", "a quarter of an inch", "half a turn"
+                terms.append(KeyTerm("NUMBER", repr(_FRACTIONS[first]), span, source.text[span.start:span.end]))
+                i = k + 1
+                continue
         number = _read_number(words, i) if first[0].isdigit() or first[0] in "-." or first in _NUMBER_WORDS else None
         if number is not None:
             value, j = number
@@ -575,6 +579,12 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         if word == "more" and terms and terms[-1].type == "NUMBER" and i + 1 < len(words) and \
                 _unit_of(words[i + 1][0], lexicon) in UNIT_TYPES:
             i += 1  # "move forward for 2 more seconds": as `another 2 seconds`
+            continue
+        if word in _WHOLE_TURNS and terms and terms[-1].type == "NUMBER" and \
+                terms[-1].text.lower().startswith(tuple(_FRACTIONS)):
+            span = span_of(start, end)  # "turn left half a turn", "a quarter turn": a fraction of 360 degrees
+            terms.append(KeyTerm("DEGREES", "deg*360", span, word))
+            i += 1
             continue
         if word in _ORDINALS and not terms and i + 1 < len(words) and words[i + 1][0] == ",":
             i += 1  # "Second, turn left.": the step's place in a list, as `First,` is
