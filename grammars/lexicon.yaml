@@ -42,7 +42,8 @@ terms:
   # the maze's rule by its name, and going through the maze (the maze step, left hand: thesis tables 6.7, 6.8)
   - {category: Actions, name: Left-hand rule, tokens: [FOLLOW, MAZE], values: [follow the left-hand rule, follow the left hand rule, use the left-hand rule, use the left hand rule, explore the maze, go through the maze, get through the maze, make your way through the maze, find your way through the maze, work your way through the maze]}
   - {category: Actions, name: Right-hand rule, tokens: [FOLLOW, RIGHT, OBSTACLE], values: [follow the right-hand rule, follow the right hand rule, use the right-hand rule, use the right hand rule, keep your right hand on the wall]}
-  - {category: Actions, name: Left hand on the wall, tokens: [FOLLOW, LEFT, OBSTACLE], values: [keep your left hand on the wall]}
+  - {category: Actions, name: Left hand on the wall, tokens: [FOLLOW, LEFT, OBSTACLE], values: [keep your left hand on the wall, keep the wall on your left, keep the wall on the left, keep the wall to your left, keep the wall to the left, keep the wall at your left, drive along the left wall, go along the left wall, move along the left wall, follow along the left wall, run along the left wall]}
+  - {category: Actions, name: Wall kept on the right, tokens: [FOLLOW, RIGHT, OBSTACLE], values: [keep the wall on your right, keep the wall on the right, keep the wall to your right, keep the wall to the right, keep the wall at your right, drive along the right wall, go along the right wall, move along the right wall, follow along the right wall, run along the right wall]}
 
   # ---- Units
   # `scale` converts to the internal unit (seconds, inches, degrees); what the user wrote stays in `source`
