@@ -456,7 +456,7 @@ def _it_measured(terms: list[KeyTerm], following: list[str], measured_before: st
     if measured is None:
         return ((REFUSED, _IT_COMPARED_HELP),) if compared else ()
     stored = last == "SET" or last == "TO" and len(terms) >= 3 and terms[-2].type == "VAR" and terms[-3].type == "SET" \
-        or last == "GET" and following[:1] in (["as"], ["in"])  # "… and remember it as the measurement value"
+        or last in ("GET", "KEEP") and following[:1] in (["as"], ["in"])  # "… and remember (keep) it as …"
     return (("VAR", measured),) if stored or compared else ()
 
 
@@ -611,9 +611,9 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             elif pronoun or meaning and meaning[0][0] == "MEASURED":  # "save that reading as …"
                 meaning = _it_measured(terms, [w for w, _, _ in words[i + n:]], before.measured) or \
                     (() if pronoun else ((REFUSED, _HELD_HELP if terms and terms[-1].type == "USING" else _MEASURED_HELP),))
-                if meaning and meaning[0][0] == "VAR" and terms[-1].type == "GET" and words[i + n:i + n + 1] \
+                if meaning and meaning[0][0] == "VAR" and terms[-1].type in ("GET", "KEEP") and words[i + n:i + n + 1] \
                         and words[i + n][0] in ("as", "in"):
-                    # "remember it as …": what was just measured is stored, not measured again
+                    # "remember it as …", "keep it as …": what was just measured is stored, not measured again
                     terms[-1] = KeyTerm("SET", "set", terms[-1].span, terms[-1].text)
             refusal = _meaningful_filler(words, i, terms) if not meaning and n == 1 else None
             if refusal is not None:
