@@ -336,6 +336,9 @@ class _Builder(Transformer):
     def pan(self, children):
         return ir.Pan(children[-1], span=self._span(children))
 
+    def pan_with_camera(self, children):
+        return ir.Pan(children[-3], span=self._span(children))
+
     def center_camera(self, children):
         return ir.Pan("center", span=self._span(children))
 
