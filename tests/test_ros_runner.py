@@ -296,3 +296,45 @@ def test_a_node_leaves_on_sigterm_after_signals_interrupted_its_waits():
     finally:
         node.kill()
         node.wait()
+
+
+NODE_WITH_A_CLOSE_THAT_HANGS = """
+import sys, threading
+sys.path.insert(0, sys.argv[1])
+import nlgraph.ros
+from test_ros_runner import FakeLink
+
+class Hanging(FakeLink):
+    def close(self):  # as rclpy's destroy or shutdown waiting on the executor's thread for good
+        threading.Event().wait()
+
+def open_link(transport, name):
+    print("up", flush=True)
+    return Hanging()
+
+nlgraph.ros.open_link = open_link
+from nlgraph.ros.runner import main
+main(["timer", "--transport", "ros2"])
+"""
+
+
+def test_a_node_told_to_stop_leaves_though_its_links_close_hangs():
+    """Once in a CI run the pan node was still there 10 s after SIGTERM and the launcher had to kill
+    it: rclpy's close can wait for good. Told to stop, a node leaves within LEAVE_GRACE whatever the
+    close does."""
+    import signal
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from nlgraph.ros.runner import LEAVE_GRACE
+
+    node = subprocess.Popen([sys.executable, "-c", NODE_WITH_A_CLOSE_THAT_HANGS, str(Path(__file__).parent)],
+                            stdout=subprocess.PIPE, text=True)
+    try:
+        assert node.stdout.readline() == "up\n"
+        node.send_signal(signal.SIGTERM)
+        assert node.wait(timeout=LEAVE_GRACE + 10) == 0
+    finally:
+        node.kill()
+        node.wait()

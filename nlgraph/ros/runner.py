@@ -35,6 +35,9 @@ SERVICE_TIMEOUT = 0.5  # seconds of robot time a service call waits for its repl
 SERVICE_WALL_LIMIT = 2.0  # wall seconds, whatever the robot's clock does
 SERVICE_RETRY = 0.05
 CLOCK_STALL = 2.0  # wall seconds without /clock, once it ran, before the robot counts as gone
+# wall seconds a node told to stop has to close its link before it exits as it is: above the link's
+# own bounded close (executor 1 s + spin thread 2 s), under the launcher's SIGKILL grace (launch.py)
+LEAVE_GRACE = 5.0
 SERVICE_OWNER = {"get_movement_data": "movement", "set_movement_data": "movement", "get_ultrasonic_data": "ultrasonic"}
 _CLOCK = object()  # an inbox item: the robot's time moved on
 
@@ -405,6 +408,12 @@ class NodeRunner:
             self._guarded(self._periodic)
 
 
+def _leave_now() -> None:
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """`python -m nlgraph.ros.runner NAME --transport ros2 …`: what `nlgraph node` and the launcher start."""
     import argparse
@@ -426,8 +435,18 @@ def main(argv: Sequence[str] | None = None) -> int:
             instructions = json.load(stream)
     link = open_link(args.transport, args.name)
     runner = NodeRunner(args.name, link, args.run_id, instructions, sim_time=not args.wall_time)
-    signal.signal(signal.SIGTERM, runner.stop)
-    signal.signal(signal.SIGINT, runner.stop)
+
+    def leave(*_signal) -> None:
+        """Stop, and leave within LEAVE_GRACE whatever the link's close does: rclpy's destroy and
+        shutdown can wait on the executor's thread for good (once in a CI run the pan node was
+        still there 10 s after SIGTERM, and the launcher killed it)."""
+        runner.stop()
+        deadline = threading.Timer(LEAVE_GRACE, _leave_now)
+        deadline.daemon = True
+        deadline.start()
+
+    signal.signal(signal.SIGTERM, leave)
+    signal.signal(signal.SIGINT, leave)
     try:
         runner.run()
     finally:
