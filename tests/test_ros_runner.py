@@ -305,11 +305,15 @@ import nlgraph.ros
 from test_ros_runner import FakeLink
 
 class Hanging(FakeLink):
+    def publish_json(self, topic, message):  # the run loop's first heartbeat: the signal handlers are set
+        if not self.sent:
+            print("up", flush=True)
+        super().publish_json(topic, message)
+
     def close(self):  # as rclpy's destroy or shutdown waiting on the executor's thread for good
         threading.Event().wait()
 
 def open_link(transport, name):
-    print("up", flush=True)
     return Hanging()
 
 nlgraph.ros.open_link = open_link
