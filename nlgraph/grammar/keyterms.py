@@ -325,7 +325,7 @@ _CLAUSE_ENDS = frozenset({",", ";", ":", ".", "!", "and", "then", "if", "when", 
                           "after", "once"})
 _FIRST_HELP = ("`first` after an action asks to run it before what is written ahead of it; nlgraph runs actions "
                "in the order they are written: write that action first")
-_FRACTIONS = {"half": 0.5, "quarter": 0.25}  # of one unit: "half a second", "a quarter of a turn"
+_FRACTIONS = {word: _UNITS[word] for word in ("half", "quarter")}  # of one unit: "half a second", "a quarter of a turn"
 _WHOLE_TURNS = frozenset({"turn", "turns", "revolution", "revolutions", "rotation", "rotations"})  # after half, quarter
 _ORDINALS = frozenset({"second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth"})
 _FIRST_THEN = frozenset({",", "and", "then"})  # "move forward first, then turn left": the first clause, in order
@@ -486,7 +486,7 @@ _MEASURED_HELP = ("this stands for what was measured just before, and here nothi
 
 
 def _is_unit(meaning) -> bool:
-    return meaning is not None and len(meaning) == 1 and meaning[0][0] in ("SECONDS", "INCHES", "DEGREES")
+    return meaning is not None and len(meaning) == 1 and meaning[0][0] in UNIT_TYPES
 
 
 def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
