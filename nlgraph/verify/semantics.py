@@ -342,8 +342,9 @@ def waits_can_end(flow: Flow) -> Findings:
 
 
 def _left_by_its_loop(flow: Flow, index: int, wait: InstructionLike) -> bool:
-    """Every way into the wait is the exit of a loop that ran while the wait's condition held not,
-    so it holds as the wait starts: "follow the maze. stop when you see the ball" stops at once."""
+    """Every way into the wait is the exit of a loop on the very test the wait makes: the loop left
+    when that test stopped holding, and the wait waits only while it holds, so it ends at once
+    ("follow the maze. stop when you see the ball")."""
     comes_from = [(p, kind) for p, kind in flow.graph.preds[index] if p != index and flow.defined[p] is not None]
     instructions = flow.graph.instructions
     return bool(comes_from) and all(
