@@ -447,8 +447,10 @@ def _it_measured(terms: list[KeyTerm], following: list[str], measured_before: st
     if last == "GET" and following[:1] not in (["as"], ["in"]):
         return _it_tested(terms)
     measured = measured_last(terms)
-    if measured is None and all(t.type in ("OTHERWISE", "COMMA") for t in terms[:-1]):
-        measured = measured_before  # at the sentence's start: "If it …", "Otherwise, if it …"
+    opening = [t.type for t in terms[:-1] if t.type not in ("OTHERWISE", "AND", "COMMA")]
+    if measured is None and opening in ([], ["SET", "VAR"]):
+        # at the sentence's start: "If it …", "Otherwise, if it …", "Then store it …", "Set the measurement value to it"
+        measured = measured_before
     # "If it isn't, turn right" is `otherwise`, whatever `it` is
     compared = last in CONDITION_WORDS and following[:1] in (["is"], ["isn't"], ["stays"]) \
         and following[1 + (following[1:2] == ["not"]):][:1] not in ([","], [";"], []) \
