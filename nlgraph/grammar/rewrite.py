@@ -341,18 +341,25 @@ _TURN_VERBS = frozenset({"make", "makes", "making", "take", "takes", "taking"})
 
 
 def _counted_turns(terms: list[KeyTerm]) -> list[KeyTerm]:
-    """"make two left turns", "take 3 right turns" are "turn left twice", "turn right 3 times"."""
-    if not any(t.type == "TURN" and t.text.lower() == "turns" for t in terms):
-        return terms
+    """"make two left turns", "take 3 right turns" are "turn left twice", "turn right 3 times", and
+    "make one left turn" is "turn left"; the verb may go unsaid at the start of a clause ("… and
+    finally one right turn", "then two left turns"), where nothing else could want the number."""
     out = list(terms)
-    for k in range(len(out) - 4, -1, -1):
-        verb, number, side, turns = out[k:k + 4]
-        if verb.type in ("SET", "GET") and verb.text.lower() in _TURN_VERBS and number.type == "NUMBER" \
-                and float(number.value).is_integer() and float(number.value) >= 2 and side.type in _SIDES \
-                and turns.type == "TURN" and turns.text.lower() == "turns":
-            out[k:k + 4] = [KeyTerm("TURN", "turn", verb.span, verb.text),
-                            KeyTerm(side.type, side.value, side.span.to(turns.span), f"{side.text} {turns.text}"),
-                            KeyTerm("COUNT", number.value, number.span, number.text)]
+    for k in range(len(out) - 3, -1, -1):
+        number, first, second = out[k:k + 3]
+        if number.type != "NUMBER" or not float(number.value).is_integer():
+            continue
+        made = k > 0 and out[k - 1].type in ("SET", "GET") and out[k - 1].text.lower() in _TURN_VERBS
+        start = k - 1 if made else k
+        if not made and start > 0 and out[start - 1].type not in ("AND", "COMMA"):
+            continue
+        count = float(number.value)
+        if count >= 2 and first.type in _SIDES and second.type == "TURN" and second.text.lower() == "turns":
+            out[start:k + 3] = [KeyTerm("TURN", "turn", out[start].span, out[start].text),
+                                KeyTerm(first.type, first.value, first.span.to(second.span), f"{first.text} {second.text}"),
+                                KeyTerm("COUNT", number.value, number.span, number.text)]
+        elif count == 1 and first.type == "TURN" and second.type in _SIDES and first.text.lower().endswith(" turn"):
+            out[start:k + 3] = [first, second]  # "one left turn": the lexicon's `left turn`, once
     return out
 
 
@@ -743,7 +750,7 @@ def _assignment(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 
 # each reading and the terms it starts from, in the order they apply
-_READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"TURN"}), (_if_not, {"IF", "UNLESS"}),
+_READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_if_not, {"IF", "UNLESS"}),
              (_repeat_until, {"REPEAT", "KEEP"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
              (_count_first, {"COUNT"}), (_count_after_a_comma, {"COUNT"}), (_between, {"BETWEEN"}),
              (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}),
