@@ -153,6 +153,10 @@ def test_loop_condition_that_never_changes_shows_the_path():
     ("while the camera can not see the ball, turn right 5 degrees", False),
     ("move forward. while the forward distance is greater than 20 inches, pan the camera left", False),
     ("while the forward distance is greater than 20 inches, move forward", False),
+    ("turn left when you can", True),  # the can_turn wait pans and measures, and the wall to the left stays put
+    ("move forward. turn left when you can", False),
+    ("pan the camera left. get the left distance. while the left distance is less than 40 units, get the left "
+     "distance, move forward", False),
 ])
 def test_a_loop_that_nothing_moves_in(mission, warned):
     assert ("V210" in codes(program(mission))) == warned

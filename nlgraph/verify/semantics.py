@@ -286,7 +286,8 @@ def loops_can_end(flow: Flow) -> Findings:
     instructions = flow.graph.instructions
     for index, ins in flow.reached_of("loop"):
         names = set(_vars(ins))
-        if not names or not names <= {"forward_distance", "back_distance", "ball_seen"} \
+        # a side's distance too: a pan only points the sensor at that side's wall, which motion alone moves
+        if not names or not names <= {"forward_distance", "back_distance", "left_distance", "right_distance", "ball_seen"} \
                 or flow.motion[index] != STOPPED:
             continue
         body = [instructions[b] for b in flow.graph.body(index) if instructions[b]["inst_type"] == "run"]
