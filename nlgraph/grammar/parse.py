@@ -322,6 +322,11 @@ def _what_the_rover_cannot_do(term: KeyTerm, token_type: str, terms: list[KeyTer
                     "backward", term.span,
                     f"turn first, then drive: `turn {side}, then move forward 2 feet` (or `veer {side}` to drift "
                     "that way while driving)")
+    ball = next((t for t in terms if t.type == "BALL"), None)
+    if token_type == "SEE" and here == 0 and ball is not None:
+        return fail("E202", f"`{source.text[term.span.start:ball.span.end]}`: nlgraph does not search by "
+                    "itself", term.span, "say how to look and until when, e.g. `turn right 5 degrees until the camera "
+                    "sees the ball` or `follow the maze until you see the ball`")
     action_verb = next((t for t in reversed(terms[:here]) if t.type in ACTION_STARTS), None)
     timed = token_type == "FOR" and here + 1 < len(terms) and terms[here + 1].type == "NUMBER"
     if (token_type == "NUMBER" or timed) and action_verb is not None and action_verb.type == "PAN":
@@ -331,13 +336,17 @@ def _what_the_rover_cannot_do(term: KeyTerm, token_type: str, terms: list[KeyTer
     return None
 
 
-def _where_to(kept: list[KeyTerm], token, source: Source) -> Diagnostic | None:
+def _where_to(kept: list[KeyTerm], term: KeyTerm, source: Source) -> Diagnostic | None:
     """E202 for a `to` that says where to go, which dropping it as a closest match would turn into
     a drive with no end: before a number ("turn left to 45 degrees": a heading? "move forward to 10
     inches": a distance from the wall?), before a wall ("move forward to the wall"), a destination
-    word ("drive toward it") or at the sentence's end ("go to")."""
-    term = token.term
+    word ("drive toward it"), the ball ("go to the ball"; "turn toward the ball" fails at the ball)
+    or at the sentence's end ("go to")."""
     here = kept.index(term)
+    if term.type == "BALL":
+        if here == 0 or kept[here - 1].type != "TO":
+            return None
+        here, term = here - 1, kept[here - 1]
     following = kept[here + 1:here + 3]
     if following[:1] and following[0].type == "NUMBER":
         return fail("E202", f"`{term.text}` before a number may say where to (a heading, a distance from the wall) "
@@ -350,7 +359,7 @@ def _where_to(kept: list[KeyTerm], token, source: Source) -> Diagnostic | None:
         return fail("E202", f"`{source.text[term.span.start:following[0].span.end]}` names where to go, and nlgraph "
                     "drives by readings, not to places", term.span, "say when to stop instead: `move forward until "
                     "the forward distance is less than 10 inches` (or `… and stop 10 inches from the wall`)")
-    if term.text.lower() in DESTINATIONS or term is kept[-1]:
+    if term.text.lower() in DESTINATIONS or term is kept[-1] or following[:1] and following[0].type == "BALL":
         return fail("E202", f"`{term.text}` names where to go, and nlgraph does not find a place by itself", term.span,
                     "to drive toward the ball, turn until the camera sees it, then drive: `turn right 5 degrees until "
                     "the camera sees the ball. move forward until the forward distance is less than 10 inches`")
@@ -377,7 +386,7 @@ def parse(terms: list[KeyTerm], sentence_span: Span, source: Source, transformer
             if first_error is None:
                 first_error = diagnostic
             token = getattr(error, "token", None)
-            where_to = _where_to(kept, token, source) if token is not None and token.type == "TO" else None
+            where_to = _where_to(kept, token.term, source) if token is not None and token.type in ("TO", "BALL") else None
             if where_to is not None:  # a `to` that says where to go is never dropped as a closest match
                 raise CompileError([where_to]) from None
             if (token is None or token.type == "$END" or token.type not in DROPPABLE
