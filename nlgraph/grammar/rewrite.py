@@ -749,8 +749,34 @@ def _assignment(terms: list[KeyTerm]) -> list[KeyTerm]:
     return [KeyTerm("SET", "set", said, "="), terms[0], KeyTerm("TO", "to", said, "="), *terms[sign + 1:]]
 
 
+_SEARCH_MOTIONS = frozenset({"TURN", "MOVE", "VEER"})
+_CLAUSE_BREAKS = frozenset({"COMMA", "AND"})
+
+
+def _search_by(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"look for the ball by turning right 5 degrees [at a time], then stop" is "turn right 5
+    degrees until the camera sees the ball, then stop": the motion, repeated until the sighting
+    (the lexicon's `… by` phrase, refused unless one motion with no condition of its own follows,
+    and no second motion joined to it that might be part of the search)."""
+    out = list(terms)
+    for k, term in enumerate(out):
+        if term.type != REFUSED or not term.text.lower().endswith(" by"):
+            continue
+        end = next((j for j in range(k + 1, len(out)) if out[j].type in _CLAUSE_BREAKS), len(out))
+        motion = [t for t in out[k + 1:end] if not (t.type == REFUSED and t.text.lower() == "at a time")]
+        joined = [t for t in out[end:] if t.type in ACTION_STARTS][:1]
+        if not motion or motion[0].type not in _SEARCH_MOTIONS or any(t.type in CONDITION_WORDS for t in motion) \
+                or any(t.type == REFUSED for t in motion) or joined and joined[0].text.lower().endswith("ing"):
+            continue
+        said = term.span.to(out[end - 1].span)  # the whole search, so what the loop reports reads in order
+        sighting = [KeyTerm(kind, value, said, term.text) for kind, value in (("UNTIL", "until"), ("SEE", "sees"),
+                                                                             ("BALL", "ball"))]
+        return out[:k] + motion + sighting + out[end:]
+    return out
+
+
 # each reading and the terms it starts from, in the order they apply
-_READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_if_not, {"IF", "UNLESS"}),
+_READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_search_by, {REFUSED}), (_if_not, {"IF", "UNLESS"}),
              (_repeat_until, {"REPEAT", "KEEP"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
              (_count_first, {"COUNT"}), (_count_after_a_comma, {"COUNT"}), (_between, {"BETWEEN"}),
              (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}),
