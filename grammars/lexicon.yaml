@@ -18,7 +18,7 @@ terms:
   - {category: Subject, name: Maze, token: MAZE, values: [maze, labyrinth], inflect: noun}
 
   # ---- Directions
-  - {category: Directions, name: Forward Directions, token: FORWARD, value: forward, values: [onward, onwards, ahead, forward, forwards, straight, straight ahead, front, in front, in front of, in front of it, in front of the car, in front of the rover]}
+  - {category: Directions, name: Forward Directions, token: FORWARD, value: forward, values: [onward, onwards, ahead, forward, forwards, fwd, straight, straight ahead, front, in front, in front of, in front of it, in front of the car, in front of the rover]}
   - {category: Directions, name: Backward Directions, token: BACKWARD, value: backward, values: [backward, backwards, back, in reverse, rearward, behind, behind it, behind the car, behind the rover]}
   - {category: Directions, name: Reverse Directions, token: AROUND, value: around, values: [around, about]}
   - {category: Directions, name: Left Directions, token: LEFT, value: left, values: [left, leftward, leftwards, left side, left-hand, left hand, on the left, on the left side, to its left, on your left, on its left, to your left, on the left-hand side, on the left hand side, counterclockwise, counter-clockwise, anticlockwise, anti-clockwise]}
@@ -184,7 +184,7 @@ terms:
   # ---- Connectives
   - {category: Connectives, name: Comma, token: COMMA, values: [",", ";", ":"]}
   - {category: Connectives, name: As, token: AS, values: [as, in]}  # "store the left distance as (in) the measurement value"
-  - {category: Connectives, name: And, token: AND, values: [and, then, and then, after that, and after that, next, and next, afterwards, and afterwards, after this, followed by, when that is done, once that is done, when this is done, once this is done, when that's done, once that's done, when done, once done, when finished, once finished, when that is finished, once that is finished]}
+  - {category: Connectives, name: And, token: AND, values: [and, "&", then, and then, "& then", after that, and after that, next, and next, afterwards, and afterwards, after this, followed by, when that is done, once that is done, when this is done, once this is done, when that's done, once that's done, when done, once done, when finished, once finished, when that is finished, once that is finished]}
   - {category: Connectives, name: Or, token: OR, values: [or]}
   # read only right after `… for 5 seconds or until C`, which it restates; anywhere else an error
   # (nlgraph/grammar/rewrite.py)

@@ -91,12 +91,15 @@ def _read_number(words, i) -> tuple[float, int] | None:
             top, bottom = words[j][0].split("/")  # "1 1/2 feet"
             value, j = value + int(top) / int(bottom), j + 1
         return _and_a_half(words, value, j)
-    if word not in _UNITS and word not in _TENS and "-" not in word:
+    if word == "a" and i + 1 < len(words) and words[i + 1][0] == "hundred":
+        value, j = 1.0, i + 1  # "a hundred and eighty degrees"
+    elif word not in _UNITS and word not in _TENS and "-" not in word:
         return None
-    value = _number_word(word)
-    if value is None:
-        return None
-    j = i + 1
+    else:
+        value = _number_word(word)
+        if value is None:
+            return None
+        j = i + 1
     if j < len(words) and words[j][0] == "hundred":
         value *= 100
         j += 1
@@ -528,7 +531,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 terms.append(KeyTerm("NUMBER", repr(_FRACTIONS[first]), span, source.text[span.start:span.end]))
                 i = k + 1
                 continue
-        number = _read_number(words, i) if first[0].isdigit() or first[0] in "-." or first in _NUMBER_WORDS else None
+        number = _read_number(words, i) if first[0].isdigit() or first[0] in "-." or first in _NUMBER_WORDS \
+            or first == "a" and words[i + 1:i + 2] and words[i + 1][0] == "hundred" else None
         if number is not None:
             value, j = number
             span = span_of(words[i][1], words[j - 1][2])

@@ -153,7 +153,7 @@ def condition_conjunctions(terms: list[KeyTerm]) -> list[KeyTerm]:
             inside = True
         elif kind == "COMMA" or (kind in VERBS and (k == 0 or terms[k - 1].type not in ("CAN", "NOT"))):
             inside = False
-        elif kind == "AND" and inside and term.text.lower() == "and":
+        elif kind == "AND" and inside and term.text.lower() in ("and", "&"):
             following = terms[k + 1].type if k + 1 < len(terms) else None
             after = terms[k + 2].type if k + 2 < len(terms) else None
             if following in VERBS or (following == "CAR" and after in VERBS):

@@ -35,6 +35,8 @@ _EMPHASIS = re.compile(r"[.!*_\"'”’)]+")
 _LIST_MARKER = re.compile(r"(?:(?:\*\*|__)?(?i:step)\s+(\d{1,3})\s*[.):](?:\*\*|__)?|(?:\*\*|__)?(\d{1,3})[.)](?:\*\*|__)?"
                           r"|\((\d{1,3})\)|\(?[A-Za-z][.)]|[-*•])\s+")
 
+_STEP_MARKER = re.compile(r"(?:\*\*|__)?(?i:step)\s+\d{1,3}\s*[.):](?:\*\*|__)?\s+")  # also after a full stop on its line
+
 
 # "---", "***", "* * *": a Markdown rule between sections; "```", "```text", "~~~": a code fence
 # around a mission pasted from a chat. Neither is a sentence.
@@ -303,7 +305,10 @@ def sentences(source: Source) -> list[Sentence]:
             for x, y in zip(cuts, cuts[1:], strict=False):
                 piece = chunk[x:y].rstrip()
                 lead = len(piece) - len(piece.lstrip())
+                step = _STEP_MARKER.match(piece, lead) if x > 0 else None  # "… forward. Step 2: turn right."
+                if step and step.end() < len(piece):
+                    lead = step.end()
                 if piece.strip() and not (result and _EMPHASIS.fullmatch(piece.strip())):
-                    result.append(Sentence(piece.strip(), source.span(start + x + lead, start + x + len(piece)), par,
+                    result.append(Sentence(piece[lead:], source.span(start + x + lead, start + x + len(piece)), par,
                                            indent))
     return result
