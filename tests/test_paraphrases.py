@@ -113,3 +113,33 @@ def test_a_sentence_wrapped_onto_the_next_line_is_the_same_program(text, as_pros
             or as_prose and text[at:at + 1].islower() and not before.endswith((".", "!", "?", ":", ";"))):
         return
     assert _program(before + "\n" + text[at:]) == _program(text), before + "\n" + text[at:]
+
+
+# (how `look for the ball by …` says a motion, how a command says it)
+SEARCH_MOTIONS = [("turning right 5 degrees", "turn right 5 degrees"), ("turning the car left 10 degrees",
+                  "turn the car left 10 degrees"), ("moving forward 6 inches", "move forward 6 inches"),
+                  ("turning right", "turn right"), ("veering left", "veer left"), ("rotating left 15°", "rotate left 15°")]
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.sampled_from(["look for", "search for", "hunt for", "Looking for"]), st.sampled_from(["ball", "orange ball"]),
+       st.sampled_from(SEARCH_MOTIONS), st.booleans(), st.sampled_from(["", ", then stop", ". stop", " and stop",
+                                                                         ", then move backward 10 inches"]))
+def test_looking_for_the_ball_by_a_motion_is_the_motion_until_the_ball_is_seen(verb, ball, motion, at_a_time, after):
+    """`look for the ball by A` is `A until the camera sees the ball`, what follows it included: the
+    same program, or for both the same refusal (a drive's own length before `until`)."""
+    by, said = motion
+    step = " at a time" if at_a_time else ""
+    searched = _program(f"{verb} the {ball} by {by}{step}{after}.")
+    assert searched == _program(f"{said}{step} until the camera sees the ball{after}.")
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.sampled_from(["make ", "take ", ""]), st.sampled_from([(1, "one"), (1, "1"), (2, "two"), (3, "3"), (4, "four")]),
+       st.sampled_from(["left", "right"]), st.sampled_from(["", "move forward 10 inches, then ", "wait 2 seconds and "]))
+def test_counted_turns_are_that_many_turns(verb, count, side, before):
+    """`make two left turns`, `… then 3 right turns`, `one left turn`: that many turns to that side."""
+    number, said = count
+    turns = f"{said} {side} turn" + ("s" if number > 1 else "")
+    times = f" {number} times" if number > 1 else ""
+    assert _program(f"{before}{verb}{turns}.") == _program(f"{before}turn {side}{times}.") is not None

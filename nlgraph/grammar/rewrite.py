@@ -346,6 +346,8 @@ def _counted_turns(terms: list[KeyTerm]) -> list[KeyTerm]:
     finally one right turn", "then two left turns"), where nothing else could want the number."""
     out = list(terms)
     for k in range(len(out) - 3, -1, -1):
+        if k + 3 > len(out):  # a replacement after it took a term out
+            continue
         number, first, second = out[k:k + 3]
         if number.type != "NUMBER" or not float(number.value).is_integer():
             continue
@@ -753,20 +755,26 @@ _SEARCH_MOTIONS = frozenset({"TURN", "MOVE", "VEER"})
 _CLAUSE_BREAKS = frozenset({"COMMA", "AND"})
 
 
+def searches_by(term: KeyTerm) -> bool:
+    """The lexicon's `look for the ball by` (its `Searching by` phrases, refused unless read below)."""
+    return term.type == REFUSED and " ".join(term.text.lower().split()).endswith(" by")
+
+
 def _search_by(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"look for the ball by turning right 5 degrees [at a time], then stop" is "turn right 5
     degrees until the camera sees the ball, then stop": the motion, repeated until the sighting
-    (the lexicon's `… by` phrase, refused unless one motion with no condition of its own follows,
-    and no second motion joined to it that might be part of the search)."""
+    (refused unless one motion with no condition of its own follows, and no second motion joined
+    to it that might be part of the search). Key terms read `at a time` there as before `until`."""
     out = list(terms)
     for k, term in enumerate(out):
-        if term.type != REFUSED or not term.text.lower().endswith(" by"):
+        if not searches_by(term):
             continue
         end = next((j for j in range(k + 1, len(out)) if out[j].type in _CLAUSE_BREAKS), len(out))
-        motion = [t for t in out[k + 1:end] if not (t.type == REFUSED and t.text.lower() == "at a time")]
+        motion = out[k + 1:end]
+        verb = next((t.type for t in motion if t.type not in ("KEEP", "CAR")), None)
         joined = [t for t in out[end:] if t.type in ACTION_STARTS][:1]
-        if not motion or motion[0].type not in _SEARCH_MOTIONS or any(t.type in CONDITION_WORDS for t in motion) \
-                or any(t.type == REFUSED for t in motion) or joined and joined[0].text.lower().endswith("ing"):
+        if verb not in _SEARCH_MOTIONS or any(t.type in CONDITION_WORDS or t.type == REFUSED for t in motion) \
+                or joined and joined[0].text.lower().endswith("ing"):
             continue
         said = term.span.to(out[end - 1].span)  # the whole search, so what the loop reports reads in order
         sighting = [KeyTerm(kind, value, said, term.text) for kind, value in (("UNTIL", "until"), ("SEE", "sees"),
