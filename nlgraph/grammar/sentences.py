@@ -35,7 +35,7 @@ _EMPHASIS = re.compile(r"[.!*_\"'”’)]+")
 _LIST_MARKER = re.compile(r"(?:(?:\*\*|__)?(?i:step)\s+(\d{1,3})\s*[.):](?:\*\*|__)?|(?:\*\*|__)?(\d{1,3})[.)](?:\*\*|__)?"
                           r"|\((\d{1,3})\)|\(?[A-Za-z][.)]|[-*•])\s+")
 
-_STEP_MARKER = re.compile(r"(?:\*\*|__)?(?i:step)\s+\d{1,3}\s*[.):](?:\*\*|__)?\s+")  # also after a full stop on its line
+_STEP_MARKER = re.compile(r"(?:\*\*|__)?(?i:step)\s+(\d{1,3})\s*[.):](?:\*\*|__)?\s+")  # also after a full stop on its line
 
 
 # "---", "***", "* * *": a Markdown rule between sections; "```", "```text", "~~~": a code fence
@@ -197,22 +197,28 @@ def list_numbering(source: Source) -> list[Diagnostic]:
     found = []
     previous: tuple[int, str] | None = None  # the last step's number and its text
     for line_start, raw, comment in _lines(source.text):
-        stripped = (raw[:comment] if comment >= 0 else raw).strip()
+        content = raw[:comment] if comment >= 0 else raw
+        stripped = content.strip()
         if not stripped:
             continue  # a blank or comment line does not end a list
         marker = _LIST_MARKER.match(stripped)
         digits = _step_number(marker) if marker else None
+        steps = []  # (its digits, where they are, where its marker starts, where its text starts)
         if marker is None or digits is None:
             previous = None
-            continue
-        number = int(digits)
-        at = line_start + raw.index(digits, len(raw) - len(raw.lstrip()))
-        if previous is not None and number < previous[0]:
-            found.append(fail("E218", f"step {number} comes after step {previous[0]}: nlgraph runs the steps in the "
-                                      "order they are written, not in the order of their numbers",
-                              source.span(at, at + len(digits)),
-                              f"renumber the steps, or move this one before step {previous[0]} (`{previous[1]}`)"))
-        previous = (number, stripped[marker.end():].strip())
+        else:
+            first = len(raw) - len(raw.lstrip())
+            steps.append((digits, raw.index(digits, first), first, first + marker.end()))
+        steps += [(inner.group(1), inner.start(1), inner.start(), inner.end()) for inner in _STEP_MARKER.finditer(content)
+                  if content[:inner.start()].rstrip().endswith((".", "!", "?"))]  # "… forward. Step 2: turn right."
+        for k, (number, at, _, text_start) in enumerate(steps):
+            text = content[text_start:steps[k + 1][2] if k + 1 < len(steps) else len(content)].strip()
+            if previous is not None and int(number) < previous[0]:
+                found.append(fail("E218", f"step {number} comes after step {previous[0]}: nlgraph runs the steps in "
+                                          "the order they are written, not in the order of their numbers",
+                                  source.span(line_start + at, line_start + at + len(number)),
+                                  f"renumber the steps, or move this one before step {previous[0]} (`{previous[1]}`)"))
+            previous = (int(number), text)
     return found
 
 
