@@ -118,7 +118,9 @@ def test_a_sentence_wrapped_onto_the_next_line_is_the_same_program(text, as_pros
 # (how `look for the ball by …` says a motion, how a command says it)
 SEARCH_MOTIONS = [("turning right 5 degrees", "turn right 5 degrees"), ("turning the car left 10 degrees",
                   "turn the car left 10 degrees"), ("moving forward 6 inches", "move forward 6 inches"),
-                  ("turning right", "turn right"), ("veering left", "veer left"), ("rotating left 15°", "rotate left 15°")]
+                  ("turning right", "turn right"), ("veering left", "veer left"), ("rotating left 15°", "rotate left 15°"),
+                  ("following the maze", "follow the maze"), ("hugging the right wall", "hug the right wall"),
+                  ("using the left-hand rule", "use the left-hand rule")]
 
 
 @settings(max_examples=300, deadline=None)

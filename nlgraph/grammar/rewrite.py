@@ -751,7 +751,7 @@ def _assignment(terms: list[KeyTerm]) -> list[KeyTerm]:
     return [KeyTerm("SET", "set", said, "="), terms[0], KeyTerm("TO", "to", said, "="), *terms[sign + 1:]]
 
 
-_SEARCH_MOTIONS = frozenset({"TURN", "MOVE", "VEER"})
+_SEARCH_MOTIONS = frozenset({"TURN", "MOVE", "VEER", "FOLLOW"})
 _CLAUSE_BREAKS = frozenset({"COMMA", "AND"})
 
 
