@@ -247,17 +247,19 @@ def _bare_motions(terms: list[KeyTerm], bare: frozenset[str]) -> frozenset[str]:
 class Before:
     """What the sentences before one in its paragraph said that a word in it may refer to: the
     variable measured last (`it`), the motions last said without an amount (`again`) and the side
-    it ended by panning to (`the distance`), and whether the ball was named (`see it`)."""
+    it ended by panning to (`the distance`), whether the ball was named (`see it`) and whether it
+    ended with a turn around (`go back`)."""
     measured: str | None = None
     bare_motions: frozenset[str] = frozenset()
     panned: str | None = None  # the side the sentence before ended by panning to
     ball: bool = False
+    turned_around: bool = False  # its last action was a turn around (`go back` after it: which way?)
 
     def after(self, terms: list[KeyTerm]) -> Before:
         conditional = any(t.type in CONDITION_WORDS or t.type in ("OTHERWISE", "REPEAT") for t in terms)
         return Before(_named_last(terms) or self.measured, _bare_motions(terms, self.bare_motions),
                       None if conditional else _side_panned_last(terms),
-                      self.ball or any(t.type == "BALL" for t in terms))
+                      self.ball or any(t.type == "BALL" for t in terms), _ends_turned_around(terms, self.turned_around))
 
 
 def _named_last(terms: list[KeyTerm]) -> str | None:
@@ -672,7 +674,38 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
-    return rewrite(_measured_where_looked(terms, before.panned))
+    return _back_after_turning_around(rewrite(_measured_where_looked(terms, before.panned)), before.turned_around)
+
+
+_MOTIONS = frozenset({"MOVE", "TURN", "VEER", "FOLLOW", "AVOID"})
+_RETURN_VERBS = frozenset({"go", "goes", "going", "went", "head", "heads", "heading", "come", "comes", "coming"})
+_BACK_AFTER_AROUND_HELP = ("after a turn around, `go back` may mean reverse or drive back the way the rover came: say "
+                           "which, `move backward 2 feet` or `move forward 2 feet`")
+
+
+def _back_after_turning_around(terms: list[KeyTerm], turned_around: bool) -> list[KeyTerm]:
+    """`turn around and go back 2 feet` (or `Turn around. Go back.`) is refused: `go back` is a
+    reverse elsewhere ("go back 1 foot"), but after a half turn the user likely means the way
+    the rover came, which is forward."""
+    out = list(terms)
+    for k, term in enumerate(out):
+        if term.type == "TURN":
+            turned_around = out[k + 1:k + 2] != [] and out[k + 1].type == "AROUND"
+        elif term.type == "MOVE" and turned_around and term.text.lower() in _RETURN_VERBS and out[k + 1:k + 2] \
+                and out[k + 1].type == "BACKWARD" and out[k + 1].text.lower() == "back":
+            out[k + 1] = KeyTerm(REFUSED, _BACK_AFTER_AROUND_HELP, out[k + 1].span, out[k + 1].text)
+        elif term.type in _MOTIONS:
+            turned_around = False
+    return out
+
+
+def _ends_turned_around(terms: list[KeyTerm], before: bool) -> bool:
+    """The sentence's last motion is a turn around (`turn around`, `do a u-turn`); with no motion
+    in it (a wait, a stop) what the sentences before it left."""
+    last = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in _MOTIONS), None)
+    if last is None:
+        return before
+    return terms[last].type == "TURN" and terms[last + 1:last + 2] != [] and terms[last + 1].type == "AROUND"
 
 
 def _measured_where_looked(terms: list[KeyTerm], panned_before: str | None) -> list[KeyTerm]:
