@@ -678,21 +678,20 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
 
 
 _MOTIONS = frozenset({"MOVE", "TURN", "VEER", "FOLLOW", "AVOID"})
-_RETURN_VERBS = frozenset({"go", "goes", "going", "went", "head", "heads", "heading", "come", "comes", "coming"})
 _BACK_AFTER_AROUND_HELP = ("after a turn around, `go back` may mean reverse or drive back the way the rover came: say "
                            "which, `move backward 2 feet` or `move forward 2 feet`")
 
 
 def _back_after_turning_around(terms: list[KeyTerm], turned_around: bool) -> list[KeyTerm]:
-    """`turn around and go back 2 feet` (or `Turn around. Go back.`) is refused: `go back` is a
-    reverse elsewhere ("go back 1 foot"), but after a half turn the user likely means the way
-    the rover came, which is forward."""
+    """`turn around and go back 2 feet` (`drive back`, or `Turn around. Go back.`) is refused: `go
+    back` is a reverse elsewhere ("go back 1 foot"), but after a half turn the user likely means
+    the way the rover came, which is forward."""
     out = list(terms)
     for k, term in enumerate(out):
         if term.type == "TURN":
             turned_around = out[k + 1:k + 2] != [] and out[k + 1].type == "AROUND"
-        elif term.type == "MOVE" and turned_around and term.text.lower() in _RETURN_VERBS and out[k + 1:k + 2] \
-                and out[k + 1].type == "BACKWARD" and out[k + 1].text.lower() == "back":
+        elif term.type == "MOVE" and turned_around and out[k + 1:k + 2] and out[k + 1].type == "BACKWARD" \
+                and out[k + 1].text.lower() == "back":  # not `back up` or `reverse`, which say which way
             out[k + 1] = KeyTerm(REFUSED, _BACK_AFTER_AROUND_HELP, out[k + 1].span, out[k + 1].text)
         elif term.type in _MOTIONS:
             turned_around = False
