@@ -296,6 +296,17 @@ def test_motion_replaced_inside_the_sentence_of_a_loop_says_where_the_body_ends(
     assert found and "runs to the end of its sentence" in found[0].notes[0]
 
 
+@pytest.mark.parametrize("text, noted", [
+    ("move forward. if you see the ball, stop", True),  # meant `when`: the `if` tests once, at once
+    ("keep moving forward. if there is a wall ahead, turn right", True),
+    ("move forward. if the left distance is greater than 30 inches, wait 2 seconds. turn left", False),
+    ("if the forward distance is less than 20 inches, move forward, turn left", False),  # its own note
+])
+def test_a_motion_an_if_replaces_at_once_says_the_if_tests_once(text, noted):
+    found = [d for d in verify_instructions(program(text)) if d.code in ("V208", "V211")]
+    assert found and any("tests its condition once" in note for note in found[0].notes) == noted
+
+
 @pytest.mark.parametrize("text", ["move forward. pan the camera left. stop", "move forward. wait 2 seconds. stop",
                                   "move forward. move forward 10 inches. stop",
                                   "move forward\nwhen the car is 30 inches from the wall, stop",

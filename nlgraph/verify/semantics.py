@@ -411,8 +411,16 @@ def _replaced(flow: Flow, index: int, replacing: int, code: str, severity: Sever
     if not next_pass and flow.graph.tier(replacing) == flow.graph.tier(index) > 0 and line == flow.graph.span(index).line:
         notes = (f"a loop's or an `if`'s body runs to the end of its sentence (thesis §4.2.1), so `{then}` "
                  f"is part of it; to {then} after it, start a new sentence: `…, {what}. {then}`",)
+    elif not next_pass and flow.graph.tier(replacing) > flow.graph.tier(index) and all(
+            flow.graph.instructions[j]["inst_type"] in _TESTS for j in range(index + 1, replacing)):
+        notes = (f"an `if` tests its condition once, as soon as it is reached, and that is right after `{what}` "
+                 f"began: to {then} when the condition comes true, say `when` or `until`, e.g. `{what} until the "
+                 "forward distance is less than 10 inches`",)
     return Diagnostic(code, severity, f"`{what}` has no end, and {replaces}: the rover does not {what}{there}",
                       flow.graph.span(index), _fix(what), notes)
+
+
+_TESTS = frozenset({"check", "check_alt", "check_fin", "get"})  # what runs at once, before an `if`'s body
 
 
 def _lost(flow: Flow, every_path: bool) -> Iterator[tuple[int, int]]:
