@@ -121,7 +121,8 @@ class Writer:
         if isinstance(a, ir.UsePhrase):
             return a.name
         if isinstance(a, ir.Move):
-            way = [w for w in self.words[(a.direction.upper(), None)] if not w.startswith("behind")]  # a place, after a motion
+            # `behind` is a place after a motion; `back` after a turn around is E208 (reverse, or the way it came?)
+            way = [w for w in self.words[(a.direction.upper(), None)] if not w.startswith("behind") and w != "back"]
             text = f"{self.word('MOVE', None, 'move')} {self.choose(way)}"
             if a.seconds is not None:
                 text += f" for {self.number(a.seconds)} {self.unit('s')}"
