@@ -13,7 +13,7 @@ from nlgraph.vocabulary import DISTANCES
 def notes(items: list, source: Source) -> list[Diagnostic]:
     """Every note on one sentence's items, in a fixed order."""
     return _implied_comparisons(items) + _unitless_distances(items) + _counts_after_several(items, source) + \
-        _and_within_or(items) + _semicolons_in_bodies(items, source)
+        _and_within_or(items) + _semicolons_in_bodies(items, source) + _then_inside_otherwise(items, source)
 
 
 def _implied_comparisons(items) -> list[Diagnostic]:
@@ -73,6 +73,32 @@ def _semicolons_in_bodies(items, source: Source) -> list[Diagnostic]:
                 head = None
             pending = None
             acted = True
+    return found
+
+
+def _then_inside_otherwise(items, source: Source) -> list[Diagnostic]:
+    """E219 for `if C, A, otherwise B, then D` in one sentence (`otherwise if C2, B, then D` too):
+    the body runs to the sentence's end, so D would be part of `otherwise`, but after a choice
+    between actions `then` reads as what follows the choice, whichever way it went. Either reading
+    would be a guess."""
+    found = []
+    chose, inside, last, pending = False, False, None, None
+    for item in items:
+        if isinstance(item, Head):
+            inside = item.kind in ("else", "elif") and chose
+            chose, last, pending = chose or item.kind == "if", None, None
+        elif isinstance(item, Sep):
+            pending = item if inside and last is not None and item.then else None
+        else:
+            if pending is not None and last is not None:
+                said, then = (source.text[i.span.start:i.span.end] for i in (last, item))
+                found.append(fail("E219", f"`{source.text[pending.span.start:pending.span.end].strip(' ,')}` after "
+                                          f"`otherwise`: is `{then}` part of `otherwise`, or what follows the choice?",
+                                  pending.span, f"to {then} whichever way the choice went, end the sentence before it "
+                                  f"(`…, otherwise {said}. Then {then}.`); to {then} only otherwise, join it with "
+                                  f"`and` (`…, otherwise {said} and {then}`)"))
+                inside = False
+            pending, last = None, item
     return found
 
 
