@@ -120,7 +120,8 @@ SEARCH_MOTIONS = [("turning right 5 degrees", "turn right 5 degrees"), ("turning
                   "turn the car left 10 degrees"), ("moving forward 6 inches", "move forward 6 inches"),
                   ("turning right", "turn right"), ("veering left", "veer left"), ("rotating left 15°", "rotate left 15°"),
                   ("following the maze", "follow the maze"), ("hugging the right wall", "hug the right wall"),
-                  ("using the left-hand rule", "use the left-hand rule")]
+                  ("using the left-hand rule", "use the left-hand rule"), ("slowly turning left 10 degrees",
+                                                                          "slowly turn left 10 degrees")]
 
 
 @settings(max_examples=300, deadline=None)

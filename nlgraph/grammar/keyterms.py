@@ -674,7 +674,9 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
-    return _back_after_turning_around(rewrite(_measured_where_looked(terms, before.panned)), before.turned_around)
+    terms = rewrite(_measured_where_looked(terms, before.panned))
+    # "If C, turn around. Otherwise go back 1 foot.": the other branch, where the rover did not turn
+    return _back_after_turning_around(terms, before.turned_around and terms[:1] != [] and terms[0].type != "OTHERWISE")
 
 
 _MOTIONS = frozenset({"MOVE", "TURN", "VEER", "FOLLOW", "AVOID"})

@@ -771,7 +771,7 @@ def _search_by(terms: list[KeyTerm]) -> list[KeyTerm]:
             continue
         end = next((j for j in range(k + 1, len(out)) if out[j].type in _CLAUSE_BREAKS), len(out))
         motion = out[k + 1:end]
-        verb = next((t.type for t in motion if t.type not in ("KEEP", "CAR")), None)
+        verb = next((t.type for t in motion if t.type not in ("KEEP", "CAR", "PACE")), None)  # "by slowly turning …"
         joined = [t for t in out[end:] if t.type in ACTION_STARTS][:1]
         if verb not in _SEARCH_MOTIONS or any(t.type in CONDITION_WORDS or t.type == REFUSED for t in motion) \
                 or joined and joined[0].text.lower().endswith("ing"):
