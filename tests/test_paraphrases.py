@@ -2,6 +2,8 @@
 `nlgraph explain` prints), and every rejected case fails with its expected code, line and column,
 by compile or by the verifier (what `check` calls an error)."""
 
+import re
+
 import pytest
 from hypothesis import given, settings, strategies as st
 
@@ -21,6 +23,15 @@ def test_corpus_sizes():
     sentences = sum(max(1, len([line for line in text.splitlines() if line.strip()])) for _, text in ACCEPTED)
     assert len(ACCEPTED) >= 200 and sentences >= 250
     assert len(REJECTED) >= 50
+
+
+def test_the_readme_counts_the_corpus_as_it_is():
+    from conftest import ROOT
+
+    row = next(line for line in (ROOT / "README.md").read_text(encoding="utf-8").splitlines()
+               if line.startswith("| `corpus/paraphrases/`"))
+    missions = len(list((FOLDER / "missions").glob("*.txt")))
+    assert [int(n) for n in re.findall(r"\d+", row)] == [len(ACCEPTED), len(REJECTED), missions]
 
 
 @pytest.mark.parametrize("name,text", ACCEPTED, ids=[n for n, _ in ACCEPTED])
