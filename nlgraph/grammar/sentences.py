@@ -32,10 +32,9 @@ _INNER_STOP = re.compile(r"[.!?]")  # a full stop (or ! ?) before a chunk's last
 _EMPHASIS = re.compile(r"[.!*_\"'”’)]+")
 # "1. move forward", "2) turn left", "(3) stop", "Step 3: stop", "a. stop", "(b) stop", "- stop", "* stop",
 # and in bold as a chat writes them ("**Step 3:** stop", "**2.** turn left"): a list marker is not part of the step
-_LIST_MARKER = re.compile(r"(?:(?:\*\*|__)?(?i:step)\s+(\d{1,3})\s*[.):](?:\*\*|__)?|(?:\*\*|__)?(\d{1,3})[.)](?:\*\*|__)?"
-                          r"|\((\d{1,3})\)|\(?[A-Za-z][.)]|[-*•])\s+")
-
-_STEP_MARKER = re.compile(r"(?:\*\*|__)?(?i:step)\s+(\d{1,3})\s*[.):](?:\*\*|__)?\s+")  # also after a full stop on its line
+_STEP = r"(?:\*\*|__)?(?i:step)\s+(\d{1,3})\s*[.):](?:\*\*|__)?"
+_LIST_MARKER = re.compile(rf"(?:{_STEP}|(?:\*\*|__)?(\d{{1,3}})[.)](?:\*\*|__)?|\((\d{{1,3}})\)|\(?[A-Za-z][.)]|[-*•])\s+")
+_STEP_MARKER = re.compile(rf"{_STEP}\s+")  # also after a full stop on its line ("… forward. Step 2: turn right.")
 
 
 # "---", "***", "* * *": a Markdown rule between sections; "```", "```text", "~~~": a code fence
