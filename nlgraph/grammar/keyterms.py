@@ -691,7 +691,7 @@ def _back_after_turning_around(terms: list[KeyTerm], turned_around: bool) -> lis
     out = list(terms)
     for k, term in enumerate(out):
         if term.type == "TURN":
-            turned_around = out[k + 1:k + 2] != [] and out[k + 1].type == "AROUND"
+            turned_around = _turns_around(out, k)
         elif term.type == "MOVE" and turned_around and out[k + 1:k + 2] and out[k + 1].type == "BACKWARD" \
                 and out[k + 1].text.lower() == "back":  # not `back up` or `reverse`, which say which way
             out[k + 1] = KeyTerm(REFUSED, _BACK_AFTER_AROUND_HELP, out[k + 1].span, out[k + 1].text)
@@ -704,9 +704,11 @@ def _ends_turned_around(terms: list[KeyTerm], before: bool) -> bool:
     """The sentence's last motion is a turn around (`turn around`, `do a u-turn`); with no motion
     in it (a wait, a stop) what the sentences before it left."""
     last = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in _MOTIONS), None)
-    if last is None:
-        return before
-    return terms[last].type == "TURN" and terms[last + 1:last + 2] != [] and terms[last + 1].type == "AROUND"
+    return before if last is None else _turns_around(terms, last)
+
+
+def _turns_around(terms: list[KeyTerm], k: int) -> bool:
+    return terms[k].type == "TURN" and k + 1 < len(terms) and terms[k + 1].type == "AROUND"
 
 
 def _measured_where_looked(terms: list[KeyTerm], panned_before: str | None) -> list[KeyTerm]:

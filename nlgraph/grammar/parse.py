@@ -322,8 +322,8 @@ def _what_the_rover_cannot_do(term: KeyTerm, token_type: str, terms: list[KeyTer
                     "backward", term.span,
                     f"turn first, then drive: `turn {side}, then move forward 2 feet` (or `veer {side}` to drift "
                     "that way while driving)")
-    ball = next((t for t in terms if t.type == "BALL"), None)
-    if token_type == "SEE" and here == 0 and ball is not None:
+    ball = next((t for t in terms if t.type == "BALL"), None) if token_type == "SEE" and here == 0 else None
+    if ball is not None:
         return fail("E202", f"`{source.text[term.span.start:ball.span.end]}`: nlgraph does not search by "
                     "itself", term.span, "say how to look and until when, e.g. `turn right 5 degrees until the camera "
                     "sees the ball` or `follow the maze until you see the ball`")
