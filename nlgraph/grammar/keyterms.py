@@ -11,7 +11,7 @@ import re
 from dataclasses import dataclass
 from nlgraph.diagnostics import Source, Span
 from nlgraph.grammar.lexicon import Lexicon
-from nlgraph.grammar.rewrite import NOT_A_COMPOUND_HELP, UNIT_TYPES, rewrite, searches_by
+from nlgraph.grammar.rewrite import NOT_A_COMPOUND_HELP, UNIT_TYPES, rewrite
 from nlgraph.grammar.sentences import Sentence
 from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, UNKNOWN, KeyTerm
 from nlgraph.grammar.words import words_of
@@ -561,7 +561,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         if word == "at" and [w for w, _, _ in words[i + 1:i + 3]] == ["a", "time"] and terms and \
                 terms[-1].type in ("DEGREES", "INCHES", "SECONDS"):
             # "turn right 5 degrees at a time until …", "look for the ball by turning right 5 degrees at a time": each pass
-            if _REPEATED_UNTIL & {w for w, _, _ in words} or any(searches_by(t) for t in terms):
+            if _REPEATED_UNTIL & {w for w, _, _ in words} or any(t.type == "SEARCH_BY" for t in terms):
                 drive = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in ACTION_STARTS), None)
                 if drive is not None and terms[drive].type == "MOVE":  # a drive kept up, as `keep moving` says
                     drive -= 1 if drive and terms[drive - 1].type == "CAR" else 0

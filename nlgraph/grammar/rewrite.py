@@ -753,38 +753,36 @@ def _assignment(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 _SEARCH_MOTIONS = frozenset({"TURN", "MOVE", "VEER", "FOLLOW"})
 _CLAUSE_BREAKS = frozenset({"COMMA", "AND"})
-
-
-def searches_by(term: KeyTerm) -> bool:
-    """The lexicon's `look for the ball by` (its `Searching by` phrases, refused unless read below)."""
-    return term.type == REFUSED and " ".join(term.text.lower().split()).endswith(" by")
+_BEFORE_A_VERB = frozenset({"KEEP", "CAR", "PACE"})
 
 
 def _search_by(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"look for the ball by turning right 5 degrees [at a time], then stop" is "turn right 5
     degrees until the camera sees the ball, then stop": the motion, repeated until the sighting
     (refused unless one motion with no condition of its own follows, and no second motion joined
-    to it that might be part of the search). Key terms read `at a time` there as before `until`."""
+    to it that might be part of the search: then the term is REFUSED, its value the lexicon's help).
+    Key terms read `at a time` there as before `until`."""
     out = list(terms)
     for k, term in enumerate(out):
-        if not searches_by(term):
+        if term.type != "SEARCH_BY":
             continue
         end = next((j for j in range(k + 1, len(out)) if out[j].type in _CLAUSE_BREAKS), len(out))
         motion = out[k + 1:end]
-        verb = next((t.type for t in motion if t.type not in ("KEEP", "CAR", "PACE")), None)  # "by slowly turning …"
-        joined = [t for t in out[end:] if t.type in ACTION_STARTS][:1]
+        verb = next((t.type for t in motion if t.type not in _BEFORE_A_VERB), None)  # "by slowly turning …"
+        joined = [t for t in out[end:] if t.type not in _CLAUSE_BREAKS | _BEFORE_A_VERB][:1]  # the next clause's verb
         if verb not in _SEARCH_MOTIONS or any(t.type in CONDITION_WORDS or t.type == REFUSED for t in motion) \
-                or joined and joined[0].text.lower().endswith("ing"):
+                or joined and joined[0].type in ACTION_STARTS and joined[0].text.lower().endswith("ing"):
+            out[k] = KeyTerm(REFUSED, term.value, term.span, term.text)
             continue
         said = term.span.to(out[end - 1].span)  # the whole search, so what the loop reports reads in order
         sighting = [KeyTerm(kind, value, said, term.text) for kind, value in (("UNTIL", "until"), ("SEE", "sees"),
                                                                              ("BALL", "ball"))]
-        return out[:k] + motion + sighting + out[end:]
+        return out[:k] + motion + sighting + _search_by(out[end:])  # a second search after it is read alike
     return out
 
 
 # each reading and the terms it starts from, in the order they apply
-_READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_search_by, {REFUSED}), (_if_not, {"IF", "UNLESS"}),
+_READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_search_by, {"SEARCH_BY"}), (_if_not, {"IF", "UNLESS"}),
              (_repeat_until, {"REPEAT", "KEEP"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
              (_count_first, {"COUNT"}), (_count_after_a_comma, {"COUNT"}), (_between, {"BETWEEN"}),
              (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}),
