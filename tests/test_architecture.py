@@ -47,3 +47,22 @@ def test_no_import_cycles():
     assert graph.has_edge("nlgraph.cli.check", "nlgraph.cli.common")
     cycles = list(nx.simple_cycles(graph))
     assert cycles == [], cycles
+
+
+def test_no_module_defines_a_top_level_name_twice():
+    """A second `_MOTIONS = …` further down a module silently changes what the code above it reads
+    (twice a reading went wrong so: `_CLAUSE_ENDS`, `_MOTIONS`)."""
+    twice = []
+    for path in sorted((ROOT / "nlgraph").rglob("*.py")):
+        seen: set[str] = set()
+        for node in ast.parse(path.read_text(encoding="utf-8")).body:
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target] if isinstance(node, ast.AnnAssign) \
+                else [node] if isinstance(node, (ast.FunctionDef, ast.ClassDef)) else []
+            for target in targets:
+                name = target.id if isinstance(target, ast.Name) else getattr(target, "name", None)
+                if name is None:
+                    continue
+                if name in seen:
+                    twice.append(f"{path.relative_to(ROOT)}: {name}")
+                seen.add(name)
+    assert twice == []

@@ -679,7 +679,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
     return _back_after_turning_around(terms, before.turned_around and terms[:1] != [] and terms[0].type != "OTHERWISE")
 
 
-_MOTIONS = frozenset({"MOVE", "TURN", "VEER", "FOLLOW", "AVOID"})
+_HEADING_MOTIONS = frozenset({"MOVE", "TURN", "VEER", "FOLLOW", "AVOID"})  # what leaves the rover facing some way
 _BACK_AFTER_AROUND_HELP = ("after a turn around, `go back` may mean reverse or drive back the way the rover came: say "
                            "which, `move backward 2 feet` or `move forward 2 feet`")
 
@@ -695,7 +695,7 @@ def _back_after_turning_around(terms: list[KeyTerm], turned_around: bool) -> lis
         elif term.type == "MOVE" and turned_around and out[k + 1:k + 2] and out[k + 1].type == "BACKWARD" \
                 and out[k + 1].text.lower() == "back":  # not `back up` or `reverse`, which say which way
             out[k + 1] = KeyTerm(REFUSED, _BACK_AFTER_AROUND_HELP, out[k + 1].span, out[k + 1].text)
-        elif term.type in _MOTIONS:
+        elif term.type in _HEADING_MOTIONS:
             turned_around = False
     return out
 
@@ -703,7 +703,7 @@ def _back_after_turning_around(terms: list[KeyTerm], turned_around: bool) -> lis
 def _ends_turned_around(terms: list[KeyTerm], before: bool) -> bool:
     """The sentence's last motion is a turn around (`turn around`, `do a u-turn`); with no motion
     in it (a wait, a stop) what the sentences before it left."""
-    last = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in _MOTIONS), None)
+    last = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in _HEADING_MOTIONS), None)
     return before if last is None else _turns_around(terms, last)
 
 
