@@ -41,8 +41,15 @@ macros:
         condition: the right distance is greater than 30 inches
 
   hit:
-    description: the car is about to hit what is ahead (the front sensor reads under 10 inches)
-    condition: the forward distance is less than 10 inches
+    description: >
+      the car is about to hit what is ahead (the front sensor reads under 10 inches), or behind
+      (the back sensor) when said, or when the drive the condition ends goes backward
+    argument: direction
+    cases:
+      forward:
+        condition: the forward distance is less than 10 inches
+      backward:
+        condition: the back distance is less than 10 inches
 
   exists:
     description: something stands within 30 inches in that direction

@@ -80,7 +80,8 @@ simple_conditions = st.one_of(
     st.builds(ir.BallSeen, st.booleans()),
     st.builds(lambda d, neg: ir.MacroCondition("can_turn", (("direction", d),), neg),
               st.sampled_from(["left", "right"]), st.booleans()),
-    st.builds(lambda neg: ir.MacroCondition("hit", (), neg), st.booleans()),
+    st.builds(lambda d, neg: ir.MacroCondition("hit", (("direction", d),), neg),
+              st.sampled_from(["forward", "backward"]), st.booleans()),
     st.builds(lambda d, neg: ir.MacroCondition("exists", (("direction", d),), neg),
               st.sampled_from(["forward", "backward", "left", "right"]), st.booleans()),
 )

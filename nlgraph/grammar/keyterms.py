@@ -332,6 +332,8 @@ _FIRST_HELP = ("`first` after an action asks to run it before what is written ah
                "in the order they are written: write that action first")
 _FRACTIONS = {word: _UNITS[word] for word in ("half", "quarter")}  # of one unit: "half a second", "a quarter of a turn"
 _WHOLE_TURNS = frozenset({"turn", "turns", "revolution", "revolutions", "rotation", "rotations"})  # after half, quarter
+_TURN_PARTS = frozenset({*_FRACTIONS, "full"})  # "a quarter turn", "one full turn"
+_TURN_MAKERS = frozenset({"make", "makes", "do", "does", "perform", "performs"})  # "make a quarter turn to the left"
 _ORDINALS = frozenset({"second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth"})
 _FIRST_THEN = frozenset({",", "and", "then"})  # "move forward first, then turn left": the first clause, in order
 _QUESTION_HELP = ("a question is not an instruction, and nlgraph does not guess the command behind it: to act "
@@ -533,6 +535,11 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 terms.append(KeyTerm("NUMBER", repr(_FRACTIONS[first]), span, source.text[span.start:span.end]))
                 i = k + 1
                 continue
+        if first in _TURN_MAKERS and [w for w, _, _ in words[i + 1:i + 2]] in (["a"], ["one"]) and \
+                i + 3 < len(words) and words[i + 2][0] in _TURN_PARTS and words[i + 3][0] in _WHOLE_TURNS:
+            terms.append(KeyTerm("TURN", "turn", span_of(words[i][1], words[i][2]), words[i][0]))
+            i += 1  # "make a quarter turn to the left": the turn is the verb
+            continue
         number = _read_number(words, i) if first[0].isdigit() or first[0] in "-." or first in _NUMBER_WORDS \
             or first == "a" and words[i + 1:i + 2] and words[i + 1][0] == "hundred" else None
         if number is not None:
@@ -589,8 +596,15 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 _unit_of(words[i + 1][0], lexicon) in UNIT_TYPES:
             i += 1  # "move forward for 2 more seconds": as `another 2 seconds`
             continue
+        if word == "full" and i + 1 < len(words) and words[i + 1][0] in _WHOLE_TURNS and (
+                terms and terms[-1].type == "NUMBER" or i and words[i - 1][0] == "a"):
+            turns = terms.pop() if terms and terms[-1].type == "NUMBER" else None  # "one full turn", "a full turn"
+            span = turns.span.to(span_of(start, end)) if turns else span_of(words[i - 1][1], end)
+            terms.append(KeyTerm("NUMBER", turns.value if turns else "1.0", span, source.text[span.start:span.end]))
+            i += 1
+            continue
         if word in _WHOLE_TURNS and terms and terms[-1].type == "NUMBER" and \
-                terms[-1].text.lower().startswith(tuple(_FRACTIONS)):
+                _TURN_PARTS & set(terms[-1].text.lower().split()):
             span = span_of(start, end)  # "turn left half a turn", "a quarter turn": a fraction of 360 degrees
             terms.append(KeyTerm("DEGREES", "deg*360", span, word))
             i += 1

@@ -461,7 +461,8 @@ def _walls_unsaid(statements) -> Iterator[Diagnostic]:
         if isinstance(statement, ir.Loop):
             sides = [dict(a.args).get("side") for a in statement.body
                      if isinstance(a, ir.MacroAction) and a.name == "follow_wall"]
-            unsaid = [c for c in ir.leaves(statement.condition) if isinstance(c, ir.MacroCondition) and c.implied]
+            unsaid = [c for c in ir.leaves(statement.condition)
+                      if isinstance(c, ir.MacroCondition) and c.name == "exists" and c.implied]
             if sides and unsaid:
                 yield fail("E208", f"which wall? a wall or an opening with no side named is the one ahead, and the "
                            f"rover follows the {sides[0]} wall", unsaid[0].span,

@@ -124,6 +124,11 @@ class _Builder(Transformer):
     def keep(self, children):
         return Keep(children[-1], self._span(children))  # "[the car should] keep …"
 
+    def keep_going(self, children):
+        _car, _keep, direction, bound = children
+        span = self._span(children)
+        return Keep(self._move(direction, bound, span), span)  # the verb unsaid: "continue forward"
+
     def repeated(self, children):
         action, count = children[-2], children[-1]
         if isinstance(action, WaitOn):  # "wait twice until C": what would come twice?
@@ -278,7 +283,20 @@ class _Builder(Transformer):
         return ir.BallSeen(not negated, self._span(children))
 
     def collision(self, children):
-        return ir.MacroCondition("hit", (), children[2] is not None, self._span(children))
+        """"about to hit the wall": the one ahead unless said (a backward drive makes it the one
+        behind, `_implied_by_motion`), "the wall behind": that one."""
+        _car, _can, negation, _hit, _obstacle, direction = children
+        if direction in ("left", "right"):
+            raise CompileError([fail("E202", f"the rover drives only forward and backward, so it can hit only the "
+                                     f"wall ahead or behind, not the {direction} wall", self._span(children),
+                                     f"to stop near the {direction} wall, write `until the {direction} distance is "
+                                     "less than 10 inches`")])
+        return ir.MacroCondition("hit", (("direction", direction or "forward"),), negation is not None,
+                                 self._span(children), implied=direction is None)
+
+    def collision_first(self, children):
+        car, can, negation, hit, direction, obstacle = children
+        return self.collision([car, can, negation, hit, obstacle, direction])
 
     def existence(self, children):
         negated = any(isinstance(c, Token) and c.type == "NOT" for c in children)
@@ -514,9 +532,14 @@ def _fmt(number: ir.Number) -> str:
 
 
 def _receding(condition: ir.Condition, away: str) -> ir.Condition:
-    """`condition` with each implied `at most` on the distance `away` read as `at least`."""
+    """`condition` with each implied `at most` on the distance `away` read as `at least`, and an
+    unplaced `hit the wall` as the wall behind when the drive leaves the one ahead (it can hit only
+    what is in its way)."""
     if isinstance(condition, (ir.AllOf, ir.AnyOf)):
         return dataclasses.replace(condition, terms=tuple(_receding(t, away) for t in condition.terms))
+    if isinstance(condition, ir.MacroCondition) and condition.name == "hit" and condition.implied \
+            and away == "forward_distance":
+        return dataclasses.replace(condition, args=(("direction", "backward"),))
     if isinstance(condition, ir.Compare) and condition.implied and condition.op == "less_equal" \
             and condition.left.name == away:
         return dataclasses.replace(condition, op="greater_equal")

@@ -93,7 +93,8 @@ class Writer:
             can = "can not" if c.negated else "can"
             return f"the {self.word('CAR', None, 'car')} {can} turn {args['direction']}"
         if c.name == "hit":
-            return f"the car {'does not hit' if c.negated else 'hits'} the wall"
+            where = "behind" if args.get("direction") == "backward" else "ahead"  # said: a backward drive changes none
+            return f"the car {'does not hit' if c.negated else 'hits'} the wall {where}"
         if c.name == "exists":
             no = "no " if c.negated else ""
             return f"there is {no}wall {args['direction']}"

@@ -51,7 +51,7 @@ def condition(c: ir.Condition, inner: bool = False) -> str:
         return "the camera sees the ball" if c.seen else "the camera does not see the ball"
     args = dict(c.args)
     text = {"can_turn": f"the car can turn {args.get('direction')}",
-            "hit": "the car is about to hit the wall ahead",
+            "hit": f"the car is about to hit the wall {'behind' if args.get('direction') == 'backward' else 'ahead'}",
             "exists": f"there is a wall {args.get('direction')}"}.get(c.name, c.name)
     return (f"not ({text})" if c.negated else text) + f" [macro {c.name}]"
 

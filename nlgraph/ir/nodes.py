@@ -57,7 +57,7 @@ class MacroCondition:
     args: tuple[tuple[str, str], ...]
     negated: bool
     span: Span = NO_SPAN
-    implied: bool = False  # the direction was not said ("there is a wall": the way ahead)
+    implied: bool = False  # the direction was not said ("there is a wall", "hit the wall": the way ahead)
 
 
 @dataclass(frozen=True, slots=True)
