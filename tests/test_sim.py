@@ -11,7 +11,7 @@ import pytest
 from nlgraph.cli import main
 from nlgraph.compiler import compile_mission
 from nlgraph.diagnostics import CompileError, render as render_diagnostic
-from nlgraph.sim.broker import MessageBroker
+from nlgraph.sim.broker import PIVOT_CLEARANCE, MessageBroker, pivot_clearance, swept
 from nlgraph.sim.bus import Bus
 from nlgraph.sim.camera import render, track_ball
 from nlgraph.sim.loop import simulate
@@ -381,6 +381,34 @@ def test_a_turn_in_place_stops_only_when_its_corners_would_meet_what_an_end_sens
         else:
             assert (s["outcome"], s["safety_stops"]) == ("completed", 0), s
             assert abs(s["final_pose"]["heading_deg"] - 180.0) < 3.0, s  # the turn ran to its end
+
+
+def test_a_short_turn_in_place_asks_only_for_the_room_its_own_sweep_needs():
+    """The rover's back 2.0 in from a wall's face: a whole turn's corners would come within 0.7 in
+    of it, under the 2.2 in a turn keeps, so a 90-degree turn stops on every seed; 3 degrees swing
+    the back's corner under 0.5 in nearer, so that turn runs but for a ping more than 3 sigma short
+    (asked the whole sweep, as before, it stopped on 19 of 20 seeds: table 6.9 in 36-in corridors
+    stopped 2.3 degrees short of its 90)."""
+    world = parse_world(ROOM_WITH_THE_ROVER_BACKED_UP.format(y=7.5), "w.yaml")
+    outcomes = {degrees: [simulate(compile_mission(f"turn left {degrees} degrees").instructions, world, seed=seed,
+                                   record_trace=False).summary for seed in range(20)] for degrees in (3, 90)}
+    assert all(s["collisions"] == 0 for runs in outcomes.values() for s in runs)
+    assert all(s["outcome"] == "safety_stop" and s["safety_stop"]["sensor"] == "back" for s in outcomes[90])
+    assert sum(s["outcome"] == "completed" for s in outcomes[3]) >= 18
+
+
+def test_the_sweep_of_a_turn_in_place_covers_only_the_angle_left_to_turn():
+    """A thing heard 6.8 in off the rover's centre, 50 degrees to its right, lies outside its body
+    now: a turn to the right swings the front right corner over it within 10 degrees, a short turn
+    to the left swings the body away from it, and an open-ended turn may sweep anything within the
+    corners' reach (6.3 in and the noise)."""
+    pose = (0.0, 0.0, 90.0)
+    bearing = math.radians(90.0 - 50.0)
+    point = (6.8 * math.cos(bearing), 6.8 * math.sin(bearing))
+    assert swept(point, pose, -10.0) and not swept(point, pose, 30.0) and swept(point, pose, None)
+    assert not swept((0.0, 7.5), pose, None)  # beyond the corners' reach, whatever the turn
+    assert pivot_clearance(None) == pivot_clearance(90.0) == PIVOT_CLEARANCE
+    assert pivot_clearance(0.0) < pivot_clearance(10.0) < PIVOT_CLEARANCE
 
 
 def _turns_or_stops(mission: str, world, seeds: int, stop: dict | None) -> None:

@@ -25,7 +25,7 @@ LOGICAL_TOPICS = {
 
 # The thesis's services; on ROS 2 each is a request and a reply topic (see docs/ros.md for why)
 SERVICES = {
-    "get_movement_data": "the movement node's motion, speed, speed setting, pose, odometer and held heading",
+    "get_movement_data": "the movement node's motion, speed, speed setting, pose, odometer, held heading and angle left to turn",
     "set_movement_data": "set the movement node's speed setting, or tell it the wall a follow runs along",
     "get_ultrasonic_data": "the latest reading of one ultrasonic sensor (the pan sensor on request)",
 }

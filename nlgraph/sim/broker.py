@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from nlgraph.instruction import InstructionLike, awaited
 from nlgraph.sim.align import WALL_OFFSET, WallAlignment
-from nlgraph.sim.echoes import LOST_MARGIN, NEAR, NEAR_IN_A_TURN, SEEN_THROUGH, SENSOR_OFFSET, EchoMemory
+from nlgraph.sim.echoes import HALF_CONE, LOST_MARGIN, NEAR, NEAR_IN_A_TURN, SEEN_THROUGH, SENSOR_OFFSET, EchoMemory
 from nlgraph.conditions import evaluate
 from nlgraph.kinds import Outcome
 from nlgraph.vocabulary import BROADCAST, SENSOR_RANGE, TIMER_PREFIX, VARIABLES
@@ -27,11 +27,20 @@ SENSOR_LATENCY = 0.1  # seconds between two pings plus the time to react
 # ends, where the end sensors sit. A turn brings nothing nearer the rover's centre, so what an end
 # sensor hears farther than that is never met: no braking margin, only three times the sensor's
 # noise (0.3 in), so a single ping does not stop a turn that has room.
-PIVOT_CLEARANCE = 1.3 + 3 * 0.3
+PING_NOISE = 3 * 0.3
+PIVOT_CLEARANCE = 1.3 + PING_NOISE
+# Less of a turn sweeps less: a point the cone heard, up to HALF_CONE off the rover's axis, meets
+# the rover's end (half its length and shell) only once the turn has brought its bearing that
+# much further round, and past the corner's bearing the whole sweep is PIVOT_CLEARANCE. The angle
+# still to turn is taken with TURN_OVERSHOOT more, as the turn brakes past its end.
+END_REACH = 5.0 + 0.2
+SIDE_REACH = 3.5 + 0.2
+CORNER_BEARING = math.degrees(math.atan2(SIDE_REACH, END_REACH))
+TURN_OVERSHOOT = 3.0
 # Its corners sweep 6.3 in from its centre to either side as well. The pan sensor, turned to a side,
 # hears that side's wall from 2 in ahead of the centre, about as far as from the centre: nearer
 # than this (and the noise), a turn in place would meet that wall.
-PIVOT_SIDE_CLEARANCE = 6.3 + 3 * 0.3
+PIVOT_SIDE_CLEARANCE = 6.3 + PING_NOISE
 # What the pan head heard at a side, at rest there, holds for a turn in place after it has turned
 # away (a follow looks to its other side before it turns), while the rover's centre stays this near
 # where it was heard: a turn in place brings no wall nearer the centre.
@@ -55,6 +64,33 @@ def compare(left, op: str, right) -> bool:
     if isinstance(left, bool) or isinstance(right, bool):
         return (bool(left) == bool(right)) == (op == "equal") if op in ("equal", "not_equal") else False
     return _OPERATORS[op](left, right)
+
+
+def pivot_clearance(turn_to_go: float | None) -> float:
+    """What an end sensor must hear beyond for a turn in place with `turn_to_go` degrees left
+    (None: an open-ended turn, or a movement node that does not say)."""
+    if turn_to_go is None:
+        return PIVOT_CLEARANCE
+    bearing = min(HALF_CONE + abs(turn_to_go) + TURN_OVERSHOOT, CORNER_BEARING)
+    return min(PIVOT_CLEARANCE, END_REACH / math.cos(math.radians(bearing)) - SENSOR_OFFSET + PING_NOISE)
+
+
+def swept(point: tuple[float, float], pose, turn_to_go: float | None) -> bool:
+    """Whether a turn in place from `pose` with `turn_to_go` degrees left (counterclockwise
+    positive; None: open-ended) swings the rover's body, a ping's noise wider, over `point`."""
+    x, y, heading = pose
+    distance = math.hypot(point[0] - x, point[1] - y)
+    if turn_to_go is None or distance >= PIVOT_SIDE_CLEARANCE:
+        return distance < PIVOT_SIDE_CLEARANCE
+    bearing = math.degrees(math.atan2(point[1] - y, point[0] - x)) - heading
+    total = abs(turn_to_go) + TURN_OVERSHOOT
+    steps = int(total) + 1  # a degree at a time: the body's edge moves under 0.2 in per step
+    for k in range(steps + 1):
+        off = math.radians(bearing - math.copysign(total * k / steps, turn_to_go))
+        if abs(distance * math.cos(off)) <= END_REACH + PING_NOISE and \
+                abs(distance * math.sin(off)) <= SIDE_REACH + PING_NOISE:
+            return True
+    return False
 
 
 def _default(name: str) -> float | bool:
@@ -139,7 +175,8 @@ class MessageBroker:
             self._safety_stop(*swept, remembered=True)
             return
         if direction == "turning":
-            guards = (("forward_distance", PIVOT_CLEARANCE), ("back_distance", PIVOT_CLEARANCE))
+            needed = pivot_clearance(motion.get("turn_to_go"))
+            guards = (("forward_distance", needed), ("back_distance", needed))
             if side is not None and side < PIVOT_SIDE_CLEARANCE:
                 self._safety_stop("pan", side)
                 return
@@ -185,9 +222,11 @@ class MessageBroker:
         before a turn in place, or in the turn, that lies within its corners' sweep: the rover drove
         past it, out of the cone, and the turn swings a corner into it."""
         x, y, _ = motion["pose"]
+        to_go = motion.get("turn_to_go")
         for sensor, memory in self.echoes.items():
-            near = min((math.hypot(px - x, py - y) for px, py, _ in memory.points), default=PIVOT_SIDE_CLEARANCE)
-            if near < PIVOT_SIDE_CLEARANCE:
+            near = min((math.hypot(px - x, py - y) for px, py, _ in memory.points
+                        if swept((px, py), motion["pose"], to_go)), default=None)
+            if near is not None:
                 return sensor, near
         return None
 

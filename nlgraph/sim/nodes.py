@@ -94,9 +94,11 @@ class Movement:
     def get_data(self, request: dict) -> dict:
         moving = {"forward": "forward", "veer_left": "forward", "veer_right": "forward", "backward": "backward",
                   "pivot": "forward" if self.spec.turning_radius > 0 else "turning"}.get(self.mode)
+        # degrees still to turn in place, counterclockwise positive (None: open-ended, or no turn)
+        to_go = self.sign * (self.goal - self.turned) if self.mode == "pivot" and self.goal is not None else None
         return {"direction": moving, "speed": self.drive.forward_velocity(), "speed_setting": self.speed_setting,
                 "pose": [*self.position, self.drive.imu()["heading"]], "odometer": self.odometer,
-                "mode": self.mode, "held_heading": self.reference}
+                "mode": self.mode, "held_heading": self.reference, "turn_to_go": to_go}
 
     def set_data(self, request: dict) -> dict:
         if request.get("set_param") == "speed":
