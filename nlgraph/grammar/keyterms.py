@@ -334,6 +334,7 @@ _FRACTIONS = {word: _UNITS[word] for word in ("half", "quarter")}  # of one unit
 _WHOLE_TURNS = frozenset({"turn", "turns", "revolution", "revolutions", "rotation", "rotations"})  # after half, quarter
 _TURN_PARTS = frozenset({*_FRACTIONS, "full"})  # "a quarter turn", "one full turn"
 _TURN_MAKERS = frozenset({"make", "makes", "do", "does", "perform", "performs"})  # "make a quarter turn to the left"
+_ROVERS = frozenset({"car", "rover", "robot", "vehicle"})
 _ORDINALS = frozenset({"second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth"})
 _FIRST_THEN = frozenset({",", "and", "then"})  # "move forward first, then turn left": the first clause, in order
 _QUESTION_HELP = ("a question is not an instruction, and nlgraph does not guess the command behind it: to act "
@@ -443,6 +444,12 @@ def measured_last(terms: list[KeyTerm]) -> str | None:
                  if terms[k].type == "GET" and terms[k + 1].type == "VAR"), None)
 
 
+def _starts_an_action(lexicon: Lexicon, word: str) -> bool:
+    """Whether a key term that starts with `word` starts an action (`go`, `turn`, `stop`, …)."""
+    return any(lexicon.phrases[phrase][:1] and lexicon.phrases[phrase][0][0] in ACTION_STARTS
+               for _, phrase in lexicon.by_first_word.get(word, ()))
+
+
 def _it_measured(terms: list[KeyTerm], following: list[str], measured_before: str | None) -> tuple:
     """`it` as what was measured just before, where it can only be that: stored ("measure the left
     distance and store it as the measurement value", "… and set the measurement value to it") or
@@ -535,6 +542,10 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 terms.append(KeyTerm("NUMBER", repr(_FRACTIONS[first]), span, source.text[span.start:span.end]))
                 i = k + 1
                 continue
+        if first in ("make", "makes") and [w for w, _, _ in words[i + 1:i + 2]] == ["the"] and i + 3 < len(words) \
+                and words[i + 2][0] in _ROVERS and _starts_an_action(lexicon, words[i + 3][0]):
+            i += 3  # "make the car turn left": the order passed on (not `make the car speed …`, a set)
+            continue
         if first in _TURN_MAKERS and [w for w, _, _ in words[i + 1:i + 2]] in (["a"], ["one"]) and \
                 i + 3 < len(words) and words[i + 2][0] in _TURN_PARTS and words[i + 3][0] in _WHOLE_TURNS:
             terms.append(KeyTerm("TURN", "turn", span_of(words[i][1], words[i][2]), words[i][0]))

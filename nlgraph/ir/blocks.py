@@ -296,8 +296,10 @@ class _Assembler:
         """`when C, A` waits for C, then does A; `A until C` does A, waits for C, then stops."""
         self.waited_last = head.kind == "when"
         body = self.body()
-        waiting = ir.WaitWhile(ir.negate(head.test) if head.kind in ("when", "until") else head.test,
-                               span=head.span)
+        test = head.test
+        if body and ir.goes_on(body[-1]) and getattr(body[-1], "direction", None) == "backward":
+            test = ir.hit_behind(test)  # "Move backward. When you reach the wall, stop.": the wall behind
+        waiting = ir.WaitWhile(ir.negate(test) if head.kind in ("when", "until") else test, span=head.span)
         if head.kind == "when" and trailing:
             moved = body.pop()  # "stop when C": the action comes after the wait
             body.extend([waiting, moved])

@@ -537,9 +537,8 @@ def _receding(condition: ir.Condition, away: str) -> ir.Condition:
     what is in its way)."""
     if isinstance(condition, (ir.AllOf, ir.AnyOf)):
         return dataclasses.replace(condition, terms=tuple(_receding(t, away) for t in condition.terms))
-    if isinstance(condition, ir.MacroCondition) and condition.name == "hit" and condition.implied \
-            and away == "forward_distance":
-        return dataclasses.replace(condition, args=(("direction", "backward"),))
+    if isinstance(condition, ir.MacroCondition) and away == "forward_distance":
+        return ir.hit_behind(condition)
     if isinstance(condition, ir.Compare) and condition.implied and condition.op == "less_equal" \
             and condition.left.name == away:
         return dataclasses.replace(condition, op="greater_equal")

@@ -5,6 +5,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from typing import TypeGuard
 
@@ -98,6 +99,16 @@ def negate(condition: Condition) -> Condition:
     if isinstance(condition, BallSeen):
         return BallSeen(not condition.seen, condition.span)
     return MacroCondition(condition.name, condition.args, not condition.negated, condition.span, condition.implied)
+
+
+def hit_behind(condition: Condition) -> Condition:
+    """`condition` with each unplaced `hit the wall` read as the wall behind: a backward drive can
+    hit only what is behind it."""
+    if isinstance(condition, (AllOf, AnyOf)):
+        return dataclasses.replace(condition, terms=tuple(hit_behind(t) for t in condition.terms))
+    if isinstance(condition, MacroCondition) and condition.name == "hit" and condition.implied:
+        return dataclasses.replace(condition, args=(("direction", "backward"),))
+    return condition
 
 
 # ---- actions (basic instructions)

@@ -379,10 +379,15 @@ def ends_stopped(flow: Flow) -> Findings:
             return
 
 
+def _facing(what: str) -> str:
+    """The distance an example `until` for the motion `what` should watch: the one it drives toward."""
+    return "back distance" if what.startswith("move backward") else "forward distance"
+
+
 def _fix(what: str) -> str:
     far = "" if what.startswith("veer") else f"`{what} 10 inches`, "
     return (f"say how far, how long or until when, e.g. {far}`{what} for 2 seconds` or "
-            f"`{what} until the forward distance is less than 20 inches`")
+            f"`{what} until the {_facing(what)} is less than 20 inches`")
 
 
 def _macro(ins: InstructionLike) -> str | None:
@@ -415,7 +420,7 @@ def _replaced(flow: Flow, index: int, replacing: int, code: str, severity: Sever
             flow.graph.instructions[j]["inst_type"] in _TESTS for j in range(index + 1, replacing)):
         notes = (f"an `if` tests its condition once, as soon as it is reached, and that is right after `{what}` "
                  f"began: to {then} when the condition comes true, say `when` or `until`, e.g. `{what} until the "
-                 "forward distance is less than 10 inches`",)
+                 f"{_facing(what)} is less than 10 inches`",)
     return Diagnostic(code, severity, f"`{what}` has no end, and {replaces}: the rover does not {what}{there}",
                       flow.graph.span(index), _fix(what), notes)
 
