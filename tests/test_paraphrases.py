@@ -157,3 +157,19 @@ def test_counted_turns_are_that_many_turns(verb, count, side, before):
     turns = f"{said} {side} turn" + ("s" if number > 1 else "")
     times = f" {number} times" if number > 1 else ""
     assert _program(f"{before}{verb}{turns}.") == _program(f"{before}turn {side}{times}.") is not None
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.sampled_from([("forward", "forward"), ("fwd", "forward"), ("backward", "backward"), ("back", "backward"),
+                        ("left", "left"), ("right", "right")]),
+       st.sampled_from(["2 seconds", "1 foot", "10 inches", "45 degrees", ""]),
+       st.sampled_from(["", ", then stop", " and turn left"]))
+def test_a_sentence_that_starts_with_a_direction_is_the_motion_that_goes_that_way(direction, amount, after):
+    """A list's `forward 2 seconds`, `back 1 foot`, `right 45 degrees`: the drive or the turn that
+    goes that way; a side with no angle, or a drive by an angle, is no program (E203, E204)."""
+    said, way = direction
+    verb = "move" if way in ("forward", "backward") else "turn"
+    plain = _program(f"{verb} {way} {amount}{after}.")
+    if verb == "turn" and not amount.endswith("degrees"):
+        plain = None  # `Right, now turn left` is no turn to the right
+    assert _program(f"{said} {amount}{after}.") == plain

@@ -238,6 +238,8 @@ _GROUPS = (("an action (`move`, `turn`, `stop`, `follow`, …)", ACTION_STARTS |
            ("a condition word (`if`, `while`, `until`, `when`, …)", {"IF", "WHILE", "UNTIL", "WHEN", "UNLESS"}))
 
 
+_BARE = frozenset({"FORWARD", "BACKWARD", "LEFT", "RIGHT", "AROUND", "UP", "DOWN"})
+
 # what a number after each verb can be counted in, for the missing-unit error
 _UNITS_OF = {"TURN": "a unit: `degrees` (or `seconds`, for a timed turn)",
              "MOVE": "a unit: `inches` (or `feet`, `cm`, …) or `seconds`",
@@ -255,6 +257,8 @@ def describe_expected(expected) -> str:
         if len(wanted & members) >= 3:
             names.append(name)
             wanted -= members
+    if names[:1] == [_GROUPS[0][0]]:
+        wanted -= _BARE  # a bare direction is an action said short ("forward 2 seconds", "…, then right")
     listed = sorted({DESCRIBE.get(t, t) for t in wanted})
     if len(listed) > 8:
         listed = listed[:8] + ["…"]

@@ -74,7 +74,7 @@ class _Builder(Transformer):
 
     # ---- sentence structure
     def start(self, children):
-        also, _comma, items = children
+        also, items = children[0], children[-1]  # ([ALSO] [sep] seq) or ([ALSO] bare_run)
         return items, also is not None
 
     def seq_action(self, children):
@@ -575,15 +575,19 @@ def _verbs_for_bare_directions(items: list) -> list:
     last = None
     for item in items:
         if isinstance(item, Bare):
-            kind = type(last)
+            kind = type(last) if last is not None else _unsaid_verb(item)
             direction = item.direction
-            fits = direction in BARE_DIRECTIONS.get(kind, ()) and (item.bound is None or kind in (ir.Turn, ir.Move))
+            fits = kind is not None and direction in BARE_DIRECTIONS.get(kind, ()) and (
+                item.bound is None or kind in (ir.Turn, ir.Move))
             if not fits:
-                verb = {ir.Turn: "turn", ir.Move: "move", ir.Pan: "pan", ir.Veer: "veer"}.get(kind, "")
+                verb = {ir.Turn: "turn", ir.Move: "move", ir.Pan: "pan", ir.Veer: "veer"}.get(type(last), "")
                 why = f"the motion before it (`{verb} {last.direction}`) cannot go {direction}" if last is not None \
                     else f"no motion before it goes {direction}"
+                verbs = {"forward": "`move forward`", "backward": "`move backward`", "around": "`turn around`",
+                         "up": "`pan the camera up`", "down": "`pan the camera down`"}.get(
+                    direction, f"`turn {direction}` or `pan the camera {direction}`")
                 raise CompileError([fail("E203", f"missing information: `{direction}` has no verb, and {why}", item.span,
-                                         f"say the verb, e.g. `turn {direction}` or `move {direction}`")])
+                                         f"say the verb, e.g. {verbs}")])
             extent = _extent(last) if item.bound is None and direction != "around" else None
             if extent is not None:
                 # "move forward 10 inches and back": as far back, or on and on? nlgraph does not guess
@@ -604,6 +608,17 @@ def _verbs_for_bare_directions(items: list) -> list:
             last = inner
         out.append(item)
     return out
+
+
+def _unsaid_verb(bare: Bare) -> type | None:
+    """The verb of a direction that starts a sentence, where none comes before it: a drive for
+    `forward 2 seconds`, `backward 1 foot`, a turn for `left 90 degrees`. A side with no angle gets
+    none: `Right, now turn left` is no turn to the right."""
+    if bare.direction in ("forward", "backward"):
+        return ir.Move
+    if bare.direction in ("left", "right") and bare.bound is not None and bare.bound.unit == "deg":
+        return ir.Turn
+    return None
 
 
 def _extent(motion) -> tuple[str, str] | None:
