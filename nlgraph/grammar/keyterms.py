@@ -333,6 +333,8 @@ _FIRST_HELP = ("`first` after an action asks to run it before what is written ah
 _FRACTIONS = {word: _UNITS[word] for word in ("half", "quarter")}  # of one unit: "half a second", "a quarter of a turn"
 _WHOLE_TURNS = frozenset({"turn", "turns", "revolution", "revolutions", "rotation", "rotations"})  # after half, quarter
 _TURN_PARTS = frozenset({*_FRACTIONS, "full"})  # "a quarter turn", "one full turn"
+# after any number ("turn left 2 revolutions"); `turns` is not one: "… less than 40 it turns left" is the verb
+_REVOLUTIONS = frozenset({"revolution", "revolutions", "rotation", "rotations"})
 _TURN_MAKERS = frozenset({"make", "makes", "do", "does", "perform", "performs"})  # "make a quarter turn to the left"
 _ROVERS = frozenset({"car", "rover", "robot", "vehicle"})
 _ORDINALS = frozenset({"second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth"})
@@ -614,8 +616,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             terms.append(KeyTerm("NUMBER", turns.value if turns else "1.0", span, source.text[span.start:span.end]))
             i += 1
             continue
-        if word in _WHOLE_TURNS and terms and terms[-1].type == "NUMBER" and \
-                _TURN_PARTS & set(terms[-1].text.lower().split()):
+        if word in _WHOLE_TURNS and terms and terms[-1].type == "NUMBER" and (
+                _TURN_PARTS & set(terms[-1].text.lower().split()) or word in _REVOLUTIONS):
             span = span_of(start, end)  # "turn left half a turn", "a quarter turn": a fraction of 360 degrees
             terms.append(KeyTerm("DEGREES", "deg*360", span, word))
             i += 1
