@@ -117,6 +117,13 @@ def _instruction_comments(source: Source, lexicon: Lexicon) -> list[Diagnostic]:
     return found
 
 
+def _reread(diagnostics: list[Diagnostic], notes: list[Diagnostic]) -> list[Diagnostic]:
+    """`diagnostics` and `blocks`' `notes`, where a W104 of the notes (a comparison read again after
+    the sentence before's drive) replaces the sentence's own W104 at its span."""
+    reread = {d.span for d in notes if d.code == "W104"}
+    return [d for d in diagnostics if not (d.code == "W104" and d.span in reread)] + notes
+
+
 def front_end(source: Source, lexicon: Lexicon | CompileContext) -> tuple[list[ir.Statement], list[Diagnostic], list[Span]]:
     """Text → nested statements with macros still unexpanded (phrase definitions as `Define`
     statements where they stand), every diagnostic found, and the span of every sentence."""
@@ -127,11 +134,11 @@ def front_end(source: Source, lexicon: Lexicon | CompileContext) -> tuple[list[i
     context = context.with_lexicon(with_phrases(context.lexicon, definitions))
     parsed = _parse(rest, source, context, diagnostics)
     statements, notes = blocks(parsed)
-    diagnostics.extend(notes)
+    diagnostics = _reread(diagnostics, notes)
     spans = [p.span for p in parsed]
     for definition in definitions:
         body, notes = blocks(_parse(list(definition.body), source, context, diagnostics))
-        diagnostics.extend(notes)
+        diagnostics = _reread(diagnostics, notes)
         # where it stands in the text, without reordering the statements around it
         at = next((k for k, s in enumerate(statements) if s.span.start > definition.span.start), len(statements))
         statements.insert(at, ir.Define(definition.name, tuple(body), definition.span))

@@ -11,6 +11,7 @@ import re
 from dataclasses import dataclass
 from nlgraph.diagnostics import Source, Span
 from nlgraph.grammar.lexicon import Lexicon
+from nlgraph.grammar.going_on import ends_backing, kept_backing
 from nlgraph.grammar.rewrite import NOT_A_COMPOUND_HELP, UNIT_TYPES, rewrite
 from nlgraph.grammar.sentences import Sentence
 from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, UNKNOWN, KeyTerm
@@ -144,6 +145,8 @@ def _and_a_half(words, value: float, j: int) -> tuple[float, int]:
 
 _ABOUT_A_NUMBER = ("before a number this reads as \"roughly\", which nlgraph does not guess; `turn around` alone is a "
                    "half turn (180°), and for an angle say which way and how far: `turn left 45 degrees`")
+_ABOUT_AN_AMOUNT = ("before a number this reads as \"roughly\", which nlgraph does not guess: give the amount itself "
+                    "(`move forward 2 feet`, `wait 3 seconds`)")
 
 
 _BEHIND_A_MOTION = ("after a motion, `behind` may name a place behind something (nlgraph goes to no place by itself) "
@@ -254,12 +257,14 @@ class Before:
     panned: str | None = None  # the side the sentence before ended by panning to
     ball: bool = False
     turned_around: bool = False  # its last action was a turn around (`go back` after it: which way?)
+    backing: bool = False  # its last motion was a drive backward (`keep going` after it goes on backward)
 
     def after(self, terms: list[KeyTerm]) -> Before:
         conditional = any(t.type in CONDITION_WORDS or t.type in ("OTHERWISE", "REPEAT") for t in terms)
         return Before(_named_last(terms) or self.measured, _bare_motions(terms, self.bare_motions),
                       None if conditional else _side_panned_last(terms),
-                      self.ball or any(t.type == "BALL" for t in terms), _ends_turned_around(terms, self.turned_around))
+                      self.ball or any(t.type == "BALL" for t in terms), _ends_turned_around(terms, self.turned_around),
+                      ends_backing(terms, self.backing))
 
 
 def _named_last(terms: list[KeyTerm]) -> str | None:
@@ -660,7 +665,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                     any(t.type in _BLOCK_HEADS for t in terms):
                 meaning = ((REFUSED, _DONE_IN_BLOCK_HELP),)  # after the loop, or after its last action?
             if meaning == (("AROUND", "around"),) and _roughly(words, i + n):
-                meaning = ((REFUSED, _ABOUT_A_NUMBER),)  # "turn about 45 degrees": roughly, not a half turn
+                # "turn about 45 degrees": roughly, not a half turn ("move forward about 2 feet": roughly too)
+                meaning = ((REFUSED, _ABOUT_A_NUMBER if any(t.type == "TURN" for t in terms) else _ABOUT_AN_AMOUNT),)
             if phrase[0] == "behind" and terms and terms[-1].type == "MOVE":
                 meaning = ((REFUSED, _BEHIND_A_MOTION),)  # "go behind the car": to a place, or backward?
             span = span_of(words[i][1], words[i + n - 1][2])
@@ -701,7 +707,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
-    terms = rewrite(_measured_where_looked(terms, before.panned))
+    terms = kept_backing(rewrite(_measured_where_looked(terms, before.panned)), before.backing)
     # "If C, turn around. Otherwise go back 1 foot.": the other branch, where the rover did not turn
     return _back_after_turning_around(terms, before.turned_around and terms[:1] != [] and terms[0].type != "OTHERWISE")
 

@@ -15,7 +15,8 @@ from dataclasses import dataclass, field
 from nlgraph.diagnostics import Diagnostic, Span, fail, warn
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.build import uncountable
-from nlgraph.ir.items import Head, Item, Keep, Sep, WaitOn
+from nlgraph.ir.items import Head, Item, Keep, Sep, WaitOn, receded_from, receding
+from nlgraph.ir.notes import implied_comparison
 
 MOTIONS = (ir.Move, ir.Turn, ir.Veer)
 MAX_NESTING = 64  # docs/limits.md: deeper nesting is refused before any stage recurses into it
@@ -59,6 +60,7 @@ class _Assembler:
         self.body_indents: list[int | None] = []  # per open colon block: its first body line's indentation
         self.too_deep = False
         self.waited_last = False  # the last condition opened was a `when` (a wait, which has no `otherwise`)
+        self.reread: list[Diagnostic] = []  # W104s of waits read after the sentence before's drive
 
     def floor(self) -> int:
         """Frames at or below this depth belong to an indented block that is still open: only a
@@ -202,7 +204,8 @@ class _Assembler:
                     return
                 continue  # the condition that follows makes the wait
             if isinstance(before, WaitOn) and isinstance(item, Head):  # "wait until C": a wait, and nothing else
-                test = item.test if item.kind == "while" else ir.negate(item.test)
+                test = item.test if item.kind == "while" else \
+                    ir.negate(self.after_the_drive(self.body(), item.test, False))
                 self.body().append(ir.WaitWhile(test, span=before.span.to(item.span)))
                 continue
             if not isinstance(item, Head):
@@ -296,9 +299,7 @@ class _Assembler:
         """`when C, A` waits for C, then does A; `A until C` does A, waits for C, then stops."""
         self.waited_last = head.kind == "when"
         body = self.body()
-        test = head.test
-        if body and ir.goes_on(body[-1]) and getattr(body[-1], "direction", None) == "backward":
-            test = ir.hit_behind(test)  # "Move backward. When you reach the wall, stop.": the wall behind
+        test = self.after_the_drive(body, head.test, trailing and head.kind == "when")
         waiting = ir.WaitWhile(ir.negate(test) if head.kind in ("when", "until") else test, span=head.span)
         if head.kind == "when" and trailing:
             moved = body.pop()  # "stop when C": the action comes after the wait
@@ -307,6 +308,22 @@ class _Assembler:
         body.append(waiting)
         if trailing and any(isinstance(a, MOTIONS) for a in actions_here):
             body.append(ir.Stop(span=head.span))
+
+
+    def after_the_drive(self, body: list, test: ir.Condition, action_follows: bool) -> ir.Condition:
+        """A wait in a new sentence right after a drive with no end, read as the same sentence would
+        read it (build's `_implied_by_motion`): "Move backward. When you are 30 inches from the wall,
+        stop." waits for the forward distance to grow to 30 in, and `Stop when you hit the wall` for
+        the wall behind. Each comparison turned so gets its W104 again, in place of the sentence's."""
+        drive = body[-2] if action_follows and len(body) > 1 else body[-1] if body and not action_follows else None
+        away = receded_from(drive) if drive is not None and ir.goes_on(drive) else None
+        if away is None:
+            return test
+        turned = receding(test, away)
+        before = {id(c): c for c in ir.leaves(test)}
+        self.reread.extend(implied_comparison(c) for c in ir.leaves(turned)
+                           if isinstance(c, ir.Compare) and c.implied and id(c) not in before)
+        return turned
 
 
 def _then_in_a_loop(items: list) -> list[Diagnostic]:
@@ -453,7 +470,7 @@ def blocks(sentences: list[ParsedSentence]) -> tuple[list[ir.Statement], list[Di
         paragraph = sentence.paragraph
         assembler.sentence(sentence)
     assembler.close()
-    return assembler.root, assembler.errors + list(_walls_unsaid(assembler.root))
+    return assembler.root, assembler.errors + assembler.reread + list(_walls_unsaid(assembler.root))
 
 
 def _walls_unsaid(statements) -> Iterator[Diagnostic]:

@@ -11,7 +11,7 @@ from nlgraph.grammar.terms import KeyTerm
 from nlgraph.grammar.parse import TermToken, parse, take_paces
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.explain import macro_phrase
-from nlgraph.ir.items import RECEDING, Bare, Head, Item, Keep, Sep, WaitOn
+from nlgraph.ir.items import Bare, Head, Item, Keep, Sep, WaitOn, receded_from, receding
 from nlgraph.ir.notes import notes
 from nlgraph.vocabulary import DISTANCES, MEASURABLE, SETTABLE, VARIABLES
 
@@ -531,34 +531,37 @@ def _fmt(number: ir.Number) -> str:
     return f"{number.value:g}" + (f" {number.unit}" if number.unit else "")
 
 
-def _receding(condition: ir.Condition, away: str) -> ir.Condition:
-    """`condition` with each implied `at most` on the distance `away` read as `at least`, and an
-    unplaced `hit the wall` as the wall behind when the drive leaves the one ahead (it can hit only
-    what is in its way)."""
-    if isinstance(condition, (ir.AllOf, ir.AnyOf)):
-        return dataclasses.replace(condition, terms=tuple(_receding(t, away) for t in condition.terms))
-    if isinstance(condition, ir.MacroCondition) and away == "forward_distance":
-        return ir.hit_behind(condition)
-    if isinstance(condition, ir.Compare) and condition.implied and condition.op == "less_equal" \
-            and condition.left.name == away:
-        return dataclasses.replace(condition, op="greater_equal")
-    return condition
-
-
 def _implied_by_motion(items: list) -> list:
     """"move forward and stop 10 inches from the wall behind": driving away from it, the rover
     comes to 10 inches by getting farther, so the bare distance reads `at least`, not `at most`
-    (which would end at once, or never). Only for the drive the condition ends, in its sentence."""
-    out, away = [], None
-    for item in items:
+    (which would end at once, or never). Only for the drive the condition ends, in its sentence:
+    the one before it, or for a loop's head that starts the sentence ("until you hit the wall,
+    keep backing up") the first motion of its body."""
+    out, away, moved = [], None, False
+    for k, item in enumerate(items):
         action = item.action if isinstance(item, Keep) else item
         if isinstance(action, (*MOTIONS, ir.Repeat)):  # (a count repeats a motion that ends by itself)
-            away = RECEDING.get(action.direction) if isinstance(action, ir.Move) else \
-                "back_distance" if isinstance(action, ir.Veer) else None
-        elif isinstance(item, Head) and item.kind in ("until", "when") and away and item.condition is not None:
-            item = dataclasses.replace(item, condition=_receding(item.condition, away))
+            away, moved = receded_from(action), True
+        elif isinstance(item, Head) and item.condition is not None:
+            # (a sentence's `when C, A` does A after C: the drive under way while it waits came before)
+            drive = away if moved else _first_drive(items[k + 1:]) if item.kind in ("until", "while") else None
+            if drive and item.kind in ("until", "when"):
+                item = dataclasses.replace(item, condition=receding(item.test, drive))
+            elif drive == "forward_distance" and item.kind == "while":  # "while you have not hit the wall, back up"
+                item = dataclasses.replace(item, condition=ir.hit_behind(item.test))
         out.append(item)
     return out
+
+
+def _first_drive(body: list) -> str | None:
+    """What the first motion of a loop's body drives away from (None: no drive comes first)."""
+    for item in body:
+        action = item.action if isinstance(item, Keep) else item
+        if isinstance(action, (*MOTIONS, ir.Repeat)):
+            return receded_from(action.body[0] if isinstance(action, ir.Repeat) and action.body else action)
+        if isinstance(item, Head):
+            return None
+    return None
 
 
 MOTIONS = (ir.Move, ir.Turn, ir.Veer)

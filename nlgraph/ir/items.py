@@ -3,6 +3,7 @@ conditional heads, separators, `keep`, a bare direction, `wait` with no time."""
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 from nlgraph.diagnostics import Span
@@ -10,6 +11,28 @@ from nlgraph.ir import nodes as ir
 
 # the end sensor a straight drive moves away from: its distance only grows while the rover drives on
 RECEDING = {"forward": "back_distance", "backward": "forward_distance"}
+
+
+def receded_from(motion) -> str | None:
+    """The distance `motion` drives away from (a veer goes forward), or None for any other action."""
+    if isinstance(motion, ir.Move):
+        return RECEDING.get(motion.direction)
+    return "back_distance" if isinstance(motion, ir.Veer) else None
+
+
+def receding(condition: ir.Condition, away: str) -> ir.Condition:
+    """`condition` as a wait that a drive away from `away` ends: each implied `at most` on that
+    distance read as `at least` (driving away, it comes to the number by growing), and an unplaced
+    `hit the wall` as the wall behind when the drive leaves the one ahead (it can hit only what is
+    in its way)."""
+    if isinstance(condition, (ir.AllOf, ir.AnyOf)):
+        return dataclasses.replace(condition, terms=tuple(receding(t, away) for t in condition.terms))
+    if isinstance(condition, ir.MacroCondition) and away == "forward_distance":
+        return ir.hit_behind(condition)
+    if isinstance(condition, ir.Compare) and condition.implied and condition.op == "less_equal" \
+            and condition.left.name == away:
+        return dataclasses.replace(condition, op="greater_equal")
+    return condition
 
 
 @dataclass(frozen=True, slots=True)

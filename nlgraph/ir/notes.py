@@ -30,16 +30,22 @@ def _implied_comparisons(items) -> list[Diagnostic]:
                                   "say `more than` or `less than`, e.g. `while the car is more than 40 inches "
                                   "from the wall`"))
                 continue
-            shown = {"less_equal": "at most", "greater": "more than", "equal": "equal to",
-                     "not_equal": "not equal to", "greater_equal": "at least"}.get(condition.op, condition.op)
-            why = ""
-            if condition.op == "greater_equal":  # (only _implied_by_motion reads a bare distance so)
-                drive = next(d for d, away in RECEDING.items() if away == condition.left.name)
-                why = (f": driving {drive} takes the rover away from what the {condition.left.name.replace('_', ' ')} "
-                       "measures, so it grows to the number")
-            found.append(warn("W104", f"no comparison word: read as `{shown}`{why}", condition.span,
-                              "say `less than`, `greater than` or `equal to` to be explicit"))
+            found.append(implied_comparison(condition))
     return found
+
+
+def implied_comparison(condition: ir.Compare) -> Diagnostic:
+    """W104: the comparison a condition with no comparison word is read as, and why when a drive
+    away from the thing measured turned it around."""
+    shown = {"less_equal": "at most", "greater": "more than", "equal": "equal to",
+             "not_equal": "not equal to", "greater_equal": "at least"}.get(condition.op, condition.op)
+    why = ""
+    if condition.op == "greater_equal":  # (only items.receding reads a bare distance so)
+        drive = next(d for d, away in RECEDING.items() if away == condition.left.name)
+        why = (f": driving {drive} takes the rover away from what the {condition.left.name.replace('_', ' ')} "
+               "measures, so it grows to the number")
+    return warn("W104", f"no comparison word: read as `{shown}`{why}", condition.span,
+                "say `less than`, `greater than` or `equal to` to be explicit")
 
 
 def _unitless_distances(items) -> list[Diagnostic]:

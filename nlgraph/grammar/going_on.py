@@ -1,0 +1,43 @@
+"""`keep going` after a drive backward: the rover goes on the way it was going.
+
+A KEEP with a drive that names no direction (`keep going`, `keep moving`, `go on`) reads forward
+anywhere else, as `move` alone does. Right after `back up` (in its sentence, or as the last motion
+of the sentences before it in the paragraph) that would turn the user's "back up, and keep going
+until you hit the wall" into a drive forward, which nobody said."""
+
+from __future__ import annotations
+
+from nlgraph.grammar.terms import KeyTerm
+
+_MOTIONS = frozenset({"MOVE", "TURN", "VEER", "FOLLOW", "AVOID"})
+_DIRECTIONS = frozenset({"FORWARD", "BACKWARD"})
+
+
+def kept_backing(terms: list[KeyTerm], backing: bool) -> list[KeyTerm]:
+    """`terms` with `backward` said after each directionless kept drive that follows a drive
+    backward (`backing`: the paragraph's last motion before this sentence was one)."""
+    out: list[KeyTerm] = []
+    for k, term in enumerate(terms):
+        out.append(term)
+        if term.type not in _MOTIONS:
+            continue
+        said = terms[k + 1].type if k + 1 < len(terms) else None
+        if term.type == "MOVE" and said not in _DIRECTIONS and backing and _kept(terms, k):
+            out.append(KeyTerm("BACKWARD", "backward", term.span, term.text))
+        else:
+            backing = term.type == "MOVE" and said == "BACKWARD"
+    return out
+
+
+def ends_backing(terms: list[KeyTerm], before: bool) -> bool:
+    """The sentence's last motion is a drive backward; with no motion in it, what came before."""
+    last = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in _MOTIONS), None)
+    if last is None:
+        return before
+    return terms[last].type == "MOVE" and terms[last + 1:last + 2] != [] and terms[last + 1].type == "BACKWARD"
+
+
+def _kept(terms: list[KeyTerm], k: int) -> bool:
+    """The drive at `k` is kept up: `keep going`, `the car should keep moving`."""
+    before = k - 1 if k and terms[k - 1].type == "CAR" else k
+    return before > 0 and terms[before - 1].type == "KEEP"

@@ -1,0 +1,108 @@
+"""A wait the user ties to a drive reads the way that drive goes, wherever the sentence puts it:
+after the drive in its sentence, in the next sentence, or in a loop's head before the drive.
+Each of these was once read with the wrong sensor or the wrong comparison and exited 0."""
+
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from nlgraph.compiler import compile_mission
+
+
+def compile_ok(text):
+    result = compile_mission(text, "m.txt")
+    assert result.ok, [d.message for d in result.diagnostics]
+    return result
+
+
+def compared(instruction):
+    parameters = instruction["parameters"]
+    return parameters["param_1"], parameters["equality"], parameters["param_2"]
+
+
+def drives(instructions):
+    return [i["movement"]["direction"] for i in instructions
+            if i["inst_type"] == "run" and i.get("movement", {}).get("direction") in ("forward", "backward")]
+
+
+@pytest.mark.parametrize("text, waits_while, reading", [
+    # the next sentence's wait, while the drive before it goes on
+    ("Move backward. When you are 30 inches from the wall, stop.", ("forward_distance", "less", 30.0), "at least"),
+    ("Move backward. Stop when you are 30 inches from the wall.", ("forward_distance", "less", 30.0), "at least"),
+    ("Back up. Wait until you are 2 feet from the wall. Stop.", ("forward_distance", "less", 24.0), "at least"),
+    ("Move forward. When you are 30 inches from the wall behind, stop.", ("back_distance", "less", 30.0), "at least"),
+    ("Back up. Keep going until you are 30 inches from the wall.", ("forward_distance", "less", 30.0), "at least"),
+    # toward it, or after a drive that has ended: nearer, as everywhere else
+    ("Move backward. When you are 30 inches from the wall behind, stop.", ("back_distance", "greater", 30.0), "at most"),
+    ("Move backward for 2 seconds. When you are 30 inches from the wall, stop.", ("forward_distance", "greater", 30.0),
+     "at most"),
+])
+def test_a_wait_in_the_next_sentence_reads_the_way_the_drive_goes(text, waits_while, reading):
+    """`Move backward. When you are 30 inches from the wall, stop.` waited for the forward distance
+    to *fall* to 30 in: driving backward it only grows, so the wait ended at once or never."""
+    result = compile_ok(text)
+    wait = next(i for i in result.instructions if i["inst_type"] == "loop_wait")
+    assert compared(wait) == waits_while
+    [w104] = [d for d in result.diagnostics if d.code == "W104"]  # one warning, and it says the reading taken
+    assert f"read as `{reading}`" in w104.message
+    assert not [d for d in result.diagnostics if d.code == "V215"]  # nothing left that waits the wrong way
+
+
+@pytest.mark.parametrize("text, loops_while", [
+    ("Until you hit the wall, keep backing up.", ("back_distance", "greater_equal", 10.0)),
+    ("While you have not hit the wall, back up.", ("back_distance", "greater_equal", 10.0)),
+    ("Until you hit the wall, move backward 2 inches.", ("back_distance", "greater_equal", 10.0)),
+    ("Until you are 30 inches from the wall, move backward.", ("forward_distance", "less", 30.0)),
+    ("Move backward. Until you are 30 inches from the wall, keep going.", ("forward_distance", "less", 30.0)),
+    ("Until you hit the wall, move forward.", ("forward_distance", "greater_equal", 10.0)),
+])
+def test_a_loop_head_before_its_drive_reads_the_way_the_drive_goes(text, loops_while):
+    """`Until you hit the wall, keep backing up.` looped while the wall *ahead* was more than 10 in
+    away: backing up, that holds for ever, and the rover backed into the wall behind."""
+    loop = next(i for i in compile_ok(text).instructions if i["inst_type"] == "loop")
+    assert compared(loop) == loops_while
+
+
+def test_a_sentence_that_waits_before_it_drives_reads_the_wall_ahead():
+    """`When you hit the wall, back up.` backs up after the wait: the drive under way while it waits
+    is not the backward one."""
+    wait = next(i for i in compile_ok("Move forward. When you hit the wall, back up.").instructions
+                if i["inst_type"] == "loop_wait")
+    assert compared(wait) == ("forward_distance", "greater_equal", 10.0)
+
+
+@pytest.mark.parametrize("text, directions", [
+    ("Back up. Keep going.", ["backward", "backward"]),
+    ("Back up and keep moving until you hit the wall.", ["backward", "backward"]),
+    ("Back up. Wait 2 seconds. Keep going until you hit the wall.", ["backward", "backward"]),
+    ("Turn left. Keep going.", ["forward"]),  # the drive after a turn: forward, as `move` alone is
+    ("Back up 1 foot. Turn left. Keep going until you hit the wall.", ["backward", "forward"]),
+    ("Move backward. Keep going forward until you hit the wall.", ["backward", "forward"]),  # said outright
+])
+def test_keep_going_goes_on_the_way_the_rover_was_driving(text, directions):
+    """`Back up. Keep going until you are 30 inches from the wall.` drove forward (V211: the backing
+    up was replaced at once), and in a loop's body it did so with no error at all."""
+    result = compile_mission(text, "m.txt")
+    assert not [d for d in result.diagnostics if d.severity == "error"], [d.message for d in result.diagnostics]
+    assert drives(result.instructions) == directions
+
+
+SENSED = {"the wall": "forward_distance", "the wall behind": "back_distance"}
+RECEDES = {"forward": "back_distance", "backward": "forward_distance"}
+FORMS = ["Move {d} until you are {n} inches from {wall}.",
+         "Move {d}. When you are {n} inches from {wall}, stop.",
+         "Move {d}. Stop when you are {n} inches from {wall}.",
+         "Move {d}. Wait until you are {n} inches from {wall}. Stop.",
+         "Move {d}. Keep going until you are {n} inches from {wall}."]
+
+
+@settings(max_examples=120, deadline=None)
+@given(st.sampled_from(FORMS), st.sampled_from(["forward", "backward"]), st.sampled_from(list(SENSED)),
+       st.integers(5, 120))
+def test_every_form_of_a_drive_and_its_distance_waits_for_the_same_thing(form, direction, wall, inches):
+    """However the wait is placed, it ends when the drive brings the rover to the distance: by
+    growing if the drive leaves what the sensor measures, by falling if it nears it."""
+    result = compile_ok(form.format(d=direction, n=inches, wall=wall))
+    wait = next(i for i in result.instructions if i["inst_type"] == "loop_wait")
+    grows = RECEDES[direction] == SENSED[wall]
+    assert compared(wait) == (SENSED[wall], "less" if grows else "greater", float(inches))
+    assert set(drives(result.instructions)) == {direction}
