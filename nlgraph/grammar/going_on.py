@@ -1,4 +1,5 @@
-"""`keep going` after a drive backward: the rover goes on the way it was going.
+"""What `keep` keeps up: `keep going` after a drive backward goes on the way the rover was going,
+and `keep moving forward and turning left` keeps up both, which only a condition can end.
 
 A KEEP with a drive that names no direction (`keep going`, `keep moving`, `go on`) reads forward
 anywhere else, as `move` alone does. Right after `back up` (in its sentence, or as the last motion
@@ -7,7 +8,7 @@ until you hit the wall" into a drive forward, which nobody said."""
 
 from __future__ import annotations
 
-from nlgraph.grammar.terms import KeyTerm
+from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTerm
 
 _MOTIONS = frozenset({"MOVE", "TURN", "VEER", "FOLLOW", "AVOID"})
 _DIRECTIONS = frozenset({"FORWARD", "BACKWARD"})
@@ -41,3 +42,24 @@ def _kept(terms: list[KeyTerm], k: int) -> bool:
     """The drive at `k` is kept up: `keep going`, `the car should keep moving`."""
     before = k - 1 if k and terms[k - 1].type == "CAR" else k
     return before > 0 and terms[before - 1].type == "KEEP"
+
+
+_BOTH_KEPT_HELP = ("after `keep`, a second action in `-ing` is kept up too, and nothing says how often or until when: "
+                   "give a count or a condition, e.g. `repeat 4 times: move forward 1 foot, turn left`, or `keep moving "
+                   "forward 1 foot and turning left until the camera sees the ball`; to do it once afterwards, say "
+                   "`then turn left`")
+
+
+def kept_together(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """`keep moving forward 1 foot and turning left` is refused with no condition in the sentence:
+    both are kept up, again and again (read as one drive and one turn, the `keep` would be lost)."""
+    keep = 1 if terms[:1] and terms[0].type == "CAR" else 0
+    if terms[keep:keep + 1] == [] or terms[keep].type != "KEEP" or any(t.type in CONDITION_WORDS for t in terms):
+        return terms
+    out = list(terms)
+    for k in range(keep + 2, len(terms)):
+        term = terms[k]
+        if term.type in ACTION_STARTS and term.type != "KEEP" and term.text.lower().endswith("ing") \
+                and terms[k - 1].type in ("AND", "COMMA"):
+            out[k] = KeyTerm(REFUSED, _BOTH_KEPT_HELP, term.span, term.text)
+    return out

@@ -11,7 +11,7 @@ import re
 from dataclasses import dataclass
 from nlgraph.diagnostics import Source, Span
 from nlgraph.grammar.lexicon import Lexicon
-from nlgraph.grammar.going_on import ends_backing, kept_backing
+from nlgraph.grammar.going_on import ends_backing, kept_backing, kept_together
 from nlgraph.grammar.rewrite import NOT_A_COMPOUND_HELP, UNIT_TYPES, rewrite
 from nlgraph.grammar.sentences import Sentence
 from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, UNKNOWN, KeyTerm
@@ -707,7 +707,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
-    terms = kept_backing(rewrite(_measured_where_looked(terms, before.panned)), before.backing)
+    terms = kept_together(kept_backing(rewrite(_measured_where_looked(terms, before.panned)), before.backing))
     # "If C, turn around. Otherwise go back 1 foot.": the other branch, where the rover did not turn
     return _back_after_turning_around(terms, before.turned_around and terms[:1] != [] and terms[0].type != "OTHERWISE")
 
