@@ -77,6 +77,9 @@ def test_a_sentence_that_waits_before_it_drives_reads_the_wall_ahead():
     ("Turn left. Keep going.", ["forward"]),  # the drive after a turn: forward, as `move` alone is
     ("Back up 1 foot. Turn left. Keep going until you hit the wall.", ["backward", "forward"]),
     ("Move backward. Keep going forward until you hit the wall.", ["backward", "forward"]),  # said outright
+    # the other branch, where the rover did not back up
+    ("If the forward distance is less than 10 inches, back up 1 foot, otherwise keep going.", ["backward", "forward"]),
+    ("If the forward distance is less than 10 inches, back up 1 foot. Otherwise keep going.", ["backward", "forward"]),
 ])
 def test_keep_going_goes_on_the_way_the_rover_was_driving(text, directions):
     """`Back up. Keep going until you are 30 inches from the wall.` drove forward (V211: the backing

@@ -20,6 +20,8 @@ def kept_backing(terms: list[KeyTerm], backing: bool) -> list[KeyTerm]:
     out: list[KeyTerm] = []
     for k, term in enumerate(terms):
         out.append(term)
+        if term.type == "OTHERWISE":
+            backing = False  # "If C, back up. Otherwise keep going.": where the rover did not back up
         if term.type not in _MOTIONS:
             continue
         said = terms[k + 1].type if k + 1 < len(terms) else None
