@@ -309,20 +309,20 @@ class _Assembler:
         if trailing and any(isinstance(a, MOTIONS) for a in actions_here):
             body.append(ir.Stop(span=head.span))
 
-
     def after_the_drive(self, body: list, test: ir.Condition, action_follows: bool) -> ir.Condition:
         """A wait in a new sentence right after a drive with no end, read as the same sentence would
         read it (build's `_implied_by_motion`): "Move backward. When you are 30 inches from the wall,
         stop." waits for the forward distance to grow to 30 in, and `Stop when you hit the wall` for
         the wall behind. Each comparison turned so gets its W104 again, in place of the sentence's."""
-        drive = body[-2] if action_follows and len(body) > 1 else body[-1] if body and not action_follows else None
+        under_way = body[:-1] if action_follows else body  # ("stop when C": the stop is already in the body)
+        drive = under_way[-1] if under_way else None
         away = receded_from(drive) if drive is not None and ir.goes_on(drive) else None
         if away is None:
             return test
         turned = receding(test, away)
-        before = {id(c): c for c in ir.leaves(test)}
+        unchanged = {id(c) for c in ir.leaves(test)}
         self.reread.extend(implied_comparison(c) for c in ir.leaves(turned)
-                           if isinstance(c, ir.Compare) and c.implied and id(c) not in before)
+                           if isinstance(c, ir.Compare) and c.implied and id(c) not in unchanged)
         return turned
 
 
