@@ -24,7 +24,7 @@ from nlgraph.grammar.sentences import (Sentence, foreign_comments, header_direct
 from nlgraph.instruction import Instruction
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.blocks import ParsedSentence, blocks
-from nlgraph.ir.build import build
+from nlgraph.ir.build import build, last_motion
 from nlgraph.ir.expand import expand
 from nlgraph.ir.lower import lower
 from nlgraph.ir.phrases import split_definitions, with_phrases
@@ -53,10 +53,11 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
     lexicon = context.lexicon
     parsed: list[ParsedSentence] = []
     before, paragraph = NOTHING_BEFORE, None  # what `it` or `again` may refer to ("… If it is …")
+    previous = None  # the last motion said before in the paragraph ("Turn left. Then right.")
     inline_head: Sentence | None = None  # "Repeat until C: A." with more said after it on its line
     for sentence in group:
         if sentence.paragraph != paragraph:
-            before, paragraph = NOTHING_BEFORE, sentence.paragraph
+            before, paragraph, previous = NOTHING_BEFORE, sentence.paragraph, None
         terms = keyterms(sentence, source, lexicon, before=before)
         if len(terms) > MAX_SENTENCE_TERMS:  # before any work that grows with the sentence
             diagnostics.append(fail("E207", f"sentence too long ({len(terms)} words; the limit is "
@@ -73,8 +74,9 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
         if has_errors(notes):
             continue
         try:
-            items, also, notes = build(terms, source, sentence.span)
+            items, also, notes = build(terms, source, sentence.span, previous)
             diagnostics.extend(notes)
+            previous = last_motion(items) or previous
         except CompileError as error:
             diagnostics.extend(error.diagnostics)
             continue

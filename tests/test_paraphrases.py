@@ -96,6 +96,7 @@ def test_a_meaningful_word_is_never_dropped(text, word, where):
     at = spots[where % len(spots)]
     before, after = [w for w, _, _ in words_of(text[:at])], [w for w, _, _ in words_of(text[at:])]
     said = {part for w, _, _ in words_of(text) for part in w.split("-")}
+    said |= {"backward"} if {"back", "reverse", "backing"} & said else set()  # ("Back up. Keep going …": it is)
     if word in said or (word, after[:1]) == ("or", ["else"]) or before[-2:-1] == ["stop"]:
         return  # said again ("follow the right-hand wall right"), `or else`, what a stop stops ("stop moving backward")
     mutated = text[:at].rstrip() + " " + word + " " + text[at:].lstrip()
@@ -173,3 +174,17 @@ def test_a_sentence_that_starts_with_a_direction_is_the_motion_that_goes_that_wa
     if verb == "turn" and not amount.endswith("degrees"):
         plain = None  # `Right, now turn left` is no turn to the right
     assert _program(f"{said} {amount}{after}.") == plain
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.sampled_from(["turn left", "turn left 45 degrees", "move forward 1 foot", "move backward for 2 seconds",
+                        "pan the camera left", "veer left for 2 seconds", "stop"]),
+       st.sampled_from(["Then", "And then", "And"]), st.sampled_from(["left", "right", "forward", "back", "up"]),
+       st.sampled_from(["", " 2 seconds", " 1 foot", " 30 degrees"]))
+def test_a_direction_that_starts_the_next_sentence_is_read_as_in_one_sentence(motion, then, direction, amount):
+    """`Turn left. Then right.` is `turn left, then right`: the direction takes the verb of the
+    motion before it, or is the same error (E203: that verb cannot go that way, or no amount)."""
+    apart = _program(f"{motion}. {then} {direction}{amount}.")
+    assert apart == _program(f"{motion}, {then.lower()} {direction}{amount}.")
+    if motion.startswith("turn left") and direction == "right" and not amount:
+        assert apart is not None or motion.endswith("degrees")  # (45 degrees before: the same angle? E203)

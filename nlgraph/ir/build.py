@@ -74,7 +74,9 @@ class _Builder(Transformer):
 
     # ---- sentence structure
     def start(self, children):
-        also, items = children[0], children[-1]  # ([ALSO] [sep] seq) or ([ALSO] bare_run)
+        also, sep, items = children  # [ALSO] [sep] seq, or [ALSO] [sep] bare_run
+        if sep is not None and isinstance(items[0], Bare):
+            items = [sep, *items]  # "Then right.": the separator says a verb said before it goes on
         return items, also is not None
 
     def seq_action(self, children):
@@ -571,17 +573,20 @@ BARE_DIRECTIONS = {ir.Turn: ("left", "right", "around"), ir.Move: ("forward", "b
                    ir.Pan: ("left", "right", "up", "down"), ir.Veer: ("left", "right")}  # what each verb can repeat
 
 
-def _verbs_for_bare_directions(items: list) -> list:
-    """"turn left, then right": a direction with no verb takes the verb of the action before it."""
+def _verbs_for_bare_directions(items: list, previous=None) -> list:
+    """"turn left, then right": a direction with no verb takes the verb of the action before it;
+    "Turn left. Then right.": at a sentence's start after `then` (`and`), the last motion of the
+    sentence before (`previous`)."""
     builder = _Builder()
     out: list = []
-    last = None
+    last = previous if items and isinstance(items[0], Sep) else None
     for item in items:
         if isinstance(item, Bare):
             kind = type(last) if last is not None else _unsaid_verb(item)
             direction = item.direction
-            fits = kind is not None and direction in BARE_DIRECTIONS.get(kind, ()) and (
-                item.bound is None or kind in (ir.Turn, ir.Move))
+            fits = _fits(kind, item)
+            if not fits and last is not None and item.bound is not None and _fits(_unsaid_verb(item), item):
+                kind, fits, last = _unsaid_verb(item), True, None  # "turn left, then forward 2 feet": a drive
             if not fits:
                 verb = {ir.Turn: "turn", ir.Move: "move", ir.Pan: "pan", ir.Veer: "veer"}.get(type(last), "")
                 why = f"the motion before it (`{verb} {last.direction}`) cannot go {direction}" if last is not None \
@@ -611,6 +616,22 @@ def _verbs_for_bare_directions(items: list) -> list:
             last = inner
         out.append(item)
     return out
+
+
+def _fits(kind, bare: Bare) -> bool:
+    """Whether a verb of this kind can take the bare direction (with its amount, if any)."""
+    return kind is not None and bare.direction in BARE_DIRECTIONS.get(kind, ()) and (
+        bare.bound is None or kind in (ir.Turn, ir.Move))
+
+
+def last_motion(items: list):
+    """The last motion a sentence's items say (one kept up or counted too), or None."""
+    found = None
+    for item in items:
+        inner = _inner(item)
+        if isinstance(inner, (ir.Move, ir.Turn, ir.Veer, ir.Pan)):
+            found = inner
+    return found
 
 
 def _unsaid_verb(bare: Bare) -> type | None:
@@ -687,16 +708,18 @@ def _with_motion(item, motion):
     return motion
 
 
-def build(terms: list[KeyTerm], source: Source, sentence: Span) -> tuple[list[Item], bool, list[Diagnostic]]:
+def build(terms: list[KeyTerm], source: Source, sentence: Span,
+          previous=None) -> tuple[list[Item], bool, list[Diagnostic]]:
     """The IR items of one sentence, whether it began with a continuation word (`also`), and
-    warnings. The IR is built by the parser itself (an inline transformer).
+    warnings. The IR is built by the parser itself (an inline transformer). `previous` is the last
+    motion of the sentence before it in its paragraph, whose verb a bare `Then right.` takes.
 
     The first item's span starts where the sentence starts, so "the car should move forward"
     is quoted whole rather than from its first key term."""
     terms, paces = take_paces(terms)
     (items, also), warnings = parse(terms, sentence, source, _Builder)
     if any(isinstance(item, Bare) for item in items):
-        items = _verbs_for_bare_directions(items)
+        items = _verbs_for_bare_directions(items, previous)
     if paces:
         items = _apply_paces(items, paces)
     items = _implied_by_motion(items)
