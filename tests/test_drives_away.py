@@ -109,3 +109,24 @@ def test_every_form_of_a_drive_and_its_distance_waits_for_the_same_thing(form, d
     grows = RECEDES[direction] == SENSED[wall]
     assert compared(wait) == (SENSED[wall], "less" if grows else "greater", float(inches))
     assert set(drives(result.instructions)) == {direction}
+
+
+@pytest.mark.parametrize("text, turns", [
+    ("Turn right. Keep turning until you see the ball.", ["right", "right"]),
+    ("Turn right and keep turning until you see the ball.", ["right", "right"]),
+    ("Turn the car to the left. Keep rotating until you see the ball.", ["left", "left"]),
+    ("Turn right 5 degrees. Keep turning until you see the ball.", ["right", "right"]),
+])
+def test_keep_turning_turns_on_the_way_the_rover_was_turning(text, turns):
+    """`Turn right. Keep turning until you see the ball.` was E202 (`until` does not fit): the turn
+    kept up had no side, though the sentence before said it."""
+    result = compile_ok(text)
+    assert [i["movement"]["direction"] for i in result.instructions
+            if i["inst_type"] == "run" and i.get("movement", {}).get("direction") in ("left", "right")] == turns
+    assert result.instructions[-3]["movement"].get("angle") is None  # the kept turn turns on, until the ball
+
+
+@pytest.mark.parametrize("text", ["Keep turning until you see the ball.", "Turn around. Keep turning until you see the ball.",
+                                  "Move forward 1 foot. Keep turning until you see the ball."])
+def test_keep_turning_with_no_side_before_it_is_refused(text):
+    assert not compile_mission(text, "m.txt").ok

@@ -1,47 +1,61 @@
-"""What `keep` keeps up: `keep going` after a drive backward goes on the way the rover was going,
-and `keep moving forward and turning left` keeps up both, which only a condition can end.
+"""What `keep` keeps up: `keep going` goes on the way the rover was going, and `keep moving
+forward and turning left` keeps up both, which only a condition can end.
 
-A KEEP with a drive that names no direction (`keep going`, `keep moving`, `go on`) reads forward
-anywhere else, as `move` alone does. Right after `back up` (in its sentence, or as the last motion
-of the sentences before it in the paragraph) that would turn the user's "back up, and keep going
-until you hit the wall" into a drive forward, which nobody said."""
+A KEEP with a motion that names no direction reads it from the motion before it: `keep going`
+(`keep moving`, `go on`) right after `back up` goes on backward, and `keep turning` right after
+`turn right` turns on to the right (in its sentence, or as the last motion of the sentences before
+it in the paragraph). Read alone, the drive would go forward, which nobody said, and the turn would
+have no side."""
 
 from __future__ import annotations
 
 from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTerm
 
 _MOTIONS = frozenset({"MOVE", "TURN", "VEER", "FOLLOW", "AVOID"})
-_DIRECTIONS = frozenset({"FORWARD", "BACKWARD"})
+_DIRECTIONS = frozenset({"FORWARD", "BACKWARD", "LEFT", "RIGHT", "AROUND"})
+_GOES_ON = {"MOVE": frozenset({"BACKWARD"}), "TURN": frozenset({"LEFT", "RIGHT"}),
+            "VEER": frozenset({"LEFT", "RIGHT"})}  # what a kept motion with no direction takes from the one before
+
+Going = tuple[str, str | None]  # a motion's verb and the direction it said (None: none)
 
 
-def kept_backing(terms: list[KeyTerm], backing: bool) -> list[KeyTerm]:
-    """`terms` with `backward` said after each directionless kept drive that follows a drive
-    backward (`backing`: the paragraph's last motion before this sentence was one)."""
+def kept_going(terms: list[KeyTerm], going: Going | None) -> list[KeyTerm]:
+    """`terms` with the direction said after each directionless kept motion that follows the same
+    motion going a way it can go on (`going`: the paragraph's last motion before this sentence)."""
     out: list[KeyTerm] = []
     for k, term in enumerate(terms):
         out.append(term)
         if term.type == "OTHERWISE":
-            backing = False  # "If C, back up. Otherwise keep going.": where the rover did not back up
+            going = None  # "If C, back up. Otherwise keep going.": where the rover did not back up
         if term.type not in _MOTIONS:
             continue
-        said = terms[k + 1].type if k + 1 < len(terms) else None
-        if term.type == "MOVE" and said not in _DIRECTIONS and backing and _kept(terms, k):
-            out.append(KeyTerm("BACKWARD", "backward", term.span, term.text))
+        said = _direction(terms, k)
+        if said is None and going is not None and going[0] == term.type and going[1] in _GOES_ON.get(term.type, ()) \
+                and _kept(terms, k):
+            out.append(KeyTerm(going[1], going[1].lower(), term.span, term.text))
         else:
-            backing = term.type == "MOVE" and said == "BACKWARD"
+            going = term.type, said
     return out
 
 
-def ends_backing(terms: list[KeyTerm], before: bool) -> bool:
-    """The sentence's last motion is a drive backward; with no motion in it, what came before."""
+def ends_going(terms: list[KeyTerm], before: Going | None) -> Going | None:
+    """The sentence's last motion, as `kept_going` takes it; with no motion in it, what came before."""
     last = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in _MOTIONS), None)
-    if last is None:
-        return before
-    return terms[last].type == "MOVE" and terms[last + 1:last + 2] != [] and terms[last + 1].type == "BACKWARD"
+    return before if last is None else (terms[last].type, _direction(terms, last))
+
+
+def _direction(terms: list[KeyTerm], k: int) -> str | None:
+    """The direction the motion at `k` says: `turn left`, `turn the car left`, `turn to the right`."""
+    for term in terms[k + 1:k + 4]:
+        if term.type in _DIRECTIONS:
+            return term.type
+        if term.type not in ("CAR", "TO"):
+            return None
+    return None
 
 
 def _kept(terms: list[KeyTerm], k: int) -> bool:
-    """The drive at `k` is kept up: `keep going`, `the car should keep moving`."""
+    """The motion at `k` is kept up: `keep going`, `the car should keep turning`."""
     before = k - 1 if k and terms[k - 1].type == "CAR" else k
     return before > 0 and terms[before - 1].type == "KEEP"
 

@@ -11,7 +11,7 @@ import re
 from dataclasses import dataclass
 from nlgraph.diagnostics import Source, Span
 from nlgraph.grammar.lexicon import Lexicon
-from nlgraph.grammar.going_on import ends_backing, kept_backing, kept_together
+from nlgraph.grammar.going_on import Going, ends_going, kept_going, kept_together
 from nlgraph.grammar.rewrite import NOT_A_COMPOUND_HELP, UNIT_TYPES, rewrite
 from nlgraph.grammar.sentences import Sentence
 from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, UNKNOWN, KeyTerm
@@ -257,14 +257,14 @@ class Before:
     panned: str | None = None  # the side the sentence before ended by panning to
     ball: bool = False
     turned_around: bool = False  # its last action was a turn around (`go back` after it: which way?)
-    backing: bool = False  # its last motion was a drive backward (`keep going` after it goes on backward)
+    going: Going | None = None  # its last motion and its direction (`keep going` after `back up` goes on backward)
 
     def after(self, terms: list[KeyTerm]) -> Before:
         conditional = any(t.type in CONDITION_WORDS or t.type in ("OTHERWISE", "REPEAT") for t in terms)
         return Before(_named_last(terms) or self.measured, _bare_motions(terms, self.bare_motions),
                       None if conditional else _side_panned_last(terms),
                       self.ball or any(t.type == "BALL" for t in terms), _ends_turned_around(terms, self.turned_around),
-                      ends_backing(terms, self.backing))
+                      ends_going(terms, self.going))
 
 
 def _named_last(terms: list[KeyTerm]) -> str | None:
@@ -707,7 +707,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
-    terms = kept_together(kept_backing(rewrite(_measured_where_looked(terms, before.panned)), before.backing))
+    terms = kept_together(kept_going(rewrite(_measured_where_looked(terms, before.panned)), before.going))
     # "If C, turn around. Otherwise go back 1 foot.": the other branch, where the rover did not turn
     return _back_after_turning_around(terms, before.turned_around and terms[:1] != [] and terms[0].type != "OTHERWISE")
 
