@@ -30,9 +30,9 @@ def kept_going(terms: list[KeyTerm], going: Going | None) -> list[KeyTerm]:
         if term.type not in _MOTIONS:
             continue
         said = _direction(terms, k)
-        if said is None and going is not None and going[0] == term.type and going[1] in _GOES_ON.get(term.type, ()) \
-                and _kept(terms, k):
-            out.append(KeyTerm(going[1], going[1].lower(), term.span, term.text))
+        way = going[1] if going is not None and going[0] == term.type else None
+        if said is None and way in _GOES_ON.get(term.type, ()) and way is not None and _kept(terms, k):
+            out.append(KeyTerm(way, way.lower(), term.span, term.text))
         else:
             going = term.type, said
     return out
