@@ -204,8 +204,9 @@ class _Assembler:
                     return
                 continue  # the condition that follows makes the wait
             if isinstance(before, WaitOn) and isinstance(item, Head):  # "wait until C": a wait, and nothing else
+                body = self.body()
                 test = item.test if item.kind == "while" else \
-                    ir.negate(self.after_the_drive(self.body(), item.test, False))
+                    ir.negate(self.after_the_drive(body[-1] if body else None, item.test))
                 self.body().append(ir.WaitWhile(test, span=before.span.to(item.span)))
                 continue
             if not isinstance(item, Head):
@@ -299,7 +300,11 @@ class _Assembler:
         """`when C, A` waits for C, then does A; `A until C` does A, waits for C, then stops."""
         self.waited_last = head.kind == "when"
         body = self.body()
-        test = self.after_the_drive(body, head.test, trailing and head.kind == "when")
+        under = len(body) - (2 if trailing and head.kind == "when" else 1)  # the motion under way ("stop when C":
+        # the stop is already in the body)
+        if under >= 0 and _default_turn(body[under]):
+            body[under] = _continued(body[under])  # "Turn right. When you see the ball, stop.": turn until then
+        test = self.after_the_drive(body[under] if under >= 0 else None, head.test)
         waiting = ir.WaitWhile(ir.negate(test) if head.kind in ("when", "until") else test, span=head.span)
         if head.kind == "when" and trailing:
             moved = body.pop()  # "stop when C": the action comes after the wait
@@ -309,13 +314,11 @@ class _Assembler:
         if trailing and any(isinstance(a, MOTIONS) for a in actions_here):
             body.append(ir.Stop(span=head.span))
 
-    def after_the_drive(self, body: list, test: ir.Condition, action_follows: bool) -> ir.Condition:
+    def after_the_drive(self, drive, test: ir.Condition) -> ir.Condition:
         """A wait in a new sentence right after a drive with no end, read as the same sentence would
         read it (build's `_implied_by_motion`): "Move backward. When you are 30 inches from the wall,
         stop." waits for the forward distance to grow to 30 in, and `Stop when you hit the wall` for
         the wall behind. Each comparison turned so gets its W104 again, in place of the sentence's."""
-        under_way = body[:-1] if action_follows else body  # ("stop when C": the stop is already in the body)
-        drive = under_way[-1] if under_way else None
         away = receded_from(drive) if drive is not None and ir.goes_on(drive) else None
         if away is None:
             return test
@@ -359,6 +362,12 @@ def _steps(action) -> bool:
     """A motion that ends after a step, which `keep` would repeat without saying how often: a turn
     by an angle ("keep turning right 5 degrees" needs an `until`)."""
     return isinstance(action, ir.Turn) and action.degrees is not None or isinstance(action, ir.Wait)
+
+
+def _default_turn(action) -> bool:
+    """`turn right` with neither angle nor time: read alone, the default 90°."""
+    return isinstance(action, ir.Turn) and action.degrees is None and action.seconds is None \
+        and not action.continuous and action.direction != "around"
 
 
 def _continued(action):

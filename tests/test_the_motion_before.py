@@ -1,17 +1,24 @@
-"""A wait the user ties to a drive reads the way that drive goes, wherever the sentence puts it:
-after the drive in its sentence, in the next sentence, or in a loop's head before the drive.
-Each of these was once read with the wrong sensor or the wrong comparison and exited 0."""
+"""What a sentence leaves unsaid, taken from the motion under way before it, wherever the sentence
+puts it (after the motion in its sentence, in the next sentence, in a loop's head before it): a
+wait reads the way the drive goes, `keep going` and `keep turning` go on the same way, a bare turn
+before `when` turns until then. Each of these was once read otherwise and exited 0, or refused."""
 
 import pytest
 from hypothesis import given, settings, strategies as st
 
 from nlgraph.compiler import compile_mission
+from nlgraph.verify import verify_instructions
 
 
 def compile_ok(text):
     result = compile_mission(text, "m.txt")
     assert result.ok, [d.message for d in result.diagnostics]
     return result
+
+
+def findings(result) -> list[str]:
+    """The codes of every diagnostic `nlgraph check` reports: the compiler's and the verifier's."""
+    return [d.code for d in result.diagnostics + verify_instructions(result.instructions, result.source)]
 
 
 def compared(instruction):
@@ -44,7 +51,7 @@ def test_a_wait_in_the_next_sentence_reads_the_way_the_drive_goes(text, waits_wh
     assert compared(wait) == waits_while
     [w104] = [d for d in result.diagnostics if d.code == "W104"]  # one warning, and it says the reading taken
     assert f"read as `{reading}`" in w104.message
-    assert not [d for d in result.diagnostics if d.code == "V215"]  # nothing left that waits the wrong way
+    assert "V215" not in findings(result)  # nothing left that waits the wrong way
 
 
 @pytest.mark.parametrize("text, loops_while", [
@@ -130,3 +137,23 @@ def test_keep_turning_turns_on_the_way_the_rover_was_turning(text, turns):
                                   "Move forward 1 foot. Keep turning until you see the ball."])
 def test_keep_turning_with_no_side_before_it_is_refused(text):
     assert not compile_mission(text, "m.txt").ok
+
+
+@pytest.mark.parametrize("text", ["Turn right. When you see the ball, stop.", "Turn right. Stop when you see the ball.",
+                                  "Turn right, and when you see the ball, stop.", "Turn right and stop when you see the ball."])
+def test_a_bare_turn_before_a_wait_turns_until_it_ends(text):
+    """`Turn right. When you see the ball, stop.` turned 90° and then waited with nothing moving
+    (V203), where `turn right and stop when you see the ball` turned until the ball was seen."""
+    result = compile_ok(text)
+    turn, wait = result.instructions[0], result.instructions[1]
+    assert turn["movement"]["direction"] == "right" and turn["movement"].get("angle") is None
+    assert wait["inst_type"] == "loop_wait" and compared(wait) == ("ball_seen", "equal", False)
+    assert "V203" not in findings(result)
+
+
+@pytest.mark.parametrize("text", ["Turn left 90 degrees. When you see the ball, stop.", "Turn around. When you see the ball, stop.",
+                                  "Turn right. Wait until you see the ball."])
+def test_a_turn_with_its_own_end_or_a_plain_wait_is_read_as_said(text):
+    result = compile_ok(text)
+    assert result.instructions[0]["movement"].get("angle") in (90.0, 180.0)
+    assert "V203" in findings(result)  # nothing moves while it waits
