@@ -206,7 +206,7 @@ terms:
 filler: [the, a, an, should, please, must, will, shall, would, now, you, your, its, it, itself,
          that, this, these, those, by, of the car, of the rover, of the robot, "car's", "rover's", "robot's", "vehicle's", just, very,
          first, firstly, secondly, thirdly, finally, lastly, need to, needs to, has to, have to, want to, wants to, let, lets, "let's", make sure, make sure that,
-         make sure to, make sure you, start, starts, starting, begin, begins, beginning, us, me,
+         make sure to, make sure you, be sure to, remember to, do not forget to, "don't forget to", start, starts, starting, begin, begins, beginning, us, me,
          we, i, so, has, have, had, do, does, been, there, here, value of, direction,
          instruction, program, step, okay, ok, alright, all right, simply, either, both, now then, kindly, can you, could you, i want you to,
          i would like you to, in place, on the spot, the following, the following steps,
