@@ -359,9 +359,10 @@ _NOUN_HELP = ("after `{before}`, `{word}` names something nlgraph has no key ter
               "say it another way, or add it to a lexicon file (docs/lexicon.md)")
 
 
-def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
+def _meaningful_filler(words, i: int, terms: list[KeyTerm], opens_paragraph: bool = False) -> str | None:
     """Why the filler word at words[i] carries meaning here and must not be skipped, or None.
-    A correctly spelt word is refused, never read as a misspelling of a key term."""
+    A correctly spelt word is refused, never read as a misspelling of a key term. `opens_paragraph`:
+    the sentence is its paragraph's first, so nothing written before it could come after it."""
     word = words[i][0]
     following = words[i + 1][0] if i + 1 < len(words) else None
     if i > 0 and words[i - 1][0] in _DETERMINERS and word not in _DETERMINERS and not word.endswith(("'s", "’s")):
@@ -377,9 +378,12 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm]) -> str | None:
         return _DIRECTION_HELP  # "reverse direction": back up, or turn around?
     if word in ("do", "does") and not terms and following in _SUBJECT_WORDS:
         return _QUESTION_HELP  # "does the car turn left": a question, even without its mark
+    in_first_clause = not any(t.type in ("COMMA", "AND") for t in terms)
     if word in ("first", "firstly") and terms and (following is None or following in _CLAUSE_ENDS) and \
-            not (following in _FIRST_THEN and not any(t.type in ("COMMA", "AND") for t in terms)):
-        return _FIRST_HELP  # "move forward, measuring the left distance first": before, not after
+            not (in_first_clause and (following in _FIRST_THEN or following is None and opens_paragraph)):
+        # "move forward, measuring the left distance first": before, not after ("Move forward 2 feet
+        # first. Then turn left.": the first action already)
+        return _FIRST_HELP
     if word == "by" and terms and terms[-1].type in _MOTION_WORDS and \
             not (following in ("a", "an", "itself") or following is not None and _read_number(words, i + 1) is not None):
         return _BY_HELP  # "move forward by it": an amount nobody wrote, not on and on
@@ -656,7 +660,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                         and words[i + n][0] in ("as", "in"):
                     # "remember it as …", "keep it as …": what was just measured is stored, not measured again
                     terms[-1] = KeyTerm("SET", "set", terms[-1].span, terms[-1].text)
-            refusal = _meaningful_filler(words, i, terms) if not meaning and n == 1 else None
+            refusal = _meaningful_filler(words, i, terms, before is NOTHING_BEFORE) if not meaning and n == 1 else None
             if refusal is not None:
                 meaning = ((REFUSED, refusal),)
             if phrase == ("if", "not") and i + n < len(words) and words[i + n][0] != ",":

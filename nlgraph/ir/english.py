@@ -167,7 +167,7 @@ class Writer:
     def wait_while(self, s: ir.WaitWhile) -> str:
         until = self.condition(ir.negate(s.condition))
         if s.within is None:
-            return f"when {until}"
+            return f"{self.word('WAIT', None, 'wait')} until {until}"  # (`when C` after a bare turn turns until C)
         return f"{self.word('WAIT', None, 'wait')} {self.number(s.within)} {self.unit('s')} or until {until}"
 
     def timed_follow(self, s: ir.Loop) -> str:
