@@ -406,7 +406,7 @@ def _side_looked_at(terms: list[KeyTerm], panned_before: str | None = None) -> s
     distance": which?)."""
     if not terms or terms[-1].type != "GET":
         return None
-    if len(terms) == 1:
+    if all(t.type in ("AND", "COMMA", "CAR") for t in terms[:-1]):  # ("Then measure the distance.")
         return panned_before
     return _side_panned_last(terms[:-1])
 

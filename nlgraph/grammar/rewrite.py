@@ -61,7 +61,8 @@ def _repeat_until(terms: list[KeyTerm]) -> list[KeyTerm]:
     "until C, A and B", when nothing follows the condition."""
     end = next((k for k, t in enumerate(terms) if t.type in ("UNTIL", "WHILE")), None)
     if len(terms) > 2 and terms[0].type in ("REPEAT", "KEEP") and terms[1].type in ACTION_STARTS \
-            and end is not None and not any(t.type == "COUNT" for t in terms):
+            and end is not None and not any(t.type == "COUNT" for t in terms) and terms[end - 1].type != "WAIT":
+        # (not "keep moving forward and wait until C": the condition is the wait's own)
         if sum(t.type in ACTION_STARTS for t in terms[1:end]) > 1:
             if _goes_on_after(terms, end):  # "…, then stop", "… and stop": in the loop, or after it?
                 return [KeyTerm(REFUSED, _REPEAT_THEN_HELP, terms[0].span, terms[0].text), *terms[1:]]
