@@ -157,3 +157,27 @@ def test_a_turn_with_its_own_end_or_a_plain_wait_is_read_as_said(text):
     result = compile_ok(text)
     assert result.instructions[0]["movement"].get("angle") in (90.0, 180.0)
     assert "V203" in findings(result)  # nothing moves while it waits
+
+
+FIRST = ["move forward", "back up", "turn right", "veer left", "pan the camera left", "measure the left distance",
+         "look left and measure the distance", "get the forward distance", "pan the camera left, get the left distance",
+         "set the measurement value to the left distance", "turn left"]
+THEN = ["stop when you see the ball", "stop when you hit the wall", "stop when you are 30 inches from the wall",
+        "keep going until you hit the wall", "keep turning until you see the ball", "right", "wait until you see the ball",
+        "if it is less than 10 inches, stop", "set the measurement value to it", "move forward until it is less than 10 inches",
+        "measure the distance", "turn left if you can", "stop if it is more than 40 inches", "measure it",
+        "follow the left wall with the measurement value", "if there is no wall, turn left"]
+
+
+def _graph(text):
+    result = compile_mission(text, "m.txt")
+    return [{k: v for k, v in i.items() if k != "source"} for i in result.instructions] if result.ok else None
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.sampled_from(FIRST), st.sampled_from(THEN))
+def test_what_follows_in_the_next_sentence_reads_as_in_one_sentence(first, then):
+    """`A. Then B.` is `A, then B`: whatever B takes from A (the way a drive goes, the side a pan
+    faces, what `it` measured, the verb a bare direction repeats) it takes across the full stop too,
+    or both are refused. (A drive with its own end is left out: a wait after it has nothing moving.)"""
+    assert _graph(f"{first}. Then {then}.") == _graph(f"{first}, then {then}.")

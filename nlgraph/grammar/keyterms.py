@@ -473,8 +473,9 @@ def _it_measured(terms: list[KeyTerm], following: list[str], measured_before: st
         return _it_tested(terms)
     measured = measured_last(terms)
     opening = [t.type for t in terms[:-1] if t.type not in ("OTHERWISE", "AND", "COMMA")]
-    if measured is None and opening in ([], ["SET", "VAR"]):
-        # at the sentence's start: "If it …", "Otherwise, if it …", "Then store it …", "Set the measurement value to it"
+    if measured is None and (opening in ([], ["SET", "VAR"]) or not any(t.type == "VAR" for t in terms)):
+        # at the sentence's start: "If it …", "Otherwise, if it …", "Then store it …", "Set the measurement value to it";
+        # after actions that name no quantity: "Move forward until it is less than 10 inches", as in one sentence
         measured = measured_before
     # "If it isn't, turn right" is `otherwise`, whatever `it` is
     compared = last in CONDITION_WORDS and following[:1] in (["is"], ["isn't"], ["stays"]) \
