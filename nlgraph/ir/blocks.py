@@ -207,7 +207,7 @@ class _Assembler:
                 body = self.body()
                 test = item.test if item.kind == "while" else \
                     ir.negate(self.after_the_drive(body[-1] if body else None, item.test))
-                self.body().append(ir.WaitWhile(test, span=before.span.to(item.span)))
+                body.append(ir.WaitWhile(test, span=before.span.to(item.span)))
                 continue
             if not isinstance(item, Head):
                 self.body().append(item)
@@ -366,8 +366,7 @@ def _steps(action) -> bool:
 
 def _default_turn(action) -> bool:
     """`turn right` with neither angle nor time: read alone, the default 90°."""
-    return isinstance(action, ir.Turn) and action.degrees is None and action.seconds is None \
-        and not action.continuous and action.direction != "around"
+    return isinstance(action, ir.Turn) and action.degrees is None and action.seconds is None and not action.continuous
 
 
 def _continued(action):
