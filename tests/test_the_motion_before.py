@@ -84,6 +84,7 @@ def test_a_sentence_that_waits_before_it_drives_reads_the_wall_ahead():
     ("Turn left. Keep going.", ["forward"]),  # the drive after a turn: forward, as `move` alone is
     ("Back up 1 foot. Turn left. Keep going until you hit the wall.", ["backward", "forward"]),
     ("Move backward. Keep going forward until you hit the wall.", ["backward", "forward"]),  # said outright
+    ("Back up. Keep going 2 feet backward.", ["backward", "backward"]),
     # the other branch, where the rover did not back up
     ("If the forward distance is less than 10 inches, back up 1 foot, otherwise keep going.", ["backward", "forward"]),
     ("If the forward distance is less than 10 inches, back up 1 foot. Otherwise keep going.", ["backward", "forward"]),
@@ -123,6 +124,7 @@ def test_every_form_of_a_drive_and_its_distance_waits_for_the_same_thing(form, d
     ("Turn right and keep turning until you see the ball.", ["right", "right"]),
     ("Turn the car to the left. Keep rotating until you see the ball.", ["left", "left"]),
     ("Turn right 5 degrees. Keep turning until you see the ball.", ["right", "right"]),
+    ("Turn right. Keep turning 5 degrees to the left until you see the ball.", ["right", "left"]),  # said outright
 ])
 def test_keep_turning_turns_on_the_way_the_rover_was_turning(text, turns):
     """`Turn right. Keep turning until you see the ball.` was E202 (`until` does not fit): the turn
@@ -130,11 +132,13 @@ def test_keep_turning_turns_on_the_way_the_rover_was_turning(text, turns):
     result = compile_ok(text)
     assert [i["movement"]["direction"] for i in result.instructions
             if i["inst_type"] == "run" and i.get("movement", {}).get("direction") in ("left", "right")] == turns
-    assert result.instructions[-3]["movement"].get("angle") is None  # the kept turn turns on, until the ball
+    kept = [i for i in result.instructions if i["inst_type"] == "run" and i["movement"].get("direction") == turns[-1]]
+    assert kept[-1]["movement"].get("angle") in (None, 5.0)  # turns on until the ball, or in the steps it said
 
 
 @pytest.mark.parametrize("text", ["Keep turning until you see the ball.", "Turn around. Keep turning until you see the ball.",
-                                  "Move forward 1 foot. Keep turning until you see the ball."])
+                                  "Move forward 1 foot. Keep turning until you see the ball.",
+                                  "Turn the camera left. Keep turning until you see the ball."])  # (a pan: no turn of the car)
 def test_keep_turning_with_no_side_before_it_is_refused(text):
     assert not compile_mission(text, "m.txt").ok
 

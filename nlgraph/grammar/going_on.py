@@ -45,11 +45,14 @@ def ends_going(terms: list[KeyTerm], before: Going | None) -> Going | None:
 
 
 def _direction(terms: list[KeyTerm], k: int) -> str | None:
-    """The direction the motion at `k` says: `turn left`, `turn the car left`, `turn to the right`."""
-    for term in terms[k + 1:k + 4]:
+    """The direction the motion at `k` says in its clause: `turn left`, `turn the car left`, `turn
+    to the right`, `turn 5 degrees to the left`, `go 2 feet backward`."""
+    for term in terms[k + 1:]:
+        if term.type == "CAMERA":
+            return None  # "turn the camera left": a pan, which no kept turn of the car goes on with
         if term.type in _DIRECTIONS:
             return term.type
-        if term.type not in ("CAR", "TO"):
+        if term.type in ("COMMA", "AND", "OR") or term.type in CONDITION_WORDS or term.type in ACTION_STARTS:
             return None
     return None
 
