@@ -185,3 +185,22 @@ def test_what_follows_in_the_next_sentence_reads_as_in_one_sentence(first, then)
     faces, what `it` measured, the verb a bare direction repeats) it takes across the full stop too,
     or both are refused. (A drive with its own end is left out: a wait after it has nothing moving.)"""
     assert _graph(f"{first}. Then {then}.") == _graph(f"{first}, then {then}.")
+
+
+@settings(max_examples=120, deadline=None)
+@given(st.sampled_from(["Back up.", "Turn right.", "Turn left 45 degrees.", "Veer right.", "Move forward.", ""]),
+       st.sampled_from([("keep turning {d} until you see the ball", ("left", "right")),
+                        ("keep turning 5 degrees to the {d} until you see the ball", ("left", "right")),
+                        ("keep going {d} until you hit the wall", ("forward", "backward")),
+                        ("keep going 2 feet {d}", ("forward", "backward"))]),
+       st.booleans())
+def test_a_direction_said_outright_is_the_one_kept(before, kept, second):
+    """Whatever motion came before, a kept motion that says its way goes that way: the way taken
+    from the motion before fills only a gap."""
+    form, ways = kept
+    way = ways[second]
+    result = compile_mission(f"{before} {form.format(d=way)[0].upper()}{form.format(d=way)[1:]}.", "m.txt")
+    assert result.ok, [d.message for d in result.diagnostics]
+    said = result.instructions[-1] if "feet" in form else next(
+        i for i in reversed(result.instructions) if i["inst_type"] == "run" and i["movement"].get("direction") in ways)
+    assert said["movement"]["direction"] == way
