@@ -85,6 +85,7 @@ def test_a_sentence_that_waits_before_it_drives_reads_the_wall_ahead():
     ("Back up 1 foot. Turn left. Keep going until you hit the wall.", ["backward", "forward"]),
     ("Move backward. Keep going forward until you hit the wall.", ["backward", "forward"]),  # said outright
     ("Back up. Keep going 2 feet backward.", ["backward", "backward"]),
+    ("Back up 1 foot. Move 1 foot at a time until you hit the wall.", ["backward", "forward"]),  # `move`, as said
     # the other branch, where the rover did not back up
     ("If the forward distance is less than 10 inches, back up 1 foot, otherwise keep going.", ["backward", "forward"]),
     ("If the forward distance is less than 10 inches, back up 1 foot. Otherwise keep going.", ["backward", "forward"]),

@@ -58,9 +58,10 @@ def _direction(terms: list[KeyTerm], k: int) -> str | None:
 
 
 def _kept(terms: list[KeyTerm], k: int) -> bool:
-    """The motion at `k` is kept up: `keep going`, `the car should keep turning`."""
+    """The motion at `k` is kept up, said so before it: `keep going`, `the car should keep turning`
+    (not the `keep` that `move 1 foot at a time` is read with, which says no more than `move`)."""
     before = k - 1 if k and terms[k - 1].type == "CAR" else k
-    return before > 0 and terms[before - 1].type == "KEEP"
+    return before > 0 and terms[before - 1].type == "KEEP" and terms[before - 1].span.start < terms[k].span.start
 
 
 _BOTH_KEPT_HELP = ("after `keep`, a second action in `-ing` is kept up too, and nothing says how often or until when: "
