@@ -96,8 +96,10 @@ def test_a_meaningful_word_is_never_dropped(text, word, where):
     at = spots[where % len(spots)]
     before, after = [w for w, _, _ in words_of(text[:at])], [w for w, _, _ in words_of(text[at:])]
     said = {part for w, _, _ in words_of(text) for part in w.split("-")}
-    # ("Back up. Keep going until you hit the wall": backward, and the wall behind, already)
-    said |= {"backward", "behind"} if {"back", "reverse", "backing"} & said else set()
+    if {"back", "backward", "backwards", "reverse", "backing"} & said:  # ("Back up. Keep going until you hit
+        # the wall": the kept drive is backward, and the wall hit the one behind, already)
+        said |= {"backward"} if {"keep", "going", "continue"} & said else set()
+        said |= {"behind"} if {"hit", "reach", "bump", "crash", "touch"} & said else set()
     if word in said or (word, after[:1]) == ("or", ["else"]) or before[-2:-1] == ["stop"]:
         return  # said again ("follow the right-hand wall right"), `or else`, what a stop stops ("stop moving backward")
     mutated = text[:at].rstrip() + " " + word + " " + text[at:].lstrip()
