@@ -9,9 +9,8 @@ have no side."""
 
 from __future__ import annotations
 
-from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTerm
+from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, HEADING_MOTIONS, REFUSED, KeyTerm
 
-_MOTIONS = frozenset({"MOVE", "TURN", "VEER", "FOLLOW", "AVOID"})
 _DIRECTIONS = frozenset({"FORWARD", "BACKWARD", "LEFT", "RIGHT", "AROUND"})
 _GOES_ON = {"MOVE": frozenset({"BACKWARD"}), "TURN": frozenset({"LEFT", "RIGHT"}),
             "VEER": frozenset({"LEFT", "RIGHT"})}  # what a kept motion with no direction takes from the one before
@@ -27,11 +26,11 @@ def kept_going(terms: list[KeyTerm], going: Going | None) -> list[KeyTerm]:
         out.append(term)
         if term.type == "OTHERWISE":
             going = None  # "If C, back up. Otherwise keep going.": where the rover did not back up
-        if term.type not in _MOTIONS:
+        if term.type not in HEADING_MOTIONS:
             continue
         said = _direction(terms, k)
         way = going[1] if going is not None and going[0] == term.type else None
-        if said is None and way in _GOES_ON.get(term.type, ()) and way is not None and _kept(terms, k):
+        if said is None and way is not None and way in _GOES_ON.get(term.type, ()) and _kept(terms, k):
             out.append(KeyTerm(way, way.lower(), term.span, term.text))
         else:
             going = term.type, said
@@ -40,7 +39,7 @@ def kept_going(terms: list[KeyTerm], going: Going | None) -> list[KeyTerm]:
 
 def ends_going(terms: list[KeyTerm], before: Going | None) -> Going | None:
     """The sentence's last motion, as `kept_going` takes it; with no motion in it, what came before."""
-    last = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in _MOTIONS), None)
+    last = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in HEADING_MOTIONS), None)
     return before if last is None else (terms[last].type, _direction(terms, last))
 
 

@@ -14,7 +14,7 @@ from nlgraph.grammar.lexicon import Lexicon
 from nlgraph.grammar.going_on import Going, ends_going, kept_going, kept_together
 from nlgraph.grammar.rewrite import NOT_A_COMPOUND_HELP, UNIT_TYPES, rewrite
 from nlgraph.grammar.sentences import Sentence
-from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, UNKNOWN, KeyTerm
+from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, HEADING_MOTIONS, REFUSED, UNKNOWN, KeyTerm
 from nlgraph.grammar.words import words_of
 
 # punctuation that carries no meaning (a comma or semicolon is a key term)
@@ -717,7 +717,6 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
     return _back_after_turning_around(terms, before.turned_around and terms[:1] != [] and terms[0].type != "OTHERWISE")
 
 
-_HEADING_MOTIONS = frozenset({"MOVE", "TURN", "VEER", "FOLLOW", "AVOID"})  # what leaves the rover facing some way
 _BACK_AFTER_AROUND_HELP = ("after a turn around, `go back` may mean reverse or drive back the way the rover came: say "
                            "which, `move backward 2 feet` or `move forward 2 feet`")
 
@@ -733,7 +732,7 @@ def _back_after_turning_around(terms: list[KeyTerm], turned_around: bool) -> lis
         elif term.type == "MOVE" and turned_around and out[k + 1:k + 2] and out[k + 1].type == "BACKWARD" \
                 and out[k + 1].text.lower() == "back":  # not `back up` or `reverse`, which say which way
             out[k + 1] = KeyTerm(REFUSED, _BACK_AFTER_AROUND_HELP, out[k + 1].span, out[k + 1].text)
-        elif term.type in _HEADING_MOTIONS:
+        elif term.type in HEADING_MOTIONS:
             turned_around = False
     return out
 
@@ -741,7 +740,7 @@ def _back_after_turning_around(terms: list[KeyTerm], turned_around: bool) -> lis
 def _ends_turned_around(terms: list[KeyTerm], before: bool) -> bool:
     """The sentence's last motion is a turn around (`turn around`, `do a u-turn`); with no motion
     in it (a wait, a stop) what the sentences before it left."""
-    last = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in _HEADING_MOTIONS), None)
+    last = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in HEADING_MOTIONS), None)
     return before if last is None else _turns_around(terms, last)
 
 

@@ -12,6 +12,7 @@ REFUSED = "REFUSED"  # a lexicon word that is always an error, with the entry's 
 ACTION_STARTS = frozenset({"MOVE", "TURN", "STOP", "PAN", "GET", "SET", "FOLLOW", "AVOID", "VEER", "WAIT", "KEEP",
                            "REPEAT", "PHRASE", "CENTER"})
 CONDITION_WORDS = frozenset({"IF", "WHILE", "UNTIL", "WHEN", "UNLESS"})
+HEADING_MOTIONS = frozenset({"MOVE", "TURN", "VEER", "FOLLOW", "AVOID"})  # what leaves the rover facing some way
 
 
 @dataclass(frozen=True, slots=True)
