@@ -44,10 +44,12 @@ class Pace:
 # what a node's latest heartbeat says it has done (a beat every 0.1 s, so at most ~0.3 s of lag in
 # all), for at most HOLD_LIMIT wall seconds per control tick, and never for a node silent for
 # NODE_SILENT wall seconds (dead: the watchdog's business). On a loaded machine robot time then
-# slows down instead of running on while a starved node reacts late (a collision in CI).
+# slows down instead of running on while a starved node reacts late (a collision in CI). A node
+# starved for half a second on a 2-core machine running the test suite beside it is not dead: with
+# 0.5 s the clock once ran on without a starved node, and the safety stop came too late (CI).
 NODE_LEAD = 0.2
 HOLD_LIMIT = 0.5
-NODE_SILENT = 0.5
+NODE_SILENT = 2.0
 
 
 class Heartbeats:
