@@ -558,11 +558,13 @@ def _implied_by_motion(items: list) -> list:
 def _first_drive(body: list) -> str | None:
     """What the first motion of a loop's body drives away from (None: no drive comes first)."""
     for item in body:
-        action = item.action if isinstance(item, Keep) else item
-        if isinstance(action, (*MOTIONS, ir.Repeat)):
-            return receded_from(action.body[0] if isinstance(action, ir.Repeat) and action.body else action)
         if isinstance(item, Head):
             return None
+        inner = _inner(item)
+        if isinstance(inner, ir.Repeat):  # (a count of several actions: the first of them)
+            inner = inner.body[0] if inner.body else None
+        if isinstance(inner, MOTIONS):
+            return receded_from(inner)
     return None
 
 
