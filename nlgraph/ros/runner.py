@@ -22,7 +22,8 @@ from typing import Any
 from nlgraph.instruction import InstructionLike
 from nlgraph.kinds import NODES
 from nlgraph.ros.topics import SERVICES, unmatched
-from nlgraph.sim.broker import MessageBroker
+from nlgraph.ros.simnode import NODE_LEAD
+from nlgraph.sim.broker import SENSOR_LATENCY, MessageBroker
 from nlgraph.sim.loop import CONTROL_EVERY, DT, PING_EVERY
 from nlgraph.sim.nodes import Arbiter, BallTracking, Movement, Pan, Timer, Ultrasonic
 from nlgraph.sim.physics import RoverSpec
@@ -235,7 +236,9 @@ class NodeRunner:
         if sim_time:
             link.on_clock(self._on_clock)
         if name == "message_broker":
-            self.node = MessageBroker(self.port, instructions, spec.acceleration)
+            # the robot's clock lets a node run up to NODE_LEAD behind it: the broker hears, and is
+            # obeyed, that much later than on the in-process bus, so it brakes that much sooner
+            self.node = MessageBroker(self.port, instructions, spec.acceleration, latency=SENSOR_LATENCY + NODE_LEAD)
             self.port.expect_replies(list(SERVICES))
             link.subscribe_json("sensors", lambda m: self.inbox.put((self._on_sensors, m)))
         elif name == "arbiter":

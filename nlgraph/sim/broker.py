@@ -101,10 +101,12 @@ def _default(name: str) -> float | bool:
 
 
 class MessageBroker:
-    def __init__(self, port, instructions: Sequence[InstructionLike], deceleration: float):
+    def __init__(self, port, instructions: Sequence[InstructionLike], deceleration: float,
+                 latency: float = SENSOR_LATENCY):
         self.port = port
         self.instructions = instructions
         self.deceleration = deceleration
+        self.latency = latency  # seconds from a ping to the wheels' answer (more where messages travel further)
         self.pc = 0 if instructions else -1
         self.variables: dict[str, object] = {n: v.default for n, v in VARIABLES.items()
                                              if not v.live and v.default is not None}
@@ -187,7 +189,7 @@ class MessageBroker:
                     return
         elif direction in ("forward", "backward"):
             speed = abs(motion["speed"])
-            stopping = SAFETY_MARGIN + speed * SENSOR_LATENCY + speed * speed / (2 * self.deceleration)
+            stopping = SAFETY_MARGIN + speed * self.latency + speed * speed / (2 * self.deceleration)
             guard = "forward_distance" if direction == "forward" else "back_distance"
             guards = ((guard, stopping),)
             remembered = self.remembered[guard] = self._remembered_ahead(guard, motion)
