@@ -89,6 +89,24 @@ def test_a_count_after_several_actions_says_it_repeats_the_last_one_only():
     assert [i["inst_type"] for i in compiled.instructions].count("run") == 1 + 2 + 2 + 3 + 1 + 1 + 2
 
 
+def test_a_condition_after_several_actions_says_which_it_guards():
+    """`A and B if C` guards B alone (W111 says so, with how to guard both); set off by a comma at
+    the end, `A and B, unless C` reads as closing the whole sentence: refused (E208), never one
+    reading the user cannot see. Measuring first, or a condition heading what follows, is quiet."""
+    compiled = compile_mission("move forward 10 inches and turn left if the camera sees the ball\n"
+                               "get the left distance and turn left if it is greater than 40 inches\n"
+                               "move forward and turn left, and if you see the ball, stop\n")
+    warned = [d for d in compiled.diagnostics if d.code == "W111"]
+    assert compiled.ok and [(d.span.line, d.span.column) for d in warned] == [(1, 38)]
+    assert "guards only `turn left`" in warned[0].message
+    assert "`if the camera sees the ball, move forward 10 inches and turn left`" in warned[0].help
+    kinds = [i["inst_type"] for i in compiled.instructions]
+    assert kinds[:3] == ["run", "check", "run"]  # the drive is not guarded
+    refused = compile_mission("move forward 10 inches and turn left, unless there is a wall on the left\n")
+    assert not refused.ok and [d.code for d in refused.diagnostics] == ["E208"]
+    assert "does it guard `turn left` only, or `move forward 10 inches` too?" in refused.diagnostics[0].message
+
+
 def test_and_within_or_says_how_it_groups():
     compiled = compile_mission("if the forward distance is less than 10 inches and the camera can not see the ball "
                                "or the back distance is less than 5 inches, stop\n"

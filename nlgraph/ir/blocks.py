@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from nlgraph.diagnostics import Diagnostic, Span, fail, warn
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.build import uncountable
-from nlgraph.ir.items import Head, Item, Keep, Sep, WaitOn, receded_from, receding
+from nlgraph.ir.items import Head, Item, Keep, Sep, WaitOn, follows_its_action, receded_from, receding
 from nlgraph.ir.notes import implied_comparison
 
 MOTIONS = (ir.Move, ir.Turn, ir.Veer)
@@ -176,9 +176,8 @@ class _Assembler:
             after_action = previous is not None and not isinstance(previous, (Sep, Head))
             before, previous = previous, item
             head_before, last_item = last_item, item  # the item before this one, separators aside
-            if (isinstance(item, Head) and item.kind in ("if", "when", "until", "while") and isinstance(before, Sep)
-                    and head_before is not None and not isinstance(head_before, (Head, WaitOn))
-                    and all(isinstance(rest, Sep) for rest in items[k + 1:])):
+            if isinstance(item, Head) and item.kind in ("if", "when", "until", "while") and isinstance(before, Sep) \
+                    and follows_its_action(items, k):
                 after_action = True  # "turn left, when C" ends the sentence: C belongs to the action before it
             if isinstance(item, Keep):
                 following = items[k + 1] if k + 1 < len(items) else None

@@ -87,3 +87,15 @@ class WaitOn:
 
 
 Item = ir.Action | ir.Repeat | Head | Sep | Keep | WaitOn
+
+
+def follows_its_action(items: list, k: int) -> bool:
+    """Whether the head `items[k]` belongs to the action before it rather than to what comes after:
+    right after the action (`turn left if C`), or set off by a comma and ending the sentence
+    (`turn left, when C`)."""
+    if k == 0 or isinstance(items[k - 1], Head):
+        return False
+    if not isinstance(items[k - 1], Sep):
+        return True
+    said = [item for item in items[:k] if not isinstance(item, Sep)]
+    return bool(said) and not isinstance(said[-1], (Head, WaitOn)) and all(isinstance(rest, Sep) for rest in items[k + 1:])

@@ -1,19 +1,19 @@
-"""What one built sentence says that a reader may not take from it: the warnings (and the one
-error, E219) that `build` adds to a sentence's items, each a function of the items alone."""
+"""What one built sentence says that a reader may not take from it: the warnings (and the errors
+E208 and E219) that `build` adds to a sentence's items, each a function of the items alone."""
 
 from __future__ import annotations
 
 from nlgraph.diagnostics import Diagnostic, Source, fail, warn
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.explain import condition as condition_text
-from nlgraph.ir.items import RECEDING, Head, Sep
+from nlgraph.ir.items import RECEDING, Head, Sep, follows_its_action
 from nlgraph.vocabulary import DISTANCES
 
 
 def notes(items: list, source: Source) -> list[Diagnostic]:
     """Every note on one sentence's items, in a fixed order."""
     return _implied_comparisons(items) + _unitless_distances(items) + _counts_after_several(items, source) + \
-        _and_within_or(items) + _semicolons_in_bodies(items, source) + _then_inside_otherwise(items, source)
+        _conditions_after_several(items, source) + _and_within_or(items) + _semicolons_in_bodies(items, source) + _then_inside_otherwise(items, source)
 
 
 def _implied_comparisons(items) -> list[Diagnostic]:
@@ -105,6 +105,34 @@ def _then_inside_otherwise(items, source: Source) -> list[Diagnostic]:
                                   f"`and` (`…, otherwise {said} and {then}`)"))
                 inside = False
             pending, last = None, item
+    return found
+
+
+def _conditions_after_several(items, source: Source) -> list[Diagnostic]:
+    """`if C` / `unless C` after several actions of one sentence ("move forward 10 inches and turn
+    left if C") guards the last one only (docs/language.md), where the user may have meant them all:
+    W111 says so; set off by a comma ("…, unless C"), which reads as closing the whole sentence, the
+    reading is the user's to choose (E208), as for a count."""
+    found = []
+    before: list = []  # the actions since the last head: a condition after them ends their clause
+    for k, item in enumerate(items):
+        if isinstance(item, Head):
+            if item.kind == "if" and len(before) >= 2 and follows_its_action(items, k):
+                text = source.text
+                said, last = (text[a.span.start:a.span.end] for a in (before[0], before[-1]))
+                actions, condition = text[before[0].span.start:before[-1].span.end], text[item.span.start:item.span.end]
+                help_text = (f"to guard them all, put the condition first (`{condition}, {actions[0].lower()}{actions[1:]}`); "
+                             f"to guard `{last}` alone, give it a sentence of its own (`… {last} {condition}.`)")
+                separator = items[k - 1]
+                if isinstance(separator, Sep) and text[separator.span.start:separator.span.end].strip() == ",":
+                    found.append(fail("E208", f"`{condition}` after `{actions}`: does it guard `{last}` only, or "
+                                      f"`{said}` too?", item.span, help_text))
+                else:
+                    found.append(warn("W111", f"the condition guards only `{last}`, not the actions before it in "
+                                      "this sentence", item.span, help_text))
+            before = []
+        elif not isinstance(item, (Sep, ir.Get, ir.Pan, ir.SetVar)):  # measuring first is plainly for the test
+            before.append(item)
     return found
 
 
