@@ -16,6 +16,7 @@ from nlgraph.diagnostics import Diagnostic, Span, fail, warn
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.build import uncountable
 from nlgraph.ir.items import Head, Item, Keep, Sep, WaitOn, follows_its_action, receded_from, receding
+from nlgraph.ir.explain import condition as condition_text
 from nlgraph.ir.notes import implied_comparison
 
 MOTIONS = (ir.Move, ir.Turn, ir.Veer)
@@ -264,6 +265,15 @@ class _Assembler:
                 if isinstance(last, Keep):
                     self.body()[-1] = last = last.action
                     actions_here[-1] = last
+                if isinstance(last, ir.Pan) and item.kind != "when":
+                    # the head swings to its place at once: a sweep "until C" is not what it does
+                    said = f"{item.kind} {condition_text(item.test)}"
+                    self.errors.append(fail(
+                        "E208", f"`{said}` after a pan: the pan head turns {last.direction} at once and stays "
+                        "there: it does not sweep while this waits", last.span.to(item.span),
+                        f"to wait with the camera there, say so: `pan the camera {last.direction}. wait {said}`; "
+                        f"to look about, turn the car: `turn right 5 degrees at a time {said}`"))
+                    return
                 if item.kind != "when":
                     # "turn left until C" turns until C; "turn left when C" waits, then turns 90°
                     self.body()[-1] = last = _continued(last)
