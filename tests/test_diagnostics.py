@@ -36,6 +36,9 @@ CASES = {
     "prohibition": "don't move forward if the front distance is less than 10 inches",
     "repeat_this": "move forward 2 feet and turn left. repeat this 3 times.",
     "sideways": "move the car to the left for 2 seconds",
+    "while_moving": "turn left while moving forward",
+    "after_an_action": "after you turn right, move forward 2 feet",
+    "pan_until": "pan the camera left until you see the ball",
     "several_errors": "turn left\notherwise, stop\nmove forward for -1 seconds\nset the speed to 101\n",
 }
 

@@ -331,6 +331,21 @@ def _what_the_rover_cannot_do(term: KeyTerm, token_type: str, terms: list[KeyTer
         return fail("E202", f"`{source.text[term.span.start:ball.span.end]}`: nlgraph does not search by "
                     "itself", term.span, "say how to look and until when, e.g. `turn right 5 degrees until the camera "
                     "sees the ball` or `follow the maze until you see the ball`")
+    head = terms[here - 1] if here else None
+    if token_type in ACTION_STARTS and head is not None and head.type in ("WHILE", "WHEN", "UNTIL", "IF", "UNLESS"):
+        # "turn left while moving forward", "after you turn right, …": a condition tests readings, not actions
+        said = source.text[head.span.start:term.span.end]
+        if head.type == "WHILE" and token_type == "PAN":
+            return fail("E202", f"`{said}`: a condition tests a reading, the camera or a time, not an action", term.span,
+                        "the pan head stays where it was turned, so turn it first: `pan the camera left, then move "
+                        "forward`")
+        if head.type == "WHILE":
+            return fail("E202", f"`{said}`: the rover does one motion at a time, and a condition tests a reading, "
+                        "the camera or a time, not an action", term.span,
+                        "to bend while driving, `veer left` (or `veer right`); for one motion after the other, say "
+                        "them in order: `move forward 2 feet, then turn left`")
+        return fail("E202", f"`{said}`: a condition tests a reading, the camera or a time, not an action", term.span,
+                    "say the actions in the order they happen: `turn right, then move forward 2 feet`")
     action_verb = next((t for t in reversed(terms[:here]) if t.type in ACTION_STARTS), None)
     timed = token_type == "FOR" and here + 1 < len(terms) and terms[here + 1].type == "NUMBER"
     if (token_type == "NUMBER" or timed) and action_verb is not None and action_verb.type == "PAN":
