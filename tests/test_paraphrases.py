@@ -107,6 +107,17 @@ def test_a_meaningful_word_is_never_dropped(text, word, where):
     assert program is None or program != _program(text), mutated
 
 
+@settings(max_examples=400, deadline=None)
+@given(st.sampled_from(ACCEPTED + REJECTED), st.sampled_from(ACCEPTED + REJECTED), st.sampled_from(["\n", ". ", " "]))
+def test_any_two_cases_in_a_row_compile_or_fail_with_located_help(first, second, between):
+    """Each case read after another (a sentence before a broken one, one running into the next)
+    compiles or fails with errors that say how to fix them, never an internal error: `move
+    forward` before `keep turning right 5 degrees then until …` once raised IndexError."""
+    compiled = compile_mission(first[1].rstrip("\n") + between + second[1])
+    errors = [d for d in compiled.diagnostics if d.severity == "error"]
+    assert compiled.ok != bool(errors) and all(d.help and d.span.line >= 1 for d in errors)
+
+
 # Words no sentence ends with
 UNFINISHED = {"and", "or", "but", "then", "if", "unless", "while", "until", "when", "the", "a", "an", "than", "for",
               "at", "by", "from", "with"}

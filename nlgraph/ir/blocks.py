@@ -191,7 +191,7 @@ class _Assembler:
                             "when to stop", item.span,
                             "add a condition right after it, e.g. `keep turning right 5 degrees until the "
                             "camera sees the ball`"))
-                        continue
+                        return  # (what follows in the sentence would attach to the sentence before)
                     # "keep moving forward [for 3 seconds]" is the motion itself (or the loop's body);
                     # "keep turning left" turns on, not 90°
                     item = _continued(item.action)
