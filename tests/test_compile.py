@@ -107,6 +107,25 @@ def test_a_condition_after_several_actions_says_which_it_guards():
     assert "does it guard `turn left` only, or `move forward 10 inches` too?" in refused.diagnostics[0].message
 
 
+
+def test_an_end_or_a_wait_after_several_actions_says_which_it_is_for():
+    """`A and B until C` ends B alone, which makes a bare turn one that goes on: W111 says so, with
+    how to repeat them all; `A, B, until C` is refused. Where B reads one way only (a drive that
+    goes on anyway, a stop after `when`, a search written first) nothing is said."""
+    compiled = compile_mission("move forward for 1 second and turn left until you see the ball\n"
+                               "move forward 10 inches and turn left when you see the ball\n"
+                               "turn left and move forward until the forward distance is less than 10 inches\n"
+                               "move forward and stop when you see the ball\n"
+                               "turn the car left, then look for the orange ball by turning right 5 degrees at a time\n")
+    warned = [d for d in compiled.diagnostics if d.code == "W111"]
+    assert compiled.ok and [(d.span.line, d.span.column) for d in warned] == [(1, 41), (2, 38)]
+    assert "ends only `turn left`" in warned[0].message and "waits for the condition only before" in warned[1].message
+    assert "`until you see the ball, move forward for 1 second and turn left`" in warned[0].help
+    assert [i["inst_type"] for i in compiled.instructions[:4]] == ["run", "run", "loop_wait", "run"]  # not a loop
+    refused = compile_mission("move forward 10 inches, turn left, until you see the ball\n")
+    assert [d.code for d in refused.diagnostics] == ["E208"]
+    assert "does it end `turn left` only, or `move forward 10 inches` too?" in refused.diagnostics[0].message
+
 def test_and_within_or_says_how_it_groups():
     compiled = compile_mission("if the forward distance is less than 10 inches and the camera can not see the ball "
                                "or the back distance is less than 5 inches, stop\n"

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from nlgraph.diagnostics import Diagnostic, Span, fail, warn
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.build import uncountable
-from nlgraph.ir.items import Head, Item, Keep, Sep, WaitOn, follows_its_action, receded_from, receding
+from nlgraph.ir.items import Head, Item, Keep, Sep, WaitOn, bounded, follows_its_action, receded_from, receding
 from nlgraph.ir.explain import condition as condition_text
 from nlgraph.ir.notes import implied_comparison
 
@@ -347,7 +347,7 @@ def _then_in_a_loop(items: list) -> list[Diagnostic]:
     if not (said and isinstance(said[0], Head) and said[0].kind in ("while", "until")):
         return []
     for before, then, after in zip(said, said[1:], said[2:], strict=False):
-        if isinstance(then, Sep) and not isinstance(before, (Sep, Head)) and _bounded(after):
+        if isinstance(then, Sep) and not isinstance(before, (Sep, Head)) and bounded(after):
             return [warn("W109", f"`{_describe(said[0])}` repeats everything up to the sentence's end, so what follows "
                          "this `then` is done on every pass, not once after the loop", then.span,
                          "to do it once the loop has ended, start a new sentence before it (`…. Then …`); to keep "
@@ -406,17 +406,6 @@ def _whichever(last, head: Head) -> list | None:
     return None
 
 
-def _bounded(action) -> bool:
-    """A motion that ends by itself (a distance, an angle or a time)."""
-    if isinstance(action, ir.Move):
-        return action.seconds is not None or action.inches is not None
-    if isinstance(action, ir.Turn):
-        return action.degrees is not None or action.seconds is not None
-    if isinstance(action, ir.Veer):
-        return action.seconds is not None
-    return isinstance(action, ir.Wait)
-
-
 def _measured_drive(item) -> bool:
     """A drive given its own length or time, or a turn its own time, not asked to go on ("move
     forward 2 feet" before an `until`: 2 feet, or until? `keep moving forward 6 inches until C`
@@ -454,7 +443,7 @@ def _repeats(item) -> bool:
     again until C, as "until C, follow the right wall" is — not the whole standalone follow, then a
     wait for C)."""
     action = item.action if isinstance(item, Keep) else item
-    return _bounded(action) or isinstance(action, ir.MacroAction)
+    return bounded(action) or isinstance(action, ir.MacroAction)
 
 
 # "Move forward 2 feet and turn left. Repeat this 3 times.": 3 times in all, or 3 more? nlgraph

@@ -89,6 +89,17 @@ class WaitOn:
 Item = ir.Action | ir.Repeat | Head | Sep | Keep | WaitOn
 
 
+def bounded(action) -> bool:
+    """A motion that ends by itself (a distance, an angle or a time)."""
+    if isinstance(action, ir.Move):
+        return action.seconds is not None or action.inches is not None
+    if isinstance(action, ir.Turn):
+        return action.degrees is not None or action.seconds is not None
+    if isinstance(action, ir.Veer):
+        return action.seconds is not None
+    return isinstance(action, ir.Wait)
+
+
 def follows_its_action(items: list, k: int) -> bool:
     """Whether the head `items[k]` belongs to the action before it rather than to what comes after:
     right after the action (`turn left if C`), or set off by a comma and ending the sentence

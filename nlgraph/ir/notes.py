@@ -6,7 +6,7 @@ from __future__ import annotations
 from nlgraph.diagnostics import Diagnostic, Source, fail, warn
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.explain import condition as condition_text
-from nlgraph.ir.items import RECEDING, Head, Sep, follows_its_action
+from nlgraph.ir.items import RECEDING, Head, Keep, Sep, bounded, follows_its_action
 from nlgraph.vocabulary import DISTANCES
 
 
@@ -109,31 +109,58 @@ def _then_inside_otherwise(items, source: Source) -> list[Diagnostic]:
 
 
 def _conditions_after_several(items, source: Source) -> list[Diagnostic]:
-    """`if C` / `unless C` after several actions of one sentence ("move forward 10 inches and turn
-    left if C") guards the last one only (docs/language.md), where the user may have meant them all:
-    W111 says so; set off by a comma ("…, unless C"), which reads as closing the whole sentence, the
-    reading is the user's to choose (E208), as for a count."""
+    """A condition after several actions of one sentence ("move forward 10 inches and turn left if
+    C", "… and turn left until C") belongs to the last one only (docs/language.md), where the user may
+    have meant them all: W111 says so; set off by a comma ("…, unless C"), which reads as closing the
+    whole sentence, the reading is the user's to choose (E208), as for a count."""
     found = []
     before: list = []  # the actions since the last head: a condition after them ends their clause
     for k, item in enumerate(items):
         if isinstance(item, Head):
-            if item.kind == "if" and len(before) >= 2 and follows_its_action(items, k):
-                text = source.text
-                said, last = (text[a.span.start:a.span.end] for a in (before[0], before[-1]))
-                actions, condition = text[before[0].span.start:before[-1].span.end], text[item.span.start:item.span.end]
-                help_text = (f"to guard them all, put the condition first (`{condition}, {actions[0].lower()}{actions[1:]}`); "
-                             f"to guard `{last}` alone, give it a sentence of its own (`… {last} {condition}.`)")
-                separator = items[k - 1]
-                if isinstance(separator, Sep) and text[separator.span.start:separator.span.end].strip() == ",":
-                    found.append(fail("E208", f"`{condition}` after `{actions}`: does it guard `{last}` only, or "
-                                      f"`{said}` too?", item.span, help_text))
-                else:
-                    found.append(warn("W111", f"the condition guards only `{last}`, not the actions before it in "
-                                      "this sentence", item.span, help_text))
+            if item.kind in _BELONGS and not item.whichever and len(before) >= 2 and _changes(item, before[-1]) \
+                    and not any(isinstance(b, Keep) for b in before) and follows_its_action(items, k):
+                found.append(_belongs_to_last(items, k, before, source.text))
             before = []
         elif not isinstance(item, (Sep, ir.Get, ir.Pan, ir.SetVar)):  # measuring first is plainly for the test
             before.append(item)
     return found
+
+
+# what a condition after an action does to it (asked, then said), and what putting it first does to them all
+_BELONGS = {"if": ("guard", "the condition guards only", "guard them all"),
+            "when": ("wait before", "the rover waits for the condition only before", "wait before them all"),
+            "until": ("end", "the condition ends only", "repeat them all until it holds"),
+            "while": ("end", "the condition ends only", "repeat them all while it holds")}
+
+
+def _changes(head: Head, action) -> bool:
+    """Whether the condition written after `action` makes it something else than it says alone,
+    the reading then hanging on which actions it belongs to: a guard, a wait before it (but not
+    before a stop: "move forward and stop when C"), or an end that turns it into a repeat or a
+    turn that goes on (but not a drive or a follow already going on: "turn left and follow the
+    wall until C"). A condition written first ("look for the ball by turning right 5 degrees") is
+    not after it."""
+    if head.span.start < action.span.end:
+        return False
+    if head.kind == "when":
+        return not isinstance(action, ir.Stop)
+    if head.kind in ("until", "while"):
+        return bounded(action) or isinstance(action, ir.Turn) and not action.continuous
+    return True
+
+
+def _belongs_to_last(items, k: int, before: list, text: str) -> Diagnostic:
+    head = items[k]
+    asked, said_of, all_of_them = _BELONGS[head.kind]
+    said, last = (text[a.span.start:a.span.end] for a in (before[0], before[-1]))
+    actions, condition = text[before[0].span.start:before[-1].span.end], text[head.span.start:head.span.end]
+    help_text = (f"to {all_of_them}, put the condition first (`{condition}, {actions[0].lower()}{actions[1:]}`); "
+                 f"to keep it for `{last}` alone, give that a sentence of its own (`… {last} {condition}.`)")
+    separator = items[k - 1]
+    if isinstance(separator, Sep) and text[separator.span.start:separator.span.end].strip() == ",":
+        return fail("E208", f"`{condition}` after `{actions}`: does it {asked} `{last}` only, or `{said}` too?",
+                    head.span, help_text)
+    return warn("W111", f"{said_of} `{last}`, not the actions before it in this sentence", head.span, help_text)
 
 
 def _and_within_or(items) -> list[Diagnostic]:
