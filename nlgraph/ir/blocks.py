@@ -156,7 +156,8 @@ class _Assembler:
         frame.branches.append((head, []))
 
     def sentence(self, sentence: ParsedSentence) -> None:
-        items = _keep_unless(list(sentence.items))
+        items = [item.action if isinstance(item, Keep) and isinstance(item.action, WaitOn) else item  # "keep waiting
+                 for item in _keep_unless(list(sentence.items))]  # until C" is a wait until C, no loop of waits
         self.errors.extend(_then_in_a_loop(items))
         first = items[0] if items else None
         continues = sentence.also or (isinstance(first, Head) and first.kind in ("else", "elif"))

@@ -180,7 +180,11 @@ class _Builder(Transformer):
                       "ATMOST": "less_equal"}[kind], children)
 
     def relation_value(self, children):
-        negation, relation, value, or_more = children  # ORMORE only follows an amount with no relation
+        negation, relation, value, or_more = children
+        if or_more is not None and relation is not None:  # (after a word dropped between: "distance under is 10 or more")
+            raise CompileError([fail("E202", f"`{self._term(or_more).text}` after a comparison word: two comparisons for "
+                                     "one amount", self._span(children), "keep one: `less than 10 inches` or "
+                                     "`10 inches or more`")])
         if or_more is not None:
             relation = _word(or_more.value, [or_more])
         return negation is not None, relation, value, self._span(children)
