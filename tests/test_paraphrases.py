@@ -9,6 +9,7 @@ from hypothesis import given, settings, strategies as st
 
 from nlgraph.cli.explain import explained_text
 from nlgraph.compiler import compile_mission
+from nlgraph.grammar.lexicon import load_lexicon
 from nlgraph.grammar.words import words_of
 from nlgraph.verify import verify_instructions
 
@@ -116,6 +117,22 @@ def test_any_two_cases_in_a_row_compile_or_fail_with_located_help(first, second,
     compiled = compile_mission(first[1].rstrip("\n") + between + second[1])
     errors = [d for d in compiled.diagnostics if d.severity == "error"]
     assert compiled.ok != bool(errors) and all(d.help and d.span.line >= 1 for d in errors)
+
+
+PHRASES = sorted(" ".join(phrase) for phrase in load_lexicon().phrases)
+
+
+@settings(max_examples=400, deadline=None)
+@given(st.sampled_from(ACCEPTED), st.sampled_from(PHRASES), st.integers(0, 60))
+def test_any_key_phrase_anywhere_compiles_or_fails_with_located_help(case, phrase, where):
+    """A key term where it does not belong (`keep waiting until …`, `repeatedly wait …` once
+    reached the lowering as a kept wait: an internal error) is read or refused, never a crash."""
+    text = case[1]
+    spots = [start for _, start, _ in words_of(text)] + [len(text)]
+    at = spots[where % len(spots)]
+    compiled = compile_mission(text[:at] + phrase + " " + text[at:])
+    errors = [d for d in compiled.diagnostics if d.severity == "error"]
+    assert compiled.ok != bool(errors) and all(d.help for d in errors)
 
 
 # Words no sentence ends with
