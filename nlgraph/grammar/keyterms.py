@@ -152,6 +152,11 @@ _ABOUT_AN_AMOUNT = ("before a number this reads as \"roughly\", which nlgraph do
 _BEHIND_A_MOTION = ("after a motion, `behind` may name a place behind something (nlgraph goes to no place by itself) "
                     "or the way back: to drive backward say `move backward` or `back up`; `behind` tells where a wall is "
                     "(`until the wall behind is 10 inches away`)")
+_TURN_BACK_HELP = ("after a turn to the {side}, `turn back` may mean a half turn or turning back the way the rover "
+                   "faced before: say which, `turn around` or `turn {other}` with the angle of the turn before "
+                   "(`turn {other} 90 degrees`)")
+_TURN_BACK_PANNED_HELP = ("after a pan, `turn back` may mean the camera back or the car around: say which, `pan the "
+                          "camera to the center` or `turn around`")
 
 
 def _roughly(words, j: int) -> bool:
@@ -513,6 +518,19 @@ _MEASURED_HELP = ("this stands for what was measured just before, and here nothi
                   "read another way: name the reading, e.g. `the left distance`")
 
 
+def _turn_back(terms: list[KeyTerm], before: Before):
+    """`turn back` is a half turn, except after a turn to one side ("turn left, then turn back":
+    a half turn, or back to the right?) or a pan (the camera back, or the car around?): refused."""
+    going = ends_going(terms, before.going)
+    panned = any(t.type == "CAMERA" for t in terms) or before.panned and going == before.going
+    if panned:
+        return ((REFUSED, _TURN_BACK_PANNED_HELP),)
+    if going in (("TURN", "LEFT"), ("TURN", "RIGHT")):
+        side = going[1].lower()
+        return ((REFUSED, _TURN_BACK_HELP.format(side=side, other="right" if side == "left" else "left")),)
+    return None
+
+
 def _is_unit(meaning) -> bool:
     return meaning is not None and len(meaning) == 1 and meaning[0][0] in UNIT_TYPES
 
@@ -672,6 +690,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             if meaning == (("AROUND", "around"),) and _roughly(words, i + n):
                 # "turn about 45 degrees": roughly, not a half turn ("move forward about 2 feet": roughly too)
                 meaning = ((REFUSED, _ABOUT_A_NUMBER if any(t.type == "TURN" for t in terms) else _ABOUT_AN_AMOUNT),)
+            if phrase == ("turn", "back"):
+                meaning = _turn_back(terms, before) or meaning
             if phrase[0] == "behind" and terms and terms[-1].type == "MOVE":
                 meaning = ((REFUSED, _BEHIND_A_MOTION),)  # "go behind the car": to a place, or backward?
             span = span_of(words[i][1], words[i + n - 1][2])
