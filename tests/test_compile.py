@@ -126,6 +126,21 @@ def test_an_end_or_a_wait_after_several_actions_says_which_it_is_for():
     assert [d.code for d in refused.diagnostics] == ["E208"]
     assert "does it end `turn left` only, or `move forward 10 inches` too?" in refused.diagnostics[0].message
 
+def test_a_second_if_in_a_branch_says_it_is_nested():
+    """`if C, A, and if D, B` tests D only when C held (the branch runs to the sentence's end):
+    W112 says so; after a semicolon it is E219; in a loop's body, or as its own sentence, quiet."""
+    compiled = compile_mission("if you see the ball, stop, and if the forward distance is less than 10 inches, turn left\n"
+                               "while you cannot see the ball, move forward 1 foot and if the forward distance is less "
+                               "than 20 inches, turn left\n"
+                               "if you see the ball, stop. if the forward distance is less than 10 inches, turn left\n")
+    warned = [d for d in compiled.diagnostics if d.code == "W112"]
+    assert compiled.ok and [(d.span.line, d.span.column) for d in warned] == [(1, 32)]
+    assert "tested only when the first condition held" in warned[0].message
+    assert [i["tier"] for i in compiled.instructions[:4]] == [0, 1, 1, 2]  # as it says: the second check nested
+    refused = compile_mission("if you see the ball, stop; if the forward distance is less than 10 inches, turn left\n")
+    assert [d.code for d in refused.diagnostics] == ["E219"]
+
+
 def test_and_within_or_says_how_it_groups():
     compiled = compile_mission("if the forward distance is less than 10 inches and the camera can not see the ball "
                                "or the back distance is less than 5 inches, stop\n"

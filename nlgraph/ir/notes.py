@@ -13,7 +13,8 @@ from nlgraph.vocabulary import DISTANCES
 def notes(items: list, source: Source) -> list[Diagnostic]:
     """Every note on one sentence's items, in a fixed order."""
     return _implied_comparisons(items) + _unitless_distances(items) + _counts_after_several(items, source) + \
-        _conditions_after_several(items, source) + _and_within_or(items) + _semicolons_in_bodies(items, source) + _then_inside_otherwise(items, source)
+        _conditions_after_several(items, source) + _and_within_or(items) + _semicolons_in_bodies(items, source) + \
+        _then_inside_otherwise(items, source) + _second_conditions_in_a_branch(items, source)
 
 
 def _implied_comparisons(items) -> list[Diagnostic]:
@@ -65,19 +66,45 @@ def _semicolons_in_bodies(items, source: Source) -> list[Diagnostic]:
     found = []
     head, acted, pending = None, False, None
     for item in items:
-        if isinstance(item, Head):
-            head, acted, pending = item, False, None
-        elif isinstance(item, Sep):
+        if isinstance(item, Sep):
             if head is not None and acted and ";" in source.text[item.span.start:item.span.end]:
                 pending = item
+            continue
+        if pending is not None and head is not None and not (isinstance(item, Head) and item.kind in ("else", "elif")):
+            # (a second `if` after it too: "if C, stop; if D, turn left" nests D in C unless it ends C)
+            found.append(fail("E219", f"a semicolon inside `{source.text[head.span.start:head.span.end]}`: does "
+                                      f"`{source.text[item.span.start:item.span.end]}` belong to it?", pending.span,
+                              "keep it in with a comma (`…, A, B`: the body runs to the sentence's end), or end "
+                              "the sentence with a full stop to run it afterwards (`…, A. B`)"))
+            head = None
+        if isinstance(item, Head):
+            head, acted, pending = item, False, None
         else:
-            if pending is not None and head is not None:
-                found.append(fail("E219", f"a semicolon inside `{source.text[head.span.start:head.span.end]}`: does "
-                                          f"`{source.text[item.span.start:item.span.end]}` belong to it?", pending.span,
-                                  "keep it in with a comma (`…, A, B`: the body runs to the sentence's end), or end "
-                                  "the sentence with a full stop to run it afterwards (`…, A. B`)"))
-                head = None
-            pending = None
+            pending, acted = None, True
+    return found
+
+
+def _second_conditions_in_a_branch(items, source: Source) -> list[Diagnostic]:
+    """W112 for `if C, A, and if D, B` in one sentence: the branch runs to the sentence's end
+    (thesis §4.2.1), so D is tested inside it, only when C held, where a reader may mean two tests
+    of their own. (In a loop's body a test is plainly part of it: `while C, A, and if D, B`.)"""
+    found = []
+    branch, acted = None, False
+    for k, item in enumerate(items):
+        if isinstance(item, Sep):
+            continue
+        if isinstance(item, Head):
+            semicolon = isinstance(items[k - 1], Sep) and ";" in source.text[items[k - 1].span.start:items[k - 1].span.end]
+            if item.kind == "if" and branch is not None and acted and not semicolon and not follows_its_action(items, k):
+                said, inner = (source.text[h.span.start:h.span.end] for h in (branch, item))
+                found.append(warn("W112", f"`{inner}` is inside `{said}`: it is tested only when the first "
+                                  "condition held, as the actions after a condition run to the sentence's end",
+                                  item.span, f"to test it either way, end the sentence before it (`… . "
+                                  f"{inner[0].upper()}{inner[1:]}, …`); to keep it inside, write the branch on "
+                                  "lines indented under it"))
+                return found
+            branch, acted = (item if item.kind in ("if", "elif", "else") else None), False
+        else:
             acted = True
     return found
 
@@ -117,7 +144,7 @@ def _conditions_after_several(items, source: Source) -> list[Diagnostic]:
     before: list = []  # the actions since the last head: a condition after them ends their clause
     for k, item in enumerate(items):
         if isinstance(item, Head):
-            if item.kind in _BELONGS and not item.whichever and len(before) >= 2 and _changes(item, before[-1]) \
+            if item.kind in _BELONGS and not item.whichever and len(before) >= 2 and _changes(item, before) \
                     and not any(isinstance(b, Keep) for b in before) and follows_its_action(items, k):
                 found.append(_belongs_to_last(items, k, before, source.text))
             before = []
@@ -133,17 +160,20 @@ _BELONGS = {"if": ("guard", "the condition guards only", "guard them all"),
             "while": ("end", "the condition ends only", "repeat them all while it holds")}
 
 
-def _changes(head: Head, action) -> bool:
-    """Whether the condition written after `action` makes it something else than it says alone,
-    the reading then hanging on which actions it belongs to: a guard, a wait before it (but not
-    before a stop: "move forward and stop when C"), or an end that turns it into a repeat or a
-    turn that goes on (but not a drive or a follow already going on: "turn left and follow the
-    wall until C"). A condition written first ("look for the ball by turning right 5 degrees") is
-    not after it."""
+def _changes(head: Head, actions: list) -> bool:
+    """Whether the condition written after the last of `actions` makes it something else than it
+    says alone, the reading then hanging on which actions it belongs to: a guard, a wait before it
+    (but not before a stop, "move forward and stop when C", nor one while a drive goes on, "move
+    forward and turn left when you can"), or an end that turns it into a repeat or a turn that goes
+    on (but not a drive or a follow already going on: "turn left and follow the wall until C"). A
+    condition written first ("look for the ball by turning right 5 degrees") is not after it."""
+    action = actions[-1]
     if head.span.start < action.span.end:
         return False
     if head.kind == "when":
-        return not isinstance(action, ir.Stop)
+        prior = actions[-2]
+        going_on = isinstance(prior, (ir.Move, ir.Veer)) and not bounded(prior) or isinstance(prior, ir.Turn) and prior.continuous
+        return not isinstance(action, ir.Stop) and not going_on
     if head.kind in ("until", "while"):
         return bounded(action) or isinstance(action, ir.Turn) and not action.continuous
     return True
