@@ -342,6 +342,22 @@ def test_an_echo_is_rubbed_out_by_any_ping_that_saw_through_it():
     assert len(memory.points) == before + ARC_POINTS
 
 
+def test_a_turn_in_place_remembers_one_revolution_of_pings():
+    """Table 6.4 in a room where a box hides the ball turns 5° at a time until the timeout, never
+    driving: its pings were forgotten only after 40 in of travel, so the memory grew with every
+    ping and the run slowed quadratically (451 s simulated took 59 s, 7.6x real time). A turn that
+    has come full circle has heard all around again: what it heard before that is forgotten."""
+    from nlgraph.sim.echoes import KEEP_TURN, EchoMemory
+
+    memory = EchoMemory()
+    for k in range(2000):  # five and a half turns, 1° a ping, a wall 15 in off at every heading
+        memory.hear(0.0, 0.0, float(k % 360), 15.0, 0.0)
+        if k == 100:
+            assert 14.0 < memory.ahead(0.0, 0.0, 100.0) <= 15.0
+    assert len(memory.pings) <= KEEP_TURN + 1 and len(memory.points) <= 7 * (KEEP_TURN + 1)
+    assert 14.0 < memory.ahead(0.0, 0.0, 1999 % 360) <= 15.0  # what it heard on its last turn is still there
+
+
 @pytest.mark.parametrize("tilt", [-1.0, 0.0, 1.0])
 def test_the_edge_of_a_cone_that_grazed_a_wall_stays_in_the_path_whatever_the_heading_s_noise(tilt):
     """Table 6.6 turning in place in 36-in corridors: the cone grazed the wall running on ahead at

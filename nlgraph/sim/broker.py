@@ -226,7 +226,7 @@ class MessageBroker:
         x, y, _ = motion["pose"]
         to_go = motion.get("turn_to_go")
         for sensor, memory in self.echoes.items():
-            near = min((math.hypot(px - x, py - y) for px, py, _ in memory.points
+            near = min((math.hypot(px - x, py - y) for px, py, _, _ in memory.points
                         if swept((px, py), motion["pose"], to_go)), default=None)
             if near is not None:
                 return sensor, near

@@ -22,6 +22,8 @@ SWEPT_HALF_WIDTH = 3.7 + 0.4  # the rover's outline (3.5 in and its 0.2-in shell
 # drift in and out of the path with the heading's noise (1.3° at 18 in; docs/sim.md)
 SEEN_THROUGH = 1.0  # inches nearer than a reading that a remembered point must lie to be rubbed out (noise)
 KEEP_TRAVEL = 40.0  # inches of driving after which a ping or a point is forgotten (dead reckoning drifts)
+KEEP_TURN = 360.0 + 2 * HALF_CONE  # degrees of turning after which one is forgotten: a turn in place that has come
+# full circle has heard all around it again, and its memory would otherwise grow with every ping it makes
 LOST_MARGIN = 3.0  # inches nearer than the reading: a remembered thing the cone has lost, not the echo it hears
 NEAR = 40.0  # inches: farther echoes are not kept (the rover reaches nothing that far before it hears it again)
 NEAR_IN_A_TURN = 20.0  # inches: nearer echoes heard turning in place are kept (docs/sim.md: farther arcs the turn's
@@ -43,8 +45,10 @@ class EchoMemory:
     recent pings (with the odometer) that tell where nothing stands."""
 
     def __init__(self) -> None:
-        self.points: list[tuple[float, float, float]] = []
-        self.pings: deque[tuple[tuple[float, float, float, float, float], float]] = deque()
+        self.points: list[tuple[float, float, float, float]] = []  # x, y, odometer and turned when heard
+        self.pings: deque[tuple[tuple[float, float, float, float, float], float, float]] = deque()
+        self.turned = 0.0  # degrees turned in all, either way, from ping to ping
+        self.facing: float | None = None
 
     def clear(self) -> None:
         self.points.clear()
@@ -53,22 +57,25 @@ class EchoMemory:
     def hear(self, x: float, y: float, facing: float, reading: float, odometer: float, near: float = NEAR) -> None:
         """A ping from a sensor at (x, y) facing `facing` degrees that read `reading` inches. The
         world stands still, so any ping, earlier or later, that saw through a point rubs it out."""
+        if self.facing is not None:
+            self.turned += abs((facing - self.facing + 180.0) % 360.0 - 180.0)
+        self.facing, turned = facing, self.turned
         a = math.radians(facing)
         ping = (x, y, math.cos(a), math.sin(a), reading)
         pings = self.pings
-        while pings and odometer - pings[0][1] > KEEP_TRAVEL:
+        while pings and (odometer - pings[0][1] > KEEP_TRAVEL or turned - pings[0][2] > KEEP_TURN):
             pings.popleft()
         if self.points:
-            self.points = [(px, py, heard) for px, py, heard in self.points
-                           if odometer - heard <= KEEP_TRAVEL and not _sees_through(ping, px, py)]
+            self.points = [point for point in self.points if odometer - point[2] <= KEEP_TRAVEL
+                           and turned - point[3] <= KEEP_TURN and not _sees_through(ping, point[0], point[1])]
         if reading < near:
             half = math.radians(HALF_CONE)
             for k in range(ARC_POINTS):
                 b = a + half * (2 * k / (ARC_POINTS - 1) - 1)
                 px, py = x + reading * math.cos(b), y + reading * math.sin(b)
-                if not any(_sees_through(earlier, px, py) for earlier, _ in self.pings):
-                    self.points.append((px, py, odometer))
-        self.pings.append((ping, odometer))
+                if not any(_sees_through(earlier, px, py) for earlier, _, _ in self.pings):
+                    self.points.append((px, py, odometer, turned))
+        self.pings.append((ping, odometer, turned))
 
     def ahead(self, x: float, y: float, facing: float) -> float | None:
         """How far ahead of a sensor at (x, y) facing `facing` the nearest remembered point lies that
@@ -76,7 +83,7 @@ class EchoMemory:
         a = math.radians(facing)
         c, s = math.cos(a), math.sin(a)
         nearest = None
-        for px, py, _ in self.points:
+        for px, py, _, _ in self.points:
             dx, dy = px - x, py - y
             forward, side = dx * c + dy * s, -dx * s + dy * c
             if forward > 0 and abs(side) < SWEPT_HALF_WIDTH and (nearest is None or forward < nearest):
