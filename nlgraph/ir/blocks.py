@@ -440,11 +440,12 @@ def _verb(motion) -> str:
 
 def _repeats(item) -> bool:
     """Whether `item until C` means doing the item again and again: a motion that ends by itself,
-    or a macro's step ("follow the right wall until C" is one step of wall following again and
+    a macro's step ("follow the right wall until C" is one step of wall following again and
     again until C, as "until C, follow the right wall" is — not the whole standalone follow, then a
-    wait for C)."""
+    wait for C), or a phrase the mission defines ("wiggle until C": its steps again and again, as
+    `until C, wiggle` — not one wiggle, then a wait with nothing moving)."""
     action = item.action if isinstance(item, Keep) else item
-    return bounded(action) or isinstance(action, ir.MacroAction)
+    return bounded(action) or isinstance(action, (ir.MacroAction, ir.UsePhrase))
 
 
 # "Move forward 2 feet and turn left. Repeat this 3 times.": 3 times in all, or 3 more? nlgraph

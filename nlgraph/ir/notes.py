@@ -175,7 +175,7 @@ def _changes(head: Head, actions: list) -> bool:
         going_on = isinstance(prior, (ir.Move, ir.Veer)) and not bounded(prior) or isinstance(prior, ir.Turn) and prior.continuous
         return not isinstance(action, ir.Stop) and not going_on
     if head.kind in ("until", "while"):
-        return bounded(action) or isinstance(action, ir.Turn) and not action.continuous
+        return bounded(action) or isinstance(action, ir.UsePhrase) or isinstance(action, ir.Turn) and not action.continuous
     return True
 
 
