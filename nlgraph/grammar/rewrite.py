@@ -742,11 +742,12 @@ def _assignment(terms: list[KeyTerm]) -> list[KeyTerm]:
     """`measurement value = left distance` (`:=` too), as a program writes it, is `set the
     measurement value to the left distance`: an `=` right after the quantity a sentence starts with
     compares nothing, as a comparison needs `if`, `while` or `until` before it. (`==` stays a
-    comparison, so such a sentence is an error; setting a measured quantity is E205.)"""
+    comparison, so such a sentence is an error; setting a measured quantity is E205.) So is `let the
+    measurement value be the left distance` (`let` is filler; `be` after the quantity tests nothing)."""
     sign = 2 if len(terms) > 3 and terms[1].type == "COMMA" and terms[1].text == ":" and \
         terms[1].span.end == terms[2].span.start else 1
-    if len(terms) <= sign + 1 or terms[0].type != "VAR" or terms[sign].type != "EQUAL" or terms[sign].text != "=" \
-            or terms[sign + 1].type not in ("VAR", "NUMBER"):
+    if len(terms) <= sign + 1 or terms[0].type != "VAR" or terms[sign + 1].type not in ("VAR", "NUMBER") or not (
+            terms[sign].type == "EQUAL" and terms[sign].text == "=" or terms[sign].type == "IS" and terms[sign].text.lower() == "be"):
         return terms
     said = terms[1].span.to(terms[sign].span)
     return [KeyTerm("SET", "set", said, "="), terms[0], KeyTerm("TO", "to", said, "="), *terms[sign + 1:]]
@@ -792,4 +793,4 @@ _READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_se
              (_stop_at_a_distance, {"STOP"}), (_stop_when_after_a_motion, {"STOP"}), (_or_more, {"OR"}),
              (_condition_or_time, {"OR", "ELAPSED"}), (_amount_or_condition, {"OR"}), (_whichever_first, {"FIRST_OF"}),
              (_shared_unit, {"AND", "OR"}),
-             (_assignment, {"EQUAL"}))
+             (_assignment, {"EQUAL", "IS"}))
