@@ -142,6 +142,16 @@ def test_escape_sequences_are_printed_escaped(tmp_path, capsys):
     assert code == 1 and "\x1b" not in out and "\\x1b" in out
 
 
+@pytest.mark.parametrize("hidden, name", [("\u200b", "U+200B (zero width space)"), ("\u2060", "U+2060 (word joiner)"),
+                                          ("\x07", "U+0007")])
+def test_an_invisible_character_is_named_not_quoted_as_nothing(tmp_path, capsys, hidden, name):
+    """Text pasted from a web page brings zero-width spaces: `unknown word ``` showed nothing."""
+    mission = tmp_path / "m.txt"
+    mission.write_text(f"move{hidden} forward for 2 seconds\n", encoding="utf-8")
+    code, out, _ = _run(capsys, ["check", str(mission)])
+    assert code == 1 and f"m.txt:1:5: error[E208]: an invisible character, {name}" in out
+
+
 def test_ten_thousand_nested_checks_are_refused_quickly(tmp_path, capsys):
     import time
 

@@ -8,6 +8,7 @@ take there. Unknown words are settled left to right, each tested up to the next 
 
 from __future__ import annotations
 
+import unicodedata
 from collections.abc import Callable
 
 from nlgraph.diagnostics import Diagnostic, Source, fail, warn
@@ -25,6 +26,13 @@ def _fits_up_to_next_unknown(terms: list[KeyTerm]) -> bool:
     unknown = next((k for k, t in enumerate(terms) if t.type == UNKNOWN), None)
     accepted = accepted_after(terms if unknown is None else terms[:unknown])
     return accepted is not None and (unknown is not None or "$END" in accepted)
+
+
+def _invisible(text: str) -> str | None:
+    """The first character of `text` that shows as nothing or as a blank (a zero-width space, a
+    no-break space that is not one, a control character), named, or None."""
+    hidden = next((c for c in text if unicodedata.category(c)[0] in "CZ"), None)
+    return None if hidden is None else f"U+{ord(hidden):04X} ({unicodedata.name(hidden, 'unnamed').lower()})"
 
 
 def _prefixed(word: str, key_term: str) -> bool:
@@ -62,6 +70,13 @@ def correct(sentence: Sentence, source: Source, lexicon: Lexicon, terms: list[Ke
             failed = True
             diagnostics.append(fail("E208", f"`{term.text}` here asks for something nlgraph does not guess",
                                     term.span, term.value))
+            continue
+        invisible = _invisible(term.text)
+        if invisible is not None:  # `unknown word ``` would show nothing between the quotes
+            failed = True
+            diagnostics.append(fail("E208", f"an invisible character, {invisible}, stands where a word goes",
+                                    term.span, "delete it (it often comes with text copied from a web page or a word "
+                                    "processor), or put a space there"))
             continue
         if failed:  # the sentence is wrong already: say what the word is, without retrying the grammar
             diagnostics.append(fail("E208", f"unknown word `{term.text}`: it is not a key term, and nlgraph "
