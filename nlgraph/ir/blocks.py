@@ -61,6 +61,7 @@ class _Assembler:
         self.body_indents: list[int | None] = []  # per open colon block: its first body line's indentation
         self.too_deep = False
         self.waited_last = False  # the last condition opened was a `when` (a wait, which has no `otherwise`)
+        self.new_paragraph = False  # the sentence is the first after a blank line, which ended every block
         self.reread: list[Diagnostic] = []  # W104s of waits read after the sentence before's drive
 
     def floor(self) -> int:
@@ -142,8 +143,11 @@ class _Assembler:
     def alternative(self, head: Head) -> None:
         depth = self.innermost_if()
         if depth is None:
-            self.errors.append(fail("E210", f"`{_describe(head)}` has no `if` before it", head.span,
-                                    _WHEN_IS_A_WAIT if self.waited_last else
+            after_a_blank = self.new_paragraph and self.body() and isinstance(self.body()[-1], ir.If)
+            self.errors.append(fail("E210", f"`{_describe(head)}` after a blank line: the blank line ended the choice "
+                                    "before it" if after_a_blank else f"`{_describe(head)}` has no `if` before it",
+                                    head.span, "take out the blank line, so that it is the choice's other branch"
+                                    if after_a_blank else _WHEN_IS_A_WAIT if self.waited_last else
                                     "start the choice with `if …`, e.g. `if the car can turn left, turn the car left`"))
             return
         self.close(depth + 1)
@@ -473,7 +477,8 @@ def blocks(sentences: list[ParsedSentence]) -> tuple[list[ir.Statement], list[Di
     paragraph = None
     for sentence in sentences:
         assembler.dedent(sentence)
-        if paragraph is not None and sentence.paragraph != paragraph:
+        assembler.new_paragraph = paragraph is not None and sentence.paragraph != paragraph
+        if assembler.new_paragraph:
             assembler.close(assembler.floor())
         paragraph = sentence.paragraph
         assembler.sentence(sentence)
