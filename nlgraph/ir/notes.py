@@ -94,8 +94,8 @@ def _second_conditions_in_a_branch(items, source: Source) -> list[Diagnostic]:
         if isinstance(item, Sep):
             continue
         if isinstance(item, Head):
-            semicolon = isinstance(items[k - 1], Sep) and ";" in source.text[items[k - 1].span.start:items[k - 1].span.end]
-            if item.kind == "if" and branch is not None and acted and not semicolon and not follows_its_action(items, k):
+            if item.kind == "if" and branch is not None and acted and not _after_a_semicolon(items, k, source) \
+                    and not follows_its_action(items, k):
                 said, inner = (source.text[h.span.start:h.span.end] for h in (branch, item))
                 found.append(warn("W112", f"`{inner}` is inside `{said}`: it is tested only when the first "
                                   "condition held, as the actions after a condition run to the sentence's end",
@@ -107,6 +107,12 @@ def _second_conditions_in_a_branch(items, source: Source) -> list[Diagnostic]:
         else:
             acted = True
     return found
+
+
+def _after_a_semicolon(items, k: int, source: Source) -> bool:
+    """Whether `items[k]` comes right after a semicolon (E219's, not W112's)."""
+    before = items[k - 1] if k else None
+    return isinstance(before, Sep) and ";" in source.text[before.span.start:before.span.end]
 
 
 def _then_inside_otherwise(items, source: Source) -> list[Diagnostic]:
