@@ -5,10 +5,11 @@ by compile or by the verifier (what `check` calls an error)."""
 import re
 
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import example, given, settings, strategies as st
 
 from nlgraph.cli.explain import explained_text
 from nlgraph.compiler import compile_mission
+from nlgraph.ir.explain import explain
 from nlgraph.grammar.lexicon import load_lexicon
 from nlgraph.grammar.words import words_of
 from nlgraph.verify import verify_instructions
@@ -117,6 +118,37 @@ def test_any_two_cases_in_a_row_compile_or_fail_with_located_help(first, second,
     compiled = compile_mission(first[1].rstrip("\n") + between + second[1])
     errors = [d for d in compiled.diagnostics if d.severity == "error"]
     assert compiled.ok != bool(errors) and all(d.help and d.span.line >= 1 for d in errors)
+
+
+# what a sentence may take from the one before it: `it`, `again`, `keep going` (its drive's way), a
+# `when` after a bare turn (the turn goes on until then), `otherwise`, `also`, `first`, `go back`
+_FROM_BEFORE = {"it", "that", "this", "again", "keep", "going", "continue", "continuing", "first", "back", "otherwise",
+                "else", "also", "when", "whenever", "once", "soon", "do", "so", "repeat", "to"}
+_STANDALONE = [text.strip() for _, text in ACCEPTED if "\n" not in text.strip() and len(text) < 100
+               and not text.rstrip().endswith(":") and ":" not in text]
+
+
+def _readings(text):
+    compiled = compile_mission(text + "\n")
+    return [step.reading for step in explain(compiled.statements, compiled.instructions, compiled.source.text,
+                                             compiled.sentences)] if compiled.ok else None
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.sampled_from(_STANDALONE), st.sampled_from(_STANDALONE), st.booleans())
+@example("wait 2.5 s.", "if you see the ball, stop", True)
+@example("turn left quickly.", "move forward 18 in", True)
+def test_two_sentences_on_a_line_read_as_each_alone(first, second, capital):
+    """A sentence after another on its line reads as it does alone, unless it refers back (`it`,
+    `again`, `keep going`, `otherwise`, …): `wait 2.5 s. If you see the ball, stop.` read as one
+    sentence (Punkt took `s.` for an initial) and put the wait in the `if`; after `turn left
+    quickly.` the `i` of `quickly` made `18 in` a closing quote, with no unit."""
+    if {w for w, _, _ in words_of(second.lower())} & _FROM_BEFORE:
+        return
+    second = second[0].upper() + second[1:] if capital else second
+    alone, after, joint = _readings(first), _readings(second), _readings(first.rstrip(".") + ". " + second)
+    if alone is not None and after is not None and joint is not None:
+        assert joint == alone + after
 
 
 PHRASES = sorted(" ".join(phrase) for phrase in load_lexicon().phrases)

@@ -69,6 +69,8 @@ def _closes_a_quote(text: str, at: int) -> bool:
     mark (`"move forward 2"`, `"Turn left. Move forward 24."`): then it is no inch or foot mark, and
     the number before it has no unit. The marks that count are the quotes: those not right after a
     digit (`2' 6"` are units)."""
+    if text[at] not in "\"'":  # ("in" is no mark: counting its `i`s, "turn left quickly. Move forward 18 in" lost its unit)
+        return False
     line_start = text.rfind("\n", 0, at) + 1
     return sum(1 for k in range(line_start, at) if text[k] == text[at] and not text[k - 1:k].isdigit()) % 2 == 1
 

@@ -26,7 +26,9 @@ class Sentence:
 
 _LINE = re.compile(r"[^\n]*\n?")
 _COMMENT = re.compile(r"#[^\n]*")
-_NUMBER_STOP = re.compile(r"(?<=\d)\.(?=\s+[A-Za-z])")  # "set the speed to 25. move forward"
+# "set the speed to 25. move forward", "wait 2 s. Turn left" (Punkt takes a letter and a full stop for
+# an initial, "J. Smith", and went on: "wait 2.5 s. If you see the ball, stop" was `if C, wait 2.5 s`)
+_NUMBER_STOP = re.compile(r"(?<=\d)(?: ?[A-Za-z]{1,3})?\.(?=\s+[A-Za-z])")
 _INNER_STOP = re.compile(r"[.!?]")  # a full stop (or ! ?) before a chunk's last character
 # "stop!!", "**Stop.**", "\"Stop.\"": Punkt cuts what follows the full stop off as a sentence of its own
 _EMPHASIS = re.compile(r"[.!*_\"'”’)]+")
@@ -305,7 +307,7 @@ def sentences(source: Source) -> list[Sentence]:
             continue
         for a, b in tokenizer.span_tokenize(chunk):
             # Punkt keeps "25. move" together (a number, then a lower-case word, looks like an
-            # ordinal to it); in a mission that full stop ends "set the speed to 25"
+            # ordinal to it), and "2 s. Turn" (an initial); in a mission that full stop ends the sentence
             cuts = [a] + [a + m.end() for m in _NUMBER_STOP.finditer(chunk[a:b])] + [b]
             for x, y in zip(cuts, cuts[1:], strict=False):
                 piece = chunk[x:y].rstrip()
