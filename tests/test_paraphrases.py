@@ -135,18 +135,22 @@ def _readings(text):
 
 
 @settings(max_examples=300, deadline=None)
-@given(st.sampled_from(_STANDALONE), st.sampled_from(_STANDALONE), st.booleans())
-@example("wait 2.5 s.", "if you see the ball, stop", True)
-@example("turn left quickly.", "move forward 18 in", True)
-def test_two_sentences_on_a_line_read_as_each_alone(first, second, capital):
-    """A sentence after another on its line reads as it does alone, unless it refers back (`it`,
-    `again`, `keep going`, `otherwise`, …): `wait 2.5 s. If you see the ball, stop.` read as one
-    sentence (Punkt took `s.` for an initial) and put the wait in the `if`; after `turn left
-    quickly.` the `i` of `quickly` made `18 in` a closing quote, with no unit."""
+@given(st.sampled_from(_STANDALONE), st.sampled_from(_STANDALONE), st.booleans(), st.sampled_from([". ", "\n", "\n\n"]))
+@example("wait 2.5 s.", "if you see the ball, stop", True, ". ")
+@example("turn left quickly.", "move forward 18 in", True, ". ")
+@example("KEEP TURNING RIGHT IN 5-DEGREE STEPS UNTIL THE ORANGE BALL IS VISIBLE", "wait 2.5 s", False, "\n")
+def test_two_sentences_read_as_each_alone(first, second, capital, between):
+    """A sentence after another, on its line or the next, reads as it does alone, unless it refers
+    back (`it`, `again`, `keep going`, `otherwise`, …): `wait 2.5 s. If you see the ball, stop.`
+    read as one sentence (Punkt took `s.` for an initial) and put the wait in the `if`; after `turn
+    left quickly.` the `i` of `quickly` made `18 in` a closing quote, with no unit; and a line in
+    capitals ran on into `wait 2.5 s` below it, its decimal point taken for a wrapped sentence's
+    full stop, and the wait went into the loop."""
     if {w for w, _, _ in words_of(second.lower())} & _FROM_BEFORE:
         return
     second = second[0].upper() + second[1:] if capital else second
-    alone, after, joint = _readings(first), _readings(second), _readings(first.rstrip(".") + ". " + second)
+    joined = first.rstrip(".") + ". " + second if between == ". " else first + between + second
+    alone, after, joint = _readings(first), _readings(second), _readings(joined)
     if alone is not None and after is not None and joint is not None:
         assert joint == alone + after
 

@@ -28,8 +28,10 @@ _LINE = re.compile(r"[^\n]*\n?")
 _COMMENT = re.compile(r"#[^\n]*")
 # "set the speed to 25. move forward", "wait 2 s. Turn left" (Punkt takes a letter and a full stop for
 # an initial, "J. Smith", and went on: "wait 2.5 s. If you see the ball, stop" was `if C, wait 2.5 s`)
-_NUMBER_STOP = re.compile(r"(?<=\d)(?: ?[A-Za-z]{1,3})?\.(?=\s+[A-Za-z])")
+_NUMBER_STOP = re.compile(r"(?<=\d)(?:\s?[A-Za-z]{1,3})?\.(?=\s+[A-Za-z])")
 _INNER_STOP = re.compile(r"[.!?]")  # a full stop (or ! ?) before a chunk's last character
+_UNIT_AFTER_A_NUMBER = re.compile(r"[a-z]\.\s")
+_SENTENCE_END = re.compile(r"[!?]|\.(?!\d)")  # a full stop, not a decimal point ("wait 2.5 s" has none)
 # "stop!!", "**Stop.**", "\"Stop.\"": Punkt cuts what follows the full stop off as a sentence of its own
 _EMPHASIS = re.compile(r"[.!*_\"'”’)]+")
 # "1. move forward", "2) turn left", "(3) stop", "Step 3: stop", "a. stop", "(b) stop", "- stop", "* stop",
@@ -244,8 +246,10 @@ def _goes_on(group: str, line: str, following: str) -> bool:
     if _CONTINUES.search(line) or following.startswith((",", ";")):
         return True
     first = next((c for c in group if c.isalpha()), "")
+    # after a number, "s. If …" is its unit, not a list item lettered s
+    listed = _LIST_MARKER.match(following) and not (line[-1:].isdigit() and _UNIT_AFTER_A_NUMBER.match(following))
     return (first.isupper() and not line.endswith((".", "!", "?", ":", ";")) and following[:1].islower()
-            and not _LIST_MARKER.match(following) and _INNER_STOP.search(following) is not None)
+            and not listed and _SENTENCE_END.search(following) is not None)
 
 
 def sentences(source: Source) -> list[Sentence]:
