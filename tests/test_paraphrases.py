@@ -181,7 +181,8 @@ UNFINISHED = {"and", "or", "but", "then", "if", "unless", "while", "until", "whe
 def test_a_sentence_wrapped_onto_the_next_line_is_the_same_program(text, as_prose, where):
     """A line break where the sentence cannot end (after `and`, `the`, …), or in prose (a capital,
     a full stop) before a word in lower case, is no sentence end: split there, `… get the left
-    distance and` / `move the car forward` put the move after the loop."""
+    distance and` / `move the car forward` put the move after the loop. In prose, before a
+    condition that heads actions after a comma, it may be either (E219)."""
     text = text.strip()
     if as_prose:
         text = text[0].upper() + text[1:].rstrip(".") + "."
@@ -191,7 +192,13 @@ def test_a_sentence_wrapped_onto_the_next_line_is_the_same_program(text, as_pros
     if not (before.split()[-1:] and before.split()[-1].lower() in UNFINISHED
             or as_prose and text[at:at + 1].islower() and not before.endswith((".", "!", "?", ":", ";"))):
         return
-    assert _program(before + "\n" + text[at:]) == _program(text), before + "\n" + text[at:]
+    wrapped = before + "\n" + text[at:]
+    if as_prose and re.match(r"(?i)(if|unless|while|until|when|whenever|once|as long as|as soon as)\b", text[at:]) \
+            and "," in text[at:] and before.split()[-1].lower() not in UNFINISHED:
+        # the next line could head its actions as a sentence of its own: which is the user's to say
+        assert [d.code for d in compile_mission(wrapped).diagnostics if d.severity == "error"][:1] == ["E219"], wrapped
+        return
+    assert _program(wrapped) == _program(text), wrapped
 
 
 # (how `look for the ball by …` says a motion, how a command says it)

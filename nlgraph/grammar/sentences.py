@@ -17,6 +17,7 @@ class Sentence:
     span: Span
     paragraph: int
     indent: int = 0  # the indentation of the sentence's line (a tab counts 4)
+    wrapped: tuple[int, ...] = ()  # where a line of it starts that went on from the line before as wrapped prose
 
     @property
     def opens_block(self) -> bool:
@@ -239,17 +240,46 @@ def _content(raw: str) -> str:
 def _goes_on(group: str, line: str, following: str) -> bool:
     """Whether the sentence on this line goes on in the next line (`following`, "" when that is
     blank, a comment or the end): after a comma or a word that leaves it unfinished; before a line
-    that starts with a comma; and in prose wrapped at its width — a sentence that starts with a
-    capital, no mark at the line's end, and the next line in lower case (no list item) with a full
-    stop in it: "Move forward\nfor 2 seconds, then turn left." is one sentence, where the thesis's
-    way, a line each in lower case and no full stops, "for 2 seconds, turn left" is one of its own."""
-    if _CONTINUES.search(line) or following.startswith((",", ";")):
-        return True
+    that starts with a comma; and in prose wrapped at its width (`_wrapped`)."""
+    return bool(_CONTINUES.search(line)) or following.startswith((",", ";")) or _wrapped(group, line, following)
+
+
+def _wrapped(group: str, line: str, following: str) -> bool:
+    """Prose wrapped at its width: a sentence that starts with a capital, no mark at the line's end,
+    and the next line in lower case (no list item) with a full stop in it: "Move forward\nfor 2
+    seconds, then turn left." is one sentence, where the thesis's way, a line each in lower case
+    and no full stops, "for 2 seconds, turn left" is one of its own."""
     first = next((c for c in group if c.isalpha()), "")
     # after a number, "s. If …" is its unit, not a list item lettered s
     listed = _LIST_MARKER.match(following) and not (line[-1:].isdigit() and _UNIT_AFTER_A_NUMBER.match(following))
     return (first.isupper() and not line.endswith((".", "!", "?", ":", ";")) and following[:1].islower()
             and not listed and _SENTENCE_END.search(following) is not None)
+
+
+_CONDITION_FIRST = re.compile(r"(?:if|unless|while|until|when|whenever|once|as long as|as soon as)\b", re.I)
+
+
+def wrapped_conditions(found: list[Sentence], source: Source) -> list[Diagnostic]:
+    """E219 for wrapped prose whose next line starts with a condition and goes on to its actions
+    after a comma (`"Turn left…" then stop` / `until the ball appears, turn right 5 degrees.`): as
+    one sentence the condition belongs to the line before (`stop until …`), as two it heads the
+    actions after it, and both read. (`Move forward\nuntil the wall is 10 inches away.` has one
+    reading: the second line alone would be no sentence.)"""
+    errors = []
+    for sentence in found:
+        end = sentence.span.end
+        for at in sentence.wrapped:
+            condition = _CONDITION_FIRST.match(source.text, at)
+            line_end = source.text.find("\n", at)
+            rest = source.text[at:end if line_end < 0 else min(end, line_end)]
+            if condition is None or "," not in rest:
+                continue
+            before = source.text[sentence.span.start:at].rstrip()
+            errors.append(fail("E219", f"`{condition.group()}` starts a line after `{before.splitlines()[-1].strip()}`, "
+                               "which has no full stop: does the line go on from it, or start a sentence of its own?",
+                               source.span(at, condition.end()), "end the line before with a full stop for a sentence "
+                               "of its own, or put the two lines on one to go on"))
+    return errors
 
 
 def sentences(source: Source) -> list[Sentence]:
@@ -268,7 +298,8 @@ def sentences(source: Source) -> list[Sentence]:
     """
     # a comment blanked out where it stands, so one on a line the sentence goes on from is no part of it
     text = _COMMENT.sub(lambda comment: " " * len(comment.group()), source.text)
-    groups: list[tuple[int, int, int, int]] = []  # (start, end, paragraph, indent)
+    groups: list[tuple[int, int, int, int, tuple[int, ...]]] = []  # (start, end, paragraph, indent, wrapped)
+    wraps: list[int] = []
     paragraph = 0
     group_start: int | None = None
     group_end = 0
@@ -278,8 +309,8 @@ def sentences(source: Source) -> list[Sentence]:
         stripped = _content(raw)
         if not stripped:
             if group_start is not None:
-                groups.append((group_start, group_end, paragraph, group_indent))
-                group_start = None
+                groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps)))
+                group_start, wraps = None, []
             if comment < 0:  # a blank line or a rule, not a comment line
                 paragraph += 1
             continue
@@ -297,17 +328,20 @@ def sentences(source: Source) -> list[Sentence]:
         group_end = content_end
         following = _content(lines[k + 1][1]) if k + 1 < len(lines) else ""
         if not _goes_on(text[group_start:group_end], stripped, following):
-            groups.append((group_start, group_end, paragraph, group_indent))
-            group_start = None
+            groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps)))
+            group_start, wraps = None, []
+        elif not (_CONTINUES.search(stripped) or following.startswith((",", ";"))):
+            next_start, next_raw, _ = lines[k + 1]
+            wraps.append(next_start + len(next_raw) - len(next_raw.lstrip()))
     if group_start is not None:
-        groups.append((group_start, group_end, paragraph, group_indent))
+        groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps)))
 
     result = []
     tokenizer = _punkt()
-    for start, end, par, indent in groups:
+    for start, end, par, indent, wrapped in groups:
         chunk = text[start:end]
         if not _INNER_STOP.search(chunk, 0, max(0, len(chunk) - 1)):  # one sentence: Punkt would agree
-            result.append(Sentence(chunk, source.span(start, end), par, indent))
+            result.append(Sentence(chunk, source.span(start, end), par, indent, wrapped))
             continue
         for a, b in tokenizer.span_tokenize(chunk):
             # Punkt keeps "25. move" together (a number, then a lower-case word, looks like an
@@ -320,6 +354,7 @@ def sentences(source: Source) -> list[Sentence]:
                 if step and step.end() < len(piece):
                     lead = step.end()
                 if piece.strip() and not (result and _EMPHASIS.fullmatch(piece.strip())):
-                    result.append(Sentence(piece[lead:], source.span(start + x + lead, start + x + len(piece)), par,
-                                           indent))
+                    begin, finish = start + x + lead, start + x + len(piece)
+                    result.append(Sentence(piece[lead:], source.span(begin, finish), par, indent,
+                                           tuple(w for w in wrapped if begin < w < finish)))
     return result
