@@ -316,8 +316,12 @@ class _Assembler:
         body = self.body()
         under = len(body) - (2 if trailing and head.kind == "when" else 1)  # the motion under way ("stop when C":
         # the stop is already in the body)
-        if under >= 0 and _default_turn(body[under]):
-            body[under] = _continued(body[under])  # "Turn right. When you see the ball, stop.": turn until then
+        # "Turn right. When you see the ball, stop.": turn until then — a reading the turn sweeps past,
+        # not a test of the walls about the car, which turning on would spin through ("turn left. when
+        # the car can turn right, do so" turns left, then waits)
+        if under >= 0 and _default_turn(body[under]) and \
+                not any(isinstance(c, ir.MacroCondition) for c in ir.leaves(head.test)):
+            body[under] = _continued(body[under])
         test = self.after_the_drive(body[under] if under >= 0 else None, head.test)
         waiting = ir.WaitWhile(ir.negate(test) if head.kind in ("when", "until") else test, span=head.span)
         if head.kind == "when" and trailing:
