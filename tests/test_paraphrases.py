@@ -78,6 +78,37 @@ def test_a_thesis_mission_in_other_words_is_the_same_graph(path):
     assert graph(path.read_text(encoding="utf-8")) == graph(original)
 
 
+def _prose(path) -> tuple[list[str], str] | None:
+    """A mission written as prose (a capital, full stops, no `Step N:` labels to split): its header
+    lines and its text as one paragraph."""
+    lines = path.read_text(encoding="utf-8").splitlines()
+    body = [line.strip() for line in lines if line.strip() and not line.startswith("#")]
+    text = " ".join(body)
+    if not text[:1].isupper() or "." not in text or re.search(r"(?i)\bstep \d", text):
+        return None
+    return [line for line in lines if line.startswith("#")], text
+
+
+PROSE = [path for path in MISSIONS if _prose(path)]
+
+
+@pytest.mark.parametrize("width", [60, 80, 100])
+@pytest.mark.parametrize("path", PROSE, ids=[p.stem for p in PROSE])
+def test_a_prose_mission_wrapped_at_any_width_is_the_same_graph(path, width):
+    """Prose wrapped by an editor breaks lines anywhere: `Now follow the maze` / `with the
+    measurement value until you see the` / `orange ball.` ended at the first break (its next line
+    had no full stop), and `… stays below` / `50 inches.` at the number."""
+    import textwrap
+
+    header, text = _prose(path)
+    wrapped = "\n".join(header + textwrap.wrap(text, width)) + "\n"
+    compiled, alone = compile_mission(wrapped), compile_mission(path.read_text(encoding="utf-8"))
+    assert compiled.ok, [f"{d.code} {d.span.line}:{d.span.column} {d.message}" for d in compiled.diagnostics
+                         if d.severity == "error"]
+    assert [{k: v for k, v in i.items() if k != "source"} for i in compiled.instructions] == \
+        [{k: v for k, v in i.items() if k != "source"} for i in alone.instructions]
+
+
 # words that change what a sentence does wherever they stand: one of them put into an accepted
 # sentence must give another program or an error, never the same program with the word dropped
 MEANINGFUL = ["not", "never", "no", "don't", "twice", "3 times", "unless", "until", "if", "or", "behind", "backward",
@@ -194,7 +225,8 @@ def test_a_sentence_wrapped_onto_the_next_line_is_the_same_program(text, as_pros
         return
     wrapped = before + "\n" + text[at:]
     if as_prose and re.match(r"(?i)(if|unless|while|until|when|whenever|once|as long as|as soon as)\b", text[at:]) \
-            and "," in text[at:] and before.split()[-1].lower() not in UNFINISHED:
+            and (text[at:].partition(",")[2].split()[:1] or ["and"])[0].lower() not in {"and", "then", "or", "but", "after", "next"} \
+            and before.split()[-1].lower() not in UNFINISHED:
         # the next line could head its actions as a sentence of its own: which is the user's to say
         assert [d.code for d in compile_mission(wrapped).diagnostics if d.severity == "error"][:1] == ["E219"], wrapped
         return

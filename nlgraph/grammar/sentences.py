@@ -237,25 +237,46 @@ def _content(raw: str) -> str:
     return "" if _RULE_OR_FENCE.fullmatch(raw) else raw.strip()
 
 
-def _goes_on(group: str, line: str, following: str) -> bool:
-    """Whether the sentence on this line goes on in the next line (`following`, "" when that is
-    blank, a comment or the end): after a comma or a word that leaves it unfinished; before a line
-    that starts with a comma; and in prose wrapped at its width (`_wrapped`)."""
-    return bool(_CONTINUES.search(line)) or following.startswith((",", ";")) or _wrapped(group, line, following)
+def _goes_on(group: str, line: str, ahead: list[str]) -> bool:
+    """Whether the sentence on this line goes on in the next line (`ahead`: the contents of the lines
+    after it, "" for a blank line, a comment or the end): after a comma or a word that leaves it
+    unfinished; before a line that starts with a comma; and in prose wrapped at its width (`_wrapped`)."""
+    return bool(_CONTINUES.search(line)) or ahead[0].startswith((",", ";")) or _wrapped(group, line, ahead)
 
 
-def _wrapped(group: str, line: str, following: str) -> bool:
-    """Prose wrapped at its width: a sentence that starts with a capital, no mark at the line's end,
-    and the next line in lower case (no list item) with a full stop in it: "Move forward\nfor 2
-    seconds, then turn left." is one sentence, where the thesis's way, a line each in lower case
-    and no full stops, "for 2 seconds, turn left" is one of its own."""
-    first = next((c for c in group if c.isalpha()), "")
+WRAPPED_LINES = 4  # lines after a wrap within which a wrapped sentence must reach its full stop
+
+
+def _wrapped(group: str, line: str, ahead: list[str]) -> bool:
+    """Prose wrapped at its width: the line group or the sentence under way starts with a capital,
+    no mark at the line's end, and the next line in lower case or a number (no list item), that
+    line or one of the few going on so after it with a full stop: "Move forward\nfor 2 seconds,
+    then turn left." is one sentence (and "Now follow the maze\nwith the measurement value until
+    you see the\norange ball."), where the thesis's way, a line each in lower case and no full
+    stops, "for 2 seconds, turn left" is one of its own."""
+    following = ahead[0]
+    ends = [m.end() for m in _SENTENCE_END.finditer(group)]
+    capital = any(next((c for c in part if c.isalpha()), "").isupper()  # the line group's or the sentence's under way
+                  for part in (group, group[ends[-1]:] if ends else ""))
     # after a number, "s. If …" is its unit, not a list item lettered s
     listed = _LIST_MARKER.match(following) and not (line[-1:].isdigit() and _UNIT_AFTER_A_NUMBER.match(following))
-    return (first.isupper() and not line.endswith((".", "!", "?", ":", ";")) and following[:1].islower()
-            and not listed and _SENTENCE_END.search(following) is not None)
+    if not (capital and not line.endswith((".", "!", "?", ":", ";")) and _runs_on(following) and not listed):
+        return False
+    for later in ahead[:WRAPPED_LINES]:
+        if _SENTENCE_END.search(later):
+            return True
+        if not _runs_on(later) or _LIST_MARKER.match(later) or later.endswith((":", ";")):
+            return False
+    return False
 
 
+def _runs_on(line: str) -> bool:
+    """A line that can go on with a sentence wrapped before it: in lower case, or a number
+    ("… while the forward distance is over\n18 inches, move forward.")."""
+    return line[:1].islower() or line[:1].isdigit()
+
+
+_JOINS_BACK = frozenset({"and", "then", "or", "but", "after", "next"})
 _CONDITION_FIRST = re.compile(r"(?:if|unless|while|until|when|whenever|once|as long as|as soon as)\b", re.I)
 
 
@@ -264,7 +285,8 @@ def wrapped_conditions(found: list[Sentence], source: Source) -> list[Diagnostic
     after a comma (`"Turn left…" then stop` / `until the ball appears, turn right 5 degrees.`): as
     one sentence the condition belongs to the line before (`stop until …`), as two it heads the
     actions after it, and both read. (`Move forward\nuntil the wall is 10 inches away.` has one
-    reading: the second line alone would be no sentence.)"""
+    reading: the second line alone would be no sentence; so has `…, and then stop.` after the
+    condition, which joins the stop to it.)"""
     errors = []
     for sentence in found:
         end = sentence.span.end
@@ -272,8 +294,9 @@ def wrapped_conditions(found: list[Sentence], source: Source) -> list[Diagnostic
             condition = _CONDITION_FIRST.match(source.text, at)
             line_end = source.text.find("\n", at)
             rest = source.text[at:end if line_end < 0 else min(end, line_end)]
-            if condition is None or "," not in rest:
-                continue
+            after_comma = rest.partition(",")[2].split()[:1]
+            if condition is None or not after_comma or after_comma[0].lower() in _JOINS_BACK:
+                continue  # "…, and then stop": the comma joins a clause to the condition's sentence
             before = source.text[sentence.span.start:at].rstrip()
             errors.append(fail("E219", f"`{condition.group()}` starts a line after `{before.splitlines()[-1].strip()}`, "
                                "which has no full stop: does the line go on from it, or start a sentence of its own?",
@@ -326,8 +349,9 @@ def sentences(source: Source) -> list[Sentence]:
             # right under a line that ends with a colon are its block, as indented lines are
             group_indent = len(leading.expandtabs(4)) + (marker is not None)
         group_end = content_end
-        following = _content(lines[k + 1][1]) if k + 1 < len(lines) else ""
-        if not _goes_on(text[group_start:group_end], stripped, following):
+        ahead = [_content(raw_after) for _, raw_after, _ in lines[k + 1:k + 1 + WRAPPED_LINES]] or [""]
+        following = ahead[0]
+        if not _goes_on(text[group_start:group_end], stripped, ahead):
             groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps)))
             group_start, wraps = None, []
         elif not (_CONTINUES.search(stripped) or following.startswith((",", ";"))):
