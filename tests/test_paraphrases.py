@@ -186,6 +186,26 @@ def test_two_sentences_read_as_each_alone(first, second, capital, between):
         assert joint == alone + after
 
 
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.sampled_from(_STANDALONE), min_size=2, max_size=3), st.integers(25, 90))
+@example(["dodge the obstacle", "MOVE FORWARD 2 FEET", "turn left"], 24)
+@example(["stop", "MOVE FORWARD FOR 2 SECONDS, THEN TURN LEFT"], 18)
+def test_a_paragraph_wrapped_at_any_width_is_never_another_program(said, width):
+    """Sentences written as a paragraph and wrapped at a width read as the paragraph does, or are
+    an error (where a break leaves either reading open), never another program: in capitals a
+    line's capital starts no sentence, so `MOVE FORWARD` / `FOR 2 SECONDS, THEN TURN LEFT.` is one
+    (it was a drive with no end, then 2 s of left turns)."""
+    import textwrap
+
+    if any({w for w, _, _ in words_of(x.lower())} & _FROM_BEFORE for x in said[1:]):
+        return
+    paragraph = " ".join((x[0].upper() + x[1:]).rstrip(".") + "." for x in said)
+    whole = _program(paragraph)
+    if whole is not None:
+        wrapped = _program("\n".join(textwrap.wrap(paragraph, width)))
+        assert wrapped is None or wrapped == whole, textwrap.wrap(paragraph, width)
+
+
 PHRASES = sorted(" ".join(phrase) for phrase in load_lexicon().phrases)
 
 

@@ -256,24 +256,32 @@ def _wrapped(group: str, line: str, ahead: list[str]) -> bool:
     stops, "for 2 seconds, turn left" is one of its own."""
     following = ahead[0]
     ends = [m.end() for m in _SENTENCE_END.finditer(group)]
+    current = group[ends[-1]:] if ends else group
     capital = any(next((c for c in part if c.isalpha()), "").isupper()  # the line group's or the sentence's under way
-                  for part in (group, group[ends[-1]:] if ends else ""))
+                  for part in (group, current))
+    shouted = _in_capitals(current)  # in capitals a capital starts no sentence: "MOVE FORWARD\nFOR 2 SECONDS, …"
     # after a number, "s. If …" is its unit, not a list item lettered s
     listed = _LIST_MARKER.match(following) and not (line[-1:].isdigit() and _UNIT_AFTER_A_NUMBER.match(following))
-    if not (capital and not line.endswith((".", "!", "?", ":", ";")) and _runs_on(following) and not listed):
+    if not (capital and not line.endswith((".", "!", "?", ":", ";")) and _runs_on(following, shouted) and not listed):
         return False
     for later in ahead[:WRAPPED_LINES]:
         if _SENTENCE_END.search(later):
             return True
-        if not _runs_on(later) or _LIST_MARKER.match(later) or later.endswith((":", ";")):
+        if not _runs_on(later, shouted) or _LIST_MARKER.match(later) or later.endswith((":", ";")):
             return False
     return False
 
 
-def _runs_on(line: str) -> bool:
+def _runs_on(line: str, shouted: bool) -> bool:
     """A line that can go on with a sentence wrapped before it: in lower case, or a number
-    ("… while the forward distance is over\n18 inches, move forward.")."""
-    return line[:1].islower() or line[:1].isdigit()
+    ("… while the forward distance is over\n18 inches, move forward."), or in capitals after a
+    sentence in capitals."""
+    end = _SENTENCE_END.search(line)
+    return line[:1].islower() or line[:1].isdigit() or shouted and _in_capitals(line[:end.start() if end else len(line)])
+
+
+def _in_capitals(text: str) -> bool:
+    return any(c.isalpha() for c in text) and not any(c.islower() for c in text)
 
 
 _JOINS_BACK = frozenset({"and", "then", "or", "but", "after", "next"})
