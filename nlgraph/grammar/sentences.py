@@ -237,11 +237,11 @@ def _content(raw: str) -> str:
     return "" if _RULE_OR_FENCE.fullmatch(raw) else raw.strip()
 
 
-def _goes_on(group: str, line: str, ahead: list[str]) -> bool:
-    """Whether the sentence on this line goes on in the next line (`ahead`: the contents of the lines
-    after it, "" for a blank line, a comment or the end): after a comma or a word that leaves it
-    unfinished; before a line that starts with a comma; and in prose wrapped at its width (`_wrapped`)."""
-    return bool(_CONTINUES.search(line)) or ahead[0].startswith((",", ";")) or _wrapped(group, line, ahead)
+def _continued(line: str, following: str) -> bool:
+    """Whether the sentence on this line says that it goes on in the next line (`following`, ""
+    when that is blank, a comment or the end): after a comma or a word that leaves it unfinished,
+    or before a line that starts with a comma. Prose wrapped at its width goes on too (`_wrapped`)."""
+    return bool(_CONTINUES.search(line)) or following.startswith((",", ";"))
 
 
 WRAPPED_LINES = 4  # lines after a wrap within which a wrapped sentence must reach its full stop
@@ -319,7 +319,7 @@ def sentences(source: Source) -> list[Sentence]:
     A line break ends a sentence unless the line ends with a comma (the thesis's tables write one
     instruction per line without full stops, and table 6.4 continues a sentence after a comma), or
     ends with a word no sentence ends with (`and`, `then`, `if`, `the`, …), or prose wrapped at its
-    width goes on in the next line (`_goes_on`).
+    width goes on in the next line (`_continued`, `_wrapped`).
     Blank lines end paragraphs; a line ending in a colon opens a block of the lines indented under
     it (each sentence knows its line's indentation; a list item counts as indented one column, so
     items right under such a line are its block too); `#` starts a comment that runs to the end of its line, so a
@@ -336,8 +336,9 @@ def sentences(source: Source) -> list[Sentence]:
     group_end = 0
     group_indent = 0
     lines = [(start, raw[:comment] if comment >= 0 else raw, comment) for start, raw, comment in _lines(text)]
+    contents = [_content(raw) for _, raw, _ in lines]
     for k, (line_start, raw, comment) in enumerate(lines):
-        stripped = _content(raw)
+        stripped = contents[k]
         if not stripped:
             if group_start is not None:
                 groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps)))
@@ -357,14 +358,15 @@ def sentences(source: Source) -> list[Sentence]:
             # right under a line that ends with a colon are its block, as indented lines are
             group_indent = len(leading.expandtabs(4)) + (marker is not None)
         group_end = content_end
-        ahead = [_content(raw_after) for _, raw_after, _ in lines[k + 1:k + 1 + WRAPPED_LINES]] or [""]
-        following = ahead[0]
-        if not _goes_on(text[group_start:group_end], stripped, ahead):
-            groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps)))
-            group_start, wraps = None, []
-        elif not (_CONTINUES.search(stripped) or following.startswith((",", ";"))):
+        ahead = contents[k + 1:k + 1 + WRAPPED_LINES] or [""]
+        if _continued(stripped, ahead[0]):
+            continue
+        if _wrapped(text[group_start:group_end], stripped, ahead):
             next_start, next_raw, _ = lines[k + 1]
             wraps.append(next_start + len(next_raw) - len(next_raw.lstrip()))
+            continue
+        groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps)))
+        group_start, wraps = None, []
     if group_start is not None:
         groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps)))
 
