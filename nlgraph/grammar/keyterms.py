@@ -520,7 +520,7 @@ _MEASURED_HELP = ("this stands for what was measured just before, and here nothi
                   "read another way: name the reading, e.g. `the left distance`")
 
 
-def _turn_back(terms: list[KeyTerm], before: Before):
+def _turn_back(terms: list[KeyTerm], before: Before) -> tuple[tuple[str, str], ...] | None:
     """`turn back` is a half turn, except after a turn to one side ("turn left, then turn back":
     a half turn, or back to the right?) or a pan (the camera back, or the car around?): refused."""
     going = ends_going(terms, before.going)

@@ -143,12 +143,14 @@ class _Assembler:
     def alternative(self, head: Head) -> None:
         depth = self.innermost_if()
         if depth is None:
-            after_a_blank = self.new_paragraph and self.body() and isinstance(self.body()[-1], ir.If)
-            self.errors.append(fail("E210", f"`{_describe(head)}` after a blank line: the blank line ended the choice "
-                                    "before it" if after_a_blank else f"`{_describe(head)}` has no `if` before it",
-                                    head.span, "take out the blank line, so that it is the choice's other branch"
-                                    if after_a_blank else _WHEN_IS_A_WAIT if self.waited_last else
-                                    "start the choice with `if …`, e.g. `if the car can turn left, turn the car left`"))
+            said = f"`{_describe(head)}`"
+            if self.new_paragraph and self.body() and isinstance(self.body()[-1], ir.If):
+                self.errors.append(fail("E210", f"{said} after a blank line: the blank line ended the choice before it",
+                                        head.span, "take out the blank line, so that it is the choice's other branch"))
+            else:
+                self.errors.append(fail("E210", f"{said} has no `if` before it", head.span,
+                                        _WHEN_IS_A_WAIT if self.waited_last else "start the choice with `if …`, e.g. "
+                                        "`if the car can turn left, turn the car left`"))
             return
         self.close(depth + 1)
         frame = self.stack[depth]

@@ -67,7 +67,7 @@ def _semicolons_in_bodies(items, source: Source) -> list[Diagnostic]:
     head, acted, pending = None, False, None
     for item in items:
         if isinstance(item, Sep):
-            if head is not None and acted and ";" in source.text[item.span.start:item.span.end]:
+            if head is not None and acted and _semicolon(item, source):
                 pending = item
             continue
         if pending is not None and head is not None and not (isinstance(item, Head) and item.kind in ("else", "elif")):
@@ -111,8 +111,11 @@ def _second_conditions_in_a_branch(items, source: Source) -> list[Diagnostic]:
 
 def _after_a_semicolon(items, k: int, source: Source) -> bool:
     """Whether `items[k]` comes right after a semicolon (E219's, not W112's)."""
-    before = items[k - 1] if k else None
-    return isinstance(before, Sep) and ";" in source.text[before.span.start:before.span.end]
+    return k > 0 and _semicolon(items[k - 1], source)
+
+
+def _semicolon(item, source: Source) -> bool:
+    return isinstance(item, Sep) and ";" in source.text[item.span.start:item.span.end]
 
 
 def _then_inside_otherwise(items, source: Source) -> list[Diagnostic]:
