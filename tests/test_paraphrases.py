@@ -190,11 +190,16 @@ def test_two_sentences_read_as_each_alone(first, second, capital, between):
 @given(st.lists(st.sampled_from(_STANDALONE), min_size=2, max_size=3), st.integers(25, 90))
 @example(["dodge the obstacle", "MOVE FORWARD 2 FEET", "turn left"], 24)
 @example(["stop", "MOVE FORWARD FOR 2 SECONDS, THEN TURN LEFT"], 18)
+@example(["look left. as long as the left distance is below 40 inches, drive forward. stop."] * 2, 74)
+@example(["Make a 90 degree turn to the left, then take a 45-degree right turn.", "drive forward for another two seconds",
+          "look left. as long as the left distance is below 40 inches, drive forward. stop."], 61)
 def test_a_paragraph_wrapped_at_any_width_is_never_another_program(said, width):
     """Sentences written as a paragraph and wrapped at a width read as the paragraph does, or are
     an error (where a break leaves either reading open), never another program: in capitals a
     line's capital starts no sentence, so `MOVE FORWARD` / `FOR 2 SECONDS, THEN TURN LEFT.` is one
-    (it was a drive with no end, then 2 s of left turns)."""
+    (it was a drive with no end, then 2 s of left turns); a line of prose whose own sentences start
+    in lower case (`as long as the left distance is below 40 inches, drive` / `forward. stop.`)
+    is prose still when another sentence of its paragraph starts with a capital."""
     import textwrap
 
     if any({w for w, _, _ in words_of(x.lower())} & _FROM_BEFORE for x in said[1:]):
@@ -229,6 +234,7 @@ UNFINISHED = {"and", "or", "but", "then", "if", "unless", "while", "until", "whe
 
 @settings(max_examples=500, deadline=None)
 @given(st.sampled_from(ONE_LINERS), st.booleans(), st.integers(1, 60))
+@example("turn left if the car can turn left. otherwise, turn right.\n", True, 1)
 def test_a_sentence_wrapped_onto_the_next_line_is_the_same_program(text, as_prose, where):
     """A line break where the sentence cannot end (after `and`, `the`, …), or in prose (a capital,
     a full stop) before a word in lower case, is no sentence end: split there, `… get the left
@@ -244,9 +250,10 @@ def test_a_sentence_wrapped_onto_the_next_line_is_the_same_program(text, as_pros
             or as_prose and text[at:at + 1].islower() and not before.endswith((".", "!", "?", ":", ";"))):
         return
     wrapped = before + "\n" + text[at:]
-    if as_prose and re.match(r"(?i)(if|unless|while|until|when|whenever|once|as long as|as soon as)\b", text[at:]) \
-            and (text[at:].partition(",")[2].split()[:1] or ["and"])[0].lower() not in {"and", "then", "or", "but", "after", "next"} \
-            and before.split()[-1].lower() not in UNFINISHED:
+    sentence_rest = re.split(r"[!?]|\.(?!\d)", text[at:])[0]  # (a comma in a later sentence heads nothing here)
+    if as_prose and re.match(r"(?i)(if|unless|while|until|when|whenever|once|as long as|as soon as)\b", sentence_rest) \
+            and (sentence_rest.partition(",")[2].split()[:1] or ["and"])[0].lower() not in {"and", "then", "or", "but", "after", "next"} \
+            and before.split()[-1].lower() not in UNFINISHED and not before.endswith(","):
         # the next line could head its actions as a sentence of its own: which is the user's to say
         assert [d.code for d in compile_mission(wrapped).diagnostics if d.severity == "error"][:1] == ["E219"], wrapped
         return

@@ -247,8 +247,15 @@ def _continued(line: str, following: str) -> bool:
 WRAPPED_LINES = 4  # lines after a wrap within which a wrapped sentence must reach its full stop
 
 
-def _wrapped(group: str, line: str, ahead: list[str]) -> bool:
-    """Prose wrapped at its width: the line group or the sentence under way starts with a capital,
+def _sentence_cased(group: str) -> bool:
+    """Whether a sentence of the text starts with a capital: prose, where the thesis's lines have none."""
+    starts = [0, *(m.end() for m in _SENTENCE_END.finditer(group))]
+    return any(next((c for c in group[start:] if c.isalpha()), "").isupper() for start in starts)
+
+
+def _wrapped(group: str, line: str, ahead: list[str], prose: bool = False) -> bool:
+    """Prose wrapped at its width: a sentence of the line group, or of the paragraph before it
+    (`prose`), starts with a capital,
     no mark at the line's end, and the next line in lower case or a number (no list item), that
     line or one of the few going on so after it with a full stop: "Move forward\nfor 2 seconds,
     then turn left." is one sentence (and "Now follow the maze\nwith the measurement value until
@@ -257,27 +264,28 @@ def _wrapped(group: str, line: str, ahead: list[str]) -> bool:
     following = ahead[0]
     ends = [m.end() for m in _SENTENCE_END.finditer(group)]
     current = group[ends[-1]:] if ends else group
-    capital = any(next((c for c in part if c.isalpha()), "").isupper()  # the line group's or the sentence's under way
-                  for part in (group, current))
+    capital = prose or _sentence_cased(group)
     shouted = _in_capitals(current)  # in capitals a capital starts no sentence: "MOVE FORWARD\nFOR 2 SECONDS, …"
     # after a number, "s. If …" is its unit, not a list item lettered s
     listed = _LIST_MARKER.match(following) and not (line[-1:].isdigit() and _UNIT_AFTER_A_NUMBER.match(following))
     if not (capital and not line.endswith((".", "!", "?", ":", ";")) and _runs_on(following, shouted) and not listed):
         return False
     for later in ahead[:WRAPPED_LINES]:
-        if _SENTENCE_END.search(later):
+        if _SENTENCE_END.search(later) or later.endswith(";"):  # (a line's last `;` ends its sentence too)
             return True
-        if not _runs_on(later, shouted) or _LIST_MARKER.match(later) or later.endswith((":", ";")):
+        if not _runs_on(later, shouted) or _LIST_MARKER.match(later) or later.endswith(":"):
             return False
     return False
 
 
 def _runs_on(line: str, shouted: bool) -> bool:
-    """A line that can go on with a sentence wrapped before it: in lower case, or a number
-    ("… while the forward distance is over\n18 inches, move forward."), or in capitals after a
-    sentence in capitals."""
+    """A line that can go on with a sentence wrapped before it: a number ("… while the forward
+    distance is over\n18 inches, move forward."), or in lower case, or after a sentence in capitals
+    in capitals (a line in lower case after one is another hand's, as a capital is in prose)."""
+    if line[:1].isdigit():
+        return True
     end = _SENTENCE_END.search(line)
-    return line[:1].islower() or line[:1].isdigit() or shouted and _in_capitals(line[:end.start() if end else len(line)])
+    return _in_capitals(line[:end.start() if end else len(line)]) if shouted else line[:1].islower()
 
 
 def _in_capitals(text: str) -> bool:
@@ -331,6 +339,7 @@ def sentences(source: Source) -> list[Sentence]:
     text = _COMMENT.sub(lambda comment: " " * len(comment.group()), source.text)
     groups: list[tuple[int, int, int, int, tuple[int, ...]]] = []  # (start, end, paragraph, indent, wrapped)
     wraps: list[int] = []
+    prose = False  # a sentence of the paragraph so far started with a capital
     paragraph = 0
     group_start: int | None = None
     group_end = 0
@@ -342,9 +351,11 @@ def sentences(source: Source) -> list[Sentence]:
         if not stripped:
             if group_start is not None:
                 groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps)))
+                prose = prose or _sentence_cased(text[group_start:group_end])
                 group_start, wraps = None, []
             if comment < 0:  # a blank line or a rule, not a comment line
                 paragraph += 1
+                prose = False
             continue
         content_start = line_start + (len(raw) - len(raw.lstrip()))
         marker = _LIST_MARKER.match(stripped)
@@ -361,11 +372,12 @@ def sentences(source: Source) -> list[Sentence]:
         ahead = contents[k + 1:k + 1 + WRAPPED_LINES] or [""]
         if _continued(stripped, ahead[0]):
             continue
-        if _wrapped(text[group_start:group_end], stripped, ahead):
+        if _wrapped(text[group_start:group_end], stripped, ahead, prose):
             next_start, next_raw, _ = lines[k + 1]
             wraps.append(next_start + len(next_raw) - len(next_raw.lstrip()))
             continue
         groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps)))
+        prose = prose or _sentence_cased(text[group_start:group_end])  # (sentence case so far in the paragraph)
         group_start, wraps = None, []
     if group_start is not None:
         groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps)))
