@@ -19,7 +19,7 @@ from nlgraph.grammar.terms import CONDITION_WORDS, UNKNOWN
 from nlgraph.grammar.parse import accepted_after
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
 from nlgraph.grammar.words import words_of
-from nlgraph.grammar.sentences import (Sentence, foreign_comments, header_directive, header_look_alikes, wrapped_conditions,
+from nlgraph.grammar.sentences import (Sentence, foreign_comments, header_directive, header_look_alikes, mixed_indentation, wrapped_conditions,
                                        list_numbering, sentences, trailing_comments, world_directive)
 from nlgraph.instruction import Instruction
 from nlgraph.ir import nodes as ir
@@ -133,6 +133,7 @@ def front_end(source: Source, lexicon: Lexicon | CompileContext) -> tuple[list[i
     diagnostics: list[Diagnostic] = []
     found = sentences(source)
     diagnostics.extend(wrapped_conditions(found, source))
+    diagnostics.extend(mixed_indentation(found, source))
     definitions, rest, notes = split_definitions(found, source, context.lexicon)
     diagnostics.extend(notes)
     context = context.with_lexicon(with_phrases(context.lexicon, definitions))

@@ -321,6 +321,40 @@ def wrapped_conditions(found: list[Sentence], source: Source) -> list[Diagnostic
     return errors
 
 
+# the tab widths editors show: where two lines' order of indentation differs between them, what is
+# nested in what depends on the reader's editor (Python refuses the same, TabError)
+_TAB_WIDTHS = (1, 2, 4, 8)
+
+
+def mixed_indentation(found: list[Sentence], source: Source) -> list[Diagnostic]:
+    """E228 for a line whose indentation, against an indented line above it in the same block,
+    mixes tabs and spaces so that which is deeper (or whether they are level) depends on the tab
+    width: `\tif D:` over `        turn left` is the `if`'s body at a tab of 8 and after it at 4."""
+    errors = []
+    block: list[tuple[int, str]] = []  # (line number, leading whitespace) since the last unindented line
+    for sentence in found:
+        line_start = source.text.rfind("\n", 0, sentence.span.start) + 1
+        line = source.text[line_start:sentence.span.start]
+        leading = line[: len(line) - len(line.lstrip(" \t"))]
+        number = source.text.count("\n", 0, line_start) + 1
+        if block and block[-1][0] == number:
+            continue  # a second sentence on the line
+        if not leading:
+            block = []
+            continue
+        for above, other in block:
+            orders = {(len(leading.expandtabs(width)) > len(other.expandtabs(width))) -
+                      (len(leading.expandtabs(width)) < len(other.expandtabs(width))) for width in _TAB_WIDTHS}
+            if len(orders) > 1:
+                errors.append(fail("E228", f"this line's indentation mixes tabs and spaces against line {above}'s: "
+                                   "whether it is nested under it, level with it or out of it depends on how wide "
+                                   "the editor shows a tab", source.span(line_start, line_start + len(leading)),
+                                   "indent every line of the block with spaces only, or with tabs only"))
+                break
+        block.append((number, leading))
+    return errors
+
+
 def sentences(source: Source) -> list[Sentence]:
     """Split a mission into sentences.
 
