@@ -19,8 +19,9 @@ from nlgraph.grammar.terms import CONDITION_WORDS, UNKNOWN
 from nlgraph.grammar.parse import accepted_after
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
 from nlgraph.grammar.words import words_of
-from nlgraph.grammar.sentences import (Sentence, foreign_comments, header_directive, header_look_alikes, mixed_indentation, wrapped_conditions,
-                                       list_numbering, sentences, trailing_comments, world_directive)
+from nlgraph.grammar.sentences import (Sentence, foreign_comments, header_directive, header_look_alikes, list_numbering,
+                                       mixed_indentation, sentences, trailing_comments, world_directive,
+                                       wrapped_conditions)
 from nlgraph.instruction import Instruction
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.blocks import ParsedSentence, blocks
