@@ -39,6 +39,8 @@ CASES = {
     "while_moving": "turn left while moving forward",
     "after_an_action": "after you turn right, move forward 2 feet",
     "pan_until": "pan the camera left until you see the ball",
+    "otherwise_in_the_if_body": "if you see the ball:\n  stop\n  otherwise:\n    turn left\n",
+    "tabs_and_spaces": "if you see the ball:\n\tif the front distance is less than 10 inches:\n\t\tstop\n        turn left\n",
     "several_errors": "turn left\notherwise, stop\nmove forward for -1 seconds\nset the speed to 101\n",
 }
 

@@ -144,7 +144,13 @@ class _Assembler:
         depth = self.innermost_if()
         if depth is None:
             said = f"`{_describe(head)}`"
-            if self.new_paragraph and self.body() and isinstance(self.body()[-1], ir.If):
+            head_frame = self.stack[self.indented[-1][1] - 1] if self.indented else None
+            if head_frame is not None and head_frame.is_if:
+                self.errors.append(fail(
+                    "E210", f"{said} is indented under the `if` of line {head_frame.head.span.line}, as a line of its "
+                    "body, where it has no `if` of its own", head.span, f"put it at line {head_frame.head.span.line}'s "
+                    f"indentation ({self.indented[-1][0]} columns), so that it is that choice's other branch"))
+            elif self.new_paragraph and self.body() and isinstance(self.body()[-1], ir.If):
                 self.errors.append(fail("E210", f"{said} after a blank line: the blank line ended the choice before it",
                                         head.span, "take out the blank line, so that it is the choice's other branch"))
             else:
@@ -307,6 +313,8 @@ class _Assembler:
             self.indented.append((sentence.indent, len(self.stack)))
             self.body_indents.append(None)
             return
+        if isinstance(last, Head) and any(error.span == last.span for error in self.errors):
+            return  # an `otherwise` refused already: its colon opens nothing because of that
         self.errors.append(fail("E214", "a colon at the end of a line opens a block only after a condition, "
                                 "`otherwise` or `repeat N times`", sentence.span,
                                 "end the line with a full stop, or start it with `if`, `while`, `until` or "
