@@ -235,6 +235,7 @@ UNFINISHED = {"and", "or", "but", "then", "if", "unless", "while", "until", "whe
 @settings(max_examples=500, deadline=None)
 @given(st.sampled_from(ONE_LINERS), st.booleans(), st.integers(1, 60))
 @example("turn left if the car can turn left. otherwise, turn right.\n", True, 1)
+@example("i want you to turn left\n", True, 0)  # `I` alone on its line is a word, not a line in capitals
 def test_a_sentence_wrapped_onto_the_next_line_is_the_same_program(text, as_prose, where):
     """A line break where the sentence cannot end (after `and`, `the`, …), or in prose (a capital,
     a full stop) before a word in lower case, is no sentence end: split there, `… get the left

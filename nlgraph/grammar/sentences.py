@@ -289,7 +289,8 @@ def _runs_on(line: str, shouted: bool) -> bool:
 
 
 def _in_capitals(text: str) -> bool:
-    return any(c.isalpha() for c in text) and not any(c.islower() for c in text)
+    """Written in capitals: two letters at least, so `I` or `A` alone on its line is a word, not shouting."""
+    return sum(c.isalpha() for c in text) >= 2 and not any(c.islower() for c in text)
 
 
 _JOINS_BACK = frozenset({"and", "then", "or", "but", "after", "next"})

@@ -191,8 +191,10 @@ def _changes(head: Head, actions: list) -> bool:
 def _belongs_to_last(items, k: int, before: list, text: str) -> Diagnostic:
     head = items[k]
     asked, said_of, all_of_them = _BELONGS[head.kind]
-    said, last = (text[a.span.start:a.span.end] for a in (before[0], before[-1]))
-    actions, condition = text[before[0].span.start:before[-1].span.end], text[head.span.start:head.span.end]
+    # up to the condition: the last action's words after its span ("in 5 degree steps", "at a time") are its own
+    end = before[-1].span.end + len(text[before[-1].span.end:head.span.start].rstrip(" \t\n,;"))
+    said, last = text[before[0].span.start:before[0].span.end], text[before[-1].span.start:end]
+    actions, condition = text[before[0].span.start:end], text[head.span.start:head.span.end]
     help_text = (f"to {all_of_them}, put the condition first (`{condition}, {actions[0].lower()}{actions[1:]}`); "
                  f"to keep it for `{last}` alone, give that a sentence of its own (`… {last} {condition}.`)")
     separator = items[k - 1]
