@@ -95,7 +95,7 @@ terms:
   # ---- Macros
   - {category: Macros, name: Avoid Action, token: AVOID, values: [avoid, evade, dodge, steer clear of, stay away from, keep away from, keep clear of], inflect: verb}
   - {category: Macros, name: Avoid Action, token: AVOID, values: [avoid hitting, avoids hitting, avoid crashing into, avoids crashing into, avoid bumping into, avoids bumping into, avoid colliding with, avoids colliding with, avoid running into, avoids running into]}
-  - {category: Macros, name: Capability Action, token: CAN, values: [can, able, able to, is able to, could, may, possible to, is possible to, it is possible to, has room to, has enough room to, has space to, has enough space to, there is room to, there is enough room to, there is space to, there is enough space to]}
+  - {category: Macros, name: Capability Action, token: CAN, values: [can, able, able to, is able to, could, may, possible to, is possible to, it is possible to, has room to, has enough room to, has space to, has enough space to, there is room to, there is enough room to, there is space to, there is enough space to, "there's room to", "there's enough room to", "there's space to", "there's enough space to"]}
   # with nothing after them, only in "turn left if there is room" (the turn is tested: nlgraph/grammar/keyterms.py)
   - {category: Macros, name: Capability Action, token: CAN, values: [there is room, there is enough room, there is space, there is enough space, possible, it is possible, are able to, are able]}
   # "if there is room on the left": the turn's test (table 4.2), as "if there is room to turn left"
@@ -125,7 +125,7 @@ terms:
   # an opening is where no wall stands within the `exists` macro's reach: "until there is an opening on the left"
   - {category: Negations, name: Opening, tokens: [EXISTS, NOT, OBSTACLE], values: [there is an opening, "there's an opening", there is a gap, "there's a gap", there is an open space]}
   - {category: Negations, name: Negated Copula, tokens: [IS, NOT], values: ["isn't", "aren't", is not, are not, "is no", "are no"]}
-  - {category: Negations, name: Negated Capability, tokens: [CAN, NOT], values: [cannot, "can't", can not, "couldn't", could not, unable to, not able to, is unable to, is not able to, has no room to, has no space to, has not enough room to, there is no room to, there is no space to, there is not enough room to, "there isn't room to", "there isn't enough room to", does not have room to, does not have enough room to, "doesn't have room to", "doesn't have enough room to"]}
+  - {category: Negations, name: Negated Capability, tokens: [CAN, NOT], values: [cannot, "can't", can not, "couldn't", could not, unable to, not able to, is unable to, is not able to, has no room to, has no space to, has not enough room to, there is no room to, there is no space to, there is not enough room to, "there isn't room to", "there isn't enough room to", does not have room to, does not have enough room to, "doesn't have room to", "doesn't have enough room to", "there's no room to", "there's no space to", "there's not enough room to", "there's not enough space to", "there isn't space to", "there isn't enough space to"]}
 
   # ---- Quantities (variables of the message broker and sensors)
   - {category: Quantities, name: Left distance, token: VAR, value: left_distance, values: [left distance, distance on the left, distance to the left, left side distance, distance to the left wall, left wall distance, how far the left wall is, how far away the left wall is, how far the wall on the left is]}
