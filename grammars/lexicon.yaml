@@ -186,7 +186,9 @@ terms:
   # ---- Connectives
   - {category: Connectives, name: Comma, token: COMMA, values: [",", ";", ":"]}
   - {category: Connectives, name: As, token: AS, values: [as, in]}  # "store the left distance as (in) the measurement value"
-  - {category: Connectives, name: And, token: AND, values: [and, "&", then, and then, "& then", after that, and after that, next, and next, afterwards, and afterwards, after this, followed by, when that is done, once that is done, when this is done, once this is done, when that's done, once that's done, when done, once done, when finished, once finished, when that is finished, once that is finished]}
+  - {category: Connectives, name: And, token: AND, values: [and, "&", then, and then, "& then", after that, and after that, next, and next, afterwards, and afterwards, after this, followed by, when that is done, once that is done, when this is done, once this is done, when that's done, once that's done, when done, once done, when finished, once finished, when that is finished, once that is finished,
+    # "continue by turning left" says what comes next, not to keep turning (`continue` alone is `keep`)
+    continue by, continuing by, carry on by, go on by, proceed by]}
   - {category: Connectives, name: Or, token: OR, values: [or]}
   # read only right after `… for 5 seconds or until C`, which it restates; anywhere else an error
   # (nlgraph/grammar/rewrite.py)

@@ -385,6 +385,9 @@ def _facing(what: str) -> str:
 
 
 def _fix(what: str) -> str:
+    if what.startswith("turn"):  # a turn goes by an angle, and ends on what the camera sees rather than a distance
+        return (f"say how far, how long or until when, e.g. `{what} 45 degrees`, `{what} for 2 seconds` or "
+                f"`{what} until the camera sees the ball`")
     far = "" if what.startswith("veer") else f"`{what} 10 inches`, "
     return (f"say how far, how long or until when, e.g. {far}`{what} for 2 seconds` or "
             f"`{what} until the {_facing(what)} is less than 20 inches`")
