@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import re
 from functools import lru_cache
 
 import lark
@@ -298,6 +299,12 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
     refused = _what_the_rover_cannot_do(term, token.type, terms, here, source)
     if refused is not None:
         return refused
+    at = term.span.start
+    if token.type == "COMMA" and source.text[at - 1:at].isdigit() and source.text[at + 1:at + 2].isdigit():
+        whole = re.search(r"[\d,]*$", source.text[:at]).group() + re.match(r"[\d,]*", source.text[at:]).group()
+        return fail("E202", f"`{whole}`: a comma inside a number is a decimal comma or a misplaced thousands separator, "
+                    "and nlgraph does not guess which", term.span,
+                    f"write a decimal point (`{whole.replace(',', '.', 1)}`), or group thousands by three (`1,000`)")
     if token.type in ACTION_STARTS and ({"COMMA", "AND"} & expected):
         here = terms.index(term)
         action_start = here - 1
