@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import hashlib
 import os
-import re
 from functools import lru_cache
 
 import lark
@@ -301,7 +300,8 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
         return refused
     at = term.span.start
     if token.type == "COMMA" and source.text[at - 1:at].isdigit() and source.text[at + 1:at + 2].isdigit():
-        whole = re.search(r"[\d,]*$", source.text[:at]).group() + re.match(r"[\d,]*", source.text[at:]).group()
+        head, tail = source.text[:at], source.text[at:]
+        whole = head[len(head.rstrip("0123456789,")):] + tail[:len(tail) - len(tail.lstrip("0123456789,"))]
         return fail("E202", f"`{whole}`: a comma inside a number is a decimal comma or a misplaced thousands separator, "
                     "and nlgraph does not guess which", term.span,
                     f"write a decimal point (`{whole.replace(',', '.', 1)}`), or group thousands by three (`1,000`)")
