@@ -84,13 +84,16 @@ terms:
   - {category: Conditionals, name: Inverted Conditionals, token: UNTIL, value: until, values: [until, till, til, up until]}
   - {category: Conditionals, name: Normal Conditionals, token: WHILE, value: while, values: [while, as long as, whilst, for as long as]}
   - {category: Conditionals, name: Wait Conditionals, token: WHEN, value: when, values: [when, after, as soon as, once]}
-  - {category: Conditionals, name: Check Conditionals, token: IF, value: if, values: [if, in case, only if, if and only if]}
+  - {category: Conditionals, name: Check Conditionals, token: IF, value: if, values: [if, in case, only if, if and only if, check whether, check if, see if, see whether, find out whether, find out if, test whether, test if, determine whether, determine if]}
   - {category: Conditionals, name: Negated Conditionals, token: UNLESS, value: unless, values: [unless, except if, except when]}
   - {category: Conditionals, name: Alternative, token: OTHERWISE, value: otherwise, values: [otherwise, else, or else, if not]}
   # after a choice of two ("… turn left; if not, turn right if you can; if neither, move forward"):
   # the last branch; `if neither the front nor …` is a condition and stays an error
   - {category: Conditionals, name: Neither alternative, token: OTHERWISE, value: otherwise, values: ["if neither ,", if neither is possible, if neither works, if neither is true, if neither can, if neither of these, if neither of them, "if none of these", "if none of them"]}
   - {category: Conditionals, name: Continuation, token: ALSO, value: also, values: [also, additionally, in addition, and also, as well]}
+  # "Check whether the car can turn left. If so, turn left.": the test asked, then its branch, as one
+  # `if` (more of the branch the sentence before opened; with no test open there, an error: nlgraph/ir/blocks.py)
+  - {category: Conditionals, name: If so, token: ALSO, value: if so, values: [if so, if yes, if that is the case, if this is the case, if it is the case, "if that's the case", if that is so, if this is so, if it is so]}
 
   # ---- Macros
   - {category: Macros, name: Avoid Action, token: AVOID, values: [avoid, evade, dodge, steer clear of, stay away from, keep away from, keep clear of], inflect: verb}

@@ -81,8 +81,9 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
         except CompileError as error:
             diagnostics.extend(error.diagnostics)
             continue
+        if_so = terms[0].type == "ALSO" and terms[0].value == "if so"
         parsed.append(ParsedSentence(tuple(items), also, sentence.paragraph, sentence.span, sentence.indent,
-                                     sentence.opens_block))
+                                     sentence.opens_block, if_so))
     return parsed
 
 

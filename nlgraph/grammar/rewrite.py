@@ -783,8 +783,31 @@ def _search_by(terms: list[KeyTerm]) -> list[KeyTerm]:
     return out
 
 
+def _if_so_after_its_test(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"Check whether you see the ball, and if so, stop" is "if you see the ball, stop": `if so`
+    right after the test the sentence asks, with no action between, opens that test's branch. Anywhere
+    else in a sentence it stays a word that does not fit (at a sentence's start it is the branch of
+    the test asked just before: nlgraph/ir/blocks.py)."""
+    for k, term in enumerate(terms):
+        if term.type != "ALSO" or term.value != "if so" or k == 0:
+            continue
+        head = next((j for j in range(k - 1, -1, -1) if terms[j].type in CONDITION_WORDS), None)
+        # (an action after a separator is the branch already: a `can` test's own verb is not)
+        if head is None or any(terms[j - 1].type in ("COMMA", "AND") and _action_at(terms, j) for j in range(head + 1, k)):
+            continue
+        before = k - 1 if terms[k - 1].type == "AND" else k  # "…, and if so, stop"
+        after = k + 2 if terms[k + 1:k + 2] and terms[k + 1].type == "COMMA" else k + 1
+        separator = [t for t in terms[before:k] if t.type == "COMMA"] or \
+            [KeyTerm("COMMA", ",", term.span, term.text)]
+        rest = terms[:before]
+        if rest and rest[-1].type == "COMMA":
+            separator = []
+        return rest + separator + _if_so_after_its_test(terms[after:])
+    return terms
+
+
 # each reading and the terms it starts from, in the order they apply
-_READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_search_by, {"SEARCH_BY"}), (_if_not, {"IF", "UNLESS"}),
+_READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_search_by, {"SEARCH_BY"}), (_if_not, {"IF", "UNLESS"}), (_if_so_after_its_test, {"ALSO"}),
              (_repeat_until, {"REPEAT", "KEEP"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
              (_count_first, {"COUNT"}), (_count_after_a_comma, {"COUNT"}), (_between, {"BETWEEN"}),
              (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}),

@@ -31,6 +31,7 @@ class ParsedSentence:
     span: Span
     indent: int = 0
     opens_block: bool = False  # ends with a colon: the more indented sentences after it are its body
+    if_so: bool = False  # starts with `if so`: more of the branch the test just before it opened
 
 
 @dataclass(slots=True)
@@ -168,6 +169,14 @@ class _Assembler:
         frame.branches.append((head, []))
 
     def sentence(self, sentence: ParsedSentence) -> None:
+        if sentence.if_so and not (len(self.stack) > self.floor() and self.stack[-1].is_if and not self.stack[-1].has_else):
+            # "Move forward. If so, turn left.": so what? (after "Check whether the car can turn left." it
+            # is that test's branch; after an `otherwise`, which test would it be?)
+            self.errors.append(fail("E229", "`if so` refers to the test the sentence before asks, and there is none "
+                                    "open here", sentence.span, "say the test (`if the car can turn left, turn "
+                                    "left`), or ask it just before: `Check whether the car can turn left. If so, "
+                                    "turn left.`"))
+            return
         items = [item.action if isinstance(item, Keep) and isinstance(item.action, WaitOn) else item  # "keep waiting
                  for item in _keep_unless(list(sentence.items))]  # until C" is a wait until C, no loop of waits
         self.errors.extend(_then_in_a_loop(items))
