@@ -81,10 +81,11 @@ terms:
   - {category: Magnitudes, name: Not-equal sign, tokens: [NOT, EQUAL], values: ["!=", "≠", "<>"]}
 
   # ---- Conditionals
-  - {category: Conditionals, name: Inverted Conditionals, token: UNTIL, value: until, values: [until, till, til, up until]}
-  - {category: Conditionals, name: Normal Conditionals, token: WHILE, value: while, values: [while, as long as, whilst, for as long as]}
-  - {category: Conditionals, name: Wait Conditionals, token: WHEN, value: when, values: [when, after, as soon as, once]}
-  - {category: Conditionals, name: Check Conditionals, token: IF, value: if, values: [if, in case, only if, if and only if, check whether, check if, see if, see whether, find out whether, find out if, test whether, test if, determine whether, determine if]}
+  - {category: Conditionals, name: Inverted Conditionals, token: UNTIL, value: until, values: [until, till, til, up until, until such time as]}
+  - {category: Conditionals, name: Normal Conditionals, token: WHILE, value: while, values: [while, as long as, whilst, for as long as, so long as]}
+  - {category: Conditionals, name: Wait Conditionals, token: WHEN, value: when, values: [when, after, as soon as, once, upon, the moment, the instant]}
+  - {category: Conditionals, name: On seeing, tokens: [WHEN, SEE], values: [on seeing, on spotting, on detecting, on sighting]}
+  - {category: Conditionals, name: Check Conditionals, token: IF, value: if, values: [if, in case, only if, if and only if, if and when, provided, provided that, providing, providing that, assuming, assuming that, given that, in the event that, supposing, supposing that, should you, check whether, check if, see if, see whether, find out whether, find out if, test whether, test if, determine whether, determine if]}
   - {category: Conditionals, name: Negated Conditionals, token: UNLESS, value: unless, values: [unless, except if, except when]}
   - {category: Conditionals, name: Alternative, token: OTHERWISE, value: otherwise, values: [otherwise, else, or else, if not]}
   # after a choice of two ("… turn left; if not, turn right if you can; if neither, move forward"):
