@@ -795,20 +795,16 @@ def _if_so_after_its_test(terms: list[KeyTerm]) -> list[KeyTerm]:
         # (an action after a separator is the branch already: a `can` test's own verb is not)
         if head is None or any(terms[j - 1].type in ("COMMA", "AND") and _action_at(terms, j) for j in range(head + 1, k)):
             continue
-        before = k - 1 if terms[k - 1].type == "AND" else k  # "…, and if so, stop"
+        test = terms[:k - 1] if terms[k - 1].type == "AND" else terms[:k]  # "…, and if so, stop"
         after = k + 2 if terms[k + 1:k + 2] and terms[k + 1].type == "COMMA" else k + 1
-        separator = [t for t in terms[before:k] if t.type == "COMMA"] or \
-            [KeyTerm("COMMA", ",", term.span, term.text)]
-        rest = terms[:before]
-        if rest and rest[-1].type == "COMMA":
-            separator = []
-        return rest + separator + _if_so_after_its_test(terms[after:])
+        comma = [] if test[-1].type == "COMMA" else [KeyTerm("COMMA", ",", term.span, term.text)]
+        return test + comma + _if_so_after_its_test(terms[after:])
     return terms
 
 
 # each reading and the terms it starts from, in the order they apply
-_READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_search_by, {"SEARCH_BY"}), (_if_not, {"IF", "UNLESS"}), (_if_so_after_its_test, {"ALSO"}),
-             (_repeat_until, {"REPEAT", "KEEP"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
+_READINGS = ((_compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_search_by, {"SEARCH_BY"}), (_if_not, {"IF", "UNLESS"}),
+             (_if_so_after_its_test, {"ALSO"}), (_repeat_until, {"REPEAT", "KEEP"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
              (_count_first, {"COUNT"}), (_count_after_a_comma, {"COUNT"}), (_between, {"BETWEEN"}),
              (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}),
              (_not_hit, {"HIT"}), (_prohibition, {"NOT"}), (_avoid_after_a_drive, {"AVOID"}),

@@ -344,9 +344,8 @@ def mixed_indentation(found: list[Sentence], source: Source) -> list[Diagnostic]
             block = []
             continue
         for above, other in block:
-            orders = {(len(leading.expandtabs(width)) > len(other.expandtabs(width))) -
-                      (len(leading.expandtabs(width)) < len(other.expandtabs(width))) for width in _TAB_WIDTHS}
-            if len(orders) > 1:
+            depths = [(len(leading.expandtabs(width)), len(other.expandtabs(width))) for width in _TAB_WIDTHS]
+            if len({(mine > theirs) - (mine < theirs) for mine, theirs in depths}) > 1:
                 errors.append(fail("E228", f"this line's indentation mixes tabs and spaces against line {above}'s: "
                                    "whether it is nested under it, level with it or out of it depends on how wide "
                                    "the editor shows a tab", source.span(line_start, line_start + len(leading)),
