@@ -109,7 +109,8 @@ class _Assembler:
                     "E203", f"missing information: `{_describe(head)}` has no action to run", head.span,
                     _REPEAT_WHAT if head.kind == "repeat" else
                     "put the actions after a comma in the same sentence, e.g. `if …, turn the car left`, or "
-                    "on lines indented under a line that ends with a colon"))
+                    "on lines indented under a line that ends with a colon" +
+                    (", or in the next sentence after `If so,`" if head.kind in ("if", "elif") else "")))
         if any(not body for _, body in frame.branches):
             return None
         last = frame.branches[-1][1][-1]
