@@ -37,8 +37,12 @@ _SENTENCE_END = re.compile(r"[!?]|\.(?!\d)")  # a full stop, not a decimal point
 _EMPHASIS = re.compile(r"[.!*_\"'”’)]+")
 # "1. move forward", "2) turn left", "(3) stop", "Step 3: stop", "a. stop", "(b) stop", "- stop", "* stop",
 # and in bold as a chat writes them ("**Step 3:** stop", "**2.** turn left"): a list marker is not part of the step
-_STEP = r"(?:\*\*|__)?(?i:step)\s+(\d{1,3})\s*[.):](?:\*\*|__)?"
-_LIST_MARKER = re.compile(rf"(?:{_STEP}|(?:\*\*|__)?(\d{{1,3}})[.)](?:\*\*|__)?|\((\d{{1,3}})\)|\(?[A-Za-z][.)]|[-*•])\s+")
+# also "Step one:", "Step 2 -", "1 - stop", "1: stop", "1.) stop", "ii. stop" (a dash or colon after a number
+# at a line's start is a list's, as editors and chats write them)
+_STEP = (r"(?:\*\*|__)?(?i:step)\s+(?:(\d{1,3})|(?i:one|two|three|four|five|six|seven|eight|nine|ten))"
+         r"\s*(?:[.):]|[-–—](?=\s))(?:\*\*|__)?")
+_LIST_MARKER = re.compile(rf"(?:{_STEP}|(?:\*\*|__)?(\d{{1,3}})(?:\.\)|[.)]|\s?[-–—:](?=\s))(?:\*\*|__)?|\((\d{{1,3}})\)"
+                          r"|\(?[A-Za-z][.)]|(?i:[ivx]{2,4})[.)]|[-*•])\s+")
 _STEP_MARKER = re.compile(rf"{_STEP}\s+")  # also after a full stop on its line ("… forward. Step 2: turn right.")
 
 
@@ -48,6 +52,7 @@ _RULE_OR_FENCE = re.compile(r"\s*(?:([-*_=])(?:\s*\1){2,}|(?:```|~~~)[\w+-]*)\s*
 # what starts a comment in other languages: nlgraph would read the comment as instructions
 _FOREIGN_COMMENT = re.compile(r"//|/\*|<!--|(?:^|(?<=\s))--+(?=\s|$)")
 _FOREIGN_LINE_COMMENT = re.compile(r"\s*([;%])")
+_NUMBERED_COMMENT = re.compile(r"\s*(#(\d{1,3})[.):]?)\s+[A-Za-z]")
 
 
 def _step_number(marker: re.Match) -> str | None:
@@ -180,6 +185,14 @@ def foreign_comments(source: Source) -> list[Diagnostic]:
     found = []
     for line_start, raw, comment in _lines(source.text):
         line = raw[:comment] if comment >= 0 else raw
+        numbered = _NUMBERED_COMMENT.match(raw) if comment >= 0 and not line.strip() else None
+        if numbered:  # "#1 move forward": a step numbered as a chat numbers it, which `#` makes a comment
+            at = line_start + numbered.start(1)
+            found.append(fail("E227", f"`{numbered.group(1)}` numbers a step, but `#` starts a comment: nlgraph "
+                              "would skip the whole line", source.span(at, at + len(numbered.group(1))),
+                              f"number the step as `{numbered.group(2)}.`; to keep the line a comment, put a space "
+                              f"after `#` (`# {numbered.group(2)} …`)"))
+            continue
         if _RULE_OR_FENCE.fullmatch(line):
             continue
         match = _FOREIGN_COMMENT.search(line) or _FOREIGN_LINE_COMMENT.match(line)
