@@ -66,7 +66,7 @@ terms:
   - {category: Magnitudes, name: At Least, token: ATLEAST, value: greater_equal, values: [at least, at or above, at or over, no less than, not less than, greater than or equal to, greater than or equal, more than or equal to, greater or equal to, equal to or greater than, equal to or more than, greater than or equals]}
   - {category: Magnitudes, name: At Most, token: ATMOST, value: less_equal, values: [at most, at or below, at or under, no more than, not more than, within, less than or equal to, less than or equal, equal to or less than, less or equal to, smaller than or equal to, less than or equals]}
   - {category: Magnitudes, name: Than, token: THAN, values: [than, as]}
-  # "between 10 and 20 inches": at least the one and at most the other (nlgraph/grammar/rewrite.py)
+  # "between 10 and 20 inches": at least the one and at most the other (nlgraph/grammar/amounts.py)
   - {category: Magnitudes, name: Between, token: BETWEEN, values: [between]}
   # a reading that moves past a number: "if the left distance exceeds 30 inches", "… drops below 20 inches"
   - {category: Magnitudes, name: Rising past, tokens: [IS, GREATER, THAN], values: [exceeds, exceed, goes above, go above, goes over, go over, gets above, get above, rises above, rise above, climbs above, climb above]}

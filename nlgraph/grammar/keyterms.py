@@ -12,7 +12,8 @@ from dataclasses import dataclass
 from nlgraph.diagnostics import Source, Span
 from nlgraph.grammar.lexicon import Lexicon
 from nlgraph.grammar.going_on import Going, ends_going, kept_going, kept_together
-from nlgraph.grammar.rewrite import NOT_A_COMPOUND_HELP, UNIT_TYPES, rewrite
+from nlgraph.grammar.amounts import NOT_A_COMPOUND_HELP, UNIT_TYPES
+from nlgraph.grammar.rewrite import rewrite
 from nlgraph.grammar.sentences import Sentence
 from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, HEADING_MOTIONS, REFUSED, UNKNOWN, KeyTerm
 from nlgraph.grammar.words import words_of
