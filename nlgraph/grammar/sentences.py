@@ -344,19 +344,23 @@ def mixed_indentation(found: list[Sentence], source: Source) -> list[Diagnostic]
     """E228 for a line whose indentation, against an indented line above it in the same block,
     mixes tabs and spaces so that which is deeper (or whether they are level) depends on the tab
     width: `\tif D:` over `        turn left` is the `if`'s body at a tab of 8 and after it at 4."""
-    errors = []
-    block: list[tuple[int, str]] = []  # (line number, leading whitespace) since the last unindented line
+    errors: list[Diagnostic] = []
+    if "\t" not in source.text:
+        return errors  # spaces alone nest one way in every editor
+    block: dict[str, int] = {}  # each indentation since the last unindented line: the first line with it
+    last_line = 0
     for sentence in found:
-        line_start = source.text.rfind("\n", 0, sentence.span.start) + 1
+        number = sentence.span.line
+        line_start = sentence.span.start - (sentence.span.column - 1)
         line = source.text[line_start:sentence.span.start]
         leading = line[: len(line) - len(line.lstrip(" \t"))]
-        number = source.text.count("\n", 0, line_start) + 1
-        if block and block[-1][0] == number:
+        if number == last_line:
             continue  # a second sentence on the line
+        last_line = number
         if not leading:
-            block = []
+            block = {}
             continue
-        for above, other in block:
+        for other, above in block.items():
             depths = [(len(leading.expandtabs(width)), len(other.expandtabs(width))) for width in _TAB_WIDTHS]
             if len({(mine > theirs) - (mine < theirs) for mine, theirs in depths}) > 1:
                 errors.append(fail("E228", f"this line's indentation mixes tabs and spaces against line {above}'s: "
@@ -364,7 +368,7 @@ def mixed_indentation(found: list[Sentence], source: Source) -> list[Diagnostic]
                                    "the editor shows a tab", source.span(line_start, line_start + len(leading)),
                                    "indent every line of the block with spaces only, or with tabs only"))
                 break
-        block.append((number, leading))
+        block.setdefault(leading, number)
     return errors
 
 
