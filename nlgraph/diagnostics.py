@@ -126,6 +126,9 @@ def printable(text: str) -> str:
     return text.translate(_CONTROL) if _HAS_CONTROL.search(text) else text
 
 
+_TAB = "    "
+
+
 def _excerpt(line: str, column: int, width: int) -> tuple[str, int, int]:
     """(shown text, caret column, caret width): the line, or a window of it around the span."""
     if len(line) <= WINDOW:
@@ -154,7 +157,10 @@ def render(diagnostic: Diagnostic, source: Source | None) -> str:
         text = source.line_text(span.line)
         if span.column <= len(text) + 1:
             width = (span.end_column - span.column) if span.end_line == span.line else len(text) - span.column + 1
-            shown, column, width = _excerpt(text, span.column, max(1, width))
+            # a tab shows as four spaces, as rustc shows it: a terminal's own tab width would put the caret elsewhere
+            before, inside = text[:span.column - 1], text[span.column - 1:span.column - 1 + width]
+            column, width = len(before.replace("\t", _TAB)) + 1, len(inside.replace("\t", _TAB))
+            shown, column, width = _excerpt(text.replace("\t", _TAB), column, max(1, width))
             gutter = str(span.line)
             pad = " " * len(gutter)
             out.append(f"{pad} |")

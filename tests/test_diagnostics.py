@@ -68,6 +68,16 @@ def test_every_error_is_located_and_has_help():
             assert d.help, (name, d.code)
 
 
+@pytest.mark.parametrize("indent", ["\t", "\t\t", "  \t", "\t "])
+def test_the_caret_stands_under_the_word_on_a_line_indented_with_tabs(indent):
+    text = f"if the car can turn left:\n{indent}turn the car purple\n"
+    out = rendered(text).splitlines()
+    shown = next(line for line in out if line.startswith("2 | "))
+    caret = out[out.index(shown) + 1]
+    assert "\t" not in shown + caret  # a terminal's tab width would move the caret off the word
+    assert shown[caret.index("^"):].startswith("purple")
+
+
 def test_a_typo_still_compiles():
     result = compile_mission("move foward for 2 seconds")
     assert result.ok and result.instructions[0]["movement"]["direction"] == "forward"
