@@ -177,6 +177,7 @@ terms:
   - {category: Refused, name: Around an obstacle, token: REFUSED, value: "nlgraph plans no path around an obstacle: `avoid the wall` turns toward the side with more room (thesis table 4.1) and stops there; to pass it, say the steps, e.g. `avoid the wall, move forward 2 feet, turn right`", values: [go around, goes around, drive around, drives around, move around, moves around, get around, gets around, navigate around, steer around, get past, go past, drive past, move past]}
   - {category: Refused, name: Contraction without its apostrophe, token: REFUSED, value: "a `not` written without its apostrophe (`cant`, `dont`, `isnt`): write `can't`, `don't`, `isn't` or the words in full (`cannot`, `do not`, `is not`); nlgraph does not guess it, as read without its `not` it would test the opposite", values: [cant, dont, doesnt, isnt, arent, wont, couldnt, shouldnt, wasnt, werent, hasnt, havent]}
   - {category: Refused, name: Ball of another colour, token: REFUSED, value: "the ball tracking node finds the orange ball of the thesis's missions only (docs/sim.md), so a ball of another colour is never seen: write `the orange ball` or `the ball`", values: [red ball, green ball, blue ball, yellow ball, white ball, black ball, purple ball, pink ball, brown ball, grey ball, gray ball, violet ball, tennis ball]}
+  - {category: Refused, name: Out of order, token: REFUSED, value: "nlgraph runs the actions in the order they are written: say them in the order they happen, e.g. `move forward for 2 seconds, then turn left`", values: [before, beforehand, prior to, having, but first]}
   - {category: Refused, name: Again, token: REFUSED, value: "write the action out again, or say how many times: `turn left twice`, `repeat 3 times, move forward 1 foot, turn left`", values: [again]}
 
   # ---- What was just measured: resolved like `it` (nlgraph/grammar/keyterms.py), an error where it cannot be
@@ -190,7 +191,7 @@ terms:
   # ---- Connectives
   - {category: Connectives, name: Comma, token: COMMA, values: [",", ";", ":"]}
   - {category: Connectives, name: As, token: AS, values: [as, in]}  # "store the left distance as (in) the measurement value"
-  - {category: Connectives, name: And, token: AND, values: [and, "&", then, and then, "& then", after that, and after that, next, and next, afterwards, and afterwards, after this, followed by, when that is done, once that is done, when this is done, once this is done, when that's done, once that's done, when done, once done, when finished, once finished, when that is finished, once that is finished,
+  - {category: Connectives, name: And, token: AND, values: [and, "&", then, and then, "& then", after that, and after that, next, and next, afterwards, and afterwards, after this, after which, followed by, when that is done, once that is done, when this is done, once this is done, when that's done, once that's done, when done, once done, when finished, once finished, when that is finished, once that is finished,
     # "continue by turning left" says what comes next, not to keep turning (`continue` alone is `keep`)
     continue by, continuing by, carry on by, go on by, proceed by]}
   - {category: Connectives, name: Or, token: OR, values: [or]}

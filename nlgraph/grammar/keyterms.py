@@ -218,6 +218,18 @@ def _uncontracted(words: list) -> list:
     return out
 
 
+# ways to say `again`: "turn left once more", "move forward 2 feet one more time"
+_AGAIN_PHRASES = (("again",), ("once", "more"), ("one", "more", "time"))
+
+
+def _again_phrase(words, i: int) -> int:
+    """How many words from words[i] say `again` (0 when they do not)."""
+    for phrase in _AGAIN_PHRASES:
+        if tuple(w for w, _, _ in words[i:i + len(phrase)]) == phrase:
+            return len(phrase)
+    return 0
+
+
 def _again_adds_nothing(terms: list[KeyTerm], words, i: int) -> bool:
     """`again` right after an action says only that it happened before ("then turn left again").
     After a comma or `and` ("…, and again", "do that again") or as "again and again" it asks for
@@ -298,7 +310,8 @@ def _last_condition(terms: list[KeyTerm]) -> int | None:
 NOTHING_BEFORE = Before()  # a paragraph's first sentence (frozen, so one is enough)
 
 
-def _again_without_amount(terms: list[KeyTerm], words, i: int, bare_before: frozenset[str]) -> str | None:
+def _again_without_amount(terms: list[KeyTerm], words, i: int, bare_before: frozenset[str],
+                          written: str = "again") -> str | None:
     """`move forward again` or `turn left again` with no amount of its own asks for the motion
     as it was the time before (`Move forward 10 inches. Turn left. Move forward again.`), which
     nlgraph does not look back for: a bare motion would drive on with no end or turn the default
@@ -315,7 +328,7 @@ def _again_without_amount(terms: list[KeyTerm], words, i: int, bare_before: froz
     said = " ".join(t.text for t in terms[verb:]).lower()
     amount = "what angle, e.g. `{} 45 degrees again`" if terms[verb].type == "TURN" else \
         "how far or how long, e.g. `{} 10 inches again` or `{} for 2 seconds again`"
-    return (f"`again` after `{said}` asks for it as it was the time before, and nlgraph does not look back "
+    return (f"`{written}` after `{said}` asks for it as it was the time before, and nlgraph does not look back "
             f"for it: say {amount.format(said, said)}")
 
 
@@ -586,6 +599,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             continue
         number = _read_number(words, i) if first[0].isdigit() or first[0] in "-." or first in _NUMBER_WORDS \
             or first == "a" and words[i + 1:i + 2] and words[i + 1][0] == "hundred" else None
+        if number is not None and first == "one" and _again_phrase(words, i):
+            number = None  # "one more time": `again`
         if number is not None:
             value, j = number
             span = span_of(words[i][1], words[j - 1][2])
@@ -627,11 +642,15 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         if word == "away" and terms and terms[-1].type == "INCHES":  # "20 inches away": how far, not where
             i += 1
             continue
-        if word == "again" and _again_adds_nothing(terms, words, i):  # "turn left 90 degrees again": one more turn
-            refusal = _again_without_amount(terms, words, i, before.bare_motions)
+        said_again = _again_phrase(words, i)
+        if said_again and _again_adds_nothing(terms, words, i + said_again - 1):  # "turn left 90 degrees again"
+            last = i + said_again - 1
+            span = span_of(start, words[last][2])
+            written = source.text[span.start:span.end]
+            refusal = _again_without_amount(terms, words, last, before.bare_motions, " ".join(written.lower().split()))
             if refusal:
-                terms.append(KeyTerm(REFUSED, refusal, span_of(start, end), word))
-            i += 1
+                terms.append(KeyTerm(REFUSED, refusal, span, written))
+            i += said_again
             continue
         if word == "another" and terms and i + 1 < len(words) and _read_number(words, i + 1) is not None:
             i += 1  # "move forward for another 2 seconds": 2 seconds more, as without it
