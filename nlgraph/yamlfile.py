@@ -6,6 +6,7 @@ values its constructors cannot build (`!!float abc`)."""
 from __future__ import annotations
 
 import difflib
+import re
 
 import yaml
 from yaml.composer import ComposerError
@@ -77,6 +78,9 @@ def _construct_sequence(loader, node):
     return items
 
 
+# `1e3` is a number to a user (and to YAML 1.2); PyYAML's YAML 1.1 reads it as text unless written `1.0e+3`
+_LineLoader.add_implicit_resolver("tag:yaml.org,2002:float", re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)[eE][-+]?[0-9]+$"),
+                                  list("-+0123456789."))
 _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _construct_sequence)
 

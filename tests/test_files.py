@@ -59,6 +59,8 @@ ROOM = "walls:\n  - [0, 0, 200, 0]\n  - [0, 0, 0, 200]\n"
     (ROOM + "ball: {x: 2, y: 90}\nstart: {x: 50, y: 50}\n", "ball at (2, 90) (radius 4 in) is inside or against the wall"),
     (ROOM + "boxes: [{x: 80, y: 80, width: 20, height: 20}]\nball: {x: 90, y: 90}\nstart: {x: 50, y: 50}\n",
      "inside or against a box"),
+    (ROOM + "ball: {x: 50, y: 58}\nstart: {x: 50, y: 50, heading: 90}\n", "touches the rover at its start (50, 50)"),
+    (ROOM + "ball: {x: 58, y: 50}\nstart: {x: 50, y: 50, heading: 0}\n", "touches the rover at its start"),
 ])
 def test_world_file_mistakes(text, words):
     with pytest.raises(CompileError) as error:
@@ -180,3 +182,15 @@ def test_a_world_line_that_names_no_world_is_an_error_at_the_line(tmp_path, caps
     (tmp_path / "mine.yaml").write_text((ROOT / "nlgraph" / "sim" / "worlds" / "open.yaml").read_text())
     (tmp_path / "m.txt").write_text("# world: mine.yaml\nturn left\n")
     assert main(["run", str(tmp_path / "m.txt")]) == 0
+
+
+def test_a_ball_just_clear_of_the_rovers_side_is_a_world():
+    # the rover is 10 in long and 7 wide: beside it (heading north) a ball 8 in east is clear, ahead 8 in is not
+    beside = parse_world(ROOM + "ball: {x: 58, y: 50}\nstart: {x: 50, y: 50, heading: 90}\n", "w.yaml")
+    assert beside.ball is not None and beside.ball.x == 58
+
+
+def test_a_number_in_exponent_form_is_a_number():
+    # PyYAML (YAML 1.1) reads `2e2` as the string '2e2'; a user means 200, as YAML 1.2 does
+    world = parse_world("walls:\n  - [0, 0, 2e2, 0]\nstart: {x: 5e1, y: 50}\n", "w.yaml")
+    assert world.walls[0].x2 == 200 and world.start.x == 50

@@ -231,7 +231,7 @@ def parse_world(text: str, path: str) -> World:
     turning_radius = _rover(data, path, top)
     _check_start(pose, walls, boxes, thickness, path, _line(start, top))
     if ball is not None:
-        _check_ball(ball, walls, boxes, thickness, path, _line(data["ball"], top))
+        _check_ball(ball, pose, walls, boxes, thickness, path, _line(data["ball"], top))
     return World(str(data.get("name") or Path(path).stem), str(data.get("description", "")).strip(),
                  tuple(walls), tuple(boxes), ball, pose, goal, thickness, turning_radius)
 
@@ -255,6 +255,7 @@ def _rover(data: dict, path: str, top: int) -> float | None:
 
 
 START_CLEARANCE = 3.5  # inches: half the rover's width must fit between its centre and any wall
+ROVER_LENGTH, ROVER_WIDTH = 10.0, 7.0  # inches: the rover's footprint (physics.RoverSpec's defaults)
 
 
 def _overlapped(x: float, y: float, clearance: float, walls, boxes, thickness: float) -> str | None:
@@ -279,13 +280,28 @@ def _check_start(pose: Pose, walls, boxes, thickness: float, path: str, line: in
                        "move the start away from " + ("the box" if hit == "a box" else "the wall"))
 
 
-def _check_ball(ball: Ball, walls, boxes, thickness: float, path: str, line: int) -> None:
+def _check_ball(ball: Ball, start: Pose, walls, boxes, thickness: float, path: str, line: int) -> None:
     """The ball must lie clear of the walls and boxes: one half inside a wall would be seen by the
     camera as half a ball, and reached where no rover can go."""
     hit = _overlapped(ball.x, ball.y, ball.radius, walls, boxes, thickness)
     if hit:
         raise _problem(path, line, f"the ball at ({ball.x:g}, {ball.y:g}) (radius {ball.radius:g} in) is inside or "
                        f"against {hit}", "move the ball into open floor, at least its radius from every wall")
+    if _under_the_rover(ball, start):
+        raise _problem(path, line, f"the ball at ({ball.x:g}, {ball.y:g}) (radius {ball.radius:g} in) touches the "
+                       f"rover at its start ({start.x:g}, {start.y:g}): the run would begin with a collision",
+                       "move the ball or the start: the rover is a 10 x 7 in box centred on the start")
+
+
+def _under_the_rover(ball: Ball, start: Pose) -> bool:
+    """Whether the ball overlaps the rover's footprint (a 10 x 7 in box turned to the start's heading)."""
+    heading = math.radians(start.heading)
+    dx, dy = ball.x - start.x, ball.y - start.y
+    along = dx * math.cos(heading) + dy * math.sin(heading)
+    across = -dx * math.sin(heading) + dy * math.cos(heading)
+    nearest_along = max(-ROVER_LENGTH / 2, min(ROVER_LENGTH / 2, along))
+    nearest_across = max(-ROVER_WIDTH / 2, min(ROVER_WIDTH / 2, across))
+    return math.hypot(along - nearest_along, across - nearest_across) < ball.radius
 
 
 def builtin_worlds() -> list[str]:
