@@ -14,6 +14,7 @@ from typing import Protocol
 
 import numpy as np
 
+from nlgraph.gcpause import paused_gc
 from nlgraph.instruction import InstructionLike
 from nlgraph.kinds import Outcome
 from nlgraph.sim.broker import MessageBroker
@@ -328,6 +329,7 @@ class Simulation:
         return result
 
 
+@paused_gc
 def simulate(instructions: Sequence[InstructionLike], world: World, seed: int = 0, max_time: float | None = None,
              spec: RoverSpec | None = None, record_trace: bool = True, progress=None,
              cull_camera: bool = True, observer: Observer | None = None) -> SimResult:
