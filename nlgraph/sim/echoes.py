@@ -30,14 +30,20 @@ NEAR_IN_A_TURN = 20.0  # inches: nearer echoes heard turning in place are kept (
 # last ping leaves at its cone's edges, which no ping of the drive after it covers, stopped turns to come)
 
 
-def _sees_through(ping: tuple[float, float, float, float, float], px: float, py: float) -> bool:
-    """Whether a ping (sensor x, y, cos, sin of its facing, reading) would have answered nearer
-    than its reading had something stood at (px, py): the point lies in its cone, nearer."""
-    x, y, c, s, reading = ping
-    dx, dy = px - x, py - y
-    ahead = dx * c + dy * s
-    return ahead > 0 and math.hypot(dx, dy) < reading - SEEN_THROUGH \
-        and abs(math.atan2(-dx * s + dy * c, ahead)) <= math.radians(HALF_CONE)
+_HALF_CONE_RADIANS = math.radians(HALF_CONE)
+
+
+def _seen_through(pings, px: float, py: float) -> bool:
+    """Whether any of these pings (sensor x, y, cos, sin of its facing, reading) would have answered
+    nearer than its reading had something stood at (px, py): the point lies in its cone, nearer.
+    (One loop rather than a call per ping: the memory tests thousands of points and pings a run.)"""
+    for x, y, c, s, reading in pings:
+        dx, dy = px - x, py - y
+        ahead = dx * c + dy * s
+        if ahead > 0 and math.hypot(dx, dy) < reading - SEEN_THROUGH \
+                and abs(math.atan2(-dx * s + dy * c, ahead)) <= _HALF_CONE_RADIANS:
+            return True
+    return False
 
 
 class EchoMemory:
@@ -66,14 +72,16 @@ class EchoMemory:
         while pings and (odometer - pings[0][1] > KEEP_TRAVEL or turned - pings[0][2] > KEEP_TURN):
             pings.popleft()
         if self.points:
+            this_ping = (ping,)
             self.points = [point for point in self.points if odometer - point[2] <= KEEP_TRAVEL
-                           and turned - point[3] <= KEEP_TURN and not _sees_through(ping, point[0], point[1])]
+                           and turned - point[3] <= KEEP_TURN and not _seen_through(this_ping, point[0], point[1])]
         if reading < near:
-            half = math.radians(HALF_CONE)
+            half = _HALF_CONE_RADIANS
+            earlier = [earlier for earlier, _, _ in self.pings]
             for k in range(ARC_POINTS):
                 b = a + half * (2 * k / (ARC_POINTS - 1) - 1)
                 px, py = x + reading * math.cos(b), y + reading * math.sin(b)
-                if not any(_sees_through(earlier, px, py) for earlier, _, _ in self.pings):
+                if not _seen_through(earlier, px, py):
                     self.points.append((px, py, odometer, turned))
         self.pings.append((ping, odometer, turned))
 
