@@ -37,7 +37,7 @@ CASES = {
     "repeat_this": "move forward 2 feet and turn left. repeat this 3 times.",
     "sideways": "move the car to the left for 2 seconds",
     "while_moving": "turn left while moving forward",
-    "after_an_action": "after you turn right, move forward 2 feet",
+    "after_an_action": "turn left and stop after you turn right",
     "pan_until": "pan the camera left until you see the ball",
     "otherwise_in_the_if_body": "if you see the ball:\n  stop\n  otherwise:\n    turn left\n",
     "tabs_and_spaces": "if you see the ball:\n\tif the front distance is less than 10 inches:\n\t\tstop\n        turn left\n",

@@ -142,6 +142,7 @@ def test_a_meaningful_word_is_never_dropped(text, word, where):
 
 @settings(max_examples=400, deadline=None)
 @given(st.sampled_from(ACCEPTED + REJECTED), st.sampled_from(ACCEPTED + REJECTED), st.sampled_from(["\n", ". ", " "]))
+@example(("a", "move forward for 2 seconds\n"), ("b", "Step one: turn left.\nStep 2 - stop.\n"), ". ")  # TypeError once
 def test_any_two_cases_in_a_row_compile_or_fail_with_located_help(first, second, between):
     """Each case read after another (a sentence before a broken one, one running into the next)
     compiles or fails with errors that say how to fix them, never an internal error: `move

@@ -658,6 +658,52 @@ def _if_so_after_its_test(terms: list[KeyTerm]) -> list[KeyTerm]:
     return terms
 
 
+_ORDER_HELP = ("nlgraph runs the actions in the order they are written: say them in the order they happen, e.g. "
+               "`move forward for 2 seconds, then turn left`")
+_WHICH_ACTION_HELP = ("`{word}` here may be for the {which} action alone or for all of them: write the steps in the order "
+                      "they happen, e.g. `move forward for 2 seconds, then turn left and stop`")
+_NOT_IN_AN_ORDERED_PART = CONDITION_WORDS | {"OTHERWISE", "ALSO", "REPEAT", "COUNT", "TIMES", "KEEP", "REFUSED"}
+
+
+def _one_action(part: list[KeyTerm]) -> bool:
+    """Whether these terms are a single action: no second one joined by a comma or `and`."""
+    return not any(t.type in ("COMMA", "AND") and _action_at(part, k + 1) for k, t in enumerate(part))
+
+
+def _in_the_order_they_happen(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"After moving forward for 2 seconds, turn left", "Turn left after you move forward 2 feet",
+    "Before turning left, move forward 2 feet", "Move forward before turning left": the actions in
+    the order they happen, joined by `then`. Read only around plain actions (no condition, count or
+    branch in either part), and where a reordered part is one action: in "Turn left and stop after
+    moving forward" the `after` may belong to the stop alone. Anything else is an error that says to
+    write the steps in order."""
+    marks = [k for k, t in enumerate(terms) if t.type == "BEFORE" or t.type == "WHEN" and t.text.lower() == "after"]
+    if len(marks) == 1 and _action_at(terms, marks[0] + 1):
+        k = marks[0]
+        word = terms[k]
+        then = KeyTerm("AND", "then", word.span, word.text)
+        after = word.type == "WHEN"
+        if k == 0:
+            comma = next((j for j, t in enumerate(terms) if t.type == "COMMA"), None)
+            said, main = (terms[1:comma], terms[comma + 1:]) if comma else ([], [])
+            first, last = (said, main) if after else (main, said)
+            reordered = not after
+        else:
+            main, said = terms[:k], terms[k + 1:]
+            if main and main[-1].type == "COMMA":
+                main = main[:-1]
+            first, last = (said, main) if after else (main, said)
+            reordered = after
+        parts_plain = first and last and _action_at(first, 0) and _action_at(last, 0) and \
+            not _NOT_IN_AN_ORDERED_PART & {t.type for t in first + last}
+        if parts_plain and (not reordered or _one_action(main)):
+            return [*first, then, *last]
+        help = _ORDER_HELP if not parts_plain else \
+            _WHICH_ACTION_HELP.format(word=word.text.lower(), which="first" if k == 0 else "last")
+        return [*terms[:k], KeyTerm(REFUSED, help, word.span, word.text), *terms[k + 1:]]
+    return [KeyTerm(REFUSED, _ORDER_HELP, t.span, t.text) if t.type == "BEFORE" else t for t in terms]
+
+
 # each reading and the terms it starts from, in the order they apply
 _READINGS = ((compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_search_by, {"SEARCH_BY"}), (_if_not, {"IF", "UNLESS"}),
              (_if_so_after_its_test, {"ALSO"}), (_repeat_until, {"REPEAT", "KEEP"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
@@ -668,4 +714,4 @@ _READINGS = ((compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_sea
              (_stop_at_a_distance, {"STOP"}), (_stop_when_after_a_motion, {"STOP"}), (or_more, {"OR"}),
              (_condition_or_time, {"OR", "ELAPSED"}), (_amount_or_condition, {"OR"}), (_whichever_first, {"FIRST_OF"}),
              (shared_unit, {"AND", "OR"}),
-             (_assignment, {"EQUAL", "IS"}))
+             (_assignment, {"EQUAL", "IS"}), (_in_the_order_they_happen, {"BEFORE", "WHEN"}))

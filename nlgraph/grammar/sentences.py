@@ -39,7 +39,7 @@ _EMPHASIS = re.compile(r"[.!*_\"'”’)]+")
 # and in bold as a chat writes them ("**Step 3:** stop", "**2.** turn left"): a list marker is not part of the step
 # also "Step one:", "Step 2 -", "1 - stop", "1: stop", "1.) stop", "ii. stop" (a dash or colon after a number
 # at a line's start is a list's, as editors and chats write them)
-_STEP = (r"(?:\*\*|__)?(?i:step)\s+(?:(\d{1,3})|(?i:one|two|three|four|five|six|seven|eight|nine|ten))"
+_STEP = (r"(?:\*\*|__)?(?i:step)\s+(?:(\d{1,3})|((?i:one|two|three|four|five|six|seven|eight|nine|ten)))"
          r"\s*(?:[.):]|[-–—](?=\s))(?:\*\*|__)?")
 _LIST_MARKER = re.compile(rf"(?:{_STEP}|(?:\*\*|__)?(\d{{1,3}})(?:\.\)|[.)]|\s?[-–—:](?=\s))(?:\*\*|__)?|\((\d{{1,3}})\)"
                           r"|\(?[A-Za-z][.)]|(?i:[ivx]{2,4})[.)]|[-*•])\s+")
@@ -55,9 +55,18 @@ _FOREIGN_LINE_COMMENT = re.compile(r"\s*([;%])")
 _NUMBERED_COMMENT = re.compile(r"\s*(#(\d{1,3})[.):]?)\s+[A-Za-z]")
 
 
-def _step_number(marker: re.Match) -> str | None:
-    """The digits of a numbered step's marker; None for a bullet or a letter."""
-    return marker.group(1) or marker.group(2) or marker.group(3)
+_STEP_WORDS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
+
+
+def _step_number(marker: re.Match) -> tuple[int, int, int] | None:
+    """A numbered step marker's number and where it is written in the match's string (`Step 2`,
+    `Step two`, `2.`, `(2)`); None for a bullet or a letter."""
+    for group in range(1, (marker.lastindex or 0) + 1):
+        said = marker.group(group)
+        if said:
+            number = int(said) if said.isdigit() else _STEP_WORDS.index(said.lower()) + 1
+            return number, marker.start(group), marker.end(group)
+    return None
 
 
 @lru_cache(maxsize=1)
@@ -218,24 +227,26 @@ def list_numbering(source: Source) -> list[Diagnostic]:
         stripped = content.strip()
         if not stripped:
             continue  # a blank or comment line does not end a list
-        marker = _LIST_MARKER.match(stripped)
-        digits = _step_number(marker) if marker else None
-        steps = []  # (its digits, where they are, where its marker starts, where its text starts)
-        if marker is None or digits is None:
+        first = len(raw) - len(raw.lstrip())
+        marker = _LIST_MARKER.match(raw, first)
+        numbered = _step_number(marker) if marker else None
+        steps = []  # (its number, where it is written, where its marker starts, where its text starts)
+        if marker is None or numbered is None:
             previous = None
         else:
-            first = len(raw) - len(raw.lstrip())
-            steps.append((digits, raw.index(digits, first), first, first + marker.end()))
-        steps += [(inner.group(1), inner.start(1), inner.start(), inner.end()) for inner in _STEP_MARKER.finditer(content)
-                  if content[:inner.start()].rstrip().endswith((".", "!", "?"))]  # "… forward. Step 2: turn right."
-        for k, (number, at, _, text_start) in enumerate(steps):
+            steps.append((numbered[0], numbered[1:], first, marker.end()))
+        for inner in _STEP_MARKER.finditer(content):
+            inner_number = _step_number(inner)
+            if inner_number and content[:inner.start()].rstrip().endswith((".", "!", "?")):  # "… forward. Step 2: turn right."
+                steps.append((inner_number[0], inner_number[1:], inner.start(), inner.end()))
+        for k, (number, (at, end), _, text_start) in enumerate(steps):
             text = content[text_start:steps[k + 1][2] if k + 1 < len(steps) else len(content)].strip()
-            if previous is not None and int(number) < previous[0]:
+            if previous is not None and number < previous[0]:
                 found.append(fail("E218", f"step {number} comes after step {previous[0]}: nlgraph runs the steps in "
                                           "the order they are written, not in the order of their numbers",
-                                  source.span(line_start + at, line_start + at + len(number)),
+                                  source.span(line_start + at, line_start + end),
                                   f"renumber the steps, or move this one before step {previous[0]} (`{previous[1]}`)"))
-            previous = (int(number), text)
+            previous = (number, text)
     return found
 
 
