@@ -218,6 +218,7 @@ def _uncontracted(words: list) -> list:
     return out
 
 
+_INSIDE_AN_AMOUNT = frozenset({"NUMBER", "FOR", "TO", "FROM", "THAN"})
 # ways to say `again`: "turn left once more", "move forward 2 feet one more time"
 _AGAIN_PHRASES = (("again",), ("once", "more"), ("one", "more", "time"))
 
@@ -234,8 +235,8 @@ def _again_adds_nothing(terms: list[KeyTerm], words, i: int) -> bool:
     """`again` right after an action says only that it happened before ("then turn left again").
     After a comma or `and` ("…, and again", "do that again") or as "again and again" it asks for
     a repetition nlgraph would have to guess: then it is an unknown word, an error."""
-    if not terms or terms[-1].type in ("COMMA", "AND"):
-        return False
+    if not terms or terms[-1].type in ("COMMA", "AND") or terms[-1].type in _INSIDE_AN_AMOUNT:
+        return False  # (inside an amount, "for 2 again seconds", it is a word that does not fit)
     following = [w for w, _, _ in words[i + 1:i + 3]]
     return following != ["and", "again"]
 
