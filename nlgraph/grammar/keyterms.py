@@ -221,6 +221,7 @@ def _uncontracted(words: list) -> list:
 _INSIDE_AN_AMOUNT = frozenset({"NUMBER", "FOR", "TO", "FROM", "THAN"})
 # ways to say `again`: "turn left once more", "move forward 2 feet one more time"
 _AGAIN_PHRASES = (("again",), ("once", "more"), ("one", "more", "time"))
+_AGAIN_STARTS = frozenset(phrase[0] for phrase in _AGAIN_PHRASES)
 
 
 def _again_phrase(words, i: int) -> int:
@@ -643,7 +644,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         if word == "away" and terms and terms[-1].type == "INCHES":  # "20 inches away": how far, not where
             i += 1
             continue
-        said_again = _again_phrase(words, i)
+        said_again = _again_phrase(words, i) if word in _AGAIN_STARTS else 0
         if said_again and _again_adds_nothing(terms, words, i + said_again - 1):  # "turn left 90 degrees again"
             last = i + said_again - 1
             span = span_of(start, words[last][2])
