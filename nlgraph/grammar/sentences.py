@@ -26,6 +26,8 @@ class Sentence:
 
 
 _LINE = re.compile(r"[^\n]*\n?")
+# "> turn left": a line quoted as Markdown and mail quote one (not "> 30 inches", a comparison wrapped onto its line)
+_QUOTED = re.compile(r"^([ \t]*)>(?=[ \t]+(?:[A-Za-z*_`]|\d{1,3}[.)][ \t])|[ \t]*$)", re.MULTILINE)
 _COMMENT = re.compile(r"#[^\n]*")
 # "set the speed to 25. move forward", "wait 2 s. Turn left" (Punkt takes a letter and a full stop for
 # an initial, "J. Smith", and went on: "wait 2.5 s. If you see the ball, stop" was `if C, wait 2.5 s`)
@@ -399,6 +401,8 @@ def sentences(source: Source) -> list[Sentence]:
     """
     # a comment blanked out where it stands, so one on a line the sentence goes on from is no part of it
     text = _COMMENT.sub(lambda comment: " " * len(comment.group()), source.text)
+    if ">" in text:  # and a quoted line's `>`, so its indentation and its words are the line's own
+        text = _QUOTED.sub(lambda quoted: quoted.group(1) + " ", text)
     groups: list[tuple[int, int, int, int, tuple[int, ...]]] = []  # (start, end, paragraph, indent, wrapped)
     wraps: list[int] = []
     prose = False  # a sentence of the paragraph so far started with a capital
