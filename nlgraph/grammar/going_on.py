@@ -40,7 +40,12 @@ def kept_going(terms: list[KeyTerm], going: Going | None) -> list[KeyTerm]:
 def ends_going(terms: list[KeyTerm], before: Going | None) -> Going | None:
     """The sentence's last motion, as `kept_going` takes it; with no motion in it, what came before."""
     last = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in HEADING_MOTIONS), None)
-    return before if last is None else (terms[last].type, _direction(terms, last))
+    return before if last is None else motion_of(terms, last)
+
+
+def motion_of(terms: list[KeyTerm], k: int) -> Going:
+    """The motion at `k` and the direction its clause says."""
+    return terms[k].type, _direction(terms, k)
 
 
 def _direction(terms: list[KeyTerm], k: int) -> str | None:

@@ -7,13 +7,14 @@ No word is ever dropped here.
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 from nlgraph.diagnostics import Source, Span
 from nlgraph.grammar.lexicon import Lexicon
+from nlgraph.grammar.numbers import FRACTIONS, NUMBER_WORDS, read_number
 from nlgraph.grammar.going_on import Going, ends_going, kept_going, kept_together
 from nlgraph.grammar.amounts import NOT_A_COMPOUND_HELP, UNIT_TYPES
 from nlgraph.grammar.rewrite import rewrite
+from nlgraph.grammar.order import in_the_order_they_happen
 from nlgraph.grammar.sentences import Sentence
 from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, HEADING_MOTIONS, REFUSED, UNKNOWN, KeyTerm
 from nlgraph.grammar.words import words_of
@@ -24,38 +25,9 @@ QUIET = frozenset({".", "!", "?", "'", '"', "(", ")", "-", "–", "—", "`", "�
 _AFTER_NUMBER = {"in": (("INCHES", "in"),), '"': (("INCHES", "in"),), "″": (("INCHES", "in"),),
                  "'": (("INCHES", "in*12"),), "′": (("INCHES", "in*12"),)}
 
-_UNITS = {"zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
-          "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
-          "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18,
-          "nineteen": 19, "half": 0.5, "quarter": 0.25}
-_TENS = {"twenty": 20, "thirty": 30, "forty": 40, "fourty": 40, "fifty": 50, "sixty": 60,
-         "seventy": 70, "eighty": 80, "ninety": 90}
-
-
-# words that may begin a number ("thirty-five" too: its first part is a tens word)
-_NUMBER_WORDS = frozenset(_UNITS) | frozenset(_TENS) | frozenset(f"{t}-{u}" for t in _TENS for u in _UNITS)
-
-
-
-
-# the words of one digit, for decimals in words ("ten point five", "two point oh five")
-_DIGIT_WORDS = {name: str(value) for name, value in _UNITS.items() if value in range(10)} | {"oh": "0"}
-
-
-def _number_word(word: str) -> float | None:
-    parts = word.split("-")
-    if len(parts) == 2 and parts[0] in _TENS and parts[1] in _UNITS:
-        return _TENS[parts[0]] + _UNITS[parts[1]]
-    if word in _UNITS:
-        return _UNITS[word]
-    if word in _TENS:
-        return _TENS[word]
-    return None
-
-
 def _amount_of_a_kind(words, i: int, unit: str, lexicon: Lexicon) -> bool:
     """A number at words[i] and a unit of the kind `unit` (INCHES, SECONDS, DEGREES) after it."""
-    number = _read_number(words, i) if i < len(words) else None
+    number = read_number(words, i) if i < len(words) else None
     return number is not None and number[1] < len(words) and _unit_of(words[number[1]][0], lexicon) == unit
 
 
@@ -74,76 +46,6 @@ def _closes_a_quote(text: str, at: int) -> bool:
         return False
     line_start = text.rfind("\n", 0, at) + 1
     return sum(1 for k in range(line_start, at) if text[k] == text[at] and not text[k - 1:k].isdigit()) % 2 == 1
-
-
-def _read_number(words, i) -> tuple[float, int] | None:
-    """A number written as digits or words ("thirty five", "one hundred and twenty") at words[i]."""
-    word = words[i][0]
-    if word[0].isdigit() or (word[0] in "-." and len(word) > 1):
-        try:
-            if "/" in word:
-                top, bottom = word.split("/")
-                value = float(top) / float(bottom) if float(bottom) else None
-                if value is None:
-                    return None
-            else:
-                value = float(word.replace(",", ""))
-        except ValueError:  # a digit-like symbol such as "²"
-            return None
-        j = i + 1
-        if "/" not in word and value.is_integer() and j < len(words) and re.fullmatch(r"\d+/[1-9]\d*", words[j][0]):
-            top, bottom = words[j][0].split("/")  # "1 1/2 feet"
-            value, j = value + int(top) / int(bottom), j + 1
-        return _and_a_half(words, value, j)
-    if word == "a" and i + 1 < len(words) and words[i + 1][0] == "hundred":
-        value, j = 1.0, i + 1  # "a hundred and eighty degrees"
-    elif word not in _UNITS and word not in _TENS and "-" not in word:
-        return None
-    else:
-        value = _number_word(word)
-        if value is None:
-            return None
-        j = i + 1
-    if j < len(words) and words[j][0] == "hundred":
-        value *= 100
-        j += 1
-        if j + 1 < len(words) and words[j][0] == "and" and _number_word(words[j + 1][0]) is not None:
-            j += 1
-    if value >= 20 and value % 10 == 0 and j < len(words):
-        unit = _number_word(words[j][0])
-        if unit is not None and 0 < unit < 10:
-            value += unit
-            j += 1
-    if value >= 100 and j < len(words):
-        rest = _number_word(words[j][0])
-        if rest is not None and rest < 100:
-            value += rest
-            j += 1
-            if rest >= 20 and j < len(words):
-                unit = _number_word(words[j][0])
-                if unit is not None and 0 < unit < 10:
-                    value += unit
-                    j += 1
-    if j + 1 < len(words) and words[j][0] == "point" and re.fullmatch(r"\d+", words[j + 1][0]):
-        value += float("0." + words[j + 1][0])
-        j += 2
-    elif j + 1 < len(words) and words[j][0] == "point" and _DIGIT_WORDS.get(words[j + 1][0]) is not None:
-        digits = ""  # "ten point five", "two point two five"
-        j += 1
-        while j < len(words) and _DIGIT_WORDS.get(words[j][0]) is not None:
-            digits += _DIGIT_WORDS[words[j][0]]
-            j += 1
-        value += float("0." + digits)
-    return _and_a_half(words, float(value), j)
-
-
-def _and_a_half(words, value: float, j: int) -> tuple[float, int]:
-    """"two and a half", "1 and a quarter"."""
-    if j + 2 < len(words) and words[j][0] == "and" and words[j + 1][0] in ("a", "one"):
-        fraction = {"half": 0.5, "quarter": 0.25}.get(words[j + 2][0])
-        if fraction is not None:
-            return value + fraction, j + 3
-    return value, j
 
 
 _ABOUT_A_NUMBER = ("before a number this reads as \"roughly\", which nlgraph does not guess; `turn around` alone is a "
@@ -165,7 +67,7 @@ _TURN_BACK_PANNED_HELP = ("after a pan, `turn back` may mean the camera back or 
 def _roughly(words, j: int) -> bool:
     """A number of degrees (or none) after `around`/`about`: "turn about 45 degrees" means roughly
     45, not a half turn. A count ("turn around 3 times") and 180 itself are a half turn."""
-    number = _read_number(words, j) if j < len(words) else None
+    number = read_number(words, j) if j < len(words) else None
     if number is None:
         return False
     value, after = number
@@ -323,7 +225,7 @@ def _again_without_amount(terms: list[KeyTerm], words, i: int, bare_before: froz
     if verb is None or terms[verb].type not in _MOTIONS or _AMOUNTS & {t.type for t in terms[verb:]} \
             or any(t.type == "KEEP" for t in terms):  # "keep moving forward again": no end, as said
         return None
-    if i + 1 < len(words) and (words[i + 1][0] in _AMOUNT_AFTER or _read_number(words, i + 1) is not None):
+    if i + 1 < len(words) and (words[i + 1][0] in _AMOUNT_AFTER or read_number(words, i + 1) is not None):
         return None
     if _motion_key(terms, verb) in _bare_motions(terms[:verb], bare_before):
         return None
@@ -358,9 +260,8 @@ _CLAUSE_ENDS = frozenset({",", ";", ":", ".", "!", "and", "then", "if", "when", 
                           "after", "once"})
 _FIRST_HELP = ("`first` after an action asks to run it before what is written ahead of it; nlgraph runs actions "
                "in the order they are written: write that action first")
-_FRACTIONS = {word: _UNITS[word] for word in ("half", "quarter")}  # of one unit: "half a second", "a quarter of a turn"
 _WHOLE_TURNS = frozenset({"turn", "turns", "revolution", "revolutions", "rotation", "rotations"})  # after half, quarter
-_TURN_PARTS = frozenset({*_FRACTIONS, "full"})  # "a quarter turn", "one full turn"
+_TURN_PARTS = frozenset({*FRACTIONS, "full"})  # "a quarter turn", "one full turn"
 # after any number ("turn left 2 revolutions"); `turns` is not one: "… less than 40 it turns left" is the verb
 _REVOLUTIONS = frozenset({"revolution", "revolutions", "rotation", "rotations"})
 _TURN_MAKERS = frozenset({"make", "makes", "do", "does", "perform", "performs"})  # "make a quarter turn to the left"
@@ -408,7 +309,7 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm], opens_paragraph: boo
         # first. Then turn left.": the first action already)
         return _FIRST_HELP
     if word == "by" and terms and terms[-1].type in _MOTION_WORDS and \
-            not (following in ("a", "an", "itself") or following is not None and _read_number(words, i + 1) is not None):
+            not (following in ("a", "an", "itself") or following is not None and read_number(words, i + 1) is not None):
         return _BY_HELP  # "move forward by it": an amount nobody wrote, not on and on
     if word in ("it", "that", "this") and terms and terms[-1].type in _DIRECTION_TYPES and \
             (following is None or following in _CLAUSE_ENDS):
@@ -582,12 +483,12 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
     i = 0
     while i < len(words):
         first = words[i][0]
-        if first in _FRACTIONS:
+        if first in FRACTIONS:
             k = i + 2 if i + 1 < len(words) and words[i + 1][0] == "of" else i + 1
             if k + 1 < len(words) and words[k][0] in ("a", "an") and (
                     _is_unit(lexicon.phrases.get((words[k + 1][0],))) or words[k + 1][0] in _WHOLE_TURNS):
                 span = span_of(words[i][1], words[k][2])  # "half a second", "a quarter of an inch", "half a turn"
-                terms.append(KeyTerm("NUMBER", repr(_FRACTIONS[first]), span, source.text[span.start:span.end]))
+                terms.append(KeyTerm("NUMBER", repr(FRACTIONS[first]), span, source.text[span.start:span.end]))
                 i = k + 1
                 continue
         if first in ("make", "makes") and [w for w, _, _ in words[i + 1:i + 2]] == ["the"] and i + 3 < len(words) \
@@ -599,7 +500,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             terms.append(KeyTerm("TURN", "turn", span_of(words[i][1], words[i][2]), words[i][0]))
             i += 1  # "make a quarter turn to the left": the turn is the verb
             continue
-        number = _read_number(words, i) if first[0].isdigit() or first[0] in "-." or first in _NUMBER_WORDS \
+        number = read_number(words, i) if first[0].isdigit() or first[0] in "-." or first in NUMBER_WORDS \
             or first == "a" and words[i + 1:i + 2] and words[i + 1][0] == "hundred" else None
         if number is not None and first == "one" and _again_phrase(words, i):
             number = None  # "one more time": `again`
@@ -646,15 +547,15 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             continue
         said_again = _again_phrase(words, i) if word in _AGAIN_STARTS else 0
         if said_again and _again_adds_nothing(terms, words, i + said_again - 1):  # "turn left 90 degrees again"
-            last = i + said_again - 1
-            span = span_of(start, words[last][2])
+            final = i + said_again - 1
+            span = span_of(start, words[final][2])
             written = source.text[span.start:span.end]
-            refusal = _again_without_amount(terms, words, last, before.bare_motions, " ".join(written.lower().split()))
+            refusal = _again_without_amount(terms, words, final, before.bare_motions, " ".join(written.lower().split()))
             if refusal:
                 terms.append(KeyTerm(REFUSED, refusal, span, written))
             i += said_again
             continue
-        if word == "another" and terms and i + 1 < len(words) and _read_number(words, i + 1) is not None:
+        if word == "another" and terms and i + 1 < len(words) and read_number(words, i + 1) is not None:
             i += 1  # "move forward for another 2 seconds": 2 seconds more, as without it
             continue
         if word == "more" and terms and terms[-1].type == "NUMBER" and i + 1 < len(words) and \
@@ -756,7 +657,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
-    terms = kept_together(kept_going(rewrite(_measured_where_looked(terms, before.panned)), before.going))
+    terms = rewrite(_measured_where_looked(terms, before.panned))
+    terms = kept_together(kept_going(in_the_order_they_happen(terms, before.going), before.going))
     # "If C, turn around. Otherwise go back 1 foot.": the other branch, where the rover did not turn
     return _back_after_turning_around(terms, before.turned_around and terms[:1] != [] and terms[0].type != "OTHERWISE")
 

@@ -6,7 +6,7 @@ that carries meaning, and one that cannot be read safely becomes a REFUSED term,
 from __future__ import annotations
 
 from nlgraph.grammar.amounts import between, compound_amounts, or_more, shared_unit
-from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTerm
+from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTerm, action_at
 
 
 def rewrite(terms: list[KeyTerm]) -> list[KeyTerm]:
@@ -41,7 +41,7 @@ def _if_not(terms: list[KeyTerm]) -> list[KeyTerm]:
     for k, term in enumerate(terms):
         if term.type != "UNLESS" or term.value != "if not":
             continue
-        if k + 1 == len(terms) or _action_at(terms, k + 1):
+        if k + 1 == len(terms) or action_at(terms, k + 1):
             terms[k] = KeyTerm("OTHERWISE", "otherwise", term.span, term.text)
     return terms
 
@@ -86,14 +86,8 @@ _REPEAT_WHICH_HELP = ("after two actions, `{}` could repeat the last or all of t
 def _goes_on_after(terms: list[KeyTerm], start: int) -> bool:
     """Whether the sentence says more after the condition that starts at `start`: a comma, or an
     `and`/`then` followed by an action ("until C and stop"); `and` between conditions is not."""
-    return any(t.type == "COMMA" or t.type == "AND" and _action_at(terms, k + 1)
+    return any(t.type == "COMMA" or t.type == "AND" and action_at(terms, k + 1)
                for k, t in enumerate(terms[start:], start))
-
-
-def _action_at(terms: list[KeyTerm], k: int) -> bool:
-    """Whether an action starts at terms[k] ("turn left", "the car turns left")."""
-    verb = k + 1 if terms[k:k + 1] and terms[k].type == "CAR" else k
-    return verb < len(terms) and terms[verb].type in ACTION_STARTS
 
 
 def _count_first(terms: list[KeyTerm]) -> list[KeyTerm]:
@@ -649,59 +643,13 @@ def _if_so_after_its_test(terms: list[KeyTerm]) -> list[KeyTerm]:
             continue
         head = next((j for j in range(k - 1, -1, -1) if terms[j].type in CONDITION_WORDS), None)
         # (an action after a separator is the branch already: a `can` test's own verb is not)
-        if head is None or any(terms[j - 1].type in ("COMMA", "AND") and _action_at(terms, j) for j in range(head + 1, k)):
+        if head is None or any(terms[j - 1].type in ("COMMA", "AND") and action_at(terms, j) for j in range(head + 1, k)):
             continue
         test = terms[:k - 1] if terms[k - 1].type == "AND" else terms[:k]  # "…, and if so, stop"
         after = k + 2 if terms[k + 1:k + 2] and terms[k + 1].type == "COMMA" else k + 1
         comma = [] if test[-1].type == "COMMA" else [KeyTerm("COMMA", ",", term.span, term.text)]
         return test + comma + _if_so_after_its_test(terms[after:])
     return terms
-
-
-_ORDER_HELP = ("nlgraph runs the actions in the order they are written: say them in the order they happen, e.g. "
-               "`move forward for 2 seconds, then turn left`")
-_WHICH_ACTION_HELP = ("`{word}` here may be for the {which} action alone or for all of them: write the steps in the order "
-                      "they happen, e.g. `move forward for 2 seconds, then turn left and stop`")
-_NOT_IN_AN_ORDERED_PART = CONDITION_WORDS | {"OTHERWISE", "ALSO", "REPEAT", "COUNT", "TIMES", "KEEP", "REFUSED"}
-
-
-def _one_action(part: list[KeyTerm]) -> bool:
-    """Whether these terms are a single action: no second one joined by a comma or `and`."""
-    return not any(t.type in ("COMMA", "AND") and _action_at(part, k + 1) for k, t in enumerate(part))
-
-
-def _in_the_order_they_happen(terms: list[KeyTerm]) -> list[KeyTerm]:
-    """"After moving forward for 2 seconds, turn left", "Turn left after you move forward 2 feet",
-    "Before turning left, move forward 2 feet", "Move forward before turning left": the actions in
-    the order they happen, joined by `then`. Read only around plain actions (no condition, count or
-    branch in either part), and where a reordered part is one action: in "Turn left and stop after
-    moving forward" the `after` may belong to the stop alone. Anything else is an error that says to
-    write the steps in order."""
-    marks = [k for k, t in enumerate(terms) if t.type == "BEFORE" or t.type == "WHEN" and t.text.lower() == "after"]
-    if len(marks) == 1 and _action_at(terms, marks[0] + 1):
-        k = marks[0]
-        word = terms[k]
-        then = KeyTerm("AND", "then", word.span, word.text)
-        after = word.type == "WHEN"
-        if k == 0:
-            comma = next((j for j, t in enumerate(terms) if t.type == "COMMA"), None)
-            said, main = (terms[1:comma], terms[comma + 1:]) if comma else ([], [])
-            first, last = (said, main) if after else (main, said)
-            reordered = not after
-        else:
-            main, said = terms[:k], terms[k + 1:]
-            if main and main[-1].type == "COMMA":
-                main = main[:-1]
-            first, last = (said, main) if after else (main, said)
-            reordered = after
-        parts_plain = first and last and _action_at(first, 0) and _action_at(last, 0) and \
-            not _NOT_IN_AN_ORDERED_PART & {t.type for t in first + last}
-        if parts_plain and (not reordered or _one_action(main)):
-            return [*first, then, *last]
-        help = _ORDER_HELP if not parts_plain else \
-            _WHICH_ACTION_HELP.format(word=word.text.lower(), which="first" if k == 0 else "last")
-        return [*terms[:k], KeyTerm(REFUSED, help, word.span, word.text), *terms[k + 1:]]
-    return [KeyTerm(REFUSED, _ORDER_HELP, t.span, t.text) if t.type == "BEFORE" else t for t in terms]
 
 
 # each reading and the terms it starts from, in the order they apply
@@ -714,4 +662,4 @@ _READINGS = ((compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_sea
              (_stop_at_a_distance, {"STOP"}), (_stop_when_after_a_motion, {"STOP"}), (or_more, {"OR"}),
              (_condition_or_time, {"OR", "ELAPSED"}), (_amount_or_condition, {"OR"}), (_whichever_first, {"FIRST_OF"}),
              (shared_unit, {"AND", "OR"}),
-             (_assignment, {"EQUAL", "IS"}), (_in_the_order_they_happen, {"BEFORE", "WHEN"}))
+             (_assignment, {"EQUAL", "IS"}))

@@ -21,3 +21,9 @@ class KeyTerm:
     value: str
     span: Span
     text: str
+
+
+def action_at(terms: list[KeyTerm], k: int) -> bool:
+    """Whether an action starts at terms[k] ("turn left", "the car turns left")."""
+    verb = k + 1 if terms[k:k + 1] and terms[k].type == "CAR" else k
+    return verb < len(terms) and terms[verb].type in ACTION_STARTS
