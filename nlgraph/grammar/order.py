@@ -14,6 +14,9 @@ _WHICH_ACTION_HELP = ("`{word}` here may be for the first action after the comma
 _MID_SENTENCE_HELP = ("in mid-sentence `{word}` may order the action just before it or all of them, and what follows its "
                       "own action may belong to either: write the steps in the order they happen, e.g. `move forward for 2 "
                       "seconds, then turn left and stop`")
+_STOPS_HELP = ("`{word}` with a stop may mean once the rover has come to rest (a wait nlgraph does not guess) or a stop "
+               "now: write the steps in the order they happen, e.g. `move forward until the forward distance is less than "
+               "10 inches, then turn left`")
 _NOT_IN_AN_ORDERED_PART = CONDITION_WORDS | {"OTHERWISE", "ALSO", "REPEAT", "COUNT", "TIMES", "KEEP", "REFUSED"}
 
 
@@ -35,33 +38,52 @@ def in_the_order_they_happen(terms: list[KeyTerm], going_before: Going | None = 
     if not {"BEFORE", "WHEN"} & {t.type for t in terms}:
         return terms
     marks = [k for k, t in enumerate(terms) if t.type == "BEFORE" or t.type == "WHEN" and t.text.lower() == "after"]
-    if len(marks) == 1 and action_at(terms, marks[0] + 1):
-        k = marks[0]
-        word = terms[k]
-        then = KeyTerm("AND", "then", word.span, word.text)
-        after = word.type == "WHEN"
-        if k == 0:
-            comma = next((j for j, t in enumerate(terms) if t.type == "COMMA"), None)
-            said, main = (terms[1:comma], terms[comma + 1:]) if comma else ([], [])
-            first, last = (said, main) if after else (main, said)
-            reordered = not after
-        else:  # the part after the word runs to the sentence's end: one action, or what follows may be the main part's
-            main, said = terms[:k], terms[k + 1:]
-            if main and main[-1].type == "COMMA":
-                main = main[:-1]
-            first, last = (said, main) if after else (main, said)
-            reordered = after
-        parts_plain = first and last and action_at(first, 0) and action_at(last, 0) and \
-            not _NOT_IN_AN_ORDERED_PART & {t.type for t in first + last}
-        trailing_alone = k == 0 or _one_action(said) and main[-1].type != "AND"
-        restated = _restates(said, going_before)
-        if parts_plain and trailing_alone and not restated and (not reordered or _one_action(main)):
-            return [*first, then, *last]
-        help = _RESTATED_HELP.format(said=restated) if parts_plain and trailing_alone and restated else \
-            _ORDER_HELP if not parts_plain else _WHICH_ACTION_HELP.format(word=word.text.lower()) if k == 0 else \
-            _MID_SENTENCE_HELP.format(word=word.text.lower())
-        return [*terms[:k], KeyTerm(REFUSED, help, word.span, word.text), *terms[k + 1:]]
-    return [KeyTerm(REFUSED, _ORDER_HELP, t.span, t.text) if t.type == "BEFORE" else t for t in terms]
+    if len(marks) != 1 or not action_at(terms, marks[0] + 1):
+        return [KeyTerm(REFUSED, _ORDER_HELP, t.span, t.text) if t.type == "BEFORE" else t for t in terms]
+    k = marks[0]
+    word = terms[k]
+    after = word.type == "WHEN"
+    if k == 0:  # "After A, B", "Before A, B": A runs to the first comma
+        comma = next((j for j, t in enumerate(terms) if t.type == "COMMA"), len(terms))
+        said, main = terms[1:comma], terms[comma + 1:]
+        # (in the written order, the comma stays between them, so every span stays in order)
+        joined = [*said, terms[comma], *main] if after and main else [*main, _then(word), *said]
+    else:  # "B after A", "B before A": A runs to the sentence's end
+        main, said = terms[:k], terms[k + 1:]
+        main = main[:-1] if main[-1].type == "COMMA" else main
+        joined = [*said, _then(word), *main] if after else [*main, _then(word), *said]
+    problem = _why_not(main, said, reordered=after == (k > 0), mid_sentence=k > 0, after=after,
+                       going_before=going_before, word=word.text.lower())
+    if problem is None:
+        return joined
+    return [*terms[:k], KeyTerm(REFUSED, problem, word.span, word.text), *terms[k + 1:]]
+
+
+def _then(word: KeyTerm) -> KeyTerm:
+    return KeyTerm("AND", "then", word.span, word.text)
+
+
+def _why_not(main: list[KeyTerm], said: list[KeyTerm], reordered: bool, mid_sentence: bool, after: bool,
+             going_before: Going | None, word: str) -> str | None:
+    """Why the two parts cannot be read in the order they happen (the help of the error), or None."""
+    terms = main + said
+    if not main or not said or not action_at(main, 0) or not action_at(said, 0) or _NOT_IN_AN_ORDERED_PART & \
+            {t.type for t in terms}:
+        return _ORDER_HELP
+    if reordered and any(t.type in ("PACE", "USING") for t in terms):
+        return _ORDER_HELP  # (a speed goes with the motion it is written next to: nlgraph/ir/build.py)
+    if after and _verb(said).type == "STOP":
+        return _STOPS_HELP.format(word=word)  # "after the car stops": when it stops, not a stop
+    if mid_sentence and (not _one_action(said) or main[-1].type == "AND"):
+        return _MID_SENTENCE_HELP.format(word=word)
+    if reordered and not _one_action(main):
+        return _WHICH_ACTION_HELP.format(word=word)
+    restated = _restates(said, going_before)
+    return _RESTATED_HELP.format(said=restated) if restated else None
+
+
+def _verb(part: list[KeyTerm]) -> KeyTerm:
+    return part[1] if part[0].type == "CAR" else part[0]
 
 
 _RESTATED_HELP = ("`{said}` may say again the motion the sentence before ended with, or ask for another one: say each "
