@@ -323,3 +323,23 @@ def test_a_direction_that_starts_the_next_sentence_is_read_as_in_one_sentence(mo
     assert apart == _program(f"{motion}, {then.lower()} {direction}{amount}.")
     if motion.startswith("turn left") and direction == "right" and not amount:
         assert apart is not None or motion.endswith("degrees")  # (45 degrees before: the same angle? E203)
+
+
+# accepted cases that are one plain action (no condition, count, list or reference to a sentence before)
+_PLAIN_WORDS = ("if ", "while ", "until ", "when ", "unless ", "otherwise", "repeat", "times", "twice", "keep", ":",
+                "then", " and ", ",", "as long", "once", "again", "after", "before", "not", "n't", "sure")
+_ONE_ACTION = [text.strip().rstrip(".") for _, text in ACCEPTED if "\n" not in text.strip() and len(text) < 60
+               and not re.search(r"[.!?;]", text.strip().rstrip(".!"))
+               and not any(word in text.lower() for word in _PLAIN_WORDS)]
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.sampled_from(_ONE_ACTION), st.sampled_from(_ONE_ACTION), st.integers(0, 3))
+@example("turn left", "move forward for 2 seconds", 2)
+def test_after_and_before_run_the_actions_in_the_order_they_happen(first, second, form):
+    """`After A, B`, `B after A`, `Before B, A` and `A before B` are the program of `A. B.`, or an error;
+    never the actions in another order (in mid-sentence once the stop of `…, then stop` went first)."""
+    a, b = first[0].lower() + first[1:], second[0].lower() + second[1:]
+    text = (f"After {a}, {b}.", f"{b} after {a}.", f"Before {b}, {a}.", f"{a} before {b}.")[form]
+    written = _program(text)
+    assert written is None or written == _program(f"{a}. {b}."), text
