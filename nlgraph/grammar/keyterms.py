@@ -264,6 +264,16 @@ _WHOLE_TURNS = frozenset({"turn", "turns", "revolution", "revolutions", "rotatio
 _TURN_PARTS = frozenset({*FRACTIONS, "full"})  # "a quarter turn", "one full turn"
 # after any number ("turn left 2 revolutions"); `turns` is not one: "… less than 40 it turns left" is the verb
 _REVOLUTIONS = frozenset({"revolution", "revolutions", "rotation", "rotations"})
+def _turns_of_a_turn(terms: list[KeyTerm]) -> bool:
+    """Whether the number last read is a part of a whole turn that the turn it follows makes ("turn
+    left 1.5 turns", "turn left 1/4 turn"): not a whole number (`turn left 2 turns` may be two left
+    turns) and right after `turn` or its direction (after any other verb, "move forward 2 turn left",
+    `turn` is the next verb)."""
+    return not float(terms[-1].value).is_integer() and len(terms) >= 2 and (terms[-2].type == "TURN" or terms[-2].type in ("LEFT", "RIGHT", "AROUND") and
+                                len(terms) >= 3 and terms[-3].type in ("TURN", "CAR") and
+                                any(t.type == "TURN" for t in terms[-4:-2]))
+
+
 _TURN_MAKERS = frozenset({"make", "makes", "do", "does", "perform", "performs"})  # "make a quarter turn to the left"
 _ROVERS = frozenset({"car", "rover", "robot", "vehicle"})
 _ORDINALS = frozenset({"second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth"})
@@ -570,7 +580,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             i += 1
             continue
         if word in _WHOLE_TURNS and terms and terms[-1].type == "NUMBER" and (
-                _TURN_PARTS & set(terms[-1].text.lower().split()) or word in _REVOLUTIONS):
+                _TURN_PARTS & set(terms[-1].text.lower().split()) or word in _REVOLUTIONS or _turns_of_a_turn(terms)):
             span = span_of(start, end)  # "turn left half a turn", "a quarter turn": a fraction of 360 degrees
             terms.append(KeyTerm("DEGREES", "deg*360", span, word))
             i += 1
