@@ -125,7 +125,7 @@ NOT_A_COMPOUND_HELP = ("two amounts of one kind side by side: an amount in two u
 def compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"2 feet 6 inches" is 30 inches and "1 minute and 30 seconds" 90 seconds: an amount in a unit,
     then (after an optional `and`) one in a smaller unit of the same kind, less than one of the first
-    unit, is their sum, in the smaller unit. Any other two amounts of one kind side by side are
+    unit (and not less than none), is their sum, in the smaller unit. Any other two amounts of one kind side by side are
     REFUSED: "2 feet (24 inches)" restates (the brackets are not terms), "2 feet 24 inches" and
     "turn left 90 degrees and 30 degrees" may mean a sum or a mistake."""
     out: list[KeyTerm] = []
@@ -137,7 +137,7 @@ def compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
         first, unit, second = terms[k], terms[k + 1:k + 2], terms[k + 2 + gap:k + 4 + gap]
         if first.type == "NUMBER" and unit and unit[0].type in UNIT_TYPES and len(second) == 2 and \
                 second[0].type == "NUMBER" and second[1].type == unit[0].type:
-            if _scale(second[1]) >= _scale(unit[0]) or _size(second) >= _scale(unit[0]):
+            if _scale(second[1]) >= _scale(unit[0]) or _size(second) >= _scale(unit[0]) or float(second[0].value) < 0:
                 out += [first, unit[0], *terms[k + 2:k + 2 + gap],
                         KeyTerm(REFUSED, NOT_A_COMPOUND_HELP, second[0].span.to(second[1].span),
                                 f"{second[0].text} {second[1].text}")]

@@ -264,6 +264,23 @@ _WHOLE_TURNS = frozenset({"turn", "turns", "revolution", "revolutions", "rotatio
 _TURN_PARTS = frozenset({*FRACTIONS, "full"})  # "a quarter turn", "one full turn"
 # after any number ("turn left 2 revolutions"); `turns` is not one: "… less than 40 it turns left" is the verb
 _REVOLUTIONS = frozenset({"revolution", "revolutions", "rotation", "rotations"})
+_RANGE_HELP = ("a range of amounts, and nlgraph does not guess which one: write one, e.g. `move forward for 2 seconds`; "
+               "for as long as something holds, a condition: `move forward until the forward distance is less than 20 "
+               "inches`")
+
+
+def _range_end(words, j: int) -> int | None:
+    """Where a range that a number ends at words[j] goes on to ends ("2-3", "2 – 3", "2 to 3" is
+    refused by the grammar), or None: a dash and a number, or a number written with its dash ("-3")."""
+    if j < len(words) and words[j][0].startswith("-") and words[j][1] == words[j - 1][2]:
+        upper = read_number(words, j)
+    elif j + 1 < len(words) and words[j][0] in ("-", "–", "—"):
+        upper = read_number(words, j + 1)
+    else:
+        return None
+    return upper[1] if upper is not None else None
+
+
 def _turns_of_a_turn(terms: list[KeyTerm]) -> bool:
     """Whether the number last read is a part of a whole turn that the turn it follows makes ("turn
     left 1.5 turns", "turn left 1/4 turn"): not a whole number (`turn left 2 turns` may be two left
@@ -516,6 +533,12 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             number = None  # "one more time": `again`
         if number is not None:
             value, j = number
+            upper = _range_end(words, j)
+            if upper is not None:  # "2-3 seconds", "2 – 3 feet": which one?
+                span = span_of(words[i][1], words[upper - 1][2])
+                terms.append(KeyTerm(REFUSED, _RANGE_HELP, span, source.text[span.start:span.end]))
+                i = upper
+                continue
             span = span_of(words[i][1], words[j - 1][2])
             terms.append(KeyTerm("NUMBER", repr(value), span, source.text[span.start:span.end]))
             i = j
