@@ -253,6 +253,18 @@ def test_always_false():
     assert "V206" in codes(program("while the forward distance is greater than 500 inches, move forward\nstop"))
 
 
+@pytest.mark.parametrize("text,said", [
+    ("while the forward distance is greater than 500 inches, move forward\nstop", "this loop's body never runs"),
+    # an `until` waits while its condition does not hold: the message says what happens, not "always true"
+    ("move forward until the forward distance is less than -5 inches\nstop", "this wait never ends"),
+    ("if the forward distance is greater than -10 inches, stop", "this test always passes"),
+    ("if the forward distance is less than 500 inches or the camera sees the ball, stop", "this test is always true"),
+])
+def test_an_always_test_says_what_it_does(text, said):
+    found = [d.message for d in verify_instructions(program(text)) if d.code == "V206"]
+    assert found and found[0].startswith(said + ":"), found
+
+
 def test_ends_moving():
     assert "V207" in codes(program("move forward. wait 2 seconds"))
     assert "V207" not in codes(program("move forward for 2 seconds"))

@@ -258,9 +258,20 @@ def tests_can_differ(flow: Flow) -> Findings:
             always = _always(comparison["equality"], float(second))
             if always is not None:
                 lo, hi = SENSOR_RANGE
-                yield index, warn("V206", f"this test is always {str(always).lower()}: the sensors read "
-                                  f"{lo:g}–{hi:g} inches", flow.graph.span(index),
+                ins = flow.graph.instructions[index]
+                alone = "param_1" in ins["parameters"]  # (not one part of an `and`/`or`)
+                effect = _ALWAYS_MEANS.get((ins["inst_type"], always)) if alone else None
+                said = effect or f"this test is always {str(always).lower()}"
+                yield index, warn("V206", f"{said}: the sensors read {lo:g}–{hi:g} inches", flow.graph.span(index),
                                   f"use a distance between {lo:g} and {hi:g} inches")
+
+
+# what a test that is always true or always false does, said without its true or false, which an
+# `until` turns round (`until the forward distance is less than -5 inches` waits while it is at least -5)
+_ALWAYS_MEANS = {("loop_wait", True): "this wait never ends", ("loop_wait", False): "this wait is over at once",
+                 ("loop", True): "this loop never ends by its test", ("loop", False): "this loop's body never runs",
+                 ("check", True): "this test always passes", ("check", False): "this test never passes",
+                 ("check_alt", True): "this test always passes", ("check_alt", False): "this test never passes"}
 
 
 @rule("V202", W, "a loop's condition reads only stored values that nothing in its body measures")
