@@ -180,6 +180,7 @@ terms:
   # `before`: "Before turning left, move forward" is "move forward, then turn left", read only around whole actions
   # (nlgraph/grammar/rewrite.py, as `after` is); anywhere else an error
   - {category: Connectives, name: Before, token: BEFORE, value: before, values: [before, prior to]}
+  - {category: Refused, name: Neither nor, token: REFUSED, value: "write each condition with its own `not`, joined by `and`: `if the left distance is not less than 10 inches and the right distance is not less than 10 inches`", values: [neither, nor]}
   - {category: Refused, name: Out of order, token: REFUSED, value: "nlgraph runs the actions in the order they are written: say them in the order they happen, e.g. `move forward for 2 seconds, then turn left`", values: [beforehand, having, but first]}
   - {category: Refused, name: Again, token: REFUSED, value: "write the action out again, or say how many times: `turn left twice`, `repeat 3 times, move forward 1 foot, turn left`", values: [again]}
 
