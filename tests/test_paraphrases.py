@@ -124,6 +124,7 @@ def _program(text):
 
 @settings(max_examples=2000, deadline=None)
 @given(st.sampled_from(ONE_LINERS), st.sampled_from(MEANINGFUL), st.integers(0, 60))
+@example("move forward 2 feet; turn left; stop\n", "before", 28)  # `before stop`: no clause, so no order read
 def test_a_meaningful_word_is_never_dropped(text, word, where):
     spots = [start for _, start, _ in words_of(text)] + [len(text.rstrip(". \n"))]
     at = spots[where % len(spots)]
@@ -337,9 +338,9 @@ _ONE_ACTION = [text.strip().rstrip(".") for _, text in ACCEPTED if "\n" not in t
 @given(st.sampled_from(_ONE_ACTION), st.sampled_from(_ONE_ACTION), st.integers(0, 3))
 @example("turn left", "move forward for 2 seconds", 2)
 def test_after_and_before_run_the_actions_in_the_order_they_happen(first, second, form):
-    """`After A, B`, `B after A`, `Before B, A` and `A before B` are the program of `A. B.`, or an error;
+    """`After you A, B`, `B after you A`, `Before you B, A`, `A before you B` are the program of `A. B.`, or an error;
     never the actions in another order (in mid-sentence once the stop of `…, then stop` went first)."""
     a, b = first[0].lower() + first[1:], second[0].lower() + second[1:]
-    text = (f"After {a}, {b}.", f"{b} after {a}.", f"Before {b}, {a}.", f"{a} before {b}.")[form]
+    text = (f"After you {a}, {b}.", f"{b} after you {a}.", f"Before you {b}, {a}.", f"{a} before you {b}.")[form]
     written = _program(text)
     assert written is None or written == _program(f"{a}. {b}."), text

@@ -25,7 +25,7 @@ def _one_action(part: list[KeyTerm]) -> bool:
     return not any(t.type in ("COMMA", "AND") and action_at(part, k + 1) for k, t in enumerate(part))
 
 
-def in_the_order_they_happen(terms: list[KeyTerm], going_before: Going | None = None) -> list[KeyTerm]:
+def in_the_order_they_happen(terms: list[KeyTerm], text: str, going_before: Going | None = None) -> list[KeyTerm]:
     """"After moving forward for 2 seconds, turn left", "Turn left after you move forward 2 feet",
     "Before turning left, move forward 2 feet", "Move forward before turning left": the actions in
     the order they happen, joined by `then`. Read only around plain actions (no condition, count or
@@ -34,7 +34,9 @@ def in_the_order_they_happen(terms: list[KeyTerm], going_before: Going | None = 
     is one action (in "Turn left after moving forward, then stop" the stop is the turn's sequel, not
     the drive's). A part said with the word that does again what the sentence before ended with
     ("Turn left. After turning left, move forward") may say that motion again or ask for another, so
-    it is refused too. Anything else is an error that says to write the steps in order."""
+    it is refused too, and so is a part that is no clause English puts after the word (`after turning
+    left`, `after you turn left`, `after the car turns left`; not "turn left; before stop"). Anything
+    else is an error that says to write the steps in order. `text` is the mission's."""
     if not {"BEFORE", "WHEN"} & {t.type for t in terms}:
         return terms
     marks = [k for k, t in enumerate(terms) if t.type == "BEFORE" or t.type == "WHEN" and t.text.lower() == "after"]
@@ -54,9 +56,24 @@ def in_the_order_they_happen(terms: list[KeyTerm], going_before: Going | None = 
         joined = [*said, _then(word), *main] if after else [*main, _then(word), *said]
     problem = _why_not(main, said, reordered=after == (k > 0), mid_sentence=k > 0, after=after,
                        going_before=going_before, word=word.text.lower())
+    if problem is None and not _a_clause(word, said, text):
+        problem = _ORDER_HELP
     if problem is None:
         return joined
     return [*terms[:k], KeyTerm(REFUSED, problem, word.span, word.text), *terms[k + 1:]]
+
+
+_SUBJECTS = frozenset({"you", "we", "i", "it"})
+
+
+def _a_clause(word: KeyTerm, said: list[KeyTerm], text: str) -> bool:
+    """Whether what follows `after`/`before` is a clause English puts there: a verb in -ing
+    (`after turning left`), or one with its subject (`after you turn left`, `after the car turns left`)."""
+    if not said or said[0].type == "CAR":
+        return bool(said)
+    verb = said[0]
+    between = text[word.span.end:verb.span.start].lower().split()
+    return verb.text.lower().split()[0].endswith("ing") or bool(between) and set(between) <= _SUBJECTS
 
 
 def _then(word: KeyTerm) -> KeyTerm:
