@@ -215,7 +215,7 @@ NOTHING_BEFORE = Before()  # a paragraph's first sentence (frozen, so one is eno
 
 
 def _again_without_amount(terms: list[KeyTerm], words, i: int, bare_before: frozenset[str],
-                          written: str = "again") -> str | None:
+                          written: str) -> str | None:
     """`move forward again` or `turn left again` with no amount of its own asks for the motion
     as it was the time before (`Move forward 10 inches. Turn left. Move forward again.`), which
     nlgraph does not look back for: a bare motion would drive on with no end or turn the default
@@ -286,9 +286,12 @@ def _turns_of_a_turn(terms: list[KeyTerm]) -> bool:
     left 1.5 turns", "turn left 1/4 turn"): not a whole number (`turn left 2 turns` may be two left
     turns) and right after `turn` or its direction (after any other verb, "move forward 2 turn left",
     `turn` is the next verb)."""
-    return not float(terms[-1].value).is_integer() and len(terms) >= 2 and (terms[-2].type == "TURN" or terms[-2].type in ("LEFT", "RIGHT", "AROUND") and
-                                len(terms) >= 3 and terms[-3].type in ("TURN", "CAR") and
-                                any(t.type == "TURN" for t in terms[-4:-2]))
+    if float(terms[-1].value).is_integer() or len(terms) < 2:
+        return False
+    if terms[-2].type == "TURN":  # "turn 1.5 turns to the left"
+        return True
+    # "turn left 1.5 turns", "turn the car left 1/4 turn"
+    return terms[-2].type in ("LEFT", "RIGHT", "AROUND") and any(t.type == "TURN" for t in terms[-4:-2])
 
 
 _TURN_MAKERS = frozenset({"make", "makes", "do", "does", "perform", "performs"})  # "make a quarter turn to the left"

@@ -22,7 +22,8 @@ NUMBER_WORDS = frozenset(_UNITS) | frozenset(_TENS) | frozenset(f"{t}-{u}" for t
 _DIGIT_WORDS = {name: str(value) for name, value in _UNITS.items() if value in range(10)} | {"oh": "0"}
 
 
-def _number_word(word: str) -> float | None:
+def number_word(word: str) -> float | None:
+    """The value of one number word (`seven`, `thirty`, `thirty-five`), else None."""
     parts = word.split("-")
     if len(parts) == 2 and parts[0] in _TENS and parts[1] in _UNITS:
         return _TENS[parts[0]] + _UNITS[parts[1]]
@@ -57,27 +58,27 @@ def read_number(words, i) -> tuple[float, int] | None:
     elif word not in _UNITS and word not in _TENS and "-" not in word:
         return None
     else:
-        value = _number_word(word)
+        value = number_word(word)
         if value is None:
             return None
         j = i + 1
     if j < len(words) and words[j][0] == "hundred":
         value *= 100
         j += 1
-        if j + 1 < len(words) and words[j][0] == "and" and _number_word(words[j + 1][0]) is not None:
+        if j + 1 < len(words) and words[j][0] == "and" and number_word(words[j + 1][0]) is not None:
             j += 1
     if value >= 20 and value % 10 == 0 and j < len(words):
-        unit = _number_word(words[j][0])
+        unit = number_word(words[j][0])
         if unit is not None and 0 < unit < 10:
             value += unit
             j += 1
     if value >= 100 and j < len(words):
-        rest = _number_word(words[j][0])
+        rest = number_word(words[j][0])
         if rest is not None and rest < 100:
             value += rest
             j += 1
             if rest >= 20 and j < len(words):
-                unit = _number_word(words[j][0])
+                unit = number_word(words[j][0])
                 if unit is not None and 0 < unit < 10:
                     value += unit
                     j += 1

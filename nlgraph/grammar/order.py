@@ -54,10 +54,8 @@ def in_the_order_they_happen(terms: list[KeyTerm], text: str, going_before: Goin
         main, said = terms[:k], terms[k + 1:]
         main = main[:-1] if main[-1].type == "COMMA" else main
         joined = [*said, _then(word), *main] if after else [*main, _then(word), *said]
-    problem = _why_not(main, said, reordered=after == (k > 0), mid_sentence=k > 0, after=after,
-                       going_before=going_before, word=word.text.lower())
-    if problem is None and not _a_clause(word, said, text):
-        problem = _ORDER_HELP
+    problem = _why_not(main, said, reordered=after == (k > 0), mid_sentence=k > 0, word=word, text=text,
+                       going_before=going_before)
     if problem is None:
         return joined
     return [*terms[:k], KeyTerm(REFUSED, problem, word.span, word.text), *terms[k + 1:]]
@@ -69,8 +67,8 @@ _SUBJECTS = frozenset({"you", "we", "i", "it"})
 def _a_clause(word: KeyTerm, said: list[KeyTerm], text: str) -> bool:
     """Whether what follows `after`/`before` is a clause English puts there: a verb in -ing
     (`after turning left`), or one with its subject (`after you turn left`, `after the car turns left`)."""
-    if not said or said[0].type == "CAR":
-        return bool(said)
+    if said[0].type == "CAR":
+        return True
     verb = said[0]
     between = text[word.span.end:verb.span.start].lower().split()
     return verb.text.lower().split()[0].endswith("ing") or bool(between) and set(between) <= _SUBJECTS
@@ -80,21 +78,22 @@ def _then(word: KeyTerm) -> KeyTerm:
     return KeyTerm("AND", "then", word.span, word.text)
 
 
-def _why_not(main: list[KeyTerm], said: list[KeyTerm], reordered: bool, mid_sentence: bool, after: bool,
-             going_before: Going | None, word: str) -> str | None:
+def _why_not(main: list[KeyTerm], said: list[KeyTerm], reordered: bool, mid_sentence: bool, word: KeyTerm, text: str,
+             going_before: Going | None) -> str | None:
     """Why the two parts cannot be read in the order they happen (the help of the error), or None."""
     terms = main + said
+    said_word = word.text.lower()
     if not main or not said or not action_at(main, 0) or not action_at(said, 0) or _NOT_IN_AN_ORDERED_PART & \
-            {t.type for t in terms}:
+            {t.type for t in terms} or not _a_clause(word, said, text):
         return _ORDER_HELP
     if reordered and any(t.type in ("PACE", "USING") for t in terms):
         return _ORDER_HELP  # (a speed goes with the motion it is written next to: nlgraph/ir/build.py)
-    if after and _verb(said).type == "STOP":
-        return _STOPS_HELP.format(word=word)  # "after the car stops": when it stops, not a stop
+    if word.type == "WHEN" and _verb(said).type == "STOP":
+        return _STOPS_HELP.format(word=said_word)  # "after the car stops": when it stops, not a stop
     if mid_sentence and (not _one_action(said) or main[-1].type == "AND"):
-        return _MID_SENTENCE_HELP.format(word=word)
+        return _MID_SENTENCE_HELP.format(word=said_word)
     if reordered and not _one_action(main):
-        return _WHICH_ACTION_HELP.format(word=word)
+        return _WHICH_ACTION_HELP.format(word=said_word)
     restated = _restates(said, going_before)
     return _RESTATED_HELP.format(said=restated) if restated else None
 

@@ -9,6 +9,7 @@ from functools import lru_cache
 from nltk.tokenize.punkt import PunktSentenceTokenizer
 
 from nlgraph.diagnostics import Diagnostic, Source, Span, fail, warn
+from nlgraph.grammar.numbers import number_word
 
 
 @dataclass(frozen=True, slots=True)
@@ -57,16 +58,13 @@ _FOREIGN_LINE_COMMENT = re.compile(r"\s*([;%])")
 _NUMBERED_COMMENT = re.compile(r"\s*(#(\d{1,3})[.):]?)\s+[A-Za-z]")
 
 
-_STEP_WORDS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
-
-
 def _step_number(marker: re.Match) -> tuple[int, int, int] | None:
     """A numbered step marker's number and where it is written in the match's string (`Step 2`,
     `Step two`, `2.`, `(2)`); None for a bullet or a letter."""
     for group in range(1, (marker.lastindex or 0) + 1):
         said = marker.group(group)
         if said:
-            number = int(said) if said.isdigit() else _STEP_WORDS.index(said.lower()) + 1
+            number = int(said) if said.isdigit() else int(number_word(said.lower()) or 0)
             return number, marker.start(group), marker.end(group)
     return None
 
