@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import pymunk
 
-from nlgraph.sim.world import World
+from nlgraph.sim.world import ROVER_LENGTH, ROVER_WIDTH, World
 
 ROVER_TYPE, SOLID_TYPE = 1, 2
 ROVER_CATEGORY, WORLD_CATEGORY = 0b10, 0b01
@@ -23,8 +23,8 @@ RAY_FILTER = pymunk.ShapeFilter(mask=WORLD_CATEGORY)
 class RoverSpec:
     """The thesis's car (section 5.2), sized like a small Raspberry Pi rover. Documented in docs/sim.md."""
 
-    length: float = 10.0  # inches
-    width: float = 7.0
+    length: float = ROVER_LENGTH  # inches
+    width: float = ROVER_WIDTH
     top_speed: float = 24.0  # inches per second at speed 100
     acceleration: float = 40.0  # inches per second², both speeding up and braking
     angular_acceleration: float = 8.0  # radians per second²

@@ -254,8 +254,8 @@ def _rover(data: dict, path: str, top: int) -> float | None:
     return float(radius) or None
 
 
-START_CLEARANCE = 3.5  # inches: half the rover's width must fit between its centre and any wall
-ROVER_LENGTH, ROVER_WIDTH = 10.0, 7.0  # inches: the rover's footprint (physics.RoverSpec's defaults)
+ROVER_LENGTH, ROVER_WIDTH = 10.0, 7.0  # inches: the rover's footprint (physics.RoverSpec takes its size from here)
+START_CLEARANCE = ROVER_WIDTH / 2  # half the rover's width must fit between its centre and any wall
 
 
 def _overlapped(x: float, y: float, clearance: float, walls, boxes, thickness: float) -> str | None:
