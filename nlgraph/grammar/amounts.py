@@ -118,8 +118,8 @@ def shared_unit(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 
 NOT_A_COMPOUND_HELP = ("two amounts of one kind side by side: an amount in two units goes from the larger unit "
-                        "down, the second part less than one of the first unit (`2 feet 6 inches`, `1 minute 30 "
-                        "seconds`); if one restates the other (`2 feet (24 inches)`), write only one of them")
+                        "down, the second part not below zero and less than one of the first unit (`2 feet 6 inches`, "
+                        "`1 minute 30 seconds`); if one restates the other (`2 feet (24 inches)`), write only one of them")
 
 
 def compound_amounts(terms: list[KeyTerm]) -> list[KeyTerm]:
