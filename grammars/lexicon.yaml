@@ -41,9 +41,10 @@ terms:
   - {category: Actions, name: Follow Action, token: FOLLOW, values: [follow, track, hug, trace, solve, navigate], inflect: verb}
   # the maze's rule by its name, and going through the maze (the maze step, left hand: thesis tables 6.7, 6.8)
   - {category: Actions, name: Left-hand rule, tokens: [FOLLOW, MAZE], values: [follow the left-hand rule, follow the left hand rule, use the left-hand rule, use the left hand rule, explore the maze, go through the maze, get through the maze, make your way through the maze, find your way through the maze, work your way through the maze], inflect: verb}
-  - {category: Actions, name: Right-hand rule, tokens: [FOLLOW, RIGHT, OBSTACLE], values: [follow the right-hand rule, follow the right hand rule, use the right-hand rule, use the right hand rule, keep your right hand on the wall], inflect: verb}
+  # the maze's rule with the other hand: the maze step of the macro `follow_maze`, its side the right
+  - {category: Actions, name: Right-hand rule, tokens: [FOLLOW, MAZE, RIGHT], values: [follow the right-hand rule, follow the right hand rule, use the right-hand rule, use the right hand rule], inflect: verb}
   - {category: Actions, name: Left hand on the wall, tokens: [FOLLOW, LEFT, OBSTACLE], values: [keep your left hand on the wall, keep the wall on your left, keep the wall on the left, keep the wall to your left, keep the wall to the left, keep the wall at your left, drive along the left wall, go along the left wall, move along the left wall, follow along the left wall, run along the left wall]}
-  - {category: Actions, name: Wall kept on the right, tokens: [FOLLOW, RIGHT, OBSTACLE], values: [keep the wall on your right, keep the wall on the right, keep the wall to your right, keep the wall to the right, keep the wall at your right, drive along the right wall, go along the right wall, move along the right wall, follow along the right wall, run along the right wall]}
+  - {category: Actions, name: Wall kept on the right, tokens: [FOLLOW, RIGHT, OBSTACLE], values: [keep your right hand on the wall, keep the wall on your right, keep the wall on the right, keep the wall to your right, keep the wall to the right, keep the wall at your right, drive along the right wall, go along the right wall, move along the right wall, follow along the right wall, run along the right wall]}
 
   # ---- Units
   # `scale` converts to the internal unit (seconds, inches, degrees); what the user wrote stays in `source`

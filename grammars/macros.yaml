@@ -138,7 +138,7 @@ macros:
                   if the camera sees the orange ball, stop.
                   otherwise if the {other_side} distance is greater than 44 inches, turn the car {other_side}.
                   otherwise, turn the car around.
-    standalone: until the camera sees the orange ball, follow the maze using {setpoint}
+    standalone: until the camera sees the orange ball, follow the {side}-hand rule using {setpoint}
 
   follow_wall:
     thesis: tables 6.5, 6.6, 6.9 (follow the right wall [using the measurement value])

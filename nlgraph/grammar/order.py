@@ -5,7 +5,7 @@ motion the sentence before ended with)."""
 from __future__ import annotations
 
 from nlgraph.grammar.going_on import Going, motion_of
-from nlgraph.grammar.terms import CONDITION_WORDS, HEADING_MOTIONS, REFUSED, KeyTerm, action_at
+from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, HEADING_MOTIONS, REFUSED, KeyTerm, action_at
 
 _ORDER_HELP = ("nlgraph runs the actions in the order they are written: say them in the order they happen, e.g. "
                "`move forward for 2 seconds, then turn left`")
@@ -116,3 +116,46 @@ def _restates(said: list[KeyTerm], going_before: Going | None) -> str | None:
     if kind != going_before[0] or direction is not None and going_before[1] is not None and direction != going_before[1]:
         return None
     return " ".join(t.text for t in said[k:k + 2] if t.text).lower()
+
+
+_AT_THE_SAME_TIME_HELP = ("`{said}` after a comma may say what the rover does while it does the action before it, or what it "
+                          "does next, and the rover does one action at a time: write the next step with `then` (`move "
+                          "forward 2 feet, then turn left`), or one action that says both (`veer left`, `follow the left "
+                          "wall`, `move forward until …`)")
+
+
+def _participle(term: KeyTerm) -> bool:
+    words = term.text.lower().split()
+    return bool(words) and len(words[0]) > 4 and words[0].endswith("ing")
+
+
+def _in_a_condition(terms: list[KeyTerm], k: int) -> bool:
+    """Whether terms[k] is in a condition's clause (`if the car can turn left, …`)."""
+    opening = next((j for j in range(k - 1, -1, -1) if terms[j].type in CONDITION_WORDS or terms[j].type in _CLAUSE_ENDS),
+                   None)
+    return opening is not None and terms[opening].type in CONDITION_WORDS
+
+
+_CLAUSE_ENDS = frozenset({"COMMA", "AND", "OTHERWISE"})
+
+
+def at_the_same_time(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"Move forward, turning left", "drive forward, following the left wall", "turn left, moving
+    forward 1 foot": an action in -ing right after a comma says what the rover does while it does
+    the action before it (an arc, a wall follow, a turn on the move), or else what it does next,
+    and read as the next step it would run another program: refused. Not after an action in -ing
+    itself (a list of steps: "moving forward 2 feet, turning left and stopping"), not a stop (the
+    motion's end: `, stopping if C` is read as `until C` by rewrite.py), and not after the action
+    of a condition (`if the car can turn left, …`)."""
+    if not any(t.type == "COMMA" for t in terms):
+        return terms
+    out = list(terms)
+    for k in range(len(out) - 1):
+        verb = k + 2 if out[k + 1].type == "CAR" else k + 1
+        if out[k].type != "COMMA" or not action_at(out, k + 1) or out[verb].type == "STOP" or not _participle(out[verb]):
+            continue
+        before = next((j for j in range(k - 1, -1, -1) if out[j].type in ACTION_STARTS), None)
+        if before is None or _participle(out[before]) or _in_a_condition(out, before):
+            continue
+        out[verb] = KeyTerm(REFUSED, _AT_THE_SAME_TIME_HELP.format(said=out[verb].text), out[verb].span, out[verb].text)
+    return out

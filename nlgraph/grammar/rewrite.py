@@ -633,6 +633,29 @@ def _search_by(terms: list[KeyTerm]) -> list[KeyTerm]:
     return out
 
 
+_MAZE_SIDE_HELP = ("`follow the maze` keeps the left hand on the wall (the left-hand rule); for the right hand say "
+                   "`follow the maze using the right-hand rule`")
+
+
+def _maze_by_its_rule(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"Follow the maze using the right-hand rule" (with a comma or without) is the rule alone: the
+    `using` says how the maze is followed, not a second follow after the first (which would take the
+    left-hand rule). A side said after `the maze` in other words ("follow the maze on the right") may
+    say where the maze is, not the hand to keep on its wall: REFUSED."""
+    out = list(terms)
+    for k in range(len(out) - 2, 0, -1):
+        if out[k].type != "MAZE" or out[k - 1].type != "FOLLOW":
+            continue
+        rule = k + 2 if out[k + 1].type == "COMMA" else k + 1
+        if rule < len(out) and out[rule].type == "FOLLOW" and out[rule].text.lower().split()[0] in ("using", "following"):
+            del out[k - 1:rule]
+            continue
+        side = k + 2 if out[k + 1].type == "TO" else k + 1  # ("to the right": a closest match would drop the `to`)
+        if side < len(out) and out[side].type in ("LEFT", "RIGHT") and out[side].text != out[k].text:
+            out[side] = KeyTerm(REFUSED, _MAZE_SIDE_HELP, out[side].span, out[side].text)
+    return out
+
+
 def _if_so_after_its_test(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"Check whether you see the ball, and if so, stop" is "if you see the ball, stop": `if so`
     right after the test the sentence asks, with no action between, opens that test's branch. Anywhere
@@ -653,7 +676,7 @@ def _if_so_after_its_test(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 
 # each reading and the terms it starts from, in the order they apply
-_READINGS = ((compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_search_by, {"SEARCH_BY"}), (_if_not, {"IF", "UNLESS"}),
+_READINGS = ((compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_search_by, {"SEARCH_BY"}), (_maze_by_its_rule, {"MAZE"}), (_if_not, {"IF", "UNLESS"}),
              (_if_so_after_its_test, {"ALSO"}), (_repeat_until, {"REPEAT", "KEEP"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
              (_count_first, {"COUNT"}), (_count_after_a_comma, {"COUNT"}), (between, {"BETWEEN"}),
              (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}),

@@ -455,11 +455,12 @@ class _Builder(Transformer):
         return self._timed(ir.MacroAction("follow_wall", (("side", side),), setpoint, span=span), bound, span)
 
     def follow_maze(self, children):
-        _car, _follow, _maze, _using, setpoint, bound = children
+        _car, _follow, _maze, side, _using, setpoint, bound = children
         span = self._span(children)
-        _not_what_it_measures(setpoint, "left", "the maze")  # the maze is followed with the left hand
+        _not_what_it_measures(setpoint, side or "left", "the maze")  # the left-hand rule unless the right one is said
         _no_length(bound, "follow the maze")
-        return self._timed(ir.MacroAction("follow_maze", (), setpoint, span=span), bound, span)
+        args = (("side", side),) if side == "right" else ()
+        return self._timed(ir.MacroAction("follow_maze", args, setpoint, span=span), bound, span)
 
     def veer(self, children):
         _car, _veer, _to, side, bound = children

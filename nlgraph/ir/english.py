@@ -8,7 +8,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 
 from nlgraph.grammar.lexicon import Lexicon
-from nlgraph.grammar.terms import REFUSED
+from nlgraph.grammar.terms import ACTION_STARTS, REFUSED
 from nlgraph.ir import nodes as ir
 
 Choose = Callable[[Sequence[str]], str]
@@ -37,6 +37,8 @@ class Writer:
         self.words: dict[tuple[str, str | None], list[str]] = {}
         self.refused = {phrase for phrase, meaning in lexicon.phrases.items() if meaning and meaning[0][0] == REFUSED}
         for phrase, meaning in sorted(lexicon.phrases.items()):
+            if meaning[:1] and meaning[0][0] in ACTION_STARTS and len(phrase[0]) > 4 and phrase[0].endswith("ing"):
+                continue  # ("move forward, turning left" is refused: it may say how the rover moves forward)
             if len(meaning) == 1:
                 token, value = meaning[0]
                 self.words.setdefault((token, None), []).append(" ".join(phrase))
@@ -161,6 +163,8 @@ class Writer:
                 return "avoid the wall"
             if a.name == "follow_wall":
                 return f"{self.word('FOLLOW', None, 'follow')} the {dict(a.args)['side']} wall{using}"
+            if dict(a.args).get("side") == "right":
+                return f"{self.word('FOLLOW', None, 'follow')} the right-hand rule{using}"
             return f"{self.word('FOLLOW', None, 'follow')} the maze{using}"
         raise TypeError(type(a).__name__)
 

@@ -91,7 +91,7 @@ def action(a: ir.Action) -> str:
     if isinstance(a, ir.UsePhrase):
         return f"{a.name} [the phrase defined in this mission]"
     if isinstance(a, ir.MacroAction):
-        rule = " (left-hand rule)" if a.name == "follow_maze" else ""
+        rule = f" ({dict(a.args).get('side', 'left')}-hand rule)" if a.name == "follow_maze" else ""
         holding = f", holding {value(a.setpoint)}" if a.setpoint is not None else ""
         return f"{macro_phrase(a)}{rule}{holding} [macro {a.name}]"
     raise TypeError(type(a).__name__)
