@@ -538,12 +538,14 @@ _STOP_WHEN_HELP = ("the motion before this `stop when` ends by itself (its lengt
 
 def _says_stop_when(terms: list[KeyTerm], k: int) -> bool:
     """Whether the three terms from k say "stop when" right after a motion: `and stop when|once …`,
-    or the participle `, stopping if|when …` (a guard on the motion: "move forward, stopping if the
-    forward distance is less than 10 inches"). `…, then stop when C` keeps its order."""
+    `, stop when …`, or the participle `, stopping if|when …` (a guard on the motion: "move forward,
+    stopping if the forward distance is less than 10 inches"). `…, then stop when C` keeps its order."""
     types = [t.type for t in terms[k:k + 3]]
     if types == ["AND", "STOP", "WHEN"]:
         return terms[k].text.lower() == "and"
-    return types in (["COMMA", "STOP", "IF"], ["COMMA", "STOP", "WHEN"]) and terms[k + 1].text.lower() == "stopping"
+    if types == ["COMMA", "STOP", "WHEN"]:
+        return terms[k + 1].text.lower() in ("stop", "stopping")
+    return types == ["COMMA", "STOP", "IF"] and terms[k + 1].text.lower() == "stopping"
 
 
 def _stop_at_a_distance(terms: list[KeyTerm]) -> list[KeyTerm]:
@@ -568,21 +570,24 @@ def _stop_when_after_a_motion(terms: list[KeyTerm]) -> list[KeyTerm]:
     says the turn goes on until C, not the default 90° and then a wait for C with the rover at rest
     (which waits for ever when C did not come true in those 90°); so is `move forward, stopping if
     C`, not a drive and one test. After a motion with an amount of its own ("move forward 2 feet and
-    stop when C", "turn left 30 degrees and …") the stop would only wait: REFUSED."""
+    stop when C", "turn left 30 degrees and …") the stop would only wait: REFUSED. So is a follow
+    ("follow the left wall and stop when you see the ball": until C)."""
     out = list(terms)
     for k in range(len(out) - 3, 0, -1):
         if not _says_stop_when(out, k):
             continue
         verb = next((j for j in range(k - 1, -1, -1) if out[j].type in ACTION_STARTS), None)
-        if verb is None or out[verb].type not in ("MOVE", "TURN", "VEER") or (verb and out[verb - 1].type == "KEEP"):
+        if verb is None or out[verb].type not in ("MOVE", "TURN", "VEER", "FOLLOW") or (verb and out[verb - 1].type == "KEEP"):
             continue
         between = [t.type for t in out[verb + 1:k]]
-        if {"NUMBER", "FOR", "AROUND"} & set(between):
+        ends = {"FOR", "SECONDS"} if out[verb].type == "FOLLOW" else {"NUMBER", "FOR", "AROUND"}  # (a follow's number may be its setpoint)
+        if ends & set(between):
             start = k + 1 if out[k].type == "COMMA" else k  # the comma stays a comma
             out[start:k + 3] = [KeyTerm(REFUSED, _STOP_WHEN_HELP, out[start].span.to(out[k + 2].span),
                                         " ".join(t.text for t in out[start:k + 3] if t.text))]
         elif out[verb].type == "TURN" and set(between) <= {"LEFT", "RIGHT", "PACE", "CAR"} and \
-                {"LEFT", "RIGHT"} & set(between) or out[verb].type in ("MOVE", "VEER") and out[k].type == "COMMA":
+                {"LEFT", "RIGHT"} & set(between) or out[verb].type in ("MOVE", "VEER") and out[k].type == "COMMA" \
+                or out[verb].type == "FOLLOW":  # (a wall follow alone ends at a wall ahead, and the stop would wait there)
             out[k:k + 3] = [KeyTerm("UNTIL", "until", out[k].span.to(out[k + 2].span),
                                     " ".join(t.text for t in out[k:k + 3]))]
     return out
