@@ -184,6 +184,7 @@ terms:
   - {category: Refused, name: Neither nor, token: REFUSED, value: "write each condition with its own `not`, joined by `and`: `if the left distance is not less than 10 inches and the right distance is not less than 10 inches`", values: [neither, nor]}
   - {category: Refused, name: Out of order, token: REFUSED, value: "nlgraph runs the actions in the order they are written: say them in the order they happen, e.g. `move forward for 2 seconds, then turn left`", values: [beforehand, having, but first]}
   - {category: Refused, name: Again, token: REFUSED, value: "write the action out again, or say how many times: `turn left twice`, `repeat 3 times, move forward 1 foot, turn left`", values: [again]}
+  - {category: Refused, name: Later, token: REFUSED, value: "this says the action comes after a wait, and nlgraph does not guess how long or from when: write the wait as its own step, e.g. `wait 2 seconds, then turn left`", values: [later, in a moment, in a while, shortly]}
 
   # ---- What was just measured: resolved like `it` (nlgraph/grammar/keyterms.py), an error where it cannot be
   - {category: Pronouns, name: What was measured, token: MEASURED, values: [that reading, this reading, the reading, that value, this value, that distance, this distance]}  # not `that measurement`: the measurement value

@@ -42,6 +42,9 @@ CASES = {
     "otherwise_in_the_if_body": "if you see the ball:\n  stop\n  otherwise:\n    turn left\n",
     "tabs_and_spaces": "if you see the ball:\n\tif the front distance is less than 10 inches:\n\t\tstop\n        turn left\n",
     "several_errors": "turn left\notherwise, stop\nmove forward for -1 seconds\nset the speed to 101\n",
+    "repeat_that": "move forward 1 foot. turn left. repeat that.",
+    "later": "2 seconds later, turn left",
+    "at_the_same_time": "move forward, turning left",
 }
 
 

@@ -265,6 +265,13 @@ def describe_expected(expected) -> str:
     return ", ".join(names + listed)
 
 
+# "Move forward 2 feet and turn left. Repeat this 3 times.": 3 times in all, or 3 more? nlgraph
+# does not look back for what `repeat` repeats
+REPEAT_WHAT_HELP = ("`repeat` repeats the actions written with it, not the sentences before it (would that be 3 times "
+                    "in all, or 3 more?): write them in the same sentence, e.g. `repeat 3 times: move forward 2 feet, "
+                    "turn left`, or on lines indented under `repeat 3 times:`")
+
+
 def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span, source: Source) -> Diagnostic:
     token = getattr(error, "token", None)
     expected = set(getattr(error, "expected", ()) or ())
@@ -283,6 +290,8 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
         verb = next((t.type for t in reversed(terms) if t.type in _UNITS_OF), None)
         if last.type == "NUMBER" and verb is not None and _UNIT_TOKENS & wanted:
             what = _UNITS_OF[verb]  # "turn left 90": degrees or seconds, not inches or percent
+        if last.type == "REPEAT":  # "Turn left. Repeat that."
+            help_text = REPEAT_WHAT_HELP
         return fail("E203", f"missing information: after `{last.text}` the sentence needs {what}",
                     span, help_text or f"complete the sentence at column {source.position(end)[1]}")
     assert isinstance(token, TermToken), "the parser reads only key-term tokens"
@@ -317,6 +326,8 @@ def _diagnose(error: UnexpectedInput, terms: list[KeyTerm], sentence_span: Span,
         following = source.text[term.span.start:sentence_span.end].rstrip(" .!?\n")
         return fail("E201", f"actions are not separated: put a comma between `{previous}` and `{term.text}`",
                     term.span, f"write `{previous}, {following}`; each action in a list needs a comma")
+    if before is not None and before.type == "REPEAT":  # "repeat the above", "repeat the last step"
+        help_text = REPEAT_WHAT_HELP
     return fail("E202", f"`{term.text}` does not fit here: expected {describe_expected(expected)}",
                 term.span, help_text or "see docs/language.md for the sentence forms nlgraph knows")
 

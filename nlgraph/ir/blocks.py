@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 from nlgraph.diagnostics import Diagnostic, Span, fail, warn
 from nlgraph.ir import nodes as ir
+from nlgraph.grammar.parse import REPEAT_WHAT_HELP
 from nlgraph.ir.build import uncountable
 from nlgraph.ir.items import Head, Item, Keep, Sep, WaitOn, bounded, follows_its_action, receded_from, receding
 from nlgraph.ir.explain import condition as condition_text
@@ -107,7 +108,7 @@ class _Assembler:
             if not body and not any(error.span.start > head.span.start for error in self.errors):
                 self.errors.append(fail(
                     "E203", f"missing information: `{_describe(head)}` has no action to run", head.span,
-                    _REPEAT_WHAT if head.kind == "repeat" else
+                    REPEAT_WHAT_HELP if head.kind == "repeat" else
                     "put the actions after a comma in the same sentence, e.g. `if …, turn the car left`, or "
                     "on lines indented under a line that ends with a colon" +
                     (", or in the next sentence after `If so,`" if head.kind in ("if", "elif") else "")))
@@ -474,13 +475,6 @@ def _repeats(item) -> bool:
     `until C, wiggle` — not one wiggle, then a wait with nothing moving)."""
     action = item.action if isinstance(item, Keep) else item
     return bounded(action) or isinstance(action, (ir.MacroAction, ir.UsePhrase))
-
-
-# "Move forward 2 feet and turn left. Repeat this 3 times.": 3 times in all, or 3 more? nlgraph
-# does not look back for what `repeat` repeats
-_REPEAT_WHAT = ("`repeat` repeats the actions written with it, not the sentences before it (would that be 3 times in "
-                "all, or 3 more?): write them in the same sentence, e.g. `repeat 3 times: move forward 2 feet, turn "
-                "left`, or on lines indented under `repeat 3 times:`")
 
 
 # "When the car can turn left, turn left. Otherwise, …": `when` waits for its condition, however
