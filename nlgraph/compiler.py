@@ -59,13 +59,14 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
     for sentence in group:
         if sentence.paragraph != paragraph:
             before, paragraph, previous = NOTHING_BEFORE, sentence.paragraph, None
-        terms = keyterms(sentence, source, lexicon, before=before)
+        said_before = before
+        terms = keyterms(sentence, source, lexicon, before=said_before)
         if len(terms) > MAX_SENTENCE_TERMS:  # before any work that grows with the sentence
             diagnostics.append(fail("E207", f"sentence too long ({len(terms)} words; the limit is "
                                     f"{MAX_SENTENCE_TERMS})", sentence.span,
                                     "split it into several sentences with full stops"))
             continue
-        terms, notes = correct(sentence, source, lexicon, terms, context.suggestions, before)
+        terms, notes = correct(sentence, source, lexicon, terms, context.suggestions, said_before)
         if inline_head is not None and sentence.span.line == inline_head.span.end_line and terms \
                 and terms[0].type not in ("OTHERWISE", "AND", "ALSO"):
             diagnostics.append(_after_an_inline_body(inline_head, sentence))  # the sentence is still read
@@ -76,6 +77,11 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
             continue
         try:
             items, also, notes = build(terms, source, sentence.span, previous)
+            ignored = _ignored_words(sentence, notes)
+            if ignored:  # the reading W103 names: the sentence without the words, its readings made again
+                items, also, retried = build(keyterms(sentence, source, lexicon, ignored, said_before), source,
+                                             sentence.span, previous)
+                notes = [d for d in notes if d.code == "W103"] + retried
             diagnostics.extend(notes)
             previous = last_motion(items) or previous
         except CompileError as error:
@@ -85,6 +91,14 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
         parsed.append(ParsedSentence(tuple(items), also, sentence.paragraph, sentence.span, sentence.indent,
                                      sentence.opens_block, if_so))
     return parsed
+
+
+def _ignored_words(sentence: Sentence, notes: list[Diagnostic]) -> dict[int, str]:
+    """The words a closest match (W103) left out, as `keyterms` leaves them out: the readings of
+    nlgraph/grammar/rewrite.py ran with them in place, and may have read the words around them
+    otherwise ("follow the left wall, to stop when …" is no `, stop when`)."""
+    spans = [(d.span.start - sentence.span.start, d.span.end - sentence.span.start) for d in notes if d.code == "W103"]
+    return {start: "" for _, start, _ in words_of(sentence.text) if any(a <= start < b for a, b in spans)}
 
 
 def _opens_an_inline_body(terms) -> bool:

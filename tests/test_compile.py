@@ -89,6 +89,34 @@ def test_a_count_after_several_actions_says_it_repeats_the_last_one_only():
     assert [i["inst_type"] for i in compiled.instructions].count("run") == 1 + 2 + 2 + 3 + 1 + 1 + 2
 
 
+def programs(text):
+    result = compile_mission(text, "m.txt")
+    return [{k: v for k, v in i.items() if k != "source"} for i in result.instructions], result.diagnostics
+
+
+@pytest.mark.parametrize("written,without", [
+    ("Follow the left wall, to stop when you see the ball.", "Follow the left wall, stop when you see the ball."),
+    ("Back up. Keep for going until you hit the wall.", "Back up. Keep going until you hit the wall."),
+    ("move forward for for 2 seconds", "move forward for 2 seconds"),
+])
+def test_a_word_a_closest_match_ignores_is_left_out_of_every_reading(written, without):
+    """W103 says it ignored a word: the program is then the one written without it, every reading
+    of the sentence made again (with the word in place, `to stop when` is no `, stop when`: the
+    follow would end at the first wall ahead and wait there)."""
+    program, notes = programs(written)
+    assert [d.code for d in notes if d.severity != "info"].count("W103") == 1
+    assert program == programs(without)[0] != []
+
+
+@pytest.mark.parametrize("text", ["if the camera can is not see the orange ball, turn right 5 degrees",
+                                  "when the car can turn right is , do that"])
+def test_a_closest_match_never_ignores_a_negation_or_an_action(text):
+    """Only `is`, `to` and `for` as written are ignored: not `is not` (the test would be the opposite
+    one), nor a term a reading made from other words (`do that` for the condition's action)."""
+    program, notes = programs(text)
+    assert program == [] and any(d.severity == "error" for d in notes)
+
+
 def test_a_condition_after_several_actions_says_which_it_guards():
     """`A and B if C` guards B alone (W111 says so, with how to guard both); set off by a comma at
     the end, `A and B, unless C` reads as closing the whole sentence: refused (E208), never one

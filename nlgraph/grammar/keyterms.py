@@ -488,7 +488,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
              replaced: dict[int, str] | None = None, before: Before = NOTHING_BEFORE) -> list[KeyTerm]:
     """The key terms of one sentence; words that are neither key terms nor filler come out as
     UNKNOWN terms. `replaced` reads the word at a given offset (within the sentence) as another
-    word: the correction stage uses it to try what a misspelt word may have meant.
+    word: the correction stage uses it to try what a misspelt word may have meant; an empty one
+    leaves the word out.
     `before` is what the sentences before it said that `it` and `again` may refer to."""
     base = sentence.span.start
     if "\n" in sentence.text:
@@ -501,7 +502,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             return Span(base + start, base + end, line, column + start, line, column + end)
     words = words_of(sentence.text)
     if replaced:
-        words = [(replaced.get(start, word), start, end) for word, start, end in words]
+        words = [(replaced.get(start, word), start, end) for word, start, end in words if replaced.get(start, word)]
     if words and words[-1][0] in {".", "!"}:
         words = words[:-1]
     if "'" in sentence.text or "’" in sentence.text:

@@ -28,7 +28,8 @@ if int(lark.__version__.split(".")[0]) < 1:  # lark-parser 0.x (the ROS 2 wheels
 ACTION_STARTS = {"MOVE", "TURN", "PAN", "STOP", "GET", "SET", "AVOID", "FOLLOW", "VEER", "WAIT"}
 # Words that may be dropped to reach the closest sentence form: they never change what a
 # sentence means (a dropped NOT, number or direction would).
-DROPPABLE = {"IS", "TO", "FOR"}  # never THAN: "is than 30 inches" lost its comparison word
+DROPPABLE = {"is", "to", "for"}  # as written, alone: never THAN ("is than 30 inches" lost its comparison word), nor
+# `is not` (a negation), nor a term a reading copied from other words (`do that` for the condition's action)
 DESTINATIONS = {"toward", "towards", "into", "to face"}  # a TO that names where to go: "drive toward it" is not "drive"
 MAX_DROPS = 2
 # where an action begins: after a separator or a conditional's words
@@ -426,7 +427,7 @@ def parse(terms: list[KeyTerm], sentence_span: Span, source: Source, transformer
             where_to = _where_to(kept, token.term, source) if token is not None and token.type in ("TO", "BALL") else None
             if where_to is not None:  # a `to` that says where to go is never dropped as a closest match
                 raise CompileError([where_to]) from None
-            if (token is None or token.type == "$END" or token.type not in DROPPABLE
+            if (token is None or token.type == "$END" or token.term.text.lower() not in DROPPABLE
                     or len(dropped) >= MAX_DROPS or diagnostic.code == "E201" or len(kept) <= 1):
                 raise CompileError([first_error]) from None
             dropped.append(kept.pop(kept.index(token.term)))
