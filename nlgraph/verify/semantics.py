@@ -349,8 +349,10 @@ def waits_can_end(flow: Flow) -> Findings:
                               "that measures the value")
         elif "stopped" in flow.motion[index] and not _timed_wait(ins) and not _left_by_its_loop(flow, index, ins):
             yield index, warn("V203", "nothing is moving while this waits, so its condition may never come true",
-                              flow.graph.span(index), "start an action before it, e.g. `move forward. when the car "
-                              "is 30 inches from the wall, stop`")
+                              flow.graph.span(index), "start an action before it that goes on while this waits, "
+                              "e.g. `move forward. when the car is 30 inches from the wall, stop`, or put the "
+                              "condition on the motion before it: `turn left until the camera sees the ball`, "
+                              "`follow the left wall until the camera sees the ball`")
 
 
 def _left_by_its_loop(flow: Flow, index: int, wait: InstructionLike) -> bool:
