@@ -695,7 +695,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
     terms = rewrite(_measured_where_looked(terms, before.panned))
-    terms = kept_together(kept_going(in_the_order_they_happen(at_the_same_time(terms), source.text, before.going), before.going))
+    terms = kept_together(kept_going(in_the_order_they_happen(at_the_same_time(terms, source.text), source.text, before.going), before.going))
     # "If C, turn around. Otherwise go back 1 foot.": the other branch, where the rover did not turn
     return _back_after_turning_around(terms, before.turned_around and terms[:1] != [] and terms[0].type != "OTHERWISE")
 

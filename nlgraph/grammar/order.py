@@ -129,6 +129,12 @@ def _participle(term: KeyTerm) -> bool:
     return bool(words) and len(words[0]) > 4 and words[0].endswith("ing")
 
 
+def _a_word_between(terms: list[KeyTerm], text: str) -> bool:
+    """Whether a word other than `the` stands between these terms in the text (`start` in "…, start
+    moving forward": no key term, yet the -ing is its object)."""
+    return any(set(text[a.span.end:b.span.start].lower().split()) - {"the"} for a, b in zip(terms, terms[1:], strict=False))
+
+
 def _in_a_condition(terms: list[KeyTerm], k: int) -> bool:
     """Whether terms[k] is in a condition's clause (`if the car can turn left, …`)."""
     opening = next((j for j in range(k - 1, -1, -1) if terms[j].type in CONDITION_WORDS or terms[j].type in _CLAUSE_ENDS),
@@ -139,20 +145,22 @@ def _in_a_condition(terms: list[KeyTerm], k: int) -> bool:
 _CLAUSE_ENDS = frozenset({"COMMA", "AND", "OTHERWISE"})
 
 
-def at_the_same_time(terms: list[KeyTerm]) -> list[KeyTerm]:
+def at_the_same_time(terms: list[KeyTerm], text: str) -> list[KeyTerm]:
     """"Move forward, turning left", "drive forward, following the left wall", "turn left, moving
     forward 1 foot": an action in -ing right after a comma says what the rover does while it does
     the action before it (an arc, a wall follow, a turn on the move), or else what it does next,
     and read as the next step it would run another program: refused. Not after an action in -ing
     itself (a list of steps: "moving forward 2 feet, turning left and stopping"), not a stop (the
     motion's end: `, stopping if C` is read as `until C` by rewrite.py), and not after the action
-    of a condition (`if the car can turn left, …`)."""
+    of a condition (`if the car can turn left, …`), nor after a word that makes the -ing its object
+    ("…, start moving forward"). `text` is the mission's."""
     if not any(t.type == "COMMA" for t in terms):
         return terms
     out = list(terms)
     for k in range(len(out) - 1):
-        verb = k + 2 if out[k + 1].type == "CAR" else k + 1
-        if out[k].type != "COMMA" or not action_at(out, k + 1) or out[verb].type == "STOP" or not _participle(out[verb]):
+        verb = next((j for j in range(k + 1, len(out)) if out[j].type not in ("CAR", "PACE")), len(out) - 1)
+        if out[k].type != "COMMA" or out[verb].type not in ACTION_STARTS or out[verb].type == "STOP" \
+                or not _participle(out[verb]) or _a_word_between(out[k:verb + 1], text):
             continue
         before = next((j for j in range(k - 1, -1, -1) if out[j].type in ACTION_STARTS), None)
         if before is None or _participle(out[before]) or _in_a_condition(out, before):
