@@ -5,7 +5,8 @@ A KEEP with a motion that names no direction reads it from the motion before it:
 (`keep moving`, `go on`) right after `back up` goes on backward, and `keep turning` right after
 `turn right` turns on to the right (in its sentence, or as the last motion of the sentences before
 it in the paragraph). Read alone, the drive would go forward, which nobody said, and the turn would
-have no side."""
+have no side. A kept motion with no speed of its own goes on at the speed of the one it keeps up
+(`move forward slowly. keep going`: slowly still; a speed holds for its motion only)."""
 
 from __future__ import annotations
 
@@ -15,7 +16,7 @@ _DIRECTIONS = frozenset({"FORWARD", "BACKWARD", "LEFT", "RIGHT", "AROUND"})
 _GOES_ON = {"MOVE": frozenset({"BACKWARD"}), "TURN": frozenset({"LEFT", "RIGHT"}),
             "VEER": frozenset({"LEFT", "RIGHT"})}  # what a kept motion with no direction takes from the one before
 
-Going = tuple[str, str | None]  # a motion's verb and the direction it said (None: none)
+Going = tuple[str, str | None, float | None]  # a motion's verb, the direction and the speed it said (None: none)
 
 
 def kept_going(terms: list[KeyTerm], going: Going | None) -> list[KeyTerm]:
@@ -28,12 +29,16 @@ def kept_going(terms: list[KeyTerm], going: Going | None) -> list[KeyTerm]:
             going = None  # "If C, back up. Otherwise keep going.": where the rover did not back up
         if term.type not in HEADING_MOTIONS:
             continue
-        said = _direction(terms, k)
-        way = going[1] if going is not None and going[0] == term.type else None
-        if said is None and way is not None and way in _GOES_ON.get(term.type, ()) and _kept(terms, k):
+        said, pace = _direction(terms, k), _pace(terms, k)
+        if going is None or going[0] != term.type or said not in (None, going[1]) or not _kept(terms, k):
+            going = term.type, said, pace
+            continue
+        way, went_at = going[1], going[2]
+        if said is None and way is not None and way in _GOES_ON.get(term.type, ()):
             out.append(KeyTerm(way, way.lower(), term.span, term.text))
-        else:
-            going = term.type, said
+        if pace is None and went_at is not None:
+            out.append(KeyTerm("PACE", f"{went_at:g}", term.span, term.text))
+        going = term.type, way, went_at if pace is None else pace
     return out
 
 
@@ -44,8 +49,25 @@ def ends_going(terms: list[KeyTerm], before: Going | None) -> Going | None:
 
 
 def motion_of(terms: list[KeyTerm], k: int) -> Going:
-    """The motion at `k` and the direction its clause says."""
-    return terms[k].type, _direction(terms, k)
+    """The motion at `k`, and the direction and speed its clause says."""
+    return terms[k].type, _direction(terms, k), _pace(terms, k)
+
+
+def _pace(terms: list[KeyTerm], k: int) -> float | None:
+    """The speed said with the motion at `k`: `slowly` before it (`slowly move forward`, `the car
+    slowly turns`) or in its clause (`move slowly forward`, `move forward at 30 percent`)."""
+    before = k - 1 if k and terms[k - 1].type == "CAR" else k
+    if before and terms[before - 1].type == "PACE":
+        return float(terms[before - 1].value)
+    for j in range(k + 1, len(terms)):
+        term = terms[j]
+        if term.type == "PACE":
+            return float(term.value)
+        if term.type == "USING" and [t.type for t in terms[j + 1:j + 3]] == ["NUMBER", "PERCENT"]:
+            return float(terms[j + 1].value)
+        if term.type in ("COMMA", "AND", "OR") or term.type in CONDITION_WORDS or term.type in ACTION_STARTS:
+            return None
+    return None
 
 
 def _direction(terms: list[KeyTerm], k: int) -> str | None:

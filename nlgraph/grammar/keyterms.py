@@ -474,7 +474,7 @@ def _turn_back(terms: list[KeyTerm], before: Before) -> tuple[tuple[str, str], .
     panned = any(t.type == "CAMERA" for t in terms) or before.panned and going == before.going
     if panned:
         return ((REFUSED, _TURN_BACK_PANNED_HELP),)
-    if going in (("TURN", "LEFT"), ("TURN", "RIGHT")):
+    if going is not None and going[0] == "TURN" and going[1] in ("LEFT", "RIGHT"):
         side = going[1].lower()
         return ((REFUSED, _TURN_BACK_HELP.format(side=side, other="right" if side == "left" else "left")),)
     return None
