@@ -14,6 +14,7 @@ from nlgraph.grammar.numbers import FRACTIONS, NUMBER_WORDS, read_number
 from nlgraph.grammar.going_on import Going, ends_going, kept_going, kept_together
 from nlgraph.grammar.amounts import NOT_A_COMPOUND_HELP, UNIT_TYPES
 from nlgraph.grammar.rewrite import rewrite
+from nlgraph.grammar.looked import measured_where_looked, panned_to_a_side, side_looked_at, side_panned_last, walls_where_looked
 from nlgraph.grammar.order import at_the_same_time, in_the_order_they_happen
 from nlgraph.grammar.sentences import Sentence
 from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, HEADING_MOTIONS, REFUSED, UNKNOWN, KeyTerm
@@ -186,7 +187,7 @@ class Before:
     def after(self, terms: list[KeyTerm]) -> Before:
         conditional = any(t.type in CONDITION_WORDS or t.type in ("OTHERWISE", "REPEAT") for t in terms)
         return Before(_named_last(terms) or self.measured, _bare_motions(terms, self.bare_motions),
-                      None if conditional else _side_panned_last(terms),
+                      None if conditional else side_panned_last(terms),
                       self.ball or any(t.type == "BALL" for t in terms), _ends_turned_around(terms, self.turned_around),
                       ends_going(terms, self.going))
 
@@ -350,46 +351,6 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm], opens_paragraph: boo
     if pair is not None and not (following == "the" and any(w == pair for w, _, _ in words[i + 2:])):
         return _PAIRED_HELP.format(word=word, pair=pair)
     return None
-
-
-def _side_looked_at(terms: list[KeyTerm], panned_before: str | None = None) -> str | None:
-    """The side a bare `distance` measured right after a pan names: "look to the right and measure
-    the distance" is the right distance, since the pan head's sensor reads the way the sentence has
-    just turned it; so is "Look to the right. Measure the distance." (`panned_before`: the sentence
-    before ended with that pan). None anywhere else ("look left and right and measure the
-    distance": which?)."""
-    if not terms or terms[-1].type != "GET":
-        return None
-    if all(t.type in ("AND", "COMMA", "CAR") for t in terms[:-1]):  # ("Then measure the distance.")
-        return panned_before
-    return _side_panned_last(terms[:-1])
-
-
-def _pans(terms: list[KeyTerm]) -> list[int]:
-    """Where these terms pan the camera ("pan the camera …", "turn the camera …", "look …")."""
-    return [j for j in range(len(terms)) if terms[j].type == "PAN" or terms[j].type == "TURN" and terms[j + 1:j + 2]
-            and terms[j + 1].type == "CAMERA"]
-
-
-def _after_pan(terms: list[KeyTerm], pan: int) -> list[KeyTerm]:
-    return [t for t in terms[pan + 1:] if t.type not in ("CAMERA", "TO", "CAR")]
-
-
-def _side_panned_last(terms: list[KeyTerm]) -> str | None:
-    """The side the last action of these terms pans the camera to, if it is a pan to one side."""
-    pans = _pans(terms)
-    if not pans:
-        return None
-    between = _after_pan(terms, pans[-1])
-    if between and between[0].type in ("LEFT", "RIGHT") and all(t.type in ("AND", "COMMA") for t in between[1:]):
-        return between[0].type.lower()
-    return None
-
-
-def _panned_to_a_side(terms: list[KeyTerm]) -> bool:
-    """Whether these terms pan the camera left or right somewhere (up, down and center leave the
-    pan head's sensor facing ahead)."""
-    return any([t.type for t in _after_pan(terms, j)[:1]] in (["LEFT"], ["RIGHT"]) for j in _pans(terms))
 
 
 _WHICH_WALL_HELP = ("after this pan, `the distance to the wall` could be the wall the pan head's sensor faces or the "
@@ -660,11 +621,11 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             text = source.text[span.start:span.end]
             if meaning and meaning[0][0] == REFUSED and phrase == ("distance",) or \
                     _to_a_wall(phrase, meaning) and (i + n == len(words) or words[i + n][0] not in _WALL_PLACES):
-                side = _side_looked_at(terms, before.panned)  # "look right and measure the distance (to the wall)"
+                side = side_looked_at(terms, before.panned)  # "look right and measure the distance (to the wall)"
                 if side:
                     meaning = (("VAR", f"{side}_distance"),)
                 elif phrase != ("distance",) and terms[-1:] and terms[-1].type == "GET" and \
-                        _panned_to_a_side(terms):  # "look left and right and measure the distance to the wall"
+                        panned_to_a_side(terms):  # "look left and right and measure the distance to the wall"
                     meaning = ((REFUSED, _WHICH_WALL_HELP),)
             found = [KeyTerm(t, v, span, text) for t, v in meaning]
             if meaning and meaning[0][0] == "AND" and word != "and" and terms and terms[-1].type == "CAR":
@@ -694,7 +655,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             span = span_of(start, end)
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
-    terms = rewrite(_measured_where_looked(terms, before.panned))
+    terms = rewrite(walls_where_looked(measured_where_looked(terms, before.panned), before.panned))
     terms = kept_together(kept_going(in_the_order_they_happen(at_the_same_time(terms, source.text), source.text, before.going), before.going))
     # "If C, turn around. Otherwise go back 1 foot.": the other branch, where the rover did not turn
     return _back_after_turning_around(terms, before.turned_around and terms[:1] != [] and terms[0].type != "OTHERWISE")
@@ -729,17 +690,6 @@ def _ends_turned_around(terms: list[KeyTerm], before: bool) -> bool:
 
 def _turns_around(terms: list[KeyTerm], k: int) -> bool:
     return terms[k].type == "TURN" and k + 1 < len(terms) and terms[k + 1].type == "AROUND"
-
-
-def _measured_where_looked(terms: list[KeyTerm], panned_before: str | None) -> list[KeyTerm]:
-    """"Look left and measure.", "Look right. Measure.": a bare `measure` right after a pan to a
-    side measures that side's distance, as `measure the distance` there does."""
-    for k in range(len(terms) - 1, -1, -1):
-        if terms[k].type == "GET" and (k + 1 == len(terms) or terms[k + 1].type in ("COMMA", "AND")):
-            side = _side_looked_at(terms[:k + 1], panned_before)
-            if side:
-                terms[k + 1:k + 1] = [KeyTerm("VAR", f"{side}_distance", terms[k].span, terms[k].text)]
-    return terms
 
 
 _COMPARES = frozenset({"less", "more", "greater", "fewer", "under", "over", "above", "below", "at", "not", "no",
