@@ -33,7 +33,9 @@ terms:
   - {category: Actions, name: Movement Actions, token: MOVE, values: [move, go, drive, proceed, accelerate, head, travel, roll, advance, went], inflect: verb}
   - {category: Actions, name: Stopping Actions, token: STOP, values: [stop, halt, brake, come to a stop, come to a halt, stop moving, stop driving, stop going, stop turning, stop rotating, stop moving forward, stop going forward, stop driving forward, stop moving backward, stop going backward], inflect: verb}
   - {category: Actions, name: Veer Action, token: VEER, values: [veer, steer, bear, drift, curve, arc], inflect: verb}
-  - {category: Actions, name: Wait Action, token: WAIT, values: [wait, pause, sit, stay], inflect: verb}
+  - {category: Actions, name: Wait Action, token: WAIT, values: [wait], inflect: verb}
+  # a pause stops the rover for its time (`pause for 2 seconds` is `stop for 2 seconds`); a wait only lets time pass
+  - {category: Actions, name: Pause Action, token: STOP, values: [pause, sit, stay, stay still, hold still, stand still, keep still, remain still, stay put, stay stopped, remain stopped, sit still], inflect: verb}
   - {category: Actions, name: Get Action, token: GET, values: [get, measure, read, obtain, record, sense, take, check, remember, note, take a reading of, take a measurement of, make a measurement of], inflect: verb}
   - {category: Actions, name: Set Action, token: SET, values: [set, change, assign, store, make, save, put], inflect: verb}
   # "use it as the measurement value" (only `use`: "using" is how a follow takes its setpoint)
