@@ -63,7 +63,7 @@ def measured_where_looked(terms: list[KeyTerm], panned_before: str | None) -> li
 
 
 _NOTHING_SAID = frozenset({"AND", "COMMA", "CAR"})
-_WHICH_WALL_HELP = ("the pan head may face a side here, so this wall may be the one it faces or the one ahead: say "
+_WHICH_WALL_TESTED_HELP = ("the pan head may face a side here, so this wall may be the one it faces or the one ahead: say "
                     "which, e.g. `there is a wall on the left` or `there is a wall ahead`")
 
 
@@ -94,7 +94,7 @@ def walls_where_looked(terms: list[KeyTerm], panned_before: str | None) -> list[
         if side:
             out[end:end] = [KeyTerm(side.upper(), side, out[wall].span, out[wall].text)]
         elif panned_before or panned_to_a_side(said):  # "Look left. Move forward until there is a wall.": which?
-            out[k] = KeyTerm(REFUSED, _WHICH_WALL_HELP, out[k].span, out[k].text)
+            out[k] = KeyTerm(REFUSED, _WHICH_WALL_TESTED_HELP, out[k].span, out[k].text)
     return out
 
 
