@@ -126,7 +126,11 @@ _AT_THE_SAME_TIME_HELP = ("`{said}` after a comma may say what the rover does wh
 
 def _participle(term: KeyTerm) -> bool:
     words = term.text.lower().split()
-    return bool(words) and len(words[0]) > 4 and words[0].endswith("ing")
+    return bool(words) and words[0].endswith("ing") and words[0] not in _ENDING_IN_ING
+
+
+_ENDING_IN_ING = frozenset({"swing", "bring", "sing", "ring", "sling", "fling", "spring", "string", "sting", "wring",
+                            "cling"})  # verbs whose own form ends so ("move forward, swing left": an order)
 
 
 def _a_word_between(terms: list[KeyTerm], text: str) -> bool:
