@@ -91,6 +91,7 @@ terms:
   - {category: Conditionals, name: Check Conditionals, token: IF, value: if, values: [if, in case, only if, if and only if, if and when, provided, provided that, providing, providing that, assuming, assuming that, given that, in the event that, supposing, supposing that, should you, check whether, check if, see if, see whether, find out whether, find out if, test whether, test if, determine whether, determine if]}
   - {category: Conditionals, name: Negated Conditionals, token: UNLESS, value: unless, values: [unless, except if, except when]}
   - {category: Conditionals, name: Alternative, token: OTHERWISE, value: otherwise, values: [otherwise, else, or else, if not]}
+  - {category: Conditionals, name: Else if as programs write it, tokens: [OTHERWISE, IF], values: [elif, elsif, elseif]}
   # after a choice of two ("… turn left; if not, turn right if you can; if neither, move forward"):
   # the last branch; `if neither the front nor …` is a condition and stays an error
   - {category: Conditionals, name: Neither alternative, token: OTHERWISE, value: otherwise, values: ["if neither ,", if neither is possible, if neither works, if neither is true, if neither can, if neither of these, if neither of them, "if none of these", "if none of them"]}
