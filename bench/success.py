@@ -60,6 +60,7 @@ def askew(seed: int) -> float:
 # the narrowest, the thesis's and the widest the issue names, and 54 in: there a rover holding 20 in
 # from its wall runs beside the middle of a dead end, where the ball is, and once drove on at it
 MAZE_WIDTHS = (36.0, 48.0, 54.0, 60.0)
+MIXED = (36.0, 60.0)  # a maze whose corridors are of several widths in this range
 MAZE_MISSION = "table_6_7_maze1_path3"
 # missions written here rather than taken from the thesis: no pan, no measurement first, so each
 # macro sets itself up; the wall followers keep one hand on the wall (the right hand is the other rule)
@@ -97,7 +98,8 @@ def _world(spec: tuple):
         world = load_world(base) if (scale, jitter) == (1.0, 0.0) else to_world(variant(load_world(base), scale, jitter, seed))
     else:
         _, width, seed, _ = spec
-        world = to_world(maze(5, 5, width, seed))
+        narrowest, widest = width if isinstance(width, tuple) else (width, None)  # (a range: several widths)
+        world = to_world(maze(5, 5, narrowest, seed, widest=widest))
     return dataclasses.replace(world, start=dataclasses.replace(world.start, heading=world.start.heading + turn))
 
 
@@ -134,6 +136,9 @@ def jobs(seeds: int, mazes: int) -> list[tuple]:
             for k in range(mazes):
                 out.append((f"{mission} in generated 5x5 mazes", f"corridors {width:g} in", mission,
                             ("maze", width, 1000 + k, 0.0), k, MISSIONS[MAZE_MISSION][1], 0.0))
+        for k in range(mazes):  # each column and row of cells its own width, in one maze
+            out.append((f"{mission} in generated 5x5 mazes", f"corridors {MIXED[0]:g}-{MIXED[1]:g} in, mixed",
+                        mission, ("maze", MIXED, 3000 + k, 0.0), k, MISSIONS[MAZE_MISSION][1], 0.0))
         for k in range(mazes):  # each width with each slant (askew(k) by k % 6): it matters most where narrowest
             width = MAZE_WIDTHS[(k // 3) % len(MAZE_WIDTHS)]
             out.append((f"{mission} in generated 5x5 mazes", ASKEW, mission, ("maze", width, 2000 + k, askew(k)), k,

@@ -85,24 +85,30 @@ macros:
       corner of an opening down to 30 inches (with 16, a jittered 36-in maze 2 met it); else up to
       14 inches from the wall ahead: in a corner that is the middle of any corridor from 36 to 60
       inches; turning at the opening's near edge clips its corner), turn left, and go on
-      until the new corridor's left wall is beside the rover (under 34 inches: the gap between the
-      thresholds keeps a wall's edge from reading as an opening), then 6 inches on, the camera not
+      until the new corridor's left wall is beside the rover (under 40 inches: the gap between the
+      thresholds keeps a wall's edge from reading as an opening; with 34, a rover that came into a
+      45-in corridor off its middle, 36 in from that wall, drove its whole length without holding
+      it, into a dead end too near the far wall to turn around), then 6 inches on, the camera not
       seeing the ball (stopped where the wall is first heard, the sonar cone straddles the wall's end,
       and at rest it read an opening there: a slow rover, whose stop carries it on less, turned into
       the wall it had just found and circled; at speed 20 or 25, 14 of 30 runs in maze 1, maze 2 and
       generated mazes timed out). The way ahead clear (over 20
-      inches): hold the left wall at the setpoint (a measured one over 44 inches read an opening, so
-      then 20 inches). Blocked ahead: stop and look ahead for the ball (passing a ball in the middle
+      inches): hold the left wall at the setpoint (a measured one over 26 inches, 20 inches: see
+      below). Blocked ahead: stop and look ahead for the ball (passing a ball in the middle
       of a wide dead end, the rover sees it only there), then to the left again: at rest the sonar
       reads an opening that, sweeping past its edge in motion, read under 44 inches until the wall
       ahead was close (in a 34-in corridor, at the last cell; the rover turned around and circled
       for ever); take it as above, else look right and take an opening there (over 44 inches), else
       turn around. Every forward move is guarded by the front sensor.
     defaults: {setpoint: the measurement value, side: left}
-    # A measured setpoint over 44 inches read an opening, not a wall (the rover looked up a corridor
-    # as it measured): no corridor of 36 to 60 inches lets the rover hold it, so it holds 20 inches,
-    # the default, instead. Filled in as {unheld} when the setpoint is a quantity; a number is held as written.
-    measured_setpoint: &unheld " or {setpoint} is greater than 44 inches and the {side} distance is greater than 20 inches"
+    # A measured setpoint over 26 inches is not held: it holds 20 inches, the default, instead. Over
+    # 44 the rover read an opening, not a wall (it looked up a corridor as it measured); over 26 it
+    # measured in a corridor wider than others may be (a maze of several widths), and held in one
+    # of 36 inches it brings the rover within 8 in of the far wall, where the front cone reads that
+    # wall as blocking the way and a turn there has no room (a measured 29 in from a 58-in corridor:
+    # table 6.7 stopped in a 36-in one). Filled in as {unheld} when the setpoint is a quantity; a
+    # number is held as written.
+    measured_setpoint: &unheld " or {setpoint} is greater than 26 inches and the {side} distance is greater than 20 inches"
     body: &hand_on_the_wall |
       pan the camera {side}
       get the {side} distance
@@ -113,7 +119,7 @@ macros:
           otherwise, move forward until the forward distance is less than 14 inches.
           turn the car {side}
           get the {side} distance
-          while the {side} distance is greater than 34 inches and the forward distance is greater than 20 inches, get the {side} distance, move forward.
+          while the {side} distance is greater than 40 inches and the forward distance is greater than 20 inches, get the {side} distance, move forward.
           if the forward distance is greater than 26 inches and the camera can not see the orange ball, move forward 6 inches.
           otherwise, stop.
       otherwise if the forward distance is greater than 20 inches:
@@ -129,7 +135,7 @@ macros:
               otherwise if the {side} distance is greater than 44 inches:
                   turn the car {side}
                   get the {side} distance
-                  while the {side} distance is greater than 34 inches and the forward distance is greater than 20 inches, get the {side} distance, move forward.
+                  while the {side} distance is greater than 40 inches and the forward distance is greater than 20 inches, get the {side} distance, move forward.
                   if the forward distance is greater than 26 inches and the camera can not see the orange ball, move forward 6 inches.
                   otherwise, stop.
               otherwise:

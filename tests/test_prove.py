@@ -148,7 +148,8 @@ def test_user_ltl_properties(formula, wanted, tmp_path, capsys):
 def test_the_thesis_maze_mission_proves_safe():
     from nlgraph.verify.prove import prove
     program = instructions((ROOT / "corpus" / "table_6_7_maze1_path3.txt").read_text(encoding="utf-8"))
-    assert [r.status for r in prove(program, ("safety",))] == ["holds"]
+    # (about 30 s of SPIN alone; the budget is wide so a loaded machine gives the verdict, not a timeout)
+    assert [r.status for r in prove(program, ("safety",), time_limit=600.0)] == ["holds"]
 
 
 @needs_spin

@@ -31,6 +31,40 @@ def test_follow_the_maze_finds_the_ball_in_generated_mazes(width, maze_seed, see
     assert s["min_clearance_in"] > 5.0, s  # it turned in the opening's middle, not at its edge
 
 
+def test_table_6_7_finds_the_ball_in_a_maze_of_several_widths():
+    """Corridors of 36 to 60 in in one maze: the left distance 6.7 measures at its start (29 in, a
+    58-in corridor) is not held in a 36-in one (it drove 7 in from the far wall, read that wall as
+    blocking the way and stopped, the turn around too near it)."""
+    from nlgraph.sim.generate import maze, to_world
+
+    world = to_world(maze(5, 5, 36.0, 3007, widest=60.0))
+    s = simulate(mission("table_6_7_maze1_path3").instructions, world, seed=7, record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["safety_stops"], s["ball_seen_at_end"]) == ("completed", 0, 0, True), s
+
+
+# a maze of several widths with the start beside an opening on the left (Kruskal's, not the depth-first
+# generator's, whose start is in a corner): turned 8 in from the opening's far side into a 45-in corridor,
+# the rover read its new left wall 36 in away, drove the corridor's length without holding it and met a
+# dead end too near the far wall to turn around
+SIDE_OPENING_AT_THE_START = {
+    "name": "k7010", "wall_thickness": 2.0,
+    "walls": [[0.0, 0.0, 243.1, 0.0], [58.7, 58.9, 96.9, 58.9], [0.0, 97.5, 58.7, 97.5], [96.9, 97.5, 199.6, 97.5],
+              [58.7, 142.7, 199.6, 142.7], [0.0, 194.2, 243.1, 194.2], [0.0, 0.0, 0.0, 194.2],
+              [96.9, 58.9, 96.9, 142.7], [155.8, 0.0, 155.8, 58.9], [155.8, 142.7, 155.8, 194.2],
+              [199.6, 58.9, 199.6, 97.5], [243.1, 0.0, 243.1, 194.2]],
+    "ball": {"x": 126.3, "y": 168.5, "radius": 4, "color": "orange"},
+    "start": {"x": 221.3, "y": 120.1, "heading": 90.0},
+}
+
+
+def test_follow_the_maze_holds_a_corridor_it_turned_into_off_its_middle():
+    from nlgraph.sim.generate import to_world
+
+    program = compile_mission("while the camera can not see the orange ball, follow the maze\nstop\n").instructions
+    s = simulate(program, to_world(SIDE_OPENING_AT_THE_START), seed=10, record_trace=False).summary
+    assert (s["outcome"], s["collisions"], s["safety_stops"], s["ball_seen_at_end"]) == ("completed", 0, 0, True), s
+
+
 # 36-in mazes (maze seed 3000 + k, set down as the matrix's askew column turns seed k) where the
 # rover, its held heading not yet turned to the walls (measured over 36 in of wall, longer than a
 # cell's wall beside the start), looked into an opening at a slant, read a wall and shuttled between
@@ -243,6 +277,24 @@ def test_worlds_generate_writes_a_world_that_runs(tmp_path, capsys):
     assert world.ball is not None and world.goal is not None and len(world.walls) >= 4
     assert main(["worlds", "generate", "maze", "--size", "3x", "-o", str(out)]) == 2
     assert "--size must look like" in capsys.readouterr().err
+
+
+def test_a_maze_of_several_widths_is_the_same_maze_with_its_cells_resized(tmp_path, capsys):
+    """`--corridor 36-60`: each column and row of cells its own width in the range; the passages
+    are the seed's (the walls of the one-width maze, each moved with its cell's edges)."""
+    from nlgraph.sim.generate import maze, to_world
+
+    out = tmp_path / "m.yaml"
+    assert main(["worlds", "generate", "maze", "--corridor", "36-60", "--seed", "5", "-o", str(out)]) == 0
+    mixed, plain = maze(5, 5, 36.0, 5, widest=60.0), maze(5, 5, 36.0, 5)
+    assert load_world(str(out)).walls == to_world(mixed).walls
+    width = max(max(w[0], w[2]) for w in mixed["walls"])  # the outer walls: the cells' widths summed
+    height = max(max(w[1], w[3]) for w in mixed["walls"])
+    assert 5 * 36.0 < width < 5 * 60.0 and 5 * 36.0 < height < 5 * 60.0 and width != height
+    assert len(mixed["walls"]) == len(plain["walls"])
+    for written, said in (("60-36", "narrowest width first"), ("36-300", "from 24 to 240"), ("wide", "a range")):
+        assert main(["worlds", "generate", "maze", "--corridor", written, "-o", str(out)]) == 2
+        assert said in capsys.readouterr().err
 
 
 def test_many_runs_at_once(tmp_path, capsys):

@@ -12,6 +12,19 @@ MAX_CELLS = 40
 MAX_SIZE = 10_000.0
 
 
+def _corridors(text: str) -> tuple[float, float | None]:
+    """`48` (one width) or `36-60` (each column and row of cells its own width in that range)."""
+    match = re.fullmatch(r"\s*(\d+(?:\.\d+)?)\s*(?:[-–]\s*(\d+(?:\.\d+)?)\s*)?", text)
+    if not match:
+        raise UsageError(f"--corridor must be a width in inches, such as 48, or a range, such as 36-60; not {text!r}")
+    narrowest, widest = float(match.group(1)), float(match.group(2)) if match.group(2) else None
+    if not all(24 <= w <= 240 for w in (narrowest, widest or narrowest)):
+        raise UsageError("--corridor must be from 24 to 240 inches (the rover is 10 x 7 in)")
+    if widest is not None and widest < narrowest:
+        raise UsageError(f"--corridor {text}: write the narrowest width first, e.g. 36-60")
+    return narrowest, widest
+
+
 def _pair(text: str, what: str) -> tuple[float, float]:
     match = re.fullmatch(r"\s*(\d+(?:\.\d+)?)\s*[x×]\s*(\d+(?:\.\d+)?)\s*", text or "")
     if not match:
@@ -30,9 +43,8 @@ def _generate(args) -> dict:
         if columns != int(columns) or rows != int(rows) or not (1 <= columns <= MAX_CELLS and 1 <= rows <= MAX_CELLS) \
                 or columns * rows < 2:
             raise UsageError(f"a maze has 1 to {MAX_CELLS} whole cells each way (at least 2 in all)")
-        if not 24 <= args.corridor <= 240:
-            raise UsageError("--corridor must be from 24 to 240 inches (the rover is 10 x 7 in)")
-        return generate.maze(int(columns), int(rows), args.corridor, args.seed)
+        narrowest, widest = _corridors(args.corridor)
+        return generate.maze(int(columns), int(rows), narrowest, args.seed, widest=widest)
     if args.kind == "room":
         width, height = _pair(args.size or "240x240", "inches")
         if not (120 <= width <= MAX_SIZE and 120 <= height <= MAX_SIZE):
@@ -73,7 +85,8 @@ def register(sub) -> None:
     generate.add_argument("kind", choices=["maze", "room", "variant"])
     generate.add_argument("base", nargs="?", help="variant: the built-in world to start from")
     generate.add_argument("--size", help="maze: cells, e.g. 5x5; room: inches, e.g. 240x240")
-    generate.add_argument("--corridor", type=float, default=48.0, help="maze: corridor width in inches (default 48)")
+    generate.add_argument("--corridor", default="48", help="maze: corridor width in inches (default 48), or a range "
+                          "such as 36-60: each column and row of cells its own width")
     generate.add_argument("--boxes", type=int, default=3, help="room: how many boxes (default 3)")
     generate.add_argument("--scale", type=float, default=1.0, help="variant: scale the corridors (e.g. 0.75, 1.25)")
     generate.add_argument("--jitter", type=float, default=0.0, help="variant: move wall ends by up to this many inches")

@@ -18,10 +18,13 @@ def _rounded(value: float) -> float:
     return round(float(value), 2)
 
 
-def maze(columns: int, rows: int, corridor: float, seed: int, wall_thickness: float = 1.0) -> dict:
+def maze(columns: int, rows: int, corridor: float, seed: int, wall_thickness: float = 1.0,
+         widest: float | None = None) -> dict:
     """A perfect maze (one route between any two cells; randomised depth-first search) of
-    `columns` x `rows` cells `corridor` inches wide. The rover starts in cell (0, 0) facing its
-    only opening; the ball is at the dead end farthest from it (by route), and the goal is that cell."""
+    `columns` x `rows` cells `corridor` inches wide, or, with `widest`, each column and each row of
+    cells its own width from `corridor` to `widest` (corridors of several widths in one maze; the
+    same maze as with one width, for the seed). The rover starts in cell (0, 0) facing its only
+    opening; the ball is at the dead end farthest from it (by route), and the goal is that cell."""
     rng = np.random.default_rng(seed)
     open_east = np.zeros((columns, rows), dtype=bool)
     open_north = np.zeros((columns, rows), dtype=bool)
@@ -64,30 +67,38 @@ def maze(columns: int, rows: int, corridor: float, seed: int, wall_thickness: fl
     dead_ends = [c for c in distance if c != (0, 0) and len(list(neighbours(*c))) == 1]
     ball_cell = max(dead_ends, key=lambda c: (distance[c], c))
 
-    c = corridor
-    walls = [[0, 0, columns * c, 0], [0, 0, 0, rows * c], [columns * c, 0, columns * c, rows * c],
-             [0, rows * c, columns * c, rows * c]]
+    xs = _edges(columns, corridor, widest, rng)  # where each column and row of cells begins
+    ys = _edges(rows, corridor, widest, rng)
+    walls = [[0, 0, xs[-1], 0], [0, 0, 0, ys[-1]], [xs[-1], 0, xs[-1], ys[-1]], [0, ys[-1], xs[-1], ys[-1]]]
     for x in range(columns):
         for y in range(rows):
             if x + 1 < columns and not open_east[x, y]:
-                walls.append([(x + 1) * c, y * c, (x + 1) * c, (y + 1) * c])
+                walls.append([xs[x + 1], ys[y], xs[x + 1], ys[y + 1]])
             if y + 1 < rows and not open_north[x, y]:
-                walls.append([x * c, (y + 1) * c, (x + 1) * c, (y + 1) * c])
+                walls.append([xs[x], ys[y + 1], xs[x + 1], ys[y + 1]])
     first = next(neighbours(0, 0))
     heading = 0.0 if first[0] == 1 else 90.0
     bx, by = ball_cell
+    widths = f"{corridor:g}" if widest is None else f"{corridor:g}-{widest:g}"
     return {
-        "name": f"maze_{columns}x{rows}_c{corridor:g}_s{seed}",
-        "description": f"A generated perfect maze of {columns} x {rows} cells, corridors {corridor:g} in wide "
+        "name": f"maze_{columns}x{rows}_c{widths}_s{seed}",
+        "description": f"A generated perfect maze of {columns} x {rows} cells, corridors {widths} in wide "
                        f"(seed {seed}); the ball is at the dead end farthest from the start, {distance[ball_cell]} "
                        "cells along the route; the goal is its cell.",
         "wall_thickness": wall_thickness,
         "walls": [[_rounded(v) for v in w] for w in _merged(walls)],
-        "ball": {"x": _rounded((bx + 0.5) * c), "y": _rounded((by + 0.5) * c), "radius": 4, "color": "orange"},
-        "start": {"x": _rounded(0.5 * c), "y": _rounded(0.5 * c), "heading": heading},
-        "goal": {"x_min": _rounded(bx * c), "y_min": _rounded(by * c), "x_max": _rounded((bx + 1) * c),
-                 "y_max": _rounded((by + 1) * c)},
+        "ball": {"x": _rounded((xs[bx] + xs[bx + 1]) / 2), "y": _rounded((ys[by] + ys[by + 1]) / 2), "radius": 4,
+                 "color": "orange"},
+        "start": {"x": _rounded(xs[1] / 2), "y": _rounded(ys[1] / 2), "heading": heading},
+        "goal": {"x_min": _rounded(xs[bx]), "y_min": _rounded(ys[by]), "x_max": _rounded(xs[bx + 1]),
+                 "y_max": _rounded(ys[by + 1])},
     }
+
+
+def _edges(cells: int, corridor: float, widest: float | None, rng: np.random.Generator) -> list[float]:
+    """The coordinates where `cells` cells side by side begin and the last one ends."""
+    widths = [corridor] * cells if widest is None else [float(w) for w in rng.uniform(corridor, widest, cells)]
+    return [float(v) for v in np.concatenate(([0.0], np.cumsum(widths)))]
 
 
 def _merged(walls: list[list[float]]) -> list[list[float]]:
