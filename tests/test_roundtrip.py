@@ -143,6 +143,12 @@ def _last_only(inner):
         make, st.lists(conditions, min_size=k, max_size=k), st.lists(flat, min_size=k, max_size=k), inner, st.booleans()))
 
 
+def timeable(body) -> bool:
+    """A body `for N seconds, …` repeats: not one turn with no angle, which is that turn for N seconds."""
+    return not (len(body) == 1 and isinstance(body[0], ir.Turn) and body[0].direction in ("left", "right")
+                and body[0].degrees is None and body[0].seconds is None and not body[0].continuous)
+
+
 def countable(body) -> bool:
     """A body a count can repeat: not only motions with no end (`move forward twice` is E203)."""
     return not all(ir.goes_on(statement) for statement in body)
@@ -151,7 +157,7 @@ def countable(body) -> bool:
 statements = st.one_of(
     actions,
     st.builds(lambda n, b: ir.Repeat(n, b), st.integers(2, 5), action_lists(1, 3).filter(countable)),
-    st.builds(lambda n, b: ir.Timed(n, b), amounts, action_lists(1, 3)),
+    st.builds(lambda n, b: ir.Timed(n, b), amounts, action_lists(1, 3).filter(timeable)),
     _if(action_lists(1, 3)),
     st.builds(lambda c, b: ir.Loop(c, b), conditions, bodies(2)),
     _last_only(bodies(1)),
@@ -196,7 +202,7 @@ def nested(draw, depth=3):
         elif kind == "repeat":
             items.append(ir.Repeat(draw(st.integers(2, 4)), draw(nested(depth - 1).filter(countable))))
         else:
-            items.append(ir.Timed(draw(amounts), draw(nested(depth - 1))))
+            items.append(ir.Timed(draw(amounts), draw(nested(depth - 1).filter(timeable))))
     return tuple(items)
 
 
