@@ -10,7 +10,7 @@ have no side. A kept motion with no speed of its own goes on at the speed of the
 
 from __future__ import annotations
 
-from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, HEADING_MOTIONS, REFUSED, KeyTerm
+from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, HEADING_MOTIONS, REFUSED, KeyTerm, said_in_ing
 
 _DIRECTIONS = frozenset({"FORWARD", "BACKWARD", "LEFT", "RIGHT", "AROUND"})
 _GOES_ON = {"MOVE": frozenset({"BACKWARD"}), "TURN": frozenset({"LEFT", "RIGHT"}),
@@ -105,7 +105,7 @@ def kept_together(terms: list[KeyTerm]) -> list[KeyTerm]:
     out = list(terms)
     for k in range(keep + 2, len(terms)):
         term = terms[k]
-        if term.type in ACTION_STARTS and term.type != "KEEP" and term.text.lower().endswith("ing") \
+        if term.type in ACTION_STARTS and term.type != "KEEP" and said_in_ing(term) \
                 and terms[k - 1].type in ("AND", "COMMA"):
             out[k] = KeyTerm(REFUSED, _BOTH_KEPT_HELP, term.span, term.text)
     return out

@@ -5,7 +5,7 @@ motion the sentence before ended with)."""
 from __future__ import annotations
 
 from nlgraph.grammar.going_on import Going, motion_of
-from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, HEADING_MOTIONS, REFUSED, KeyTerm, action_at
+from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, HEADING_MOTIONS, REFUSED, KeyTerm, action_at, said_in_ing
 
 _ORDER_HELP = ("nlgraph runs the actions in the order they are written: say them in the order they happen, e.g. "
                "`move forward for 2 seconds, then turn left`")
@@ -71,7 +71,7 @@ def _a_clause(word: KeyTerm, said: list[KeyTerm], text: str) -> bool:
         return True
     verb = said[0]
     between = text[word.span.end:verb.span.start].lower().split()
-    return verb.text.lower().split()[0].endswith("ing") or bool(between) and set(between) <= _SUBJECTS
+    return said_in_ing(verb) or bool(between) and set(between) <= _SUBJECTS
 
 
 def _then(word: KeyTerm) -> KeyTerm:
@@ -124,19 +124,13 @@ _AT_THE_SAME_TIME_HELP = ("`{said}` after a comma may say what the rover does wh
                           "wall`, `move forward until …`)")
 
 
-def _participle(term: KeyTerm) -> bool:
-    words = term.text.lower().split()
-    return bool(words) and words[0].endswith("ing") and words[0] not in _ENDING_IN_ING
-
-
-_ENDING_IN_ING = frozenset({"swing", "bring", "sing", "ring", "sling", "fling", "spring", "string", "sting", "wring",
-                            "cling"})  # verbs whose own form ends so ("move forward, swing left": an order)
-
-
 def _a_word_between(terms: list[KeyTerm], text: str) -> bool:
     """Whether a word other than `the` stands between these terms in the text (`start` in "…, start
     moving forward": no key term, yet the -ing is its object)."""
     return any(set(text[a.span.end:b.span.start].lower().split()) - {"the"} for a, b in zip(terms, terms[1:], strict=False))
+
+
+_CLAUSE_ENDS = frozenset({"COMMA", "AND", "OTHERWISE"})
 
 
 def _in_a_condition(terms: list[KeyTerm], k: int) -> bool:
@@ -144,9 +138,6 @@ def _in_a_condition(terms: list[KeyTerm], k: int) -> bool:
     opening = next((j for j in range(k - 1, -1, -1) if terms[j].type in CONDITION_WORDS or terms[j].type in _CLAUSE_ENDS),
                    None)
     return opening is not None and terms[opening].type in CONDITION_WORDS
-
-
-_CLAUSE_ENDS = frozenset({"COMMA", "AND", "OTHERWISE"})
 
 
 def at_the_same_time(terms: list[KeyTerm], text: str) -> list[KeyTerm]:
@@ -164,10 +155,10 @@ def at_the_same_time(terms: list[KeyTerm], text: str) -> list[KeyTerm]:
     for k in range(len(out) - 1):
         verb = next((j for j in range(k + 1, len(out)) if out[j].type not in ("CAR", "PACE")), len(out) - 1)
         if out[k].type != "COMMA" or out[verb].type not in ACTION_STARTS or out[verb].type == "STOP" \
-                or not _participle(out[verb]) or _a_word_between(out[k:verb + 1], text):
+                or not said_in_ing(out[verb]) or _a_word_between(out[k:verb + 1], text):
             continue
         before = next((j for j in range(k - 1, -1, -1) if out[j].type in ACTION_STARTS), None)
-        if before is None or _participle(out[before]) or _in_a_condition(out, before):
+        if before is None or said_in_ing(out[before]) or _in_a_condition(out, before):
             continue
         out[verb] = KeyTerm(REFUSED, _AT_THE_SAME_TIME_HELP.format(said=out[verb].text), out[verb].span, out[verb].text)
     return out

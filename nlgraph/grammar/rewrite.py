@@ -6,7 +6,7 @@ that carries meaning, and one that cannot be read safely becomes a REFUSED term,
 from __future__ import annotations
 
 from nlgraph.grammar.amounts import between, compound_amounts, or_more, shared_unit
-from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTerm, action_at
+from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTerm, action_at, said_in_ing
 
 
 def rewrite(terms: list[KeyTerm]) -> list[KeyTerm]:
@@ -628,7 +628,7 @@ def _search_by(terms: list[KeyTerm]) -> list[KeyTerm]:
         verb = next((t.type for t in motion if t.type not in _BEFORE_A_VERB), None)  # "by slowly turning …"
         joined = [t for t in out[end:] if t.type not in _CLAUSE_BREAKS | _BEFORE_A_VERB][:1]  # the next clause's verb
         if verb not in _SEARCH_MOTIONS or any(t.type in CONDITION_WORDS or t.type == REFUSED for t in motion) \
-                or joined and joined[0].type in ACTION_STARTS and joined[0].text.lower().endswith("ing"):
+                or joined and joined[0].type in ACTION_STARTS and said_in_ing(joined[0]):
             out[k] = KeyTerm(REFUSED, term.value, term.span, term.text)
             continue
         said = term.span.to(out[end - 1].span)  # the whole search, so what the loop reports reads in order

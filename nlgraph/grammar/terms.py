@@ -23,6 +23,23 @@ class KeyTerm:
     text: str
 
 
+# verbs whose own form ends in -ing ("move forward, swing left" is an order, not a participle)
+_ENDING_IN_ING = frozenset({"swing", "bring", "sing", "ring", "sling", "fling", "spring", "string", "sting", "wring",
+                            "cling"})
+
+
+def in_ing(word: str) -> bool:
+    """Whether a verb is written in -ing (`turning`, `moving`), not one whose own form ends so (`swing`)."""
+    word = word.lower()
+    return word.endswith("ing") and word not in _ENDING_IN_ING
+
+
+def said_in_ing(term: KeyTerm) -> bool:
+    """Whether the term's words start with a verb in -ing (`turning left`, `using the right-hand rule`)."""
+    words = term.text.split()
+    return bool(words) and in_ing(words[0])
+
+
 def action_at(terms: list[KeyTerm], k: int) -> bool:
     """Whether an action starts at terms[k] ("turn left", "the car turns left")."""
     verb = k + 1 if terms[k:k + 1] and terms[k].type == "CAR" else k

@@ -132,7 +132,7 @@ class _Assembler:
             return ir.Repeat(frame.head.count or 1, tuple(body), span=span)
         if frame.head.kind == "for":
             body = frame.branches[0][1]
-            if len(body) == 1 and _a_turn_with_no_end(body[0]):  # "for 3 seconds, turn left": a turn for 3 s,
+            if len(body) == 1 and _default_turn(body[0]):  # "for 3 seconds, turn left": a turn for 3 s,
                 return dataclasses.replace(body[0], seconds=frame.head.seconds, span=span)  # not 90° turns again and again
             return ir.Timed(frame.head.seconds or 0.0, tuple(body), span=span)
         condition = frame.head.test
@@ -484,12 +484,6 @@ def _repeats(item) -> bool:
 # long, so nothing is left for an `otherwise`; the writer meant a choice made now
 _WHEN_IS_A_WAIT = ("`when C, …` waits until C holds, so it has no `otherwise`; to choose now, write `if`: `if the car "
                    "can turn left, turn the car left. otherwise, …`")
-
-
-def _a_turn_with_no_end(statement) -> bool:
-    """A turn to a side that says no angle or time (it turns the default 90° when alone)."""
-    return isinstance(statement, ir.Turn) and statement.direction in ("left", "right") and statement.degrees is None \
-        and statement.seconds is None and not statement.continuous
 
 
 def _describe(head: Head) -> str:

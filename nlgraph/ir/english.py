@@ -8,7 +8,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 
 from nlgraph.grammar.lexicon import Lexicon
-from nlgraph.grammar.terms import ACTION_STARTS, REFUSED
+from nlgraph.grammar.terms import ACTION_STARTS, REFUSED, in_ing
 from nlgraph.ir import nodes as ir
 
 Choose = Callable[[Sequence[str]], str]
@@ -37,7 +37,7 @@ class Writer:
         self.words: dict[tuple[str, str | None], list[str]] = {}
         self.refused = {phrase for phrase, meaning in lexicon.phrases.items() if meaning and meaning[0][0] == REFUSED}
         for phrase, meaning in sorted(lexicon.phrases.items()):
-            if meaning[:1] and meaning[0][0] in ACTION_STARTS and len(phrase[0]) > 4 and phrase[0].endswith("ing"):
+            if meaning[:1] and meaning[0][0] in ACTION_STARTS and in_ing(phrase[0]):
                 continue  # ("move forward, turning left" is refused: it may say how the rover moves forward)
             if len(meaning) == 1:
                 token, value = meaning[0]
