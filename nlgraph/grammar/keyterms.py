@@ -14,7 +14,8 @@ from nlgraph.grammar.numbers import FRACTIONS, NUMBER_WORDS, read_number
 from nlgraph.grammar.going_on import Going, ends_going, kept_going, kept_together
 from nlgraph.grammar.amounts import NOT_A_COMPOUND_HELP, UNIT_TYPES
 from nlgraph.grammar.rewrite import rewrite
-from nlgraph.grammar.looked import measured_where_looked, panned_to_a_side, side_looked_at, side_panned_last, walls_where_looked
+from nlgraph.grammar.looked import (measured_where_looked, panned_to_a_side, side_looked_at, side_panned_last,
+                                    walls_where_looked)
 from nlgraph.grammar.order import at_the_same_time, in_the_order_they_happen
 from nlgraph.grammar.sentences import Sentence
 from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, HEADING_MOTIONS, REFUSED, UNKNOWN, KeyTerm
@@ -656,7 +657,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             terms.append(KeyTerm(UNKNOWN, word, span, source.text[span.start:span.end]))
         i += 1
     terms = rewrite(walls_where_looked(measured_where_looked(terms, before.panned), before.panned))
-    terms = kept_together(kept_going(in_the_order_they_happen(at_the_same_time(terms, source.text), source.text, before.going), before.going))
+    terms = in_the_order_they_happen(at_the_same_time(terms, source.text), source.text, before.going)
+    terms = kept_together(kept_going(terms, before.going))
     # "If C, turn around. Otherwise go back 1 foot.": the other branch, where the rover did not turn
     return _back_after_turning_around(terms, before.turned_around and terms[:1] != [] and terms[0].type != "OTHERWISE")
 

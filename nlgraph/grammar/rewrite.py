@@ -580,7 +580,8 @@ def _stop_when_after_a_motion(terms: list[KeyTerm]) -> list[KeyTerm]:
         if verb is None or out[verb].type not in ("MOVE", "TURN", "VEER", "FOLLOW") or (verb and out[verb - 1].type == "KEEP"):
             continue
         between = [t.type for t in out[verb + 1:k]]
-        ends = {"FOR", "SECONDS"} if out[verb].type == "FOLLOW" else {"NUMBER", "FOR", "AROUND"}  # (a follow's number may be its setpoint)
+        # (a follow's number may be the distance it holds, not its end)
+        ends = {"FOR", "SECONDS"} if out[verb].type == "FOLLOW" else {"NUMBER", "FOR", "AROUND"}
         if ends & set(between):
             start = k + 1 if out[k].type == "COMMA" else k  # the comma stays a comma
             out[start:k + 3] = [KeyTerm(REFUSED, _STOP_WHEN_HELP, out[start].span.to(out[k + 2].span),
@@ -681,7 +682,8 @@ def _if_so_after_its_test(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 
 # each reading and the terms it starts from, in the order they apply
-_READINGS = ((compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_search_by, {"SEARCH_BY"}), (_maze_by_its_rule, {"MAZE"}), (_if_not, {"IF", "UNLESS"}),
+_READINGS = ((compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_search_by, {"SEARCH_BY"}),
+             (_maze_by_its_rule, {"MAZE"}), (_if_not, {"IF", "UNLESS"}),
              (_if_so_after_its_test, {"ALSO"}), (_repeat_until, {"REPEAT", "KEEP"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
              (_count_first, {"COUNT"}), (_count_after_a_comma, {"COUNT"}), (between, {"BETWEEN"}),
              (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}),

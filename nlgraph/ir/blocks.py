@@ -13,8 +13,8 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 from nlgraph.diagnostics import Diagnostic, Span, fail, warn
-from nlgraph.ir import nodes as ir
 from nlgraph.grammar.parse import REPEAT_WHAT_HELP
+from nlgraph.ir import nodes as ir
 from nlgraph.ir.build import uncountable
 from nlgraph.ir.items import Head, Item, Keep, Sep, WaitOn, bounded, follows_its_action, receded_from, receding
 from nlgraph.ir.explain import condition as condition_text
