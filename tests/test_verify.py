@@ -207,7 +207,10 @@ def test_wait_with_nothing_moving():
 @pytest.mark.parametrize("mission, warned", [
     ("follow the maze. stop when you see the ball", False),  # the loop ran until it saw the ball
     ("while the camera can not see the ball, turn right 5 degrees\nwhen the camera sees the ball, stop", False),
-    ("follow the maze. when the forward distance is less than 5 inches, stop", True),  # another condition
+    ("while the camera can not see the ball, follow the maze. when the forward distance is less than 5 inches, stop",
+     True),  # another condition
+    # a follow with no end of its own goes on until the `when`: no wait at rest
+    ("follow the maze. when the forward distance is less than 5 inches, stop", False),
     ("while the forward distance is greater than 20 inches, move forward 1 foot\n"
      "when the camera sees the ball, stop", True),
 ])

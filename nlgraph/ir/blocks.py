@@ -346,6 +346,11 @@ class _Assembler:
         if under >= 0 and _default_turn(body[under]) and \
                 not any(isinstance(c, ir.MacroCondition) for c in ir.leaves(head.test)):
             body[under] = _continued(body[under])
+        if head.kind == "when" and under >= 0 and _follow(body[under]):
+            # "Follow the right wall. Stop when you see the ball.": follow until then, as `… and stop when`
+            # reads — alone the follow ends at the first wall ahead, and the wait would hold the rover there
+            body[under] = ir.Loop(ir.negate(head.test), (body[under],), span=body[under].span.to(head.span))
+            return
         test = self.after_the_drive(body[under] if under >= 0 else None, head.test)
         waiting = ir.WaitWhile(ir.negate(test) if head.kind in ("when", "until") else test, span=head.span)
         if head.kind == "when" and trailing:
@@ -409,6 +414,11 @@ def _steps(action) -> bool:
 def _default_turn(action) -> bool:
     """`turn right` with neither angle nor time: read alone, the default 90°."""
     return isinstance(action, ir.Turn) and action.degrees is None and action.seconds is None and not action.continuous
+
+
+def _follow(action) -> bool:
+    """A wall or maze follow with no end of its own (no time, no loop about it)."""
+    return isinstance(action, ir.MacroAction) and action.name in ("follow_wall", "follow_maze")
 
 
 def _continued(action):
