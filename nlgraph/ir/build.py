@@ -610,6 +610,15 @@ def _verbs_for_bare_directions(items: list, previous=None) -> list:
                 raise CompileError([fail("E203", f"missing information: `{direction}` has no {what}, but the "
                                          f"motion before it has one ({amount}): is it the same?", item.span,
                                          f"say it, e.g. `{direction} {amount}`")])
+            if kind is ir.Turn and item.bound is not None and last is not None and _default_turn(last):
+                # "turn left, then right 45 degrees": both 45°, or the default 90° first? (so after a
+                # sentence's end: "Turn left. Then right 45 degrees.")
+                said, amount = ("angle", f"{item.bound.value:g} degrees") if item.bound.unit == "deg" else \
+                    ("duration", f"for {item.bound.value:g} seconds")
+                raise CompileError([fail("E203", f"missing information: `turn {last.direction}` has no {said}, but the "
+                                         f"turn after it has one ({amount}): is it the same?", last.span.to(item.span),
+                                         f"say each, e.g. `turn {last.direction} {amount}, then {direction} {amount}`, "
+                                         f"or `turn {last.direction} 90 degrees, then {direction} {amount}`")])
             if kind is ir.Turn:
                 item = builder._turn(Word(direction), item.bound, item.span)
             elif kind is ir.Move:
@@ -623,6 +632,12 @@ def _verbs_for_bare_directions(items: list, previous=None) -> list:
             last = inner
         out.append(item)
     return out
+
+
+def _default_turn(motion) -> bool:
+    """`turn left` with neither angle nor time: the default 90°."""
+    return isinstance(motion, ir.Turn) and motion.direction != "around" and motion.degrees is None and \
+        motion.seconds is None and not motion.continuous
 
 
 def _fits(kind, bare: Bare) -> bool:
