@@ -98,7 +98,13 @@ def walls_where_looked(terms: list[KeyTerm], panned_before: str | None) -> list[
     return out
 
 
+_A_DISTANCE = frozenset({"LESS", "GREATER", "ATMOST", "ATLEAST", "THAN", "NUMBER", "INCHES"})
+
+
 def _side_said(terms: list[KeyTerm], k: int) -> bool:
-    """Whether a direction follows at k (after a `to`): "there is a wall to the left"."""
+    """Whether a direction follows at k (after a `to`, or a distance): "there is a wall to the
+    left", "there is a wall within 10 inches on the left"."""
+    while k < len(terms) and terms[k].type in _A_DISTANCE:
+        k += 1
     k += k < len(terms) and terms[k].type == "TO"
     return k < len(terms) and terms[k].type in ("FORWARD", "BACKWARD", "LEFT", "RIGHT")

@@ -6,7 +6,7 @@ that carries meaning, and one that cannot be read safely becomes a REFUSED term,
 from __future__ import annotations
 
 from nlgraph.grammar.amounts import between, compound_amounts, or_more, shared_unit
-from nlgraph.grammar.sides import distances_of_two_sides, walls_on_two_sides
+from nlgraph.grammar.sides import distances_of_two_sides, walls_on_two_sides, walls_within
 from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTerm, action_at, said_in_ing
 
 
@@ -687,7 +687,7 @@ _READINGS = ((compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_sea
              (_maze_by_its_rule, {"MAZE"}), (_if_not, {"IF", "UNLESS"}),
              (_if_so_after_its_test, {"ALSO"}), (_repeat_until, {"REPEAT", "KEEP"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
              (_count_first, {"COUNT"}), (_count_after_a_comma, {"COUNT"}), (between, {"BETWEEN"}),
-             (walls_on_two_sides, {"EXISTS"}), (distances_of_two_sides, {"VAR", REFUSED}),
+             (walls_within, {"EXISTS"}), (walls_on_two_sides, {"EXISTS"}), (distances_of_two_sides, {"VAR", REFUSED}),
              (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}),
              (_not_hit, {"HIT"}), (_prohibition, {"NOT"}), (_avoid_after_a_drive, {"AVOID"}),
              (_degree_turn, {"DEGREES"}), (_if_you_can, {"CAN"}), (_do_so, {"DO_SO"}),

@@ -1,7 +1,9 @@
-"""Key terms → key terms: one test said of two sides at once ("there is a wall on the left or on the
-right", "the left or right distance is less than 10 inches"), read as the test of each side joined
-by the `and` or `or` written; where English leaves open which (a negation of two sides) the term
-is REFUSED, with help."""
+"""Key terms → key terms: the tests of walls and distances said in the ways people say them. One
+test said of two sides at once ("there is a wall on the left or on the right", "the left or right
+distance is less than 10 inches") is the test of each side, joined by the `and` or `or` written;
+where English leaves open which (a negation of two sides) the term is REFUSED, with help. A wall
+that is there within a distance ("there is a wall less than 12 inches ahead") is that side's
+distance compared."""
 
 from __future__ import annotations
 
@@ -71,4 +73,47 @@ def distances_of_two_sides(terms: list[KeyTerm]) -> list[KeyTerm]:
         if out[k - 1].type == "GET" and out[k].type == "VAR" and out[k + 1].type == "AND" and \
                 out[k + 2].type == "VAR" and _ends_the_test(out, k + 3):
             out[k + 2:k + 2] = [KeyTerm("GET", out[k - 1].value, out[k + 1].span, "")]
+    return out
+
+
+_COMPARISONS = {"LESS": 2, "GREATER": 2, "ATMOST": 1, "ATLEAST": 1}  # a comparison's first term: how many terms
+# it has before its number ("less than", "within")
+
+
+def _side_at(terms: list[KeyTerm], k: int) -> tuple[list[KeyTerm], int]:
+    """The side said at terms[k] (`on the left`, `to the left`, `ahead`) and where what follows it
+    starts; no side: [] and k."""
+    side = k + 1 if k < len(terms) and terms[k].type == "TO" else k
+    if side < len(terms) and terms[side].type in SIDES:
+        return [terms[side]], side + 1
+    return [], k
+
+
+def walls_within(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"there is a wall less than 12 inches ahead" ("… within 10 inches on the left", "an obstacle
+    closer than 10 inches") is "the wall ahead is less than 12 inches away": a comparison of that
+    side's distance (the way ahead when no side is said, as `there is a wall` tests); "there is no
+    wall within 10 inches" is "the wall is not within 10 inches"."""
+    out = list(terms)
+    for k in range(len(out) - 4, -1, -1):
+        if out[k].type != "EXISTS":
+            continue
+        negated = out[k + 1].type == "NOT"
+        wall = k + 2 if negated else k + 1
+        if wall >= len(out) or out[wall].type != "OBSTACLE":
+            continue
+        side, j = _side_at(out, wall + 1)
+        said = _COMPARISONS.get(out[j].type) if j < len(out) else None
+        if said is None or said == 2 and (j + 1 >= len(out) or out[j + 1].type != "THAN"):
+            continue
+        number = j + said
+        if number + 1 >= len(out) or out[number].type != "NUMBER" or out[number + 1].type != "INCHES":
+            continue
+        after = number + 2
+        if not side:
+            side, after = _side_at(out, after)
+        if not _ends_the_test(out, after):
+            continue
+        said_is = KeyTerm("IS", "is", out[k].span, "")
+        out[k:after] = [out[wall], *side, said_is, *out[k + 1:k + 2] * negated, *out[j:number + 2]]
     return out
