@@ -439,14 +439,18 @@ def _amount_or_condition(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 
 def _condition_or_time(terms: list[KeyTerm]) -> list[KeyTerm]:
-    """"move forward until C or for 5 seconds" (`or after 5 seconds`, `or 5 seconds`) is "move
-    forward 5 seconds or until C": the time is moved before the `until`, and the `or` with it,
+    """"move forward until C or for 5 seconds" (`or after 5 seconds`, `or 5 seconds`, and "until 5
+    seconds pass or C") is "move forward 5 seconds or until C": the time is moved before the `until`, and the `or` with it,
     taking the `until`'s place so the head still starts there (the WHICHEVER that
     `_amount_or_condition` makes of a time before `or until`)."""
     out = list(terms)
     for k, term in enumerate(out):
         if term.type not in ("UNTIL", "WHILE") or k == 0 or _opens_clause(out[k - 1]):
             continue  # a head that opens a clause bounds no action before it
+        if term.type == "UNTIL" and [t.type for t in out[k + 1:k + 5]] == ["NUMBER", "SECONDS", "ELAPSED", "OR"] \
+                and k + 5 < len(out):  # "until 5 seconds pass or C", the time first
+            whichever = KeyTerm("WHICHEVER", "or", term.span, out[k + 4].text)
+            return _refuse_elapsed(out[:k] + out[k + 1:k + 3] + [whichever, term] + out[k + 5:])
         for j in range(k + 2, len(out) - 2):
             if out[j].type in CONDITION_WORDS | {"COMMA", "OTHERWISE"}:
                 break
