@@ -681,7 +681,8 @@ def _extent(motion) -> tuple[str, str] | None:
 
 def _pace_target(items: list, span: Span) -> int | None:
     """The item a speed phrase belongs to: the one it stands in, else the nearest before it in
-    the same clause, else the nearest after it in the same clause."""
+    the same clause, else the nearest after it in the same clause; alone after a comma at the
+    sentence's end ("move forward 2 feet, slowly"), the sentence's one action."""
     before = None
     for k, item in enumerate(items):
         boundary = isinstance(item, (Sep, Head))
@@ -692,6 +693,9 @@ def _pace_target(items: list, span: Span) -> int | None:
                 return k
         else:
             return before if before is not None or boundary else k
+    actions = [k for k, item in enumerate(items) if not isinstance(item, (Sep, Head))]
+    if before is None and len(actions) == 1 and isinstance(items[-1], Sep) and not items[-1].then:
+        return actions[0]
     return before
 
 
@@ -705,6 +709,10 @@ def _apply_paces(items: list, paces: list[tuple[float, Span]]) -> list:
             raise CompileError([fail("E213", f"a speed word cannot go with `{said}`: it drives at the speed that is "
                                      "set", span, f"set the speed before it, e.g. `set the speed to 30. {said}`")])
         motion = inner if isinstance(inner, MOTIONS) else None
+        if target is None and sum(isinstance(_inner(item), MOTIONS) for item in items) > 1:
+            raise CompileError([fail("E213", "a speed word on its own after the motions of the sentence: which of them "
+                                     "does it pace?", span, "put it with its motion, e.g. `move forward 2 feet "
+                                     "slowly, then turn left`")])
         if target is None or motion is None:
             raise CompileError([fail("E213", "a speed word needs a motion to apply to", span,
                                      "put it with a motion, e.g. `move forward slowly` or `turn left at 30 percent`")])
