@@ -385,6 +385,7 @@ def _if_you_can(terms: list[KeyTerm]) -> list[KeyTerm]:
         if not gapped or head < 0 or terms[head].type not in ("IF", "WHEN"):
             continue
         before = terms[head - 1::-1] if head else []
+        before = before[1:] if before and before[0].type == "COMMA" else before  # "turn left, if you can"
         after = terms[k + 2:] if k + 1 < len(terms) and terms[k + 1].type == "COMMA" else []
         out += [KeyTerm(t.type, t.value, term.span, term.text) for t in _turn_to_a_side(before) or _turn_to_a_side(after)]
     return out

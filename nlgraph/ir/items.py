@@ -103,10 +103,12 @@ def bounded(action) -> bool:
 def follows_its_action(items: list, k: int) -> bool:
     """Whether the head `items[k]` belongs to the action before it rather than to what comes after:
     right after the action (`turn left if C`), or set off by a comma and ending the sentence
-    (`turn left, when C`)."""
+    (`turn left, when C`) or followed by its `otherwise` (`turn left, if you can, otherwise …`)."""
     if k == 0 or isinstance(items[k - 1], Head):
         return False
     if not isinstance(items[k - 1], Sep):
         return True
     said = [item for item in items[:k] if not isinstance(item, Sep)]
-    return bool(said) and not isinstance(said[-1], (Head, WaitOn)) and all(isinstance(rest, Sep) for rest in items[k + 1:])
+    rest = [item for item in items[k + 1:] if not isinstance(item, Sep)]
+    return bool(said) and not isinstance(said[-1], (Head, WaitOn)) and (
+        not rest or items[k].kind == "if" and isinstance(rest[0], Head) and rest[0].kind in ("else", "elif"))
