@@ -649,6 +649,9 @@ _MAZE_SIDE_HELP = ("`follow the maze` keeps the left hand on the wall (the left-
                    "`follow the maze using the right-hand rule`")
 
 
+_HOW_A_MAZE_IS_FOLLOWED = ("using", "following", "with", "by", "according")  # "… the maze with the left-hand rule"
+
+
 def _maze_by_its_rule(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"Follow the maze using the right-hand rule" (with a comma or without) is the rule alone: the
     `using` says how the maze is followed, not a second follow after the first (which would take the
@@ -659,7 +662,7 @@ def _maze_by_its_rule(terms: list[KeyTerm]) -> list[KeyTerm]:
         if out[k].type != "MAZE" or out[k - 1].type != "FOLLOW":
             continue
         rule = k + 2 if out[k + 1].type == "COMMA" else k + 1
-        if rule < len(out) and out[rule].type == "FOLLOW" and out[rule].text.lower().split()[0] in ("using", "following"):
+        if rule < len(out) and out[rule].type == "FOLLOW" and out[rule].text.lower().split()[0] in _HOW_A_MAZE_IS_FOLLOWED:
             del out[k - 1:rule]
             continue
         side = k + 2 if out[k + 1].type == "TO" else k + 1  # ("to the right": a closest match would drop the `to`)
