@@ -441,9 +441,9 @@ def _amount_or_condition(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 def _condition_or_time(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"move forward until C or for 5 seconds" (`or after 5 seconds`, `or 5 seconds`, and "until 5
-    seconds pass or C") is "move forward 5 seconds or until C": the time is moved before the `until`, and the `or` with it,
-    taking the `until`'s place so the head still starts there (the WHICHEVER that
-    `_amount_or_condition` makes of a time before `or until`)."""
+    seconds pass or C") is "move forward 5 seconds or until C": the time is moved before the
+    `until`, and the `or` with it, taking the `until`'s place so the head still starts there (the
+    WHICHEVER that `_amount_or_condition` makes of a time before `or until`)."""
     out = list(terms)
     for k, term in enumerate(out):
         if term.type not in ("UNTIL", "WHILE") or k == 0 or _opens_clause(out[k - 1]):

@@ -16,7 +16,8 @@ from nlgraph.diagnostics import Diagnostic, Span, fail, warn
 from nlgraph.grammar.parse import REPEAT_WHAT_HELP
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.build import uncountable
-from nlgraph.ir.items import Head, Item, Keep, Sep, WaitOn, bounded, follows_its_action, receded_from, receding
+from nlgraph.ir.items import (Head, Item, Keep, Sep, WaitOn, bounded, default_turn, follows_its_action, receded_from,
+                              receding)
 from nlgraph.ir.explain import condition as condition_text
 from nlgraph.ir.notes import implied_comparison
 
@@ -132,7 +133,7 @@ class _Assembler:
             return ir.Repeat(frame.head.count or 1, tuple(body), span=span)
         if frame.head.kind == "for":
             body = frame.branches[0][1]
-            if len(body) == 1 and _default_turn(body[0]):  # "for 3 seconds, turn left": a turn for 3 s,
+            if len(body) == 1 and default_turn(body[0]):  # "for 3 seconds, turn left": a turn for 3 s,
                 return dataclasses.replace(body[0], seconds=frame.head.seconds, span=span)  # not 90° turns again and again
             return ir.Timed(frame.head.seconds or 0.0, tuple(body), span=span)
         condition = frame.head.test
@@ -343,7 +344,7 @@ class _Assembler:
         # "Turn right. When you see the ball, stop.": turn until then — a reading the turn sweeps past,
         # not a test of the walls about the car, which turning on would spin through ("turn left. when
         # the car can turn right, do so" turns left, then waits)
-        if under >= 0 and _default_turn(body[under]) and \
+        if under >= 0 and default_turn(body[under]) and \
                 not any(isinstance(c, ir.MacroCondition) for c in ir.leaves(head.test)):
             body[under] = _continued(body[under])
         if head.kind == "when" and under >= 0 and _follow(body[under]):
@@ -409,11 +410,6 @@ def _steps(action) -> bool:
     """A motion that ends after a step, which `keep` would repeat without saying how often: a turn
     by an angle ("keep turning right 5 degrees" needs an `until`)."""
     return isinstance(action, ir.Turn) and action.degrees is not None or isinstance(action, ir.Wait)
-
-
-def _default_turn(action) -> bool:
-    """`turn right` with neither angle nor time: read alone, the default 90°."""
-    return isinstance(action, ir.Turn) and action.degrees is None and action.seconds is None and not action.continuous
 
 
 def _follow(action) -> bool:

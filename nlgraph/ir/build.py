@@ -11,7 +11,7 @@ from nlgraph.grammar.terms import KeyTerm
 from nlgraph.grammar.parse import TermToken, parse, take_paces
 from nlgraph.ir import nodes as ir
 from nlgraph.ir.explain import macro_phrase
-from nlgraph.ir.items import Bare, Head, Item, Keep, Sep, WaitOn, receded_from, receding
+from nlgraph.ir.items import Bare, Head, Item, Keep, Sep, WaitOn, default_turn, receded_from, receding
 from nlgraph.ir.notes import notes
 from nlgraph.vocabulary import DISTANCES, MEASURABLE, SETTABLE, VARIABLES
 
@@ -610,7 +610,7 @@ def _verbs_for_bare_directions(items: list, previous=None) -> list:
                 raise CompileError([fail("E203", f"missing information: `{direction}` has no {what}, but the "
                                          f"motion before it has one ({amount}): is it the same?", item.span,
                                          f"say it, e.g. `{direction} {amount}`")])
-            if kind is ir.Turn and item.bound is not None and last is not None and _default_turn(last):
+            if kind is ir.Turn and item.bound is not None and default_turn(last):
                 # "turn left, then right 45 degrees": both 45°, or the default 90° first? (so after a
                 # sentence's end: "Turn left. Then right 45 degrees.")
                 said, amount = ("angle", f"{item.bound.value:g} degrees") if item.bound.unit == "deg" else \
@@ -632,12 +632,6 @@ def _verbs_for_bare_directions(items: list, previous=None) -> list:
             last = inner
         out.append(item)
     return out
-
-
-def _default_turn(motion) -> bool:
-    """`turn left` with neither angle nor time: the default 90°."""
-    return isinstance(motion, ir.Turn) and motion.direction != "around" and motion.degrees is None and \
-        motion.seconds is None and not motion.continuous
 
 
 def _fits(kind, bare: Bare) -> bool:

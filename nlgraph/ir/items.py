@@ -5,12 +5,18 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
+from typing import TypeGuard
 
 from nlgraph.diagnostics import Span
 from nlgraph.ir import nodes as ir
 
 # the end sensor a straight drive moves away from: its distance only grows while the rover drives on
 RECEDING = {"forward": "back_distance", "backward": "forward_distance"}
+
+
+def default_turn(action) -> TypeGuard[ir.Turn]:
+    """`turn right` with neither angle nor time: read alone, the default 90°."""
+    return isinstance(action, ir.Turn) and action.degrees is None and action.seconds is None and not action.continuous
 
 
 def receded_from(motion) -> str | None:
