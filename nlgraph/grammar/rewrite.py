@@ -110,11 +110,15 @@ _REPEATEDLY_WHICH_HELP = ("after two actions, `repeatedly` could repeat the last
 
 def _condition_then_repeat(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"Until C, do the following:" and "While C, repeat:" head a block as "until C:" does; so does
-    "If C, do the following:" (an `if` does it once: "If C, repeat:" is left to the grammar)."""
-    if len(terms) > 3 and terms[0].type in CONDITION_WORDS and terms[-1].text == ":" \
-            and terms[-2].type == "REPEAT" and terms[-3].type == "COMMA" \
-            and (terms[0].type in ("WHILE", "UNTIL") or terms[-2].text.lower().startswith("do ")):
-        return terms[:-3] + terms[-1:]
+    "If C, do the following:" (an `if` does it once: "If C, repeat:" is left to the grammar). The
+    body may follow on the same line: "Until C, repeat: A, B" is "until C: A, B"."""
+    if not terms or terms[0].type not in CONDITION_WORDS:
+        return terms
+    colon = next((k for k, t in enumerate(terms) if t.type == "COMMA" and t.text == ":"), None)
+    if colon is not None and colon > 3 and terms[colon - 1].type == "REPEAT" and terms[colon - 2].type == "COMMA" \
+            and not any(t.type == "COMMA" for t in terms[1:colon - 2]) \
+            and (terms[0].type in ("WHILE", "UNTIL") or terms[colon - 1].text.lower().startswith("do ")):
+        return terms[:colon - 2] + terms[colon:]
     return terms
 
 
