@@ -33,6 +33,7 @@ _COMMENT = re.compile(r"#[^\n]*")
 # "set the speed to 25. move forward", "wait 2 s. Turn left" (Punkt takes a letter and a full stop for
 # an initial, "J. Smith", and went on: "wait 2.5 s. If you see the ball, stop" was `if C, wait 2.5 s`)
 _NUMBER_STOP = re.compile(r"(?<=\d)(?:\s?[A-Za-z]{1,3})?\.(?=\s+[A-Za-z])")
+_GLUED_STOP = re.compile(r"(?<=[a-z])\.(?=[A-Z][a-z])")  # "move forward 2 feet.Turn left": the space left out
 _INNER_STOP = re.compile(r"[.!?]")  # a full stop (or ! ?) before a chunk's last character
 _UNIT_AFTER_A_NUMBER = re.compile(r"[a-z]\.\s")
 _SENTENCE_END = re.compile(r"[!?]|\.(?!\d)")  # a full stop, not a decimal point ("wait 2.5 s" has none)
@@ -455,8 +456,9 @@ def sentences(source: Source) -> list[Sentence]:
             continue
         for a, b in tokenizer.span_tokenize(chunk):
             # Punkt keeps "25. move" together (a number, then a lower-case word, looks like an
-            # ordinal to it), and "2 s. Turn" (an initial); in a mission that full stop ends the sentence
-            cuts = [a] + [a + m.end() for m in _NUMBER_STOP.finditer(chunk[a:b])] + [b]
+            # ordinal to it), "2 s. Turn" (an initial) and "feet.Turn"; in a mission that full stop ends the sentence
+            cuts = sorted({a, b, *(a + m.end() for pattern in (_NUMBER_STOP, _GLUED_STOP)
+                                   for m in pattern.finditer(chunk[a:b]))})
             for x, y in zip(cuts, cuts[1:], strict=False):
                 piece = chunk[x:y].rstrip()
                 lead = len(piece) - len(piece.lstrip())
