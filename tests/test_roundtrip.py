@@ -121,7 +121,7 @@ def bodies(depth):
     if depth == 0:
         return flat
     inner = bodies(depth - 1)
-    nested = st.one_of(st.builds(lambda c, b: ir.Loop(c, b), conditions, inner), _last_only(inner))
+    nested = st.one_of(st.builds(lambda c, b: ir.Loop(c, b), conditions, inner.filter(loopable)), _last_only(inner))
     return st.one_of(flat, st.builds(lambda a, n: tuple(a) + (n,), action_lists(0, 2), nested).filter(_sayable))
 
 
@@ -149,6 +149,11 @@ def timeable(body) -> bool:
                 and body[0].degrees is None and body[0].seconds is None and not body[0].continuous)
 
 
+def loopable(body) -> bool:
+    """A body a loop can repeat: not one `turn around` (half turns until C, or a spin? E208)."""
+    return not (len(body) == 1 and isinstance(body[0], ir.Turn) and body[0].direction == "around")
+
+
 def countable(body) -> bool:
     """A body a count can repeat: not only motions with no end (`move forward twice` is E203)."""
     return not all(ir.goes_on(statement) for statement in body)
@@ -159,7 +164,7 @@ statements = st.one_of(
     st.builds(lambda n, b: ir.Repeat(n, b), st.integers(2, 5), action_lists(1, 3).filter(countable)),
     st.builds(lambda n, b: ir.Timed(n, b), amounts, action_lists(1, 3).filter(timeable)),
     _if(action_lists(1, 3)),
-    st.builds(lambda c, b: ir.Loop(c, b), conditions, bodies(2)),
+    st.builds(lambda c, b: ir.Loop(c, b), conditions, bodies(2).filter(loopable)),
     _last_only(bodies(1)),
     st.builds(ir.WaitWhile, conditions.filter(lambda c: not any(isinstance(t, ir.MacroCondition) for t in ir.leaves(c))
                                               and writable(ir.negate(c)))),
@@ -198,7 +203,7 @@ def nested(draw, depth=3):
                 branches.append(ir.Branch(None, draw(nested(depth - 1))))
             items.append(choice(branches))
         elif kind == "loop":
-            items.append(ir.Loop(draw(conditions), draw(nested(depth - 1))))
+            items.append(ir.Loop(draw(conditions), draw(nested(depth - 1).filter(loopable))))
         elif kind == "repeat":
             items.append(ir.Repeat(draw(st.integers(2, 4)), draw(nested(depth - 1).filter(countable))))
         else:

@@ -139,6 +139,9 @@ class _Assembler:
         condition = frame.head.test
         if frame.head.kind == "until":
             condition = ir.negate(condition)
+        if _half_turns(frame.branches[0][1]):
+            self.errors.append(_half_turns_until(frame.head, span))
+            return None
         return ir.Loop(condition, tuple(frame.branches[0][1]), span=span)
 
     def innermost_if(self) -> int | None:
@@ -274,8 +277,11 @@ class _Assembler:
                 if _measured_drive(last):
                     self.errors.append(_measured_then_until(last, item))
                     return
-                self.body().pop()
                 action = last.action if isinstance(last, Keep) else last
+                if _half_turns([action]):
+                    self.errors.append(_half_turns_until(item, last.span.to(item.span)))
+                    return
+                self.body().pop()
                 condition = ir.negate(item.test) if item.kind == "until" else item.test
                 self.body().append(ir.Loop(condition, (action,), span=last.span.to(item.span)))
             elif item.kind in ("until", "while") and after_action and isinstance(last, ir.Repeat):
@@ -410,6 +416,21 @@ def _steps(action) -> bool:
     """A motion that ends after a step, which `keep` would repeat without saying how often: a turn
     by an angle ("keep turning right 5 degrees" needs an `until`)."""
     return isinstance(action, ir.Turn) and action.degrees is not None or isinstance(action, ir.Wait)
+
+
+def _half_turns(body) -> bool:
+    """A loop's body of one `turn around`: 180° a pass, the condition tested facing two ways only."""
+    return len(body) == 1 and isinstance(body[0], ir.Turn) and body[0].direction == "around" and body[0].seconds is None
+
+
+def _half_turns_until(head: Head, span: Span) -> Diagnostic:
+    """"turn around until you see the ball": half turns, the test made facing each way only, or a
+    spin that goes on until then? nlgraph does not guess."""
+    said = _describe(head)
+    return fail("E208", f"`turn around` and `{said}`: half turns, with the condition tested only facing one way and "
+                "then the other, or a turn that goes on until then?", span,
+                f"for a turn that goes on, say a side: `turn left {said}`; for steps, their angle: `turn left 30 "
+                f"degrees at a time {said}` (with the same condition)")
 
 
 def _follow(action) -> bool:
