@@ -150,8 +150,10 @@ def timeable(body) -> bool:
 
 
 def loopable(body) -> bool:
-    """A body a loop can repeat: not one `turn around` (half turns until C, or a spin? E208)."""
-    return not (len(body) == 1 and isinstance(body[0], ir.Turn) and body[0].direction == "around")
+    """A body a loop writes as its own: not one `turn around` (half turns until C, or a spin? E208),
+    nor one turn with no angle (`until C, turn left` turns on until C, as `turn left until C` does)."""
+    return not (len(body) == 1 and isinstance(body[0], ir.Turn) and (body[0].direction == "around" or (
+        body[0].degrees is None and body[0].seconds is None)))
 
 
 def countable(body) -> bool:

@@ -139,10 +139,17 @@ class _Assembler:
         condition = frame.head.test
         if frame.head.kind == "until":
             condition = ir.negate(condition)
-        if _half_turns(frame.branches[0][1]):
+        body = frame.branches[0][1]
+        if _half_turns(body):
             self.errors.append(_half_turns_until(frame.head, span))
             return None
-        return ir.Loop(condition, tuple(frame.branches[0][1]), span=span)
+        if len(body) == 1 and default_turn(body[0]) and \
+                not any(isinstance(c, ir.MacroCondition) for c in ir.leaves(condition)):
+            # "until you see the ball, turn left" turns until then, as "turn left until …" does: 90° turns
+            # tested between them would test facing four ways only. (A test of the walls about the car,
+            # `until there is no wall ahead`, is made after each turn: turning on would spin through it.)
+            body = [_continued(body[0])]
+        return ir.Loop(condition, tuple(body), span=span)
 
     def innermost_if(self) -> int | None:
         for depth in range(len(self.stack) - 1, self.floor() - 1, -1):
