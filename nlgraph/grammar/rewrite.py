@@ -666,7 +666,8 @@ def _maze_by_its_rule(terms: list[KeyTerm]) -> list[KeyTerm]:
         if out[k].type != "MAZE" or out[k - 1].type != "FOLLOW":
             continue
         rule = k + 2 if out[k + 1].type == "COMMA" else k + 1
-        if rule < len(out) and out[rule].type == "FOLLOW" and out[rule].text.lower().split()[0] in _HOW_A_MAZE_IS_FOLLOWED:
+        if rule < len(out) and out[rule].type == "FOLLOW" and \
+                out[rule].text.lower().split()[0] in _HOW_A_MAZE_IS_FOLLOWED:
             del out[k - 1:rule]
             continue
         side = k + 2 if out[k + 1].type == "TO" else k + 1  # ("to the right": a closest match would drop the `to`)

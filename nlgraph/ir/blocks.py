@@ -143,8 +143,7 @@ class _Assembler:
         if _half_turns(body):
             self.errors.append(_half_turns_until(frame.head, span))
             return None
-        if len(body) == 1 and default_turn(body[0]) and \
-                not any(isinstance(c, ir.MacroCondition) for c in ir.leaves(condition)):
+        if len(body) == 1 and default_turn(body[0]) and not _tests_the_walls(condition):
             # "until you see the ball, turn left" turns until then, as "turn left until …" does: 90° turns
             # tested between them would test facing four ways only. (A test of the walls about the car,
             # `until there is no wall ahead`, is made after each turn: turning on would spin through it.)
@@ -357,8 +356,7 @@ class _Assembler:
         # "Turn right. When you see the ball, stop.": turn until then — a reading the turn sweeps past,
         # not a test of the walls about the car, which turning on would spin through ("turn left. when
         # the car can turn right, do so" turns left, then waits)
-        if under >= 0 and default_turn(body[under]) and \
-                not any(isinstance(c, ir.MacroCondition) for c in ir.leaves(head.test)):
+        if under >= 0 and default_turn(body[under]) and not _tests_the_walls(head.test):
             body[under] = _continued(body[under])
         if head.kind == "when" and under >= 0 and _follow(body[under]):
             # "Follow the right wall. Stop when you see the ball.": follow until then, as `… and stop when`
@@ -423,6 +421,12 @@ def _steps(action) -> bool:
     """A motion that ends after a step, which `keep` would repeat without saying how often: a turn
     by an angle ("keep turning right 5 degrees" needs an `until`)."""
     return isinstance(action, ir.Turn) and action.degrees is not None or isinstance(action, ir.Wait)
+
+
+def _tests_the_walls(condition: ir.Condition) -> bool:
+    """Whether a condition tests the walls about the car (`can turn left`, `there is a wall ahead`):
+    a macro's scan, which a turn going on meanwhile would spin through."""
+    return any(isinstance(c, ir.MacroCondition) for c in ir.leaves(condition))
 
 
 def _half_turns(body) -> bool:
