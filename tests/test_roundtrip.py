@@ -144,9 +144,10 @@ def _last_only(inner):
 
 
 def timeable(body) -> bool:
-    """A body `for N seconds, …` repeats: not one turn with no angle, which is that turn for N seconds."""
-    return not (len(body) == 1 and isinstance(body[0], ir.Turn) and body[0].direction in ("left", "right")
-                and body[0].degrees is None and body[0].seconds is None and not body[0].continuous)
+    """A body `for N seconds, …` repeats: not one turn with no angle (nor one `turn around`), which is
+    that turn for N seconds."""
+    return not (len(body) == 1 and isinstance(body[0], ir.Turn) and body[0].seconds is None and not body[0].continuous
+                and (body[0].degrees is None or body[0].direction == "around"))
 
 
 def loopable(body) -> bool:

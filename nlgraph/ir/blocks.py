@@ -133,8 +133,9 @@ class _Assembler:
             return ir.Repeat(frame.head.count or 1, tuple(body), span=span)
         if frame.head.kind == "for":
             body = frame.branches[0][1]
-            if len(body) == 1 and default_turn(body[0]):  # "for 3 seconds, turn left": a turn for 3 s,
-                return dataclasses.replace(body[0], seconds=frame.head.seconds, span=span)  # not 90° turns again and again
+            if len(body) == 1 and (default_turn(body[0]) or _half_turns(body)):  # "for 3 seconds, turn left": a turn
+                # for 3 s, as "turn left for 3 seconds" is, not 90° (180°) turns again and again, the last past the time
+                return dataclasses.replace(body[0], degrees=None, seconds=frame.head.seconds, span=span)
             return ir.Timed(frame.head.seconds or 0.0, tuple(body), span=span)
         condition = frame.head.test
         if frame.head.kind == "until":
