@@ -654,20 +654,46 @@ _MAZE_SIDE_HELP = ("`follow the maze` keeps the left hand on the wall (the left-
 
 
 _HOW_A_MAZE_IS_FOLLOWED = ("using", "following", "with", "by", "according")  # "… the maze with the left-hand rule"
+_HOW_SAID_FIRST = ("using", "with", "by", "according")  # ("keep following the left-hand rule": `following` is the verb)
+_RULE_FIRST_HELP = ("`{said}` says how a maze is followed, and the action after it is no maze follow: to follow the "
+                    "maze by that rule, write `follow the maze {said}`; else end the rule's sentence before the action")
+
+
+def _says_how(term: KeyTerm, how: tuple[str, ...] = _HOW_A_MAZE_IS_FOLLOWED) -> bool:
+    """Whether a FOLLOW term is a rule said as how to follow ("using the right-hand rule"), not a verb."""
+    words = term.text.lower().split()
+    return term.type == "FOLLOW" and bool(words) and words[0] in how
+
+
+def _rule_said_first(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"Using the right-hand rule, follow the maze …" is the maze step by that rule, as with the rule
+    after it; before any other action ("using the left-hand rule, turn left") the rule would run a
+    whole maze first: REFUSED."""
+    out = list(terms)
+    for k in range(len(out) - 2, -1, -1):
+        if not _says_how(out[k], _HOW_SAID_FIRST) or out[k + 1].type != "MAZE":
+            continue
+        end = next((j for j in range(k + 1, len(out)) if out[j].text != out[k].text), len(out))  # the rule's terms
+        after = end + 1 if end < len(out) and out[end].type == "COMMA" else end
+        if [t.type for t in out[after:after + 2]] == ["FOLLOW", "MAZE"] and not _says_how(out[after]):
+            del out[end:after + 2]
+        elif after < len(out) and action_at(out, after):
+            out[k] = KeyTerm(REFUSED, _RULE_FIRST_HELP.format(said=out[k].text.lower()), out[k].span, out[k].text)
+    return out
 
 
 def _maze_by_its_rule(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"Follow the maze using the right-hand rule" (with a comma or without) is the rule alone: the
     `using` says how the maze is followed, not a second follow after the first (which would take the
-    left-hand rule). A side said after `the maze` in other words ("follow the maze on the right") may
-    say where the maze is, not the hand to keep on its wall: REFUSED."""
-    out = list(terms)
+    left-hand rule); so is the rule said first (`_rule_said_first`). A side said after `the maze` in
+    other words ("follow the maze on the right") may say where the maze is, not the hand to keep on
+    its wall: REFUSED."""
+    out = _rule_said_first(terms)
     for k in range(len(out) - 2, 0, -1):
         if out[k].type != "MAZE" or out[k - 1].type != "FOLLOW":
             continue
         rule = k + 2 if out[k + 1].type == "COMMA" else k + 1
-        if rule < len(out) and out[rule].type == "FOLLOW" and \
-                out[rule].text.lower().split()[0] in _HOW_A_MAZE_IS_FOLLOWED:
+        if rule < len(out) and _says_how(out[rule]):
             del out[k - 1:rule]
             continue
         side = k + 2 if out[k + 1].type == "TO" else k + 1  # ("to the right": a closest match would drop the `to`)
