@@ -115,5 +115,6 @@ def walls_within(terms: list[KeyTerm]) -> list[KeyTerm]:
         if not _ends_the_test(out, after):
             continue
         said_is = KeyTerm("IS", "is", out[k].span, "")
-        out[k:after] = [out[wall], *side, said_is, *out[k + 1:k + 2] * negated, *out[j:number + 2]]
+        negation = [out[k + 1]] if negated else []
+        out[k:after] = [out[wall], *side, said_is, *negation, *out[j:number + 2]]
     return out

@@ -687,10 +687,10 @@ def _pace_target(items: list, span: Span) -> int | None:
                 return k
         else:
             return before if before is not None or boundary else k
+    if before is not None or not (items and isinstance(items[-1], Sep) and not items[-1].then):
+        return before
     actions = [k for k, item in enumerate(items) if not isinstance(item, (Sep, Head))]
-    if before is None and len(actions) == 1 and isinstance(items[-1], Sep) and not items[-1].then:
-        return actions[0]
-    return before
+    return actions[0] if len(actions) == 1 else None
 
 
 def _apply_paces(items: list, paces: list[tuple[float, Span]]) -> list:
