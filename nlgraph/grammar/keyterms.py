@@ -184,13 +184,16 @@ class Before:
     ball: bool = False
     turned_around: bool = False  # its last action was a turn around (`go back` after it: which way?)
     going: Going | None = None  # its last motion and its direction (`keep going` after `back up` goes on backward)
+    acted: bool = False  # an action was said since the paragraph or the last block (`Repeat 3 times:`) opened
 
     def after(self, terms: list[KeyTerm]) -> Before:
         conditional = any(t.type in CONDITION_WORDS or t.type in ("OTHERWISE", "REPEAT") for t in terms)
+        opens_block = bool(terms) and terms[-1].type == "COMMA" and terms[-1].text == ":"
         return Before(_named_last(terms) or self.measured, _bare_motions(terms, self.bare_motions),
                       None if conditional else side_panned_last(terms),
                       self.ball or any(t.type == "BALL" for t in terms), _ends_turned_around(terms, self.turned_around),
-                      ends_going(terms, self.going))
+                      ends_going(terms, self.going),
+                      not opens_block and (self.acted or any(t.type in ACTION_STARTS for t in terms)))
 
 
 def _named_last(terms: list[KeyTerm]) -> str | None:
@@ -262,6 +265,9 @@ _CLAUSE_ENDS = frozenset({",", ";", ":", ".", "!", "and", "then", "if", "when", 
                           "after", "once"})
 _FIRST_HELP = ("`first` after an action asks to run it before what is written ahead of it; nlgraph runs actions "
                "in the order they are written: write that action first")
+_FIRST_AFTER_HELP = ("`{word}` after sentences that said actions may ask to run this one before them; nlgraph runs "
+                     "sentences in the order they are written: move this sentence before them, or leave out `{word}` "
+                     "if it comes after them (`then`, `next`)")
 _WHOLE_TURNS = frozenset({"turn", "turns", "revolution", "revolutions", "rotation", "rotations"})  # after half, quarter
 _TURN_PARTS = frozenset({*FRACTIONS, "full"})  # "a quarter turn", "one full turn"
 # after any number ("turn left 2 revolutions"); `turns` is not one: "… less than 40 it turns left" is the verb
@@ -315,10 +321,11 @@ _NOUN_HELP = ("after `{before}`, `{word}` names something nlgraph has no key ter
               "say it another way, or add it to a lexicon file (docs/lexicon.md)")
 
 
-def _meaningful_filler(words, i: int, terms: list[KeyTerm], opens_paragraph: bool = False) -> str | None:
+def _meaningful_filler(words, i: int, terms: list[KeyTerm], acted_before: bool = False) -> str | None:
     """Why the filler word at words[i] carries meaning here and must not be skipped, or None.
-    A correctly spelt word is refused, never read as a misspelling of a key term. `opens_paragraph`:
-    the sentence is its paragraph's first, so nothing written before it could come after it."""
+    A correctly spelt word is refused, never read as a misspelling of a key term. `acted_before`:
+    a sentence before this one in its paragraph (or block) said an action, which `first` could
+    ask to come after this one."""
     word = words[i][0]
     following = words[i + 1][0] if i + 1 < len(words) else None
     if i > 0 and words[i - 1][0] in _DETERMINERS and word not in _DETERMINERS and not word.endswith(("'s", "’s")):
@@ -336,10 +343,12 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm], opens_paragraph: boo
         return _QUESTION_HELP  # "does the car turn left": a question, even without its mark
     in_first_clause = not any(t.type in ("COMMA", "AND") for t in terms)
     if word in ("first", "firstly") and terms and (following is None or following in _CLAUSE_ENDS) and \
-            not (in_first_clause and (following in _FIRST_THEN or following is None and opens_paragraph)):
+            not (in_first_clause and (following in _FIRST_THEN or following is None and not acted_before)):
         # "move forward, measuring the left distance first": before, not after ("Move forward 2 feet
         # first. Then turn left.": the first action already)
         return _FIRST_HELP
+    if word in ("first", "firstly") and not terms and acted_before:
+        return _FIRST_AFTER_HELP.format(word=words[i][0])  # "Turn left. First, move forward.": which runs first?
     if word == "by" and terms and terms[-1].type in _MOTION_WORDS and \
             not (following in ("a", "an", "itself") or following is not None and read_number(words, i + 1) is not None):
         return _BY_HELP  # "move forward by it": an amount nobody wrote, not on and on
@@ -603,7 +612,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                         and words[i + n][0] in ("as", "in"):
                     # "remember it as …", "keep it as …": what was just measured is stored, not measured again
                     terms[-1] = KeyTerm("SET", "set", terms[-1].span, terms[-1].text)
-            refusal = _meaningful_filler(words, i, terms, before is NOTHING_BEFORE) if not meaning and n == 1 else None
+            refusal = _meaningful_filler(words, i, terms, before.acted) if not meaning and n == 1 else None
             if refusal is not None:
                 meaning = ((REFUSED, refusal),)
             if phrase == ("if", "not") and i + n < len(words) and words[i + n][0] != ",":

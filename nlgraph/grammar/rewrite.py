@@ -21,13 +21,14 @@ def rewrite(terms: list[KeyTerm]) -> list[KeyTerm]:
     return terms
 
 
-_ELIDED = frozenset({"NOT", "IS", "CAN"})
+_ELIDED = frozenset({"NOT", "IS", "CAN", "EXISTS"})  # (EXISTS: "if there isn't,")
 
 
 def _if_not(terms: list[KeyTerm]) -> list[KeyTerm]:
     """`if not` before a condition is `unless` ("if not the camera sees the ball, …"); before an
     action, or a comma, it is `otherwise` ("… if not, turn right", "if not turn right"), and so is
-    a negation with nothing to negate: "If you do not, turn left", "if it can't, turn right"."""
+    a negation with nothing to negate: "If you do not, turn left", "if it can't, turn right", "if there
+    isn't, move forward"."""
     terms = list(terms)
     for k in range(len(terms) - 1, -1, -1):  # from the end, so a replacement leaves the indices before it alone
         if terms[k].type != "IF":
