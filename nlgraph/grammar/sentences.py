@@ -278,14 +278,16 @@ def _sentence_cased(group: str) -> bool:
     return any(next((c for c in group[start:] if c.isalpha()), "").isupper() for start in starts)
 
 
-def _wrapped(group: str, line: str, ahead: list[str], prose: bool = False) -> bool:
+def _wrapped(group: str, line: str, ahead: list[str], prose: bool = False, dedented: int | None = None) -> bool:
     """Prose wrapped at its width: a sentence of the line group, or of the paragraph before it
     (`prose`), starts with a capital,
     no mark at the line's end, and the next line in lower case or a number (no list item), that
     line or one of the few going on so after it with a full stop: "Move forward\nfor 2 seconds,
     then turn left." is one sentence (and "Now follow the maze\nwith the measurement value until
     you see the\norange ball."), where the thesis's way, a line each in lower case and no full
-    stops, "for 2 seconds, turn left" is one of its own."""
+    stops, "for 2 seconds, turn left" is one of its own. A line indented less than this one
+    (`ahead[dedented]`) ends the search: it is out of this line's block, so the lines of a body in
+    the thesis's way under `Repeat 4 times:` stay their own before a `Stop.` after the block."""
     following = ahead[0]
     ends = [m.end() for m in _SENTENCE_END.finditer(group)]
     current = group[ends[-1]:] if ends else group
@@ -295,7 +297,7 @@ def _wrapped(group: str, line: str, ahead: list[str], prose: bool = False) -> bo
     listed = _LIST_MARKER.match(following) and not (line[-1:].isdigit() and _UNIT_AFTER_A_NUMBER.match(following))
     if not (capital and not line.endswith((".", "!", "?", ":", ";")) and _runs_on(following, shouted) and not listed):
         return False
-    for later in ahead[:WRAPPED_LINES]:
+    for later in ahead[:WRAPPED_LINES if dedented is None else dedented]:
         if _SENTENCE_END.search(later) or later.endswith(";"):  # (a line's last `;` ends its sentence too)
             return True
         if not _runs_on(later, shouted) or _LIST_MARKER.match(later) or later.endswith(":"):
@@ -437,7 +439,10 @@ def sentences(source: Source) -> list[Sentence]:
         ahead = contents[k + 1:k + 1 + WRAPPED_LINES] or [""]
         if _continued(stripped, ahead[0]):
             continue
-        if _wrapped(text[group_start:group_end], stripped, ahead, prose):
+        indent = len(raw) - len(raw.lstrip())
+        dedented = next((j for j, (_, later, _) in enumerate(lines[k + 1:k + 1 + WRAPPED_LINES])
+                         if contents[k + 1 + j] and len(later) - len(later.lstrip()) < indent), None)
+        if _wrapped(text[group_start:group_end], stripped, ahead, prose, dedented):
             next_start, next_raw, _ = lines[k + 1]
             wraps.append(next_start + len(next_raw) - len(next_raw.lstrip()))
             continue
