@@ -119,6 +119,14 @@ def test_generated_worlds_load(tmp_path, capsys, argv):
     assert world.walls and world.start and "wrote" in capsys.readouterr().err
 
 
+@pytest.mark.parametrize("corridor,noted", [("32", True), ("30-60", True), ("34", False), ("36-60", False)])
+def test_a_maze_narrower_than_the_macros_find_their_way_in_is_written_with_a_note(tmp_path, capsys, corridor, noted):
+    out = tmp_path / "w.yaml"
+    assert main(["worlds", "generate", "maze", "--corridor", corridor, "--seed", "1", "-o", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert ("corridors of 34 in and wider" in err) is noted and "wrote" in err and out.exists()
+
+
 @pytest.mark.parametrize("argv,words", [
     (["worlds", "generate", "maze", "--size", "50x2"], "1 to 40"),
     (["worlds", "generate", "maze", "--corridor", "5"], "--corridor"),

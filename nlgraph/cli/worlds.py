@@ -10,6 +10,7 @@ from nlgraph.cli.common import UsageError, write_output
 
 MAX_CELLS = 40
 MAX_SIZE = 10_000.0
+NARROWEST_FOLLOWED = 34.0  # measured: docs/sim.md, the corridors the macros are made for
 
 
 def _corridors(text: str) -> tuple[float, float | None]:
@@ -44,6 +45,10 @@ def _generate(args) -> dict:
                 or columns * rows < 2:
             raise UsageError(f"a maze has 1 to {MAX_CELLS} whole cells each way (at least 2 in all)")
         narrowest, widest = _corridors(args.corridor)
+        if narrowest < NARROWEST_FOLLOWED:
+            print(f"note: the maze and wall-follow macros find their way in corridors of {NARROWEST_FOLLOWED:g} in "
+                  f"and wider; in {narrowest:g}-in ones an opening one cell deep reads as a wall, and `follow the "
+                  "maze` can go back and forth until the timeout (docs/sim.md)", file=sys.stderr)
         return generate.maze(int(columns), int(rows), narrowest, args.seed, widest=widest)
     if args.kind == "room":
         width, height = _pair(args.size or "240x240", "inches")
