@@ -19,11 +19,12 @@ class Sentence:
     paragraph: int
     indent: int = 0  # the indentation of the sentence's line (a tab counts 4)
     wrapped: tuple[int, ...] = ()  # where a line of it starts that went on from the line before as wrapped prose
+    body_below: bool = False  # a condition's line ends with a comma and lines indented under it follow
 
     @property
     def opens_block(self) -> bool:
-        """Ends with a colon: the lines indented under it are its body."""
-        return self.text.rstrip().endswith(":")
+        """Ends with a colon (or a comma, `body_below`): the lines indented under it are its body."""
+        return self.body_below or self.text.rstrip().endswith(":")
 
 
 _LINE = re.compile(r"[^\n]*\n?")
@@ -258,6 +259,19 @@ _CONTINUES = re.compile(r"(?:,|\b(?:and|or|but|then|if|unless|while|until|when|t
                         r"with))$", re.IGNORECASE)
 
 
+def _heads_an_indented_body(group: str, lines, contents: list[str], k: int) -> bool:
+    """A condition, `otherwise` or `repeat` whose line ends with a comma, with two lines or more
+    indented under it, each a sentence of its own: "Until you see the ball,\n    move forward 1
+    foot\n    turn right 5 degrees" is a block, as with a colon. Read on from the comma, only the
+    first would be the loop's (table 6.4 writes its one line under the comma unindented)."""
+    if not contents[k].endswith(",") or not _HEADS.match(group.lstrip("-*> ")):
+        return False
+    indent = len(lines[k][1]) - len(lines[k][1].lstrip())
+    below = [j for j in range(k + 1, min(k + 3, len(lines))) if contents[j]]
+    return len(below) == 2 and all(len(lines[j][1]) - len(lines[j][1].lstrip()) > indent for j in below) \
+        and not _continued(contents[below[0]], contents[below[1]])
+
+
 def _content(raw: str) -> str:
     return "" if _RULE_OR_FENCE.fullmatch(raw) else raw.strip()
 
@@ -320,6 +334,8 @@ def _in_capitals(text: str) -> bool:
     return sum(c.isalpha() for c in text) >= 2 and not any(c.islower() for c in text)
 
 
+_HEADS = re.compile(r"(?:if|unless|while|until|when|whenever|once|as long as|as soon as|otherwise|else|repeat)\b",
+                    re.IGNORECASE)
 _JOINS_BACK = frozenset({"and", "then", "or", "but", "after", "next"})
 _CONDITION_FIRST = re.compile(r"(?:if|unless|while|until|when|whenever|once|as long as|as soon as)\b", re.I)
 
@@ -404,7 +420,8 @@ def sentences(source: Source) -> list[Sentence]:
     text = _COMMENT.sub(lambda comment: " " * len(comment.group()), source.text)
     if ">" in text:  # and a quoted line's `>`, so its indentation and its words are the line's own
         text = _QUOTED.sub(lambda quoted: quoted.group(1) + " ", text)
-    groups: list[tuple[int, int, int, int, tuple[int, ...]]] = []  # (start, end, paragraph, indent, wrapped)
+    # (start, end, paragraph, indent, wrapped, whether it heads a body indented under it)
+    groups: list[tuple[int, int, int, int, tuple[int, ...], bool]] = []
     wraps: list[int] = []
     prose = False  # a sentence of the paragraph so far started with a capital
     paragraph = 0
@@ -417,7 +434,7 @@ def sentences(source: Source) -> list[Sentence]:
         stripped = contents[k]
         if not stripped:
             if group_start is not None:
-                groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps)))
+                groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps), False))
                 prose = prose or _sentence_cased(text[group_start:group_end])
                 group_start, wraps = None, []
             if comment < 0:  # a blank line or a rule, not a comment line
@@ -437,6 +454,10 @@ def sentences(source: Source) -> list[Sentence]:
             group_indent = len(leading.expandtabs(4)) + (marker is not None)
         group_end = content_end
         ahead = contents[k + 1:k + 1 + WRAPPED_LINES] or [""]
+        if _heads_an_indented_body(text[group_start:group_end], lines, contents, k):
+            groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps), True))
+            group_start, wraps = None, []
+            continue
         if _continued(stripped, ahead[0]):
             continue
         indent = len(raw) - len(raw.lstrip())
@@ -446,18 +467,18 @@ def sentences(source: Source) -> list[Sentence]:
             next_start, next_raw, _ = lines[k + 1]
             wraps.append(next_start + len(next_raw) - len(next_raw.lstrip()))
             continue
-        groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps)))
+        groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps), False))
         prose = prose or _sentence_cased(text[group_start:group_end])  # (sentence case so far in the paragraph)
         group_start, wraps = None, []
     if group_start is not None:
-        groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps)))
+        groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps), False))
 
     result = []
     tokenizer = _punkt()
-    for start, end, par, indent, wrapped in groups:
+    for start, end, par, indent, wrapped, heads in groups:
         chunk = text[start:end]
-        if not _INNER_STOP.search(chunk, 0, max(0, len(chunk) - 1)):  # one sentence: Punkt would agree
-            result.append(Sentence(chunk, source.span(start, end), par, indent, wrapped))
+        if heads or not _INNER_STOP.search(chunk, 0, max(0, len(chunk) - 1)):  # one sentence: Punkt would agree
+            result.append(Sentence(chunk, source.span(start, end), par, indent, wrapped, heads))
             continue
         for a, b in tokenizer.span_tokenize(chunk):
             # Punkt keeps "25. move" together (a number, then a lower-case word, looks like an
