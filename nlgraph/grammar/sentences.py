@@ -260,16 +260,22 @@ _CONTINUES = re.compile(r"(?:,|\b(?:and|or|but|then|if|unless|while|until|when|t
 
 
 def _heads_an_indented_body(group: str, lines, contents: list[str], k: int) -> bool:
-    """A condition, `otherwise` or `repeat` whose line ends with a comma, with two lines or more
-    indented under it, each a sentence of its own: "Until you see the ball,\n    move forward 1
-    foot\n    turn right 5 degrees" is a block, as with a colon. Read on from the comma, only the
-    first would be the loop's (table 6.4 writes its one line under the comma unindented)."""
-    if not contents[k].endswith(",") or not _HEADS.match(group.lstrip("-*> ")):
+    """A condition, `otherwise` or `repeat` alone on its line, ending with a comma, `then` or no
+    mark, with lines indented under it: a block, as with a colon. "Until you see the ball,\n
+    move forward 1 foot\n    turn right 5 degrees": read on from the comma, only the first line
+    would be the loop's. After a comma it takes two lines or more, each a sentence of its own (one
+    line under the comma is the sentence going on, as table 6.4 writes it)."""
+    head = _THEN_AT_THE_END.sub("", group.lstrip("-*> "))
+    comma = head.endswith(",")
+    if not _HEADS.match(head) or "," in head[:-1] or ":" in head or _SENTENCE_END.search(head) \
+            or head == group and not comma and _CONTINUES.search(head):  # ("while the …" wraps on)
         return False
     indent = len(lines[k][1]) - len(lines[k][1].lstrip())
-    below = [j for j in range(k + 1, min(k + 3, len(lines))) if contents[j]]
-    return len(below) == 2 and all(len(lines[j][1]) - len(lines[j][1].lstrip()) > indent for j in below) \
-        and not _continued(contents[below[0]], contents[below[1]])
+    below = [j for j in range(k + 1, min(k + 3, len(lines))) if contents[j]][:2 if comma else 1]
+    indented = [j for j in below if len(lines[j][1]) - len(lines[j][1].lstrip()) > indent]
+    if comma:
+        return len(indented) == 2 and not _continued(contents[below[0]], contents[below[1]])
+    return len(indented) == 1
 
 
 def _content(raw: str) -> str:
@@ -336,6 +342,7 @@ def _in_capitals(text: str) -> bool:
 
 _HEADS = re.compile(r"(?:if|unless|while|until|when|whenever|once|as long as|as soon as|otherwise|else|repeat)\b",
                     re.IGNORECASE)
+_THEN_AT_THE_END = re.compile(r",?\s*\bthen$", re.IGNORECASE)  # "If there is a wall ahead then", "…, then"
 _JOINS_BACK = frozenset({"and", "then", "or", "but", "after", "next"})
 _CONDITION_FIRST = re.compile(r"(?:if|unless|while|until|when|whenever|once|as long as|as soon as)\b", re.I)
 
