@@ -535,7 +535,15 @@ def blocks(sentences: list[ParsedSentence]) -> tuple[list[ir.Statement], list[Di
     """Nest the sentences' items into statements; report misplaced `otherwise` and empty bodies."""
     assembler = _Assembler()
     paragraph = None
+    previous: ParsedSentence | None = None
     for sentence in sentences:
+        if previous is not None and _indented_under_no_block(sentence, previous):
+            assembler.errors.append(fail(
+                "E216", f"this line is indented under line {previous.span.line}, which starts with a condition but "
+                "opens no block: is it part of that condition's actions, or after them?", sentence.span,
+                f"to make it part of them, end line {previous.span.line}'s condition with a colon and put every "
+                f"action on the lines indented under it; to run it after them, indent it as line {previous.span.line}"))
+        previous = sentence
         assembler.dedent(sentence)
         assembler.new_paragraph = paragraph is not None and sentence.paragraph != paragraph
         if assembler.new_paragraph:
@@ -544,6 +552,19 @@ def blocks(sentences: list[ParsedSentence]) -> tuple[list[ir.Statement], list[Di
         assembler.sentence(sentence)
     assembler.close()
     return assembler.root, assembler.errors + assembler.reread + list(_walls_unsaid(assembler.root))
+
+
+def _indented_under_no_block(sentence: ParsedSentence, previous: ParsedSentence) -> bool:
+    """A line indented deeper than the sentence before it, which starts with a condition (`While
+    C, A.` or `If C, A.`) but ends with a full stop, not a colon: "While you cannot see the ball,
+    move forward 1 foot.\n    Turn right 5 degrees." looks like a loop of both and ran the turn once,
+    after it. An `otherwise` or `also` there joins that condition whatever its indentation."""
+    first = next((item for item in previous.items if not isinstance(item, Sep)), None)
+    opening = next((item for item in sentence.items if not isinstance(item, Sep)), None)
+    return sentence.indent > previous.indent and not previous.opens_block and isinstance(first, Head) \
+        and sentence.paragraph == previous.paragraph and sentence.span.line > previous.span.end_line \
+        and not sentence.also and not sentence.if_so \
+        and not (isinstance(opening, Head) and opening.kind in ("else", "elif"))
 
 
 def _walls_unsaid(statements) -> Iterator[Diagnostic]:
