@@ -559,9 +559,16 @@ def _says_stop_when(terms: list[KeyTerm], k: int) -> bool:
     return types == ["COMMA", "STOP", "IF"] and terms[k + 1].text.lower() == "stopping"
 
 
+_KEEP_A_DISTANCE_HELP = ("`{word}` a distance from a wall asks to keep that distance, which only a wall follow does "
+                         "as the rover moves: `follow the left wall at 20 inches`; to stop there, `move forward and "
+                         "stop 20 inches from the wall`")
+_AT_REST = ("stay", "sit", "remain", "hold", "stand", "keep", "pause")  # the pause verbs: no halt on the way
+
+
 def _stop_at_a_distance(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"Move forward and stop 10 inches from the wall" ("… in front of the wall") is "… and stop
-    when you are 10 inches from the wall": the distance says when to stop, not how far to go."""
+    when you are 10 inches from the wall": the distance says when to stop, not how far to go.
+    "Stay 20 inches from the left wall" asks to keep a distance, no stop: refused."""
     out = list(terms)
     for k in range(len(out) - 4, -1, -1):
         types = [t.type for t in out[k:k + 6]]
@@ -569,6 +576,9 @@ def _stop_at_a_distance(terms: list[KeyTerm]) -> list[KeyTerm]:
             continue
         wall = 4 + (types[4:5] in (["LEFT"], ["RIGHT"], ["FORWARD"], ["BACKWARD"]))
         if types[wall:wall + 1] != ["OBSTACLE"]:
+            continue
+        if out[k].text.lower().startswith(_AT_REST):
+            out[k] = KeyTerm(REFUSED, _KEEP_A_DISTANCE_HELP.format(word=out[k].text.lower()), out[k].span, out[k].text)
             continue
         if types[3] == "FORWARD":  # "10 inches in front of the wall": from the wall ahead
             out[k + 3] = KeyTerm("FROM", "from", out[k + 3].span, out[k + 3].text)
