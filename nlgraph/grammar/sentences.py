@@ -270,12 +270,16 @@ def _heads_an_indented_body(group: str, lines, contents: list[str], k: int) -> b
     if not _HEADS.match(head) or "," in head[:-1] or ":" in head or _SENTENCE_END.search(head) \
             or head == group and not comma and _CONTINUES.search(head):  # ("while the …" wraps on)
         return False
-    indent = len(lines[k][1]) - len(lines[k][1].lstrip())
     below = [j for j in range(k + 1, min(k + 3, len(lines))) if contents[j]][:2 if comma else 1]
-    indented = [j for j in below if len(lines[j][1]) - len(lines[j][1].lstrip()) > indent]
+    indented = [j for j in below if _indentation(lines[j][1]) > _indentation(lines[k][1])]
     if comma:
         return len(indented) == 2 and not _continued(contents[below[0]], contents[below[1]])
     return len(indented) == 1
+
+
+def _indentation(raw: str) -> int:
+    """The columns a line is indented by (a tab counts 4)."""
+    return len(raw[:len(raw) - len(raw.lstrip())].expandtabs(4))
 
 
 def _content(raw: str) -> str:
@@ -340,11 +344,11 @@ def _in_capitals(text: str) -> bool:
     return sum(c.isalpha() for c in text) >= 2 and not any(c.islower() for c in text)
 
 
-_HEADS = re.compile(r"(?:if|unless|while|until|when|whenever|once|as long as|as soon as|otherwise|else|repeat)\b",
-                    re.IGNORECASE)
-_THEN_AT_THE_END = re.compile(r",?\s*\bthen$", re.IGNORECASE)  # "If there is a wall ahead then", "…, then"
 _JOINS_BACK = frozenset({"and", "then", "or", "but", "after", "next"})
-_CONDITION_FIRST = re.compile(r"(?:if|unless|while|until|when|whenever|once|as long as|as soon as)\b", re.I)
+_CONDITIONS = r"if|unless|while|until|when|whenever|once|as long as|as soon as"
+_CONDITION_FIRST = re.compile(rf"(?:{_CONDITIONS})\b", re.I)
+_HEADS = re.compile(rf"(?:{_CONDITIONS}|otherwise|else|repeat)\b", re.I)  # what opens a block
+_THEN_AT_THE_END = re.compile(r",?\s*\bthen$", re.I)  # "If there is a wall ahead then", "…, then"
 
 
 def wrapped_conditions(found: list[Sentence], source: Source) -> list[Diagnostic]:
@@ -455,10 +459,9 @@ def sentences(source: Source) -> list[Sentence]:
         content_end = line_start + len(raw.rstrip())
         if group_start is None:
             group_start = content_start
-            leading = raw[: len(raw) - len(raw.lstrip())]
             # a list item ("- turn right", "2. turn right") sits one column in from its line: items
             # right under a line that ends with a colon are its block, as indented lines are
-            group_indent = len(leading.expandtabs(4)) + (marker is not None)
+            group_indent = _indentation(raw) + (marker is not None)
         group_end = content_end
         ahead = contents[k + 1:k + 1 + WRAPPED_LINES] or [""]
         if _heads_an_indented_body(text[group_start:group_end], lines, contents, k):
@@ -467,9 +470,8 @@ def sentences(source: Source) -> list[Sentence]:
             continue
         if _continued(stripped, ahead[0]):
             continue
-        indent = len(raw) - len(raw.lstrip())
         dedented = next((j for j, (_, later, _) in enumerate(lines[k + 1:k + 1 + WRAPPED_LINES])
-                         if contents[k + 1 + j] and len(later) - len(later.lstrip()) < indent), None)
+                         if contents[k + 1 + j] and _indentation(later) < _indentation(raw)), None)
         if _wrapped(text[group_start:group_end], stripped, ahead, prose, dedented):
             next_start, next_raw, _ = lines[k + 1]
             wraps.append(next_start + len(next_raw) - len(next_raw.lstrip()))
