@@ -129,8 +129,14 @@ _VERBS_AFTER_TO = frozenset({"SEE", "IS", "HIT", "CAN"})
 
 def _wait_for_to(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"wait for the camera to see the ball", "wait for the front distance to be less than 10
-    inches" are `wait until` the condition the infinitive states."""
+    inches" are `wait until` the condition the infinitive states; "wait for the ball", with none,
+    waits until the camera sees it."""
     out = list(terms)
+    for k in range(len(out) - 2):
+        if [t.type for t in out[k:k + 3]] == ["WAIT", "FOR", "BALL"] and \
+                (k + 3 == len(out) or out[k + 3].type in ("COMMA", "AND", "THEN")):
+            return [*out[:k + 1], KeyTerm("UNTIL", "until", out[k + 1].span, out[k + 1].text),
+                    KeyTerm("SEE", "see", out[k + 1].span, ""), *out[k + 2:]]
     for k in range(len(out) - 3):
         if out[k].type == "WAIT" and out[k + 1].type == "FOR" and out[k + 2].type in _SUBJECTS:
             to = next((j for j in range(k + 3, min(k + 6, len(out) - 1)) if out[j].type == "TO"), None)
