@@ -255,6 +255,7 @@ def list_numbering(source: Source) -> list[Diagnostic]:
 # A line ending so goes on in the next: a comma (thesis table 6.4), or a word that leaves its clause
 # unfinished ("…, get the left distance and\nmove the car forward": as two sentences the loop's
 # body would end before the move)
+_GOES_ON = re.compile(r"(?:and|or)\b(?!['’])", re.IGNORECASE)  # a line that starts so goes on with the one before
 _CONTINUES = re.compile(r"(?:,|\b(?:and|or|but|then|if|unless|while|until|when|the|a|an|than|for|at|by|from|"
                         r"with))$", re.IGNORECASE)
 
@@ -264,11 +265,11 @@ def _heads_an_indented_body(group: str, lines, contents: list[str], k: int) -> b
     mark, with lines indented under it: a block, as with a colon. "Until you see the ball,\n
     move forward 1 foot\n    turn right 5 degrees": read on from the comma, only the first line
     would be the loop's. After a comma it takes two lines or more, each a sentence of its own (one
-    line under the comma is the sentence going on, as table 6.4 writes it)."""
+    line under the comma is the sentence going on, as table 6.4 writes it). A `when` waits and
+    opens no block."""
     head = _THEN_AT_THE_END.sub("", group.lstrip("-*> "))
     comma = head.endswith(",")
-    if not _HEADS.match(head) or "," in head[:-1] or ":" in head or _SENTENCE_END.search(head) \
-            or head == group and not comma and _CONTINUES.search(head):  # ("while the …" wraps on)
+    if not _HEADS.match(head) or "," in head[:-1] or ":" in head or _SENTENCE_END.search(head):
         return False
     below = [j for j in range(k + 1, min(k + 3, len(lines))) if contents[j]][:2 if comma else 1]
     indented = [j for j in below if _indentation(lines[j][1]) > _indentation(lines[k][1])]
@@ -289,8 +290,10 @@ def _content(raw: str) -> str:
 def _continued(line: str, following: str) -> bool:
     """Whether the sentence on this line says that it goes on in the next line (`following`, ""
     when that is blank, a comment or the end): after a comma or a word that leaves it unfinished,
-    or before a line that starts with a comma. Prose wrapped at its width goes on too (`_wrapped`)."""
-    return bool(_CONTINUES.search(line)) or following.startswith((",", ";"))
+    or before a line that starts with a comma, `and` or `or` ("…, get the left distance\nand move the
+    car forward": as two sentences the move would come after the loop). Prose wrapped at its width
+    goes on too (`_wrapped`)."""
+    return bool(_CONTINUES.search(line)) or following.startswith((",", ";")) or bool(_GOES_ON.match(following))
 
 
 WRAPPED_LINES = 4  # lines after a wrap within which a wrapped sentence must reach its full stop
@@ -347,7 +350,7 @@ def _in_capitals(text: str) -> bool:
 _JOINS_BACK = frozenset({"and", "then", "or", "but", "after", "next"})
 _CONDITIONS = r"if|unless|while|until|when|whenever|once|as long as|as soon as"
 _CONDITION_FIRST = re.compile(rf"(?:{_CONDITIONS})\b", re.I)
-_HEADS = re.compile(rf"(?:{_CONDITIONS}|otherwise|else|repeat)\b", re.I)  # what opens a block
+_HEADS = re.compile(r"(?:if|unless|while|until|as long as|otherwise|else|repeat)\b", re.I)  # what opens a block
 _THEN_AT_THE_END = re.compile(r",?\s*\bthen$", re.I)  # "If there is a wall ahead then", "…, then"
 
 
@@ -464,7 +467,8 @@ def sentences(source: Source) -> list[Sentence]:
             group_indent = _indentation(raw) + (marker is not None)
         group_end = content_end
         ahead = contents[k + 1:k + 1 + WRAPPED_LINES] or [""]
-        if _heads_an_indented_body(text[group_start:group_end], lines, contents, k):
+        marked = stripped.endswith(",") or bool(_THEN_AT_THE_END.search(stripped))  # ("while C," / "if C then")
+        if marked and _heads_an_indented_body(text[group_start:group_end], lines, contents, k):
             groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps), True))
             group_start, wraps = None, []
             continue
@@ -476,7 +480,8 @@ def sentences(source: Source) -> list[Sentence]:
             next_start, next_raw, _ = lines[k + 1]
             wraps.append(next_start + len(next_raw) - len(next_raw.lstrip()))
             continue
-        groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps), False))
+        heads = _heads_an_indented_body(text[group_start:group_end], lines, contents, k)  # "while C" with no mark
+        groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps), heads))
         prose = prose or _sentence_cased(text[group_start:group_end])  # (sentence case so far in the paragraph)
         group_start, wraps = None, []
     if group_start is not None:

@@ -559,9 +559,11 @@ def _indented_under_no_block(sentence: ParsedSentence, previous: ParsedSentence)
     C, A.` or `If C, A.`) but ends with a full stop, not a colon: "While you cannot see the ball,
     move forward 1 foot.\n    Turn right 5 degrees." looks like a loop of both and ran the turn once,
     after it. An `otherwise` or `also` there joins that condition whatever its indentation."""
-    first = next((item for item in previous.items if not isinstance(item, Sep)), None)
+    said = [item for item in previous.items if not isinstance(item, Sep)]
     opening = next((item for item in sentence.items if not isinstance(item, Sep)), None)
-    return sentence.indent > previous.indent and not previous.opens_block and isinstance(first, Head) \
+    # (a condition with no action at all is E203 already: `when C` alone on its line)
+    return bool(said) and isinstance(said[0], Head) and sentence.indent > previous.indent and not previous.opens_block \
+        and not all(isinstance(item, Head) for item in said) \
         and sentence.paragraph == previous.paragraph and sentence.span.line > previous.span.end_line \
         and not sentence.also and not sentence.if_so \
         and not (isinstance(opening, Head) and opening.kind in ("else", "elif"))
