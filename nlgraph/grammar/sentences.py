@@ -287,13 +287,15 @@ def _content(raw: str) -> str:
     return "" if _RULE_OR_FENCE.fullmatch(raw) else raw.strip()
 
 
-def _continued(line: str, following: str) -> bool:
+def _continued(line: str, following: str, out_of_its_block: bool = False) -> bool:
     """Whether the sentence on this line says that it goes on in the next line (`following`, ""
     when that is blank, a comment or the end): after a comma or a word that leaves it unfinished,
     or before a line that starts with a comma, `and` or `or` ("…, get the left distance\nand move the
-    car forward": as two sentences the move would come after the loop). Prose wrapped at its width
-    goes on too (`_wrapped`)."""
-    return bool(_CONTINUES.search(line)) or following.startswith((",", ";")) or bool(_GOES_ON.match(following))
+    car forward": as two sentences the move would come after the loop), unless that line is indented
+    less (`out_of_its_block`: after a block's body, `and …` may as well come after the block). Prose
+    wrapped at its width goes on too (`_wrapped`)."""
+    return bool(_CONTINUES.search(line)) or following.startswith((",", ";")) \
+        or not out_of_its_block and bool(_GOES_ON.match(following))
 
 
 WRAPPED_LINES = 4  # lines after a wrap within which a wrapped sentence must reach its full stop
@@ -472,10 +474,10 @@ def sentences(source: Source) -> list[Sentence]:
             groups.append((group_start, group_end, paragraph, group_indent, tuple(wraps), True))
             group_start, wraps = None, []
             continue
-        if _continued(stripped, ahead[0]):
-            continue
         dedented = next((j for j, (_, later, _) in enumerate(lines[k + 1:k + 1 + WRAPPED_LINES])
                          if contents[k + 1 + j] and _indentation(later) < _indentation(raw)), None)
+        if _continued(stripped, ahead[0], dedented == 0):
+            continue
         if _wrapped(text[group_start:group_end], stripped, ahead, prose, dedented):
             next_start, next_raw, _ = lines[k + 1]
             wraps.append(next_start + len(next_raw) - len(next_raw.lstrip()))
