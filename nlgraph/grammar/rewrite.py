@@ -94,8 +94,9 @@ def _goes_on_after(terms: list[KeyTerm], start: int) -> bool:
 
 def _count_first(terms: list[KeyTerm]) -> list[KeyTerm]:
     """"Four times, move forward 1 foot and turn left" is "repeat 4 times: …": a count that opens
-    the sentence, before a comma, is a repeat's head, and its body runs to the sentence's end."""
-    if len(terms) > 2 and terms[0].type == "COUNT" and terms[1].type == "COMMA":
+    the sentence, before a comma, is a repeat's head, and its body runs to the sentence's end; alone
+    ("3 times:", "Twice"), the lines indented under it are the body."""
+    if terms and terms[0].type == "COUNT" and (len(terms) == 1 or terms[1].type == "COMMA"):
         return [KeyTerm("REPEAT", "repeat", terms[0].span, terms[0].text), *terms]
     return terms
 

@@ -352,7 +352,8 @@ def _in_capitals(text: str) -> bool:
 _JOINS_BACK = frozenset({"and", "then", "or", "but", "after", "next"})
 _CONDITIONS = r"if|unless|while|until|when|whenever|once|as long as|as soon as"
 _CONDITION_FIRST = re.compile(rf"(?:{_CONDITIONS})\b", re.I)
-_HEADS = re.compile(r"(?:if|unless|while|until|as long as|otherwise|else|repeat)\b", re.I)  # what opens a block
+# what opens a block ("Twice,", "3 times" with no mark: a count said first)
+_HEADS = re.compile(r"(?:if|unless|while|until|as long as|otherwise|else|repeat|twice|thrice|[\w-]+ times)\b", re.I)
 _THEN_AT_THE_END = re.compile(r",?\s*\bthen$", re.I)  # "If there is a wall ahead then", "…, then"
 
 
