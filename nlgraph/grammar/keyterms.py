@@ -538,7 +538,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         if word == "at" and [w for w, _, _ in words[i + 1:i + 3]] == ["a", "time"] and terms and \
                 terms[-1].type in ("DEGREES", "INCHES", "SECONDS"):
             # "turn right 5 degrees at a time until …", "look for the ball by turning right 5 degrees at a time": each pass
-            if _REPEATED_UNTIL & {w for w, _, _ in words} or any(t.type == "SEARCH_BY" for t in terms):
+            if _REPEATED_UNTIL & {w for w, _, _ in words} or any(t.type in ("SEARCH_BY", "WHILE", "UNTIL") for t in terms) \
+                    or any([w for w, _, _ in words[j:j + 2]] == ["long", "as"] for j in range(len(words))):  # "as long as"
                 drive = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in ACTION_STARTS), None)
                 if drive is not None and terms[drive].type == "MOVE":  # a drive kept up, as `keep moving` says
                     drive -= 1 if drive and terms[drive - 1].type == "CAR" else 0
