@@ -100,7 +100,7 @@ def _steps_at_a_time(words: list) -> list:
     return out
 
 
-_REPEATED_UNTIL = frozenset({"until", "till", "while"})
+_REPEATED_UNTIL = frozenset({"until", "till", "til", "while", "whilst"})  # (and `as long as`, `so long as`: keyterms)
 _AT_A_TIME_HELP = ("`at a time` asks for the step again and again: say until when, e.g. `turn right 5 degrees at a time "
                    "until the camera sees the orange ball`, or how many times, e.g. `turn right 5 degrees 3 times`")
 _ONCE_ENDS = frozenset({",", ";", "and", "then"})  # after these `once` is a count; before a condition, `when`
@@ -146,7 +146,7 @@ def _again_adds_nothing(terms: list[KeyTerm], words, i: int) -> bool:
     return following != ["and", "again"]
 
 
-_AMOUNT_AFTER = frozenset({"for", "until", "till", "while", "at", "by", "to"})
+_AMOUNT_AFTER = frozenset({"for", "until", "till", "til", "while", "whilst", "at", "by", "to"})
 _MOTIONS = frozenset({"MOVE", "TURN"})
 _AMOUNTS = frozenset({"NUMBER", "AROUND", "UNTIL", "WHILE", "FOR", "KEEP"})
 _CLAUSE_END_TERMS = frozenset({"COMMA", "AND"})  # (the words that end one: _CLAUSE_ENDS)
@@ -230,7 +230,8 @@ def _again_without_amount(terms: list[KeyTerm], words, i: int, bare_before: froz
     if verb is None or terms[verb].type not in _MOTIONS or _AMOUNTS & {t.type for t in terms[verb:]} \
             or any(t.type == "KEEP" for t in terms):  # "keep moving forward again": no end, as said
         return None
-    if i + 1 < len(words) and (words[i + 1][0] in _AMOUNT_AFTER or read_number(words, i + 1) is not None):
+    if i + 1 < len(words) and (words[i + 1][0] in _AMOUNT_AFTER or read_number(words, i + 1) is not None
+                               or [w for w, _, _ in words[i + 1:i + 4]] in (["as", "long", "as"], ["so", "long", "as"])):
         return None
     if _motion_key(terms, verb) in _bare_motions(terms[:verb], bare_before):
         return None
@@ -261,7 +262,7 @@ _DONE_IN_BLOCK_HELP = ("inside a conditional or a loop, `when that is done` coul
                        "its last action: end the sentence before it, e.g. `while the left distance is less than 50 "
                        "inches, follow the left wall. When that is done, stop.`")
 _SUBJECT_WORDS = frozenset({"the", "car", "rover", "robot", "vehicle", "camera", "you", "it", "we", "i"})
-_CLAUSE_ENDS = frozenset({",", ";", ":", ".", "!", "and", "then", "if", "when", "while", "until", "unless", "before",
+_CLAUSE_ENDS = frozenset({",", ";", ":", ".", "!", "and", "then", "if", "when", "while", "whilst", "until", "till", "til", "unless", "before",
                           "after", "once"})
 _FIRST_HELP = ("`first` after an action asks to run it before what is written ahead of it; nlgraph runs actions "
                "in the order they are written: write that action first")
