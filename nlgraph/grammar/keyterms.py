@@ -146,7 +146,7 @@ def _again_adds_nothing(terms: list[KeyTerm], words, i: int) -> bool:
     return following != ["and", "again"]
 
 
-_AMOUNT_AFTER = frozenset({"for", "until", "till", "til", "while", "whilst", "at", "by", "to"})
+_AMOUNT_AFTER = frozenset({"for", "until", "till", "til", "while", "whilst", "up", "at", "by", "to"})  # ("up until")
 _MOTIONS = frozenset({"MOVE", "TURN"})
 _AMOUNTS = frozenset({"NUMBER", "AROUND", "UNTIL", "WHILE", "FOR", "KEEP"})
 _CLAUSE_END_TERMS = frozenset({"COMMA", "AND"})  # (the words that end one: _CLAUSE_ENDS)
