@@ -1,4 +1,4 @@
-"""Numbers as people write them in a mission: digits (`2.5`, `1,000`, `1/2`, `1 1/2`) and words
+"""Numbers as people write them in a mission: digits (`2.5`, `1,000`, `1/2`, `1 1/2`, `2½`) and words
 (`thirty-five`, `one hundred and twenty`, `two point five`, `two and a half`)."""
 
 from __future__ import annotations
@@ -15,7 +15,10 @@ _TENS = {"twenty": 20, "thirty": 30, "forty": 40, "fourty": 40, "fifty": 50, "si
 
 
 # words that may begin a number ("thirty-five" too: its first part is a tens word)
-NUMBER_WORDS = frozenset(_UNITS) | frozenset(_TENS) | frozenset(f"{t}-{u}" for t in _TENS for u in _UNITS)
+# a fraction written as one character ("½ foot", "2½ feet")
+VULGAR_FRACTIONS = {"½": 1 / 2, "⅓": 1 / 3, "⅔": 2 / 3, "¼": 1 / 4, "¾": 3 / 4, "⅕": 1 / 5, "⅖": 2 / 5, "⅗": 3 / 5,
+                    "⅘": 4 / 5, "⅙": 1 / 6, "⅚": 5 / 6, "⅛": 1 / 8, "⅜": 3 / 8, "⅝": 5 / 8, "⅞": 7 / 8}
+NUMBER_WORDS = frozenset(VULGAR_FRACTIONS) | frozenset(_UNITS) | frozenset(_TENS) | frozenset(f"{t}-{u}" for t in _TENS for u in _UNITS)
 
 
 # the words of one digit, for decimals in words ("ten point five", "two point oh five")
@@ -35,8 +38,11 @@ def number_word(word: str) -> float | None:
 
 
 def read_number(words, i) -> tuple[float, int] | None:
-    """A number written as digits or words ("thirty five", "one hundred and twenty") at words[i]."""
+    """A number written as digits or words ("thirty five", "one hundred and twenty") at words[i],
+    or with a fraction written as one character ("2½", "½")."""
     word = words[i][0]
+    if word in VULGAR_FRACTIONS:
+        return VULGAR_FRACTIONS[word], i + 1
     if word[0].isdigit() or (word[0] in "-." and len(word) > 1):
         try:
             if "/" in word:
@@ -52,6 +58,8 @@ def read_number(words, i) -> tuple[float, int] | None:
         if "/" not in word and value.is_integer() and j < len(words) and re.fullmatch(r"\d+/[1-9]\d*", words[j][0]):
             top, bottom = words[j][0].split("/")  # "1 1/2 feet"
             value, j = value + int(top) / int(bottom), j + 1
+        elif "/" not in word and value.is_integer() and j < len(words) and words[j][0] in VULGAR_FRACTIONS:
+            value, j = value + VULGAR_FRACTIONS[words[j][0]], j + 1  # "2½ feet"
         return _and_a_half(words, value, j)
     if word == "a" and i + 1 < len(words) and words[i + 1][0] == "hundred":
         value, j = 1.0, i + 1  # "a hundred and eighty degrees"
