@@ -100,7 +100,15 @@ def _steps_at_a_time(words: list) -> list:
     return out
 
 
-_REPEATED_UNTIL = frozenset({"until", "till", "til", "while", "whilst"})  # (and `as long as`, `so long as`: keyterms)
+_UNTIL_OR_WHILE = frozenset({"until", "till", "til", "while", "whilst"})  # and `as long as`: _says_until_when
+
+
+def _says_until_when(words, j: int) -> bool:
+    """Whether the words from j say how long a step goes on: `until`, `whilst`, `as long as`, …"""
+    return j < len(words) and (words[j][0] in _UNTIL_OR_WHILE or
+                               [w for w, _, _ in words[j:j + 3]] in (["as", "long", "as"], ["so", "long", "as"]))
+
+
 _AT_A_TIME_HELP = ("`at a time` asks for the step again and again: say until when, e.g. `turn right 5 degrees at a time "
                    "until the camera sees the orange ball`, or how many times, e.g. `turn right 5 degrees 3 times`")
 _ONCE_ENDS = frozenset({",", ";", "and", "then"})  # after these `once` is a count; before a condition, `when`
@@ -146,7 +154,7 @@ def _again_adds_nothing(terms: list[KeyTerm], words, i: int) -> bool:
     return following != ["and", "again"]
 
 
-_AMOUNT_AFTER = frozenset({"for", "until", "till", "til", "while", "whilst", "up", "at", "by", "to"})  # ("up until")
+_AMOUNT_AFTER = frozenset({"for", "up", "at", "by", "to"})  # ("up until"; and what _says_until_when reads)
 _MOTIONS = frozenset({"MOVE", "TURN"})
 _AMOUNTS = frozenset({"NUMBER", "AROUND", "UNTIL", "WHILE", "FOR", "KEEP"})
 _CLAUSE_END_TERMS = frozenset({"COMMA", "AND"})  # (the words that end one: _CLAUSE_ENDS)
@@ -230,8 +238,8 @@ def _again_without_amount(terms: list[KeyTerm], words, i: int, bare_before: froz
     if verb is None or terms[verb].type not in _MOTIONS or _AMOUNTS & {t.type for t in terms[verb:]} \
             or any(t.type == "KEEP" for t in terms):  # "keep moving forward again": no end, as said
         return None
-    if i + 1 < len(words) and (words[i + 1][0] in _AMOUNT_AFTER or read_number(words, i + 1) is not None
-                               or [w for w, _, _ in words[i + 1:i + 4]] in (["as", "long", "as"], ["so", "long", "as"])):
+    if i + 1 < len(words) and (words[i + 1][0] in _AMOUNT_AFTER or _says_until_when(words, i + 1)
+                               or read_number(words, i + 1) is not None):
         return None
     if _motion_key(terms, verb) in _bare_motions(terms[:verb], bare_before):
         return None
@@ -262,8 +270,8 @@ _DONE_IN_BLOCK_HELP = ("inside a conditional or a loop, `when that is done` coul
                        "its last action: end the sentence before it, e.g. `while the left distance is less than 50 "
                        "inches, follow the left wall. When that is done, stop.`")
 _SUBJECT_WORDS = frozenset({"the", "car", "rover", "robot", "vehicle", "camera", "you", "it", "we", "i"})
-_CLAUSE_ENDS = frozenset({",", ";", ":", ".", "!", "and", "then", "if", "when", "while", "whilst", "until", "till", "til", "unless", "before",
-                          "after", "once"})
+_CLAUSE_ENDS = frozenset({",", ";", ":", ".", "!", "and", "then", "if", "when", "unless", "before", "after", "once",
+                          *_UNTIL_OR_WHILE})
 _FIRST_HELP = ("`first` after an action asks to run it before what is written ahead of it; nlgraph runs actions "
                "in the order they are written: write that action first")
 _FIRST_AFTER_HELP = ("`{word}` after sentences that said actions may ask to run this one before them; nlgraph runs "
@@ -539,8 +547,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         if word == "at" and [w for w, _, _ in words[i + 1:i + 3]] == ["a", "time"] and terms and \
                 terms[-1].type in ("DEGREES", "INCHES", "SECONDS"):
             # "turn right 5 degrees at a time until …", "look for the ball by turning right 5 degrees at a time": each pass
-            if _REPEATED_UNTIL & {w for w, _, _ in words} or any(t.type in ("SEARCH_BY", "WHILE", "UNTIL") for t in terms) \
-                    or any([w for w, _, _ in words[j:j + 2]] == ["long", "as"] for j in range(len(words))):  # "as long as"
+            if any(_says_until_when(words, j) for j in range(len(words))) or \
+                    any(t.type in ("SEARCH_BY", "WHILE", "UNTIL") for t in terms):
                 drive = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in ACTION_STARTS), None)
                 if drive is not None and terms[drive].type == "MOVE":  # a drive kept up, as `keep moving` says
                     drive -= 1 if drive and terms[drive - 1].type == "CAR" else 0

@@ -14,11 +14,12 @@ _TENS = {"twenty": 20, "thirty": 30, "forty": 40, "fourty": 40, "fifty": 50, "si
          "seventy": 70, "eighty": 80, "ninety": 90}
 
 
-# words that may begin a number ("thirty-five" too: its first part is a tens word)
 # a fraction written as one character ("½ foot", "2½ feet")
 VULGAR_FRACTIONS = {"½": 1 / 2, "⅓": 1 / 3, "⅔": 2 / 3, "¼": 1 / 4, "¾": 3 / 4, "⅕": 1 / 5, "⅖": 2 / 5, "⅗": 3 / 5,
                     "⅘": 4 / 5, "⅙": 1 / 6, "⅚": 5 / 6, "⅛": 1 / 8, "⅜": 3 / 8, "⅝": 5 / 8, "⅞": 7 / 8}
-NUMBER_WORDS = frozenset(VULGAR_FRACTIONS) | frozenset(_UNITS) | frozenset(_TENS) | frozenset(f"{t}-{u}" for t in _TENS for u in _UNITS)
+# words that may begin a number ("thirty-five" too: its first part is a tens word)
+NUMBER_WORDS = frozenset(VULGAR_FRACTIONS) | frozenset(_UNITS) | frozenset(_TENS) | \
+    frozenset(f"{t}-{u}" for t in _TENS for u in _UNITS)
 
 
 # the words of one digit, for decimals in words ("ten point five", "two point oh five")
