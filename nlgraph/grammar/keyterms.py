@@ -549,6 +549,11 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             # "turn right 5 degrees at a time until …", "look for the ball by turning right 5 degrees at a time": each pass
             if any(_says_until_when(words, j) for j in range(len(words))) or \
                     any(t.type in ("SEARCH_BY", "WHILE", "UNTIL") for t in terms):
+                if len(terms) > 3 and terms[-3].type == "COMMA" and terms[-4].type in _DIRECTION_TYPES \
+                        and words[i + 3:i + 4] and words[i + 3][0] == ",":
+                    # "turn right, 5 degrees at a time, until …": the step set off by commas is the turn's
+                    del terms[-3]
+                    i += 1
                 drive = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in ACTION_STARTS), None)
                 if drive is not None and terms[drive].type == "MOVE":  # a drive kept up, as `keep moving` says
                     drive -= 1 if drive and terms[drive - 1].type == "CAR" else 0
