@@ -71,7 +71,7 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
                 and terms[0].type not in ("OTHERWISE", "AND", "ALSO"):
             diagnostics.append(_after_an_inline_body(inline_head, sentence))  # the sentence is still read
         inline_head = sentence if _opens_an_inline_body(terms) else None
-        before = before.after(terms)
+        before = before.after(terms, sentence.opens_block)
         diagnostics.extend(notes)
         if has_errors(notes):
             continue

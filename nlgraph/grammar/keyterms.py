@@ -194,9 +194,10 @@ class Before:
     going: Going | None = None  # its last motion and its direction (`keep going` after `back up` goes on backward)
     acted: bool = False  # an action was said since the paragraph or the last block (`Repeat 3 times:`) opened
 
-    def after(self, terms: list[KeyTerm]) -> Before:
+    def after(self, terms: list[KeyTerm], opens_block: bool = False) -> Before:
+        """What a sentence with these terms leaves for the next; `opens_block`: the lines indented
+        under it are its body (`Sentence.opens_block`)."""
         conditional = any(t.type in CONDITION_WORDS or t.type in ("OTHERWISE", "REPEAT") for t in terms)
-        opens_block = bool(terms) and terms[-1].type == "COMMA" and terms[-1].text == ":"
         return Before(_named_last(terms) or self.measured, _bare_motions(terms, self.bare_motions),
                       None if conditional else side_panned_last(terms),
                       self.ball or any(t.type == "BALL" for t in terms), _ends_turned_around(terms, self.turned_around),
