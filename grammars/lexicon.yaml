@@ -59,6 +59,7 @@ terms:
   - {category: Units, name: Time Units, token: SECONDS, value: s, values: [second, seconds, sec, secs, s]}
   - {category: Units, name: Time Units, token: SECONDS, value: s, scale: 0.001, values: [millisecond, milliseconds, ms]}
   - {category: Units, name: Time Units, token: SECONDS, value: s, scale: 60, values: [minute, minutes, min, mins]}
+  - {category: Units, name: Time Units, token: SECONDS, value: s, scale: 3600, values: [hour, hours, hr, hrs]}
   - {category: Units, name: Distance Units, token: INCHES, value: in, values: [inches, units, inch, unit, ″]}
   - {category: Units, name: Distance Units, token: INCHES, value: in, scale: 12, values: [feet, foot, ft]}
   - {category: Units, name: Distance Units, token: INCHES, value: in, scale: 36, values: [yard, yards, yd]}

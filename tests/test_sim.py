@@ -227,8 +227,10 @@ def test_a_timeout_says_where_the_rover_stood_still(text, still, tmp_path, capsy
         wait = len(compile_mission(text).instructions) - 1
         assert summary["still"]["inst"] == wait and summary["still"]["since_s"] < 4.0
         assert main(["run", str(mission), "--world", "open", "--max-time", "20"]) != 0
-        assert f"the rover stood still from {summary['still']['since_s']:.2f} s to the end, at instruction {wait}" \
-            in capsys.readouterr().out
+        out = capsys.readouterr().out
+        assert f"the rover stood still from {summary['still']['since_s']:.2f} s to the end, at instruction {wait}" in out
+        # a mission may only need longer: the way to give it more is said
+        assert "timeout   the run ends at 20 s simulated: give --max-time S (up to 86400) to let it run longer" in out
 
 
 def test_a_mission_runs_on_the_rover_it_was_written_for(capsys):

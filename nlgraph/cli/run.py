@@ -272,6 +272,9 @@ def _print_summary(summary: dict, instructions: Sequence[InstructionLike], world
     print(f"world     {world.name}" + (f": {world.description.splitlines()[0]}" if world.description else ""))
     print(f"outcome   {summary['outcome']} after {summary['sim_time_s']:.2f} s simulated "
           f"({summary['wall_time_s']:.2f} s wall, {summary['real_time_factor']}x real time), seed {summary['seed']}")
+    if summary["outcome"] == "timeout":  # (a mission may simply need longer: `wait 10 minutes`)
+        print(f"timeout   the run ends at {summary['sim_time_s']:g} s simulated: give --max-time S (up to "
+              f"{MAX_SIM_TIME:g}) to let it run longer")
     watchdog = summary.get("watchdog")
     if watchdog:
         print(f"watchdog  stopped the rover at {watchdog['t']:.2f} s: lost {watchdog['lost']} (docs/ros.md)")
