@@ -5,8 +5,11 @@ A KEEP with a motion that names no direction reads it from the motion before it:
 (`keep moving`, `go on`) right after `back up` goes on backward, and `keep turning` right after
 `turn right` turns on to the right (in its sentence, or as the last motion of the sentences before
 it in the paragraph). Read alone, the drive would go forward, which nobody said, and the turn would
-have no side. A kept motion with no speed of its own goes on at the speed of the one it keeps up
-(`move forward slowly. keep going`: slowly still; a speed holds for its motion only)."""
+have no side. `keep going` right after a turn by less than 90° (a step: `turn right 5 degrees`) is
+refused: keep turning in such steps, or drive on the new heading? After a corner's turn (`Turn
+left. Keep going.`) it drives on, forward. A kept
+motion with no speed of its own goes on at the speed of the one it keeps up (`move forward
+slowly. keep going`: slowly still; a speed holds for its motion only)."""
 
 from __future__ import annotations
 
@@ -16,7 +19,11 @@ _DIRECTIONS = frozenset({"FORWARD", "BACKWARD", "LEFT", "RIGHT", "AROUND"})
 _GOES_ON = {"MOVE": frozenset({"BACKWARD"}), "TURN": frozenset({"LEFT", "RIGHT"}),
             "VEER": frozenset({"LEFT", "RIGHT"})}  # what a kept motion with no direction takes from the one before
 
-Going = tuple[str, str | None, float | None]  # a motion's verb, the direction and the speed it said (None: none)
+_GO = frozenset({"go", "goes", "going"})  # the verb of any doing, where `moving` and `driving` say a drive
+_GOING_AFTER_A_TURN_HELP = ("`keep going` right after a turn by a step (less than 90°) may ask to keep turning or to drive on, and nlgraph does "
+                            "not guess which: say `keep turning{side} …` or `keep moving forward …`")
+# a motion's verb, the direction, the speed and (a turn) the angle it said (None: none)
+Going = tuple[str, str | None, float | None, float | None]
 
 
 def kept_going(terms: list[KeyTerm], going: Going | None) -> list[KeyTerm]:
@@ -30,15 +37,21 @@ def kept_going(terms: list[KeyTerm], going: Going | None) -> list[KeyTerm]:
         if term.type not in HEADING_MOTIONS:
             continue
         said, pace = _direction(terms, k), _pace(terms, k)
+        if said is None and going is not None and going[0] == "TURN" and going[3] is not None and going[3] < 90 \
+                and term.type == "MOVE" and term.text.lower() in _GO and _kept(terms, k):
+            side = (f" {going[1].lower()}" if going[1] in ("LEFT", "RIGHT") else "") + f" {going[3]:g} degrees at a time"
+            out[-1] = KeyTerm(REFUSED, _GOING_AFTER_A_TURN_HELP.format(side=side), term.span, term.text)
+            going = None
+            continue
         if going is None or going[0] != term.type or said not in (None, going[1]) or not _kept(terms, k):
-            going = term.type, said, pace
+            going = term.type, said, pace, _angle(terms, k)
             continue
         way, went_at = going[1], going[2]
         if said is None and way is not None and way in _GOES_ON.get(term.type, ()):
             out.append(KeyTerm(way, way.lower(), term.span, term.text))
         if pace is None and went_at is not None:
             out.append(KeyTerm("PACE", f"{went_at:g}", term.span, term.text))
-        going = term.type, way, went_at if pace is None else pace
+        going = term.type, way, went_at if pace is None else pace, _angle(terms, k)
     return out
 
 
@@ -50,7 +63,20 @@ def ends_going(terms: list[KeyTerm], before: Going | None) -> Going | None:
 
 def motion_of(terms: list[KeyTerm], k: int) -> Going:
     """The motion at `k`, and the direction and speed its clause says."""
-    return terms[k].type, _direction(terms, k), _pace(terms, k)
+    return terms[k].type, _direction(terms, k), _pace(terms, k), _angle(terms, k)
+
+
+def _angle(terms: list[KeyTerm], k: int) -> float | None:
+    """The angle the turn at `k` says in its clause (`turn right 5 degrees`, `turn 5 degrees to the right`)."""
+    if terms[k].type != "TURN":
+        return None
+    for j in range(k + 1, len(terms) - 1):
+        term = terms[j]
+        if term.type == "NUMBER" and terms[j + 1].type == "DEGREES":
+            return float(term.value)
+        if term.type in ("COMMA", "AND", "OR") or term.type in CONDITION_WORDS or term.type in ACTION_STARTS:
+            return None
+    return None
 
 
 def _pace(terms: list[KeyTerm], k: int) -> float | None:

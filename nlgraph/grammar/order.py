@@ -112,7 +112,7 @@ def _restates(said: list[KeyTerm], going_before: Going | None) -> str | None:
     k = next((j for j, t in enumerate(said) if t.type in HEADING_MOTIONS), None)
     if k is None or going_before is None:
         return None
-    kind, direction, _ = motion_of(said, k)
+    kind, direction, _, _ = motion_of(said, k)
     if kind != going_before[0] or direction is not None and going_before[1] is not None and direction != going_before[1]:
         return None
     return " ".join(t.text for t in said[k:k + 2] if t.text).lower()
