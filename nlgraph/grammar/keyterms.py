@@ -56,6 +56,9 @@ _ABOUT_AN_AMOUNT = ("before a number this reads as \"roughly\", which nlgraph do
                     "(`move forward 2 feet`, `wait 3 seconds`)")
 
 
+_TIME_AFTER_HELP = ("a time right before `after` may say how much later to act or how long the action lasts, and "
+                    "nlgraph does not guess which: for later, say `after you see the ball, wait 3 seconds, then stop`; "
+                    "for how long, `stop for 3 seconds after you see the ball`")
 _BEHIND_A_MOTION = ("after a motion, `behind` may name a place behind something (nlgraph goes to no place by itself) "
                     "or the way back: to drive backward say `move backward` or `back up`; `behind` tells where a wall is "
                     "(`until the wall behind is 10 inches away`)")
@@ -461,6 +464,13 @@ def _turn_back(terms: list[KeyTerm], before: Before) -> tuple[tuple[str, str], .
     return None
 
 
+def _time_just_said(terms: list[KeyTerm]) -> bool:
+    """The terms end with a time that no `for` says is how long the action lasts (`turn left 2 seconds`);
+    a wait's time is both (`wait 3 seconds after you see the ball` runs the same either way)."""
+    return len(terms) >= 2 and terms[-2].type == "NUMBER" and terms[-1].type == "SECONDS" and \
+        not (len(terms) >= 3 and terms[-3].type in ("FOR", "WAIT"))
+
+
 def _is_unit(meaning) -> bool:
     return meaning is not None and len(meaning) == 1 and meaning[0][0] in UNIT_TYPES
 
@@ -643,6 +653,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 meaning = _turn_back(terms, before) or meaning
             if phrase[0] == "behind" and terms and terms[-1].type == "MOVE":
                 meaning = ((REFUSED, _BEHIND_A_MOTION),)  # "go behind the car": to a place, or backward?
+            if phrase == ("after",) and _time_just_said(terms):
+                meaning = ((REFUSED, _TIME_AFTER_HELP),)  # "stop 3 seconds after you see the ball": later, or for so long?
             span = span_of(words[i][1], words[i + n - 1][2])
             text = source.text[span.start:span.end]
             if meaning and meaning[0][0] == REFUSED and phrase == ("distance",) or \
