@@ -399,6 +399,14 @@ def _starts_an_action(lexicon: Lexicon, word: str) -> bool:
                for _, phrase in lexicon.by_first_word.get(word, ()))
 
 
+def _an_action_at(lexicon: Lexicon, words, j: int) -> bool:
+    """Whether an action starts at words[j], after its subject if it has one (`turning left`, `you
+    turn left`, `the car turns left`), as the clause after `after` that orders two actions does."""
+    while j < len(words) and words[j][0] in _SUBJECT_WORDS:
+        j += 1
+    return j < len(words) and _starts_an_action(lexicon, words[j][0])
+
+
 def _it_measured(terms: list[KeyTerm], following: list[str], measured_before: str | None) -> tuple:
     """`it` as what was measured just before, where it can only be that: stored ("measure the left
     distance and store it as the measurement value", "… and set the measurement value to it") or
@@ -653,8 +661,10 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                 meaning = _turn_back(terms, before) or meaning
             if phrase[0] == "behind" and terms and terms[-1].type == "MOVE":
                 meaning = ((REFUSED, _BEHIND_A_MOTION),)  # "go behind the car": to a place, or backward?
-            if phrase == ("after",) and _time_just_said(terms):
-                meaning = ((REFUSED, _TIME_AFTER_HELP),)  # "stop 3 seconds after you see the ball": later, or for so long?
+            if phrase == ("after",) and _time_just_said(terms) and not _an_action_at(lexicon, words, i + 1):
+                # "stop 3 seconds after you see the ball": later, or for so long? (before an action, "move
+                # forward 3 seconds after turning left", `after` orders the two, and the time is the drive's)
+                meaning = ((REFUSED, _TIME_AFTER_HELP),)
             span = span_of(words[i][1], words[i + n - 1][2])
             text = source.text[span.start:span.end]
             if meaning and meaning[0][0] == REFUSED and phrase == ("distance",) or \
