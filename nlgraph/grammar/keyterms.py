@@ -122,6 +122,21 @@ _ONCE_ENDS = frozenset({",", ";", "and", "then"})  # after these `once` is a cou
 _CONTRACTIONS = {"it's": ("it", "is"), "that's": ("that", "is"), "you're": ("you", "are"), "we're": ("we", "are")}
 
 
+# other ways to open the first step, read as `First,` (after sentences that said actions, E208 as it is)
+_FIRST_PHRASES = (("first", "of", "all"), ("first", "off"), ("to", "begin", "with"), ("to", "start", "with"),
+                  ("to", "begin"), ("to", "start"), ("before", "you", "start"), ("before", "you", "begin"),
+                  ("before", "starting"), ("before", "beginning"), ("before", "anything", "else"))
+
+
+def _first_said_otherwise(words: list) -> list:
+    """`words` with a sentence's opening `First of all,` `To begin with,` `Before you start,` … as `first,`."""
+    for phrase in _FIRST_PHRASES:
+        n = len(phrase)
+        if tuple(w for w, _, _ in words[:n]) == phrase and words[n:n + 1] and words[n][0] == ",":
+            return [("first", words[0][1], words[n - 1][2]), *words[n:]]
+    return words
+
+
 def _uncontracted(words: list) -> list:
     out = []
     for word, start, end in words:
@@ -334,11 +349,12 @@ _NOUN_HELP = ("after `{before}`, `{word}` names something nlgraph has no key ter
               "say it another way, or add it to a lexicon file (docs/lexicon.md)")
 
 
-def _meaningful_filler(words, i: int, terms: list[KeyTerm], acted_before: bool = False) -> str | None:
+def _meaningful_filler(words, i: int, terms: list[KeyTerm], acted_before: bool = False,
+                       said: str | None = None) -> str | None:
     """Why the filler word at words[i] carries meaning here and must not be skipped, or None.
     A correctly spelt word is refused, never read as a misspelling of a key term. `acted_before`:
     a sentence before this one in its paragraph (or block) said an action, which `first` could
-    ask to come after this one."""
+    ask to come after this one. `said`: the word as written (`First of all` read as `first`)."""
     word = words[i][0]
     following = words[i + 1][0] if i + 1 < len(words) else None
     if i > 0 and words[i - 1][0] in _DETERMINERS and word not in _DETERMINERS and not word.endswith(("'s", "’s")):
@@ -361,7 +377,7 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm], acted_before: bool =
         # first. Then turn left.": the first action already)
         return _FIRST_HELP
     if word in ("first", "firstly") and not terms and acted_before:
-        return _FIRST_AFTER_HELP.format(word=words[i][0])  # "Turn left. First, move forward.": which runs first?
+        return _FIRST_AFTER_HELP.format(word=said or word)  # "Turn left. First, move forward.": which runs first?
     if word == "by" and terms and terms[-1].type in _MOTION_WORDS and \
             not (following in ("a", "an", "itself") or following is not None and read_number(words, i + 1) is not None):
         return _BY_HELP  # "move forward by it": an amount nobody wrote, not on and on
@@ -506,6 +522,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         words = words[:-1]
     if "'" in sentence.text or "’" in sentence.text:
         words = _uncontracted(words)
+    if words and words[0][0] in ("first", "to", "before"):
+        words = _first_said_otherwise(words)
     lowered = sentence.text.lower()
     if "steps" in lowered or "increments" in lowered:
         words = _steps_at_a_time(words)
@@ -646,7 +664,8 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
                         and words[i + n][0] in ("as", "in"):
                     # "remember it as …", "keep it as …": what was just measured is stored, not measured again
                     terms[-1] = KeyTerm("SET", "set", terms[-1].span, terms[-1].text)
-            refusal = _meaningful_filler(words, i, terms, before.acted) if not meaning and n == 1 else None
+            refusal = _meaningful_filler(words, i, terms, before.acted, sentence.text[words[i][1]:words[i][2]]) \
+                if not meaning and n == 1 else None
             if refusal is not None:
                 meaning = ((REFUSED, refusal),)
             if phrase == ("if", "not") and i + n < len(words) and words[i + n][0] != ",":
