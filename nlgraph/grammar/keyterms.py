@@ -293,6 +293,9 @@ _CLAUSE_ENDS = frozenset({",", ";", ":", ".", "!", "and", "then", "if", "when", 
                           *_UNTIL_OR_WHILE})
 _FIRST_HELP = ("`first` after an action asks to run it before what is written ahead of it; nlgraph runs actions "
                "in the order they are written: write that action first")
+_FIRST_INSIDE_HELP = ("`first` inside a sentence may ask to run what follows it before what is written ahead of it; "
+                      "nlgraph runs actions in the order they are written: write them in the order they run, and leave "
+                      "`first` out (or begin the sentence with it: `First, pan the camera right, then turn left`)")
 _FIRST_AFTER_HELP = ("`{word}` after sentences that said actions may ask to run this one before them; nlgraph runs "
                      "sentences in the order they are written: move this sentence before them, or leave out `{word}` "
                      "if it comes after them (`then`, `next`)")
@@ -376,6 +379,9 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm], acted_before: bool =
         # "move forward, measuring the left distance first": before, not after ("Move forward 2 feet
         # first. Then turn left.": the first action already)
         return _FIRST_HELP
+    if word in ("first", "firstly") and any(t.type not in ("CAR", "AND") for t in terms) and \
+            following is not None and following not in _CLAUSE_ENDS:
+        return _FIRST_INSIDE_HELP  # "turn left, first pan the camera right": which runs first?
     if word in ("first", "firstly") and not terms and acted_before:
         return _FIRST_AFTER_HELP.format(word=said or word)  # "Turn left. First, move forward.": which runs first?
     if word == "by" and terms and terms[-1].type in _MOTION_WORDS and \
