@@ -172,6 +172,18 @@ def _again_adds_nothing(terms: list[KeyTerm], words, i: int) -> bool:
     return following != ["and", "again"]
 
 
+_AGAIN_IN_A_CONDITION_HELP = ("`again` in a condition may ask for it to stop holding and then hold again (the ball lost, "
+                              "then seen again), and nlgraph tests only what holds now: leave `again` out, or say the "
+                              "steps: `until the camera does not see the ball, turn left`, then `until the camera sees "
+                              "the ball, turn left`")
+
+
+def _in_a_condition(terms: list[KeyTerm]) -> bool:
+    """The terms end inside a condition: its word (`if`, `until`, …) comes after the last action."""
+    acted = max((k for k, t in enumerate(terms) if t.type in ACTION_STARTS), default=-1)
+    return acted < max((k for k, t in enumerate(terms) if t.type in CONDITION_WORDS), default=-1)
+
+
 _AMOUNT_AFTER = frozenset({"for", "up", "at", "by", "to"})  # ("up until"; and what _says_until_when reads)
 _MOTIONS = frozenset({"MOVE", "TURN"})
 _AMOUNTS = frozenset({"NUMBER", "AROUND", "UNTIL", "WHILE", "FOR", "KEEP"})
@@ -612,6 +624,11 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
             i += 1
             continue
         said_again = _again_phrase(words, i) if word in _AGAIN_STARTS else 0
+        if said_again and _in_a_condition(terms):  # "until you see the ball again": lost, then found again?
+            span = span_of(start, words[i + said_again - 1][2])
+            terms.append(KeyTerm(REFUSED, _AGAIN_IN_A_CONDITION_HELP, span, source.text[span.start:span.end]))
+            i += said_again
+            continue
         if said_again and _again_adds_nothing(terms, words, i + said_again - 1):  # "turn left 90 degrees again"
             final = i + said_again - 1
             span = span_of(start, words[final][2])
