@@ -342,6 +342,12 @@ class _Builder(Transformer):
     def _turn(self, direction, bound, span):
         if bound is None:
             return ir.Turn(direction, degrees=180.0 if direction == "around" else None, span=span)
+        if bound.unit == "deg" and direction == "around" and bound.value != 180.0:
+            # "turn 45 degrees around": a half turn, or 45 degrees to a side nobody named?
+            raise CompileError([fail("E208", f"`around` with {bound.value:g}°: `turn around` is a half turn, and "
+                                     f"{bound.value:g}° has no side", span,
+                                     f"say which way: `turn left {bound.value:g} degrees` or `turn right "
+                                     f"{bound.value:g} degrees`; or `turn around` for a half turn")])
         if bound.unit == "deg":
             return ir.Turn(direction, degrees=bound.value, span=span)
         if bound.unit == "s":
