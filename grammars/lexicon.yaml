@@ -245,5 +245,7 @@ filler: [the, a, an, should, please, must, will, shall, would, now, you, your, i
          we, i, so, has, have, had, do, does, been, there, here, value of, direction,
          instruction, program, step, okay, ok, alright, all right, simply, either, both, now then, kindly, can you, could you, i want you to,
          i would like you to, in place, on the spot, the following, the following steps,
+         # what opens a list of steps (`Steps:`, `Follow these steps:`); with the colon alone left, the line says nothing to do
+         steps, instructions, the steps below, the instructions below, follow these steps, follow the steps below, follow these instructions, follow the instructions below, as follows,
          # an order passed on to the rover: "tell the rover to stop" (`make the car turn left`: nlgraph/grammar/keyterms.py)
          tell the car to, tell the rover to, tell the robot to, tell the vehicle to, ask the car to, ask the rover to, ask the robot to, ask the vehicle to, get the car to, get the rover to, get the robot to, get the vehicle to, want the car to, want the rover to, want the robot to, want the vehicle to, instruct the car to, instruct the rover to, instruct the robot to, instruct the vehicle to, command the car to, command the rover to, command the robot to, command the vehicle to, order the car to, order the rover to, order the robot to, order the vehicle to]

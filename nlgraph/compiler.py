@@ -15,7 +15,7 @@ from nlgraph.diagnostics import CompileError, Diagnostic, Source, Span, fail, ha
 from nlgraph.gcpause import paused_gc
 from nlgraph.grammar.correct import correct
 from nlgraph.grammar.keyterms import NOTHING_BEFORE, keyterms
-from nlgraph.grammar.terms import CONDITION_WORDS, UNKNOWN
+from nlgraph.grammar.terms import CONDITION_WORDS, UNKNOWN, KeyTerm
 from nlgraph.grammar.parse import accepted_after
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
 from nlgraph.grammar.words import words_of
@@ -75,6 +75,11 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
         diagnostics.extend(notes)
         if has_errors(notes):
             continue
+        if _introduces_a_list(terms):
+            if sentence is group[-1]:
+                diagnostics.append(fail("E203", f"missing information: `{sentence.text.strip()}` says steps follow, "
+                                        "and none do", sentence.span, "write the steps after it, or remove the line"))
+            continue
         try:
             items, also, notes = build(terms, source, sentence.span, previous)
             ignored = _ignored_words(sentence, notes)
@@ -91,6 +96,12 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
         parsed.append(ParsedSentence(tuple(items), also, sentence.paragraph, sentence.span, sentence.indent,
                                      sentence.opens_block, if_so))
     return parsed
+
+
+def _introduces_a_list(terms: list[KeyTerm]) -> bool:
+    """"The following steps:", "Steps:", "Do the following:": words that only say steps come, and a
+    colon. The steps after it are read as they stand; it adds none of its own."""
+    return bool(terms) and all(t.type == "COMMA" for t in terms) and terms[-1].text == ":"
 
 
 def _ignored_words(sentence: Sentence, notes: list[Diagnostic]) -> dict[int, str]:

@@ -154,9 +154,9 @@ def test_any_two_cases_in_a_row_compile_or_fail_with_located_help(first, second,
 
 
 # what a sentence may take from the one before it: `it`, `again`, `keep going` (its drive's way), a
-# `when` after a bare turn (the turn goes on until then), `otherwise`, `also`, `first`, `go back`
+# `when` after a bare turn (the turn goes on until then), `otherwise`, `also`, `first`, `go back`, `carry on`
 _FROM_BEFORE = {"it", "that", "this", "again", "keep", "going", "continue", "continuing", "first", "back", "otherwise",
-                "else", "also", "when", "whenever", "once", "soon", "do", "so", "repeat", "to"}
+                "else", "also", "when", "whenever", "once", "soon", "do", "so", "repeat", "to", "carry"}
 _STANDALONE = [text.strip() for _, text in ACCEPTED if "\n" not in text.strip() and len(text) < 100
                and not text.rstrip().endswith(":") and ":" not in text]
 

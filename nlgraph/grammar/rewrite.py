@@ -124,6 +124,17 @@ def _condition_then_repeat(terms: list[KeyTerm]) -> list[KeyTerm]:
     return terms
 
 
+def _do_the_following(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"Do the following:" with no count and no condition says only that the steps come next: they
+    run once, as after "If C, do the following:" ("Do the following 3 times:" repeats them). With
+    nothing after its colon the sentence is a list's introduction (nlgraph/compiler.py)."""
+    k = 1 if terms and terms[0].type == "CAR" else 0
+    if len(terms) > k + 1 and terms[k].type == "REPEAT" and terms[k].text.lower().startswith(("do ", "does ")) \
+            and terms[k + 1].type == "COMMA" and not any(t.type == "COUNT" for t in terms[k + 2:k + 3]):
+        return terms[k + 2:] or [terms[k + 1]]
+    return terms
+
+
 _SUBJECTS = frozenset({"CAMERA", "BALL", "VAR", "CAR", "OBSTACLE"})
 _VERBS_AFTER_TO = frozenset({"SEE", "IS", "HIT", "CAN"})
 
@@ -742,7 +753,8 @@ def _if_so_after_its_test(terms: list[KeyTerm]) -> list[KeyTerm]:
 # each reading and the terms it starts from, in the order they apply
 _READINGS = ((compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_search_by, {"SEARCH_BY"}),
              (_maze_by_its_rule, {"MAZE"}), (_if_not, {"IF", "UNLESS"}),
-             (_if_so_after_its_test, {"ALSO"}), (_repeat_until, {"REPEAT", "KEEP"}), (_condition_then_repeat, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
+             (_if_so_after_its_test, {"ALSO"}), (_repeat_until, {"REPEAT", "KEEP"}), (_condition_then_repeat, {"REPEAT"}),
+             (_do_the_following, {"REPEAT"}), (_wait_for_to, {"WAIT"}),
              (_count_first, {"COUNT"}), (_count_after_a_comma, {"COUNT"}), (between, {"BETWEEN"}),
              (walls_within, {"EXISTS"}), (walls_on_two_sides, {"EXISTS"}), (distances_of_two_sides, {"VAR", REFUSED}),
              (_repeatedly, {"REPEATEDLY"}), (_comparison_verbs, {"GET", "NOT"}), (_turning_is_possible, {"CAN"}),
