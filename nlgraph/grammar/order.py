@@ -66,11 +66,14 @@ _SUBJECTS = frozenset({"you", "we", "i", "it"})
 
 def _a_clause(word: KeyTerm, said: list[KeyTerm], text: str) -> bool:
     """Whether what follows `after`/`before` is a clause English puts there: a verb in -ing
-    (`after turning left`), or one with its subject (`after you turn left`, `after the car turns left`)."""
+    (`after turning left`), or one with its subject (`after you turn left`, `after the car turns left`;
+    after `it` the verb agrees with it, or `before it stop` is `before it, stop`, the order reversed)."""
     if said[0].type == "CAR":
         return True
     verb = said[0]
     between = text[word.span.end:verb.span.start].lower().split()
+    if between == ["it"] and not verb.text.lower().split()[0].endswith(("s", "ed")):
+        return False
     return said_in_ing(verb) or bool(between) and set(between) <= _SUBJECTS
 
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from nlgraph.grammar.amounts import between, compound_amounts, or_more, shared_unit
 from nlgraph.grammar.sides import distances_of_two_sides, walls_on_two_sides, walls_within
+from nlgraph.vocabulary import SETTABLE
 from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, KeyTerm, action_at, said_in_ing
 
 
@@ -648,6 +649,19 @@ def _assignment(terms: list[KeyTerm]) -> list[KeyTerm]:
     return [KeyTerm("SET", "set", said, "="), terms[0], KeyTerm("TO", "to", said, "="), *terms[sign + 1:]]
 
 
+def _make_it_the(terms: list[KeyTerm]) -> list[KeyTerm]:
+    """"Make the left distance (that, it) the measurement value": `make A B` gives A the role B, so
+    what is set is B, the one of the two that can be set ("make the measurement value the left
+    distance" sets it as well)."""
+    for k, term in enumerate(terms[:-2]):
+        if term.type == "SET" and term.text.lower().startswith(("make", "made")) and terms[k + 1].type == \
+                terms[k + 2].type == "VAR" and terms[k + 1].value not in SETTABLE and terms[k + 2].value in SETTABLE \
+                and (k + 3 == len(terms) or terms[k + 3].type in _CLAUSE_BREAKS):
+            return [*terms[:k + 1], terms[k + 2], KeyTerm("TO", "to", terms[k + 2].span, term.text), terms[k + 1],
+                    *terms[k + 3:]]
+    return terms
+
+
 _SEARCH_MOTIONS = frozenset({"TURN", "MOVE", "VEER", "FOLLOW"})
 _CLAUSE_BREAKS = frozenset({"COMMA", "AND"})
 _BEFORE_A_VERB = frozenset({"KEEP", "CAR", "PACE"})
@@ -763,4 +777,4 @@ _READINGS = ((compound_amounts, {"NUMBER"}), (_counted_turns, {"NUMBER"}), (_sea
              (_stop_at_a_distance, {"STOP"}), (_stop_when_after_a_motion, {"STOP"}), (or_more, {"OR"}),
              (_condition_or_time, {"OR", "ELAPSED"}), (_amount_or_condition, {"OR"}), (_whichever_first, {"FIRST_OF"}),
              (shared_unit, {"AND", "OR"}),
-             (_assignment, {"EQUAL", "IS"}))
+             (_assignment, {"EQUAL", "IS"}), (_make_it_the, {"SET"}))

@@ -417,7 +417,7 @@ class _Builder(Transformer):
         term = self._term(token)
         if token.value not in SETTABLE:
             raise CompileError([fail("E205", f"`{term.text}` is measured by the rover and cannot be set",
-                                     term.span, f"measure it with `get the {term.text}`, or set the measurement value")])
+                                     term.span, f"measure it with `get the {token.value.replace('_', ' ')}`, or set the measurement value")])
         if token.value == "speed" and isinstance(value, ir.Number):
             if not 0 <= value.value <= 100 or value.unit not in (None, "percent"):
                 raise CompileError([fail("E302", f"speed must be between 0 and 100 (percent of top speed), not {_fmt(value)}",
