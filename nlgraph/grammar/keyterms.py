@@ -287,6 +287,7 @@ _DETERMINERS = frozenset({"the", "a", "an", "its", "your", "this", "these", "tho
 # `either … or`, `both … and` only stress a pair the sentence writes out; before a bare noun
 # ("if either distance is …", "get both distances") they ask for readings nlgraph would guess.
 _PAIRED = {"either": "or", "both": "and"}
+_CLAUSE_OPENINGS = frozenset({"the", "you", "there", "it", "we"})  # "until either you see the ball or …"
 _PAIRED_HELP = ("`{word}` before a word for a sensor asks for more than one reading: write each condition out, "
                 "e.g. `if the left distance is less than 10 inches {pair} the right distance is less than 10 inches`")
 _DIRECTION_TYPES = frozenset({"FORWARD", "BACKWARD", "LEFT", "RIGHT", "AROUND"})  # where a motion goes
@@ -405,7 +406,7 @@ def _meaningful_filler(words, i: int, terms: list[KeyTerm], acted_before: bool =
     if word in ("has", "have", "had") and following is not None and (following.endswith("ed") or following == "been"):
         return _PERFECT_HELP.format(word=word, done=following)  # "the car has turned left": no order
     pair = _PAIRED.get(word)
-    if pair is not None and not (following == "the" and any(w == pair for w, _, _ in words[i + 2:])):
+    if pair is not None and not (following in _CLAUSE_OPENINGS and any(w == pair for w, _, _ in words[i + 2:])):
         return _PAIRED_HELP.format(word=word, pair=pair)
     return None
 
@@ -481,6 +482,9 @@ def _it_tested(terms: list[KeyTerm]) -> tuple:
     named = {t.value for t in terms[start:] if t.type == "VAR"} if start is not None else set()
     if len(named) == 1:
         return (("VAR", named.pop()),)
+    if not named and measured_last(terms):  # "measure the left distance and remember it": kept where?
+        return ((REFUSED, "`it` is what was just measured, and a reading is kept only in the measurement value: "
+                 "say so, `remember it as the measurement value`"),)
     return ((REFUSED, "`it` here stands for what to measure, and the sentence names "
              + ("two quantities it could be" if named else "none it could be") + ": name the reading, e.g. "
              "`measure the left distance`"),)
