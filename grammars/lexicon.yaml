@@ -25,7 +25,7 @@ terms:
   - {category: Directions, name: Right Directions, token: RIGHT, value: right, values: [right, rightward, rightwards, right side, right-hand, right hand, on the right, on the right side, to its right, on your right, on its right, to your right, on the right-hand side, on the right hand side, clockwise]}
   - {category: Directions, name: Pan Directions, token: UP, value: up, values: [up, upward, upwards]}
   - {category: Directions, name: Pan Directions, token: DOWN, value: down, values: [down, downward, downwards]}
-  - {category: Directions, name: Pan Directions, token: CENTER, value: center, values: [center, centre, middle, back to the center, back to center, back to the centre, back to the middle]}
+  - {category: Directions, name: Pan Directions, token: CENTER, value: center, values: [center, centre, middle, recenter, re-center, recentre, re-centre, back to the center, back to center, back to the centre, back to the middle]}
 
   # ---- Actions
   - {category: Actions, name: Turning Actions, token: TURN, values: [turn, pivot, transition, rotate, spin, swing], inflect: verb}
@@ -223,12 +223,15 @@ terms:
     # "continue by turning left" says what comes next, not to keep turning (`continue` alone is `keep`)
     continue by, continuing by, carry on by, go on by, proceed by]}
   - {category: Connectives, name: Or, token: OR, values: [or]}
+  # a stop said as the exception to a timed motion: "drive forward for 10 seconds, but stop if you see the
+  # ball" is "… for 10 seconds or until you see the ball" (nlgraph/grammar/rewrite.py); anywhere else an error
+  - {category: Refused, name: But stop if, token: REFUSED, value: "`{said}` is read only right after a motion with a time (`drive forward for 10 seconds, but stop if you see the ball`: the drive ends at whichever comes first); here write the end as a condition of its own: `move forward until the camera sees the ball`", values: [but stop if, but stop when, but stop as soon as, but stop once, stopping if, stopping when, stopping as soon as, stopping once]}
   # read only right after `… for 5 seconds or until C`, which it restates; anywhere else an error
   # (nlgraph/grammar/rewrite.py)
   # "… or 5 seconds pass": read only right after `or N seconds` at the end of an `until` (nlgraph/grammar/rewrite.py)
   - {category: Connectives, name: Time passes, token: ELAPSED, values: [pass, passes, have passed, has passed, elapse, elapses, have elapsed, has elapsed, go by, goes by, have gone by, has gone by]}
   - {category: Connectives, name: Whichever comes first, token: FIRST_OF, values: [whichever comes first, whichever happens first, whichever is first, whichever comes sooner, whichever happens sooner, whichever is sooner, whichever is earlier, whichever comes earlier]}
-  - {category: Connectives, name: For, token: FOR, values: [for, during]}
+  - {category: Connectives, name: For, token: FOR, values: [for, during, for the next, during the next, over the next]}
   - {category: Connectives, name: To, token: TO, values: [to, toward, towards, into, to face]}
   - {category: Connectives, name: From, token: FROM, values: [from, away from, of]}
   - {category: Connectives, name: Using, token: USING, values: [using, with, at, keeping, at a distance of, keeping a distance of, with a distance of]}
