@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import re
 
 from lark import Token, Transformer
 
@@ -667,6 +668,31 @@ def _unsaid_verb(bare: Bare) -> type | None:
     return None
 
 
+_GO_BACK = re.compile(r"\b(?:go|goes|going|went|drive|drives|driving|drove|move|moves|moving|head|heads|heading) back$")
+
+
+def _back_as_far(items: list, previous, source: Source) -> None:
+    """"Move forward 2 feet, then go back" (or "… 2 feet. Go back."): as far back, or on and on?
+    Refused as "move forward 10 inches and back" is; `back up`, `move backward` say a reverse, and
+    a loop's condition in the sentence ends it ("go back until you hit the wall")."""
+    if any(isinstance(item, Head) and item.kind in ("until", "while") for item in items):
+        return
+    last = previous
+    for item in items:
+        if isinstance(item, ir.Move) and item.direction == "backward" and item.seconds is None and \
+                item.inches is None and _GO_BACK.search(source.text[item.span.start:item.span.end].lower()):
+            extent = _extent(last) if isinstance(last, ir.Move) and last.direction == "forward" else None
+            if extent is not None:
+                said = source.text[item.span.start:item.span.end]
+                what, amount = extent
+                raise CompileError([fail("E203", f"missing information: `{said}` has no {what}, but the motion before "
+                                         f"it has one ({amount}): is it the same?", item.span,
+                                         f"say it, e.g. `{said} {amount}`, or `move backward until …` for a reverse "
+                                         "with its own end")])
+        if isinstance(item, (ir.Move, ir.Turn, ir.Veer, ir.Pan)):
+            last = item
+
+
 def _extent(motion) -> tuple[str, str] | None:
     """What bounds a motion the user measured, and how much ("distance", "10 inches"); None for a
     default turn or a motion that goes on."""
@@ -753,6 +779,7 @@ def build(terms: list[KeyTerm], source: Source, sentence: Span,
     if paces:
         items = _apply_paces(items, paces)
     items = _implied_by_motion(items)
+    _back_as_far(items, previous, source)
     if items and isinstance(items[0], Sep):
         items = items[1:]
     if items and not also:
