@@ -24,13 +24,17 @@ def rewrite(terms: list[KeyTerm]) -> list[KeyTerm]:
 
 
 _ELIDED = frozenset({"NOT", "IS", "CAN", "EXISTS"})  # (EXISTS: "if there isn't,")
+# the test asked just before, said again with nothing to test: `if so` (not `if you can,`, which tests
+# the turn written with it: "If you can, turn left")
+_SAID_SO = frozenset({"IS", "EXISTS"})
 
 
 def _if_not(terms: list[KeyTerm]) -> list[KeyTerm]:
     """`if not` before a condition is `unless` ("if not the camera sees the ball, …"); before an
     action, or a comma, it is `otherwise` ("… if not, turn right", "if not turn right"), and so is
     a negation with nothing to negate: "If you do not, turn left", "if it can't, turn right", "if there
-    isn't, move forward"."""
+    isn't, move forward"; at a sentence's start the same with no negation is `if so` ("If there is,
+    turn right", "If you do, stop")."""
     terms = list(terms)
     for k in range(len(terms) - 1, -1, -1):  # from the end, so a replacement leaves the indices before it alone
         if terms[k].type != "IF":
@@ -42,6 +46,8 @@ def _if_not(terms: list[KeyTerm]) -> list[KeyTerm]:
         # "if you don't,", "if it isn't,", "if it can't," (one negation: "if it isn't not," says it is)
         if negated.count("NOT") == 1 and set(negated) <= _ELIDED:
             terms[k:last] = [KeyTerm("OTHERWISE", "otherwise", terms[k].span.to(terms[last - 1].span), terms[k].text)]
+        elif k == 0 and set(negated) <= _SAID_SO:  # "If there is, turn right", "If you do, stop", "If it is, …"
+            terms[k:last] = [KeyTerm("ALSO", "if so", terms[k].span.to(terms[last - 1].span), terms[k].text)]
     for k, term in enumerate(terms):
         if term.type != "UNLESS" or term.value != "if not":
             continue
