@@ -95,7 +95,10 @@ terms:
   - {category: Conditionals, name: Normal Conditionals, token: WHILE, value: while, values: [while, as long as, whilst, for as long as, so long as]}
   - {category: Conditionals, name: Wait Conditionals, token: WHEN, value: when, values: [when, after, as soon as, once, upon, the moment, the instant]}
   - {category: Conditionals, name: On seeing, tokens: [WHEN, SEE], values: [on seeing, on spotting, on detecting, on sighting]}
-  - {category: Conditionals, name: Check Conditionals, token: IF, value: if, values: [if, in case, only if, but only if, if and only if, if and when, provided, provided that, providing, providing that, assuming, assuming that, given that, in the event that, supposing, supposing that, should you, check whether, check if, see if, see whether, find out whether, find out if, test whether, test if, determine whether, determine if]}
+  - {category: Conditionals, name: Check Conditionals, token: IF, value: if, values: [if, in case, only if, but only if, if and only if, if and when, provided, provided that, providing, providing that, assuming, assuming that, given that, in the event that, supposing, supposing that, should you]}
+  # a test asked, whose branches may come in the sentences after it ("Check whether you see the ball. If not,
+  # turn left." is "if you do not see the ball, turn left"); so is a yes/no question answered in the next one
+  - {category: Conditionals, name: Check whether, token: IF, value: check whether, values: [check whether, check if, see if, see whether, find out whether, find out if, test whether, test if, determine whether, determine if]}
   - {category: Conditionals, name: Negated Conditionals, token: UNLESS, value: unless, values: [unless, except if, except when]}
   - {category: Conditionals, name: Alternative, token: OTHERWISE, value: otherwise, values: [otherwise, else, or else, if not]}
   - {category: Conditionals, name: Else if as programs write it, tokens: [OTHERWISE, IF], values: [elif, elsif, elseif]}

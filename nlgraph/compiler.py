@@ -17,6 +17,7 @@ from nlgraph.grammar.correct import correct
 from nlgraph.grammar.keyterms import NOTHING_BEFORE, keyterms
 from nlgraph.grammar.terms import CONDITION_WORDS, UNKNOWN, KeyTerm
 from nlgraph.grammar.parse import accepted_after
+from nlgraph.grammar.questions import answered, asked
 from nlgraph.grammar.lexicon import Lexicon, load_lexicon
 from nlgraph.grammar.words import words_of
 from nlgraph.grammar.sentences import (Sentence, foreign_comments, header_directive, header_look_alikes, list_numbering,
@@ -56,11 +57,14 @@ def _parse(group: list[Sentence], source: Source, context: CompileContext,
     before, paragraph = NOTHING_BEFORE, None  # what `it` or `again` may refer to ("… If it is …")
     previous = None  # the last motion said before in the paragraph ("Turn left. Then right.")
     inline_head: Sentence | None = None  # "Repeat until C: A." with more said after it on its line
-    for sentence in group:
+    for k, sentence in enumerate(group):
         if sentence.paragraph != paragraph:
             before, paragraph, previous = NOTHING_BEFORE, sentence.paragraph, None
         said_before = before
         terms = keyterms(sentence, source, lexicon, before=said_before)
+        following = group[k + 1] if k + 1 < len(group) else None
+        if following is not None and following.paragraph == paragraph and answered(following.text):
+            terms = asked(terms, sentence.text) or terms  # "Can the car turn left? If so, turn left."
         if len(terms) > MAX_SENTENCE_TERMS:  # before any work that grows with the sentence
             diagnostics.append(fail("E207", f"sentence too long ({len(terms)} words; the limit is "
                                     f"{MAX_SENTENCE_TERMS})", sentence.span,

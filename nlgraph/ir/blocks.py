@@ -104,6 +104,10 @@ class _Assembler:
                 self.body().append(statement)
 
     def _finish(self, frame: _Frame):
+        (head, body), *others = frame.branches
+        if head.asked and not body and [(h.kind, bool(b)) for h, b in others] == [("else", True)]:
+            # "Check whether you see the ball. If not, turn left.": the answer no alone has a branch
+            frame.branches = [(dataclasses.replace(head, condition=ir.negate(head.test)), others[0][1])]
         for head, body in frame.branches:
             # an action refused inside the branch has been reported already: not "no action" as well
             if not body and not any(error.span.start > head.span.start for error in self.errors):

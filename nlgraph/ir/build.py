@@ -22,6 +22,7 @@ class Word(str):
 
     span: Span
     scale: float = 1.0
+    asked: bool = False  # an `if` said `check whether` (nlgraph/ir/blocks.py)
 
 
 MAX_MAGNITUDE = 1e6  # far beyond any distance, time or angle the rover can use
@@ -93,7 +94,7 @@ class _Builder(Transformer):
         kw, condition = children
         if kw == "unless":
             return Head("if", ir.negate(condition), self._span(children), unless=True)
-        return Head(kw, condition, self._span(children))
+        return Head(kw, condition, self._span(children), asked=kw.asked)
 
     def whichever_head(self, children):
         _or, kw, condition = children
@@ -151,7 +152,9 @@ class _Builder(Transformer):
         return _word(children[0].type.lower(), children)
 
     def cond_kw(self, children):
-        return _word(children[0].type.lower(), children)
+        word = _word(children[0].type.lower(), children)
+        word.asked = children[0].value == "check whether"
+        return word
 
     # ---- values
     def unit(self, children):

@@ -52,6 +52,7 @@ class Head:
     seconds: float | None = None  # for / after: how long
     unless: bool = False  # an `if` written `unless C` (kept as `if not C`)
     whichever: bool = False  # `… for 5 seconds or until C`: the action's time or C, whichever comes first
+    asked: bool = False  # `check whether C`: its branches may follow in the sentences after it
 
     @property
     def test(self) -> ir.Condition:
