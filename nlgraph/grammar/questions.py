@@ -9,9 +9,9 @@ import re
 from nlgraph.grammar.terms import REFUSED, KeyTerm
 
 # what a next sentence that acts on the answer starts with
+# (not `if you can,`: it tests the turn written with it, a test of its own)
 _ANSWERED = re.compile(r"\s*(?:if (?:so|yes|not|no|there is|there isn't|it is|it isn't|it does|it doesn't|you do|"
-                       r"you don't|it can|it can't|it cannot|you can|you can't|you cannot)\b|otherwise\b|else\b)",
-                       re.IGNORECASE)
+                       r"you don't|it can't|it cannot|you can't|you cannot)\b|otherwise\b|else\b)", re.IGNORECASE)
 _SUBJECTS = frozenset({"CAR", "CAMERA", "VAR", "BALL", "OBSTACLE"})
 
 
