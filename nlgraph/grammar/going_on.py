@@ -55,6 +55,25 @@ def kept_going(terms: list[KeyTerm], going: Going | None) -> list[KeyTerm]:
     return out
 
 
+_OPPOSITE = {"LEFT": "RIGHT", "RIGHT": "LEFT"}
+
+
+def the_other_way(terms: list[KeyTerm], going: Going | None) -> list[KeyTerm]:
+    """"Turn left. Then turn the other way.": a turn `the other way` right after a turn to one side
+    turns to the other side (with its own amount, or the default, as `turn right` would). After
+    anything else the phrase stays refused: the way it names is unknown."""
+    out = list(terms)
+    for k, term in enumerate(out):
+        if term.type == REFUSED and term.text.lower().startswith(("the other", "the opposite")) and k and \
+                out[k - 1].type == "TURN":
+            last = next((j for j in range(k - 2, -1, -1) if out[j].type in HEADING_MOTIONS), None)
+            before = motion_of(out, last) if last is not None else going
+            side = _OPPOSITE.get(before[1] or "") if before is not None and before[0] == "TURN" else None
+            if side is not None:
+                out[k] = KeyTerm(side, side.lower(), term.span, term.text)
+    return out
+
+
 def ends_going(terms: list[KeyTerm], before: Going | None) -> Going | None:
     """The sentence's last motion, as `kept_going` takes it; with no motion in it, what came before."""
     last = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in HEADING_MOTIONS), None)

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from nlgraph.diagnostics import Source, Span
 from nlgraph.grammar.lexicon import Lexicon
 from nlgraph.grammar.numbers import FRACTIONS, NUMBER_WORDS, read_number
-from nlgraph.grammar.going_on import Going, ends_going, kept_going, kept_together
+from nlgraph.grammar.going_on import Going, ends_going, kept_going, kept_together, the_other_way
 from nlgraph.grammar.amounts import NOT_A_COMPOUND_HELP, UNIT_TYPES
 from nlgraph.grammar.rewrite import rewrite
 from nlgraph.grammar.looked import (measured_where_looked, panned_to_a_side, side_looked_at, side_panned_last,
@@ -751,7 +751,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
         i += 1
     terms = rewrite(walls_where_looked(measured_where_looked(terms, before.panned), before.panned))
     terms = in_the_order_they_happen(at_the_same_time(terms, source.text), source.text, before.going)
-    terms = kept_together(kept_going(terms, before.going))
+    terms = kept_together(kept_going(the_other_way(terms, before.going), before.going))
     # "If C, turn around. Otherwise go back 1 foot.": the other branch, where the rover did not turn
     return _back_after_turning_around(terms, before.turned_around and terms[:1] != [] and terms[0].type != "OTHERWISE")
 
