@@ -1,5 +1,7 @@
-"""What `keep` keeps up: `keep going` goes on the way the rover was going, and `keep moving
-forward and turning left` keeps up both, which only a condition can end.
+"""What a motion takes from the motion before it. `keep going` goes on the way the rover was
+going, and `keep moving forward and turning left` keeps up both, which only a condition can end;
+`turn the other way` turns to the other side of the turn before; `go back` after a turn around is
+refused (reverse, or the way the rover came?).
 
 A KEEP with a motion that names no direction reads it from the motion before it: `keep going`
 (`keep moving`, `go on`) right after `back up` goes on backward, and `keep turning` right after
@@ -7,9 +9,9 @@ A KEEP with a motion that names no direction reads it from the motion before it:
 it in the paragraph). Read alone, the drive would go forward, which nobody said, and the turn would
 have no side. `keep going` right after a turn by less than 90° (a step: `turn right 5 degrees`) is
 refused: keep turning in such steps, or drive on the new heading? After a corner's turn (`Turn
-left. Keep going.`) it drives on, forward. A kept
-motion with no speed of its own goes on at the speed of the one it keeps up (`move forward
-slowly. keep going`: slowly still; a speed holds for its motion only)."""
+left. Keep going.`) it drives on, forward. A kept motion with no speed of its own goes on at the
+speed of the one it keeps up (`move forward slowly. keep going`: slowly still; a speed holds for
+its motion only)."""
 
 from __future__ import annotations
 
@@ -154,3 +156,34 @@ def kept_together(terms: list[KeyTerm]) -> list[KeyTerm]:
                 and terms[k - 1].type in ("AND", "COMMA"):
             out[k] = KeyTerm(REFUSED, _BOTH_KEPT_HELP, term.span, term.text)
     return out
+
+
+_BACK_AFTER_AROUND_HELP = ("after a turn around, `go back` may mean reverse or drive back the way the rover came: say "
+                           "which, `move backward 2 feet` or `move forward 2 feet`")
+
+
+def back_after_turning_around(terms: list[KeyTerm], turned_around: bool) -> list[KeyTerm]:
+    """`turn around and go back 2 feet` (`drive back`, or `Turn around. Go back.`) is refused: `go
+    back` is a reverse elsewhere ("go back 1 foot"), but after a half turn the user likely means
+    the way the rover came, which is forward."""
+    out = list(terms)
+    for k, term in enumerate(out):
+        if term.type == "TURN":
+            turned_around = _turns_around(out, k)
+        elif term.type == "MOVE" and turned_around and out[k + 1:k + 2] and out[k + 1].type == "BACKWARD" \
+                and out[k + 1].text.lower() == "back":  # not `back up` or `reverse`, which say which way
+            out[k + 1] = KeyTerm(REFUSED, _BACK_AFTER_AROUND_HELP, out[k + 1].span, out[k + 1].text)
+        elif term.type in HEADING_MOTIONS:
+            turned_around = False
+    return out
+
+
+def ends_turned_around(terms: list[KeyTerm], before: bool) -> bool:
+    """The sentence's last motion is a turn around (`turn around`, `do a u-turn`); with no motion
+    in it (a wait, a stop) what the sentences before it left."""
+    last = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in HEADING_MOTIONS), None)
+    return before if last is None else _turns_around(terms, last)
+
+
+def _turns_around(terms: list[KeyTerm], k: int) -> bool:
+    return terms[k].type == "TURN" and k + 1 < len(terms) and terms[k + 1].type == "AROUND"

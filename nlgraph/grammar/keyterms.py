@@ -11,14 +11,15 @@ from dataclasses import dataclass
 from nlgraph.diagnostics import Source, Span
 from nlgraph.grammar.lexicon import Lexicon
 from nlgraph.grammar.numbers import FRACTIONS, NUMBER_WORDS, read_number
-from nlgraph.grammar.going_on import Going, ends_going, kept_going, kept_together, the_other_way
+from nlgraph.grammar.going_on import (Going, back_after_turning_around, ends_going, ends_turned_around, kept_going,
+                                     kept_together, the_other_way)
 from nlgraph.grammar.amounts import NOT_A_COMPOUND_HELP, UNIT_TYPES
 from nlgraph.grammar.rewrite import rewrite
 from nlgraph.grammar.looked import (measured_where_looked, panned_to_a_side, side_looked_at, side_panned_last,
                                     walls_where_looked)
 from nlgraph.grammar.order import at_the_same_time, in_the_order_they_happen
 from nlgraph.grammar.sentences import Sentence
-from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, HEADING_MOTIONS, REFUSED, UNKNOWN, KeyTerm
+from nlgraph.grammar.terms import ACTION_STARTS, CONDITION_WORDS, REFUSED, UNKNOWN, KeyTerm
 from nlgraph.grammar.words import words_of
 
 # punctuation that carries no meaning (a comma or semicolon is a key term)
@@ -230,7 +231,7 @@ class Before:
         conditional = any(t.type in CONDITION_WORDS or t.type in ("OTHERWISE", "REPEAT") for t in terms)
         return Before(_named_last(terms) or self.measured, _bare_motions(terms, self.bare_motions),
                       None if conditional else side_panned_last(terms),
-                      self.ball or any(t.type == "BALL" for t in terms), _ends_turned_around(terms, self.turned_around),
+                      self.ball or any(t.type == "BALL" for t in terms), ends_turned_around(terms, self.turned_around),
                       ends_going(terms, self.going),
                       not opens_block and (self.acted or any(t.type in ACTION_STARTS for t in terms)))
 
@@ -753,38 +754,7 @@ def keyterms(sentence: Sentence, source: Source, lexicon: Lexicon,
     terms = in_the_order_they_happen(at_the_same_time(terms, source.text), source.text, before.going)
     terms = kept_together(kept_going(the_other_way(terms, before.going), before.going))
     # "If C, turn around. Otherwise go back 1 foot.": the other branch, where the rover did not turn
-    return _back_after_turning_around(terms, before.turned_around and terms[:1] != [] and terms[0].type != "OTHERWISE")
-
-
-_BACK_AFTER_AROUND_HELP = ("after a turn around, `go back` may mean reverse or drive back the way the rover came: say "
-                           "which, `move backward 2 feet` or `move forward 2 feet`")
-
-
-def _back_after_turning_around(terms: list[KeyTerm], turned_around: bool) -> list[KeyTerm]:
-    """`turn around and go back 2 feet` (`drive back`, or `Turn around. Go back.`) is refused: `go
-    back` is a reverse elsewhere ("go back 1 foot"), but after a half turn the user likely means
-    the way the rover came, which is forward."""
-    out = list(terms)
-    for k, term in enumerate(out):
-        if term.type == "TURN":
-            turned_around = _turns_around(out, k)
-        elif term.type == "MOVE" and turned_around and out[k + 1:k + 2] and out[k + 1].type == "BACKWARD" \
-                and out[k + 1].text.lower() == "back":  # not `back up` or `reverse`, which say which way
-            out[k + 1] = KeyTerm(REFUSED, _BACK_AFTER_AROUND_HELP, out[k + 1].span, out[k + 1].text)
-        elif term.type in HEADING_MOTIONS:
-            turned_around = False
-    return out
-
-
-def _ends_turned_around(terms: list[KeyTerm], before: bool) -> bool:
-    """The sentence's last motion is a turn around (`turn around`, `do a u-turn`); with no motion
-    in it (a wait, a stop) what the sentences before it left."""
-    last = next((k for k in range(len(terms) - 1, -1, -1) if terms[k].type in HEADING_MOTIONS), None)
-    return before if last is None else _turns_around(terms, last)
-
-
-def _turns_around(terms: list[KeyTerm], k: int) -> bool:
-    return terms[k].type == "TURN" and k + 1 < len(terms) and terms[k + 1].type == "AROUND"
+    return back_after_turning_around(terms, before.turned_around and terms[:1] != [] and terms[0].type != "OTHERWISE")
 
 
 _COMPARES = frozenset({"less", "more", "greater", "fewer", "under", "over", "above", "below", "at", "not", "no",
