@@ -616,10 +616,7 @@ def _verbs_for_bare_directions(items: list, previous=None) -> list:
             extent = _extent(last) if item.bound is None and direction != "around" else None
             if extent is not None:
                 # "move forward 10 inches and back": as far back, or on and on? nlgraph does not guess
-                what, amount = extent
-                raise CompileError([fail("E203", f"missing information: `{direction}` has no {what}, but the "
-                                         f"motion before it has one ({amount}): is it the same?", item.span,
-                                         f"say it, e.g. `{direction} {amount}`")])
+                raise CompileError([_as_much_again(direction, extent, item.span)])
             if kind is ir.Turn and item.bound is not None and default_turn(last):
                 # "turn left, then right 45 degrees": both 45°, or the default 90° first? (so after a
                 # sentence's end: "Turn left. Then right 45 degrees.")
@@ -686,14 +683,17 @@ def _back_as_far(items: list, previous, source: Source) -> None:
                 item.inches is None and _GO_BACK.search(source.text[item.span.start:item.span.end].lower()):
             extent = _extent(last) if isinstance(last, ir.Move) and last.direction == "forward" else None
             if extent is not None:
-                said = source.text[item.span.start:item.span.end]
-                what, amount = extent
-                raise CompileError([fail("E203", f"missing information: `{said}` has no {what}, but the motion before "
-                                         f"it has one ({amount}): is it the same?", item.span,
-                                         f"say it, e.g. `{said} {amount}`, or `move backward until …` for a reverse "
-                                         "with its own end")])
+                raise CompileError([_as_much_again(source.text[item.span.start:item.span.end], extent, item.span,
+                                                   ", or `move backward until …` for a reverse with its own end")])
         if isinstance(item, (ir.Move, ir.Turn, ir.Veer, ir.Pan)):
             last = item
+
+
+def _as_much_again(said: str, extent: tuple[str, str], span: Span, other: str = "") -> Diagnostic:
+    """E203 for a motion with no amount after one with an amount ("… 10 inches and back"): the same again?"""
+    what, amount = extent
+    return fail("E203", f"missing information: `{said}` has no {what}, but the motion before it has one ({amount}): "
+                "is it the same?", span, f"say it, e.g. `{said} {amount}`{other}")
 
 
 def _extent(motion) -> tuple[str, str] | None:
